@@ -1,0 +1,13 @@
+// `mars check`: owned by the issue that builds it; until then it refuses to run.
+#include "cli/commands.h"
+#include "core/error.h"
+
+namespace mars::cli {
+
+void setup_check(CLI::App& app, ExitCode& /*result*/) {
+  auto* sub = app.add_subcommand("check", "(not built yet)");
+  sub->allow_extras();
+  sub->callback([] { throw UnsupportedError("'mars check' is not built yet"); });
+}
+
+}  // namespace mars::cli

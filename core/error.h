@@ -1,0 +1,72 @@
+// One error hierarchy for all of mars: every error knows its exit code, and `main` catches
+// `mars::Error` once, so destructors run and no half-written file is left behind.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "core/exit_code.h"
+
+namespace mars {
+
+class Error : public std::runtime_error {
+ public:
+  Error(ExitCode code, std::string message)
+      : std::runtime_error(std::move(message)), code_(code) {}
+  ExitCode code() const { return code_; }
+
+ private:
+  ExitCode code_;
+};
+
+// Where in a text file something went wrong; line and column are 1-based, 0 = unknown.
+struct SourceLocation {
+  std::string file;
+  int line = 0;
+  int column = 0;
+};
+
+// Bad input (exit 31). what() is the full message, already formatted for the user as
+// "file:line:column: error: message" plus, where the source is known, the offending line
+// and a caret under the column.
+class InputError : public Error {
+ public:
+  InputError(SourceLocation where, std::string message, std::string rendered)
+      : Error(ExitCode::BadInput, std::move(rendered)),
+        where_(std::move(where)),
+        message_(std::move(message)) {}
+  // A JSON or state error: `key` names the offending key or atom.
+  static InputError in_file(const std::string& file, const std::string& message);
+
+  const SourceLocation& where() const { return where_; }
+  const std::string& message() const { return message_; }  // without location prefix
+
+ private:
+  SourceLocation where_;
+  std::string message_;
+};
+
+// A feature mars refuses on purpose (exit 34), e.g. numeric fluents.
+class UnsupportedError : public Error {
+ public:
+  explicit UnsupportedError(std::string message)
+      : Error(ExitCode::Unsupported, std::move(message)) {}
+};
+
+class UsageError : public Error {
+ public:
+  explicit UsageError(std::string message) : Error(ExitCode::BadUsage, std::move(message)) {}
+};
+
+class InternalError : public Error {
+ public:
+  explicit InternalError(std::string message)
+      : Error(ExitCode::InternalError, std::move(message)) {}
+};
+
+// Formats "file:line:column: error: message" and, when `source_line` is not empty, that
+// line and a caret under `column`.
+std::string render_diagnostic(const SourceLocation& where, const std::string& message,
+                              const std::string& source_line = {});
+
+}  // namespace mars

@@ -1,0 +1,23 @@
+// The exit codes of every mars command. They follow Fast Downward's driver where the
+// meanings overlap, so scripts written around it keep working (see README "Exit codes").
+#pragma once
+
+namespace mars {
+
+enum class ExitCode : int {
+  Success = 0,
+  UnsolvableByTranslation = 10,  // proven unsolvable while translating
+  UnsolvableBySearch = 11,       // proven unsolvable by an exhaustive search
+  Incomplete = 12,               // no answer: a budget was hit, search incomplete
+  OutOfMemory = 22,
+  OutOfTime = 23,
+  OutOfTimeAndMemory = 24,
+  BadInput = 31,                 // PDDL, SAS+, JSON or a state that does not fit
+  InternalError = 32,
+  Unsupported = 34,              // a feature mars does not support
+  BadUsage = 36,                 // bad command-line use
+};
+
+constexpr int to_int(ExitCode code) { return static_cast<int>(code); }
+
+}  // namespace mars

@@ -1,0 +1,108 @@
+#include "core/limits.h"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <cmath>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+
+namespace mars {
+namespace {
+
+// Splits "12.5m" into 12.5 and "m"; throws when the number part is missing or malformed.
+std::pair<double, std::string> split_number(const std::string& text, const char* what) {
+  std::size_t pos = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &pos);
+  } catch (const std::exception&) {
+    throw UsageError(fmt::format("invalid {} '{}'", what, text));
+  }
+  std::string unit = text.substr(pos);
+  for (char& c : unit) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (!std::isfinite(value) || value < 0)
+    throw UsageError(fmt::format("invalid {} '{}': must be a non-negative number", what, text));
+  return {value, unit};
+}
+
+std::size_t read_status_kib(const char* field) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  const std::string prefix = std::string(field) + ":";
+  while (std::getline(in, line)) {
+    if (line.rfind(prefix, 0) == 0) return std::stoull(line.substr(prefix.size())) * 1024;
+  }
+  return 0;
+}
+
+}  // namespace
+
+double parse_duration_seconds(const std::string& text) {
+  auto [value, unit] = split_number(text, "duration");
+  if (unit.empty() || unit == "s") return value;
+  if (unit == "ms") return value / 1000.0;
+  if (unit == "m" || unit == "min") return value * 60.0;
+  if (unit == "h") return value * 3600.0;
+  throw UsageError(fmt::format("invalid duration '{}': use a number with s, m or h", text));
+}
+
+std::size_t parse_memory_bytes(const std::string& text) {
+  auto [value, unit] = split_number(text, "memory size");
+  double factor = 0;
+  if (unit == "b") factor = 1;
+  else if (unit == "k" || unit == "kb" || unit == "kib") factor = 1024.0;
+  else if (unit.empty() || unit == "m" || unit == "mb" || unit == "mib") factor = 1024.0 * 1024;
+  else if (unit == "g" || unit == "gb" || unit == "gib") factor = 1024.0 * 1024 * 1024;
+  else throw UsageError(fmt::format("invalid memory size '{}': use K, M or G", text));
+  return static_cast<std::size_t>(value * factor);
+}
+
+std::size_t current_rss_bytes() {
+  std::ifstream in("/proc/self/statm");
+  std::size_t size = 0, resident = 0;
+  if (!(in >> size >> resident)) return 0;
+  return resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+}
+
+std::size_t peak_rss_bytes() { return read_status_kib("VmHWM"); }
+
+ResourceLimits::ResourceLimits(std::optional<double> time_limit_s,
+                               std::optional<std::size_t> memory_bytes)
+    : time_limit_s_(time_limit_s), memory_bytes_(memory_bytes) {}
+
+void ResourceLimits::install_address_space_cap() const {
+  if (!memory_bytes_) return;
+  // Headroom for code, stacks and allocator slack: the soft check in check() stops the
+  // search cleanly first; the cap is only a backstop.
+  const rlim_t cap = static_cast<rlim_t>(*memory_bytes_) + (256u << 20);
+  rlimit limit{cap, cap};
+  rlimit current{};
+  if (getrlimit(RLIMIT_AS, &current) == 0 && current.rlim_max != RLIM_INFINITY &&
+      current.rlim_max < cap)
+    limit = {current.rlim_max, current.rlim_max};
+  setrlimit(RLIMIT_AS, &limit);
+}
+
+double ResourceLimits::elapsed_seconds() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+LimitHit ResourceLimits::check() {
+  if (last_ != LimitHit::None) return last_;
+  if (++calls_ < kCheckEvery) return LimitHit::None;
+  calls_ = 0;
+  return check_now();
+}
+
+LimitHit ResourceLimits::check_now() {
+  if (time_limit_s_ && elapsed_seconds() >= *time_limit_s_) return last_ = LimitHit::Time;
+  if (memory_bytes_ && current_rss_bytes() >= *memory_bytes_) return last_ = LimitHit::Memory;
+  return LimitHit::None;
+}
+
+}  // namespace mars

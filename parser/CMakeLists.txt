@@ -1,0 +1,1 @@
+mars_library(NAME mars_parser DEPS mars_core)

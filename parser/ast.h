@@ -1,0 +1,135 @@
+// The PDDL abstract syntax tree: what the parser produces and everything downstream reads.
+// Names are stored lower-cased (PDDL is case-insensitive); every node keeps the location
+// of its opening token so that semantic checks and later stages can point at the source.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mars::pddl {
+
+struct Location {
+  int line = 0;    // 1-based; 0 = unknown
+  int column = 0;  // 1-based
+};
+
+// `?x - (either a b)` or `obj - type`. An untyped name has the single type "object".
+struct TypedName {
+  std::string name;                // "?x" keeps its '?'
+  std::vector<std::string> types;  // one entry, or several for (either ...)
+  Location location;
+};
+
+struct Term {
+  enum class Kind { Variable, Constant };
+  Kind kind = Kind::Constant;
+  std::string name;  // variables keep their '?'
+  Location location;
+};
+
+// (pred t1 .. tn); for an equality condition `(= a b)` the predicate is "=".
+struct Atom {
+  std::string predicate;
+  std::vector<Term> args;
+  Location location;
+};
+
+struct Condition {
+  enum class Kind { And, Or, Not, Imply, Exists, Forall, Atom, Equals };
+  Kind kind = Kind::And;  // an empty And is "true", e.g. `(and)` or `()`
+  Location location;
+  pddl::Atom atom;                    // Atom, Equals (two args)
+  std::vector<Condition> children;    // And, Or: any; Not, Exists, Forall: 1; Imply: 2
+  std::vector<TypedName> variables;   // Exists, Forall
+};
+
+// A numeric expression in an `increase` effect or the metric: a number or a function term.
+struct NumericExpr {
+  enum class Kind { Number, Function };
+  Kind kind = Kind::Number;
+  double number = 0;
+  pddl::Atom function;  // (road-length ?a ?b), (total-cost)
+  Location location;
+};
+
+struct Effect {
+  enum class Kind { And, Add, Delete, Forall, When, Increase };
+  Kind kind = Kind::And;
+  Location location;
+  pddl::Atom atom;                    // Add, Delete
+  std::vector<Effect> children;       // And: any; Forall, When: 1
+  std::vector<TypedName> variables;   // Forall
+  std::vector<Condition> condition;   // When: exactly 1
+  pddl::Atom target;                  // Increase: (total-cost)
+  NumericExpr amount;                 // Increase
+};
+
+struct Requirement {
+  std::string name;  // ":typing"
+  Location location;
+};
+
+struct PredicateDecl {
+  std::string name;
+  std::vector<TypedName> parameters;
+  Location location;
+};
+
+struct FunctionDecl {
+  std::string name;
+  std::vector<TypedName> parameters;
+  std::string result_type = "number";
+  Location location;
+};
+
+struct Action {
+  std::string name;
+  std::vector<TypedName> parameters;
+  std::optional<TypedName> agent;          // MA-PDDL `:agent ?a - type`, when given
+  std::optional<Condition> precondition;   // absent = true
+  std::optional<Effect> effect;            // absent = no effect
+  Location location;
+};
+
+struct Domain {
+  std::string file;  // path it was read from, for messages
+  std::string name;
+  Location location;
+  std::vector<Requirement> requirements;
+  std::vector<TypedName> types;  // `name - parent`; parent "object" when none given
+  std::vector<TypedName> constants;
+  std::vector<PredicateDecl> predicates;
+  std::vector<FunctionDecl> functions;
+  std::vector<Action> actions;
+};
+
+// (= (f c1 c2) 5) in :init
+struct FunctionValue {
+  pddl::Atom function;  // ground
+  double value = 0;
+  Location location;
+};
+
+struct Metric {
+  bool minimize = true;
+  NumericExpr expression;
+  Location location;
+};
+
+struct Problem {
+  std::string file;
+  std::string name;
+  Location location;
+  std::string domain_name;
+  Location domain_name_location;
+  std::vector<Requirement> requirements;
+  std::vector<TypedName> objects;
+  std::vector<pddl::Atom> init;  // ground atoms (args are constants)
+  std::vector<FunctionValue> init_values;
+  std::optional<Condition> goal;
+  std::optional<Metric> metric;
+};
+
+}  // namespace mars::pddl

@@ -1,0 +1,1 @@
+mars_library(NAME mars_planner DEPS mars_sas)

@@ -1,0 +1,34 @@
+# One test executable per source folder (tests mirror the source layout). Each links only
+# the library it tests (and what that pulls in); CLI tests run the built `mars` binary.
+include(Catch)
+
+add_library(mars_test_main OBJECT support/catch_main.cpp support/test_support.cpp)
+target_link_libraries(mars_test_main PUBLIC Catch2::Catch2 mars_core)
+target_include_directories(mars_test_main PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(mars_test_main PUBLIC
+  MARS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MARS_DEFAULT_BENCHMARKS_DIR="${MARS_BENCHMARKS_DIR}"
+  MARS_BINARY="$<TARGET_FILE:mars>")
+
+function(mars_test_suite folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(tests_${folder} ${sources})
+  target_link_libraries(tests_${folder} PRIVATE mars_test_main ${ARGN})
+  if(MARS_WERROR)
+    target_compile_options(tests_${folder} PRIVATE -Werror)
+  endif()
+  add_dependencies(tests_${folder} mars)
+  catch_discover_tests(tests_${folder} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES TIMEOUT 600)
+endfunction()
+
+mars_test_suite(core mars_core)
+mars_test_suite(parser mars_parser)
+mars_test_suite(sas mars_sas)
+mars_test_suite(planner mars_planner)
+mars_test_suite(validate mars_validate)
+mars_test_suite(reactive mars_reactive)
+mars_test_suite(cli mars_core)
