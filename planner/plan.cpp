@@ -1,0 +1,132 @@
+#include "planner/plan.h"
+
+#include <fmt/format.h>
+
+#include "core/error.h"
+#include "core/file_io.h"
+#include "sas/task_json.h"
+
+namespace mars::planner {
+
+bool is_applicable(const sas::Task& task, const std::vector<int>& state, int op) {
+  for (const sas::Fact& pre : task.operators[op].preconditions)
+    if (state[pre.var] != pre.value) return false;
+  return true;
+}
+
+std::vector<int> successor(const sas::Task& task, const std::vector<int>& state, int op) {
+  std::vector<int> next = state;
+  for (const sas::Effect& effect : task.operators[op].effects) {
+    bool fires = true;
+    for (const sas::Fact& cond : effect.conditions)
+      if (state[cond.var] != cond.value) fires = false;
+    if (fires) next[effect.var] = effect.value;
+  }
+  return next;
+}
+
+bool satisfies_goal(const sas::Task& task, const std::vector<int>& state) {
+  for (const sas::Fact& goal : task.goal)
+    if (state[goal.var] != goal.value) return false;
+  return true;
+}
+
+std::vector<std::vector<int>> execute(const sas::Task& task, const std::vector<int>& state,
+                                      const std::vector<int>& plan_operators) {
+  std::vector<std::vector<int>> states{state};
+  for (std::size_t i = 0; i < plan_operators.size(); ++i) {
+    const int op = plan_operators[i];
+    if (op < 0 || op >= task.num_operators())
+      throw InputError::in_file("<plan>", fmt::format("step {}: no operator {}", i + 1, op));
+    if (!is_applicable(task, states.back(), op))
+      throw InputError::in_file(
+          "<plan>", fmt::format("step {}: '{}' is not applicable", i + 1, task.operators[op].name));
+    states.push_back(successor(task, states.back(), op));
+  }
+  return states;
+}
+
+std::string pddl_action(const std::string& operator_name) { return "(" + operator_name + ")"; }
+
+nlohmann::json plan_to_json(const PlanFile& file) {
+  nlohmann::json steps = nlohmann::json::array();
+  bool unit_cost = true;
+  for (std::size_t i = 0; i < file.plan.operators.size(); ++i) {
+    const sas::Operator& op = file.task.operators[file.plan.operators[i]];
+    if (op.cost != 1) unit_cost = false;
+    steps.push_back({{"step", i + 1},
+                     {"operator", file.plan.operators[i]},
+                     {"action", pddl_action(op.name)},
+                     {"cost", op.cost}});
+  }
+  return {{"format", "mars-plan"},
+          {"version", 1},
+          {"plan", std::move(steps)},
+          {"length", file.plan.operators.size()},
+          {"cost", file.plan.cost},
+          {"unit_cost", unit_cost && !file.task.use_metric},
+          {"search", file.search},
+          {"source", file.source},
+          {"task", sas::task_to_json(file.task)}};
+}
+
+PlanFile plan_from_json(const nlohmann::json& json, const std::string& file) {
+  auto fail = [&](const std::string& key, const std::string& what) {
+    throw InputError::in_file(file, fmt::format("key '{}': {}", key, what));
+  };
+  if (!json.is_object()) fail("(root)", "expected a JSON object");
+  if (json.value("format", "") != "mars-plan")
+    fail("format", "expected \"mars-plan\" (is this a plan.json written by `mars plan`?)");
+  if (!json.contains("version") || json["version"] != 1) fail("version", "expected 1");
+  if (!json.contains("task")) fail("task", "missing");
+  PlanFile out;
+  out.task = sas::task_from_json(json["task"], file, "task");
+  if (!json.contains("plan") || !json["plan"].is_array()) fail("plan", "expected an array");
+  const auto& steps = json["plan"];
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const std::string key = fmt::format("plan[{}].operator", i);
+    if (!steps[i].is_object() || !steps[i].contains("operator") ||
+        !steps[i]["operator"].is_number_integer())
+      fail(key, "expected an operator index");
+    const int op = steps[i]["operator"].get<int>();
+    if (op < 0 || op >= out.task.num_operators()) fail(key, "operator index out of range");
+    out.plan.operators.push_back(op);
+    out.plan.cost += out.task.operators[op].cost;
+  }
+  try {
+    execute(out.task, out.task.initial_state, out.plan.operators);
+  } catch (const InputError& e) {
+    fail("plan", e.message());
+  }
+  if (json.contains("search")) out.search = json["search"];
+  if (json.contains("source")) out.source = json["source"];
+  return out;
+}
+
+PlanFile read_plan_file(const std::string& path) {
+  const std::string text = read_file(path);
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError::in_file(path, fmt::format("not valid JSON: {}", e.what()));
+  }
+  return plan_from_json(json, path);
+}
+
+void write_plan_file(const std::string& path, const PlanFile& file) {
+  write_file_atomically(path, plan_to_json(file).dump(1) + "\n");
+}
+
+std::string plan_to_ipc(const sas::Task& task, const Plan& plan) {
+  std::string out;
+  bool unit_cost = !task.use_metric;
+  for (int op : plan.operators) {
+    out += pddl_action(task.operators[op].name) + "\n";
+    if (task.operators[op].cost != 1) unit_cost = false;
+  }
+  out += fmt::format("; cost = {} ({})\n", plan.cost, unit_cost ? "unit cost" : "general cost");
+  return out;
+}
+
+}  // namespace mars::planner

@@ -1,0 +1,55 @@
+// A plan for a SAS+ task and plan.json, the file `mars plan` writes and `mars extend`,
+// `mars validate` and `mars repair` read. plan.json carries the task itself, so later
+// stages never re-read PDDL.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sas/task.h"
+
+namespace mars::planner {
+
+struct Plan {
+  std::vector<int> operators;  // indices into task.operators, in order
+  long long cost = 0;          // sum of operator costs
+};
+
+// Applies `plan` from `state`; returns the states s_0 .. s_n it passes through, or throws
+// mars::InputError naming the first step whose operator is not applicable.
+std::vector<std::vector<int>> execute(const sas::Task& task, const std::vector<int>& state,
+                                      const std::vector<int>& plan_operators);
+bool is_applicable(const sas::Task& task, const std::vector<int>& state, int op);
+std::vector<int> successor(const sas::Task& task, const std::vector<int>& state, int op);
+bool satisfies_goal(const sas::Task& task, const std::vector<int>& state);
+
+// "navigate rover0 w1 w2" -> "(navigate rover0 w1 w2)"
+std::string pddl_action(const std::string& operator_name);
+
+// plan.json:
+//   {"format": "mars-plan", "version": 1,
+//    "plan": [{"step": 1, "operator": 17, "action": "(navigate rover-a w2 w1)", "cost": 1}],
+//    "length": n, "cost": c, "unit_cost": bool,
+//    "search": {...free-form statistics and configuration...},
+//    "source": {"domain": path, "problem": path} (or {"sas": path}),
+//    "task": <sas::task_to_json>}
+struct PlanFile {
+  sas::Task task;
+  Plan plan;
+  nlohmann::json search = nlohmann::json::object();  // statistics, configuration
+  nlohmann::json source = nlohmann::json::object();
+};
+
+nlohmann::json plan_to_json(const PlanFile& file);
+// Throws mars::InputError naming the file and key when the JSON does not fit (wrong
+// format or version, operator out of range, plan not executable on the task...).
+PlanFile plan_from_json(const nlohmann::json& json, const std::string& file);
+PlanFile read_plan_file(const std::string& path);
+void write_plan_file(const std::string& path, const PlanFile& file);
+
+// IPC plan format: "(action arg ...)" lines and "; cost = N (unit cost)" or "(general cost)".
+std::string plan_to_ipc(const sas::Task& task, const Plan& plan);
+
+}  // namespace mars::planner

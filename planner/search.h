@@ -1,0 +1,44 @@
+// The planner's entry point: solve a SAS+ task with a named configuration under resource
+// limits. The reactive planner calls this too (online repair, replanning), with a task
+// whose initial state is the observed state.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/limits.h"
+#include "planner/plan.h"
+#include "sas/task.h"
+
+namespace mars::planner {
+
+struct SearchConfig {
+  std::string search = "default";     // "default", "astar", "wastar", "gbfs", "lazy-gbfs", ...
+  std::string heuristic = "default";  // "blind", "goalcount", "hmax", "hadd", "ff", "lmcut"
+  int weight = 1;                     // for weighted A*
+  bool optimal = false;               // A* with LM-cut
+};
+
+enum class SearchStatus { Solved, Unsolvable, Incomplete, OutOfTime, OutOfMemory };
+
+struct SearchStatistics {
+  long long expanded = 0;
+  long long evaluated = 0;
+  long long generated = 0;
+  double search_time_s = 0;
+  std::size_t peak_memory_bytes = 0;
+};
+
+struct SearchResult {
+  SearchStatus status = SearchStatus::Incomplete;
+  std::optional<Plan> plan;
+  SearchStatistics statistics;
+  nlohmann::json to_json() const;  // status and statistics, for plan.json "search"
+};
+
+// Throws UsageError for an unknown search or heuristic name.
+SearchResult solve(const sas::Task& task, const SearchConfig& config, ResourceLimits& limits);
+
+}  // namespace mars::planner
