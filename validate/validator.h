@@ -1,0 +1,68 @@
+// The plan validator: executes a plan on the PDDL task itself (sets of ground atoms, ADL
+// semantics), not on the SAS+ translation, so that it catches translation and search bugs.
+// On failure the report says which step failed, the action, and which conditions are false.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "parser/ast.h"
+#include "validate/plan_reader.h"
+
+namespace mars::validate {
+
+enum class IssueKind {
+  UnknownAction,   // no action of that name in the domain
+  WrongArity,      // wrong number of arguments
+  UnknownObject,   // an argument is neither a problem object nor a domain constant
+  WrongType,       // an argument's type does not fit the parameter's
+  NotApplicable,   // the precondition is false in the state before the step
+  BadCost,         // a cost term without a value in :init
+  GoalNotReached,  // the goal is false at the end
+  CostMismatch,    // the plan file's reported cost differs from the computed cost
+};
+// "unknown-action", "not-applicable", ... (used in the JSON report)
+const char* to_string(IssueKind kind);
+
+struct ValidationIssue {
+  IssueKind kind = IssueKind::NotApplicable;
+  int step = 0;                      // 1-based plan step; 0 for the goal / the cost
+  std::string action;                // "(navigate rover-a w2 w1)"; empty for goal / cost
+  int line = 0;                      // line of the step in the plan file; 0 when unknown
+  std::string message;               // one line: "precondition of (navigate rover-a w2 w1) is false"
+  std::vector<std::string> reasons;  // "(at rover-a w1) is false", "for ?b = c: (clear c) is false"
+};
+
+struct ValidationReport {
+  bool valid = false;
+  std::string plan_file;
+  int plan_length = 0;                  // steps in the plan
+  int steps_executed = 0;               // steps applied before the first failure (all when valid)
+  bool unit_cost = true;                // no `:metric`: cost = number of steps
+  double cost = 0;                      // cost of the executed steps
+  std::optional<double> reported_cost;  // what the plan file claims, when it says
+  // Execution stops at the first step that fails; goal and cost are checked only when
+  // every step was applied (so there is at most one issue of a step, then goal and cost).
+  std::vector<ValidationIssue> issues;
+
+  // "valid, 11 steps, cost 11", or the issues in readable form (several lines).
+  std::string to_text() const;
+};
+
+// Validates `steps` on the task; never throws for a wrong plan (that is the report), only
+// mars::UnsupportedError for PDDL the validator cannot evaluate (numeric fluents other than
+// total-cost). `reported_cost`, when given, is compared with the computed cost.
+ValidationReport validate_plan(const pddl::Domain& domain, const pddl::Problem& problem,
+                               const std::vector<PlanStep>& steps,
+                               std::optional<double> reported_cost = std::nullopt);
+
+// The one-call helper for tests and tools: parses `plan_text` (IPC text or plan.json
+// content, told apart by content; `file_name` is only for messages) and validates it,
+// comparing the reported cost. Throws mars::InputError when the plan text is malformed.
+//   auto report = validate::validate_plan_text(task.domain, task.problem, ipc_text, "p01.plan");
+//   CHECK(report.valid); CHECK(report.cost == 11);  // report.to_text() says why when not
+ValidationReport validate_plan_text(const pddl::Domain& domain, const pddl::Problem& problem,
+                                    const std::string& plan_text, const std::string& file_name);
+
+}  // namespace mars::validate
