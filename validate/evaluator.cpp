@@ -1,0 +1,411 @@
+#include "validate/evaluator.h"
+
+#include <fmt/format.h>
+
+#include <utility>
+
+#include "core/error.h"
+
+namespace mars::validate {
+namespace {
+
+using CondKind = pddl::Condition::Kind;
+using EffKind = pddl::Effect::Kind;
+
+[[noreturn]] void fail(const std::string& file, const pddl::Location& at, const std::string& message) {
+  SourceLocation where{file, at.line, at.column};
+  throw InputError(where, message, render_diagnostic(where, message));
+}
+
+class Compiler {
+ public:
+  Compiler(World& world, const std::string& file) : world_(world), file_(file) {}
+
+  std::vector<CVariable> open_scope(const std::vector<pddl::TypedName>& names) {
+    std::vector<CVariable> vars;
+    for (const auto& n : names) {
+      for (const auto& type : n.types)
+        if (!world_.is_known_type(type))
+          fail(file_, n.location, fmt::format("type '{}' of {} is not declared", type, n.name));
+      CVariable v;
+      v.slot = next_slot_++;
+      v.name = n.name;
+      v.types = n.types;
+      v.objects = &world_.objects_of(n.types);
+      scope_.emplace_back(n.name, v.slot);
+      vars.push_back(std::move(v));
+    }
+    return vars;
+  }
+  void close_scope(std::size_t count) { scope_.resize(scope_.size() - count); }
+  int num_slots() const { return next_slot_; }
+
+  CTerm term(const pddl::Term& t) {
+    CTerm out;
+    out.name = t.name;
+    if (t.kind == pddl::Term::Kind::Variable) {
+      for (auto it = scope_.rbegin(); it != scope_.rend(); ++it)
+        if (it->first == t.name) {
+          out.slot = it->second;
+          return out;
+        }
+      fail(file_, t.location, fmt::format("variable {} is not declared here", t.name));
+    }
+    out.object = world_.object_id(t.name);
+    if (out.object < 0)
+      fail(file_, t.location,
+           fmt::format("'{}' is neither a constant of the domain nor an object of the problem", t.name));
+    return out;
+  }
+
+  CAtom atom(const pddl::Atom& a, bool function) {
+    CAtom out;
+    out.symbol = function ? world_.function_id(a.predicate) : world_.predicate_id(a.predicate);
+    for (const auto& t : a.args) out.args.push_back(term(t));
+    return out;
+  }
+
+  CCondition condition(const pddl::Condition& c) {
+    CCondition out;
+    out.kind = c.kind;
+    switch (c.kind) {
+      case CondKind::Atom:
+      case CondKind::Equals:
+        if (c.atom.predicate == "=") out.kind = CondKind::Equals;
+        if (out.kind == CondKind::Equals && c.atom.args.size() != 2)
+          fail(file_, c.location, "an equality (= a b) takes exactly two arguments");
+        out.atom = atom(c.atom, false);
+        break;
+      case CondKind::Exists:
+      case CondKind::Forall: {
+        out.variables = open_scope(c.variables);
+        for (const auto& child : c.children) out.children.push_back(condition(child));
+        close_scope(c.variables.size());
+        break;
+      }
+      default:
+        for (const auto& child : c.children) out.children.push_back(condition(child));
+    }
+    const std::size_t arity = out.children.size();
+    if ((c.kind == CondKind::Not || c.kind == CondKind::Exists || c.kind == CondKind::Forall) &&
+        arity != 1)
+      fail(file_, c.location, "a not/exists/forall condition takes exactly one condition");
+    if (c.kind == CondKind::Imply && arity != 2)
+      fail(file_, c.location, "an imply condition takes exactly two conditions");
+    return out;
+  }
+
+  CEffect effect(const pddl::Effect& e) {
+    CEffect out;
+    out.kind = e.kind;
+    switch (e.kind) {
+      case EffKind::Add:
+      case EffKind::Delete:
+        out.atom = atom(e.atom, false);
+        break;
+      case EffKind::Forall:
+        out.variables = open_scope(e.variables);
+        for (const auto& child : e.children) out.children.push_back(effect(child));
+        close_scope(e.variables.size());
+        break;
+      case EffKind::When:
+        if (e.condition.size() != 1 || e.children.size() != 1)
+          fail(file_, e.location, "a when effect takes one condition and one effect");
+        out.condition.push_back(condition(e.condition.front()));
+        out.children.push_back(effect(e.children.front()));
+        break;
+      case EffKind::Increase:
+        if (e.target.predicate != "total-cost" || !e.target.args.empty()) {
+          SourceLocation where{file_, e.location.line, e.location.column};
+          throw UnsupportedError(render_diagnostic(
+              where, fmt::format("numeric fluent '{}': the validator evaluates only "
+                                 "(increase (total-cost) ...)", e.target.predicate)));
+        }
+        out.amount_is_function = e.amount.kind == pddl::NumericExpr::Kind::Function;
+        out.amount = e.amount.number;
+        if (out.amount_is_function) out.amount_function = atom(e.amount.function, true);
+        break;
+      case EffKind::And:
+        for (const auto& child : e.children) out.children.push_back(effect(child));
+        break;
+    }
+    return out;
+  }
+
+ private:
+  World& world_;
+  const std::string& file_;
+  std::vector<std::pair<std::string, int>> scope_;
+  int next_slot_ = 0;
+};
+
+// Calls `visit` for every assignment of `vars` (in object order); stops when it returns false.
+// Returns false when stopped early.
+template <class Visit>
+bool for_each_binding(const std::vector<CVariable>& vars, std::size_t i, Binding& binding,
+                      Visit&& visit) {
+  if (i == vars.size()) return visit();
+  for (int object : *vars[i].objects) {
+    binding[vars[i].slot] = object;
+    if (!for_each_binding(vars, i + 1, binding, visit)) return false;
+  }
+  return true;
+}
+
+std::string indent(int depth) { return std::string(2 * static_cast<std::size_t>(depth), ' '); }
+
+std::string types_text(const std::vector<std::string>& types) {
+  if (types.empty()) return "object";
+  if (types.size() == 1) return types.front();
+  std::string out = "(either";
+  for (const auto& t : types) out += " " + t;
+  return out + ")";
+}
+
+}  // namespace
+
+CAction compile_action(World& world, const pddl::Action& action, const std::string& file) {
+  Compiler compiler(world, file);
+  CAction out;
+  out.name = action.name;
+  out.parameters = compiler.open_scope(action.parameters);
+  if (action.precondition) out.precondition = compiler.condition(*action.precondition);
+  if (action.effect) out.effect = compiler.effect(*action.effect);
+  out.num_slots = compiler.num_slots();
+  return out;
+}
+
+CCondition compile_goal(World& world, const pddl::Condition& goal, const std::string& file,
+                        int& num_slots) {
+  Compiler compiler(world, file);
+  CCondition out = compiler.condition(goal);
+  num_slots = compiler.num_slots();
+  return out;
+}
+
+std::span<const int> Evaluator::ground(const CAtom& atom, const Binding& binding) {
+  scratch_.resize(atom.args.size() + 1);
+  scratch_[0] = atom.symbol;
+  for (std::size_t i = 0; i < atom.args.size(); ++i) scratch_[i + 1] = term_value(atom.args[i], binding);
+  return scratch_;
+}
+
+bool Evaluator::atom_true(const CAtom& atom, const State& state, const Binding& binding) {
+  const int id = world_.find_atom(ground(atom, binding));
+  return id >= 0 && id < static_cast<int>(state.size()) && state[id];
+}
+
+bool Evaluator::holds(const CCondition& c, const State& state, Binding& binding) {
+  switch (c.kind) {
+    case CondKind::And:
+      for (const auto& child : c.children)
+        if (!holds(child, state, binding)) return false;
+      return true;
+    case CondKind::Or:
+      for (const auto& child : c.children)
+        if (holds(child, state, binding)) return true;
+      return false;
+    case CondKind::Not:
+      return !holds(c.children[0], state, binding);
+    case CondKind::Imply:
+      return !holds(c.children[0], state, binding) || holds(c.children[1], state, binding);
+    case CondKind::Exists:
+      return !for_each_binding(c.variables, 0, binding,
+                               [&] { return !holds(c.children[0], state, binding); });
+    case CondKind::Forall:
+      return for_each_binding(c.variables, 0, binding,
+                              [&] { return holds(c.children[0], state, binding); });
+    case CondKind::Atom:
+      return atom_true(c.atom, state, binding);
+    case CondKind::Equals:
+      return term_value(c.atom.args[0], binding) == term_value(c.atom.args[1], binding);
+  }
+  return false;
+}
+
+std::string Evaluator::term_text(const CTerm& t, const Binding& binding) const {
+  const int value = term_value(t, binding);
+  return value >= 0 ? world_.object_name(value) : t.name;
+}
+
+std::string Evaluator::bindings_text(const std::vector<CVariable>& vars, const Binding& binding) const {
+  std::string out;
+  for (const auto& v : vars) {
+    if (!out.empty()) out += ", ";
+    out += v.name + " = " + world_.object_name(binding[v.slot]);
+  }
+  return out;
+}
+
+std::string Evaluator::text(const CCondition& c, Binding& binding) {
+  auto list = [&](const char* head) {
+    std::string out = std::string("(") + head;
+    for (const auto& child : c.children) out += " " + text(child, binding);
+    return out + ")";
+  };
+  switch (c.kind) {
+    case CondKind::And: return list("and");
+    case CondKind::Or: return list("or");
+    case CondKind::Not: return list("not");
+    case CondKind::Imply: return list("imply");
+    case CondKind::Exists:
+    case CondKind::Forall: {
+      // The quantified variables print as variables, whatever the last evaluation left.
+      std::vector<int> saved;
+      std::string out = c.kind == CondKind::Exists ? "(exists (" : "(forall (";
+      for (std::size_t i = 0; i < c.variables.size(); ++i) {
+        const auto& v = c.variables[i];
+        saved.push_back(binding[v.slot]);
+        binding[v.slot] = -1;
+        out += (i ? " " : "") + v.name + " - " + types_text(v.types);
+      }
+      out += ") " + text(c.children[0], binding) + ")";
+      for (std::size_t i = 0; i < c.variables.size(); ++i) binding[c.variables[i].slot] = saved[i];
+      return out;
+    }
+    case CondKind::Atom: {
+      std::string out = "(" + world_.predicate_name(c.atom.symbol);
+      for (const auto& t : c.atom.args) out += " " + term_text(t, binding);
+      return out + ")";
+    }
+    case CondKind::Equals:
+      return "(= " + term_text(c.atom.args[0], binding) + " " + term_text(c.atom.args[1], binding) + ")";
+  }
+  return "?";
+}
+
+void Evaluator::explain(const CCondition& c, const State& state, Binding& binding, int depth,
+                        std::vector<std::string>& out) {
+  const std::string pad = indent(depth);
+  switch (c.kind) {
+    case CondKind::And:
+      for (const auto& child : c.children)
+        if (!holds(child, state, binding)) explain(child, state, binding, depth, out);
+      return;
+    case CondKind::Atom:
+      out.push_back(pad + text(c, binding) + " is false");
+      return;
+    case CondKind::Equals:
+      out.push_back(pad + fmt::format("{} is false: {} and {} are different objects", text(c, binding),
+                                      term_text(c.atom.args[0], binding),
+                                      term_text(c.atom.args[1], binding)));
+      return;
+    case CondKind::Not: {
+      const CCondition& inner = c.children[0];
+      if (inner.kind == CondKind::Atom) {
+        out.push_back(pad + text(inner, binding) + " is true, but must be false");
+      } else if (inner.kind == CondKind::Equals) {
+        out.push_back(pad + fmt::format("{} is false: both sides are {}", text(c, binding),
+                                        term_text(inner.atom.args[0], binding)));
+      } else if (inner.kind == CondKind::Not) {
+        explain(inner.children[0], state, binding, depth, out);
+      } else {
+        out.push_back(pad + fmt::format("{} is false: {} is true", text(c, binding),
+                                        text(inner, binding)));
+      }
+      return;
+    }
+    case CondKind::Or:
+      out.push_back(pad + text(c, binding) + " is false: none of its alternatives holds:");
+      for (const auto& child : c.children) explain(child, state, binding, depth + 1, out);
+      return;
+    case CondKind::Imply:
+      out.push_back(pad + fmt::format("{} is false: {} holds, but {} does not:", text(c, binding),
+                                      text(c.children[0], binding), text(c.children[1], binding)));
+      explain(c.children[1], state, binding, depth + 1, out);
+      return;
+    case CondKind::Forall: {
+      int failing = 0, total = 0;
+      std::vector<int> first;
+      for_each_binding(c.variables, 0, binding, [&] {
+        ++total;
+        if (!holds(c.children[0], state, binding)) {
+          if (failing++ == 0)
+            for (const auto& v : c.variables) first.push_back(binding[v.slot]);
+        }
+        return true;
+      });
+      if (first.empty()) {  // cannot happen for a false forall; say so rather than nothing
+        out.push_back(pad + text(c, binding) + " is false");
+        return;
+      }
+      for (std::size_t i = 0; i < c.variables.size(); ++i) binding[c.variables[i].slot] = first[i];
+      std::string more = failing > 1 ? fmt::format(" (and {} more of {} cases)", failing - 1, total) : "";
+      const std::string where = bindings_text(c.variables, binding);
+      std::string head = text(c, binding);
+      out.push_back(pad + fmt::format("{} is false for {}{}:", head, where, more));
+      for (std::size_t i = 0; i < c.variables.size(); ++i) binding[c.variables[i].slot] = first[i];
+      explain(c.children[0], state, binding, depth + 1, out);
+      return;
+    }
+    case CondKind::Exists: {
+      long long total = 1;
+      std::string names;
+      for (const auto& v : c.variables) {
+        total *= static_cast<long long>(v.objects->size());
+        names += (names.empty() ? "" : ", ") + v.name + " - " + types_text(v.types);
+      }
+      if (total == 0) {
+        std::string empty_type;
+        for (const auto& v : c.variables)
+          if (v.objects->empty()) empty_type = types_text(v.types);
+        out.push_back(pad + fmt::format("{} is false: there is no object of type {}", text(c, binding),
+                                        empty_type));
+        return;
+      }
+      if (total > 3) {
+        out.push_back(pad + fmt::format("{} is false: none of the {} choices of {} makes it true",
+                                        text(c, binding), total, names));
+        return;
+      }
+      out.push_back(pad + fmt::format("{} is false: no choice of {} makes it true:", text(c, binding), names));
+      for_each_binding(c.variables, 0, binding, [&] {
+        out.push_back(indent(depth + 1) + "with " + bindings_text(c.variables, binding) + ":");
+        explain(c.children[0], state, binding, depth + 2, out);
+        return true;
+      });
+      return;
+    }
+  }
+}
+
+void Evaluator::collect(const CEffect& e, const State& state, Binding& binding, EffectOutcome& out) {
+  switch (e.kind) {
+    case EffKind::And:
+      for (const auto& child : e.children) collect(child, state, binding, out);
+      return;
+    case EffKind::Add:
+      out.adds.push_back(world_.intern_atom(ground(e.atom, binding)));
+      return;
+    case EffKind::Delete: {
+      const int id = world_.find_atom(ground(e.atom, binding));
+      if (id >= 0) out.deletes.push_back(id);
+      return;
+    }
+    case EffKind::Forall:
+      for_each_binding(e.variables, 0, binding, [&] {
+        for (const auto& child : e.children) collect(child, state, binding, out);
+        return true;
+      });
+      return;
+    case EffKind::When:
+      if (holds(e.condition[0], state, binding)) collect(e.children[0], state, binding, out);
+      return;
+    case EffKind::Increase: {
+      out.has_cost_effect = true;
+      if (!e.amount_is_function) {
+        out.cost += e.amount;
+        return;
+      }
+      const auto tuple = ground(e.amount_function, binding);
+      if (auto value = world_.function_value(tuple)) {
+        out.cost += *value;
+      } else {
+        out.cost_errors.push_back(world_.tuple_text(tuple, true) + " has no value in :init");
+      }
+      return;
+    }
+  }
+}
+
+}  // namespace mars::validate

@@ -1,0 +1,291 @@
+#include "validate/plan_reader.h"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string_view>
+
+#include "core/error.h"
+#include "core/file_io.h"
+
+namespace mars::validate {
+namespace {
+
+std::string lower(std::string_view text) {
+  std::string out(text);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+
+// A name in a plan step: anything but blanks, parentheses and the comment sign.
+bool is_name_char(char c) { return !is_space(c) && c != '(' && c != ')' && c != ';'; }
+
+[[noreturn]] void fail_at(const std::string& file, int line, int column, const std::string& message,
+                          const std::string& source_line) {
+  SourceLocation where{file, line, column};
+  throw InputError(where, message, render_diagnostic(where, message, source_line));
+}
+
+// Reads one line of an IPC plan. `pos` moves over it; `line_text` is for the caret.
+class LineScanner {
+ public:
+  LineScanner(std::string_view text, const std::string& file, int line)
+      : text_(text), file_(file), line_(line) {}
+
+  void skip_blanks() {
+    while (pos_ < text_.size() && is_space(text_[pos_])) ++pos_;
+  }
+  bool at_end_or_comment() {
+    skip_blanks();
+    return pos_ >= text_.size() || text_[pos_] == ';';
+  }
+  char peek() const { return pos_ < text_.size() ? text_[pos_] : '\0'; }
+  std::size_t pos() const { return pos_; }
+  int column() const { return static_cast<int>(pos_) + 1; }
+
+  // `0:` or `0.000:` before the action, as temporal and some classical planners print.
+  void skip_timestamp() {
+    std::size_t p = pos_;
+    while (p < text_.size() && (std::isdigit(static_cast<unsigned char>(text_[p])) || text_[p] == '.'))
+      ++p;
+    if (p > pos_ && p < text_.size() && text_[p] == ':') pos_ = p + 1;
+  }
+  // `[1]` or `[1.000]` after the action: a duration, ignored for classical plans.
+  void skip_duration() {
+    skip_blanks();
+    if (peek() != '[') return;
+    const int start = column();
+    std::size_t close = text_.find(']', pos_);
+    if (close == std::string_view::npos) fail("missing ']' after the duration", start);
+    for (std::size_t p = pos_ + 1; p < close; ++p) {
+      char c = text_[p];
+      if (!std::isdigit(static_cast<unsigned char>(c)) && c != '.' && !is_space(c))
+        fail("the duration in '[...]' is not a number", static_cast<int>(p) + 1);
+    }
+    pos_ = close + 1;
+  }
+
+  PlanStep read_step() {
+    PlanStep step;
+    step.line = line_;
+    step.column = column();
+    if (peek() != '(') {
+      fail(fmt::format("expected '(' to open a plan step like '(action arg ...)', found '{}'",
+                       printable(peek())),
+           column());
+    }
+    ++pos_;
+    std::vector<std::string> names;
+    while (true) {
+      skip_blanks();
+      char c = peek();
+      if (c == ')') {
+        ++pos_;
+        break;
+      }
+      if (c == '\0' || c == ';')
+        fail("missing ')' to close the plan step opened here", step.column);
+      if (c == '(') fail("unexpected '(' inside a plan step (steps are not nested)", column());
+      std::size_t start = pos_;
+      while (pos_ < text_.size() && is_name_char(text_[pos_])) ++pos_;
+      names.push_back(lower(text_.substr(start, pos_ - start)));
+    }
+    if (names.empty()) fail("empty plan step '()': an action name is missing", step.column);
+    step.action = names.front();
+    step.args.assign(names.begin() + 1, names.end());
+    return step;
+  }
+
+  [[noreturn]] void fail(const std::string& message, int column) const {
+    fail_at(file_, line_, column, message, std::string(text_));
+  }
+
+ private:
+  static std::string printable(char c) {
+    if (c == '\0') return "end of line";
+    return std::string(1, c);
+  }
+
+  std::string_view text_;
+  const std::string& file_;
+  int line_;
+  std::size_t pos_ = 0;
+};
+
+// `; cost = 12 (unit cost)`, `;cost=12`, `; Cost = 7.5 (general cost)`. Other comments are
+// free text; a cost comment whose number does not parse is an error, not silently ignored.
+std::optional<double> read_cost_comment(std::string_view comment, const std::string& file, int line,
+                                        std::size_t comment_column, const std::string& line_text) {
+  std::string text = lower(comment);
+  std::size_t p = 1;  // after ';'
+  auto skip = [&] {
+    while (p < text.size() && is_space(text[p])) ++p;
+  };
+  skip();
+  if (text.compare(p, 4, "cost") != 0) return std::nullopt;
+  p += 4;
+  skip();
+  if (p >= text.size() || text[p] != '=') return std::nullopt;
+  ++p;
+  skip();
+  std::size_t start = p;
+  while (p < text.size() && (std::isdigit(static_cast<unsigned char>(text[p])) || text[p] == '.' ||
+                             text[p] == '-' || text[p] == '+' || text[p] == 'e'))
+    ++p;
+  const int column = static_cast<int>(comment_column + start) + 1;
+  std::string number = text.substr(start, p - start);
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(number, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (number.empty() || used != number.size() || !std::isfinite(value))
+    fail_at(file, line, column, "the cost in '; cost = N' is not a number", line_text);
+  return value;
+}
+
+ParsedPlan parse_ipc(const std::string& text, const std::string& file) {
+  ParsedPlan plan;
+  plan.file = file;
+  plan.format = PlanFormat::Ipc;
+  int line_number = 0;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string_view line(text.data() + start, end - start);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    ++line_number;
+    const std::string line_text(line);
+    LineScanner scan(line, file, line_number);
+    if (!scan.at_end_or_comment()) {
+      scan.skip_timestamp();
+      scan.skip_blanks();
+      plan.steps.push_back(scan.read_step());
+      scan.skip_duration();
+      if (!scan.at_end_or_comment())
+        scan.fail("unexpected text after the plan step (one step per line)", scan.column());
+    }
+    if (scan.peek() == ';') {
+      auto cost = read_cost_comment(line.substr(scan.pos()), file, line_number, scan.pos(), line_text);
+      if (cost) {
+        if (plan.reported_cost)
+          fail_at(file, line_number, static_cast<int>(scan.pos()) + 1,
+                  "a second '; cost = N' line (the plan may state its cost once)", line_text);
+        plan.reported_cost = cost;
+      }
+    }
+    if (end == text.size()) break;
+    start = end + 1;
+  }
+  return plan;
+}
+
+// "line L, column C" of a byte offset, for JSON syntax errors.
+std::pair<int, int> line_column(const std::string& text, std::size_t offset) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {line, column};
+}
+
+std::string source_line(const std::string& text, int line) {
+  std::size_t start = 0;
+  for (int i = 1; i < line; ++i) {
+    start = text.find('\n', start);
+    if (start == std::string::npos) return {};
+    ++start;
+  }
+  std::size_t end = text.find('\n', start);
+  return text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+}
+
+[[noreturn]] void json_fail(const std::string& file, const std::string& key, const std::string& message) {
+  throw InputError::in_file(file, key.empty() ? message : key + ": " + message);
+}
+
+ParsedPlan parse_json(const std::string& text, const std::string& file) {
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.byte is 1-based and points just past the offending character.
+    auto [line, column] = line_column(text, e.byte > 0 ? e.byte - 1 : 0);
+    std::string what = e.what();
+    // nlohmann's message: "[json.exception.parse_error.101] parse error at line 1, column 5: ..."
+    std::size_t colon = what.find(": ", what.find("parse error"));
+    std::string reason = colon == std::string::npos ? what : what.substr(colon + 2);
+    fail_at(file, line, column, "not valid JSON: " + reason, source_line(text, line));
+  }
+  if (!json.is_object()) json_fail(file, "", "a plan.json file must be a JSON object");
+  auto format = json.find("format");
+  if (format == json.end() || !format->is_string() || *format != "mars-plan")
+    json_fail(file, "format", "expected \"mars-plan\" (is this a mars plan.json file?)");
+  auto version = json.find("version");
+  if (version == json.end() || !version->is_number_integer() || *version != 1)
+    json_fail(file, "version", "expected 1, the only plan.json version this mars reads");
+  auto steps = json.find("plan");
+  if (steps == json.end() || !steps->is_array())
+    json_fail(file, "plan", "expected an array of steps");
+
+  ParsedPlan plan;
+  plan.file = file;
+  plan.format = PlanFormat::Json;
+  for (std::size_t i = 0; i < steps->size(); ++i) {
+    const std::string key = fmt::format("plan[{}].action", i);
+    const auto& entry = (*steps)[i];
+    if (!entry.is_object()) json_fail(file, fmt::format("plan[{}]", i), "expected an object");
+    auto action = entry.find("action");
+    if (action == entry.end() || !action->is_string())
+      json_fail(file, key, "expected a string like \"(navigate rover-a w2 w1)\"");
+    const std::string action_text = action->get<std::string>();
+    LineScanner scan(action_text, file, 0);
+    scan.skip_blanks();
+    try {
+      PlanStep step = scan.read_step();
+      if (!scan.at_end_or_comment())
+        scan.fail("unexpected text after the step", scan.column());
+      step.line = 0;
+      step.column = 0;
+      plan.steps.push_back(std::move(step));
+    } catch (const InputError& e) {
+      json_fail(file, key, fmt::format("\"{}\": {}", action_text, e.message()));
+    }
+  }
+  if (auto cost = json.find("cost"); cost != json.end()) {
+    if (!cost->is_number()) json_fail(file, "cost", "expected a number");
+    plan.reported_cost = cost->get<double>();
+  }
+  return plan;
+}
+
+}  // namespace
+
+std::string to_string(const PlanStep& step) {
+  std::string out = "(" + step.action;
+  for (const auto& arg : step.args) out += " " + arg;
+  return out + ")";
+}
+
+ParsedPlan parse_plan_text(const std::string& text, const std::string& file_name) {
+  std::size_t first = 0;
+  while (first < text.size() && is_space(text[first])) ++first;
+  if (first < text.size() && text[first] == '{') return parse_json(text, file_name);
+  return parse_ipc(text, file_name);
+}
+
+ParsedPlan read_plan(const std::string& path) { return parse_plan_text(read_file(path), path); }
+
+}  // namespace mars::validate
