@@ -1,0 +1,403 @@
+#include "parser/checks.h"
+
+#include <fmt/format.h>
+
+#include <set>
+#include <unordered_map>
+
+#include "parser/source.h"
+#include "parser/types.h"
+
+namespace mars::pddl {
+
+namespace {
+
+std::string type_text(const std::vector<std::string>& types) {
+  if (types.size() == 1) return fmt::format("'{}'", types[0]);
+  return fmt::format("'(either {})'", fmt::join(types, " "));
+}
+
+std::string where(Location l) { return fmt::format("{}:{}", l.line, l.column); }
+
+struct Scope {
+  struct Binding {
+    const std::string* name;
+    const std::vector<std::string>* types;
+  };
+  std::vector<Binding> bindings;
+  const std::vector<std::string>* find(const std::string& name) const {
+    for (auto it = bindings.rbegin(); it != bindings.rend(); ++it)
+      if (*it->name == name) return it->types;
+    return nullptr;
+  }
+};
+
+class Checker {
+ public:
+  Checker(const Domain& domain, const Problem* problem, std::string_view text)
+      : domain_(domain),
+        problem_(problem),
+        source_(problem ? problem->file : domain.file, text),
+        types_(domain, problem) {
+    for (const auto& r : domain.requirements) add_requirement(r.name);
+    if (problem)
+      for (const auto& r : problem->requirements) add_requirement(r.name);
+    for (const auto& p : domain.predicates) predicates_.try_emplace(p.name, &p);
+    for (const auto& f : domain.functions) functions_.try_emplace(f.name, &f);
+  }
+
+  std::vector<std::string> domain_checks();
+  std::vector<std::string> problem_checks();
+
+ private:
+  void add_requirement(const std::string& r) {
+    requirements_.insert(r);
+    if (r == ":adl") {
+      for (const char* implied : {":strips", ":typing", ":disjunctive-preconditions",
+                                  ":equality", ":existential-preconditions",
+                                  ":universal-preconditions", ":conditional-effects"})
+        requirements_.insert(implied);
+    }
+    if (r == ":quantified-preconditions") {
+      requirements_.insert(":existential-preconditions");
+      requirements_.insert(":universal-preconditions");
+    }
+  }
+  // Lenient like Fast Downward: a construct whose requirement is missing is a warning,
+  // once per requirement and file.
+  void need(const std::string& requirement, Location at, std::string_view construct) {
+    if (requirements_.count(requirement) || !warned_.insert(requirement).second) return;
+    warnings_.push_back(source_.locate(
+        at, fmt::format("{} used but requirement '{}' not declared", construct, requirement)));
+  }
+  void warn(Location at, const std::string& message) {
+    warnings_.push_back(source_.locate(at, message));
+  }
+  [[noreturn]] void fail(Location at, const std::string& message) const {
+    source_.fail(at, message);
+  }
+
+  void check_type_names(const std::vector<std::string>& types, Location at) {
+    for (const std::string& t : types)
+      if (!types_.has_type(t)) fail(at, fmt::format("undefined type '{}'", t));
+    if (types.size() > 1) need(":typing", at, "'either'");
+  }
+  // A repeated name in a predicate or function declaration only names a slot twice
+  // (IPC logistics has `(in ?obj ?obj)`), so it is a warning there; in an action or a
+  // quantifier it makes the binding ambiguous and is an error.
+  void check_typed_vars(const std::vector<TypedName>& vars, std::string_view what,
+                        std::set<std::string>& seen, bool repeat_is_error = true) {
+    for (const TypedName& v : vars) {
+      check_type_names(v.types, v.location);
+      if (v.types != std::vector<std::string>{"object"})
+        need(":typing", v.location, "a typed parameter");
+      if (seen.insert(v.name).second) continue;
+      const std::string message = fmt::format("duplicate parameter '{}' in {}", v.name, what);
+      if (repeat_is_error) fail(v.location, message);
+      warn(v.location, message);
+    }
+  }
+  void push(Scope& scope, const std::vector<TypedName>& vars) {
+    for (const TypedName& v : vars) scope.bindings.push_back({&v.name, &v.types});
+  }
+  void pop(Scope& scope, size_t n) { scope.bindings.resize(scope.bindings.size() - n); }
+
+  // Types of a term, or fails: unbound variable / undefined constant or object.
+  std::vector<std::string> term_types(const Term& term, const Scope& scope) {
+    if (term.kind == Term::Kind::Variable) {
+      const auto* types = scope.find(term.name);
+      if (!types)
+        fail(term.location, fmt::format("unbound variable '{}' (not a parameter and not bound "
+                                        "by 'forall' or 'exists')",
+                                        term.name));
+      return *types;
+    }
+    if (!types_.has_object(term.name))
+      fail(term.location, problem_ ? fmt::format("undefined object '{}' (neither an object of "
+                                                 "the problem nor a constant of the domain)",
+                                                 term.name)
+                                   : fmt::format("undefined constant '{}'", term.name));
+    return {};  // the object's own types are asked for through the type table
+  }
+  bool term_fits(const Term& term, const std::vector<std::string>& arg_types,
+                 const std::vector<std::string>& param_types) const {
+    for (const std::string& p : param_types) {
+      if (term.kind == Term::Kind::Constant) {
+        if (types_.object_has_type(term.name, p)) return true;
+      } else {
+        for (const std::string& a : arg_types)
+          if (types_.is_subtype(a, p)) return true;
+      }
+    }
+    return false;
+  }
+  void check_args(const Atom& atom, const std::vector<TypedName>& params, std::string_view kind,
+                  const Scope& scope) {
+    if (atom.args.size() != params.size())
+      fail(atom.location, fmt::format("wrong number of arguments for {} '{}': expected {}, "
+                                      "found {}",
+                                      kind, atom.predicate, params.size(), atom.args.size()));
+    for (size_t i = 0; i < atom.args.size(); ++i) {
+      const Term& term = atom.args[i];
+      const auto arg_types = term_types(term, scope);
+      if (!term_fits(term, arg_types, params[i].types)) {
+        const std::string is =
+            term.kind == Term::Kind::Variable ? type_text(arg_types) : object_types_text(term.name);
+        fail(term.location, fmt::format("argument {} of {} '{}' has the wrong type: '{}' is of "
+                                        "type {}, expected {}",
+                                        i + 1, kind, atom.predicate, term.name, is,
+                                        type_text(params[i].types)));
+      }
+    }
+  }
+  std::string object_types_text(const std::string& object) const {
+    std::vector<std::string> types;
+    auto collect = [&](const std::vector<TypedName>& list) {
+      for (const TypedName& o : list)
+        if (o.name == object) types.insert(types.end(), o.types.begin(), o.types.end());
+    };
+    collect(domain_.constants);
+    if (problem_) collect(problem_->objects);
+    return types.empty() ? "'object'" : type_text(types);
+  }
+  void check_atom(const Atom& atom, const Scope& scope) {
+    auto it = predicates_.find(atom.predicate);
+    if (it == predicates_.end())
+      fail(atom.location, fmt::format("undefined predicate '{}'", atom.predicate));
+    check_args(atom, it->second->parameters, "predicate", scope);
+  }
+  void check_function_term(const Atom& f, const Scope& scope) {
+    auto it = functions_.find(f.predicate);
+    if (it == functions_.end())
+      fail(f.location, fmt::format("undefined function '{}'", f.predicate));
+    check_args(f, it->second->parameters, "function", scope);
+  }
+  void check_condition(const Condition& c, Scope& scope) {
+    switch (c.kind) {
+      case Condition::Kind::And:
+        break;
+      case Condition::Kind::Or:
+        need(":disjunctive-preconditions", c.location, "'or'");
+        break;
+      case Condition::Kind::Imply:
+        need(":disjunctive-preconditions", c.location, "'imply'");
+        break;
+      case Condition::Kind::Not:
+        if (c.children.size() == 1 && c.children[0].kind != Condition::Kind::Equals)
+          need(":negative-preconditions", c.location, "'not' in a condition");
+        break;
+      case Condition::Kind::Exists:
+      case Condition::Kind::Forall: {
+        const bool exists = c.kind == Condition::Kind::Exists;
+        need(exists ? ":existential-preconditions" : ":universal-preconditions", c.location,
+             exists ? "'exists'" : "'forall'");
+        std::set<std::string> seen;
+        check_typed_vars(c.variables, exists ? "'exists'" : "'forall'", seen);
+        push(scope, c.variables);
+        for (const Condition& child : c.children) check_condition(child, scope);
+        pop(scope, c.variables.size());
+        return;
+      }
+      case Condition::Kind::Atom:
+        check_atom(c.atom, scope);
+        return;
+      case Condition::Kind::Equals:
+        need(":equality", c.location, "'='");
+        for (const Term& t : c.atom.args) term_types(t, scope);
+        return;
+    }
+    for (const Condition& child : c.children) check_condition(child, scope);
+  }
+  void check_effect(const Effect& e, Scope& scope) {
+    switch (e.kind) {
+      case Effect::Kind::And:
+        for (const Effect& child : e.children) check_effect(child, scope);
+        return;
+      case Effect::Kind::Add:
+      case Effect::Kind::Delete:
+        check_atom(e.atom, scope);
+        return;
+      case Effect::Kind::Forall: {
+        need(":conditional-effects", e.location, "'forall' in an effect");
+        std::set<std::string> seen;
+        check_typed_vars(e.variables, "'forall'", seen);
+        push(scope, e.variables);
+        for (const Effect& child : e.children) check_effect(child, scope);
+        pop(scope, e.variables.size());
+        return;
+      }
+      case Effect::Kind::When:
+        need(":conditional-effects", e.location, "'when'");
+        for (const Condition& c : e.condition) check_condition(c, scope);
+        for (const Effect& child : e.children) check_effect(child, scope);
+        return;
+      case Effect::Kind::Increase:
+        need(":action-costs", e.location, "'increase'");
+        check_function_term(e.target, scope);
+        if (e.amount.kind == NumericExpr::Kind::Number) {
+          if (e.amount.number < 0)
+            fail(e.amount.location,
+                 fmt::format("negative action cost {} (costs must be >= 0)", e.amount.number));
+        } else {
+          check_function_term(e.amount.function, scope);
+        }
+        return;
+    }
+  }
+
+  void check_types();
+  void check_declarations();
+  void check_actions();
+
+  const Domain& domain_;
+  const Problem* problem_;
+  SourceFile source_;
+  TypeTable types_;
+  std::unordered_map<std::string, const PredicateDecl*> predicates_;
+  std::unordered_map<std::string, const FunctionDecl*> functions_;
+  std::set<std::string> requirements_;
+  std::set<std::string> warned_;
+  std::vector<std::string> warnings_;
+};
+
+void Checker::check_types() {
+  std::unordered_map<std::string, Location> declared;
+  for (const TypedName& t : domain_.types) {
+    if (t.name == "object" && t.types == std::vector<std::string>{"object"}) continue;
+    if (t.name == "object")
+      fail(t.location, "type 'object' is built in and cannot have a parent type");
+    auto [it, fresh] = declared.emplace(t.name, t.location);
+    if (!fresh)
+      fail(t.location, fmt::format("duplicate type '{}' (first declared at {})", t.name,
+                                   where(it->second)));
+    for (const std::string& parent : t.types)
+      if (parent == t.name || types_.is_subtype(parent, t.name))
+        fail(t.location, fmt::format("cyclic type hierarchy: '{}' is its own ancestor", t.name));
+  }
+  if (!domain_.types.empty()) need(":typing", domain_.types.front().location, "':types'");
+}
+
+void Checker::check_declarations() {
+  std::unordered_map<std::string, Location> constants;
+  for (const TypedName& c : domain_.constants) {
+    check_type_names(c.types, c.location);
+    auto [it, fresh] = constants.emplace(c.name, c.location);
+    if (!fresh)
+      fail(c.location, fmt::format("duplicate constant '{}' (first declared at {})", c.name,
+                                   where(it->second)));
+  }
+  std::unordered_map<std::string, Location> predicates;
+  for (const PredicateDecl& p : domain_.predicates) {
+    auto [it, fresh] = predicates.emplace(p.name, p.location);
+    if (!fresh)
+      fail(p.location, fmt::format("duplicate predicate '{}' (first declared at {})", p.name,
+                                   where(it->second)));
+    std::set<std::string> seen;
+    check_typed_vars(p.parameters, fmt::format("predicate '{}'", p.name), seen, false);
+  }
+  std::unordered_map<std::string, Location> functions;
+  for (const FunctionDecl& f : domain_.functions) {
+    auto [it, fresh] = functions.emplace(f.name, f.location);
+    if (!fresh)
+      fail(f.location, fmt::format("duplicate function '{}' (first declared at {})", f.name,
+                                   where(it->second)));
+    if (predicates.count(f.name))
+      fail(f.location, fmt::format("'{}' is declared both as a predicate and as a function",
+                                   f.name));
+    if (f.name == "total-cost" && !f.parameters.empty())
+      fail(f.location, "function 'total-cost' takes no parameters");
+    std::set<std::string> seen;
+    check_typed_vars(f.parameters, fmt::format("function '{}'", f.name), seen, false);
+  }
+}
+
+void Checker::check_actions() {
+  std::unordered_map<std::string, Location> actions;
+  for (const Action& a : domain_.actions) {
+    auto [it, fresh] = actions.emplace(a.name, a.location);
+    if (!fresh)
+      fail(a.location, fmt::format("duplicate action '{}' (first declared at {})", a.name,
+                                   where(it->second)));
+    const std::string what = fmt::format("action '{}'", a.name);
+    std::set<std::string> seen;
+    Scope scope;
+    if (a.agent) {
+      check_typed_vars({*a.agent}, what, seen);
+      scope.bindings.push_back({&a.agent->name, &a.agent->types});
+    }
+    check_typed_vars(a.parameters, what, seen);
+    push(scope, a.parameters);
+    if (a.precondition) check_condition(*a.precondition, scope);
+    if (a.effect) check_effect(*a.effect, scope);
+  }
+}
+
+std::vector<std::string> Checker::domain_checks() {
+  check_types();
+  check_declarations();
+  check_actions();
+  return std::move(warnings_);
+}
+
+std::vector<std::string> Checker::problem_checks() {
+  const Problem& p = *problem_;
+  if (p.domain_name != domain_.name)
+    warn(p.domain_name_location,
+         fmt::format("problem '{}' names domain '{}', but the domain file defines '{}'", p.name,
+                     p.domain_name, domain_.name));
+  std::unordered_map<std::string, Location> constants;
+  for (const TypedName& c : domain_.constants) constants.emplace(c.name, c.location);
+  std::unordered_map<std::string, Location> objects;
+  for (const TypedName& o : p.objects) {
+    check_type_names(o.types, o.location);
+    auto [it, fresh] = objects.emplace(o.name, o.location);
+    if (!fresh)
+      fail(o.location, fmt::format("duplicate object '{}' (first declared at {})", o.name,
+                                   where(it->second)));
+    if (constants.count(o.name))
+      warn(o.location, fmt::format("object '{}' is also a constant of the domain", o.name));
+  }
+  const Scope ground;
+  for (const Atom& fact : p.init) {
+    if (fact.predicate == "=")
+      fail(fact.location, "'=' in ':init' is not allowed: equality is built in (only "
+                          "'(= (function ...) number)' sets a function value)");
+    for (const Term& t : fact.args)
+      if (t.kind == Term::Kind::Variable)
+        fail(t.location, fmt::format("variable '{}' in ':init': facts must be ground", t.name));
+    check_atom(fact, ground);
+  }
+  std::set<std::string> valued;
+  for (const FunctionValue& v : p.init_values) {
+    for (const Term& t : v.function.args)
+      if (t.kind == Term::Kind::Variable)
+        fail(t.location, fmt::format("variable '{}' in ':init': values must be ground", t.name));
+    check_function_term(v.function, ground);
+    std::string key = v.function.predicate;
+    for (const Term& t : v.function.args) key += " " + t.name;
+    if (!valued.insert(key).second)
+      fail(v.location, fmt::format("function value '({})' given twice in ':init'", key));
+  }
+  if (p.goal) {
+    Scope scope;
+    check_condition(*p.goal, scope);
+  }
+  if (p.metric) {
+    if (p.metric->expression.kind == NumericExpr::Kind::Function)
+      check_function_term(p.metric->expression.function, ground);
+  }
+  return std::move(warnings_);
+}
+
+}  // namespace
+
+std::vector<std::string> check_domain(const Domain& domain, std::string_view source_text) {
+  return Checker(domain, nullptr, source_text).domain_checks();
+}
+
+std::vector<std::string> check_problem(const Domain& domain, const Problem& problem,
+                                       std::string_view source_text) {
+  return Checker(domain, &problem, source_text).problem_checks();
+}
+
+}  // namespace mars::pddl

@@ -1,0 +1,188 @@
+// The domain file: (define (domain NAME) sections...), sections in any order.
+#include <fmt/format.h>
+
+#include "parser/parser.h"
+#include "parser/reader.h"
+
+namespace mars::pddl {
+
+namespace {
+
+PredicateDecl predicate_decl(Reader& in) {
+  PredicateDecl out;
+  out.location = in.location();
+  in.expect_lparen("a predicate declaration");
+  out.name = in.expect_name("a predicate name");
+  out.parameters = in.typed_list(true, fmt::format("predicate '{}'", out.name));
+  in.next();
+  return out;
+}
+
+void predicates_section(Reader& in, Domain& domain) {
+  while (!in.at_rparen()) {
+    if (in.at_list_of(":private")) {
+      // MA-PDDL: (:private [?agent - type] (pred ...) ...); the predicates themselves name
+      // the agent as a parameter, so only they are kept.
+      in.next();
+      in.next();
+      // Unfactored files name the agent `?agent - type`; factored ones name none.
+      if (!in.at_lparen() && !in.at_rparen()) {
+        in.expect_variable("the agent variable of ':private'");
+        if (in.peek().kind == Token::Kind::Symbol && in.peek().text == "-") {
+          in.next();
+          if (in.at_list_of("either")) in.skip_list();
+          else in.expect_name("the agent type of ':private'");
+        }
+      }
+      while (!in.at_rparen()) domain.predicates.push_back(predicate_decl(in));
+      in.next();
+      continue;
+    }
+    domain.predicates.push_back(predicate_decl(in));
+  }
+  in.next();
+}
+
+void functions_section(Reader& in, Domain& domain) {
+  size_t untyped_from = domain.functions.size();
+  while (!in.at_rparen()) {
+    if (in.peek().kind == Token::Kind::Symbol && in.peek().text == "-") {
+      const Token& dash = in.next();
+      if (untyped_from == domain.functions.size())
+        in.fail_at(dash, "'-' without a function before it in ':functions'");
+      const Token& type = in.peek();
+      const std::string result = in.at_lparen() ? std::string("(either ...)")
+                                                : in.expect_name("the result type of a function");
+      if (result != "number")
+        in.source().unsupported(type.location(),
+                                fmt::format("object fluents are not supported: function "
+                                            "'{}' has result type '{}' (only 'number')",
+                                            domain.functions[untyped_from].name, result));
+      untyped_from = domain.functions.size();
+      continue;
+    }
+    FunctionDecl f;
+    f.location = in.location();
+    in.expect_lparen("a function declaration");
+    f.name = in.expect_name("a function name");
+    f.parameters = in.typed_list(true, fmt::format("function '{}'", f.name));
+    in.next();
+    domain.functions.push_back(std::move(f));
+  }
+  in.next();
+}
+
+Action action_section(Reader& in, const Token& keyword) {
+  Action out;
+  out.location = keyword.location();
+  out.name = in.expect_name("the action name after ':action'");
+  bool have_parameters = false;
+  while (!in.at_rparen()) {
+    const Token& key = in.expect_symbol(fmt::format("':parameters', ':precondition' or "
+                                                    "':effect' in action '{}'",
+                                                    out.name));
+    const std::string context = fmt::format("action '{}'", out.name);
+    auto once = [&](bool seen) {
+      if (seen) in.fail_at(key, fmt::format("'{}' given twice in {}", key.text, context));
+    };
+    if (key.text == ":parameters") {
+      once(have_parameters);
+      have_parameters = true;
+      in.expect_lparen(fmt::format("the parameter list of {}", context));
+      out.parameters = in.typed_list(true, fmt::format("the parameters of {}", context));
+      in.next();
+    } else if (key.text == ":precondition") {
+      once(out.precondition.has_value());
+      out.precondition = in.condition(fmt::format("the precondition of {}", context));
+    } else if (key.text == ":effect") {
+      once(out.effect.has_value());
+      out.effect = in.effect(fmt::format("the effect of {}", context));
+    } else if (key.text == ":agent") {
+      once(out.agent.has_value());
+      TypedName agent;
+      agent.location = in.location();
+      agent.name = in.expect_variable(fmt::format("the agent of {}", context));
+      agent.types = {"object"};
+      if (in.peek().kind == Token::Kind::Symbol && in.peek().text == "-") {
+        in.next();
+        agent.types.clear();
+        if (in.at_list_of("either")) {
+          in.next();
+          in.next();
+          while (!in.at_rparen()) agent.types.push_back(in.expect_name("a type in (either ...)"));
+          in.next();
+        } else {
+          agent.types.push_back(in.expect_name(fmt::format("the agent type of {}", context)));
+        }
+      }
+      out.agent = std::move(agent);
+    } else {
+      in.fail_at(key, fmt::format("unknown key '{}' in {} (expected ':parameters', "
+                                  "':precondition' or ':effect')",
+                                  key.text, context));
+    }
+  }
+  in.next();
+  return out;
+}
+
+}  // namespace
+
+Domain parse_domain(std::string_view text, const std::string& file) {
+  SourceFile source(file, text);
+  Reader in(source);
+  Domain domain;
+  domain.file = file;
+  domain.location = in.location();
+  in.expect_lparen("the domain definition");
+  in.expect_keyword("define", "the domain definition '(define (domain NAME) ...)'");
+  in.expect_lparen("'(domain NAME)'");
+  if (in.peek().kind == Token::Kind::Symbol && in.peek().text == "problem")
+    in.fail_here("expected a domain file, found a problem definition '(problem ...)' "
+                 "(are the domain and the problem file swapped?)");
+  in.expect_keyword("domain", "'(domain NAME)'");
+  domain.name = in.expect_name("the domain name");
+  in.expect_rparen("'(domain NAME)'");
+  while (!in.at_rparen()) {
+    const Token& keyword = in.section_keyword("a domain section");
+    const std::string_view k = keyword.text;
+    if (k == ":requirements") {
+      auto reqs = in.requirements();
+      domain.requirements.insert(domain.requirements.end(), reqs.begin(), reqs.end());
+    } else if (k == ":types") {
+      auto types = in.typed_list(false, "':types'");
+      domain.types.insert(domain.types.end(), types.begin(), types.end());
+      in.next();
+    } else if (k == ":constants") {
+      auto constants = in.typed_list(false, "':constants'");
+      domain.constants.insert(domain.constants.end(), constants.begin(), constants.end());
+      in.next();
+    } else if (k == ":predicates") {
+      predicates_section(in, domain);
+    } else if (k == ":functions") {
+      functions_section(in, domain);
+    } else if (k == ":action") {
+      domain.actions.push_back(action_section(in, keyword));
+    } else if (k == ":derived") {
+      source.unsupported(keyword.location(),
+                         "derived predicates (':derived', requirement ':derived-predicates') "
+                         "are not supported");
+    } else if (k == ":durative-action") {
+      source.unsupported(keyword.location(),
+                         "durative actions (':durative-action', requirement "
+                         "':durative-actions') are not supported");
+    } else if (k == ":constraints") {
+      source.unsupported(keyword.location(),
+                         "trajectory constraints (':constraints') are not supported");
+    } else {
+      in.fail_at(keyword, fmt::format("unknown domain section '{}'", k));
+    }
+  }
+  in.next();
+  if (!in.at_end())
+    in.fail_here(fmt::format("unexpected text after the end of the domain definition, {}",
+                             Reader::describe(in.peek())));
+  return domain;
+}
+
+}  // namespace mars::pddl

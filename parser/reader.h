@@ -1,0 +1,70 @@
+// The recursive-descent reader shared by the domain and the problem parser: a cursor over
+// the token stream with "expect" helpers that fail at the offending token, and the
+// grammar pieces both files use (typed lists, terms, conditions, effects, numbers).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "parser/ast.h"
+#include "parser/lexer.h"
+#include "parser/source.h"
+
+namespace mars::pddl {
+
+class Reader {
+ public:
+  explicit Reader(const SourceFile& source);
+
+  const SourceFile& source() const { return source_; }
+  const Token& peek(size_t ahead = 0) const;
+  const Token& next();
+  bool at_lparen() const { return peek().kind == Token::Kind::LParen; }
+  bool at_rparen() const { return peek().kind == Token::Kind::RParen; }
+  bool at_end() const { return peek().kind == Token::Kind::End; }
+  // '(' followed by the symbol `word`, e.g. "(and": does not consume.
+  bool at_list_of(std::string_view word) const;
+  Location location() const { return peek().location(); }
+
+  void expect_lparen(std::string_view what);
+  void expect_rparen(std::string_view what);
+  const Token& expect_symbol(std::string_view what);
+  std::string expect_name(std::string_view what);      // not ?var, not :keyword
+  std::string expect_variable(std::string_view what);  // ?var
+  void expect_keyword(std::string_view keyword, std::string_view what);
+  double expect_number(std::string_view what);
+  void skip_list();  // at '(' : past its ')'
+
+  [[noreturn]] void fail_here(const std::string& message) const;
+  [[noreturn]] void fail_at(const Token& token, const std::string& message) const;
+  // "found ')'", "found 'xyz'", "found end of file" for messages.
+  static std::string describe(const Token& token);
+
+  // `a b - t c - (either u v) d`, up to (not consuming) the closing ')'. `variables`
+  // selects ?names. Untyped names get type "object"; `typed` is set when '-' appeared.
+  // With `stop_at_lparen` it also stops before a '(' (MA-PDDL `(:private ...)` blocks).
+  std::vector<TypedName> typed_list(bool variables, std::string_view what, bool* typed = nullptr,
+                                    bool stop_at_lparen = false);
+  Term term(std::string_view what);
+  // At '(': (pred t1 .. tn), consumed.
+  Atom atom(std::string_view what);
+  Condition condition(std::string_view what);
+  Effect effect(std::string_view what);
+  NumericExpr numeric_expr(std::string_view what);
+  // After "(:requirements": the keywords up to ')', consumed. Refuses (exit 34) those mars
+  // does not support, fails on unknown ones.
+  std::vector<Requirement> requirements();
+  // At a section's '(' : the section keyword (":action"), after consuming "(" and it.
+  const Token& section_keyword(std::string_view what);
+
+ private:
+  Atom atom_body(const Token& open, std::string_view what);  // after '(' : name terms ')'
+  std::vector<TypedName> quantified_variables(std::string_view what);
+
+  const SourceFile& source_;
+  TokenStream stream_;
+  size_t pos_ = 0;
+};
+
+}  // namespace mars::pddl
