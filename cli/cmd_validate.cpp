@@ -1,13 +1,72 @@
-// `mars validate`: owned by the issue that builds it; until then it refuses to run.
+// `mars validate DOMAIN PROBLEM PLAN`: checks an IPC plan file or a plan.json against the
+// PDDL itself (not the SAS+ translation) and says which step fails and why.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <iterator>
+
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/file_io.h"
+#include "core/progress.h"
+#include "parser/parser.h"
+#include "validate/report_json.h"
+#include "validate/validator.h"
 
 namespace mars::cli {
+namespace {
 
-void setup_validate(CLI::App& app, ExitCode& /*result*/) {
-  auto* sub = app.add_subcommand("validate", "(not built yet)");
-  sub->allow_extras();
-  sub->callback([] { throw UnsupportedError("'mars validate' is not built yet"); });
+struct ValidateOptions {
+  std::string domain, problem, plan;
+  bool json = false;
+};
+
+ExitCode run_validate(const ValidateOptions& options) {
+  pddl::ParsedTask task = pddl::load_task(options.domain, options.problem);
+  for (const auto& w : task.warnings) warning("{}", w);
+  std::string text;
+  if (options.plan == "-") {
+    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+  } else {
+    text = read_file(options.plan);
+  }
+  const std::string name = options.plan == "-" ? "<stdin>" : options.plan;
+  validate::ValidationReport report =
+      validate::validate_plan_text(task.domain, task.problem, text, name);
+  if (options.json) {
+    fmt::print("{}\n", validate::report_to_json(report).dump(2));
+  } else {
+    fmt::print("{}\n", report.to_text());
+  }
+  return report.valid ? ExitCode::Success : ExitCode::PlanInvalid;
+}
+
+}  // namespace
+
+void setup_validate(CLI::App& app, ExitCode& result) {
+  auto options = std::make_shared<ValidateOptions>();
+  auto* sub = app.add_subcommand(
+      "validate",
+      "Check a plan against the PDDL task: each step exists, fits and is applicable, the goal\n"
+      "holds at the end, the cost is right. Independent of the SAS+ translation and the search.");
+  sub->add_option("DOMAIN", options->domain, "PDDL domain file")->required();
+  sub->add_option("PROBLEM", options->problem, "PDDL problem file")->required();
+  sub->add_option("PLAN", options->plan,
+                  "IPC plan file ('(action arg ...)' per line, '; cost = N' trailer) or a\n"
+                  "plan.json written by `mars plan`; '-' reads standard input")
+      ->required();
+  sub->add_flag("--json", options->json,
+                "Print the report as JSON (\"format\": \"mars-validation\", \"version\": 1)");
+  sub->footer(
+      "Prints \"valid, N steps, cost C\" when the plan is valid, else the failing step, its\n"
+      "action and the conditions that are false (or the goal atoms that do not hold).\n"
+      "Exit codes: 0 the plan is valid; 1 the plan is not valid; 31 the PDDL or the plan\n"
+      "file is malformed (file:line:col); 34 PDDL mars does not support.\n"
+      "Example:\n"
+      "  mars plan domain.pddl p01.pddl --ipc p01.plan\n"
+      "  mars validate domain.pddl p01.pddl p01.plan      # valid, 11 steps, cost 11\n"
+      "  mars validate domain.pddl p01.pddl plan.json --json");
+  sub->callback([options, &result] { result = run_validate(*options); });
 }
 
 }  // namespace mars::cli

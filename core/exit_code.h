@@ -6,6 +6,7 @@ namespace mars {
 
 enum class ExitCode : int {
   Success = 0,
+  PlanInvalid = 1,               // `mars validate`: the plan was read and is not valid
   UnsolvableByTranslation = 10,  // proven unsolvable while translating
   UnsolvableBySearch = 11,       // proven unsolvable by an exhaustive search
   Incomplete = 12,               // no answer: a budget was hit, search incomplete

@@ -315,27 +315,34 @@ void Evaluator::explain(const CCondition& c, const State& state, Binding& bindin
       explain(c.children[1], state, binding, depth + 1, out);
       return;
     case CondKind::Forall: {
+      // Every failing case is counted; the first few are explained, one line each when
+      // their reason fits on one ("for ?p = p0: (served p0) is false").
+      constexpr int kShown = 5;
       int failing = 0, total = 0;
-      std::vector<int> first;
+      std::vector<std::vector<int>> shown;
       for_each_binding(c.variables, 0, binding, [&] {
         ++total;
-        if (!holds(c.children[0], state, binding)) {
-          if (failing++ == 0)
-            for (const auto& v : c.variables) first.push_back(binding[v.slot]);
+        if (!holds(c.children[0], state, binding) && failing++ < kShown) {
+          shown.emplace_back();
+          for (const auto& v : c.variables) shown.back().push_back(binding[v.slot]);
         }
         return true;
       });
-      if (first.empty()) {  // cannot happen for a false forall; say so rather than nothing
-        out.push_back(pad + text(c, binding) + " is false");
-        return;
+      out.push_back(pad + fmt::format("{} is false in {} of {} case{}:", text(c, binding), failing, total,
+                                      total == 1 ? "" : "s"));
+      for (const auto& values : shown) {
+        for (std::size_t i = 0; i < c.variables.size(); ++i) binding[c.variables[i].slot] = values[i];
+        std::vector<std::string> reasons;
+        explain(c.children[0], state, binding, depth + 2, reasons);
+        const std::string head = indent(depth + 1) + "for " + bindings_text(c.variables, binding) + ":";
+        if (reasons.size() == 1) {
+          out.push_back(head + " " + reasons.front().substr(indent(depth + 2).size()));
+        } else {
+          out.push_back(head);
+          out.insert(out.end(), reasons.begin(), reasons.end());
+        }
       }
-      for (std::size_t i = 0; i < c.variables.size(); ++i) binding[c.variables[i].slot] = first[i];
-      std::string more = failing > 1 ? fmt::format(" (and {} more of {} cases)", failing - 1, total) : "";
-      const std::string where = bindings_text(c.variables, binding);
-      std::string head = text(c, binding);
-      out.push_back(pad + fmt::format("{} is false for {}{}:", head, where, more));
-      for (std::size_t i = 0; i < c.variables.size(); ++i) binding[c.variables[i].slot] = first[i];
-      explain(c.children[0], state, binding, depth + 1, out);
+      if (failing > kShown) out.push_back(indent(depth + 1) + fmt::format("... and {} more", failing - kShown));
       return;
     }
     case CondKind::Exists: {
@@ -360,8 +367,15 @@ void Evaluator::explain(const CCondition& c, const State& state, Binding& bindin
       }
       out.push_back(pad + fmt::format("{} is false: no choice of {} makes it true:", text(c, binding), names));
       for_each_binding(c.variables, 0, binding, [&] {
-        out.push_back(indent(depth + 1) + "with " + bindings_text(c.variables, binding) + ":");
-        explain(c.children[0], state, binding, depth + 2, out);
+        std::vector<std::string> reasons;
+        explain(c.children[0], state, binding, depth + 2, reasons);
+        const std::string head = indent(depth + 1) + "with " + bindings_text(c.variables, binding) + ":";
+        if (reasons.size() == 1) {
+          out.push_back(head + " " + reasons.front().substr(indent(depth + 2).size()));
+        } else {
+          out.push_back(head);
+          out.insert(out.end(), reasons.begin(), reasons.end());
+        }
         return true;
       });
       return;
