@@ -19,7 +19,20 @@ struct SearchConfig {
   std::string heuristic = "default";  // "blind", "goalcount", "hmax", "hadd", "ff", "lmcut"
   int weight = 1;                     // for weighted A*
   bool optimal = false;               // A* with LM-cut
+  std::string cost_type = "default";  // "normal", "one", "plusone"; default: one for greedy
+                                      // searches (as lama-first), normal for A*
 };
+
+// A SearchConfig with every "default" replaced by what it means. Throws UsageError for an
+// unknown search or heuristic name.
+struct ResolvedConfig {
+  std::string search;
+  std::string heuristic;
+  int weight = 1;
+  std::string cost_type;
+  nlohmann::json to_json() const;
+};
+ResolvedConfig resolve_config(const SearchConfig& config);
 
 enum class SearchStatus { Solved, Unsolvable, Incomplete, OutOfTime, OutOfMemory };
 

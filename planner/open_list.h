@@ -1,0 +1,93 @@
+// Open lists. Ties are broken first-in-first-out everywhere: among entries with equal
+// keys the one inserted first comes out first, so runs are deterministic and
+// breadth-like on plateaus.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace mars::planner {
+
+// Keyed by one small non-negative integer (an h value): a bucket per key, FIFO within.
+template <typename Entry>
+class BucketOpenList {
+ public:
+  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return size_; }
+  void push(int key, const Entry& entry) {
+    if (key >= static_cast<int>(buckets_.size())) buckets_.resize(key + 1);
+    buckets_[key].items.push_back(entry);
+    if (key < min_key_) min_key_ = key;
+    ++size_;
+  }
+  // Precondition: !empty().
+  Entry pop() {
+    while (buckets_[min_key_].head == buckets_[min_key_].items.size()) ++min_key_;
+    Bucket& b = buckets_[min_key_];
+    Entry entry = b.items[b.head++];
+    if (b.head == b.items.size()) {
+      b.items.clear();
+      b.head = 0;
+    }
+    --size_;
+    return entry;
+  }
+  int min_key() {
+    while (buckets_[min_key_].head == buckets_[min_key_].items.size()) ++min_key_;
+    return min_key_;
+  }
+  std::size_t memory_bytes() const {
+    std::size_t bytes = buckets_.capacity() * sizeof(Bucket);
+    for (const Bucket& b : buckets_) bytes += b.items.capacity() * sizeof(Entry);
+    return bytes;
+  }
+
+ private:
+  struct Bucket {
+    std::vector<Entry> items;
+    std::size_t head = 0;
+  };
+  std::vector<Bucket> buckets_;
+  int min_key_ = 0;
+  std::size_t size_ = 0;
+};
+
+// Keyed by (primary, secondary), both ascending, then FIFO: a binary heap.
+template <typename Entry>
+class HeapOpenList {
+ public:
+  bool empty() const { return heap_.empty(); }
+  std::size_t size() const { return heap_.size(); }
+  void push(long long primary, long long secondary, const Entry& entry) {
+    heap_.push_back(Item{primary, secondary, counter_++, entry});
+    std::push_heap(heap_.begin(), heap_.end(), later);
+  }
+  const Entry& top() const { return heap_.front().entry; }
+  long long top_primary() const { return heap_.front().primary; }
+  Entry pop() {
+    std::pop_heap(heap_.begin(), heap_.end(), later);
+    Entry entry = heap_.back().entry;
+    heap_.pop_back();
+    return entry;
+  }
+  std::size_t memory_bytes() const { return heap_.capacity() * sizeof(Item); }
+
+ private:
+  struct Item {
+    long long primary;
+    long long secondary;
+    std::uint64_t order;
+    Entry entry;
+  };
+  static bool later(const Item& a, const Item& b) {
+    if (a.primary != b.primary) return a.primary > b.primary;
+    if (a.secondary != b.secondary) return a.secondary > b.secondary;
+    return a.order > b.order;
+  }
+  std::vector<Item> heap_;
+  std::uint64_t counter_ = 0;
+};
+
+}  // namespace mars::planner

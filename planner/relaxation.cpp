@@ -1,0 +1,182 @@
+#include "planner/relaxation.h"
+
+#include <algorithm>
+#include <functional>
+
+namespace mars::planner {
+
+namespace {
+constexpr long long kCostCap = 100000000;  // h^add sums saturate here, as FD's
+}
+
+RelaxationHeuristic::RelaxationHeuristic(const sas::Task& task, CostType cost_type,
+                                         RelaxedCombine combine)
+    : task_(task), combine_(combine) {
+  int num_props = 0;
+  for (const sas::Variable& v : task.variables) {
+    offsets_.push_back(num_props);
+    num_props += v.domain_size();
+  }
+  std::vector<std::vector<int>> precondition_of(num_props);
+  std::vector<int> pre;
+  for (int op_id = 0; op_id < task.num_operators(); ++op_id) {
+    const sas::Operator& op = task.operators[op_id];
+    for (const sas::Effect& effect : op.effects) {
+      // Preconditions of the unary operator: the operator's plus the effect's conditions;
+      // an effect whose condition contradicts a precondition never fires.
+      std::vector<sas::Fact> facts = op.preconditions;
+      facts.insert(facts.end(), effect.conditions.begin(), effect.conditions.end());
+      std::sort(facts.begin(), facts.end());
+      facts.erase(std::unique(facts.begin(), facts.end()), facts.end());
+      bool contradictory = false;
+      bool no_op = false;
+      for (std::size_t i = 0; i < facts.size(); ++i) {
+        if (i > 0 && facts[i].var == facts[i - 1].var) contradictory = true;
+        if (facts[i].var == effect.var && facts[i].value == effect.value) no_op = true;
+      }
+      if (contradictory || no_op) continue;
+      UnaryOperator unary;
+      unary.pre_begin = static_cast<int>(preconditions_.size());
+      for (const sas::Fact& f : facts) preconditions_.push_back(prop(f.var, f.value));
+      unary.pre_end = static_cast<int>(preconditions_.size());
+      unary.effect = prop(effect.var, effect.value);
+      unary.base_cost = adapted_cost(op, cost_type);
+      unary.op = op_id;
+      const int index = static_cast<int>(unary_.size());
+      for (int p = unary.pre_begin; p < unary.pre_end; ++p)
+        precondition_of[preconditions_[p]].push_back(index);
+      if (unary.pre_begin == unary.pre_end) no_precondition_ops_.push_back(index);
+      unary_.push_back(unary);
+    }
+  }
+  precondition_of_begin_.push_back(0);
+  for (const auto& list : precondition_of) {
+    precondition_of_.insert(precondition_of_.end(), list.begin(), list.end());
+    precondition_of_begin_.push_back(static_cast<int>(precondition_of_.size()));
+  }
+  for (const sas::Fact& g : task.goal) goals_.push_back(prop(g.var, g.value));
+  props_.resize(num_props);
+  unsatisfied_.resize(unary_.size());
+  op_cost_.resize(unary_.size());
+  op_in_plan_.assign(task.num_operators(), 0);
+}
+
+std::string RelaxationHeuristic::name() const {
+  switch (combine_) {
+    case RelaxedCombine::Max: return "hmax";
+    case RelaxedCombine::Add: return "hadd";
+    case RelaxedCombine::FF: return "ff";
+  }
+  return "?";
+}
+
+void RelaxationHeuristic::push(int cost, int p) {
+  heap_.push_back((static_cast<std::uint64_t>(cost) << 32) | static_cast<std::uint32_t>(p));
+  std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+}
+
+void RelaxationHeuristic::explore(const std::vector<int>& state) {
+  for (Proposition& p : props_) p = Proposition{};
+  for (std::size_t i = 0; i < unary_.size(); ++i) {
+    unsatisfied_[i] = unary_[i].pre_end - unary_[i].pre_begin;
+    op_cost_[i] = unary_[i].base_cost;
+  }
+  heap_.clear();
+  for (int var = 0; var < task_.num_variables(); ++var) {
+    const int p = prop(var, state[var]);
+    props_[p].cost = 0;
+    push(0, p);
+  }
+  for (int u : no_precondition_ops_) {
+    Proposition& effect = props_[unary_[u].effect];
+    if (effect.cost < 0 || unary_[u].base_cost < effect.cost) {
+      effect.cost = unary_[u].base_cost;
+      effect.reached_by = u;
+      push(effect.cost, unary_[u].effect);
+    }
+  }
+  // Goals left to settle: once all are popped their costs are final and we can stop.
+  int goals_left = 0;
+  for (int g : goals_)
+    if (props_[g].cost != 0) ++goals_left;
+  std::vector<char>& is_goal = goal_flags_;
+  if (is_goal.empty()) {
+    is_goal.assign(props_.size(), 0);
+    for (int g : goals_) is_goal[g] = 1;
+  }
+  while (!heap_.empty() && goals_left > 0) {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+    const std::uint64_t top = heap_.back();
+    heap_.pop_back();
+    const int p = static_cast<int>(top & 0xffffffffu);
+    const int cost = static_cast<int>(top >> 32);
+    if (cost > props_[p].cost) continue;  // stale entry
+    if (is_goal[p] && cost > 0) --goals_left;
+    for (int i = precondition_of_begin_[p]; i < precondition_of_begin_[p + 1]; ++i) {
+      const int u = precondition_of_[i];
+      if (combine_ == RelaxedCombine::Max)
+        op_cost_[u] = std::max(op_cost_[u], unary_[u].base_cost + cost);
+      else
+        op_cost_[u] = static_cast<int>(std::min<long long>(kCostCap, 0LL + op_cost_[u] + cost));
+      if (--unsatisfied_[u] == 0) {
+        Proposition& effect = props_[unary_[u].effect];
+        if (effect.cost < 0 || op_cost_[u] < effect.cost) {
+          effect.cost = op_cost_[u];
+          effect.reached_by = u;
+          push(effect.cost, unary_[u].effect);
+        }
+      }
+    }
+  }
+}
+
+void RelaxationHeuristic::mark_relaxed_plan(int goal) {
+  stack_.clear();
+  stack_.push_back(goal);
+  while (!stack_.empty()) {
+    const int p = stack_.back();
+    stack_.pop_back();
+    if (props_[p].marked) continue;
+    props_[p].marked = true;
+    const int u = props_[p].reached_by;
+    if (u < 0) continue;  // true in the state
+    const UnaryOperator& unary = unary_[u];
+    if (!op_in_plan_[unary.op]) {
+      op_in_plan_[unary.op] = 1;
+      plan_ops_.push_back(unary.op);
+      ff_cost_ += unary.base_cost;
+    }
+    bool applicable = true;
+    for (int i = unary.pre_begin; i < unary.pre_end; ++i) {
+      const int q = preconditions_[i];
+      stack_.push_back(q);
+      // Facts of the state are the only ones with no achiever (zero-cost operators can
+      // reach other facts at cost 0, so the cost alone does not tell).
+      if (props_[q].reached_by >= 0) applicable = false;
+    }
+    if (applicable) preferred_.push_back(unary.op);
+  }
+}
+
+int RelaxationHeuristic::evaluate(const std::vector<int>& state) {
+  preferred_.clear();
+  explore(state);
+  long long total = 0;
+  int max = 0;
+  for (int g : goals_) {
+    if (props_[g].cost < 0) return kDeadEnd;
+    total += props_[g].cost;
+    max = std::max(max, props_[g].cost);
+  }
+  if (combine_ == RelaxedCombine::Max) return max;
+  if (combine_ == RelaxedCombine::Add) return static_cast<int>(std::min(total, kCostCap));
+  ff_cost_ = 0;
+  for (int op : plan_ops_) op_in_plan_[op] = 0;
+  plan_ops_.clear();
+  for (int g : goals_) mark_relaxed_plan(g);
+  std::sort(preferred_.begin(), preferred_.end());
+  preferred_.erase(std::unique(preferred_.begin(), preferred_.end()), preferred_.end());
+  return ff_cost_;
+}
+
+}  // namespace mars::planner

@@ -1,0 +1,63 @@
+// Delete-relaxation heuristics over unary operators (one per operator effect, with the
+// effect's conditions added to the preconditions, as Fast Downward does for conditional
+// effects): h^max, h^add and h^FF with preferred operators. One Dijkstra-style
+// exploration over flat arrays, reused between evaluations.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "planner/heuristic.h"
+
+namespace mars::planner {
+
+enum class RelaxedCombine { Max, Add, FF };
+
+class RelaxationHeuristic final : public Heuristic {
+ public:
+  RelaxationHeuristic(const sas::Task& task, CostType cost_type, RelaxedCombine combine);
+  int evaluate(const std::vector<int>& state) override;
+  bool computes_preferred() const override { return combine_ == RelaxedCombine::FF; }
+  std::string name() const override;
+
+ private:
+  struct UnaryOperator {
+    int pre_begin = 0;  // into preconditions_
+    int pre_end = 0;
+    int effect = 0;     // proposition id
+    int base_cost = 0;
+    int op = 0;         // the task operator it comes from
+  };
+  struct Proposition {
+    int cost = -1;       // -1: not reached
+    int reached_by = -1; // unary operator, for the relaxed plan
+    bool marked = false;
+  };
+
+  int prop(int var, int value) const { return offsets_[var] + value; }
+  void explore(const std::vector<int>& state);
+  void mark_relaxed_plan(int goal);
+  void push(int cost, int prop);
+
+  const sas::Task& task_;
+  RelaxedCombine combine_;
+  std::vector<int> offsets_;
+  std::vector<UnaryOperator> unary_;
+  std::vector<int> preconditions_;         // proposition ids
+  std::vector<int> precondition_of_begin_; // CSR: prop -> unary operators
+  std::vector<int> precondition_of_;
+  std::vector<int> no_precondition_ops_;
+  std::vector<int> goals_;
+  // per evaluation
+  std::vector<Proposition> props_;
+  std::vector<int> unsatisfied_;
+  std::vector<int> op_cost_;
+  std::vector<std::uint64_t> heap_;  // (cost << 32) | prop, a min-heap
+  std::vector<char> goal_flags_;
+  std::vector<int> stack_;
+  std::vector<char> op_in_plan_;
+  std::vector<int> plan_ops_;
+  int ff_cost_ = 0;
+};
+
+}  // namespace mars::planner

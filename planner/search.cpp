@@ -1,0 +1,105 @@
+// solve(): maps a SearchConfig onto an engine and a heuristic, and runs it.
+#include "planner/search.h"
+
+#include <new>
+
+#include "core/error.h"
+#include "planner/eager_search.h"
+#include "planner/lazy_search.h"
+
+namespace mars::planner {
+
+namespace {
+
+const char* status_name(SearchStatus status) {
+  switch (status) {
+    case SearchStatus::Solved: return "solved";
+    case SearchStatus::Unsolvable: return "unsolvable";
+    case SearchStatus::Incomplete: return "incomplete";
+    case SearchStatus::OutOfTime: return "out-of-time";
+    case SearchStatus::OutOfMemory: return "out-of-memory";
+  }
+  return "?";
+}
+
+}  // namespace
+
+nlohmann::json SearchResult::to_json() const {
+  nlohmann::json j = {{"status", status_name(status)},
+                      {"expanded", statistics.expanded},
+                      {"evaluated", statistics.evaluated},
+                      {"generated", statistics.generated},
+                      {"search_time_s", statistics.search_time_s},
+                      {"peak_memory_kb", statistics.peak_memory_bytes / 1024}};
+  if (plan) {
+    j["plan_length"] = plan->operators.size();
+    j["plan_cost"] = plan->cost;
+  }
+  return j;
+}
+
+ResolvedConfig resolve_config(const SearchConfig& config) {
+  ResolvedConfig r;
+  if (config.optimal) {
+    if ((config.search != "default" && config.search != "astar") ||
+        (config.heuristic != "default" && config.heuristic != "lmcut"))
+      throw UsageError("--optimal is A* with LM-cut; it does not combine with another "
+                       "--search or --heuristic");
+    r.search = "astar";
+    r.heuristic = "lmcut";
+  } else {
+    r.search = config.search == "default" ? "lazy-gbfs" : config.search;
+    if (r.search != "astar" && r.search != "wastar" && r.search != "gbfs" &&
+        r.search != "lazy-gbfs")
+      throw UsageError("unknown search '" + config.search +
+                       "' (default, astar, wastar, gbfs, lazy-gbfs)");
+    if (config.heuristic == "default")
+      r.heuristic = r.search == "astar" ? "lmcut" : "ff";
+    else
+      r.heuristic = config.heuristic;
+  }
+  r.weight = r.search == "wastar" ? config.weight : 1;
+  if (r.weight < 1) throw UsageError("--weight must be at least 1");
+  // Greedy searches ignore action costs for guidance, as lama-first does (plans are still
+  // costed by the real costs); A* and weighted A* use them.
+  const bool greedy = r.search == "gbfs" || r.search == "lazy-gbfs";
+  if (config.cost_type == "default")
+    r.cost_type = greedy ? "one" : "normal";
+  else
+    r.cost_type = config.cost_type;
+  parse_cost_type(r.cost_type);
+  return r;
+}
+
+nlohmann::json ResolvedConfig::to_json() const {
+  nlohmann::json j = {{"search", search}, {"heuristic", heuristic}, {"cost_type", cost_type}};
+  if (search == "wastar") j["weight"] = weight;
+  if (search == "lazy-gbfs") j["preferred_operators"] = heuristic == "ff";
+  return j;
+}
+
+SearchResult solve(const sas::Task& task, const SearchConfig& config, ResourceLimits& limits) {
+  const ResolvedConfig r = resolve_config(config);
+  const CostType cost_type = parse_cost_type(r.cost_type);
+  SearchResult result;
+  try {
+    std::unique_ptr<SearchEngine> engine;
+    auto heuristic = make_heuristic(r.heuristic, task, cost_type);
+    if (r.search == "lazy-gbfs")
+      engine = std::make_unique<LazySearch>(task, std::move(heuristic), cost_type, true);
+    else if (r.search == "gbfs")
+      engine = std::make_unique<EagerSearch>(task, std::move(heuristic), EagerSearch::Kind::Greedy,
+                                             1, cost_type);
+    else
+      engine = std::make_unique<EagerSearch>(task, std::move(heuristic), EagerSearch::Kind::AStar,
+                                             r.weight, cost_type);
+    result = engine->run(limits);
+  } catch (const std::bad_alloc&) {
+    result = SearchResult{};
+    result.status = SearchStatus::OutOfMemory;
+    result.statistics.peak_memory_bytes = peak_rss_bytes();
+  }
+  return result;
+}
+
+}  // namespace mars::planner

@@ -1,0 +1,96 @@
+#include "planner/search_engine.h"
+
+#include <algorithm>
+
+#include "core/progress.h"
+
+namespace mars::planner {
+
+namespace {
+std::vector<int> domain_sizes(const sas::Task& task) {
+  std::vector<int> sizes;
+  for (const sas::Variable& v : task.variables) sizes.push_back(v.domain_size());
+  return sizes;
+}
+}  // namespace
+
+SearchEngine::SearchEngine(const sas::Task& task, CostType cost_type)
+    : task_(task),
+      packer_(domain_sizes(task)),
+      registry_(packer_),
+      successors_(task),
+      buffer_(packer_.num_words()) {
+  for (const sas::Operator& op : task.operators) op_costs_.push_back(adapted_cost(op, cost_type));
+}
+
+StateId SearchEngine::successor_id(StateId parent, const std::vector<int>& values, int op) {
+  const PackedWord* from = registry_.get(parent);
+  std::copy(from, from + packer_.num_words(), buffer_.begin());
+  for (const sas::Effect& effect : task_.operators[op].effects) {
+    bool fires = true;
+    for (const sas::Fact& c : effect.conditions)
+      if (values[c.var] != c.value) {
+        fires = false;
+        break;
+      }
+    if (fires) packer_.set(buffer_.data(), effect.var, effect.value);
+  }
+  const auto [id, is_new] = registry_.insert(buffer_.data());
+  if (is_new) info_.emplace_back();
+  ++stats_.generated;
+  return id;
+}
+
+bool SearchEngine::is_goal(const std::vector<int>& values) const {
+  for (const sas::Fact& g : task_.goal)
+    if (values[g.var] != g.value) return false;
+  return true;
+}
+
+void SearchEngine::set_solution(StateId goal) {
+  Plan plan;
+  for (StateId s = goal; info_[s].parent >= 0; s = info_[s].parent)
+    plan.operators.push_back(info_[s].op);
+  std::reverse(plan.operators.begin(), plan.operators.end());
+  for (int op : plan.operators) plan.cost += task_.operators[op].cost;
+  plan_ = std::move(plan);
+}
+
+std::size_t SearchEngine::memory_estimate_bytes() const {
+  return registry_.memory_bytes() + info_.capacity() * sizeof(StateInfo);
+}
+
+SearchResult SearchEngine::run(ResourceLimits& limits) {
+  Timer timer;
+  Timer since_report;
+  SearchResult result;
+  StepStatus status = StepStatus::InProgress;
+  std::uint32_t steps = 0;
+  while (status == StepStatus::InProgress) {
+    const LimitHit hit = limits.check();
+    if (hit != LimitHit::None) {
+      result.status = hit == LimitHit::Time ? SearchStatus::OutOfTime : SearchStatus::OutOfMemory;
+      break;
+    }
+    status = step();
+    if ((++steps & 255u) == 0 && since_report.seconds() >= 1.5) {
+      since_report.reset();
+      progress("{}, {:.1f}s, {} MB", progress_line(), timer.seconds(),
+               current_rss_bytes() / (1024 * 1024));
+    }
+  }
+  if (status == StepStatus::Solved) {
+    result.status = SearchStatus::Solved;
+    result.plan = plan_;
+  } else if (status == StepStatus::Failed) {
+    result.status = complete() ? SearchStatus::Unsolvable : SearchStatus::Incomplete;
+  }
+  stats_.search_time_s = timer.seconds();
+  stats_.peak_memory_bytes = peak_rss_bytes();
+  result.statistics = stats_;
+  progress("search finished: {}, {:.2f}s, peak {} MB", progress_line(), stats_.search_time_s,
+           stats_.peak_memory_bytes / (1024 * 1024));
+  return result;
+}
+
+}  // namespace mars::planner

@@ -1,0 +1,66 @@
+// What every search engine shares: the packed-state registry with per-state data held
+// by id, successor generation, the step() loop with resource-limit polling and progress
+// on stderr, and plan extraction by parent pointers.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/limits.h"
+#include "planner/heuristic.h"
+#include "planner/int_packer.h"
+#include "planner/search.h"
+#include "planner/state_registry.h"
+#include "planner/successor_generator.h"
+
+namespace mars::planner {
+
+enum class StepStatus { InProgress, Solved, Failed };
+
+class SearchEngine {
+ public:
+  SearchEngine(const sas::Task& task, CostType cost_type);
+  virtual ~SearchEngine() = default;
+  SearchEngine(const SearchEngine&) = delete;
+  SearchEngine& operator=(const SearchEngine&) = delete;
+
+  // Runs step() until it finishes or a limit is hit; polls limits every step.
+  SearchResult run(ResourceLimits& limits);
+  virtual StepStatus step() = 0;
+  // Whether a Failed search proved the task unsolvable (it explored every reachable state
+  // not pruned by a safe dead-end test).
+  virtual bool complete() const { return true; }
+
+ protected:
+  enum class Status : std::uint8_t { New, Open, Closed, DeadEnd };
+  struct StateInfo {
+    int g = 0;
+    int h = -1;  // -1: not evaluated
+    StateId parent = -1;
+    int op = -1;
+    Status status = Status::New;
+  };
+
+  // Registers the state reached by applying `op` in `parent` (unpacked in `values`).
+  StateId successor_id(StateId parent, const std::vector<int>& values, int op);
+  StateInfo& info(StateId id) { return info_[id]; }
+  bool is_goal(const std::vector<int>& values) const;
+  int cost(int op) const { return op_costs_[op]; }
+  void set_solution(StateId goal);
+  virtual std::string progress_line() const = 0;
+  std::size_t memory_estimate_bytes() const;
+
+  const sas::Task& task_;
+  IntPacker packer_;
+  StateRegistry registry_;
+  SuccessorGenerator successors_;
+  std::vector<StateInfo> info_;
+  std::vector<int> op_costs_;  // adapted to the cost type
+  std::vector<PackedWord> buffer_;
+  SearchStatistics stats_;
+  std::optional<Plan> plan_;
+};
+
+}  // namespace mars::planner
