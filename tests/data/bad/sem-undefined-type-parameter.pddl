@@ -1,0 +1,8 @@
+; expect 31 7:38 undefined type 'vehicle'
+; problem ../good/problem.pddl
+(define (domain d)
+  (:requirements :strips :typing)
+  (:types place thing - object)
+  (:predicates (at ?t - thing ?p - place) (free ?t - thing))
+  (:action a :parameters (?x - thing ?v - vehicle)
+    :effect (free ?x)))
