@@ -162,8 +162,17 @@ class Checker {
   }
   void check_atom(const Atom& atom, const Scope& scope) {
     auto it = predicates_.find(atom.predicate);
-    if (it == predicates_.end())
+    if (it == predicates_.end()) {
+      // Kovacs-style MA-PDDL concurrency constraints use action names as atoms.
+      for (const Action& a : domain_.actions)
+        if (a.name == atom.predicate)
+          source_.unsupported(atom.location,
+                              fmt::format("'{}' is an action, not a predicate: conditions on "
+                                          "actions (MA-PDDL concurrency constraints) are not "
+                                          "supported",
+                                          atom.predicate));
       fail(atom.location, fmt::format("undefined predicate '{}'", atom.predicate));
+    }
     check_args(atom, it->second->parameters, "predicate", scope);
   }
   void check_function_term(const Atom& f, const Scope& scope) {
