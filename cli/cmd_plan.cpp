@@ -1,13 +1,163 @@
-// `mars plan`: owned by the issue that builds it; until then it refuses to run.
+// `mars plan DOMAIN PROBLEM` (or `mars plan TASK.sas`): translate, search, write plan.json
+// (and an IPC plan on request). stdout gets one JSON summary line; progress goes to stderr.
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+#include <optional>
+
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/file_io.h"
+#include "core/limits.h"
+#include "core/progress.h"
+#include "planner/plan.h"
+#include "planner/search.h"
+#include "sas/load.h"
 
 namespace mars::cli {
+namespace {
 
-void setup_plan(CLI::App& app, ExitCode& /*result*/) {
-  auto* sub = app.add_subcommand("plan", "(not built yet)");
-  sub->allow_extras();
-  sub->callback([] { throw UnsupportedError("'mars plan' is not built yet"); });
+struct PlanOptions {
+  std::vector<std::string> inputs;
+  bool optimal = false;
+  std::string search = "default";
+  std::string heuristic = "default";
+  std::optional<int> weight;
+  std::string cost_type = "default";
+  std::string time_limit;
+  std::string memory_limit;
+  std::string output = "plan.json";
+  std::string ipc;
+  std::vector<std::string> keep_static;
+};
+
+ExitCode exit_code_of(planner::SearchStatus status) {
+  switch (status) {
+    case planner::SearchStatus::Solved: return ExitCode::Success;
+    case planner::SearchStatus::Unsolvable: return ExitCode::UnsolvableBySearch;
+    case planner::SearchStatus::Incomplete: return ExitCode::Incomplete;
+    case planner::SearchStatus::OutOfTime: return ExitCode::OutOfTime;
+    case planner::SearchStatus::OutOfMemory: return ExitCode::OutOfMemory;
+  }
+  return ExitCode::InternalError;
+}
+
+void print_summary(const nlohmann::json& summary) { fmt::print("{}\n", summary.dump()); }
+
+ExitCode run_plan(const PlanOptions& options) {
+  std::optional<double> time_limit;
+  std::optional<std::size_t> memory_limit;
+  if (!options.time_limit.empty()) time_limit = parse_duration_seconds(options.time_limit);
+  if (!options.memory_limit.empty()) memory_limit = parse_memory_bytes(options.memory_limit);
+  ResourceLimits limits(time_limit, memory_limit);
+  if (memory_limit) limits.install_address_space_cap();
+
+  planner::SearchConfig config;
+  config.optimal = options.optimal;
+  config.search = options.search;
+  config.heuristic = options.heuristic;
+  config.cost_type = options.cost_type;
+  config.weight = options.weight.value_or(options.search == "wastar" ? 5 : 1);
+  const planner::ResolvedConfig resolved = planner::resolve_config(config);  // usage errors first
+
+  Timer total;
+  sas::TranslateOptions translate_options;
+  translate_options.keep_static_predicates = options.keep_static;
+  nlohmann::json summary = {{"command", "plan"}};
+  sas::LoadedTask loaded;
+  try {
+    loaded = sas::load_task_inputs(options.inputs, translate_options, limits);
+  } catch (const Error& e) {
+    if (e.code() != ExitCode::OutOfTime && e.code() != ExitCode::OutOfMemory) throw;
+    fmt::print(stderr, "{}\n", e.what());
+    summary["status"] = e.code() == ExitCode::OutOfTime ? "out-of-time" : "out-of-memory";
+    summary["stage"] = "translate";
+    print_summary(summary);
+    return e.code();
+  }
+  const double translate_time = total.seconds();
+  const sas::Task& task = loaded.task;
+  progress("task: {} variables, {} operators, translated in {:.2f}s", task.num_variables(),
+           task.num_operators(), translate_time);
+  summary["translate_time_s"] = translate_time;
+  summary["sas_variables"] = task.num_variables();
+  summary["sas_operators"] = task.num_operators();
+  if (loaded.proven_unsolvable) {
+    progress("translation proved the task unsolvable");
+    summary["status"] = "unsolvable";
+    summary["stage"] = "translate";
+    print_summary(summary);
+    return ExitCode::UnsolvableByTranslation;
+  }
+
+  progress("search: {}", resolved.to_json().dump());
+  const planner::SearchResult result = planner::solve(task, config, limits);
+  nlohmann::json search = result.to_json();
+  search["config"] = resolved.to_json();
+  search["translate_time_s"] = translate_time;
+  search["total_time_s"] = total.seconds();
+  summary["status"] = search["status"];
+  summary["search_time_s"] = result.statistics.search_time_s;
+  summary["expanded"] = result.statistics.expanded;
+  summary["evaluated"] = result.statistics.evaluated;
+  summary["peak_memory_kb"] = result.statistics.peak_memory_bytes / 1024;
+  if (result.status == planner::SearchStatus::Solved) {
+    planner::PlanFile file;
+    file.task = task;
+    file.plan = *result.plan;
+    file.search = search;
+    file.source = loaded.source;
+    planner::write_plan_file(options.output, file);
+    summary["cost"] = result.plan->cost;
+    summary["length"] = result.plan->operators.size();
+    summary["file"] = options.output;
+    if (!options.ipc.empty()) {
+      write_file_atomically(options.ipc, planner::plan_to_ipc(task, *result.plan));
+      summary["ipc_file"] = options.ipc;
+    }
+    progress("plan: {} steps, cost {}, written to {}", result.plan->operators.size(),
+             result.plan->cost, options.output);
+  } else {
+    progress("no plan: {}", search["status"].get<std::string>());
+  }
+  summary["total_time_s"] = total.seconds();
+  print_summary(summary);
+  return exit_code_of(result.status);
+}
+
+}  // namespace
+
+void setup_plan(CLI::App& app, ExitCode& result) {
+  auto options = std::make_shared<PlanOptions>();
+  auto* sub = app.add_subcommand("plan", "Find a plan for a PDDL task (or an output.sas file)");
+  sub->add_option("inputs", options->inputs, "DOMAIN PROBLEM, or TASK.sas")
+      ->required()
+      ->expected(1, 2);
+  sub->add_flag("--optimal", options->optimal, "Optimal plan: A* with LM-cut");
+  sub->add_option("--search", options->search,
+                  "default (= lazy-gbfs), lazy-gbfs, gbfs, astar, wastar");
+  sub->add_option("--heuristic", options->heuristic,
+                  "default (ff; lmcut for astar), blind, goalcount, hmax, hadd, ff, lmcut");
+  sub->add_option("--weight", options->weight, "Weight W of weighted A* (default 5)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--cost-type", options->cost_type,
+                  "Action costs for guidance: normal, one, plusone (default: one for greedy "
+                  "searches, as lama-first; normal for A*)");
+  sub->add_option("--time-limit", options->time_limit, "e.g. 300, 300s, 5m (default: none)");
+  sub->add_option("--memory-limit", options->memory_limit, "e.g. 8G, 512M (default: none)");
+  sub->add_option("-o,--output", options->output, "plan.json to write (default plan.json)");
+  sub->add_option("--ipc", options->ipc, "Also write the plan in the IPC format to FILE");
+  sub->add_option("--keep-static", options->keep_static,
+                  "Keep predicate PRED as a state variable although no action changes it")
+      ->take_all();
+  sub->footer(
+      "Example:\n"
+      "  mars plan domains/mars/domain.pddl problems/mars/p01.pddl --time-limit 5m \\\n"
+      "      -o plan.json --ipc plan.ipc\n"
+      "stdout: one JSON line {\"status\", \"cost\", \"length\", \"file\", ...}.\n"
+      "Exit codes: 0 solved; 10 unsolvable (translation); 11 unsolvable (search);\n"
+      "12 search incomplete; 22 out of memory; 23 out of time.");
+  sub->callback([options, &result] { result = run_plan(*options); });
 }
 
 }  // namespace mars::cli
