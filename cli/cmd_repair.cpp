@@ -1,13 +1,114 @@
-// `mars repair`: owned by the issue that builds it; until then it refuses to run.
+// `mars repair ts.json --state s.json`: the recovery from an observed state back onto the
+// plan, looked up in T' (or searched online, or replanned), as JSON on stdout.
+#include <fmt/format.h>
+
+#include <algorithm>
+
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/limits.h"
+#include "core/progress.h"
+#include "reactive/observed_state.h"
+#include "reactive/repair.h"
+#include "reactive/ts_file.h"
 
 namespace mars::cli {
+namespace {
 
-void setup_repair(CLI::App& app, ExitCode& /*result*/) {
-  auto* sub = app.add_subcommand("repair", "(not built yet)");
-  sub->allow_extras();
-  sub->callback([] { throw UnsupportedError("'mars repair' is not built yet"); });
+struct RepairCommand {
+  std::string ts_path;
+  std::string state_json;
+  std::string state_pddl;
+  std::string rejoin = "any";
+  std::string replan_time_limit;
+  std::optional<int> failed_step;
+  long long online_budget = 20000;
+  bool replan = false;
+  int time_queries = 0;
+};
+
+ExitCode run_repair(const RepairCommand& cmd) {
+  if (cmd.state_json.empty() == cmd.state_pddl.empty())
+    throw UsageError("give the observed state with exactly one of --state or --state-pddl");
+  Timer total;
+  Timer timer;
+  const reactive::TransitionSystem ts = reactive::read_ts_file(cmd.ts_path);
+  const double load_s = timer.seconds();
+  timer.reset();
+  const std::vector<reactive::GivenAtom> atoms =
+      cmd.state_json.empty() ? reactive::read_state_pddl_file(cmd.state_pddl)
+                             : reactive::read_state_json_file(cmd.state_json);
+  const std::string state_file = cmd.state_json.empty() ? cmd.state_pddl : cmd.state_json;
+  const reactive::AtomIndex index(ts.task);
+  const reactive::RepairContext context(ts);
+  const double prepare_s = timer.seconds();
+
+  reactive::RepairQuery query;
+  query.failed_step = cmd.failed_step;
+  query.rejoin = cmd.rejoin == "next" ? reactive::Rejoin::Next : reactive::Rejoin::Any;
+  query.online_budget = cmd.online_budget;
+  query.replan = cmd.replan;
+  if (!cmd.replan_time_limit.empty())
+    query.replan_time_limit_s = parse_duration_seconds(cmd.replan_time_limit);
+
+  timer.reset();
+  query.state = reactive::state_from_atoms(ts.task, index, atoms, state_file);
+  reactive::RepairAnswer answer = reactive::repair(context, query);
+  nlohmann::json out = reactive::answer_to_json(ts, query, answer);
+  const double query_s = timer.seconds();
+
+  nlohmann::json timings = {{"load_s", load_s}, {"prepare_s", prepare_s}, {"query_s", query_s}};
+  if (cmd.time_queries > 0) {
+    // The in-process query alone (state mapping, lookup or search, answer), repeated.
+    std::vector<double> times;
+    for (int k = 0; k < cmd.time_queries; ++k) {
+      Timer t;
+      reactive::RepairQuery q = query;
+      q.state = reactive::state_from_atoms(ts.task, index, atoms, state_file);
+      const reactive::RepairAnswer a = reactive::repair(context, q);
+      const nlohmann::json j = reactive::answer_to_json(ts, q, a);
+      times.push_back(t.seconds());
+      if (j.is_null()) throw InternalError("empty answer");
+    }
+    std::sort(times.begin(), times.end());
+    timings["queries"] = cmd.time_queries;
+    timings["query_median_s"] = times[times.size() / 2];
+    timings["query_min_s"] = times.front();
+  }
+  timings["total_s"] = total.seconds();
+  out["timings"] = timings;
+  fmt::print("{}\n", out.dump(2));
+  return answer.status == reactive::RepairStatus::NeedsHelp ? ExitCode::Incomplete
+                                                            : ExitCode::Success;
+}
+
+}  // namespace
+
+void setup_repair(CLI::App& app, ExitCode& result) {
+  auto cmd = std::make_shared<RepairCommand>();
+  auto* sub = app.add_subcommand(
+      "repair", "Find the recovery from an observed state back onto the plan (JSON on stdout)");
+  sub->add_option("ts", cmd->ts_path, "ts.json written by `mars extend`")->required();
+  sub->add_option("--state", cmd->state_json,
+                  "Observed state: {\"facts\": [\"(at rover-a w3)\", ...]} (true fluent atoms)");
+  sub->add_option("--state-pddl", cmd->state_pddl,
+                  "Observed state as a PDDL (:init ...) list (or a problem file)");
+  sub->add_option("--failed-step", cmd->failed_step,
+                  "Step N of the plan failed: do not start the recovery with its action");
+  sub->add_option("--rejoin", cmd->rejoin, "Rejoin at the next plan state or any later one")
+      ->check(CLI::IsMember({"next", "any"}))
+      ->default_str("any");
+  sub->add_option("--online-budget", cmd->online_budget,
+                  "Expansions of the online search when T' has no recovery (default 20000)");
+  sub->add_flag("--replan", cmd->replan, "Fall back to the planner from the observed state");
+  sub->add_option("--replan-time-limit", cmd->replan_time_limit, "Time limit for --replan");
+  sub->add_option("--time-queries", cmd->time_queries,
+                  "Repeat the in-process query K times and report its median time");
+  sub->footer(
+      "Status and exit code: on-plan, repaired (from T'), repaired-online, replanned: 0;\n"
+      "needs-help: 12; bad state or ts.json: 31.\n"
+      "Example: mars repair ts.json --state observed.json --failed-step 1");
+  sub->callback([cmd, &result] { result = run_repair(*cmd); });
 }
 
 }  // namespace mars::cli

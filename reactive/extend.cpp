@@ -1,0 +1,273 @@
+// Building T': the plan states, then one bounded uniform-cost search per seed (first
+// situation: s_i without a_{i+1} as first step; second situation: s_i[v := d']), all over
+// one shared graph, then the backward pass.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <queue>
+#include <unordered_map>
+
+#include "core/error.h"
+#include "core/limits.h"
+#include "core/progress.h"
+#include "reactive/agents.h"
+#include "reactive/transition_system.h"
+
+namespace mars::reactive {
+
+const char* kind_name(StateKind kind) {
+  switch (kind) {
+    case StateKind::Plan: return "plan";
+    case StateKind::NoEffect: return "no-effect";
+    case StateKind::Exogenous: return "exogenous";
+    case StateKind::Intermediate: return "intermediate";
+  }
+  return "?";
+}
+
+int on_plan_step(const TransitionSystem& ts, std::span<const int> state) {
+  const int n = static_cast<int>(ts.kernels.size()) - 1;
+  if (ts.options.match == Match::Exact) {
+    const int id = ts.states.find(state);
+    if (id < 0) return -1;
+    // While T' is being built the plan's ids may not all be known yet.
+    for (int i = std::min(n, static_cast<int>(ts.plan_state_ids.size()) - 1); i >= 0; --i)
+      if (ts.plan_state_ids[i] == id) return i;
+    return -1;
+  }
+  for (int i = n; i >= 0; --i)
+    if (satisfies(state, ts.kernels[i])) return i;
+  return -1;
+}
+
+namespace {
+
+class Builder {
+ public:
+  Builder(TransitionSystem& ts, ResourceLimits& limits)
+      : ts_(ts), limits_(limits), agent_ops_(agent_operators(ts.task, ts.options.agent)) {}
+
+  // Adds a state (or finds it); returns its id, or -1 when the state budget is spent.
+  int add_state(const std::vector<int>& state, StateKind kind, int step, int changed_var) {
+    const int existing = ts_.states.find(state);
+    if (existing >= 0) return existing;
+    if (ts_.states.size() >= ts_.options.max_states) {
+      ts_.figures.state_budget_hit = true;
+      return -1;
+    }
+    const int id = ts_.states.insert(state).first;
+    ts_.kind.push_back(kind);
+    ts_.step.push_back(step);
+    ts_.changed_var.push_back(changed_var);
+    ts_.on_plan_step.push_back(on_plan_step(ts_, ts_.states.get(id)));
+    out_edges_.emplace_back();
+    expanded_.push_back(false);
+    return id;
+  }
+
+  void add_transition(int from, int to, int op) {
+    out_edges_[from].push_back(static_cast<int>(ts_.transitions.size()));
+    ts_.transitions.push_back({from, to, op});
+  }
+
+  bool stopped() const { return ts_.figures.state_budget_hit || ts_.figures.time_limit_hit; }
+
+  // Generates the successors of `id` over the agent's operators once; later searches
+  // reuse the stored edges.
+  void expand(int id, StateKind new_kind, int step) {
+    if (expanded_[id]) return;
+    const std::vector<int> state = ts_.states.copy(id);
+    for (int op : agent_ops_) {
+      if (!planner::is_applicable(ts_.task, state, op)) continue;
+      if (std::any_of(out_edges_[id].begin(), out_edges_[id].end(),
+                      [&](int t) { return ts_.transitions[t].op == op; }))
+        continue;  // the plan transition, added up front
+      std::vector<int> next = planner::successor(ts_.task, state, op);
+      if (next == state) continue;
+      const int to = add_state(next, new_kind, step, -1);
+      if (to < 0) return;  // state budget spent: leave `id` unexpanded
+      add_transition(id, to, op);
+    }
+    expanded_[id] = true;
+  }
+
+  bool is_target(int id, int lo, int hi) const {
+    const int on_plan = ts_.on_plan_step[id];
+    if (on_plan < 0) return false;
+    if (on_plan >= lo && on_plan <= hi) return true;
+    if (hi >= static_cast<int>(ts_.kernels.size()) - 1) return false;  // `Any`: max says it
+    // `Next`: the highest step may lie past hi while a step in [lo, hi] still holds.
+    auto state = ts_.states.get(id);
+    for (int i = lo; i <= hi; ++i) {
+      if (ts_.options.match == Match::Exact ? ts_.plan_state_ids[i] == id
+                                            : satisfies(state, ts_.kernels[i]))
+        return true;
+    }
+    return false;
+  }
+
+  // Uniform-cost search from `seed` to a state back on the plan at a step in [lo, hi],
+  // not using `excluded_op` as the first action.
+  void search(int seed, int lo, int hi, int excluded_op, StateKind new_kind, int step) {
+    using Entry = std::pair<long long, int>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+    std::unordered_map<int, long long> g;
+    open.push({0, seed});
+    g[seed] = 0;
+    long long expansions = 0;
+    while (!open.empty()) {
+      const auto [cost, id] = open.top();
+      open.pop();
+      if (g[id] < cost) continue;
+      if (is_target(id, lo, hi)) {
+        ++ts_.figures.seeds_connected;
+        return;
+      }
+      if (expansions >= ts_.options.seed_budget) {
+        ++ts_.figures.seeds_budget_hit;
+        return;
+      }
+      if (limits_.check() != LimitHit::None) {
+        ts_.figures.time_limit_hit = true;
+        return;
+      }
+      ++expansions;
+      ++ts_.figures.expansions;
+      expand(id, new_kind, step);
+      if (stopped()) return;
+      for (int t : out_edges_[id]) {
+        const Transition& tr = ts_.transitions[t];
+        if (id == seed && tr.op == excluded_op) continue;
+        const long long next_cost = cost + ts_.task.operators[tr.op].cost;
+        auto it = g.find(tr.to);
+        if (it == g.end() || next_cost < it->second) {
+          g[tr.to] = next_cost;
+          open.push({next_cost, tr.to});
+        }
+      }
+    }
+    ++ts_.figures.seeds_unconnected;
+  }
+
+  void run(const std::vector<std::vector<int>>& plan_states) {
+    const int n = ts_.plan_length();
+    for (int i = 0; i <= n; ++i) {
+      int id = add_state(plan_states[i], StateKind::Plan, i, -1);
+      if (id < 0) throw InternalError("the state budget cannot hold the plan's own states");
+      ts_.plan_state_ids.push_back(id);
+    }
+    // on_plan_step of plan states was computed before all plan ids were known (exact mode).
+    for (int i = 0; i <= n; ++i)
+      ts_.on_plan_step[ts_.plan_state_ids[i]] =
+          on_plan_step(ts_, ts_.states.get(ts_.plan_state_ids[i]));
+    for (int i = 0; i < n; ++i)
+      add_transition(ts_.plan_state_ids[i], ts_.plan_state_ids[i + 1], ts_.plan.operators[i]);
+
+    const bool next_only = ts_.options.rejoin == Rejoin::Next;
+    if (ts_.options.first_situation) {
+      for (int i = 0; i < n && !stopped(); ++i) {
+        ++ts_.figures.seeds_no_effect;
+        search(ts_.plan_state_ids[i], i + 1, next_only ? i + 1 : n, ts_.plan.operators[i],
+               StateKind::NoEffect, i);
+      }
+    }
+    if (ts_.options.exogenous) {
+      for (int i = 0; i < n && !stopped(); ++i) {
+        const sas::Operator& op = ts_.task.operators[ts_.plan.operators[i]];
+        for (const sas::Fact& pre : op.preconditions) {
+          for (int d = 0; d < ts_.task.variables[pre.var].domain_size() && !stopped(); ++d) {
+            if (d == pre.value) continue;
+            std::vector<int> seed_state = plan_states[i];
+            seed_state[pre.var] = d;
+            const int seed = add_state(seed_state, StateKind::Exogenous, i, pre.var);
+            if (seed < 0) break;
+            ++ts_.figures.seeds_exogenous;
+            // The changed state may rejoin at s_i itself (the variable restored).
+            search(seed, i, next_only ? i + 1 : n, -1, StateKind::Intermediate, i);
+          }
+        }
+      }
+    }
+  }
+
+ private:
+  TransitionSystem& ts_;
+  ResourceLimits& limits_;
+  std::vector<int> agent_ops_;
+  std::vector<std::vector<int>> out_edges_;
+  std::vector<bool> expanded_;
+};
+
+}  // namespace
+
+void compute_costs_to_go(TransitionSystem& ts) {
+  const int count = ts.num_states();
+  ts.cost_to_go.assign(count, kNoPath);
+  ts.next_op.assign(count, -1);
+  ts.next_state.assign(count, -1);
+  ts.rejoin_step.assign(count, -1);
+  // Reverse adjacency in compressed form: incoming transitions per state.
+  std::vector<int> start(count + 1, 0);
+  for (const Transition& t : ts.transitions) ++start[t.to + 1];
+  for (int s = 0; s < count; ++s) start[s + 1] += start[s];
+  std::vector<int> incoming(ts.transitions.size());
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (int t = 0; t < static_cast<int>(ts.transitions.size()); ++t)
+    incoming[fill[ts.transitions[t].to]++] = t;
+
+  using Entry = std::pair<long long, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  for (int s = 0; s < count; ++s) {
+    const int i = ts.on_plan_step[s];
+    if (i < 0) continue;
+    ts.cost_to_go[s] = ts.suffix_cost[i];
+    ts.rejoin_step[s] = i;
+    open.push({ts.cost_to_go[s], s});
+  }
+  while (!open.empty()) {
+    const auto [cost, s] = open.top();
+    open.pop();
+    if (cost > ts.cost_to_go[s]) continue;
+    for (int k = start[s]; k < start[s + 1]; ++k) {
+      const Transition& t = ts.transitions[incoming[k]];
+      const long long via = cost + ts.task.operators[t.op].cost;
+      if (ts.cost_to_go[t.from] == kNoPath || via < ts.cost_to_go[t.from]) {
+        ts.cost_to_go[t.from] = via;
+        ts.next_op[t.from] = t.op;
+        ts.next_state[t.from] = s;
+        ts.rejoin_step[t.from] = ts.rejoin_step[s];
+        open.push({via, t.from});
+      }
+    }
+  }
+}
+
+TransitionSystem extend(const sas::Task& task, const planner::Plan& plan,
+                        const ExtendOptions& options) {
+  Timer timer;
+  TransitionSystem ts;
+  ts.task = task;
+  ts.plan = plan;
+  ts.options = options;
+  ts.states = StateStore(task.num_variables());
+  const std::vector<std::vector<int>> plan_states =
+      planner::execute(task, task.initial_state, plan.operators);
+  ts.kernels = compute_kernels(task, plan.operators, plan_states);
+  const int n = ts.plan_length();
+  ts.suffix_cost.assign(n + 1, 0);
+  for (int i = n - 1; i >= 0; --i)
+    ts.suffix_cost[i] = ts.suffix_cost[i + 1] + task.operators[plan.operators[i]].cost;
+
+  ResourceLimits limits(options.time_limit_s, std::nullopt);
+  Builder builder(ts, limits);
+  builder.run(plan_states);
+  compute_costs_to_go(ts);
+  ts.figures.seconds = timer.seconds();
+  if (ts.figures.state_budget_hit)
+    warning("extend: the state budget ({} states) was hit; T' keeps what it had",
+            options.max_states);
+  if (ts.figures.time_limit_hit) warning("extend: the time limit was hit; T' keeps what it had");
+  return ts;
+}
+
+}  // namespace mars::reactive

@@ -1,0 +1,100 @@
+// The extended state-transition system T' of the paper (section 3.1): the plan's states
+// s_0 .. s_n, the states added for the two failure situations, the transitions between
+// them, and, from one backward pass, every state's cost to the goal through a recovery.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/plan.h"
+#include "reactive/kernels.h"
+#include "reactive/state_store.h"
+#include "sas/task.h"
+
+namespace mars::reactive {
+
+// How a state entered T'. NoEffect: found by a search for the first situation (a_{i+1}
+// had no effect in s_i); Exogenous: s_i with one precondition variable of a_{i+1} changed;
+// Intermediate: found by a search from an exogenous state.
+enum class StateKind : std::uint8_t { Plan = 0, NoEffect = 1, Exogenous = 2, Intermediate = 3 };
+const char* kind_name(StateKind kind);
+
+enum class Rejoin { Next, Any };  // recover to s_{i+1} only, or to any later plan state
+enum class Match { Kernel, Exact };
+
+struct ExtendOptions {
+  std::string agent;             // empty: all operators
+  Rejoin rejoin = Rejoin::Any;
+  Match match = Match::Kernel;
+  long long seed_budget = 2000;  // expansions per seed search
+  long long max_states = 500000; // states in T' (stops cleanly, keeps what it had)
+  std::optional<double> time_limit_s;
+  bool first_situation = true;
+  bool exogenous = true;
+};
+
+struct ExtendFigures {
+  long long seeds_no_effect = 0;
+  long long seeds_exogenous = 0;
+  long long seeds_connected = 0;    // seed search reached a plan state
+  long long seeds_unconnected = 0;  // exhausted its space: no recovery within T'
+  long long seeds_budget_hit = 0;   // stopped by the per-seed budget
+  long long expansions = 0;
+  bool state_budget_hit = false;
+  bool time_limit_hit = false;
+  double seconds = 0;
+};
+
+struct Transition {
+  int from = 0;
+  int to = 0;
+  int op = 0;
+};
+
+inline constexpr long long kNoPath = -1;
+
+struct TransitionSystem {
+  sas::Task task;
+  planner::Plan plan;
+  ExtendOptions options;
+  ExtendFigures figures;
+
+  std::vector<int> plan_state_ids;  // s_0 .. s_n as state ids
+  std::vector<PartialState> kernels;  // K_0 .. K_n
+  std::vector<long long> suffix_cost;  // cost of a_{i+1} .. a_n, per step i
+
+  StateStore states;
+  std::vector<StateKind> kind;
+  std::vector<int> step;         // the plan step the state belongs to (its seed's s_i)
+  std::vector<int> changed_var;  // exogenous states: the variable changed; else -1
+  std::vector<Transition> transitions;
+
+  // Per state: the highest step i it is back on the plan at (satisfies K_i, or equals
+  // s_i in exact mode), or -1.
+  std::vector<int> on_plan_step;
+  // From the backward pass: cost to the goal (recovery + plan suffix from the step
+  // rejoined; kNoPath when no recovery is known), the next action and state on the best
+  // recovery, and the step the recovery rejoins the plan at.
+  std::vector<long long> cost_to_go;
+  std::vector<int> next_op;
+  std::vector<int> next_state;
+  std::vector<int> rejoin_step;
+
+  int num_states() const { return states.size(); }
+  int plan_length() const { return static_cast<int>(plan.operators.size()); }
+};
+
+// The highest step `state` is back on the plan at under `match`, or -1.
+int on_plan_step(const TransitionSystem& ts, std::span<const int> state);
+
+// Builds T' for `plan` on `task` (the plan must be executable; throws InputError if not).
+TransitionSystem extend(const sas::Task& task, const planner::Plan& plan,
+                        const ExtendOptions& options);
+
+// The backward multi-source Dijkstra filling cost_to_go / next_op / next_state /
+// rejoin_step from on_plan_step and the transitions.
+void compute_costs_to_go(TransitionSystem& ts);
+
+}  // namespace mars::reactive
