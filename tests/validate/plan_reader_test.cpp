@@ -1,0 +1,111 @@
+#include <catch2/catch.hpp>
+
+#include "core/error.h"
+#include "tests/validate/helpers.h"
+#include "validate/plan_reader.h"
+
+using namespace mars;
+using namespace mars::validate;
+
+namespace {
+
+// The InputError's rendered text (file:line:col: error: ...), failing when nothing is thrown.
+std::string error_of(const std::string& text, const std::string& file = "p.plan") {
+  try {
+    parse_plan_text(text, file);
+  } catch (const InputError& e) {
+    CHECK(e.code() == ExitCode::BadInput);
+    return e.what();
+  }
+  FAIL("no InputError for: " << text);
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("IPC plans: one step a line, comments, blank lines, the cost trailer", "[validate][reader]") {
+  const auto plan = parse_plan_text(
+      "; a plan\n\n(Pick Ball1 RoomA left)   ; trailing comment\n  (move rooma roomb)\r\n"
+      "\t(drop ball1 roomb left)\n; cost = 3 (unit cost)\n",
+      "p.plan");
+  CHECK(plan.format == PlanFormat::Ipc);
+  REQUIRE(plan.steps.size() == 3);
+  CHECK(plan.steps[0].action == "pick");
+  CHECK(plan.steps[0].args == std::vector<std::string>{"ball1", "rooma", "left"});
+  CHECK(plan.steps[0].line == 3);
+  CHECK(plan.steps[0].column == 1);
+  CHECK(plan.steps[1].line == 4);
+  CHECK(plan.steps[1].column == 3);
+  CHECK(plan.steps[2].column == 2);
+  CHECK(to_string(plan.steps[1]) == "(move rooma roomb)");
+  REQUIRE(plan.reported_cost);
+  CHECK(*plan.reported_cost == 3);
+}
+
+TEST_CASE("IPC plans: no trailer means no reported cost; other comments are free text", "[validate][reader]") {
+  const auto plan = parse_plan_text("(a)\n; costs nothing = really\n;cost=7.5 (general cost)\n(b x)", "p.plan");
+  REQUIRE(plan.steps.size() == 2);
+  CHECK(plan.steps[1].args == std::vector<std::string>{"x"});
+  REQUIRE(plan.reported_cost);
+  CHECK(*plan.reported_cost == 7.5);
+  CHECK_FALSE(parse_plan_text("(a)\n", "p.plan").reported_cost);
+  CHECK(parse_plan_text("", "empty.plan").steps.empty());
+}
+
+TEST_CASE("IPC plans: the timestamped form '0: (a b) [1]'", "[validate][reader]") {
+  const auto plan = parse_plan_text("0: (move a b) [1]\n1.000: (move b c)  [1.000]\n2:(move c d)\n", "t.plan");
+  REQUIRE(plan.steps.size() == 3);
+  CHECK(plan.steps[0].args == std::vector<std::string>{"a", "b"});
+  CHECK(plan.steps[1].column == 8);
+  CHECK(plan.steps[2].action == "move");
+}
+
+TEST_CASE("malformed plan lines are located errors", "[validate][reader]") {
+  CHECK_THAT(error_of("(a)\n(move a b\n"), Catch::Contains("p.plan:2:1: error: missing ')'"));
+  CHECK_THAT(error_of("(a)\n\n  move a b\n"), Catch::Contains("p.plan:3:3: error: expected '('"));
+  CHECK_THAT(error_of("(a) (b)\n"), Catch::Contains("p.plan:1:5: error: unexpected text after the plan step"));
+  CHECK_THAT(error_of("(a (b))\n"), Catch::Contains("p.plan:1:4: error: unexpected '('"));
+  CHECK_THAT(error_of("()\n"), Catch::Contains("p.plan:1:1: error: empty plan step"));
+  CHECK_THAT(error_of("(a)\n; cost = lots\n"), Catch::Contains("p.plan:2:10: error: the cost"));
+  CHECK_THAT(error_of("(a)\n; cost = 1\n; cost = 2\n"), Catch::Contains("p.plan:3:1: error: a second"));
+  CHECK_THAT(error_of("0: (a) [x]\n"), Catch::Contains("p.plan:1:9: error: the duration"));
+  CHECK_THAT(error_of("(a) ]\n"), Catch::Contains("p.plan:1:5"));
+  // The offending line and a caret are shown under the message.
+  CHECK_THAT(error_of("(a)\n(move a b\n"), Catch::Contains("\n  (move a b\n  ^"));
+}
+
+TEST_CASE("plan.json: reads the action strings and the cost only", "[validate][reader]") {
+  const std::string json = R"j({"format": "mars-plan", "version": 1,
+    "plan": [{"step": 1, "operator": 17, "action": "(Navigate rover-a w2 w1)", "cost": 1},
+             {"step": 2, "operator": 3, "action": "(take-picture rover-a w1)", "cost": 1}],
+    "length": 2, "cost": 2, "unit_cost": true, "task": {"not": "read"}})j";
+  const auto plan = parse_plan_text("  \n" + json, "plan.json");
+  CHECK(plan.format == PlanFormat::Json);
+  REQUIRE(plan.steps.size() == 2);
+  CHECK(plan.steps[0].action == "navigate");
+  CHECK(plan.steps[0].args == std::vector<std::string>{"rover-a", "w2", "w1"});
+  CHECK(plan.steps[0].line == 0);
+  REQUIRE(plan.reported_cost);
+  CHECK(*plan.reported_cost == 2);
+}
+
+TEST_CASE("plan.json that does not fit names the key", "[validate][reader]") {
+  CHECK_THAT(error_of(R"j({"format": "mars-plan", "version": 1, "plan": [{"action": "(a"}]})j", "plan.json"),
+             Catch::Contains("plan.json: error: plan[0].action: \"(a\": missing ')'"));
+  CHECK_THAT(error_of(R"j({"format": "mars-plan", "version": 1, "plan": [{"action": 3}]})j", "plan.json"),
+             Catch::Contains("plan[0].action: expected a string"));
+  CHECK_THAT(error_of(R"j({"format": "mars-task", "version": 1, "plan": []})j", "plan.json"),
+             Catch::Contains("plan.json: error: format:"));
+  CHECK_THAT(error_of(R"j({"format": "mars-plan", "version": 2, "plan": []})j", "plan.json"),
+             Catch::Contains("version: expected 1"));
+  CHECK_THAT(error_of(R"j({"format": "mars-plan", "version": 1})j", "plan.json"), Catch::Contains("plan: expected an array"));
+  CHECK_THAT(error_of(R"j({"format": "mars-plan", "version": 1, "plan": [], "cost": "x"})j", "plan.json"),
+             Catch::Contains("cost: expected a number"));
+  CHECK_THAT(error_of("{\"format\": \"mars-plan\",\n  \"version\": 1,,\n}", "plan.json"),
+             Catch::Contains("plan.json:2:16: error: not valid JSON"));
+}
+
+TEST_CASE("read_plan names a file it cannot read", "[validate][reader]") {
+  CHECK_THROWS_AS(read_plan("/nonexistent/dir/p.plan"), InputError);
+  CHECK_THROWS_WITH(read_plan("/nonexistent/dir/p.plan"), Catch::Contains("/nonexistent/dir/p.plan"));
+}
