@@ -52,8 +52,11 @@ class Checker {
  private:
   void add_requirement(const std::string& r) {
     requirements_.insert(r);
+    // ADL domains of the IPC (miconic-fulladl) negate preconditions under :adl alone;
+    // PDDL 1.2 had no :negative-preconditions, so :adl is taken to include it.
     if (r == ":adl") {
       for (const char* implied : {":strips", ":typing", ":disjunctive-preconditions",
+                                  ":negative-preconditions",
                                   ":equality", ":existential-preconditions",
                                   ":universal-preconditions", ":conditional-effects"})
         requirements_.insert(implied);
