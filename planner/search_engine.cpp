@@ -65,15 +65,21 @@ SearchResult SearchEngine::run(ResourceLimits& limits) {
   Timer since_report;
   SearchResult result;
   StepStatus status = StepStatus::InProgress;
-  std::uint32_t steps = 0;
+  Timer since_check;
   while (status == StepStatus::InProgress) {
-    const LimitHit hit = limits.check();
-    if (hit != LimitHit::None) {
-      result.status = hit == LimitHit::Time ? SearchStatus::OutOfTime : SearchStatus::OutOfMemory;
-      break;
+    // A step can take milliseconds (LM-cut on big tasks), so limits are read by the
+    // clock (every 20 ms), not every so many calls.
+    if (since_check.seconds() >= 0.02) {
+      since_check.reset();
+      const LimitHit hit = limits.check_now();
+      if (hit != LimitHit::None) {
+        result.status =
+            hit == LimitHit::Time ? SearchStatus::OutOfTime : SearchStatus::OutOfMemory;
+        break;
+      }
     }
     status = step();
-    if ((++steps & 255u) == 0 && since_report.seconds() >= 1.5) {
+    if (since_report.seconds() >= 1.5) {
       since_report.reset();
       progress("{}, {:.1f}s, {} MB", progress_line(), timer.seconds(),
                current_rss_bytes() / (1024 * 1024));

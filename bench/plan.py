@@ -1,0 +1,192 @@
+#!/usr/bin/env python3
+"""Runs `mars plan` (default configuration and --optimal) over the benchmark folder, validates
+every plan with `mars validate`, writes TSVs in the columns of ../shared/reference/*.tsv and
+prints coverage and median time ratios against Fast Downward's reference figures.
+
+  python3 bench/plan.py                       # both configs, 300 s / 8G per run
+  python3 bench/plan.py --configs default --time-limit 60 --domains blocks,rovers
+
+Standard library only. One instance at a time (timings mean little on a loaded machine).
+"""
+import argparse
+import csv
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+COLUMNS = ["domain", "problem", "config", "solved", "status", "plan_length", "plan_cost",
+           "total_time_s", "translate_time_s", "search_time_s", "expanded", "peak_memory_kb",
+           "sas_variables", "sas_operators", "exit_code"]
+CONFIGS = {
+    "default": {"name": "mars-default", "args": [], "reference": "fd-lama-first.tsv"},
+    "optimal": {"name": "mars-optimal", "args": ["--optimal"], "reference": "fd-astar-lmcut.tsv"},
+}
+STATUS = {0: "solved", 10: "unsolvable", 11: "unsolvable", 12: "incomplete", 22: "memout",
+          23: "timeout", 24: "timeout", 31: "bad-input", 32: "error", 34: "unsupported",
+          36: "usage-error"}
+
+
+def instances(bench_dir, domains):
+    out = []
+    for domain_dir in sorted(p for p in bench_dir.iterdir() if p.is_dir()):
+        if domains and domain_dir.name not in domains:
+            continue
+        for problem in sorted(domain_dir.glob("p*.pddl")):
+            domain = domain_dir / f"domain-{problem.stem}.pddl"
+            if not domain.exists():
+                domain = domain_dir / "domain.pddl"
+            out.append((domain_dir.name, problem.stem, domain, problem))
+    return out
+
+
+def run_one(mars, domain, problem, config, args):
+    row = dict.fromkeys(COLUMNS, "")
+    with tempfile.TemporaryDirectory(prefix="mars-bench-") as tmp:
+        plan_json, plan_ipc = Path(tmp) / "plan.json", Path(tmp) / "plan.ipc"
+        command = [mars, "-q", "plan", str(domain), str(problem), "-o", str(plan_json),
+                   "--ipc", str(plan_ipc), "--time-limit", str(args.time_limit),
+                   "--memory-limit", args.memory_limit] + CONFIGS[config]["args"]
+        start = time.monotonic()
+        try:
+            proc = subprocess.run(command, capture_output=True, text=True,
+                                  timeout=args.time_limit + 60)
+            code, stdout, stderr = proc.returncode, proc.stdout, proc.stderr
+        except subprocess.TimeoutExpired:
+            code, stdout, stderr = 23, "", "killed by bench/plan.py after the time limit"
+        row["total_time_s"] = f"{time.monotonic() - start:.3f}"
+        summary = {}
+        try:
+            summary = json.loads(stdout.strip().splitlines()[-1]) if stdout.strip() else {}
+        except (json.JSONDecodeError, IndexError):
+            pass
+        row["exit_code"] = code
+        row["status"] = STATUS.get(code, f"exit-{code}")
+        row["solved"] = "no"
+        for key in ("translate_time_s", "search_time_s", "expanded", "peak_memory_kb",
+                    "sas_variables", "sas_operators"):
+            if key in summary:
+                value = summary[key]
+                row[key] = f"{value:.6f}" if isinstance(value, float) else value
+        if code == 0:
+            row["plan_length"] = summary.get("length", "")
+            row["plan_cost"] = summary.get("cost", "")
+            check = subprocess.run([mars, "-q", "validate", str(domain), str(problem),
+                                    str(plan_ipc)], capture_output=True, text=True)
+            if check.returncode == 0:
+                row["solved"] = "yes"
+            else:
+                row["status"] = "invalid-plan"
+                print(f"INVALID PLAN {domain} {problem}:\n{check.stdout}{check.stderr}",
+                      file=sys.stderr)
+        elif code not in STATUS:
+            print(f"{problem}: exit {code}: {stderr[-2000:]}", file=sys.stderr)
+    return row
+
+
+def read_tsv(path):
+    with open(path) as f:
+        lines = [line for line in f if not line.startswith("#")]
+    return {(r["domain"], r["problem"]): r for r in csv.DictReader(lines, delimiter="\t")}
+
+
+def report(config, rows, reference_path):
+    ref = read_tsv(reference_path) if reference_path.exists() else {}
+    print(f"\n== {CONFIGS[config]['name']} vs {reference_path.name} ==")
+    print(f"{'domain':<18}{'FD solved':>10}{'mars solved':>12}{'both':>6}{'ratio':>8}"
+          f"{'median t ratio':>16}")
+    per_domain = {}
+    for row in rows:
+        per_domain.setdefault(row["domain"], []).append(row)
+    totals = [0, 0, 0]
+    all_ratios = []
+    for domain, domain_rows in per_domain.items():
+        fd = mars = both = 0
+        ratios = []
+        for row in domain_rows:
+            r = ref.get((domain, row["problem"]))
+            fd_ok = bool(r) and r["solved"] == "yes"
+            ok = row["solved"] == "yes"
+            fd += fd_ok
+            mars += ok
+            if fd_ok and ok:
+                both += 1
+                fd_time = max(float(r["total_time_s"]), 1e-3)
+                ratios.append(float(row["total_time_s"]) / fd_time)
+        totals[0] += fd
+        totals[1] += mars
+        totals[2] += both
+        all_ratios += ratios
+        ratio = f"{mars / fd:.2f}" if fd else "-"
+        median = f"{statistics.median(ratios):.2f}" if ratios else "-"
+        print(f"{domain:<18}{fd:>10}{mars:>12}{both:>6}{ratio:>8}{median:>16}")
+    ratio = f"{totals[1] / totals[0]:.2f}" if totals[0] else "-"
+    median = f"{statistics.median(all_ratios):.2f}" if all_ratios else "-"
+    print(f"{'total':<18}{totals[0]:>10}{totals[1]:>12}{totals[2]:>6}{ratio:>8}{median:>16}")
+    invalid = sum(row["status"] == "invalid-plan" for row in rows)
+    print(f"plans printed: {sum(row['exit_code'] == 0 for row in rows)}, invalid: {invalid}")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--benchmarks", default=str(ROOT.parent / "shared" / "benchmarks"))
+    parser.add_argument("--reference", default=str(ROOT.parent / "shared" / "reference"))
+    parser.add_argument("--mars", default=str(ROOT / "build" / "cli" / "mars"))
+    parser.add_argument("--time-limit", type=int, default=300, help="seconds per run")
+    parser.add_argument("--memory-limit", default="8G")
+    parser.add_argument("--domains", default="", help="comma-separated domain names")
+    parser.add_argument("--configs", default="default,optimal", help="default,optimal")
+    parser.add_argument("--stop-domain-after-failure", action="store_true",
+                        help="skip the rest of a domain after a run fails (as FD's reference "
+                             "runs for A*): status not-run-after-limit")
+    parser.add_argument("--out", default=str(ROOT / "bench" / "results"))
+    args = parser.parse_args()
+    if not Path(args.mars).exists():
+        sys.exit(f"no mars binary at {args.mars} (build it, or pass --mars)")
+    bench_dir = Path(args.benchmarks)
+    if not bench_dir.is_dir():
+        sys.exit(f"no benchmark folder at {bench_dir}")
+    domains = {d for d in args.domains.split(",") if d}
+    out_dir = Path(args.out)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    for config in [c for c in args.configs.split(",") if c]:
+        if config not in CONFIGS:
+            sys.exit(f"unknown config {config} (default, optimal)")
+        rows = []
+        failed_domains = set()
+        load_at_start = os.getloadavg()[0]
+        for domain_name, problem_name, domain, problem in instances(bench_dir, domains):
+            if args.stop_domain_after_failure and domain_name in failed_domains:
+                row = dict.fromkeys(COLUMNS, "")
+                row.update(domain=domain_name, problem=problem_name, solved="no",
+                           status="not-run-after-limit")
+            else:
+                row = run_one(args.mars, domain, problem, config, args)
+                row.update(domain=domain_name, problem=problem_name)
+                if row["solved"] != "yes":
+                    failed_domains.add(domain_name)
+            row["config"] = CONFIGS[config]["name"]
+            rows.append(row)
+            print(f"{config} {domain_name} {problem_name}: {row['status']} "
+                  f"cost={row['plan_cost']} t={row['total_time_s']}s", file=sys.stderr, flush=True)
+        tsv = out_dir / f"plan-{config}.tsv"
+        with open(tsv, "w") as f:
+            f.write(f"# mars plan {' '.join(CONFIGS[config]['args']) or '(default)'}; limits "
+                    f"{args.time_limit}s/{args.memory_limit} per run; one at a time; "
+                    f"load average at start {load_at_start:.2f}; "
+                    f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}\n")
+            writer = csv.DictWriter(f, fieldnames=COLUMNS, delimiter="\t")
+            writer.writeheader()
+            writer.writerows(rows)
+        print(f"wrote {tsv}", file=sys.stderr)
+        report(config, rows, Path(args.reference) / CONFIGS[config]["reference"])
+
+
+if __name__ == "__main__":
+    main()
