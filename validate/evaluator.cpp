@@ -309,11 +309,16 @@ void Evaluator::explain(const CCondition& c, const State& state, Binding& bindin
       out.push_back(pad + text(c, binding) + " is false: none of its alternatives holds:");
       for (const auto& child : c.children) explain(child, state, binding, depth + 1, out);
       return;
-    case CondKind::Imply:
-      out.push_back(pad + fmt::format("{} is false: {} holds, but {} does not:", text(c, binding),
-                                      text(c.children[0], binding), text(c.children[1], binding)));
-      explain(c.children[1], state, binding, depth + 1, out);
+    case CondKind::Imply: {
+      // "A holds, but B does not" says it all when B is an atom or a negated atom.
+      const CCondition& then = c.children[1];
+      const bool simple = then.kind == CondKind::Atom || then.kind == CondKind::Equals ||
+                          (then.kind == CondKind::Not && then.children[0].kind == CondKind::Atom);
+      out.push_back(pad + fmt::format("{} holds, but {} does not{}", text(c.children[0], binding),
+                                      text(then, binding), simple ? "" : ":"));
+      if (!simple) explain(then, state, binding, depth + 1, out);
       return;
+    }
     case CondKind::Forall: {
       // Every failing case is counted; the first few are explained, one line each when
       // their reason fits on one ("for ?p = p0: (served p0) is false").

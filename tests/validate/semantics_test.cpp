@@ -109,9 +109,7 @@ TEST_CASE("forall effects and imply preconditions", "[validate][semantics]") {
   const auto issue = only_issue(run("(toggle)\n(mark-lit r1)\n", with_goal("(marked b)").c_str()));
   CHECK(issue.kind == IssueKind::NotApplicable);
   CHECK(issue.step == 2);
-  REQUIRE(issue.reasons.size() == 2);
-  CHECK(issue.reasons[0] == "(imply (flag) (other)) is false: (flag) holds, but (other) does not:");
-  CHECK(issue.reasons[1] == "  (other) is false");
+  CHECK(issue.reasons == std::vector<std::string>{"(flag) holds, but (other) does not"});
 }
 
 TEST_CASE("unknown actions, arity, unknown objects and types are reported at their step", "[validate][semantics]") {
