@@ -60,8 +60,11 @@ void setup_validate(CLI::App& app, ExitCode& result) {
   sub->footer(
       "Prints \"valid, N steps, cost C\" when the plan is valid, else the failing step, its\n"
       "action and the conditions that are false (or the goal atoms that do not hold).\n"
-      "Exit codes: 0 the plan is valid; 1 the plan is not valid; 31 the PDDL or the plan\n"
-      "file is malformed (file:line:col); 34 PDDL mars does not support.\n"
+      "Exit codes:\n"
+      "  0: the plan is valid\n"
+      "  1: the plan is not valid (the report says which step fails and why)\n"
+      "  31: the PDDL or the plan file is malformed (file:line:col) or cannot be read\n"
+      "  34: PDDL that mars does not support\n"
       "Example:\n"
       "  mars plan domain.pddl p01.pddl --ipc p01.plan\n"
       "  mars validate domain.pddl p01.pddl p01.plan      # valid, 11 steps, cost 11\n"
