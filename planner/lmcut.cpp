@@ -67,8 +67,7 @@ LmCutHeuristic::LmCutHeuristic(const sas::Task& task, CostType cost_type) {
 void LmCutHeuristic::enqueue(int prop, int cost) {
   if (prop_cost_[prop] >= 0 && prop_cost_[prop] <= cost) return;
   prop_cost_[prop] = cost;
-  heap_.push_back((static_cast<std::uint64_t>(cost) << 32) | static_cast<std::uint32_t>(prop));
-  std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+  queue_.push(cost, prop);
 }
 
 void LmCutHeuristic::first_exploration(const std::vector<int>& state) {
@@ -77,15 +76,11 @@ void LmCutHeuristic::first_exploration(const std::vector<int>& state) {
     op.unsatisfied = op.pre_end - op.pre_begin;
     op.supporter = -1;
   }
-  heap_.clear();
+  queue_.clear();
   enqueue(init_prop_, 0);
   for (std::size_t var = 0; var < state.size(); ++var) enqueue(offsets_[var] + state[var], 0);
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-    const std::uint64_t top = heap_.back();
-    heap_.pop_back();
-    const int p = static_cast<int>(top & 0xffffffffu);
-    const int cost = static_cast<int>(top >> 32);
+  while (!queue_.empty()) {
+    const auto [cost, p] = queue_.pop();
     if (cost > prop_cost_[p]) continue;
     for (int i = pre_of_begin_[p]; i < pre_of_begin_[p + 1]; ++i) {
       RelaxedOperator& op = ops_[pre_of_[i]];
@@ -108,18 +103,14 @@ void LmCutHeuristic::update_supporter(RelaxedOperator& op) {
 }
 
 void LmCutHeuristic::second_exploration(const std::vector<int>& cut) {
-  heap_.clear();
+  queue_.clear();
   for (int i : cut) {
     RelaxedOperator& op = ops_[i];
     for (int k = op.eff_begin; k < op.eff_end; ++k)
       enqueue(effects_[k], op.supporter_cost + op.cost);
   }
-  while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-    const std::uint64_t top = heap_.back();
-    heap_.pop_back();
-    const int p = static_cast<int>(top & 0xffffffffu);
-    const int cost = static_cast<int>(top >> 32);
+  while (!queue_.empty()) {
+    const auto [cost, p] = queue_.pop();
     if (cost > prop_cost_[p]) continue;
     for (int i = pre_of_begin_[p]; i < pre_of_begin_[p + 1]; ++i) {
       RelaxedOperator& op = ops_[pre_of_[i]];

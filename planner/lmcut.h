@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planner/heuristic.h"
+#include "planner/monotone_queue.h"
 
 namespace mars::planner {
 
@@ -47,7 +48,7 @@ class LmCutHeuristic final : public Heuristic {
   // per evaluation
   std::vector<int> prop_cost_;  // -1: unreached
   std::vector<Zone> zone_;
-  std::vector<std::uint64_t> heap_;
+  MonotoneQueue queue_;
   std::vector<int> stack_;
   std::vector<int> cut_;
   std::vector<char> in_cut_;

@@ -70,10 +70,7 @@ std::string RelaxationHeuristic::name() const {
   return "?";
 }
 
-void RelaxationHeuristic::push(int cost, int p) {
-  heap_.push_back((static_cast<std::uint64_t>(cost) << 32) | static_cast<std::uint32_t>(p));
-  std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
-}
+void RelaxationHeuristic::push(int cost, int p) { queue_.push(cost, p); }
 
 void RelaxationHeuristic::explore(const std::vector<int>& state) {
   for (Proposition& p : props_) p = Proposition{};
@@ -81,7 +78,7 @@ void RelaxationHeuristic::explore(const std::vector<int>& state) {
     unsatisfied_[i] = unary_[i].pre_end - unary_[i].pre_begin;
     op_cost_[i] = unary_[i].base_cost;
   }
-  heap_.clear();
+  queue_.clear();
   for (int var = 0; var < task_.num_variables(); ++var) {
     const int p = prop(var, state[var]);
     props_[p].cost = 0;
@@ -104,12 +101,8 @@ void RelaxationHeuristic::explore(const std::vector<int>& state) {
     is_goal.assign(props_.size(), 0);
     for (int g : goals_) is_goal[g] = 1;
   }
-  while (!heap_.empty() && goals_left > 0) {
-    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-    const std::uint64_t top = heap_.back();
-    heap_.pop_back();
-    const int p = static_cast<int>(top & 0xffffffffu);
-    const int cost = static_cast<int>(top >> 32);
+  while (!queue_.empty() && goals_left > 0) {
+    const auto [cost, p] = queue_.pop();
     if (cost > props_[p].cost) continue;  // stale entry
     if (is_goal[p] && cost > 0) --goals_left;
     for (int i = precondition_of_begin_[p]; i < precondition_of_begin_[p + 1]; ++i) {

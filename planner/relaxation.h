@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planner/heuristic.h"
+#include "planner/monotone_queue.h"
 
 namespace mars::planner {
 
@@ -52,7 +53,7 @@ class RelaxationHeuristic final : public Heuristic {
   std::vector<Proposition> props_;
   std::vector<int> unsatisfied_;
   std::vector<int> op_cost_;
-  std::vector<std::uint64_t> heap_;  // (cost << 32) | prop, a min-heap
+  MonotoneQueue queue_;
   std::vector<char> goal_flags_;
   std::vector<int> stack_;
   std::vector<char> op_in_plan_;
