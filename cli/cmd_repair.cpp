@@ -6,11 +6,13 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/file_io.h"
 #include "core/limits.h"
 #include "core/progress.h"
 #include "reactive/observed_state.h"
 #include "reactive/repair.h"
 #include "reactive/ts_file.h"
+#include "sas/output_sas.h"
 
 namespace mars::cli {
 namespace {
@@ -25,6 +27,7 @@ struct RepairCommand {
   long long online_budget = 20000;
   bool replan = false;
   int time_queries = 0;
+  std::string write_sas;
 };
 
 ExitCode run_repair(const RepairCommand& cmd) {
@@ -75,6 +78,12 @@ ExitCode run_repair(const RepairCommand& cmd) {
     timings["query_median_s"] = times[times.size() / 2];
     timings["query_min_s"] = times.front();
   }
+  if (!cmd.write_sas.empty()) {
+    // The task from the observed state, for a planning agent to replan (`mars plan FILE`).
+    sas::Task task = ts.task;
+    task.initial_state = query.state;
+    write_file_atomically(cmd.write_sas, sas::write_output_sas(task));
+  }
   timings["total_s"] = total.seconds();
   out["timings"] = timings;
   fmt::print("{}\n", out.dump(2));
@@ -104,6 +113,8 @@ void setup_repair(CLI::App& app, ExitCode& result) {
   sub->add_option("--replan-time-limit", cmd->replan_time_limit, "Time limit for --replan");
   sub->add_option("--time-queries", cmd->time_queries,
                   "Repeat the in-process query K times and report its median time");
+  sub->add_option("--write-sas", cmd->write_sas,
+                  "Also write the task from the observed state as output.sas (for replanning)");
   sub->footer(
       "Status and exit code: on-plan, repaired (from T'), repaired-online, replanned: 0;\n"
       "needs-help: 12; bad state or ts.json: 31.\n"

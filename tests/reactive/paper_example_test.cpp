@@ -197,3 +197,14 @@ TEST_CASE("ts.json round trip keeps T' and its answers", "[reactive][ts-json]") 
   broken["format"] = "mars-plan";
   CHECK_THROWS_AS(ts_from_json(broken, "ts.json"), InputError);
 }
+
+// Not run by default: writes the hand-built paper plan as plan.json to $MARS_WRITE_PLAN,
+// for trying the commands while the PDDL front end is being built.
+TEST_CASE("write the hand-built paper plan.json", "[.write-plan]") {
+  const char* path = std::getenv("MARS_WRITE_PLAN");
+  REQUIRE(path != nullptr);
+  planner::PlanFile file;
+  file.task = test::paper_task();
+  file.plan = test::paper_plan(file.task);
+  planner::write_plan_file(path, file);
+}
