@@ -10,50 +10,6 @@
 
 namespace mars::planner {
 
-// Keyed by one small non-negative integer (an h value): a bucket per key, FIFO within.
-template <typename Entry>
-class BucketOpenList {
- public:
-  bool empty() const { return size_ == 0; }
-  std::size_t size() const { return size_; }
-  void push(int key, const Entry& entry) {
-    if (key >= static_cast<int>(buckets_.size())) buckets_.resize(key + 1);
-    buckets_[key].items.push_back(entry);
-    if (key < min_key_) min_key_ = key;
-    ++size_;
-  }
-  // Precondition: !empty().
-  Entry pop() {
-    while (buckets_[min_key_].head == buckets_[min_key_].items.size()) ++min_key_;
-    Bucket& b = buckets_[min_key_];
-    Entry entry = b.items[b.head++];
-    if (b.head == b.items.size()) {
-      b.items.clear();
-      b.head = 0;
-    }
-    --size_;
-    return entry;
-  }
-  int min_key() {
-    while (buckets_[min_key_].head == buckets_[min_key_].items.size()) ++min_key_;
-    return min_key_;
-  }
-  std::size_t memory_bytes() const {
-    std::size_t bytes = buckets_.capacity() * sizeof(Bucket);
-    for (const Bucket& b : buckets_) bytes += b.items.capacity() * sizeof(Entry);
-    return bytes;
-  }
-
- private:
-  struct Bucket {
-    std::vector<Entry> items;
-    std::size_t head = 0;
-  };
-  std::vector<Bucket> buckets_;
-  int min_key_ = 0;
-  std::size_t size_ = 0;
-};
-
 // Keyed by (primary, secondary), both ascending, then FIFO: a binary heap.
 template <typename Entry>
 class HeapOpenList {
@@ -88,6 +44,53 @@ class HeapOpenList {
   }
   std::vector<Item> heap_;
   std::uint64_t counter_ = 0;
+};
+
+// Keyed by one non-negative integer (an h value): a bucket per key below kBucketKeys,
+// FIFO within; the rare larger keys (h with large action costs) go to a heap, FIFO too.
+template <typename Entry>
+class BucketOpenList {
+ public:
+  static constexpr int kBucketKeys = 1 << 16;
+
+  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return size_; }
+  void push(int key, const Entry& entry) {
+    ++size_;
+    if (key >= kBucketKeys) {
+      large_.push(key, 0, entry);
+      return;
+    }
+    if (key >= static_cast<int>(buckets_.size())) buckets_.resize(key + 1);
+    buckets_[key].items.push_back(entry);
+    if (key < min_key_) min_key_ = key;
+    ++in_buckets_;
+  }
+  // Precondition: !empty().
+  Entry pop() {
+    --size_;
+    if (in_buckets_ == 0) return large_.pop();
+    while (buckets_[min_key_].head == buckets_[min_key_].items.size()) ++min_key_;
+    Bucket& b = buckets_[min_key_];
+    Entry entry = b.items[b.head++];
+    if (b.head == b.items.size()) {
+      b.items.clear();
+      b.head = 0;
+    }
+    --in_buckets_;
+    return entry;
+  }
+
+ private:
+  struct Bucket {
+    std::vector<Entry> items;
+    std::size_t head = 0;
+  };
+  std::vector<Bucket> buckets_;
+  HeapOpenList<Entry> large_;
+  int min_key_ = 0;
+  std::size_t size_ = 0;
+  std::size_t in_buckets_ = 0;
 };
 
 }  // namespace mars::planner

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "planner/heuristic.h"
 #include "planner/int_packer.h"
+#include "planner/open_list.h"
 #include "planner/plan.h"
 #include "planner/search.h"
 #include "planner/state_registry.h"
@@ -245,4 +246,21 @@ TEST_CASE("unknown search or heuristic names are usage errors", "[planner][confi
   CHECK(resolve_config(optimal).search == "astar");
   optimal.heuristic = "ff";
   CHECK_THROWS_AS(resolve_config(optimal), UsageError);
+}
+
+TEST_CASE("open lists pop the lowest key first, FIFO among equal keys", "[planner][open]") {
+  BucketOpenList<int> buckets;
+  HeapOpenList<int> heap;
+  const std::vector<std::pair<int, int>> pushes{{3, 0}, {1, 1}, {3, 2}, {100000, 3}, {1, 4},
+                                                {0, 5}, {100000, 6}, {70000, 7}};
+  for (auto [key, value] : pushes) {
+    buckets.push(key, value);
+    heap.push(key, 0, value);
+  }
+  const std::vector<int> expected{5, 1, 4, 0, 2, 7, 3, 6};
+  std::vector<int> from_buckets, from_heap;
+  while (!buckets.empty()) from_buckets.push_back(buckets.pop());
+  while (!heap.empty()) from_heap.push_back(heap.pop());
+  CHECK(from_buckets == expected);
+  CHECK(from_heap == expected);
 }
