@@ -5,19 +5,34 @@
 namespace mars::planner {
 
 LazySearch::LazySearch(const sas::Task& task, std::unique_ptr<Heuristic> heuristic,
-                       CostType cost_type, bool use_preferred, int boost)
+                       std::unique_ptr<LandmarkCount> landmarks, CostType cost_type,
+                       bool use_preferred, int boost)
     : SearchEngine(task, cost_type), heuristic_(std::move(heuristic)),
       use_preferred_(use_preferred && heuristic_->computes_preferred()), boost_(boost),
-      is_preferred_(task.operators.size(), 0) {}
+      landmarks_(std::move(landmarks)), is_preferred_(task.operators.size(), 0) {
+  if (landmarks_ && landmarks_->num_landmarks() == 0) landmarks_.reset();
+}
 
-void LazySearch::expand(StateId id, int h) {
+std::uint64_t* LazySearch::accepted(StateId id) {
+  const std::size_t words = landmarks_->words();
+  if (accepted_.size() < static_cast<std::size_t>(registry_.size()) * words)
+    accepted_.resize(static_cast<std::size_t>(registry_.size()) * words * 3 / 2 + words);
+  return accepted_.data() + static_cast<std::size_t>(id) * words;
+}
+
+void LazySearch::expand(StateId id, int h, int h_landmarks) {
   applicable_.clear();
   successors_.applicable_operators(values_, applicable_);
   if (use_preferred_)
     for (int op : heuristic_->preferred_operators()) is_preferred_[op] = 1;
   for (int op : applicable_) {
-    all_.push(h, Entry{id, op});
-    if (is_preferred_[op]) preferred_.push(h, Entry{id, op});
+    const Entry entry{id, op};
+    queues_[0].push(h, entry);
+    if (landmarks_) queues_[1].push(h_landmarks, entry);
+    if (is_preferred_[op]) {
+      queues_[2].push(h, entry);
+      if (landmarks_) queues_[3].push(h_landmarks, entry);
+    }
   }
   if (use_preferred_)
     for (int op : heuristic_->preferred_operators()) is_preferred_[op] = 0;
@@ -41,21 +56,22 @@ StepStatus LazySearch::step() {
     info(id) = StateInfo{0, h, -1, -1, Status::Closed};
     ++stats_.expanded;
     best_h_ = h;
-    expand(id, h);
+    int h_landmarks = 0;
+    if (landmarks_) {
+      landmarks_->initial(values_, accepted(id));
+      h_landmarks = best_landmarks_ = landmarks_->evaluate(values_, accepted(id));
+    }
+    expand(id, h, h_landmarks);
     return StepStatus::InProgress;
   }
   // Alternation: the non-empty queue that has had the fewest turns (boosts subtract
-  // turns from the preferred queue); ties go to the queue of all successors.
-  Entry entry;
-  if (!preferred_.empty() && (all_.empty() || priority_preferred_ < priority_all_)) {
-    entry = preferred_.pop();
-    ++priority_preferred_;
-  } else if (!all_.empty()) {
-    entry = all_.pop();
-    ++priority_all_;
-  } else {
-    return StepStatus::Failed;
-  }
+  // turns from the preferred queues); ties go to the lower index.
+  int chosen = -1;
+  for (int q = 0; q < 4; ++q)
+    if (!queues_[q].empty() && (chosen < 0 || priority_[q] < priority_[chosen])) chosen = q;
+  if (chosen < 0) return StepStatus::Failed;
+  const Entry entry = queues_[chosen].pop();
+  ++priority_[chosen];
   registry_.unpack(entry.parent, values_);
   const StateId child = successor_id(entry.parent, values_, entry.op);
   if (info(child).status != Status::New) return StepStatus::InProgress;
@@ -74,15 +90,34 @@ StepStatus LazySearch::step() {
   }
   info(child).h = h;
   ++stats_.expanded;
+  bool progress = false;
   if (h < best_h_) {
     best_h_ = h;
-    if (use_preferred_) priority_preferred_ -= boost_;
+    progress = true;
   }
-  expand(child, h);
+  int h_landmarks = 0;
+  if (landmarks_) {
+    std::uint64_t* mine = accepted(child);  // may grow the array: take the parent after
+    landmarks_->successor(accepted(entry.parent), values_, mine);
+    h_landmarks = landmarks_->evaluate(values_, mine);
+    if (h_landmarks < best_landmarks_) {
+      best_landmarks_ = h_landmarks;
+      progress = true;
+    }
+  }
+  if (progress && use_preferred_) {
+    priority_[2] -= boost_;
+    priority_[3] -= boost_;
+  }
+  expand(child, h, h_landmarks);
   return StepStatus::InProgress;
 }
 
 std::string LazySearch::progress_line() const {
+  if (landmarks_)
+    return fmt::format("expanded {}, evaluated {}, states {}, best h {}, landmarks left {}",
+                       stats_.expanded, stats_.evaluated, registry_.size(), best_h_,
+                       best_landmarks_);
   return fmt::format("expanded {}, evaluated {}, states {}, best h {}", stats_.expanded,
                      stats_.evaluated, registry_.size(), best_h_);
 }

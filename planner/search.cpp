@@ -50,9 +50,9 @@ ResolvedConfig resolve_config(const SearchConfig& config) {
   } else {
     r.search = config.search == "default" ? "lazy-gbfs" : config.search;
     if (r.search != "astar" && r.search != "wastar" && r.search != "gbfs" &&
-        r.search != "lazy-gbfs")
+        r.search != "lazy-gbfs" && r.search != "lama")
       throw UsageError("unknown search '" + config.search +
-                       "' (default, astar, wastar, gbfs, lazy-gbfs)");
+                       "' (default, astar, wastar, gbfs, lazy-gbfs, lama)");
     if (config.heuristic == "default")
       r.heuristic = r.search == "astar" ? "lmcut" : "ff";
     else
@@ -62,7 +62,7 @@ ResolvedConfig resolve_config(const SearchConfig& config) {
   if (r.weight < 1) throw UsageError("--weight must be at least 1");
   // Greedy searches ignore action costs for guidance, as lama-first does (plans are still
   // costed by the real costs); A* and weighted A* use them.
-  const bool greedy = r.search == "gbfs" || r.search == "lazy-gbfs";
+  const bool greedy = r.search == "gbfs" || r.search == "lazy-gbfs" || r.search == "lama";
   if (config.cost_type == "default")
     r.cost_type = greedy ? "one" : "normal";
   else
@@ -74,7 +74,8 @@ ResolvedConfig resolve_config(const SearchConfig& config) {
 nlohmann::json ResolvedConfig::to_json() const {
   nlohmann::json j = {{"search", search}, {"heuristic", heuristic}, {"cost_type", cost_type}};
   if (search == "wastar") j["weight"] = weight;
-  if (search == "lazy-gbfs") j["preferred_operators"] = heuristic == "ff";
+  if (search == "lazy-gbfs" || search == "lama") j["preferred_operators"] = heuristic == "ff";
+  if (search == "lama") j["landmarks"] = "count";
   return j;
 }
 
@@ -86,7 +87,11 @@ SearchResult solve(const sas::Task& task, const SearchConfig& config, ResourceLi
     std::unique_ptr<SearchEngine> engine;
     auto heuristic = make_heuristic(r.heuristic, task, cost_type);
     if (r.search == "lazy-gbfs")
-      engine = std::make_unique<LazySearch>(task, std::move(heuristic), cost_type, true);
+      engine = std::make_unique<LazySearch>(task, std::move(heuristic), nullptr, cost_type, true);
+    else if (r.search == "lama")
+      engine = std::make_unique<LazySearch>(
+          task, std::move(heuristic),
+          std::make_unique<LandmarkCount>(task, find_landmarks(task)), cost_type, true);
     else if (r.search == "gbfs")
       engine = std::make_unique<EagerSearch>(task, std::move(heuristic), EagerSearch::Kind::Greedy,
                                              1, cost_type);

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "planner/heuristic.h"
 #include "planner/int_packer.h"
+#include "planner/landmarks.h"
 #include "planner/open_list.h"
 #include "planner/plan.h"
 #include "planner/search.h"
@@ -122,7 +123,7 @@ TEST_CASE("every search and heuristic finds valid plans on the toy tasks", "[pla
       {"default", "default"}, {"lazy-gbfs", "ff"},  {"lazy-gbfs", "hadd"},
       {"lazy-gbfs", "goalcount"}, {"gbfs", "ff"},  {"gbfs", "hadd"},
       {"astar", "blind"},     {"astar", "hmax"},    {"astar", "lmcut"},
-      {"wastar", "ff"},       {"astar", "goalcount"}};
+      {"wastar", "ff"},       {"astar", "goalcount"}, {"lama", "default"}};
   for (const sas::Task& task : toy_tasks()) {
     sas::validate(task);
     for (const auto& [search, heuristic] : configs) {
@@ -263,4 +264,30 @@ TEST_CASE("open lists pop the lowest key first, FIFO among equal keys", "[planne
   while (!heap.empty()) from_heap.push_back(heap.pop());
   CHECK(from_buckets == expected);
   CHECK(from_heap == expected);
+}
+
+TEST_CASE("landmarks hold on every plan, in their order", "[planner][landmarks]") {
+  for (const sas::Task& task : toy_tasks()) {
+    const LandmarkGraph graph = find_landmarks(task);
+    REQUIRE(graph.landmarks.size() >= task.goal.size());
+    for (const char* search : {"astar", "lama", "gbfs"}) {
+      const SearchResult result = run(task, search, "default");
+      require_valid(task, result);
+      const auto states = execute(task, task.initial_state, result.plan->operators);
+      // First step at which each landmark holds.
+      std::vector<int> first(graph.landmarks.size(), -1);
+      for (std::size_t i = 0; i < graph.landmarks.size(); ++i)
+        for (std::size_t t = 0; t < states.size() && first[i] < 0; ++t)
+          if (states[t][graph.landmarks[i].var] == graph.landmarks[i].value)
+            first[i] = static_cast<int>(t);
+      for (std::size_t i = 0; i < graph.landmarks.size(); ++i) {
+        REQUIRE(first[i] >= 0);
+        for (int j : graph.before[i]) CHECK(first[j] <= first[i]);
+      }
+    }
+    LandmarkCount count(task, find_landmarks(task));
+    std::vector<std::uint64_t> accepted(count.words());
+    count.initial(task.initial_state, accepted.data());
+    CHECK(count.evaluate(task.initial_state, accepted.data()) > 0);
+  }
 }
