@@ -305,10 +305,14 @@ void Evaluator::explain(const CCondition& c, const State& state, Binding& bindin
       }
       return;
     }
-    case CondKind::Or:
-      out.push_back(pad + text(c, binding) + " is false: none of its alternatives holds:");
+    case CondKind::Or: {
+      // The alternatives are explained one per line below, so a long (or ...) is not repeated.
+      std::string head = text(c, binding);
+      if (head.size() > 100) head = "(or ...)";
+      out.push_back(pad + fmt::format("{} is false: none of its {} alternatives holds:", head, c.children.size()));
       for (const auto& child : c.children) explain(child, state, binding, depth + 1, out);
       return;
+    }
     case CondKind::Imply: {
       // "A holds, but B does not" says it all when B is an atom or a negated atom.
       const CCondition& then = c.children[1];

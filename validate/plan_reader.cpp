@@ -279,7 +279,9 @@ std::string to_string(const PlanStep& step) {
   return out + ")";
 }
 
-ParsedPlan parse_plan_text(const std::string& text, const std::string& file_name) {
+ParsedPlan parse_plan_text(const std::string& input, const std::string& file_name) {
+  // A UTF-8 byte-order mark (some Windows editors write one) is not part of the plan.
+  const std::string text = input.rfind("\xEF\xBB\xBF", 0) == 0 ? input.substr(3) : input;
   std::size_t first = 0;
   while (first < text.size() && is_space(text[first])) ++first;
   if (first < text.size() && text[first] == '{') return parse_json(text, file_name);

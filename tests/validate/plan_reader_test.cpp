@@ -50,6 +50,7 @@ TEST_CASE("IPC plans: no trailer means no reported cost; other comments are free
   CHECK(*plan.reported_cost == 7.5);
   CHECK_FALSE(parse_plan_text("(a)\n", "p.plan").reported_cost);
   CHECK(parse_plan_text("", "empty.plan").steps.empty());
+  CHECK(parse_plan_text("\xEF\xBB\xBF(a)\n", "bom.plan").steps.size() == 1);
 }
 
 TEST_CASE("IPC plans: the timestamped form '0: (a b) [1]'", "[validate][reader]") {

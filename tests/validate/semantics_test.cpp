@@ -53,7 +53,7 @@ TEST_CASE("equality and disjunction in a precondition explain themselves", "[val
   const auto dark = only_issue(run("(go r1 a d)\n"));
   CHECK(dark.kind == IssueKind::NotApplicable);
   REQUIRE(dark.reasons.size() == 3);
-  CHECK(dark.reasons[0] == "(or (light d) (= d hall)) is false: none of its alternatives holds:");
+  CHECK(dark.reasons[0] == "(or (light d) (= d hall)) is false: none of its 2 alternatives holds:");
   CHECK(dark.reasons[1] == "  (light d) is false");
   CHECK(dark.reasons[2] == "  (= d hall) is false: d and hall are different objects");
 }
