@@ -164,7 +164,10 @@ void LmCutHeuristic::find_cut(const std::vector<int>& state, std::vector<int>& c
       bool into_goal_zone = false;
       for (int k = op.eff_begin; k < op.eff_end; ++k) {
         const int e = effects_[k];
-        if (zone_[e] == Zone::Goal) into_goal_zone = true;
+        if (zone_[e] == Zone::Goal) {
+          into_goal_zone = true;
+          break;
+        }
       }
       if (into_goal_zone) {
         if (!in_cut_[o]) {

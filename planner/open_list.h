@@ -16,7 +16,7 @@ class HeapOpenList {
  public:
   bool empty() const { return heap_.empty(); }
   std::size_t size() const { return heap_.size(); }
-  void push(long long primary, long long secondary, const Entry& entry) {
+  void push(long long primary, int secondary, const Entry& entry) {
     heap_.push_back(Item{primary, secondary, counter_++, entry});
     std::push_heap(heap_.begin(), heap_.end(), later);
   }
@@ -31,10 +31,10 @@ class HeapOpenList {
   std::size_t memory_bytes() const { return heap_.capacity() * sizeof(Item); }
 
  private:
-  struct Item {
+  struct Item {  // 24 bytes with an 8-byte entry: this is most of eager search's memory
     long long primary;
-    long long secondary;
-    std::uint64_t order;
+    int secondary;
+    std::uint32_t order;  // wraps only after 4e9 pushes, far past any memory limit
     Entry entry;
   };
   static bool later(const Item& a, const Item& b) {
@@ -43,7 +43,7 @@ class HeapOpenList {
     return a.order > b.order;
   }
   std::vector<Item> heap_;
-  std::uint64_t counter_ = 0;
+  std::uint32_t counter_ = 0;
 };
 
 // Keyed by one non-negative integer (an h value): a bucket per key below kBucketKeys,

@@ -134,6 +134,18 @@ TEST_CASE("mars plan --time-limit 1s stops a hard search with exit 23", "[planne
   CHECK(timer.seconds() < 10);
 }
 
+TEST_CASE("mars plan --memory-limit stops a hard search with exit 22", "[planner][cli]") {
+  test::TempDir dir;
+  test::write_text(dir / "task.sas", sas::write_output_sas(planner::test::logistics_task(6, 8)));
+  const auto out = test::run_mars({"plan", (dir / "task.sas").string(), "--search", "astar",
+                                   "--heuristic", "blind", "--memory-limit", "64M",
+                                   "--time-limit", "120", "-o", (dir / "p.json").string()});
+  INFO(out.err);
+  CHECK(out.exit_code == 22);
+  CHECK(summary_of(out)["status"] == "out-of-memory");
+  CHECK_FALSE(fs::exists(dir / "p.json"));
+}
+
 TEST_CASE("mars plan refuses bad options with exit 36", "[planner][cli]") {
   test::TempDir dir;
   test::write_text(dir / "task.sas", sas::write_output_sas(planner::test::grid_task(3)));
