@@ -148,8 +148,10 @@ void setup_plan(CLI::App& app, ExitCode& result) {
   sub->add_option("-o,--output", options->output, "plan.json to write (default plan.json)");
   sub->add_option("--ipc", options->ipc, "Also write the plan in the IPC format to FILE");
   sub->add_option("--keep-static", options->keep_static,
-                  "Keep predicate PRED as a state variable although no action changes it")
-      ->take_all();
+                  "Keep predicate PRED as a state variable although no action changes it "
+                  "(repeat, or PRED1,PRED2)")
+      ->allow_extra_args(false)
+      ->delimiter(',');
   sub->footer(
       "Example:\n"
       "  mars plan domains/mars/domain.pddl problems/mars/p01.pddl --time-limit 5m \\\n"

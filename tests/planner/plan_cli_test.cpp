@@ -209,3 +209,22 @@ TEST_CASE("the shipped Mars domain is solved with valid plans", "[planner][mars]
   }
   CHECK(count > 0);
 }
+
+TEST_CASE("mars plan --keep-static keeps static predicates as variables", "[planner][benchmarks]") {
+  const auto dir = test::benchmarks_dir();
+  if (!dir) {
+    WARN("benchmark folder not found (set MARS_BENCHMARKS_DIR): skipped");
+    return;
+  }
+  const fs::path domain = *dir / "logistics00/domain.pddl", problem = *dir / "logistics00/p01.pddl";
+  test::TempDir tmp;
+  const auto plain = test::run_mars({"-q", "plan", domain.string(), problem.string(), "-o",
+                                     (tmp / "a.json").string()});
+  const auto kept = test::run_mars({"-q", "plan", "--keep-static", "in-city,airport",
+                                    domain.string(), problem.string(), "-o",
+                                    (tmp / "b.json").string()});
+  REQUIRE(plain.exit_code == 0);
+  REQUIRE(kept.exit_code == 0);
+  CHECK(summary_of(kept)["sas_variables"].get<int>() > summary_of(plain)["sas_variables"].get<int>());
+  CHECK(summary_of(kept)["cost"] == summary_of(plain)["cost"]);
+}
