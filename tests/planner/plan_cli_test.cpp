@@ -228,3 +228,23 @@ TEST_CASE("mars plan --keep-static keeps static predicates as variables", "[plan
   CHECK(summary_of(kept)["sas_variables"].get<int>() > summary_of(plain)["sas_variables"].get<int>());
   CHECK(summary_of(kept)["cost"] == summary_of(plain)["cost"]);
 }
+
+TEST_CASE("mars plan --time-limit 1s stops a hard benchmark problem with exit 23",
+          "[planner][benchmarks]") {
+  const auto dir = test::benchmarks_dir();
+  if (!dir) {
+    WARN("benchmark folder not found (set MARS_BENCHMARKS_DIR): skipped");
+    return;
+  }
+  // Fast Downward's A* with LM-cut needs 36 s on blocks p10.
+  test::TempDir tmp;
+  Timer timer;
+  const auto out = test::run_mars({"plan", (*dir / "blocks/domain.pddl").string(),
+                                   (*dir / "blocks/p10.pddl").string(), "--optimal",
+                                   "--time-limit", "1s", "-o", (tmp / "p.json").string()});
+  INFO(out.err);
+  CHECK(out.exit_code == 23);
+  CHECK(summary_of(out)["status"] == "out-of-time");
+  CHECK(timer.seconds() < 5);
+  CHECK_FALSE(fs::exists(tmp / "p.json"));
+}
