@@ -282,9 +282,12 @@ void Evaluator::explain(const CCondition& c, const State& state, Binding& bindin
       for (const auto& child : c.children)
         if (!holds(child, state, binding)) explain(child, state, binding, depth, out);
       return;
-    case CondKind::Atom:
-      out.push_back(pad + text(c, binding) + " is false");
+    case CondKind::Atom: {
+      const auto ground_atom = ground(c.atom, binding);
+      const std::vector<int> tuple(ground_atom.begin(), ground_atom.end());
+      out.push_back(pad + text(c, binding) + " is false" + true_instead(tuple, state));
       return;
+    }
     case CondKind::Equals:
       out.push_back(pad + fmt::format("{} is false: {} and {} are different objects", text(c, binding),
                                       term_text(c.atom.args[0], binding),
@@ -390,6 +393,35 @@ void Evaluator::explain(const CCondition& c, const State& state, Binding& bindin
       return;
     }
   }
+}
+
+std::string Evaluator::true_instead(std::span<const int> tuple, const State& state) {
+  if (tuple.size() < 3) return {};
+  auto key = [](int predicate, int first) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(predicate)) << 32) |
+           static_cast<std::uint32_t>(first);
+  };
+  // Atoms interned since the last call are added, so the index stays complete.
+  for (; indexed_atoms_ < world_.num_atoms(); ++indexed_atoms_) {
+    const auto atom = world_.atom_tuple(indexed_atoms_);
+    if (atom.size() >= 3) by_first_argument_[key(atom[0], atom[1])].push_back(indexed_atoms_);
+  }
+  auto it = by_first_argument_.find(key(tuple[0], tuple[1]));
+  if (it == by_first_argument_.end()) return {};
+  constexpr int kShown = 3;
+  std::string out;
+  int shown = 0, more = 0;
+  for (int atom : it->second) {
+    if (atom >= static_cast<int>(state.size()) || !state[atom]) continue;
+    if (shown < kShown) {
+      out += (shown++ ? ", " : "") + world_.atom_text(atom);
+    } else {
+      ++more;
+    }
+  }
+  if (shown == 0) return {};
+  if (more > 0) out += fmt::format(" and {} more", more);
+  return " (true: " + out + ")";
 }
 
 void Evaluator::collect(const CEffect& e, const State& state, Binding& binding, EffectOutcome& out) {

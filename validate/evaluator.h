@@ -3,8 +3,11 @@
 // atoms with PDDL semantics, plus the explanation of why a condition is false. Internal.
 #pragma once
 
+#include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "parser/ast.h"
@@ -99,8 +102,15 @@ class Evaluator {
   std::string term_text(const CTerm& t, const Binding& binding) const;
   std::string bindings_text(const std::vector<CVariable>& vars, const Binding& binding) const;
 
+  // " (true: (at rover-a w2))" for a false (at rover-a w1): the true atoms of the same
+  // predicate with the same first argument, for arity >= 2; "" when there are none.
+  std::string true_instead(std::span<const int> tuple, const State& state);
+
   World& world_;
   std::vector<int> scratch_;
+  // (predicate, first argument) -> interned atoms, built on the first explanation that needs it.
+  std::unordered_map<std::uint64_t, std::vector<int>> by_first_argument_;
+  int indexed_atoms_ = 0;
 };
 
 }  // namespace mars::validate

@@ -148,10 +148,12 @@ ValidationReport validate_plan(const pddl::Domain& domain, const pddl::Problem& 
       const CVariable& parameter = action.parameters[a];
       const int object = world.object_id(step.args[a]);
       if (object < 0) {
+        std::vector<std::string> fitting;  // the objects the parameter accepts
+        for (int o : *parameter.objects) fitting.push_back(world.object_name(o));
         stop(IssueKind::UnknownObject,
              fmt::format("{}: {}: argument {} ({}) is '{}', which is neither an object of the problem "
-                         "nor a constant of the domain",
-                         where, written, a + 1, parameter.name, step.args[a]));
+                         "nor a constant of the domain{}",
+                         where, written, a + 1, parameter.name, step.args[a], suggestion(step.args[a], fitting)));
         arguments_fit = false;
       } else if (!world.has_type(object, parameter.types)) {
         stop(IssueKind::WrongType,

@@ -65,6 +65,7 @@ class World {
   int find_atom(std::span<const int> tuple) const { return atoms_.find(tuple); }
   int intern_atom(std::span<const int> tuple) { return atoms_.intern(tuple); }
   int num_atoms() const { return atoms_.size(); }
+  std::span<const int> atom_tuple(int atom) const { return atoms_.tuple(atom); }
   std::string atom_text(int atom) const;  // "(at rover-a w1)"
   std::string tuple_text(std::span<const int> tuple, bool function = false) const;
 

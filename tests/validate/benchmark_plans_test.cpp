@@ -174,6 +174,13 @@ TEST_CASE("elevators: action costs, a wrong cost trailer and an object of the wr
   auto board = validate_plan_text(task->domain, task->problem, "(board p2 p1 n2 n0 n1)\n", "e.plan");
   REQUIRE(board.issues.size() == 1);
   CHECK(board.issues[0].kind == IssueKind::WrongType);
+  // A false atom says what holds instead: the elevator is already at n1.
+  auto twice = validate_plan_text(task->domain, task->problem,
+                                  "(move-down-slow slow0-0 n2 n1)\n(move-down-slow slow0-0 n2 n1)\n", "e.plan");
+  REQUIRE(twice.issues.size() == 1);
+  CHECK(twice.issues[0].step == 2);
+  CHECK(twice.issues[0].reasons ==
+        std::vector<std::string>{"(lift-at slow0-0 n2) is false (true: (lift-at slow0-0 n1))"});
   // The costs of the executed prefix: board is free, the slow move n2 -> n1 costs 6.
   auto prefix = validate_plan_text(task->domain, task->problem,
                                    "(board p2 slow0-0 n2 n0 n1)\n(move-down-slow slow0-0 n2 n1)\n", "e.plan");

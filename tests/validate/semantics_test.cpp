@@ -125,6 +125,8 @@ TEST_CASE("unknown actions, arity, unknown objects and types are reported at the
   const auto object = only_issue(run("(go r1 a kitchen)\n"));
   CHECK(object.kind == IssueKind::UnknownObject);
   CHECK_THAT(object.message, Catch::Contains("argument 3 (?to) is 'kitchen'"));
+  const auto typo = only_issue(run("(go r1 a hal)\n"));
+  CHECK_THAT(typo.message, Catch::EndsWith("(did you mean 'hall'?)"));
 
   const auto type = only_issue(run("(go b1 a b)\n"));
   CHECK(type.kind == IssueKind::WrongType);
@@ -151,7 +153,7 @@ TEST_CASE("goal and cost are both checked at the end", "[validate][semantics]") 
   REQUIRE(report.issues.size() == 2);
   CHECK(report.issues[0].kind == IssueKind::GoalNotReached);
   CHECK(report.issues[0].reasons ==
-        std::vector<std::string>{"(marked a) is false", "(at r1 hall) is false"});
+        std::vector<std::string>{"(marked a) is false", "(at r1 hall) is false (true: (at r1 b))"});
   CHECK(report.issues[1].kind == IssueKind::CostMismatch);
   CHECK_THAT(report.issues[1].message, Catch::Contains("states cost 4, but the plan costs 3"));
   // After a failing step nothing else is checked: its successor state is undefined.
