@@ -4,6 +4,8 @@
 #include <functional>
 #include <limits>
 
+#include "core/error.h"
+
 namespace mars::planner {
 
 LmCutHeuristic::LmCutHeuristic(const sas::Task& task, CostType cost_type) {
@@ -191,6 +193,9 @@ int LmCutHeuristic::evaluate(const std::vector<int>& state) {
     mark_goal_zone();
     cut_.clear();
     find_cut(state, cut_);
+    // Never empty while the goal costs more than 0 (the supporters form a path into the
+    // goal zone, and its entry operator costs > 0); a guard instead of an endless loop.
+    if (cut_.empty()) throw InternalError("LM-cut found an empty cut");
     int cut_cost = std::numeric_limits<int>::max();
     for (int o : cut_) cut_cost = std::min(cut_cost, ops_[o].cost);
     for (int o : cut_) {
