@@ -1,6 +1,5 @@
-// Actions, conditions and effects compiled against a World (variables become slots of a
-// binding array, constants become object ids), and their evaluation on a state of ground
-// atoms with PDDL semantics, plus the explanation of why a condition is false. Internal.
+// Evaluating compiled conditions and effects (validate/compiled.h) on a state of ground
+// atoms with PDDL semantics, and explaining in words why a condition is false. Internal.
 #pragma once
 
 #include <cstdint>
@@ -10,7 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "parser/ast.h"
+#include "validate/compiled.h"
 #include "validate/world.h"
 
 namespace mars::validate {
@@ -18,63 +17,11 @@ namespace mars::validate {
 using State = std::vector<char>;    // one flag per interned atom; ids past the end are false
 using Binding = std::vector<int>;   // slot -> object id; -1 = unbound
 
-struct CTerm {
-  int slot = -1;    // a variable's slot, or
-  int object = -1;  // a constant's object id
-  std::string name;
-};
-
-struct CAtom {
-  int symbol = -1;  // predicate or function id
-  std::vector<CTerm> args;
-};
-
-struct CVariable {
-  int slot = 0;
-  std::string name;                 // "?b"
-  std::vector<std::string> types;   // declared type(s)
-  const std::vector<int>* objects;  // candidates, from World::objects_of
-};
-
-struct CCondition {
-  pddl::Condition::Kind kind = pddl::Condition::Kind::And;
-  CAtom atom;  // Atom; Equals uses its two args
-  std::vector<CCondition> children;
-  std::vector<CVariable> variables;  // Exists, Forall
-};
-
-struct CEffect {
-  pddl::Effect::Kind kind = pddl::Effect::Kind::And;
-  CAtom atom;  // Add, Delete
-  std::vector<CEffect> children;
-  std::vector<CVariable> variables;   // Forall
-  std::vector<CCondition> condition;  // When: one
-  // Increase of (total-cost): by a number, or by a function term from :init.
-  bool amount_is_function = false;
-  double amount = 0;
-  CAtom amount_function;
-};
-
-struct CAction {
-  std::string name;
-  std::vector<CVariable> parameters;  // slots 0..n-1
-  int num_slots = 0;                  // parameters plus every quantified variable
-  std::optional<CCondition> precondition;
-  std::optional<CEffect> effect;
-};
-
-// Throws mars::InputError for a variable or constant the PDDL does not declare (the parser
-// normally reports these first) and mars::UnsupportedError for numeric fluents.
-CAction compile_action(World& world, const pddl::Action& action, const std::string& file);
-CCondition compile_goal(World& world, const pddl::Condition& goal, const std::string& file,
-                        int& num_slots);
-
 // What an action's effect does in a state: adds and deletes (applied deletes first, then
 // adds) and the cost it adds to total-cost.
 struct EffectOutcome {
   std::vector<int> adds, deletes;
   double cost = 0;
-  bool has_cost_effect = false;
   std::vector<std::string> cost_errors;  // cost terms without a value in :init
 };
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -67,6 +68,43 @@ std::string type_list(const std::vector<std::string>& types) {
   return out;
 }
 
+// Why the arguments of `step` do not fit `action` (count, unknown object, type), or nothing;
+// fills `objects` with the argument ids.
+std::optional<std::pair<IssueKind, std::string>> check_arguments(World& world, const CAction& action,
+                                                                 const pddl::Action& source,
+                                                                 const PlanStep& step,
+                                                                 const std::function<std::string()>& where,
+                                                                 std::vector<int>& objects) {
+  if (step.args.size() != action.parameters.size()) {
+    return std::pair{IssueKind::WrongArity,
+                     fmt::format("{}: {} has {} argument{}, but {} takes {}: {}", where(), to_string(step), step.args.size(),
+                                 step.args.size() == 1 ? "" : "s", action.name, action.parameters.size(),
+                                 signature(source))};
+  }
+  objects.clear();
+  for (std::size_t a = 0; a < step.args.size(); ++a) {
+    const CVariable& parameter = action.parameters[a];
+    const int object = world.object_id(step.args[a]);
+    if (object < 0) {
+      std::vector<std::string> fitting;  // the objects the parameter accepts
+      for (int o : *parameter.objects) fitting.push_back(world.object_name(o));
+      return std::pair{IssueKind::UnknownObject,
+                       fmt::format("{}: {}: argument {} ({}) is '{}', which is neither an object of the "
+                                   "problem nor a constant of the domain{}",
+                                   where(), to_string(step), a + 1, parameter.name, step.args[a],
+                                   suggestion(step.args[a], fitting))};
+    }
+    if (!world.has_type(object, parameter.types)) {
+      return std::pair{IssueKind::WrongType,
+                       fmt::format("{}: {}: argument {} is {}, of type {}, but parameter {} of {} needs type {}",
+                                   where(), to_string(step), a + 1, step.args[a], world.object_type_text(object),
+                                   parameter.name, action.name, type_list(parameter.types))};
+    }
+    objects.push_back(object);
+  }
+  return std::nullopt;
+}
+
 bool same_cost(double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(1.0, std::abs(b)); }
 
 }  // namespace
@@ -109,77 +147,59 @@ ValidationReport validate_plan(const pddl::Domain& domain, const pddl::Problem& 
   State state = world.initial_state();
   Binding binding;
   std::vector<int> objects;
+  EffectOutcome outcome;  // reused: its vectors keep their capacity from step to step
   const int n = report.plan_length;
 
   for (int i = 0; i < n; ++i) {
     const PlanStep& step = steps[i];
-    const std::string written = to_string(step);
-    ValidationIssue issue;
-    issue.step = i + 1;
-    issue.action = written;
-    issue.line = step.line;
-    const std::string where =
-        step.line > 0 ? fmt::format("step {} (line {})", i + 1, step.line) : fmt::format("step {}", i + 1);
-    auto stop = [&](IssueKind kind, std::string message) {
+    // Messages are built only on failure: a valid step allocates no strings.
+    auto where = [&] {
+      return step.line > 0 ? fmt::format("step {} (line {})", i + 1, step.line) : fmt::format("step {}", i + 1);
+    };
+    auto stop = [&](IssueKind kind, std::string message, std::vector<std::string> reasons = {}) {
+      ValidationIssue issue;
       issue.kind = kind;
+      issue.step = i + 1;
+      issue.action = to_string(step);
+      issue.line = step.line;
       issue.message = std::move(message);
+      issue.reasons = std::move(reasons);
       report.issues.push_back(std::move(issue));
     };
 
     auto found = action_ids.find(step.action);
     if (found == action_ids.end()) {
       stop(IssueKind::UnknownAction,
-           fmt::format("{}: {}: the domain has no action '{}'{}", where, written, step.action,
+           fmt::format("{}: {}: the domain has no action '{}'{}", where(), to_string(step), step.action,
                        suggestion(step.action, action_names)));
       break;
     }
     const CAction& action = actions[found->second];
-    const pddl::Action& source = domain.actions[found->second];
-    if (step.args.size() != action.parameters.size()) {
-      stop(IssueKind::WrongArity,
-           fmt::format("{}: {} has {} argument{}, but {} takes {}: {}", where, written, step.args.size(),
-                       step.args.size() == 1 ? "" : "s", action.name, action.parameters.size(),
-                       signature(source)));
+    if (auto misfit = check_arguments(world, action, domain.actions[found->second], step, where, objects)) {
+      stop(misfit->first, std::move(misfit->second));
       break;
     }
-    objects.clear();
-    bool arguments_fit = true;
-    for (std::size_t a = 0; a < step.args.size() && arguments_fit; ++a) {
-      const CVariable& parameter = action.parameters[a];
-      const int object = world.object_id(step.args[a]);
-      if (object < 0) {
-        std::vector<std::string> fitting;  // the objects the parameter accepts
-        for (int o : *parameter.objects) fitting.push_back(world.object_name(o));
-        stop(IssueKind::UnknownObject,
-             fmt::format("{}: {}: argument {} ({}) is '{}', which is neither an object of the problem "
-                         "nor a constant of the domain{}",
-                         where, written, a + 1, parameter.name, step.args[a], suggestion(step.args[a], fitting)));
-        arguments_fit = false;
-      } else if (!world.has_type(object, parameter.types)) {
-        stop(IssueKind::WrongType,
-             fmt::format("{}: {}: argument {} is {}, of type {}, but parameter {} of {} needs type {}",
-                         where, written, a + 1, step.args[a], world.object_type_text(object),
-                         parameter.name, action.name, type_list(parameter.types)));
-        arguments_fit = false;
-      }
-      objects.push_back(object);
-    }
-    if (!arguments_fit) break;
 
     binding.assign(action.num_slots, -1);
     std::copy(objects.begin(), objects.end(), binding.begin());
     if (action.precondition && !evaluator.holds(*action.precondition, state, binding)) {
-      evaluator.explain(*action.precondition, state, binding, 0, issue.reasons);
+      std::vector<std::string> reasons;
+      evaluator.explain(*action.precondition, state, binding, 0, reasons);
       stop(IssueKind::NotApplicable,
            fmt::format("{}: {} is not applicable: its precondition is false in the state before it",
-                       where, written));
+                       where(), to_string(step)),
+           std::move(reasons));
       break;
     }
-    EffectOutcome outcome;
+    outcome.adds.clear();
+    outcome.deletes.clear();
+    outcome.cost = 0;
+    outcome.cost_errors.clear();
     if (action.effect) evaluator.collect(*action.effect, state, binding, outcome);
     if (!report.unit_cost && !outcome.cost_errors.empty()) {
-      issue.reasons = outcome.cost_errors;
-      stop(IssueKind::BadCost, fmt::format("{}: {} increases total-cost by an undefined amount", where, written));
+      stop(IssueKind::BadCost,
+           fmt::format("{}: {} increases total-cost by an undefined amount", where(), to_string(step)),
+           outcome.cost_errors);
       break;
     }
     // PDDL semantics: all conditions were read in the old state; deletes first, then adds.
