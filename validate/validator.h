@@ -53,6 +53,8 @@ struct ValidationReport {
 // Validates `steps` on the task; never throws for a wrong plan (that is the report), only
 // mars::UnsupportedError for PDDL the validator cannot evaluate (numeric fluents other than
 // total-cost). `reported_cost`, when given, is compared with the computed cost.
+// To check a path from another state (a repair from an observed state), pass a copy of the
+// problem whose `init` lists that state's true atoms (and its goal, e.g. the plan's kernel).
 ValidationReport validate_plan(const pddl::Domain& domain, const pddl::Problem& problem,
                                const std::vector<PlanStep>& steps,
                                std::optional<double> reported_cost = std::nullopt);

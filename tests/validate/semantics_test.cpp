@@ -178,3 +178,20 @@ TEST_CASE("a malformed plan text throws a located InputError", "[validate][seman
   auto task = adl_task();
   CHECK_THROWS_AS(validate_plan_text(task.domain, task.problem, "(go r1 a b\n", "t.plan"), InputError);
 }
+
+TEST_CASE("a path from another state: the problem's init replaced by that state", "[validate][semantics]") {
+  auto task = adl_task();
+  // An observed state: the robot is already in the hall, b is lit, a is marked.
+  task.problem.init.clear();
+  for (const auto& [predicate, args] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"at", {"r1", "hall"}}, {"light", {"b"}}, {"marked", {"a"}}}) {
+    pddl::Atom atom;
+    atom.predicate = predicate;
+    for (const auto& a : args) atom.args.push_back({pddl::Term::Kind::Constant, a, {}});
+    task.problem.init.push_back(atom);
+  }
+  CHECK(validate_plan_text(task.domain, task.problem, "", "repair.plan").valid);  // goal already holds
+  const auto report = validate_plan_text(task.domain, task.problem, "(go r1 a hall)\n", "repair.plan");
+  REQUIRE(report.issues.size() == 1);
+  CHECK(report.issues[0].reasons[0] == "(at r1 a) is false (true: (at r1 hall))");
+}
