@@ -4,6 +4,7 @@
 
 #include <set>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "parser/source.h"
 #include "parser/types.h"
@@ -105,31 +106,45 @@ class Checker {
   }
   void pop(Scope& scope, size_t n) { scope.bindings.resize(scope.bindings.size() - n); }
 
-  // Types of a term, or fails: unbound variable / undefined constant or object.
-  std::vector<std::string> term_types(const Term& term, const Scope& scope) {
+  // Fails on an unbound variable or an undefined constant/object. Returns the variable's
+  // types, or null for a constant and then sets `object` to its id.
+  const std::vector<std::string>* term_types(const Term& term, const Scope& scope,
+                                             int* object = nullptr) {
     if (term.kind == Term::Kind::Variable) {
       const auto* types = scope.find(term.name);
       if (!types)
         fail(term.location, fmt::format("unbound variable '{}' (not a parameter and not bound "
                                         "by 'forall' or 'exists')",
                                         term.name));
-      return *types;
+      return types;
     }
-    if (!types_.has_object(term.name))
+    const int id = types_.object_id(term.name);
+    if (id < 0)
       fail(term.location, problem_ ? fmt::format("undefined object '{}' (neither an object of "
                                                  "the problem nor a constant of the domain)",
                                                  term.name)
                                    : fmt::format("undefined constant '{}'", term.name));
-    return {};  // the object's own types are asked for through the type table
+    if (object) *object = id;
+    return nullptr;
   }
-  bool term_fits(const Term& term, const std::vector<std::string>& arg_types,
-                 const std::vector<std::string>& param_types) const {
-    for (const std::string& p : param_types) {
-      if (term.kind == Term::Kind::Constant) {
-        if (types_.object_has_type(term.name, p)) return true;
+  // Type ids of a declaration's parameter, looked up once per declaration (large problems
+  // check the same few predicates tens of thousands of times).
+  const std::vector<int>& param_type_ids(const TypedName& param) {
+    auto [it, fresh] = param_ids_.try_emplace(&param);
+    if (fresh)
+      for (const std::string& t : param.types) it->second.push_back(types_.type_id(t));
+    return it->second;
+  }
+  bool term_fits(const std::vector<std::string>* arg_types, int object, const TypedName& param) {
+    for (int p : param_type_ids(param)) {
+      if (p < 0) continue;  // undefined parameter type: reported with the declaration
+      if (!arg_types) {
+        if (types_.object_id_has_type(object, p)) return true;
       } else {
-        for (const std::string& a : arg_types)
-          if (types_.is_subtype(a, p)) return true;
+        for (const std::string& a : *arg_types) {
+          const int t = types_.type_id(a);
+          if (t >= 0 && types_.is_subtype_id(t, p)) return true;
+        }
       }
     }
     return false;
@@ -142,10 +157,11 @@ class Checker {
                                       kind, atom.predicate, params.size(), atom.args.size()));
     for (size_t i = 0; i < atom.args.size(); ++i) {
       const Term& term = atom.args[i];
-      const auto arg_types = term_types(term, scope);
-      if (!term_fits(term, arg_types, params[i].types)) {
+      int object = -1;
+      const auto* arg_types = term_types(term, scope, &object);
+      if (!term_fits(arg_types, object, params[i])) {
         const std::string is =
-            term.kind == Term::Kind::Variable ? type_text(arg_types) : object_types_text(term.name);
+            arg_types ? type_text(*arg_types) : object_types_text(term.name);
         fail(term.location, fmt::format("argument {} of {} '{}' has the wrong type: '{}' is of "
                                         "type {}, expected {}",
                                         i + 1, kind, atom.predicate, term.name, is,
@@ -267,6 +283,7 @@ class Checker {
   TypeTable types_;
   std::unordered_map<std::string, const PredicateDecl*> predicates_;
   std::unordered_map<std::string, const FunctionDecl*> functions_;
+  std::unordered_map<const TypedName*, std::vector<int>> param_ids_;
   std::set<std::string> requirements_;
   std::set<std::string> warned_;
   std::vector<std::string> warnings_;
@@ -360,6 +377,7 @@ std::vector<std::string> Checker::problem_checks() {
   std::unordered_map<std::string, Location> constants;
   for (const TypedName& c : domain_.constants) constants.emplace(c.name, c.location);
   std::unordered_map<std::string, Location> objects;
+  objects.reserve(p.objects.size());
   for (const TypedName& o : p.objects) {
     check_type_names(o.types, o.location);
     auto [it, fresh] = objects.emplace(o.name, o.location);
@@ -379,7 +397,8 @@ std::vector<std::string> Checker::problem_checks() {
         fail(t.location, fmt::format("variable '{}' in ':init': facts must be ground", t.name));
     check_atom(fact, ground);
   }
-  std::set<std::string> valued;
+  std::unordered_set<std::string> valued;
+  valued.reserve(p.init_values.size());
   for (const FunctionValue& v : p.init_values) {
     for (const Term& t : v.function.args)
       if (t.kind == Term::Kind::Variable)

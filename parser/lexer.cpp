@@ -2,101 +2,142 @@
 
 #include <fmt/format.h>
 
+#include <vector>
+
 #include "parser/parser.h"
 
 namespace mars::pddl {
 
 namespace {
 
-bool is_space(unsigned char c) {
-  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+size_t skip_bom(std::string_view text) {
+  return text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
 }
-
-bool ends_symbol(unsigned char c) { return is_space(c) || c == '(' || c == ')' || c == ';'; }
 
 }  // namespace
 
-TokenStream lex(const SourceFile& source) {
-  const std::string_view text = source.text();
-  TokenStream out;
-  out.lowered.resize(text.size());
-  for (size_t i = 0; i < text.size(); ++i) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    out.lowered[i] = (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : text[i];
-  }
-  // A NUL byte anywhere means binary data: say so before any syntax error it would cause.
-  if (const size_t nul = text.find('\0'); nul != std::string_view::npos) {
-    int nul_line = 1;
-    size_t nul_start = 0;
-    for (size_t k = 0; k < nul; ++k)
-      if (text[k] == '\n') ++nul_line, nul_start = k + 1;
-    source.fail({nul_line, static_cast<int>(nul - nul_start) + 1},
-                "not a text file: NUL byte (binary data?)");
-  }
-  out.tokens.reserve(text.size() / 4 + 2);
-  std::vector<std::uint32_t> open;  // indices of unclosed '('
-  const char* low = out.lowered.data();
-  size_t i = 0;
-  int line = 1;
-  size_t line_start = 0;
-  // A UTF-8 byte order mark is not content.
-  if (text.size() >= 3 && text.substr(0, 3) == "\xEF\xBB\xBF") i = 3, line_start = 3;
-  auto column = [&](size_t at) { return static_cast<int>(at - line_start) + 1; };
-  auto check_text_byte = [&](size_t at) {
-    const unsigned char c = static_cast<unsigned char>(text[at]);
-    if ((c < 0x20 && !is_space(c)) || c == 0x7f)
-      source.fail({line, column(at)},
-                  fmt::format("not a text file: control byte 0x{:02x} (binary data?)", c));
-  };
-  while (i < text.size()) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c == '\n') {
-      ++i;
-      ++line;
-      line_start = i;
-    } else if (is_space(c)) {
-      ++i;
-    } else if (c == ';') {
-      while (i < text.size() && text[i] != '\n') {
-        check_text_byte(i);
-        ++i;
-      }
-    } else if (c == '(') {
-      if (open.size() >= static_cast<size_t>(kMaxNestingDepth))
-        source.fail({line, column(i)},
-                    fmt::format("lists nested deeper than {} levels", kMaxNestingDepth));
-      open.push_back(static_cast<std::uint32_t>(out.tokens.size()));
-      out.tokens.push_back({Token::Kind::LParen, line, column(i), {low + i, 1}, 0});
-      ++i;
-    } else if (c == ')') {
-      if (open.empty()) source.fail({line, column(i)}, "unexpected ')' without a matching '('");
-      out.tokens[open.back()].close = static_cast<std::uint32_t>(out.tokens.size());
-      open.pop_back();
-      out.tokens.push_back({Token::Kind::RParen, line, column(i), {low + i, 1}, 0});
-      ++i;
-    } else {
-      const size_t begin = i;
-      while (i < text.size() && !ends_symbol(static_cast<unsigned char>(text[i]))) {
-        check_text_byte(i);
-        ++i;
-      }
-      out.tokens.push_back(
-          {Token::Kind::Symbol, line, column(begin), {low + begin, i - begin}, 0});
+namespace {
+
+// Byte classes for the one pass over the raw text.
+enum : unsigned char { kPlain, kUpper, kSpace, kNewline, kSemicolon, kOpen, kClose, kControl };
+
+struct ByteClasses {
+  unsigned char of[256];
+  constexpr ByteClasses() : of() {
+    for (int c = 0; c < 256; ++c) {
+      unsigned char k = kPlain;
+      if (c >= 'A' && c <= 'Z') k = kUpper;
+      else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') k = kSpace;
+      else if (c == '\n') k = kNewline;
+      else if (c == ';') k = kSemicolon;
+      else if (c == '(') k = kOpen;
+      else if (c == ')') k = kClose;
+      else if (c < 0x20 || c == 0x7f) k = kControl;
+      of[c] = k;
     }
   }
-  if (!open.empty()) {
-    const Token& t = out.tokens[open.back()];
-    source.fail(t.location(),
-                fmt::format("unterminated list: this '(' is not closed before the end of the "
-                            "file ({} list{} open at the end)",
-                            open.size(), open.size() == 1 ? "" : "s"));
+};
+constexpr ByteClasses kClasses;
+
+[[noreturn]] void fail_control(const SourceFile& source, Location at, unsigned char c) {
+  if (c == 0) source.fail(at, "not a text file: NUL byte (binary data?)");
+  source.fail(at, fmt::format("not a text file: control byte 0x{:02x} (binary data?)", c));
+}
+
+}  // namespace
+
+Lexer::Lexer(const SourceFile& source)
+    : source_(source), text_(source.text()), lowered_(new char[source.text().size() + 1]) {
+  // A NUL byte anywhere means binary data: say so before any syntax error it would cause.
+  if (const size_t nul = text_.find('\0'); nul != std::string_view::npos) {
+    int line = 1;
+    size_t start = 0;
+    for (size_t k = 0; k < nul; ++k)
+      if (text_[k] == '\n') ++line, start = k + 1;
+    fail_control(source, {line, static_cast<int>(nul - start) + 1}, 0);
   }
-  if (out.tokens.empty())
-    source.fail({1, 1}, text.empty() ? "empty file: expected '(define ...)'"
-                                     : "no PDDL in the file (only blanks and comments): "
-                                       "expected '(define ...)'");
-  out.tokens.push_back({Token::Kind::End, line, column(i), {}, 0});
-  return out;
+  pos_ = line_start_ = skip_bom(text_);
+}
+
+Token Lexer::next() {
+  // Locals, not members, in the loops: the stores into lowered_ could alias the members
+  // and would force a reload of each on every byte.
+  const char* s = text_.data();
+  const size_t n = text_.size();
+  size_t pos = pos_, line_start = line_start_;
+  int line = line_;
+  auto at = [&](size_t p) { return Location{line, static_cast<int>(p - line_start) + 1}; };
+  unsigned char k = kSpace;
+  for (;;) {
+    while (pos < n) {
+      k = kClasses.of[static_cast<unsigned char>(s[pos])];
+      if (k == kNewline) {
+        ++line;
+        line_start = pos + 1;
+      } else if (k != kSpace) {
+        break;
+      }
+      ++pos;
+    }
+    if (pos < n && k == kSemicolon) {
+      for (; pos < n && s[pos] != '\n'; ++pos)
+        if (kClasses.of[static_cast<unsigned char>(s[pos])] == kControl)
+          fail_control(source_, at(pos), static_cast<unsigned char>(s[pos]));
+      continue;
+    }
+    break;
+  }
+  Token t;
+  t.line = line;
+  t.column = static_cast<int>(pos - line_start) + 1;
+  line_ = line;
+  line_start_ = line_start;
+  if (pos >= n) {
+    pos_ = pos;
+    if (!open_.empty())
+      source_.fail(open_.back(),
+                   fmt::format("unterminated list: this '(' is not closed before the end of "
+                               "the file ({} list{} open at the end)",
+                               open_.size(), open_.size() == 1 ? "" : "s"));
+    return t;  // End
+  }
+  if (k == kOpen) {
+    if (open_.size() >= static_cast<size_t>(kMaxNestingDepth))
+      source_.fail(t.location(),
+                   fmt::format("lists nested deeper than {} levels", kMaxNestingDepth));
+    open_.push_back(t.location());
+    t.kind = Token::Kind::LParen;
+    t.text = "(";
+    pos_ = pos + 1;
+    return t;
+  }
+  if (k == kClose) {
+    if (open_.empty()) source_.fail(t.location(), "unexpected ')' without a matching '('");
+    open_.pop_back();
+    t.kind = Token::Kind::RParen;
+    t.text = ")";
+    pos_ = pos + 1;
+    return t;
+  }
+  const size_t begin = pos;
+  char* low = lowered_.get();
+  for (; pos < n; ++pos) {
+    const unsigned char c = static_cast<unsigned char>(s[pos]);
+    const unsigned char ck = kClasses.of[c];
+    if (ck == kPlain) {
+      low[pos] = static_cast<char>(c);
+    } else if (ck == kUpper) {
+      low[pos] = static_cast<char>(c - 'A' + 'a');
+    } else if (ck == kControl) {
+      fail_control(source_, at(pos), c);
+    } else {
+      break;
+    }
+  }
+  pos_ = pos;
+  t.kind = Token::Kind::Symbol;
+  t.text = std::string_view(low + begin, pos - begin);
+  return t;
 }
 
 }  // namespace mars::pddl

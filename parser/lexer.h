@@ -1,9 +1,13 @@
-// PDDL tokens: '(' ')' and symbols, lower-cased, with their line and column. The lexer
-// also proves the parentheses balanced and the nesting bounded, so the parser after it
-// never meets end of file inside a list and its recursion depth is limited.
+// PDDL tokens: '(' ')' and symbols, lower-cased, with their line and column, handed out
+// one at a time in a single pass over the text (no token array: a large problem file
+// costs no memory per token). The lexer also refuses what no parser should see: binary
+// data, a stray ')', nesting deeper than kMaxNestingDepth, and the end of the file inside
+// a list (reported at the '(' left open), so the parser's recursion depth is bounded and
+// it never meets the end of the file inside a list.
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string_view>
 #include <vector>
 
@@ -16,18 +20,26 @@ struct Token {
   Kind kind = Kind::End;
   int line = 0;
   int column = 0;
-  std::string_view text;  // lower-cased; points into TokenStream::lowered
-  std::uint32_t close = 0;  // LParen: index of its matching RParen
+  std::string_view text;  // lower-cased; stays valid as long as the Lexer lives
   Location location() const { return {line, column}; }
 };
 
-struct TokenStream {
-  std::vector<char> lowered;  // the whole text lower-cased once (no per-token copies)
-  std::vector<Token> tokens;  // ends with one End token
-};
+class Lexer {
+ public:
+  // Throws InputError for a file with a NUL byte.
+  explicit Lexer(const SourceFile& source);
+  // End at the end, again and again. Throws InputError for a control byte, a stray ')',
+  // too deep a nesting, or the end of the file with lists open.
+  Token next();
 
-// Throws InputError for an empty or binary file, a stray ')', an unterminated list or
-// nesting deeper than kMaxNestingDepth.
-TokenStream lex(const SourceFile& source);
+ private:
+  const SourceFile& source_;
+  std::string_view text_;            // the original text
+  std::unique_ptr<char[]> lowered_;  // lower-cased symbol bytes, at the same offsets
+  size_t pos_ = 0;
+  int line_ = 1;
+  size_t line_start_ = 0;
+  std::vector<Location> open_;  // the '(' not closed yet
+};
 
 }  // namespace mars::pddl

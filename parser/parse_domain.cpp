@@ -47,10 +47,10 @@ void functions_section(Reader& in, Domain& domain) {
   size_t untyped_from = domain.functions.size();
   while (!in.at_rparen()) {
     if (in.peek().kind == Token::Kind::Symbol && in.peek().text == "-") {
-      const Token& dash = in.next();
+      const Token dash = in.next();
       if (untyped_from == domain.functions.size())
         in.fail_at(dash, "'-' without a function before it in ':functions'");
-      const Token& type = in.peek();
+      const Token type = in.peek();
       const std::string result = in.at_lparen() ? std::string("(either ...)")
                                                 : in.expect_name("the result type of a function");
       if (result != "number")
@@ -78,7 +78,7 @@ Action action_section(Reader& in, const Token& keyword) {
   out.name = in.expect_name("the action name after ':action'");
   bool have_parameters = false;
   while (!in.at_rparen()) {
-    const Token& key = in.expect_symbol(fmt::format("':parameters', ':precondition' or "
+    const Token key = in.expect_symbol(fmt::format("':parameters', ':precondition' or "
                                                     "':effect' in action '{}'",
                                                     out.name));
     const std::string context = fmt::format("action '{}'", out.name);
@@ -144,7 +144,7 @@ Domain parse_domain(std::string_view text, const std::string& file) {
   domain.name = in.expect_name("the domain name");
   in.expect_rparen("'(domain NAME)'");
   while (!in.at_rparen()) {
-    const Token& keyword = in.section_keyword("a domain section");
+    const Token keyword = in.section_keyword("a domain section");
     const std::string_view k = keyword.text;
     if (k == ":requirements") {
       auto reqs = in.requirements();
@@ -180,7 +180,8 @@ Domain parse_domain(std::string_view text, const std::string& file) {
   }
   in.next();
   if (!in.at_end())
-    in.fail_here(fmt::format("unexpected text after the end of the domain definition, {}",
+    in.fail_here(fmt::format("unexpected text after the end of the domain definition (one ')' too "
+                             "many before it?), {}",
                              Reader::describe(in.peek())));
   return domain;
 }

@@ -36,7 +36,7 @@ void init_section(Reader& in, Problem& problem) {
     if (!in.at_lparen())
       in.fail_here(fmt::format("expected a fact '(predicate ...)' in ':init', {}",
                                Reader::describe(in.peek())));
-    const Token& head = in.peek(1);
+    const Token head = in.peek(1);
     if (head.kind == Token::Kind::Symbol && head.text == "=" &&
         in.peek(2).kind == Token::Kind::LParen) {
       FunctionValue value;
@@ -81,7 +81,7 @@ Problem parse_problem(std::string_view text, const std::string& file) {
   in.expect_rparen("'(problem NAME)'");
   bool have_domain = false, have_init = false;
   while (!in.at_rparen()) {
-    const Token& keyword = in.section_keyword("a problem section");
+    const Token keyword = in.section_keyword("a problem section");
     const std::string_view k = keyword.text;
     auto once = [&](bool seen) {
       if (seen) in.fail_at(keyword, fmt::format("section '{}' given twice", k));
@@ -109,7 +109,7 @@ Problem parse_problem(std::string_view text, const std::string& file) {
       once(problem.metric.has_value());
       Metric metric;
       metric.location = keyword.location();
-      const Token& direction = in.expect_symbol("'minimize' or 'maximize' in ':metric'");
+      const Token direction = in.expect_symbol("'minimize' or 'maximize' in ':metric'");
       if (direction.text != "minimize" && direction.text != "maximize")
         in.fail_at(direction, fmt::format("expected 'minimize' or 'maximize' in ':metric', {}",
                                           Reader::describe(direction)));
@@ -126,7 +126,8 @@ Problem parse_problem(std::string_view text, const std::string& file) {
   }
   in.next();
   if (!in.at_end())
-    in.fail_here(fmt::format("unexpected text after the end of the problem definition, {}",
+    in.fail_here(fmt::format("unexpected text after the end of the problem definition (one ')' too "
+                             "many before it?), {}",
                              Reader::describe(in.peek())));
   if (!have_domain) source.fail(problem.location, "the problem has no '(:domain NAME)' section");
   if (!problem.goal) source.fail(problem.location, "the problem has no '(:goal ...)' section");

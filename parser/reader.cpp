@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <iterator>
 
 namespace mars::pddl {
 
@@ -13,6 +14,8 @@ bool is_numeric_effect(std::string_view s) {
   return s == "decrease" || s == "assign" || s == "scale-up" || s == "scale-down";
 }
 bool is_arithmetic(std::string_view s) { return s == "+" || s == "-" || s == "*" || s == "/"; }
+bool is_name(std::string_view s) { return !s.empty() && s[0] != '?' && s[0] != ':' && s != "-"; }
+bool is_variable(std::string_view s) { return s.size() >= 2 && s[0] == '?'; }
 
 constexpr std::string_view kSupported[] = {
     ":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions",
@@ -41,16 +44,33 @@ constexpr Refused kRefused[] = {
 
 }  // namespace
 
-Reader::Reader(const SourceFile& source) : source_(source), stream_(lex(source)) {}
-
-const Token& Reader::peek(size_t ahead) const {
-  const size_t at = pos_ + ahead;
-  return at < stream_.tokens.size() ? stream_.tokens[at] : stream_.tokens.back();
+Reader::Reader(const SourceFile& source) : source_(source), lexer_(source) {
+  if (at_end())
+    source_.fail({1, 1}, source.text().empty()
+                             ? "empty file: expected '(define ...)'"
+                             : "no PDDL in the file (only blanks and comments): expected "
+                               "'(define ...)'");
 }
 
-const Token& Reader::next() {
-  const Token& t = peek();
-  if (pos_ + 1 < stream_.tokens.size()) ++pos_;
+void Reader::fill(size_t count) const {
+  while (filled_ < count) {
+    window_[(first_ + filled_) % kLookahead] = lexer_.next();
+    ++filled_;
+  }
+}
+
+const Token& Reader::peek(size_t ahead) const {
+  fill(ahead + 1);
+  return window_[(first_ + ahead) % kLookahead];
+}
+
+Token Reader::next() {
+  fill(1);
+  Token t = window_[first_];
+  if (t.kind != Token::Kind::End) {  // End stays in front for ever
+    first_ = (first_ + 1) % kLookahead;
+    --filled_;
+  }
   return t;
 }
 
@@ -84,22 +104,21 @@ void Reader::expect_rparen(std::string_view what) {
   next();
 }
 
-const Token& Reader::expect_symbol(std::string_view what) {
+Token Reader::expect_symbol(std::string_view what) {
   if (peek().kind != Token::Kind::Symbol)
     fail_here(fmt::format("expected {}, {}", what, describe(peek())));
   return next();
 }
 
 std::string Reader::expect_name(std::string_view what) {
-  const Token& t = expect_symbol(what);
-  if (t.text[0] == '?' || t.text[0] == ':' || t.text == "-")
-    fail_at(t, fmt::format("expected {} (a name), {}", what, describe(t)));
+  const Token t = expect_symbol(what);
+  if (!is_name(t.text)) fail_at(t, fmt::format("expected {} (a name), {}", what, describe(t)));
   return std::string(t.text);
 }
 
 std::string Reader::expect_variable(std::string_view what) {
-  const Token& t = expect_symbol(what);
-  if (t.text[0] != '?' || t.text.size() < 2)
+  const Token t = expect_symbol(what);
+  if (!is_variable(t.text))
     fail_at(t, fmt::format("expected {} (a ?variable), {}", what, describe(t)));
   return std::string(t.text);
 }
@@ -111,7 +130,7 @@ void Reader::expect_keyword(std::string_view keyword, std::string_view what) {
 }
 
 double Reader::expect_number(std::string_view what) {
-  const Token& t = expect_symbol(what);
+  const Token t = expect_symbol(what);
   double value = 0;
   const char* begin = t.text.data();
   const char* end = begin + t.text.size();
@@ -123,8 +142,13 @@ double Reader::expect_number(std::string_view what) {
 
 void Reader::skip_list() {
   if (!at_lparen()) return;
-  pos_ = peek().close;
-  next();
+  int depth = 0;
+  do {  // the lexer fails at the end of the file inside a list
+    const Token t = next();
+    if (t.kind == Token::Kind::LParen) ++depth;
+    if (t.kind == Token::Kind::RParen) --depth;
+    if (t.kind == Token::Kind::End) return;
+  } while (depth > 0);
 }
 
 std::vector<TypedName> Reader::typed_list(bool variables, std::string_view what, bool* typed,
@@ -134,7 +158,7 @@ std::vector<TypedName> Reader::typed_list(bool variables, std::string_view what,
   while (!at_rparen() && !(stop_at_lparen && at_lparen())) {
     if (at_end()) fail_here(fmt::format("unexpected end of file in {}", what));
     if (peek().kind == Token::Kind::Symbol && peek().text == "-") {
-      const Token& dash = next();
+      const Token dash = next();
       if (untyped_from == out.size())
         fail_at(dash, fmt::format("'-' without a name before it in {}", what));
       if (typed) *typed = true;
@@ -155,18 +179,23 @@ std::vector<TypedName> Reader::typed_list(bool variables, std::string_view what,
       continue;
     }
     const Token& t = peek();
-    TypedName item;
+    const bool fits = t.kind == Token::Kind::Symbol &&
+                      (variables ? is_variable(t.text) : is_name(t.text));
+    if (!fits) {  // fails with the precise message
+      if (variables) expect_variable(fmt::format("a parameter in {}", what));
+      expect_name(fmt::format("a name in {}", what));
+    }
+    TypedName& item = out.emplace_back();
     item.location = t.location();
-    item.name = variables ? expect_variable(fmt::format("a parameter in {}", what))
-                          : expect_name(fmt::format("a name in {}", what));
-    out.push_back(std::move(item));
+    item.name = std::string(t.text);
+    next();
   }
   for (size_t k = untyped_from; k < out.size(); ++k) out[k].types = {"object"};
   return out;
 }
 
 Term Reader::term(std::string_view what) {
-  const Token& t = peek();
+  const Token t = peek();
   Term out;
   out.location = t.location();
   if (t.kind != Token::Kind::Symbol)
@@ -181,14 +210,30 @@ Term Reader::term(std::string_view what) {
   return out;
 }
 
-Atom Reader::atom_body(const Token& open, std::string_view what) {
+Atom Reader::atom_body(Location open, std::string_view what) {
   Atom out;
-  out.location = open.location();
-  const Token& name = peek();
+  out.location = open;
+  const Token name = peek();
   if (name.kind != Token::Kind::Symbol)
     fail_here(fmt::format("expected a predicate name in {}, {}", what, describe(name)));
-  out.predicate = expect_name(fmt::format("a predicate name in {}", what));
-  while (!at_rparen()) out.args.push_back(term(fmt::format("'({} ...)'", out.predicate)));
+  if (!is_name(name.text)) expect_name(fmt::format("a predicate name in {}", what));  // fails
+  out.predicate = std::string(next().text);
+  // The hot path of large problem files: no message is formatted unless a term is bad.
+  scratch_.clear();
+  while (!at_rparen()) {
+    const Token& t = peek();
+    if (t.kind == Token::Kind::Symbol && (is_name(t.text) || is_variable(t.text))) {
+      Term& term = scratch_.emplace_back();
+      term.kind = t.text[0] == '?' ? Term::Kind::Variable : Term::Kind::Constant;
+      term.name = std::string(t.text);
+      term.location = t.location();
+      next();
+    } else {
+      term(fmt::format("'({} ...)'", out.predicate));  // fails with the precise message
+    }
+  }
+  out.args.assign(std::make_move_iterator(scratch_.begin()),
+                  std::make_move_iterator(scratch_.end()));
   next();
   return out;
 }
@@ -196,8 +241,8 @@ Atom Reader::atom_body(const Token& open, std::string_view what) {
 Atom Reader::atom(std::string_view what) {
   if (!at_lparen()) fail_here(fmt::format("expected an atom '(predicate ...)' in {}, {}", what,
                                           describe(peek())));
-  const Token& open = next();
-  return atom_body(open, what);
+  const Token open = next();
+  return atom_body(open.location(), what);
 }
 
 std::vector<TypedName> Reader::quantified_variables(std::string_view what) {
@@ -212,19 +257,23 @@ Condition Reader::condition(std::string_view what) {
   out.location = location();
   if (!at_lparen())
     fail_here(fmt::format("expected a condition '(...)' in {}, {}", what, describe(peek())));
-  const Token& open = next();
+  const Token open = next();
   if (at_rparen()) {  // () is "true"
     next();
     out.kind = Condition::Kind::And;
     return out;
   }
-  const Token& head = peek();
+  const Token head = peek();
   if (head.kind != Token::Kind::Symbol)
     fail_here(fmt::format("expected a predicate or a connective after '(' in {}, {}", what,
                           describe(head)));
   const std::string_view word = head.text;
   auto children_until_close = [&](std::string_view connective) {
-    while (!at_rparen()) out.children.push_back(condition(fmt::format("'({} ...)'", connective)));
+    const std::string_view inside = connective == "and"     ? "'(and ...)'"
+                                    : connective == "or"    ? "'(or ...)'"
+                                    : connective == "not"   ? "'(not ...)'"
+                                                            : "'(imply ...)'";
+    while (!at_rparen()) out.children.push_back(condition(inside));
     next();
   };
   if (word == "and" || word == "or") {
@@ -242,8 +291,9 @@ Condition Reader::condition(std::string_view what) {
   } else if (word == "exists" || word == "forall") {
     next();
     out.kind = word == "exists" ? Condition::Kind::Exists : Condition::Kind::Forall;
-    out.variables = quantified_variables(fmt::format("'{}'", word));
-    out.children.push_back(condition(fmt::format("'({} ...)'", word)));
+    const bool exists = out.kind == Condition::Kind::Exists;
+    out.variables = quantified_variables(exists ? "'exists'" : "'forall'");
+    out.children.push_back(condition(exists ? "'(exists ...)'" : "'(forall ...)'"));
     if (!at_rparen())
       fail_here(fmt::format("'{}' takes one condition after its variables, {}", word,
                             describe(peek())));
@@ -272,7 +322,7 @@ Condition Reader::condition(std::string_view what) {
     fail_at(head, fmt::format("'{}' is an effect, not a condition (in {})", word, what));
   } else {
     out.kind = Condition::Kind::Atom;
-    out.atom = atom_body(open, what);
+    out.atom = atom_body(open.location(), what);
   }
   return out;
 }
@@ -300,13 +350,13 @@ Effect Reader::effect(std::string_view what) {
   out.location = location();
   if (!at_lparen())
     fail_here(fmt::format("expected an effect '(...)' in {}, {}", what, describe(peek())));
-  const Token& open = next();
+  const Token open = next();
   if (at_rparen()) {
     next();
     out.kind = Effect::Kind::And;
     return out;
   }
-  const Token& head = peek();
+  const Token head = peek();
   if (head.kind != Token::Kind::Symbol)
     fail_here(fmt::format("expected a predicate or 'and', 'not', 'forall', 'when', 'increase' "
                           "after '(' in {}, {}",
@@ -374,7 +424,7 @@ Effect Reader::effect(std::string_view what) {
     fail_at(head, fmt::format("'{}' is a condition, not an effect (in {})", word, what));
   } else {
     out.kind = Effect::Kind::Add;
-    out.atom = atom_body(open, what);
+    out.atom = atom_body(open.location(), what);
   }
   return out;
 }
@@ -382,7 +432,7 @@ Effect Reader::effect(std::string_view what) {
 std::vector<Requirement> Reader::requirements() {
   std::vector<Requirement> out;
   while (!at_rparen()) {
-    const Token& t = expect_symbol("a requirement such as ':strips'");
+    const Token t = expect_symbol("a requirement such as ':strips'");
     bool known = false;
     for (std::string_view s : kSupported) known = known || s == t.text;
     if (!known) {
@@ -400,9 +450,9 @@ std::vector<Requirement> Reader::requirements() {
   return out;
 }
 
-const Token& Reader::section_keyword(std::string_view what) {
+Token Reader::section_keyword(std::string_view what) {
   expect_lparen(what);
-  const Token& t = peek();
+  const Token t = peek();
   if (t.kind != Token::Kind::Symbol || t.text[0] != ':')
     fail_here(fmt::format("expected a section keyword such as ':action' in {}, {}", what,
                           describe(t)));

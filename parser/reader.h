@@ -13,13 +13,15 @@
 
 namespace mars::pddl {
 
+// Tokens come from the Lexer through a small look-ahead window: a `const Token&` from
+// peek() is valid only until the next call to next(), so callers copy what they keep.
 class Reader {
  public:
   explicit Reader(const SourceFile& source);
 
   const SourceFile& source() const { return source_; }
-  const Token& peek(size_t ahead = 0) const;
-  const Token& next();
+  const Token& peek(size_t ahead = 0) const;  // ahead < kLookahead
+  Token next();
   bool at_lparen() const { return peek().kind == Token::Kind::LParen; }
   bool at_rparen() const { return peek().kind == Token::Kind::RParen; }
   bool at_end() const { return peek().kind == Token::Kind::End; }
@@ -29,7 +31,7 @@ class Reader {
 
   void expect_lparen(std::string_view what);
   void expect_rparen(std::string_view what);
-  const Token& expect_symbol(std::string_view what);
+  Token expect_symbol(std::string_view what);
   std::string expect_name(std::string_view what);      // not ?var, not :keyword
   std::string expect_variable(std::string_view what);  // ?var
   void expect_keyword(std::string_view keyword, std::string_view what);
@@ -56,15 +58,19 @@ class Reader {
   // does not support, fails on unknown ones.
   std::vector<Requirement> requirements();
   // At a section's '(' : the section keyword (":action"), after consuming "(" and it.
-  const Token& section_keyword(std::string_view what);
+  Token section_keyword(std::string_view what);
 
  private:
-  Atom atom_body(const Token& open, std::string_view what);  // after '(' : name terms ')'
+  Atom atom_body(Location open, std::string_view what);  // after '(' : name terms ')'
   std::vector<TypedName> quantified_variables(std::string_view what);
+  void fill(size_t count) const;
 
+  static constexpr size_t kLookahead = 4;
   const SourceFile& source_;
-  TokenStream stream_;
-  size_t pos_ = 0;
+  mutable Lexer lexer_;
+  mutable Token window_[kLookahead];  // ring buffer
+  mutable size_t first_ = 0, filled_ = 0;
+  std::vector<Term> scratch_;  // an atom's terms, so its args are allocated once, exactly
 };
 
 }  // namespace mars::pddl

@@ -8,9 +8,21 @@ namespace {
 const std::vector<std::string> kNoObjects;
 }
 
-int TypeTable::index_of(const std::string& type) const {
+int TypeTable::type_id(const std::string& type) const {
   auto it = index_.find(type);
   return it == index_.end() ? -1 : it->second;
+}
+
+int TypeTable::object_id(const std::string& object) const {
+  auto it = object_index_.find(object);
+  return it == object_index_.end() ? -1 : it->second;
+}
+
+bool TypeTable::object_id_has_type(int object, int type) const {
+  if (type == 0) return true;
+  for (int d : object_types_[object])
+    if (ancestor_[d][type]) return true;
+  return false;
 }
 
 int TypeTable::add_type(const std::string& type) {
@@ -52,31 +64,42 @@ TypeTable::TypeTable(const Domain& domain, const Problem* problem) {
     }
   }
 
+  ancestors_.assign(n, {});
+  for (size_t t = 0; t < n; ++t)
+    for (size_t u = 0; u < n; ++u)
+      if (ancestor_[t][u]) ancestors_[t].push_back(static_cast<int>(u));
+
   objects_.assign(n, {});
-  // Per type, the ordinal of the last object appended, so an object declared twice (or
-  // with an either-type whose members share an ancestor) is listed once.
+  // Per type, the id of the last object appended, so an object declared twice (or with an
+  // either-type whose members share an ancestor) is listed once.
   std::vector<int> last_added(n, -1);
-  std::unordered_map<std::string, int> ordinal;
   auto add_objects = [&](const std::vector<TypedName>& list) {
     for (const TypedName& obj : list) {
-      auto [ord_it, fresh] = ordinal.try_emplace(obj.name, static_cast<int>(all_objects_.size()));
-      if (fresh) all_objects_.push_back(obj.name);
-      std::vector<int>& declared = object_types_[obj.name];
-      std::vector<int> here;
-      for (const std::string& type : obj.types) here.push_back(index_of(type));
-      if (here.empty()) here.push_back(0);
-      for (int d : here) {
-        if (d >= 0) declared.push_back(d);
-        for (size_t u = 0; u < n; ++u) {
-          const bool belongs = d < 0 ? u == 0 : ancestor_[d][u] != 0;
-          if (!belongs || last_added[u] == ord_it->second) continue;
-          // A repeat declared later than other objects: rare, so a linear look is fine.
-          if (!fresh && std::find(objects_[u].begin(), objects_[u].end(), obj.name) !=
-                            objects_[u].end())
-            continue;
-          objects_[u].push_back(obj.name);
-          last_added[u] = ord_it->second;
+      const int id = static_cast<int>(all_objects_.size());
+      auto [it, fresh] = object_index_.try_emplace(obj.name, id);
+      if (fresh) {
+        all_objects_.push_back(obj.name);
+        object_types_.emplace_back();
+      }
+      const int ordinal = it->second;
+      auto add_to = [&](int u) {
+        if (last_added[u] == ordinal) return;
+        // A repeat declared later than other objects: rare, so a linear look is fine.
+        if (!fresh && std::find(objects_[u].begin(), objects_[u].end(), obj.name) !=
+                          objects_[u].end())
+          return;
+        objects_[u].push_back(obj.name);
+        last_added[u] = ordinal;
+      };
+      if (obj.types.empty()) add_to(0);
+      for (const std::string& type : obj.types) {
+        const int d = type_id(type);
+        if (d < 0) {  // undefined type (the checks report it): only an object
+          add_to(0);
+          continue;
         }
+        object_types_[ordinal].push_back(d);
+        for (int u : ancestors_[d]) add_to(u);
       }
     }
   };
@@ -84,37 +107,31 @@ TypeTable::TypeTable(const Domain& domain, const Problem* problem) {
   if (problem) add_objects(problem->objects);
 }
 
-bool TypeTable::has_type(const std::string& type) const { return index_of(type) >= 0; }
+bool TypeTable::has_type(const std::string& type) const { return type_id(type) >= 0; }
 
 bool TypeTable::is_subtype(const std::string& sub, const std::string& super) const {
   if (sub == super) return true;
-  const int s = index_of(sub), t = index_of(super);
+  const int s = type_id(sub), t = type_id(super);
   if (t == 0) return true;
   if (s < 0 || t < 0) return false;
   return ancestor_[s][t] != 0;
 }
 
 const std::vector<std::string>& TypeTable::objects_of(const std::string& type) const {
-  const int t = index_of(type);
+  const int t = type_id(type);
   return t < 0 ? kNoObjects : objects_[t];
 }
 
 std::vector<std::string> TypeTable::objects_of_any(const std::vector<std::string>& types) const {
   if (types.size() == 1) return objects_of(types[0]);
-  std::vector<char> wanted(names_.size(), 0);
-  for (const std::string& type : types) {
-    const int t = index_of(type);
-    if (t >= 0) wanted[t] = 1;
-  }
+  std::vector<int> wanted;
+  for (const std::string& type : types)
+    if (const int t = type_id(type); t >= 0) wanted.push_back(t);
   std::vector<std::string> out;
-  for (const std::string& obj : all_objects_) {
-    const auto& declared = object_types_.at(obj);
+  for (size_t o = 0; o < all_objects_.size(); ++o) {
     bool belongs = false;
-    for (int d : declared)
-      for (size_t u = 0; u < names_.size() && !belongs; ++u)
-        belongs = wanted[u] && ancestor_[d][u];
-    if (declared.empty() && wanted[0]) belongs = true;
-    if (belongs) out.push_back(obj);
+    for (int t : wanted) belongs = belongs || object_id_has_type(static_cast<int>(o), t);
+    if (belongs) out.push_back(all_objects_[o]);
   }
   return out;
 }
@@ -122,14 +139,8 @@ std::vector<std::string> TypeTable::objects_of_any(const std::vector<std::string
 const std::vector<std::string>& TypeTable::all_objects() const { return all_objects_; }
 
 bool TypeTable::object_has_type(const std::string& object, const std::string& type) const {
-  auto it = object_types_.find(object);
-  if (it == object_types_.end()) return false;
-  const int t = index_of(type);
-  if (t == 0) return true;
-  if (t < 0) return false;
-  for (int d : it->second)
-    if (ancestor_[d][t]) return true;
-  return false;
+  const int o = object_id(object), t = type_id(type);
+  return o >= 0 && t >= 0 && object_id_has_type(o, t);
 }
 
 }  // namespace mars::pddl

@@ -29,19 +29,27 @@ class TypeTable {
 
   // Declared types, "object" first, in declaration order.
   const std::vector<std::string>& types() const { return names_; }
-  bool has_object(const std::string& object) const { return object_types_.count(object) > 0; }
+  bool has_object(const std::string& object) const { return object_id(object) >= 0; }
+
+  // Dense ids for loops that ask many times (the checks over large problems): a type's id
+  // indexes types(), an object's id indexes all_objects(); -1 when unknown.
+  int type_id(const std::string& type) const;
+  int object_id(const std::string& object) const;
+  bool is_subtype_id(int sub, int super) const { return ancestor_[sub][super] != 0; }
+  bool object_id_has_type(int object, int type) const;
 
  private:
-  int index_of(const std::string& type) const;  // -1 when unknown
   int add_type(const std::string& type);
 
   std::vector<std::string> names_;
   std::unordered_map<std::string, int> index_;
   std::vector<std::vector<int>> parents_;
   std::vector<std::vector<char>> ancestor_;  // ancestor_[t][u]: t <= u
-  std::vector<std::vector<std::string>> objects_;  // by type index
+  std::vector<std::vector<int>> ancestors_;  // the same as lists, t itself included
+  std::vector<std::vector<std::string>> objects_;  // by type id
   std::vector<std::string> all_objects_;
-  std::unordered_map<std::string, std::vector<int>> object_types_;  // declared type indices
+  std::unordered_map<std::string, int> object_index_;
+  std::vector<std::vector<int>> object_types_;  // declared type ids, by object id
 };
 
 }  // namespace mars::pddl

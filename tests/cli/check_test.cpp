@@ -78,15 +78,19 @@ TEST_CASE("mars check: every bad file gives its exit code and located message", 
 
 TEST_CASE("mars check: 200 000 nested lists exit 31", "[cli][check]") {
   test::TempDir dir;
-  test::write_text(dir / "deep.pddl", "(define (domain d) (:predicates (p)) (:action a "
-                                      ":precondition " +
-                                          std::string(200000, '(') + std::string(200000, ')') +
-                                          "))\n");
+  std::string deep = "(define (domain d) (:predicates (p)) (:action a :precondition ";
+  for (int i = 0; i < 200000; ++i) deep += "(and ";
+  test::write_text(dir / "deep.pddl", deep + std::string(200000, ')') + "))\n");
+  test::write_text(dir / "bare.pddl", std::string(200000, '('));
   const auto r = test::run_mars({"check", (dir / "deep.pddl").string(), kGood + "/problem.pddl"});
   CHECK(r.exit_code == 31);
   CHECK(r.out.empty());
   CHECK_THAT(r.err, Catch::Contains("deep.pddl:1:"));
   CHECK_THAT(r.err, Catch::Contains("nested deeper than 1000 levels"));
+  const auto bare = test::run_mars({"check", (dir / "bare.pddl").string(), kGood + "/problem.pddl"});
+  CHECK(bare.exit_code == 31);
+  CHECK(bare.out.empty());
+  CHECK_THAT(bare.err, Catch::Contains("bare.pddl:1:"));
 }
 
 TEST_CASE("mars check: missing file, wrong domain name, usage", "[cli][check]") {

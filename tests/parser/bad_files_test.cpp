@@ -65,16 +65,30 @@ TEST_CASE("bad files: load_task fails at the expected line and column", "[parser
 }
 
 TEST_CASE("200 000 nested lists are bad input, not a stack overflow", "[parser][bad]") {
-  const std::string deep = "(define (domain d) (:predicates (p)) (:action a :precondition " +
-                           std::string(200000, '(') + std::string(200000, ')') + "))";
+  std::string deep = "(define (domain d) (:predicates (p)) (:action a :precondition ";
+  const size_t first = deep.size();
+  for (int i = 0; i < 200000; ++i) deep += "(and ";
+  deep += std::string(200000, ')') + "))";
   try {
     pddl::parse_domain(deep, "deep.pddl");
     FAIL("no error");
   } catch (const InputError& e) {
     CHECK(e.where().line == 1);
-    // '(' number 1001 (define, action, then 999 of the deep ones are allowed).
-    CHECK(e.where().column == static_cast<int>(deep.find("((")) + 1 + 998);
+    // '(' number 1001: define and action, then 998 of the deep ones are allowed.
+    CHECK(e.where().column == static_cast<int>(first + 998 * 5) + 1);
     CHECK_THAT(e.message(), Catch::Contains("nested deeper than 1000"));
+  }
+  // Bare parentheses, with and without their closing ones: located bad input too.
+  for (const std::string& bare :
+       {std::string(200000, '('), std::string(200000, '(') + std::string(200000, ')'),
+        "(define (domain d) (:action a :precondition " + std::string(200000, '(')}) {
+    try {
+      pddl::parse_domain(bare, "bare.pddl");
+      FAIL("no error");
+    } catch (const InputError& e) {
+      CHECK(e.where().line == 1);
+      CHECK(e.where().column > 0);
+    }
   }
   // Exactly the limit is fine.
   std::string ok = "(define (domain d) (:predicates (p)) (:action a :parameters () :precondition ";

@@ -25,7 +25,9 @@ case('lex-unterminated-list', 'domain', 31, 'unterminated list',
 case('lex-premature-eof', 'domain', 31, 'unterminated list',
      "(define (domain d)\n  (:requirements :strips)\n  (:predicates (p) (q))\n  (:action a :parameters ()\n    :precondition (and (p) @@(q")
 case('lex-stray-rparen', 'domain', 31, "unexpected ')'",
-     "(define (domain d)\n  (:requirements :strips)\n  (:predicates (p)))\n  (:action a :parameters () :effect (p))@@)\n")
+     "(define (domain d)\n  (:requirements :strips)\n  (:predicates (p))\n  (:action a :parameters () :effect (p)))@@)\n")
+case('syn-closed-too-early', 'domain', 31, "unexpected text after the end of the domain definition (one ')' too many",
+     "(define (domain d)\n  (:requirements :strips)\n  (:predicates (p)))\n  @@(:action a :parameters () :effect (p)))\n")
 case('lex-nesting-1001', 'domain', 31, 'nested deeper than 1000',
      "(define (domain d) (:requirements :strips) (:predicates (p))\n (:action a :parameters () :precondition\n" + "(and " * 998 + "@@(and" + ")" * 999 + "\n :effect (p)))\n")
 # --- syntax ---

@@ -1,6 +1,6 @@
-; expect 31 6:41 unexpected ')'
+; expect 31 6:42 unexpected ')'
 ; problem ../good/problem.pddl
 (define (domain d)
   (:requirements :strips)
-  (:predicates (p)))
-  (:action a :parameters () :effect (p)))
+  (:predicates (p))
+  (:action a :parameters () :effect (p))))
