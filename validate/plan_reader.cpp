@@ -74,8 +74,8 @@ class LineScanner {
     step.line = line_;
     step.column = column();
     if (peek() != '(') {
-      fail(fmt::format("expected '(' to open a plan step like '(action arg ...)', found '{}'",
-                       printable(peek())),
+      fail(fmt::format("expected '(' to open a plan step like '(action arg ...)', found {}",
+                       what_is_here()),
            column());
     }
     ++pos_;
@@ -87,9 +87,11 @@ class LineScanner {
         ++pos_;
         break;
       }
-      if (c == '\0' || c == ';')
+      if (pos_ >= text_.size() || c == ';')
         fail("missing ')' to close the plan step opened here", step.column);
       if (c == '(') fail("unexpected '(' inside a plan step (steps are not nested)", column());
+      const auto byte = static_cast<unsigned char>(c);
+      if (byte < 0x20 || byte == 0x7f) fail(fmt::format("unexpected {} in a plan step", what_is_here()), column());
       std::size_t start = pos_;
       while (pos_ < text_.size() && is_name_char(text_[pos_])) ++pos_;
       names.push_back(lower(text_.substr(start, pos_ - start)));
@@ -100,13 +102,20 @@ class LineScanner {
     return step;
   }
 
+  // "text 'x'" or "byte 0x00", for messages about what stands at the current position.
+  std::string what_is_here() const {
+    const char c = peek();
+    return std::isprint(static_cast<unsigned char>(c)) ? fmt::format("text '{}'", c) : printable(c);
+  }
+
   [[noreturn]] void fail(const std::string& message, int column) const {
     fail_at(file_, line_, column, message, std::string(text_));
   }
 
  private:
-  static std::string printable(char c) {
-    if (c == '\0') return "end of line";
+  std::string printable(char c) const {
+    if (pos_ >= text_.size()) return "end of line";
+    if (!std::isprint(static_cast<unsigned char>(c))) return fmt::format("byte 0x{:02x}", static_cast<unsigned char>(c));
     return std::string(1, c);
   }
 
@@ -170,7 +179,8 @@ ParsedPlan parse_ipc(const std::string& text, const std::string& file) {
       plan.steps.push_back(scan.read_step());
       scan.skip_duration();
       if (!scan.at_end_or_comment())
-        scan.fail("unexpected text after the plan step (one step per line)", scan.column());
+        scan.fail(fmt::format("unexpected {} after the plan step (one step per line)", scan.what_is_here()),
+                  scan.column());
     }
     if (scan.peek() == ';') {
       auto cost = read_cost_comment(line.substr(scan.pos()), file, line_number, scan.pos(), line_text);
@@ -256,7 +266,7 @@ ParsedPlan parse_json(const std::string& text, const std::string& file) {
     try {
       PlanStep step = scan.read_step();
       if (!scan.at_end_or_comment())
-        scan.fail("unexpected text after the step", scan.column());
+        scan.fail(fmt::format("unexpected {} after the step", scan.what_is_here()), scan.column());
       step.line = 0;
       step.column = 0;
       plan.steps.push_back(std::move(step));
