@@ -21,8 +21,11 @@ std::string lower(std::string_view text) {
 
 bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
 
-// A name in a plan step: anything but blanks, parentheses and the comment sign.
-bool is_name_char(char c) { return !is_space(c) && c != '(' && c != ')' && c != ';'; }
+// A name in a plan step: anything but blanks, control bytes, parentheses and the comment sign.
+bool is_name_char(char c) {
+  const auto byte = static_cast<unsigned char>(c);
+  return !is_space(c) && byte >= 0x20 && byte != 0x7f && c != '(' && c != ')' && c != ';';
+}
 
 [[noreturn]] void fail_at(const std::string& file, int line, int column, const std::string& message,
                           const std::string& source_line) {

@@ -66,6 +66,7 @@ TEST_CASE("malformed plan lines are located errors", "[validate][reader]") {
   CHECK_THAT(error_of("(a)\n\n  move a b\n"), Catch::Contains("p.plan:3:3: error: expected '(' to open a plan step like '(action arg ...)', found text 'm'"));
   CHECK_THAT(error_of("(a) (b)\n"), Catch::Contains("p.plan:1:5: error: unexpected text '(' after the plan step"));
   CHECK_THAT(error_of(std::string("(a \0b)\n", 7)), Catch::Contains("p.plan:1:4: error: unexpected byte 0x00 in a plan step"));
+  CHECK_THAT(error_of("(ab\x01 c)\n"), Catch::Contains("p.plan:1:4: error: unexpected byte 0x01 in a plan step"));
   CHECK_THAT(error_of(std::string("(a)\0\n", 5)), Catch::Contains("p.plan:1:4: error: unexpected byte 0x00 after"));
   CHECK_THAT(error_of("(a (b))\n"), Catch::Contains("p.plan:1:4: error: unexpected '('"));
   CHECK_THAT(error_of("()\n"), Catch::Contains("p.plan:1:1: error: empty plan step"));
