@@ -195,3 +195,24 @@ TEST_CASE("a path from another state: the problem's init replaced by that state"
   REQUIRE(report.issues.size() == 1);
   CHECK(report.issues[0].reasons[0] == "(at r1 a) is false (true: (at r1 hall))");
 }
+
+TEST_CASE("plan.json: its \"cost\" is checked like the IPC trailer", "[validate][semantics]") {
+  const std::string json = R"j({"format": "mars-plan", "version": 1, "cost": 4,
+    "plan": [{"action": "(go r1 a hall)"}, {"action": "(go r1 hall a)"}, {"action": "(sweep r1 a)"},
+             {"action": "(go r1 a hall)"}]})j";
+  // The second go has no (distance hall a): the cost is undefined there.
+  const auto undefined = run(json);
+  REQUIRE(undefined.issues.size() == 1);
+  CHECK(undefined.issues[0].kind == IssueKind::BadCost);
+  CHECK(undefined.issues[0].step == 2);
+  CHECK(undefined.issues[0].line == 0);  // plan.json steps have no line
+  CHECK_THAT(undefined.issues[0].message, Catch::StartsWith("step 2: (go r1 hall a)"));
+
+  const std::string priced = R"j({"format": "mars-plan", "version": 1, "cost": 4,
+    "plan": [{"action": "(go r1 a b)"}, {"action": "(go r1 b a)"}, {"action": "(sweep r1 a)"},
+             {"action": "(go r1 a hall)"}]})j";
+  const auto report = run(priced);
+  REQUIRE(report.issues.size() == 1);
+  CHECK(report.issues[0].kind == IssueKind::CostMismatch);
+  CHECK_THAT(report.issues[0].message, Catch::Contains("states cost 4, but the plan costs 9"));
+}
