@@ -441,15 +441,16 @@ class Grounder {
 
   using Dnf = std::vector<std::vector<int>>;  // {} = false, {{}} = true
 
-  static bool merge_into(std::vector<int>& target, const std::vector<int>& add) {
+  bool merge_into(std::vector<int>& target, const std::vector<int>& add) const {
     for (int l : add) {
-      if (std::find(target.begin(), target.end(), l ^ 1) != target.end()) return false;
+      if (!allow_contradictions_ && std::find(target.begin(), target.end(), l ^ 1) != target.end())
+        return false;
       if (std::find(target.begin(), target.end(), l) == target.end()) target.push_back(l);
     }
     return true;
   }
 
-  static Dnf product(const Dnf& a, const Dnf& b) {
+  Dnf product(const Dnf& a, const Dnf& b) const {
     Dnf out;
     for (const auto& x : a)
       for (const auto& y : b) {
@@ -564,7 +565,14 @@ class Grounder {
       const int* args = g_.atoms.args(id);
       for (std::size_t i = 0; i < branch.params.size(); ++i) binding[branch.params[i]] = args[i];
       Dnf pre = conjunction(branch.precondition, branch.universals, binding);
-      if (pre.empty()) continue;
+      if (pre.empty()) {
+        // Dropped: count those whose precondition is contradictory (not statically false).
+        allow_contradictions_ = true;
+        if (!conjunction(branch.precondition, branch.universals, binding).empty())
+          ++g_.contradictory_actions;
+        allow_contradictions_ = false;
+        continue;
+      }
       Operator op;
       op.branch = b;
       op.binding = binding;
@@ -657,6 +665,7 @@ class Grounder {
   std::vector<int> pending_;
   std::vector<int> binding_;
   const lifted::ActionBranch* current_ = nullptr;
+  bool allow_contradictions_ = false;
 };
 
 }  // namespace

@@ -65,6 +65,8 @@ struct Grounding {
   std::vector<char> in_init;     // by atom id
   std::vector<Operator> operators;
   long long reachable_actions = 0;
+  // Reached actions dropped because their instantiated precondition contradicts itself.
+  long long contradictory_actions = 0;
   bool goal_reachable = true;
   std::vector<int> goal;  // literals, sorted
 };

@@ -697,8 +697,9 @@ TranslationResult translate(const pddl::Domain& domain, const pddl::Problem& pro
   if (!translator.build(inv.groups, reason)) return unsolvable(reason);
   FdTask& fd = translator.fd();
   phase("variables+operators");
-  verbose("translate: {} ground operators, {} SAS+ operators before simplification",
-          g.operators.size(), fd.operators.size());
+  verbose("translate: {} ground operators ({} with contradictory preconditions dropped), {} SAS+ "
+          "operators before simplification",
+          g.operators.size(), g.contradictory_actions, fd.operators.size());
 
   std::vector<std::string> constant_atoms;
   if (!remove_unreachable_values(fd, constant_atoms)) return unsolvable("simplified to a trivially false goal");
