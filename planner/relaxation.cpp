@@ -2,12 +2,22 @@
 
 #include <algorithm>
 #include <functional>
+#include <tuple>
+#include <unordered_map>
 
 namespace mars::planner {
 
 namespace {
 constexpr long long kCostCap = 100000000;  // h^add sums saturate here, as FD's
-}
+
+struct KeyHash {
+  std::size_t operator()(const std::vector<int>& key) const {
+    std::size_t h = 0xcbf29ce484222325ULL;
+    for (int x : key) h = (h ^ static_cast<std::size_t>(x)) * 0x100000001b3ULL;
+    return h;
+  }
+};
+}  // namespace
 
 RelaxationHeuristic::RelaxationHeuristic(const sas::Task& task, CostType cost_type,
                                          RelaxedCombine combine)
@@ -17,8 +27,11 @@ RelaxationHeuristic::RelaxationHeuristic(const sas::Task& task, CostType cost_ty
     offsets_.push_back(num_props);
     num_props += v.domain_size();
   }
-  std::vector<std::vector<int>> precondition_of(num_props);
-  std::vector<int> pre;
+  struct Candidate {
+    std::vector<int> pre;
+    int effect, base_cost, op;
+  };
+  std::vector<Candidate> candidates;
   for (int op_id = 0; op_id < task.num_operators(); ++op_id) {
     const sas::Operator& op = task.operators[op_id];
     for (const sas::Effect& effect : op.effects) {
@@ -35,19 +48,59 @@ RelaxationHeuristic::RelaxationHeuristic(const sas::Task& task, CostType cost_ty
         if (facts[i].var == effect.var && facts[i].value == effect.value) no_op = true;
       }
       if (contradictory || no_op) continue;
-      UnaryOperator unary;
-      unary.pre_begin = static_cast<int>(preconditions_.size());
-      for (const sas::Fact& f : facts) preconditions_.push_back(prop(f.var, f.value));
-      unary.pre_end = static_cast<int>(preconditions_.size());
-      unary.effect = prop(effect.var, effect.value);
-      unary.base_cost = adapted_cost(op, cost_type);
-      unary.op = op_id;
-      const int index = static_cast<int>(unary_.size());
-      for (int p = unary.pre_begin; p < unary.pre_end; ++p)
-        precondition_of[preconditions_[p]].push_back(index);
-      if (unary.pre_begin == unary.pre_end) no_precondition_ops_.push_back(index);
-      unary_.push_back(unary);
+      Candidate c{{}, prop(effect.var, effect.value), adapted_cost(op, cost_type), op_id};
+      for (const sas::Fact& f : facts) c.pre.push_back(prop(f.var, f.value));
+      candidates.push_back(std::move(c));
     }
+  }
+  // Drop unary operators dominated by another with the same effect, a subset of the
+  // preconditions and no higher cost (as FD does, for operators with few preconditions):
+  // fewer, cheaper explorations, same heuristic values.
+  std::unordered_map<std::vector<int>, int, KeyHash> cheapest;  // [effect, pre...] -> index
+  auto key_of = [](int effect, const std::vector<int>& pre) {
+    std::vector<int> key{effect};
+    key.insert(key.end(), pre.begin(), pre.end());
+    return key;
+  };
+  auto better = [&](int a, int b) {
+    return std::tie(candidates[a].base_cost, candidates[a].op) <
+           std::tie(candidates[b].base_cost, candidates[b].op);
+  };
+  for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
+    auto [it, inserted] = cheapest.emplace(key_of(candidates[i].effect, candidates[i].pre), i);
+    if (!inserted && better(i, it->second)) it->second = i;
+  }
+  std::vector<std::vector<int>> precondition_of(num_props);
+  std::vector<int> subset;
+  for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
+    const Candidate& c = candidates[i];
+    if (cheapest.at(key_of(c.effect, c.pre)) != i) continue;  // an exact duplicate
+    bool dominated = false;
+    const int n = static_cast<int>(c.pre.size());
+    if (n <= 5)
+      for (unsigned mask = 0; mask + 1 < (1u << n) && !dominated; ++mask) {
+        subset.clear();
+        for (int k = 0; k < n; ++k)
+          if (mask & (1u << k)) subset.push_back(c.pre[k]);
+        const auto it = cheapest.find(key_of(c.effect, subset));
+        if (it != cheapest.end() && candidates[it->second].base_cost <= c.base_cost)
+          dominated = true;
+      }
+    if (dominated) continue;
+    UnaryOperator unary;
+    unary.pre_begin = static_cast<int>(preconditions_.size());
+    preconditions_.insert(preconditions_.end(), c.pre.begin(), c.pre.end());
+    unary.pre_end = static_cast<int>(preconditions_.size());
+    unary.effect = c.effect;
+    unary.base_cost = c.base_cost;
+    unary.op = c.op;
+    const int index = static_cast<int>(unary_.size());
+    for (int p = unary.pre_begin; p < unary.pre_end; ++p)
+      precondition_of[preconditions_[p]].push_back(index);
+    if (unary.pre_begin == unary.pre_end) no_precondition_ops_.push_back(index);
+    unary_.push_back(unary);
+    hot_init_.push_back(Hot{unary.pre_end - unary.pre_begin, unary.base_cost, unary.effect,
+                            unary.base_cost});
   }
   precondition_of_begin_.push_back(0);
   for (const auto& list : precondition_of) {
@@ -56,8 +109,7 @@ RelaxationHeuristic::RelaxationHeuristic(const sas::Task& task, CostType cost_ty
   }
   for (const sas::Fact& g : task.goal) goals_.push_back(prop(g.var, g.value));
   props_.resize(num_props);
-  unsatisfied_.resize(unary_.size());
-  op_cost_.resize(unary_.size());
+  hot_ = hot_init_;
   op_in_plan_.assign(task.num_operators(), 0);
 }
 
@@ -74,10 +126,7 @@ void RelaxationHeuristic::push(int cost, int p) { queue_.push(cost, p); }
 
 void RelaxationHeuristic::explore(const std::vector<int>& state) {
   for (Proposition& p : props_) p = Proposition{};
-  for (std::size_t i = 0; i < unary_.size(); ++i) {
-    unsatisfied_[i] = unary_[i].pre_end - unary_[i].pre_begin;
-    op_cost_[i] = unary_[i].base_cost;
-  }
+  std::copy(hot_init_.begin(), hot_init_.end(), hot_.begin());
   queue_.clear();
   for (int var = 0; var < task_.num_variables(); ++var) {
     const int p = prop(var, state[var]);
@@ -107,16 +156,17 @@ void RelaxationHeuristic::explore(const std::vector<int>& state) {
     if (is_goal[p] && cost > 0) --goals_left;
     for (int i = precondition_of_begin_[p]; i < precondition_of_begin_[p + 1]; ++i) {
       const int u = precondition_of_[i];
+      Hot& h = hot_[u];
       if (combine_ == RelaxedCombine::Max)
-        op_cost_[u] = std::max(op_cost_[u], unary_[u].base_cost + cost);
+        h.cost = std::max(h.cost, h.base_cost + cost);
       else
-        op_cost_[u] = static_cast<int>(std::min<long long>(kCostCap, 0LL + op_cost_[u] + cost));
-      if (--unsatisfied_[u] == 0) {
-        Proposition& effect = props_[unary_[u].effect];
-        if (effect.cost < 0 || op_cost_[u] < effect.cost) {
-          effect.cost = op_cost_[u];
+        h.cost = static_cast<int>(std::min<long long>(kCostCap, 0LL + h.cost + cost));
+      if (--h.unsatisfied == 0) {
+        Proposition& effect = props_[h.effect];
+        if (effect.cost < 0 || h.cost < effect.cost) {
+          effect.cost = h.cost;
           effect.reached_by = u;
-          push(effect.cost, unary_[u].effect);
+          push(h.cost, h.effect);
         }
       }
     }

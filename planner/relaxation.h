@@ -51,8 +51,16 @@ class RelaxationHeuristic final : public Heuristic {
   std::vector<int> goals_;
   // per evaluation
   std::vector<Proposition> props_;
-  std::vector<int> unsatisfied_;
-  std::vector<int> op_cost_;
+  // What the exploration touches per unary operator, in one place (one cache line
+  // visit); reset from hot_init_ by one copy.
+  struct Hot {
+    int unsatisfied;
+    int cost;
+    int effect;
+    int base_cost;
+  };
+  std::vector<Hot> hot_init_;
+  std::vector<Hot> hot_;
   MonotoneQueue queue_;
   std::vector<char> goal_flags_;
   std::vector<int> stack_;
