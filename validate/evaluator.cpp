@@ -8,7 +8,8 @@ namespace {
 using CondKind = pddl::Condition::Kind;
 using EffKind = pddl::Effect::Kind;
 
-// Returns false when stopped early.
+// Calls `visit` for every assignment of `vars` (objects in id order) until it returns false;
+// returns false when stopped early.
 template <class Visit>
 bool for_each_binding(const std::vector<CVariable>& vars, std::size_t i, Binding& binding,
                       Visit&& visit) {
@@ -151,6 +152,22 @@ void Evaluator::explain(const CCondition& c, const State& state, Binding& bindin
                                         term_text(inner.atom.args[0], binding)));
       } else if (inner.kind == CondKind::Not) {
         explain(inner.children[0], state, binding, depth, out);
+      } else if (inner.kind == CondKind::Exists) {
+        // Name the witness: the first choice that makes the body true.
+        std::string witness;
+        for_each_binding(inner.variables, 0, binding, [&] {
+          if (!holds(inner.children[0], state, binding)) return true;
+          witness = bindings_text(inner.variables, binding);
+          return false;
+        });
+        out.push_back(pad + fmt::format("{} is false: {} holds for {}", text(c, binding), text(inner, binding),
+                                        witness));
+      } else if (inner.kind == CondKind::Or) {
+        for (const auto& alternative : inner.children) {
+          if (!holds(alternative, state, binding)) continue;
+          out.push_back(pad + fmt::format("{} is false: {} is true", text(c, binding), text(alternative, binding)));
+          break;
+        }
       } else {
         out.push_back(pad + fmt::format("{} is false: {} is true", text(c, binding),
                                         text(inner, binding)));

@@ -71,6 +71,10 @@ inline const char* kAdlDomain = R"(
   (:action flip
     :parameters ()
     :effect (and (not (flag)) (flag)))
+  (:action lock
+    :parameters (?x - room)
+    :precondition (and (not (exists (?b - box) (in ?b ?x))) (not (or (marked ?x) (flag))))
+    :effect (marked ?x))
   (:action push
     :parameters (?r - robot ?b - box ?x - room)
     :precondition (and (at ?r ?x) (in ?b ?x) (exists (?h - heavy) (= ?h ?b)))

@@ -216,3 +216,17 @@ TEST_CASE("plan.json: its \"cost\" is checked like the IPC trailer", "[validate]
   CHECK(report.issues[0].kind == IssueKind::CostMismatch);
   CHECK_THAT(report.issues[0].message, Catch::Contains("states cost 4, but the plan costs 9"));
 }
+
+TEST_CASE("negated exists and or name what makes them true", "[validate][semantics]") {
+  // lock needs no box in the room and neither (marked ?x) nor (flag).
+  CHECK(run("(lock a)\n", with_goal("(marked a)").c_str()).valid);
+  const auto boxed = only_issue(run("(lock b)\n"));
+  CHECK(boxed.reasons == std::vector<std::string>{
+                             "(not (exists (?b - box) (in ?b b))) is false: (exists (?b - box) (in ?b b)) holds "
+                             "for ?b = b1"});
+  const auto marked = only_issue(run("(lock c)\n"));
+  CHECK(marked.reasons == std::vector<std::string>{
+                              "(not (exists (?b - box) (in ?b c))) is false: (exists (?b - box) (in ?b c)) holds "
+                              "for ?b = h1",
+                              "(not (or (marked c) (flag))) is false: (marked c) is true"});
+}
