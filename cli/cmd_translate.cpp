@@ -54,6 +54,8 @@ void run_translate(const TranslateArgs& args, ExitCode& result) {
   progress("translate: {}", phases);
   progress("translate: {} reachable atoms, {} reachable actions, {} invariants ({} candidates)",
            f.reachable_atoms, f.reachable_actions, f.invariants, f.invariant_candidates);
+  verbose("translate: dropped {} actions with contradictory preconditions, {} operators without "
+          "effect", f.contradictory_actions, f.noop_operators);
   progress("translate: {} variables, {} operators, {} mutex groups; total {:.3f}s", f.variables,
            f.operators, f.mutex_groups, total.seconds());
   if (translated.proven_unsolvable) {

@@ -438,7 +438,10 @@ class Translator {
       }
       if (added) std::erase_if(condition, [&](const Pair& p) { return p.first == var; });
     }
-    if (out.pre_post.empty()) return;
+    if (out.pre_post.empty()) {
+      ++noop_operators_;
+      return;
+    }
     out.name = op.name;
     out.prevail = std::move(condition);
     out.cost = op.cost;
@@ -454,6 +457,9 @@ class Translator {
   std::vector<Pair> sas_of_;
   std::vector<Pair> mutex_seen_;
   long long num_groups_ = 0;
+
+ public:
+  long long noop_operators_ = 0;
 };
 
 // Fast Downward's filter_unreachable_propositions: values not reachable in their domain
@@ -696,6 +702,8 @@ TranslationResult translate(const pddl::Domain& domain, const pddl::Problem& pro
   std::string reason;
   if (!translator.build(inv.groups, reason)) return unsolvable(reason);
   FdTask& fd = translator.fd();
+  result.figures.contradictory_actions = g.contradictory_actions;
+  result.figures.noop_operators = translator.noop_operators_;
   phase("variables+operators");
   verbose("translate: {} ground operators ({} with contradictory preconditions dropped), {} SAS+ "
           "operators before simplification",

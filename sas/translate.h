@@ -29,7 +29,9 @@ struct TranslationFigures {
   long long reachable_actions = 0;     // ground actions reached
   long long invariant_candidates = 0;  // lifted candidates examined
   long long invariants = 0;            // lifted invariants proven
-  long long operators = 0;             // in the final task
+  long long contradictory_actions = 0;  // reached, precondition contradicts itself: dropped
+  long long noop_operators = 0;         // no effect can change the state: dropped
+  long long operators = 0;              // in the final task
   long long variables = 0;
   long long mutex_groups = 0;
 };
