@@ -26,6 +26,10 @@ COLUMNS = ["domain", "problem", "config", "solved", "status", "plan_length", "pl
 CONFIGS = {
     "default": {"name": "mars-default", "args": [], "reference": "fd-lama-first.tsv"},
     "optimal": {"name": "mars-optimal", "args": ["--optimal"], "reference": "fd-astar-lmcut.tsv"},
+    # For comparisons: the searches behind the default, by name.
+    "lazy-ff": {"name": "mars-lazy-ff", "args": ["--search", "lazy-gbfs"],
+                "reference": "fd-lama-first.tsv"},
+    "lama": {"name": "mars-lama", "args": ["--search", "lama"], "reference": "fd-lama-first.tsv"},
 }
 STATUS = {0: "solved", 10: "unsolvable", 11: "unsolvable", 12: "incomplete", 22: "memout",
           23: "timeout", 24: "timeout", 31: "bad-input", 32: "error", 34: "unsupported",
@@ -157,7 +161,7 @@ def main():
     out_dir.mkdir(parents=True, exist_ok=True)
     for config in [c for c in args.configs.split(",") if c]:
         if config not in CONFIGS:
-            sys.exit(f"unknown config {config} (default, optimal)")
+            sys.exit(f"unknown config {config} ({', '.join(CONFIGS)})")
         rows = []
         failed_domains = set()
         load_at_start = os.getloadavg()[0]
