@@ -63,10 +63,11 @@ std::string action_label(const TransitionSystem& ts, int op) {
 
 std::string render_dot(const TransitionSystem& ts, const RenderOptions& options) {
   const std::vector<bool> keep = kept_states(ts, options.max_states);
-  std::string out = "digraph ts {\n  rankdir=LR;\n  node [fontname=\"Helvetica\", fontsize=11];\n"
+  std::string out = "digraph ts {\n  node [fontname=\"Helvetica\", fontsize=11];\n"
                     "  edge [fontname=\"Helvetica\", fontsize=9];\n";
   out += "  { rank=same;";
-  for (int i = 0; i <= ts.plan_length(); ++i) out += fmt::format(" s{};", i);
+  for (int i = 0; i <= ts.plan_length(); ++i)
+    if (state_name(ts, ts.plan_state_ids[i]) == fmt::format("s{}", i)) out += fmt::format(" s{};", i);
   out += " }\n";
   for (int i = 0; i <= ts.plan_length(); ++i) {
     const int id = ts.plan_state_ids[i];

@@ -1,5 +1,9 @@
 #include "reactive/ts_file.h"
 
+#include <algorithm>
+#include <charconv>
+#include <unordered_map>
+
 #include <fmt/format.h>
 
 #include "core/error.h"
@@ -22,9 +26,17 @@ json int_array(const std::vector<T>& values) {
   return out;
 }
 
+// The per-state arrays, read by the SAX loader straight into integers (a DOM of 10^6 small
+// JSON values is what made loading slow).
+using Captured = std::unordered_map<std::string, std::vector<long long>>;
+const char* const kCapturedKeys[] = {"states",       "transitions", "kind",       "step",
+                                     "changed_var",  "on_plan_step", "cost_to_go", "next_op",
+                                     "next_state",   "rejoin_step"};
+
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  Reader(std::string file, const Captured* captured)
+      : file_(std::move(file)), captured_(captured) {}
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
     throw InputError::in_file(file_, fmt::format("key '{}': {}", key, what));
   }
@@ -37,6 +49,23 @@ class Reader {
   template <typename T>
   std::vector<T> ints(const json& object, const std::string& key, long long lo, long long hi,
                       long long length = -1) const {
+    if (captured_ != nullptr) {
+      auto it = captured_->find(key);
+      if (it != captured_->end()) {
+        const std::vector<long long>& values = it->second;
+        if (length >= 0 && static_cast<long long>(values.size()) != length)
+          fail(key, fmt::format("expected {} entries, found {}", length, values.size()));
+        std::vector<T> out;
+        out.reserve(values.size());
+        for (std::size_t i = 0; i < values.size(); ++i) {
+          if (values[i] < lo || values[i] > hi)
+            fail(fmt::format("{}[{}]", key, i),
+                 fmt::format("{} is out of range [{}, {}]", values[i], lo, hi));
+          out.push_back(static_cast<T>(values[i]));
+        }
+        return out;
+      }
+    }
     const json& value = member(object, key);
     if (!value.is_array()) fail(key, "expected an array of integers");
     if (length >= 0 && static_cast<long long>(value.size()) != length)
@@ -62,7 +91,79 @@ class Reader {
 
  private:
   std::string file_;
+  const Captured* captured_;
 };
+
+// Cuts the captured top-level arrays out of the text and reads their integers with
+// std::from_chars; the rest (task, options, kernels: small) goes to nlohmann's DOM parser.
+// Malformed text either fails here with the key named or in the DOM parse of the rest.
+std::string extract_int_arrays(const std::string& text, const std::string& file,
+                               Captured& captured) {
+  std::string rest;
+  rest.reserve(text.size() / 8);
+  std::size_t copied = 0;
+  std::size_t i = 0;
+  const std::size_t n = text.size();
+  int depth = 0;
+  std::string last_string;  // the last string seen at depth 1: a key when ':' follows
+  bool after_key = false;
+  auto is_space = [](char c) { return c == ' ' || c == '\n' || c == '\r' || c == '\t'; };
+  while (i < n) {
+    const char c = text[i];
+    if (c == '"') {
+      std::size_t e = i + 1;
+      while (e < n && text[e] != '"') e += text[e] == '\\' ? 2 : 1;
+      if (depth == 1) last_string.assign(text, i + 1, std::min(e, n) - i - 1);
+      i = e + 1;
+      continue;
+    }
+    if (c == ':' && depth == 1) {
+      after_key = true;
+      ++i;
+      continue;
+    }
+    if (c == '[' && depth == 1 && after_key &&
+        std::find(std::begin(kCapturedKeys), std::end(kCapturedKeys), last_string) !=
+            std::end(kCapturedKeys)) {
+      std::vector<long long>& out = captured[last_string];
+      out.clear();
+      std::size_t p = i + 1;
+      for (;;) {
+        while (p < n && is_space(text[p])) ++p;
+        if (p < n && text[p] == ']' && out.empty()) break;
+        long long value = 0;
+        const auto [end, ec] = std::from_chars(text.data() + p, text.data() + n, value);
+        if (ec != std::errc())
+          throw InputError::in_file(
+              file, fmt::format("key '{}[{}]': expected an integer", last_string, out.size()));
+        out.push_back(value);
+        p = static_cast<std::size_t>(end - text.data());
+        while (p < n && is_space(text[p])) ++p;
+        if (p < n && text[p] == ',') {
+          ++p;
+          continue;
+        }
+        if (p < n && text[p] == ']') break;
+        throw InputError::in_file(
+            file, fmt::format("key '{}[{}]': expected an integer", last_string, out.size()));
+      }
+      rest.append(text, copied, i - copied);
+      rest += "[]";
+      copied = p + 1;
+      i = p + 1;
+      after_key = false;
+      continue;
+    }
+    if (c == '{' || c == '[') ++depth;
+    if (c == '}' || c == ']') --depth;
+    if (!is_space(c)) after_key = false;
+    ++i;
+  }
+  rest.append(text, std::min(copied, n), std::string::npos);
+  return rest;
+}
+
+TransitionSystem ts_from_parts(const json& j, const Captured* captured, const std::string& file);
 
 }  // namespace
 
@@ -133,7 +234,13 @@ void write_ts_file(const std::string& path, const TransitionSystem& ts) {
 }
 
 TransitionSystem ts_from_json(const json& j, const std::string& file) {
-  Reader r(file);
+  return ts_from_parts(j, nullptr, file);
+}
+
+namespace {
+
+TransitionSystem ts_from_parts(const json& j, const Captured* captured, const std::string& file) {
+  Reader r(file, captured);
   if (!j.is_object()) r.fail("(root)", "expected a JSON object");
   if (!j.contains("format") || j["format"] != "mars-ts")
     r.fail("format", "expected \"mars-ts\" (is this a ts.json written by `mars extend`?)");
@@ -238,15 +345,19 @@ TransitionSystem ts_from_json(const json& j, const std::string& file) {
   return ts;
 }
 
+}  // namespace
+
 TransitionSystem read_ts_file(const std::string& path) {
   const std::string text = read_file(path);
+  Captured captured;
+  const std::string rest = extract_int_arrays(text, path, captured);
   json j;
   try {
-    j = json::parse(text);
+    j = json::parse(rest);
   } catch (const json::parse_error& e) {
     throw InputError::in_file(path, fmt::format("not valid JSON: {}", e.what()));
   }
-  return ts_from_json(j, path);
+  return ts_from_parts(j, &captured, path);
 }
 
 }  // namespace mars::reactive

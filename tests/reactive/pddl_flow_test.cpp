@@ -1,0 +1,186 @@
+// Section 4 of the paper on the real flow: domains/mars + problems/mars/paper.pddl through
+// `mars plan` (parse, translate, search) to plan.json, then `mars extend`, `mars repair` and
+// `mars show` as a user runs them.
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include "planner/plan.h"
+#include "reactive/transition_system.h"
+#include "tests/support/test_support.h"
+
+using namespace mars;
+using nlohmann::json;
+
+namespace {
+
+const std::vector<std::string> kInitial = {
+    "(at rover-a w2)", "(at-lander lander-l w2)", "(path w1 w2)", "(path w2 w1)",
+    "(path w1 w3)",    "(path w3 w1)",            "(path w2 w3)", "(path w3 w2)",
+    "(empty rover-a-store)", "(rock-at w1)"};
+
+std::vector<std::string> replace(std::vector<std::string> facts, const std::string& from,
+                                 const std::string& to) {
+  for (auto& f : facts)
+    if (f == from) f = to;
+  facts.erase(std::remove(facts.begin(), facts.end(), std::string()), facts.end());
+  return facts;
+}
+
+// The paper's s_2: after navigate w2 w1 and sample-rock.
+std::vector<std::string> state_s2() {
+  std::vector<std::string> f = replace(kInitial, "(at rover-a w2)", "(at rover-a w1)");
+  f = replace(f, "(empty rover-a-store)", "(full rover-a-store)");
+  f = replace(f, "(rock-at w1)", "(have-rock-analysis rover-a w1)");
+  return f;
+}
+
+struct PaperFlow {
+  test::TempDir dir;
+  std::string plan = (dir / "plan.json").string();
+  std::string ts = (dir / "ts.json").string();
+  PaperFlow() {
+    const auto src = test::source_dir();
+    const auto planned = test::run_mars({"plan", (src / "domains/mars/domain.pddl").string(),
+                                         (src / "problems/mars/paper.pddl").string(), "-o", plan});
+    INFO(planned.err);
+    REQUIRE(planned.exit_code == 0);
+    const auto extended = test::run_mars({"extend", plan, "--agent", "rover-a", "-o", ts});
+    INFO(extended.err);
+    REQUIRE(extended.exit_code == 0);
+  }
+  test::CommandOutput repair(const std::vector<std::string>& facts,
+                             std::vector<std::string> extra = {}) {
+    const auto state = dir / "state.json";
+    test::write_text(state, json{{"facts", facts}}.dump());
+    std::vector<std::string> args = {"repair", ts, "--state", state.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return test::run_mars(args);
+  }
+};
+
+std::vector<std::string> strings(const json& array) {
+  std::vector<std::string> out;
+  for (const auto& a : array) out.push_back(a.get<std::string>());
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("mars plan gives the paper's three-step plan; T has s0..s3", "[reactive][pddl]") {
+  PaperFlow flow;
+  const planner::PlanFile plan = planner::read_plan_file(flow.plan);
+  std::vector<std::string> names;
+  for (int op : plan.plan.operators) names.push_back(plan.task.operators[op].name);
+  CHECK(names == std::vector<std::string>{"navigate rover-a w2 w1",
+                                          "sample-rock rover-a rover-a-store w1",
+                                          "communicate-rock-data rover-a lander-l w1 w1 w2"});
+  const json ts = json::parse(test::read_text(flow.ts));
+  CHECK(ts["format"] == "mars-ts");
+  CHECK(ts["plan_states"].size() == 4);
+  CHECK(ts["kernels"].size() == 4);
+
+  // The detour (navigate w2 w3, navigate w3 w1) from s0 back to s1 is in T'.
+  const auto text = test::run_mars({"show", flow.ts, "--format", "text", "--max-states", "1000"});
+  REQUIRE(text.exit_code == 0);
+  CHECK_THAT(text.out, Catch::Contains("[no-effect @ s0] (at rover-a w3)  next (navigate rover-a w3 w1) -> s1, rejoins s1"));
+  const auto dot = test::run_mars({"show", flow.ts, "--format", "dot"});
+  REQUIRE(dot.exit_code == 0);
+  CHECK_THAT(dot.out, Catch::Contains("rank=same; s0; s1; s2; s3;"));
+  CHECK_THAT(dot.out, Catch::Contains("s0 -> x") && Catch::Contains("label=\"navigate rover-a w2 w3\""));
+}
+
+TEST_CASE("path w2-w1 blocked in s0: repair returns the detour", "[reactive][pddl]") {
+  PaperFlow flow;
+  const auto out = flow.repair(replace(kInitial, "(path w2 w1)", ""));
+  INFO(out.err);
+  REQUIRE(out.exit_code == 0);
+  const json answer = json::parse(out.out);
+  CHECK(answer["status"] == "repaired");
+  CHECK(answer["located"]["kind"] == "exogenous");
+  CHECK(strings(answer["recovery"]) ==
+        std::vector<std::string>{"(navigate rover-a w2 w3)", "(navigate rover-a w3 w1)"});
+  CHECK(answer["resume_step"] == 1);
+  CHECK(strings(answer["rest_of_plan"]) ==
+        std::vector<std::string>{"(sample-rock rover-a rover-a-store w1)",
+                                 "(communicate-rock-data rover-a lander-l w1 w1 w2)"});
+  CHECK(answer["total_cost"] == 4);
+}
+
+TEST_CASE("navigate w2 w1 had no effect (--failed-step 1): the detour", "[reactive][pddl]") {
+  PaperFlow flow;
+  const json on_plan = json::parse(flow.repair(kInitial).out);
+  CHECK(on_plan["status"] == "on-plan");
+  const auto out = flow.repair(kInitial, {"--failed-step", "1"});
+  REQUIRE(out.exit_code == 0);
+  const json answer = json::parse(out.out);
+  CHECK(answer["status"] == "repaired");
+  CHECK(strings(answer["recovery"]) ==
+        std::vector<std::string>{"(navigate rover-a w2 w3)", "(navigate rover-a w3 w1)"});
+}
+
+TEST_CASE("lander moved to w3: communicate from w1 straight to the goal", "[reactive][pddl]") {
+  PaperFlow flow;
+  const auto out = flow.repair(replace(state_s2(), "(at-lander lander-l w2)", "(at-lander lander-l w3)"));
+  REQUIRE(out.exit_code == 0);
+  const json answer = json::parse(out.out);
+  CHECK(answer["status"] == "repaired");
+  CHECK(strings(answer["recovery"]) ==
+        std::vector<std::string>{"(communicate-rock-data rover-a lander-l w1 w1 w3)"});
+  CHECK(answer["resume_step"] == 3);
+  CHECK(answer["rest_of_plan"].empty());
+}
+
+TEST_CASE("lander out of the rover's reach: needs-help, exit 12", "[reactive][pddl]") {
+  PaperFlow flow;
+  const auto out = flow.repair(replace(state_s2(), "(at-lander lander-l w2)", "(at-lander lander-l w4)"));
+  CHECK(out.exit_code == 12);
+  const json answer = json::parse(out.out);
+  CHECK(answer["status"] == "needs-help");
+  CHECK(answer["recovery"].empty());
+  CHECK(answer.contains("reason"));
+  // The planning agent can still replan (it may move the lander).
+  const auto replanned = flow.repair(replace(state_s2(), "(at-lander lander-l w2)", "(at-lander lander-l w4)"),
+                                     {"--replan"});
+  CHECK(replanned.exit_code == 0);
+  CHECK(json::parse(replanned.out)["status"] == "replanned");
+}
+
+TEST_CASE("bad state files: exit 31 naming the atom or key", "[reactive][pddl]") {
+  PaperFlow flow;
+  auto out = flow.repair(replace(kInitial, "(rock-at w1)", "(rock-at w9)"));
+  CHECK(out.exit_code == 31);
+  CHECK_THAT(out.err, Catch::Contains("(rock-at w9)") && Catch::Contains("facts["));
+  out = flow.repair(replace(kInitial, "(rock-at w1)", "(at rover-a w3)"));
+  CHECK(out.exit_code == 31);
+  CHECK_THAT(out.err, Catch::Contains("two values"));
+  const auto bad = flow.dir / "bad.json";
+  test::write_text(bad, "{\"facts\": [\"(at rover-a w2)\"");
+  out = test::run_mars({"repair", flow.ts, "--state", bad.string()});
+  CHECK(out.exit_code == 31);
+  CHECK_THAT(out.err, Catch::Contains("bad.json"));
+  test::write_text(bad, "{\"atoms\": []}");
+  out = test::run_mars({"repair", flow.ts, "--state", bad.string()});
+  CHECK(out.exit_code == 31);
+  CHECK_THAT(out.err, Catch::Contains("'atoms'"));
+  // A PDDL list, with a location.
+  const auto pddl = flow.dir / "state.pddl";
+  test::write_text(pddl, "(:init (at rover-a w2)\n  (at-lander lander-l w9))\n");
+  out = test::run_mars({"repair", flow.ts, "--state-pddl", pddl.string()});
+  CHECK(out.exit_code == 31);
+  CHECK_THAT(out.err, Catch::Contains("state.pddl:2:3"));
+  // Not a ts.json.
+  out = test::run_mars({"repair", flow.plan, "--state", pddl.string()});
+  CHECK(out.exit_code == 31);
+  CHECK_THAT(out.err, Catch::Contains("format"));
+}
+
+TEST_CASE("the problem file itself is a valid --state-pddl: on plan at s0", "[reactive][pddl]") {
+  PaperFlow flow;
+  const auto out = test::run_mars({"repair", flow.ts, "--state-pddl",
+                                   (test::source_dir() / "problems/mars/paper.pddl").string()});
+  REQUIRE(out.exit_code == 0);
+  const json answer = json::parse(out.out);
+  CHECK(answer["status"] == "on-plan");
+  CHECK(answer["resume_step"] == 0);
+}
