@@ -2,6 +2,7 @@
 // short summary (or the same as JSON). The first thing a user runs on new PDDL.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
@@ -86,8 +87,9 @@ ExitCode run_check(const CheckOptions& options) {
   std::string out;
   out += fmt::format("domain: {} ({})\n", d.name, options.domain);
   out += fmt::format("problem: {} ({})\n", p.name, options.problem);
-  out += fmt::format("requirements: {}\n",
-                     requirements.empty() ? std::string("(none)") : fmt::format("{}", fmt::join(requirements, " ")));
+  out += fmt::format("requirements: {}\n", requirements.empty()
+                                               ? std::string("(none)")
+                                               : fmt::format("{}", fmt::join(requirements, " ")));
   out += fmt::format("types: {}\n", name_list(type_names));
   out += fmt::format("objects: {}\n", name_list(objects));
   out += fmt::format("predicates: {}\n", name_list(predicates));
@@ -97,9 +99,9 @@ ExitCode run_check(const CheckOptions& options) {
   if (!p.init_values.empty()) out += fmt::format(" (and {} function values)", p.init_values.size());
   out += fmt::format("\ngoal atoms: {}\n", goal_atoms);
   if (p.metric) out += fmt::format("metric: {}\n", p.metric->minimize ? "minimize" : "maximize");
-  out += task.warnings.empty() ? "ok\n" : fmt::format("ok, {} warning{} (on stderr)\n",
-                                                    task.warnings.size(),
-                                                    task.warnings.size() == 1 ? "" : "s");
+  out += task.warnings.empty() ? "ok\n"
+                               : fmt::format("ok, {} warning{} (on stderr)\n", task.warnings.size(),
+                                             task.warnings.size() == 1 ? "" : "s");
   fmt::print("{}", out);
   return ExitCode::Success;
 }

@@ -56,10 +56,10 @@ class Checker {
     // ADL domains of the IPC (miconic-fulladl) negate preconditions under :adl alone;
     // PDDL 1.2 had no :negative-preconditions, so :adl is taken to include it.
     if (r == ":adl") {
-      for (const char* implied : {":strips", ":typing", ":disjunctive-preconditions",
-                                  ":negative-preconditions",
-                                  ":equality", ":existential-preconditions",
-                                  ":universal-preconditions", ":conditional-effects"})
+      for (const char* implied :
+           {":strips", ":typing", ":disjunctive-preconditions", ":negative-preconditions",
+            ":equality", ":existential-preconditions", ":universal-preconditions",
+            ":conditional-effects"})
         requirements_.insert(implied);
     }
     if (r == ":quantified-preconditions") {
@@ -160,12 +160,11 @@ class Checker {
       int object = -1;
       const auto* arg_types = term_types(term, scope, &object);
       if (!term_fits(arg_types, object, params[i])) {
-        const std::string is =
-            arg_types ? type_text(*arg_types) : object_types_text(term.name);
-        fail(term.location, fmt::format("argument {} of {} '{}' has the wrong type: '{}' is of "
-                                        "type {}, expected {}",
-                                        i + 1, kind, atom.predicate, term.name, is,
-                                        type_text(params[i].types)));
+        const std::string is = arg_types ? type_text(*arg_types) : object_types_text(term.name);
+        fail(term.location,
+             fmt::format("argument {} of {} '{}' has the wrong type: '{}' is of "
+                         "type {}, expected {}",
+                         i + 1, kind, atom.predicate, term.name, is, type_text(params[i].types)));
       }
     }
   }
@@ -297,8 +296,8 @@ void Checker::check_types() {
       fail(t.location, "type 'object' is built in and cannot have a parent type");
     auto [it, fresh] = declared.emplace(t.name, t.location);
     if (!fresh)
-      fail(t.location, fmt::format("duplicate type '{}' (first declared at {})", t.name,
-                                   where(it->second)));
+      fail(t.location,
+           fmt::format("duplicate type '{}' (first declared at {})", t.name, where(it->second)));
     for (const std::string& parent : t.types)
       if (parent == t.name || types_.is_subtype(parent, t.name))
         fail(t.location, fmt::format("cyclic type hierarchy: '{}' is its own ancestor", t.name));
@@ -331,8 +330,8 @@ void Checker::check_declarations() {
       fail(f.location, fmt::format("duplicate function '{}' (first declared at {})", f.name,
                                    where(it->second)));
     if (predicates.count(f.name))
-      fail(f.location, fmt::format("'{}' is declared both as a predicate and as a function",
-                                   f.name));
+      fail(f.location,
+           fmt::format("'{}' is declared both as a predicate and as a function", f.name));
     if (f.name == "total-cost" && !f.parameters.empty())
       fail(f.location, "function 'total-cost' takes no parameters");
     std::set<std::string> seen;
@@ -345,8 +344,8 @@ void Checker::check_actions() {
   for (const Action& a : domain_.actions) {
     auto [it, fresh] = actions.emplace(a.name, a.location);
     if (!fresh)
-      fail(a.location, fmt::format("duplicate action '{}' (first declared at {})", a.name,
-                                   where(it->second)));
+      fail(a.location,
+           fmt::format("duplicate action '{}' (first declared at {})", a.name, where(it->second)));
     const std::string what = fmt::format("action '{}'", a.name);
     std::set<std::string> seen;
     Scope scope;
@@ -382,16 +381,17 @@ std::vector<std::string> Checker::problem_checks() {
     check_type_names(o.types, o.location);
     auto [it, fresh] = objects.emplace(o.name, o.location);
     if (!fresh)
-      fail(o.location, fmt::format("duplicate object '{}' (first declared at {})", o.name,
-                                   where(it->second)));
+      fail(o.location,
+           fmt::format("duplicate object '{}' (first declared at {})", o.name, where(it->second)));
     if (constants.count(o.name))
       warn(o.location, fmt::format("object '{}' is also a constant of the domain", o.name));
   }
   const Scope ground;
   for (const Atom& fact : p.init) {
     if (fact.predicate == "=")
-      fail(fact.location, "'=' in ':init' is not allowed: equality is built in (only "
-                          "'(= (function ...) number)' sets a function value)");
+      fail(fact.location,
+           "'=' in ':init' is not allowed: equality is built in (only "
+           "'(= (function ...) number)' sets a function value)");
     for (const Term& t : fact.args)
       if (t.kind == Term::Kind::Variable)
         fail(t.location, fmt::format("variable '{}' in ':init': facts must be ground", t.name));

@@ -26,13 +26,20 @@ struct ByteClasses {
   constexpr ByteClasses() : of() {
     for (int c = 0; c < 256; ++c) {
       unsigned char k = kPlain;
-      if (c >= 'A' && c <= 'Z') k = kUpper;
-      else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') k = kSpace;
-      else if (c == '\n') k = kNewline;
-      else if (c == ';') k = kSemicolon;
-      else if (c == '(') k = kOpen;
-      else if (c == ')') k = kClose;
-      else if (c < 0x20 || c == 0x7f) k = kControl;
+      if (c >= 'A' && c <= 'Z')
+        k = kUpper;
+      else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v')
+        k = kSpace;
+      else if (c == '\n')
+        k = kNewline;
+      else if (c == ';')
+        k = kSemicolon;
+      else if (c == '(')
+        k = kOpen;
+      else if (c == ')')
+        k = kClose;
+      else if (c < 0x20 || c == 0x7f)
+        k = kControl;
       of[c] = k;
     }
   }

@@ -10,8 +10,8 @@ namespace mars::pddl {
 ParsedTask load_task(const std::string& domain_path, const std::string& problem_path) {
   const std::string domain_text = read_file(domain_path);
   const std::string problem_text = read_file(problem_path);
-  ParsedTask task{parse_domain(domain_text, domain_path),
-                  parse_problem(problem_text, problem_path), {}};
+  ParsedTask task{
+      parse_domain(domain_text, domain_path), parse_problem(problem_text, problem_path), {}};
   task.warnings = check_domain(task.domain, domain_text);
   auto more = check_problem(task.domain, task.problem, problem_text);
   task.warnings.insert(task.warnings.end(), more.begin(), more.end());

@@ -30,8 +30,10 @@ void predicates_section(Reader& in, Domain& domain) {
         in.expect_variable("the agent variable of ':private'");
         if (in.peek().kind == Token::Kind::Symbol && in.peek().text == "-") {
           in.next();
-          if (in.at_list_of("either")) in.skip_list();
-          else in.expect_name("the agent type of ':private'");
+          if (in.at_list_of("either"))
+            in.skip_list();
+          else
+            in.expect_name("the agent type of ':private'");
         }
       }
       while (!in.at_rparen()) domain.predicates.push_back(predicate_decl(in));
@@ -78,9 +80,10 @@ Action action_section(Reader& in, const Token& keyword) {
   out.name = in.expect_name("the action name after ':action'");
   bool have_parameters = false;
   while (!in.at_rparen()) {
-    const Token key = in.expect_symbol(fmt::format("':parameters', ':precondition' or "
-                                                    "':effect' in action '{}'",
-                                                    out.name));
+    const Token key =
+        in.expect_symbol(fmt::format("':parameters', ':precondition' or "
+                                     "':effect' in action '{}'",
+                                     out.name));
     const std::string context = fmt::format("action '{}'", out.name);
     auto once = [&](bool seen) {
       if (seen) in.fail_at(key, fmt::format("'{}' given twice in {}", key.text, context));
@@ -138,8 +141,9 @@ Domain parse_domain(std::string_view text, const std::string& file) {
   in.expect_keyword("define", "the domain definition '(define (domain NAME) ...)'");
   in.expect_lparen("'(domain NAME)'");
   if (in.peek().kind == Token::Kind::Symbol && in.peek().text == "problem")
-    in.fail_here("expected a domain file, found a problem definition '(problem ...)' "
-                 "(are the domain and the problem file swapped?)");
+    in.fail_here(
+        "expected a domain file, found a problem definition '(problem ...)' "
+        "(are the domain and the problem file swapped?)");
   in.expect_keyword("domain", "'(domain NAME)'");
   domain.name = in.expect_name("the domain name");
   in.expect_rparen("'(domain NAME)'");
@@ -180,9 +184,10 @@ Domain parse_domain(std::string_view text, const std::string& file) {
   }
   in.next();
   if (!in.at_end())
-    in.fail_here(fmt::format("unexpected text after the end of the domain definition (one ')' too "
-                             "many before it?), {}",
-                             Reader::describe(in.peek())));
+    in.fail_here(
+        fmt::format("unexpected text after the end of the domain definition (one ')' too "
+                    "many before it?), {}",
+                    Reader::describe(in.peek())));
   return domain;
 }
 

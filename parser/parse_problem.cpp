@@ -15,9 +15,8 @@ void objects_section(Reader& in, Problem& problem) {
       in.next();
       in.next();
       // Unfactored files name the agent first; factored ones (`obj - type` at once) do not.
-      const bool names_agent =
-          in.peek().kind == Token::Kind::Symbol &&
-          !(in.peek(1).kind == Token::Kind::Symbol && in.peek(1).text == "-");
+      const bool names_agent = in.peek().kind == Token::Kind::Symbol &&
+                               !(in.peek(1).kind == Token::Kind::Symbol && in.peek(1).text == "-");
       if (names_agent) in.expect_name("the agent name of ':private'");
       auto objs = in.typed_list(false, "':private' objects");
       problem.objects.insert(problem.objects.end(), objs.begin(), objs.end());
@@ -50,12 +49,14 @@ void init_section(Reader& in, Problem& problem) {
       continue;
     }
     if (head.kind == Token::Kind::Symbol && head.text == "not")
-      in.fail_at(head, "negative literal '(not ...)' in ':init': the initial state lists the "
-                       "true facts only");
+      in.fail_at(head,
+                 "negative literal '(not ...)' in ':init': the initial state lists the "
+                 "true facts only");
     if (head.kind == Token::Kind::Symbol && head.text == "at" &&
         in.peek(2).kind == Token::Kind::Symbol && in.peek(3).kind == Token::Kind::LParen)
-      in.source().unsupported(in.location(), "timed initial literals '(at TIME (...))' are "
-                                             "not supported");
+      in.source().unsupported(in.location(),
+                              "timed initial literals '(at TIME (...))' are "
+                              "not supported");
     // `(= a b)` lands here as an atom on "=": the checks refuse it with its location.
     problem.init.push_back(in.atom("':init'"));
   }
@@ -74,8 +75,9 @@ Problem parse_problem(std::string_view text, const std::string& file) {
   in.expect_keyword("define", "the problem definition '(define (problem NAME) ...)'");
   in.expect_lparen("'(problem NAME)'");
   if (in.peek().kind == Token::Kind::Symbol && in.peek().text == "domain")
-    in.fail_here("expected a problem file, found a domain definition '(domain ...)' "
-                 "(are the domain and the problem file swapped?)");
+    in.fail_here(
+        "expected a problem file, found a domain definition '(domain ...)' "
+        "(are the domain and the problem file swapped?)");
   in.expect_keyword("problem", "'(problem NAME)'");
   problem.name = in.expect_name("the problem name");
   in.expect_rparen("'(problem NAME)'");
@@ -126,9 +128,10 @@ Problem parse_problem(std::string_view text, const std::string& file) {
   }
   in.next();
   if (!in.at_end())
-    in.fail_here(fmt::format("unexpected text after the end of the problem definition (one ')' too "
-                             "many before it?), {}",
-                             Reader::describe(in.peek())));
+    in.fail_here(
+        fmt::format("unexpected text after the end of the problem definition (one ')' too "
+                    "many before it?), {}",
+                    Reader::describe(in.peek())));
   if (!have_domain) source.fail(problem.location, "the problem has no '(:domain NAME)' section");
   if (!problem.goal) source.fail(problem.location, "the problem has no '(:goal ...)' section");
   return problem;

@@ -17,11 +17,20 @@ bool is_arithmetic(std::string_view s) { return s == "+" || s == "-" || s == "*"
 bool is_name(std::string_view s) { return !s.empty() && s[0] != '?' && s[0] != ':' && s != "-"; }
 bool is_variable(std::string_view s) { return s.size() >= 2 && s[0] == '?'; }
 
-constexpr std::string_view kSupported[] = {
-    ":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions",
-    ":equality", ":existential-preconditions", ":universal-preconditions",
-    ":quantified-preconditions", ":conditional-effects", ":adl", ":action-costs",
-    ":multi-agent", ":unfactored-privacy", ":factored-privacy"};
+constexpr std::string_view kSupported[] = {":strips",
+                                           ":typing",
+                                           ":negative-preconditions",
+                                           ":disjunctive-preconditions",
+                                           ":equality",
+                                           ":existential-preconditions",
+                                           ":universal-preconditions",
+                                           ":quantified-preconditions",
+                                           ":conditional-effects",
+                                           ":adl",
+                                           ":action-costs",
+                                           ":multi-agent",
+                                           ":unfactored-privacy",
+                                           ":factored-privacy"};
 
 // Refused on purpose, with the reason shown to the user.
 struct Refused {
@@ -80,10 +89,14 @@ bool Reader::at_list_of(std::string_view word) const {
 
 std::string Reader::describe(const Token& token) {
   switch (token.kind) {
-    case Token::Kind::LParen: return "found '('";
-    case Token::Kind::RParen: return "found ')'";
-    case Token::Kind::End: return "found the end of the file";
-    case Token::Kind::Symbol: break;
+    case Token::Kind::LParen:
+      return "found '('";
+    case Token::Kind::RParen:
+      return "found ')'";
+    case Token::Kind::End:
+      return "found the end of the file";
+    case Token::Kind::Symbol:
+      break;
   }
   return fmt::format("found '{}'", token.text);
 }
@@ -179,8 +192,8 @@ std::vector<TypedName> Reader::typed_list(bool variables, std::string_view what,
       continue;
     }
     const Token& t = peek();
-    const bool fits = t.kind == Token::Kind::Symbol &&
-                      (variables ? is_variable(t.text) : is_name(t.text));
+    const bool fits =
+        t.kind == Token::Kind::Symbol && (variables ? is_variable(t.text) : is_name(t.text));
     if (!fits) {  // fails with the precise message
       if (variables) expect_variable(fmt::format("a parameter in {}", what));
       expect_name(fmt::format("a name in {}", what));
@@ -239,8 +252,8 @@ Atom Reader::atom_body(Location open, std::string_view what) {
 }
 
 Atom Reader::atom(std::string_view what) {
-  if (!at_lparen()) fail_here(fmt::format("expected an atom '(predicate ...)' in {}, {}", what,
-                                          describe(peek())));
+  if (!at_lparen())
+    fail_here(fmt::format("expected an atom '(predicate ...)' in {}, {}", what, describe(peek())));
   const Token open = next();
   return atom_body(open.location(), what);
 }
@@ -269,10 +282,10 @@ Condition Reader::condition(std::string_view what) {
                           describe(head)));
   const std::string_view word = head.text;
   auto children_until_close = [&](std::string_view connective) {
-    const std::string_view inside = connective == "and"     ? "'(and ...)'"
-                                    : connective == "or"    ? "'(or ...)'"
-                                    : connective == "not"   ? "'(not ...)'"
-                                                            : "'(imply ...)'";
+    const std::string_view inside = connective == "and"   ? "'(and ...)'"
+                                    : connective == "or"  ? "'(or ...)'"
+                                    : connective == "not" ? "'(not ...)'"
+                                                          : "'(imply ...)'";
     while (!at_rparen()) out.children.push_back(condition(inside));
     next();
   };
@@ -295,8 +308,8 @@ Condition Reader::condition(std::string_view what) {
     out.variables = quantified_variables(exists ? "'exists'" : "'forall'");
     out.children.push_back(condition(exists ? "'(exists ...)'" : "'(forall ...)'"));
     if (!at_rparen())
-      fail_here(fmt::format("'{}' takes one condition after its variables, {}", word,
-                            describe(peek())));
+      fail_here(
+          fmt::format("'{}' takes one condition after its variables, {}", word, describe(peek())));
     next();
   } else if (word == "=") {
     next();
@@ -358,9 +371,10 @@ Effect Reader::effect(std::string_view what) {
   }
   const Token head = peek();
   if (head.kind != Token::Kind::Symbol)
-    fail_here(fmt::format("expected a predicate or 'and', 'not', 'forall', 'when', 'increase' "
-                          "after '(' in {}, {}",
-                          what, describe(head)));
+    fail_here(
+        fmt::format("expected a predicate or 'and', 'not', 'forall', 'when', 'increase' "
+                    "after '(' in {}, {}",
+                    what, describe(head)));
   const std::string_view word = head.text;
   if (word == "and") {
     next();
@@ -379,8 +393,7 @@ Effect Reader::effect(std::string_view what) {
         fail_at(peek(1), fmt::format("'not' in an effect takes an atom, found '({}'", inner));
     }
     out.atom = atom("'(not ...)'");
-    if (!at_rparen())
-      fail_here(fmt::format("'not' takes exactly one atom, {}", describe(peek())));
+    if (!at_rparen()) fail_here(fmt::format("'not' takes exactly one atom, {}", describe(peek())));
     next();
   } else if (word == "forall") {
     next();
@@ -388,8 +401,7 @@ Effect Reader::effect(std::string_view what) {
     out.variables = quantified_variables("'forall'");
     out.children.push_back(effect("'(forall ...)'"));
     if (!at_rparen())
-      fail_here(fmt::format("'forall' takes one effect after its variables, {}",
-                            describe(peek())));
+      fail_here(fmt::format("'forall' takes one effect after its variables, {}", describe(peek())));
     next();
   } else if (word == "when") {
     next();
@@ -454,8 +466,8 @@ Token Reader::section_keyword(std::string_view what) {
   expect_lparen(what);
   const Token t = peek();
   if (t.kind != Token::Kind::Symbol || t.text[0] != ':')
-    fail_here(fmt::format("expected a section keyword such as ':action' in {}, {}", what,
-                          describe(t)));
+    fail_here(
+        fmt::format("expected a section keyword such as ':action' in {}, {}", what, describe(t)));
   return next();
 }
 

@@ -76,7 +76,8 @@ TypeTable::TypeTable(const Domain& domain, const Problem* problem) {
   auto add_objects = [&](const std::vector<TypedName>& list) {
     for (const TypedName& obj : list) {
       const int id = static_cast<int>(all_objects_.size());
-      auto [it, fresh] = object_index_.try_emplace(obj.name, id);
+      const auto [it, inserted] = object_index_.try_emplace(obj.name, id);
+      const bool fresh = inserted;  // a plain variable: lambdas cannot capture bindings
       if (fresh) {
         all_objects_.push_back(obj.name);
         object_types_.emplace_back();
@@ -85,8 +86,8 @@ TypeTable::TypeTable(const Domain& domain, const Problem* problem) {
       auto add_to = [&](int u) {
         if (last_added[u] == ordinal) return;
         // A repeat declared later than other objects: rare, so a linear look is fine.
-        if (!fresh && std::find(objects_[u].begin(), objects_[u].end(), obj.name) !=
-                          objects_[u].end())
+        if (!fresh &&
+            std::find(objects_[u].begin(), objects_[u].end(), obj.name) != objects_[u].end())
           return;
         objects_[u].push_back(obj.name);
         last_added[u] = ordinal;

@@ -19,7 +19,8 @@ class TypeTable {
  public:
   TypeTable(const Domain& domain, const Problem* problem);  // problem may be null
   bool has_type(const std::string& type) const;
-  bool is_subtype(const std::string& sub, const std::string& super) const;  // reflexive; all <= "object"
+  bool is_subtype(const std::string& sub,
+                  const std::string& super) const;  // reflexive; all <= "object"
   // Constants and objects whose declared type is `type` or a subtype (either-types: an
   // object declared (either a b) belongs to a and to b), in declaration order, no repeats.
   const std::vector<std::string>& objects_of(const std::string& type) const;
@@ -44,8 +45,8 @@ class TypeTable {
   std::vector<std::string> names_;
   std::unordered_map<std::string, int> index_;
   std::vector<std::vector<int>> parents_;
-  std::vector<std::vector<char>> ancestor_;  // ancestor_[t][u]: t <= u
-  std::vector<std::vector<int>> ancestors_;  // the same as lists, t itself included
+  std::vector<std::vector<char>> ancestor_;        // ancestor_[t][u]: t <= u
+  std::vector<std::vector<int>> ancestors_;        // the same as lists, t itself included
   std::vector<std::vector<std::string>> objects_;  // by type id
   std::vector<std::string> all_objects_;
   std::unordered_map<std::string, int> object_index_;

@@ -64,8 +64,8 @@ TEST_CASE("mars check: every bad file gives its exit code and located message", 
         INFO(r.err);
         CHECK(r.exit_code == c.code);
         CHECK(r.out.empty());
-        CHECK_THAT(r.err, Catch::StartsWith(fmt::format("{}:{}:{}: error: ", c.bad.string(),
-                                                        c.line, c.column)));
+        CHECK_THAT(r.err, Catch::StartsWith(
+                              fmt::format("{}:{}:{}: error: ", c.bad.string(), c.line, c.column)));
         CHECK_THAT(r.err, Catch::Contains(c.message));
         // Not a crash: a single diagnostic with the source line and a caret (when the
         // file has a line to show).
@@ -87,7 +87,8 @@ TEST_CASE("mars check: 200 000 nested lists exit 31", "[cli][check]") {
   CHECK(r.out.empty());
   CHECK_THAT(r.err, Catch::Contains("deep.pddl:1:"));
   CHECK_THAT(r.err, Catch::Contains("nested deeper than 1000 levels"));
-  const auto bare = test::run_mars({"check", (dir / "bare.pddl").string(), kGood + "/problem.pddl"});
+  const auto bare =
+      test::run_mars({"check", (dir / "bare.pddl").string(), kGood + "/problem.pddl"});
   CHECK(bare.exit_code == 31);
   CHECK(bare.out.empty());
   CHECK_THAT(bare.err, Catch::Contains("bare.pddl:1:"));

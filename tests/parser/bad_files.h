@@ -15,8 +15,8 @@
 namespace mars::test {
 
 struct BadFileCase {
-  std::filesystem::path bad;      // under source_dir()/tests/data/bad
-  std::filesystem::path domain;   // the bad file or its good partner
+  std::filesystem::path bad;     // under source_dir()/tests/data/bad
+  std::filesystem::path domain;  // the bad file or its good partner
   std::filesystem::path problem;
   int code = 0;
   int line = 0;

@@ -2,6 +2,8 @@
 // must answer: `; expect CODE LINE:COL MESSAGE`, the second which good file it is paired
 // with (`; problem FILE` when the bad file is a domain, `; domain FILE` when it is a
 // problem). Files that cannot carry a comment (empty, binary) have it in FILE.expect.
+#include "tests/parser/bad_files.h"
+
 #include <fmt/format.h>
 
 #include <catch2/catch.hpp>
@@ -10,7 +12,6 @@
 
 #include "core/error.h"
 #include "parser/parser.h"
-#include "tests/parser/bad_files.h"
 #include "tests/support/test_support.h"
 
 namespace fs = std::filesystem;
@@ -47,16 +48,16 @@ TEST_CASE("bad files: load_task fails at the expected line and column", "[parser
         CHECK(e.where().column == c.column);
         CHECK_THAT(e.message(), Catch::Contains(c.message));
         // The rendered diagnostic starts with the location and shows a caret.
-        CHECK_THAT(std::string(e.what()),
-                   Catch::StartsWith(fmt::format("{}:{}:{}: error: ", c.bad.string(), c.line,
-                                                 c.column)));
+        CHECK_THAT(
+            std::string(e.what()),
+            Catch::StartsWith(fmt::format("{}:{}:{}: error: ", c.bad.string(), c.line, c.column)));
       } catch (const UnsupportedError& e) {
         threw = true;
         INFO(e.what());
         CHECK(c.code == 34);
-        CHECK_THAT(std::string(e.what()),
-                   Catch::StartsWith(fmt::format("{}:{}:{}: error: ", c.bad.string(), c.line,
-                                                 c.column)));
+        CHECK_THAT(
+            std::string(e.what()),
+            Catch::StartsWith(fmt::format("{}:{}:{}: error: ", c.bad.string(), c.line, c.column)));
         CHECK_THAT(std::string(e.what()), Catch::Contains(c.message));
       }
       CHECK(threw);

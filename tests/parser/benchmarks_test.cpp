@@ -78,7 +78,8 @@ TEST_CASE("MA-PDDL agents and private blocks are read", "[parser][ma]") {
       (:action go :agent ?a - truck :parameters (?from ?to - place)
         :precondition (and (at ?a ?from) (mine ?a ?to))
         :effect (and (not (at ?a ?from)) (at ?a ?to))))
-  )", "ma.pddl");
+  )",
+                                         "ma.pddl");
   REQUIRE(domain.predicates.size() == 2);
   CHECK(domain.predicates[1].name == "mine");
   REQUIRE(domain.actions.size() == 1);
@@ -89,7 +90,8 @@ TEST_CASE("MA-PDDL agents and private blocks are read", "[parser][ma]") {
     (define (problem p) (:domain ma)
       (:objects t1 - truck (:private t1 secret - place) home - place)
       (:init (at t1 home)) (:goal (at t1 secret)))
-  )", "p.pddl");
+  )",
+                                           "p.pddl");
   REQUIRE(problem.objects.size() == 3);
   CHECK(problem.objects[1].name == "secret");
   CHECK(problem.objects[2].name == "home");

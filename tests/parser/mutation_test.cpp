@@ -62,9 +62,9 @@ void mutate_file(const std::string& text, const pddl::Domain* domain, std::uint3
   std::vector<size_t> parens;
   for (size_t i = 0; i < text.size(); ++i)
     if (text[i] == '(' || text[i] == ')') parens.push_back(i);
-  static const char* kTokens[] = {"(", ")", "-", "?x", "either", ":action", "and", "not",
-                                  "=", "0", "(:types", "forall", "(increase", "\"", "; ",
-                                  "\n", "?", ":", ")(", "- -"};
+  static const char* kTokens[] = {"(",   ")",  "-", "?x",      "either", ":action",   "and",
+                                  "not", "=",  "0", "(:types", "forall", "(increase", "\"",
+                                  "; ",  "\n", "?", ":",       ")(",     "- -"};
   if (text.empty() || parens.empty()) return;
   // Truncation at evenly spaced and random offsets: premature end of file everywhere.
   for (int k = 0; k < 40; ++k) {
@@ -133,11 +133,13 @@ TEST_CASE("random bytes and pathological shapes are bad input", "[parser][robust
   // Very long lines, many siblings, huge symbols: fine or bad input, and fast.
   const std::vector<std::string> shapes = {
       "(define (domain d) (:predicates " + std::string(100000, ' ') + "(p)))",
-      "(define (domain d) (:predicates " + [] {
-        std::string s;
-        for (int i = 0; i < 20000; ++i) s += fmt::format("(p{} ?x)", i);
-        return s;
-      }() + "))",
+      "(define (domain d) (:predicates " +
+          [] {
+            std::string s;
+            for (int i = 0; i < 20000; ++i) s += fmt::format("(p{} ?x)", i);
+            return s;
+          }() +
+          "))",
       "(define (domain " + std::string(1 << 20, 'x') + "))",
       std::string(300000, ')'),
       std::string(300000, '('),

@@ -63,7 +63,8 @@ TEST_CASE("typed lists, either, constants, functions", "[parser]") {
       (:constants k1 k2 - a k3)
       (:predicates (p ?x ?y - a ?z - (either a b)))
       (:functions (total-cost) - number (cost ?x - a) - number (untyped ?x)))
-  )", "t.pddl");
+  )",
+                                "t.pddl");
   REQUIRE(d.types.size() == 4);
   CHECK(d.types[2].name == "c");
   CHECK(d.types[2].types == std::vector<std::string>{"a", "b"});
@@ -90,7 +91,8 @@ TEST_CASE("conditions and effects of ADL", "[parser]") {
         :effect (and (forall (?y) (when (p ?y) (not (q ?y)))) (increase (total-cost) (w ?x))
                      (increase (total-cost) 2.5) ()))
       (:action b :parameters ()))
-  )", "t.pddl");
+  )",
+                                "t.pddl");
   const Condition& pre = *d.actions[0].precondition;
   REQUIRE(pre.children.size() == 6);
   CHECK(pre.children[0].kind == Condition::Kind::Or);
@@ -129,7 +131,8 @@ TEST_CASE("problem: objects, init facts and values, goal, metric", "[parser]") {
       (:init (On A B) (= (total-cost) 0) (= (W a) 3))
       (:goal (and (on b a)))
       (:metric minimize (total-cost)))
-  )", "p.pddl");
+  )",
+                                  "p.pddl");
   CHECK(p.name == "p1");
   CHECK(p.domain_name == "t");
   CHECK(p.domain_name_location.line == 2);
@@ -157,7 +160,8 @@ TEST_CASE("lenient checks warn instead of failing", "[parser][checks]") {
       (:action act :parameters (?x - a)
         :precondition (and (not (p ?x)) (or (p ?x) (p ?x)))
         :effect (when (p ?x) (not (p ?x)))))
-  )", "w.pddl");
+  )",
+                                "w.pddl");
   const auto warnings = check_domain(d);
   auto has = [&](const std::string& part) {
     for (const auto& w : warnings)
@@ -187,7 +191,8 @@ TEST_CASE("either-typed arguments: any overlap is accepted", "[parser][checks]")
       (:action act :parameters (?x - (either a c) ?y - b)
         :precondition (and (p ?x) (p ?y) (p ka) (r ?x))
         :effect (p ?y)))
-  )", "e.pddl");
+  )",
+                                "e.pddl");
   CHECK(check_domain(d).empty());
   const Domain bad = parse_domain(R"(
     (define (domain e) (:requirements :typing)
@@ -195,7 +200,8 @@ TEST_CASE("either-typed arguments: any overlap is accepted", "[parser][checks]")
       (:constants kc - c)
       (:predicates (p ?x - (either a b)))
       (:action act :parameters () :precondition (p kc)))
-  )", "e.pddl");
+  )",
+                                  "e.pddl");
   try {
     check_domain(bad);
     FAIL("no error");

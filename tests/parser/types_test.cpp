@@ -1,7 +1,8 @@
+#include "parser/types.h"
+
 #include <catch2/catch.hpp>
 
 #include "parser/parser.h"
-#include "parser/types.h"
 
 using namespace mars::pddl;
 using Names = std::vector<std::string>;
