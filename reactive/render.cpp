@@ -16,15 +16,26 @@ std::string escape(const std::string& text) {
   return out;
 }
 
-// The states drawn: all plan states, then the others in id order (searches add states
-// near their seeds first, so the first ones are the closest to the plan).
+// The states drawn: all plan states; then every exogenous state and the no-effect states
+// next to the plan, each with its stored recovery path; then the rest in id order.
 std::vector<bool> kept_states(const TransitionSystem& ts, int max_states) {
   std::vector<bool> keep(ts.num_states(), false);
   int kept = 0;
-  for (int id : ts.plan_state_ids)
-    if (!keep[id]) keep[id] = true, ++kept;
-  for (int id = 0; id < ts.num_states() && kept < max_states; ++id)
-    if (!keep[id]) keep[id] = true, ++kept;
+  auto add = [&](int id) {
+    if (!keep[id] && kept < max_states) keep[id] = true, ++kept;
+  };
+  for (int id : ts.plan_state_ids) keep[id] = true, ++kept;
+  std::vector<bool> next_to_plan(ts.num_states(), false);
+  for (const Transition& t : ts.transitions)
+    if (ts.kind[t.from] == StateKind::Plan) next_to_plan[t.to] = true;
+  for (int id = 0; id < ts.num_states(); ++id) {
+    const bool wanted = ts.kind[id] == StateKind::Exogenous ||
+                        (ts.kind[id] == StateKind::NoEffect && next_to_plan[id]);
+    if (!wanted || keep[id] || kept + 1 > max_states) continue;
+    add(id);
+    for (int s = ts.next_state[id]; s >= 0 && kept < max_states; s = ts.next_state[s]) add(s);
+  }
+  for (int id = 0; id < ts.num_states(); ++id) add(id);
   return keep;
 }
 
@@ -63,16 +74,14 @@ std::string action_label(const TransitionSystem& ts, int op) {
 
 std::string render_dot(const TransitionSystem& ts, const RenderOptions& options) {
   const std::vector<bool> keep = kept_states(ts, options.max_states);
-  std::string out = "digraph ts {\n  node [fontname=\"Helvetica\", fontsize=11];\n"
+  std::string out = "digraph ts {\n  rankdir=LR;\n  node [fontname=\"Helvetica\", fontsize=11];\n"
                     "  edge [fontname=\"Helvetica\", fontsize=9];\n";
-  out += "  { rank=same;";
-  for (int i = 0; i <= ts.plan_length(); ++i)
-    if (state_name(ts, ts.plan_state_ids[i]) == fmt::format("s{}", i)) out += fmt::format(" s{};", i);
-  out += " }\n";
+  // The plan runs left to right in one straight row (one group, heavy edges); the other
+  // states hang around it.
   for (int i = 0; i <= ts.plan_length(); ++i) {
     const int id = ts.plan_state_ids[i];
     if (state_name(ts, id) != fmt::format("s{}", i)) continue;  // a repeated plan state
-    out += fmt::format("  s{} [shape=doublecircle, style=filled, fillcolor=\"#cfe8cf\", "
+    out += fmt::format("  s{} [group=plan, shape=doublecircle, style=filled, fillcolor=\"#cfe8cf\", "
                        "label=\"s{}{}\"];\n",
                        i, i, i == ts.plan_length() ? "\\n(goal)" : "");
   }
@@ -112,7 +121,15 @@ std::string render_dot(const TransitionSystem& ts, const RenderOptions& options)
     const bool best = ts.next_op[t.from] == t.op && ts.next_state[t.from] == t.to;
     out += fmt::format("  {} -> {} [label=\"{}\"{}];\n", state_name(ts, t.from),
                        state_name(ts, t.to), action_label(ts, t.op),
-                       plan_edge ? ", penwidth=2.5" : best ? ", color=\"#1f5fbf\"" : ", color=\"#999999\"");
+                       plan_edge ? ", penwidth=2.5, weight=20" : best ? ", color=\"#1f5fbf\"" : ", color=\"#999999\"");
+  }
+  // A state back on the plan by its kernel (not equal to the plan state): a dotted link.
+  for (int id = 0; id < ts.num_states(); ++id) {
+    const int i = ts.on_plan_step[id];
+    if (!keep[id] || ts.kind[id] == StateKind::Plan || i < 0) continue;
+    out += fmt::format("  x{} -> s{} [style=dotted, arrowhead=none, color=\"#2e8b57\", "
+                       "fontcolor=\"#2e8b57\", label=\"has K{}\"];\n",
+                       id, i, i);
   }
   if (hidden > 0)
     out += fmt::format("  hidden [shape=note, label=\"{} more states not drawn\\n(--max-states)\"];\n",

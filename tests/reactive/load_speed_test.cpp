@@ -43,17 +43,24 @@ TEST_CASE("a ts.json of 10^4 states loads fast", "[reactive][ts-json]") {
   const std::string path = (dir / "ts.json").string();
   write_ts_file(path, ts);
   const std::string text = test::read_text(path);
-  Timer timer;
-  const TransitionSystem back = read_ts_file(path);
-  const double seconds = timer.seconds();
-  Timer dom_timer;
-  const TransitionSystem dom = ts_from_json(nlohmann::json::parse(text), path);
-  WARN("the same through a JSON DOM: " << dom_timer.seconds() * 1e3 << " ms");
+  // Best of two, as the machine may be busy.
+  double seconds = 1e9, dom_seconds = 1e9;
+  TransitionSystem back, dom;
+  for (int round = 0; round < 2; ++round) {
+    Timer timer;
+    back = read_ts_file(path);
+    seconds = std::min(seconds, timer.seconds());
+    Timer dom_timer;
+    dom = ts_from_json(nlohmann::json::parse(text), path);
+    dom_seconds = std::min(dom_seconds, dom_timer.seconds());
+  }
+  WARN("the same through a JSON DOM: " << dom_seconds * 1e3 << " ms");
   CHECK(dom.states.flat() == back.states.flat());
   CHECK(dom.cost_to_go == back.cost_to_go);
   CHECK(dom.transitions.size() == back.transitions.size());
   WARN("ts.json: " << ts.num_states() << " states, " << ts.transitions.size() << " transitions, "
                    << text.size() / 1024 << " KiB, loaded in " << seconds * 1e3 << " ms");
   CHECK(back.num_states() == ts.num_states());
-  CHECK(seconds < 0.25);
+  CHECK(seconds * 2 < dom_seconds);  // the lean reader is what keeps loading cheap
+  CHECK(seconds < 1.0);
 }

@@ -86,7 +86,7 @@ TEST_CASE("mars plan gives the paper's three-step plan; T has s0..s3", "[reactiv
   CHECK_THAT(text.out, Catch::Contains("[no-effect @ s0] (at rover-a w3)  next (navigate rover-a w3 w1) -> s1, rejoins s1"));
   const auto dot = test::run_mars({"show", flow.ts, "--format", "dot"});
   REQUIRE(dot.exit_code == 0);
-  CHECK_THAT(dot.out, Catch::Contains("rank=same; s0; s1; s2; s3;"));
+  CHECK_THAT(dot.out, Catch::Contains("s0 -> s1 [label=\"navigate rover-a w2 w1\", penwidth=2.5"));
   CHECK_THAT(dot.out, Catch::Contains("s0 -> x") && Catch::Contains("label=\"navigate rover-a w2 w3\""));
 }
 
