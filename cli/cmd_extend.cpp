@@ -22,6 +22,7 @@ struct ExtendCommand {
   reactive::ExtendOptions options;
   bool no_first = false;
   bool no_exogenous = false;
+  bool keep_unrecoverable = false;
 };
 
 void run_extend(const ExtendCommand& cmd) {
@@ -31,6 +32,7 @@ void run_extend(const ExtendCommand& cmd) {
   options.match = cmd.match == "exact" ? reactive::Match::Exact : reactive::Match::Kernel;
   options.first_situation = !cmd.no_first;
   options.exogenous = !cmd.no_exogenous;
+  options.prune_unrecoverable = !cmd.keep_unrecoverable;
   if (!cmd.time_limit.empty()) options.time_limit_s = parse_duration_seconds(cmd.time_limit);
   if (options.seed_budget < 0 || options.max_states < 1)
     throw UsageError("--seed-budget must be >= 0 and --max-states >= 1");
@@ -39,9 +41,10 @@ void run_extend(const ExtendCommand& cmd) {
   reactive::write_ts_file(cmd.output, ts);
   const auto& f = ts.figures;
   progress("T': {} states, {} transitions; seeds: {} no-effect, {} exogenous, {} connected, "
-           "{} without recovery, {} over budget; {:.3f}s (write {:.3f}s) -> {}",
+           "{} without recovery, {} over budget; {} states without recovery dropped; {:.3f}s "
+           "(write {:.3f}s) -> {}",
            ts.num_states(), ts.transitions.size(), f.seeds_no_effect, f.seeds_exogenous,
-           f.seeds_connected, f.seeds_unconnected, f.seeds_budget_hit, f.seconds,
+           f.seeds_connected, f.seeds_unconnected, f.seeds_budget_hit, f.states_pruned, f.seconds,
            write_timer.seconds(), cmd.output);
 }
 
@@ -72,6 +75,9 @@ void setup_extend(CLI::App& app, ExitCode& /*result*/) {
   sub->add_flag("--no-first-situation", cmd->no_first,
                 "Skip the searches for actions without effect");
   sub->add_flag("--no-exogenous", cmd->no_exogenous, "Skip the exogenous-event states");
+  sub->add_flag("--keep-unrecoverable", cmd->keep_unrecoverable,
+                "Keep the searched states that have no recovery (dropped by default; plan and "
+                "exogenous states are always kept)");
   sub->footer("Example: mars extend plan.json --agent rover-a -o ts.json");
   sub->callback([cmd] { run_extend(*cmd); });
 }

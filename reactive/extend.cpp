@@ -242,6 +242,54 @@ void compute_costs_to_go(TransitionSystem& ts) {
   }
 }
 
+namespace {
+
+void prune_unrecoverable(TransitionSystem& ts) {
+  const int count = ts.num_states();
+  std::vector<int> new_id(count, -1);
+  std::vector<int> flat;
+  int kept = 0;
+  for (int id = 0; id < count; ++id) {
+    if (ts.kind[id] == StateKind::Plan || ts.kind[id] == StateKind::Exogenous ||
+        ts.cost_to_go[id] != kNoPath) {
+      new_id[id] = kept++;
+      auto state = ts.states.get(id);
+      flat.insert(flat.end(), state.begin(), state.end());
+    }
+  }
+  if (kept == count) return;
+  auto filter = [&](auto& values) {
+    std::size_t out = 0;
+    for (int id = 0; id < count; ++id)
+      if (new_id[id] >= 0) values[out++] = values[id];
+    values.resize(out);
+  };
+  filter(ts.kind);
+  filter(ts.step);
+  filter(ts.changed_var);
+  filter(ts.on_plan_step);
+  filter(ts.cost_to_go);
+  filter(ts.next_op);
+  filter(ts.next_state);
+  filter(ts.rejoin_step);
+  for (int& s : ts.next_state)
+    if (s >= 0) s = new_id[s];
+  for (int& s : ts.plan_state_ids) s = new_id[s];
+  std::vector<Transition> transitions;
+  for (const Transition& t : ts.transitions)
+    if (new_id[t.from] >= 0 && new_id[t.to] >= 0)
+      transitions.push_back({new_id[t.from], new_id[t.to], t.op});
+  ts.figures.states_pruned = count - kept;
+  ts.figures.transitions_pruned =
+      static_cast<long long>(ts.transitions.size() - transitions.size());
+  ts.transitions = std::move(transitions);
+  StateStore store(ts.task.num_variables());
+  store.assign(ts.task.num_variables(), std::move(flat));
+  ts.states = std::move(store);
+}
+
+}  // namespace
+
 TransitionSystem extend(const sas::Task& task, const planner::Plan& plan,
                         const ExtendOptions& options) {
   Timer timer;
@@ -262,6 +310,7 @@ TransitionSystem extend(const sas::Task& task, const planner::Plan& plan,
   Builder builder(ts, limits);
   builder.run(plan_states);
   compute_costs_to_go(ts);
+  if (options.prune_unrecoverable) prune_unrecoverable(ts);
   ts.figures.seconds = timer.seconds();
   if (ts.figures.state_budget_hit)
     warning("extend: the state budget ({} states) was hit; T' keeps what it had",

@@ -33,6 +33,10 @@ struct ExtendOptions {
   std::optional<double> time_limit_s;
   bool first_situation = true;
   bool exogenous = true;
+  // Drop the states found by the searches that have no recovery: a repair could only say
+  // "no path" from them, which the online search says as well; they are most of T''s size.
+  // Plan and exogenous states are always kept.
+  bool prune_unrecoverable = true;
 };
 
 struct ExtendFigures {
@@ -42,6 +46,8 @@ struct ExtendFigures {
   long long seeds_unconnected = 0;  // exhausted its space: no recovery within T'
   long long seeds_budget_hit = 0;   // stopped by the per-seed budget
   long long expansions = 0;
+  long long states_pruned = 0;
+  long long transitions_pruned = 0;
   bool state_budget_hit = false;
   bool time_limit_hit = false;
   double seconds = 0;

@@ -197,7 +197,8 @@ json ts_to_json(const TransitionSystem& ts) {
         {"seed_budget", ts.options.seed_budget},
         {"max_states", ts.options.max_states},
         {"first_situation", ts.options.first_situation},
-        {"exogenous", ts.options.exogenous}}},
+        {"exogenous", ts.options.exogenous},
+        {"prune_unrecoverable", ts.options.prune_unrecoverable}}},
       {"figures",
        {{"states", ts.num_states()},
         {"transitions", ts.transitions.size()},
@@ -207,6 +208,8 @@ json ts_to_json(const TransitionSystem& ts) {
         {"seeds_unconnected", f.seeds_unconnected},
         {"seeds_budget_hit", f.seeds_budget_hit},
         {"expansions", f.expansions},
+        {"states_pruned", f.states_pruned},
+        {"transitions_pruned", f.transitions_pruned},
         {"state_budget_hit", f.state_budget_hit},
         {"time_limit_hit", f.time_limit_hit},
         {"seconds", f.seconds}}},
@@ -270,6 +273,8 @@ TransitionSystem ts_from_parts(const json& j, const Captured* captured, const st
     ts.figures.seeds_unconnected = f.value("seeds_unconnected", 0LL);
     ts.figures.seeds_budget_hit = f.value("seeds_budget_hit", 0LL);
     ts.figures.expansions = f.value("expansions", 0LL);
+    ts.figures.states_pruned = f.value("states_pruned", 0LL);
+    ts.figures.transitions_pruned = f.value("transitions_pruned", 0LL);
     ts.figures.state_budget_hit = f.value("state_budget_hit", false);
     ts.figures.time_limit_hit = f.value("time_limit_hit", false);
     ts.figures.seconds = f.value("seconds", 0.0);

@@ -37,6 +37,7 @@ TEST_CASE("a ts.json of 10^4 states loads fast", "[reactive][ts-json]") {
   ExtendOptions options;
   options.seed_budget = 2000;
   options.max_states = 30000;
+  options.prune_unrecoverable = false;  // a big file is the point here
   const TransitionSystem ts = extend(task, plan, options);
   REQUIRE(ts.num_states() >= 10000);
   test::TempDir dir;
