@@ -15,7 +15,10 @@
 namespace mars::planner {
 
 struct SearchConfig {
-  std::string search = "default";     // "default", "astar", "wastar", "gbfs", "lazy-gbfs", ...
+  // "default" (= "lazy-gbfs": lazy greedy, FF, preferred operators, as lama-first without
+  // landmarks), "lama" (lazy-gbfs alternating FF and a landmark count), "gbfs" (eager
+  // greedy), "astar", "wastar".
+  std::string search = "default";
   std::string heuristic = "default";  // "blind", "goalcount", "hmax", "hadd", "ff", "lmcut"
   int weight = 1;                     // for weighted A*
   bool optimal = false;               // A* with LM-cut
