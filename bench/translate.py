@@ -82,7 +82,7 @@ def run_once(cmd):
     err = proc.stderr.read().decode(errors="replace")
     proc.stderr.close()
     proc.returncode = os.waitstatus_to_exitcode(status)
-    return elapsed, proc.returncode, usage.ru_maxrss, err
+    return elapsed, proc.returncode, usage.ru_maxrss, err, usage.ru_utime + usage.ru_stime
 
 
 def ratio(a, b):
@@ -108,21 +108,23 @@ def main():
     load = os.getloadavg()
     columns = ["domain", "problem", "translate_time_s", "sas_variables", "sas_operators",
                "peak_memory_kb", "exit_code", "fd_translate_time_s", "fd_sas_variables",
-               "fd_sas_operators", "time_ratio", "variables_ratio", "operators_ratio",
+               "fd_sas_operators", "time_ratio", "cpu_time_s", "cpu_ratio", "variables_ratio", "operators_ratio",
                "operators_ok", "variables_ok"]
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         out_sas = os.path.join(tmp, "output.sas")
         for domain, problem, dom, prob in instances(bench, args.domains):
             cmd = [args.mars, "-q", "translate", dom, prob, "-o", out_sas]
-            best, code, rss, err = None, 0, 0, ""
+            best, code, rss, err, cpu = None, 0, 0, "", None
             for _ in range(args.runs):
-                elapsed, code, rss1, err = run_once(cmd)
+                elapsed, code, rss1, err, cpu1 = run_once(cmd)
                 best = elapsed if best is None else min(best, elapsed)
+                cpu = cpu1 if cpu is None else min(cpu, cpu1)
                 rss = max(rss, rss1)
                 if code != 0:
                     break
             row = {"domain": domain, "problem": problem, "translate_time_s": "%.4f" % best,
+                   "cpu_time_s": "%.4f" % cpu,
                    "peak_memory_kb": rss, "exit_code": code}
             if code == 0:
                 row["sas_variables"], row["sas_operators"] = sas_counts(out_sas)
@@ -136,6 +138,7 @@ def main():
                 row.update(fd_translate_time_s=ref["translate_time_s"], fd_sas_variables=fd_v,
                            fd_sas_operators=fd_o,
                            time_ratio="%.3f" % ratio(best, fd_t),
+                           cpu_ratio="%.3f" % ratio(cpu, fd_t),
                            variables_ratio="%.3f" % ratio(row["sas_variables"], fd_v),
                            operators_ratio="%.3f" % ratio(row["sas_operators"], fd_o),
                            operators_ok=int(abs(row["sas_operators"] - fd_o) <= 0.02 * fd_o),
@@ -147,8 +150,12 @@ def main():
                                                      ref["sas_operators"], row.get("time_ratio")))
                 if ref else ""), flush=True)
     with open(args.output, "w") as f:
-        f.write("# mars translate, best of %d runs of the whole command; load average at start "
-                "%.2f %.2f %.2f; binary %s\n" % (args.runs, load[0], load[1], load[2], args.mars))
+        end_load = os.getloadavg()
+        f.write("# mars translate, best of %d runs of the whole command (wall clock; cpu_time_s = "
+                "least user+sys over the runs); load average at start %.2f %.2f %.2f, at end "
+                "%.2f %.2f %.2f; %d CPUs; binary %s\n" % (
+                    args.runs, load[0], load[1], load[2], end_load[0], end_load[1], end_load[2],
+                    os.cpu_count(), args.mars))
         f.write("\t".join(columns) + "\n")
         for row in rows:
             f.write("\t".join(str(row.get(c, "")) for c in columns) + "\n")
@@ -161,6 +168,10 @@ def main():
         worst = max(compared, key=lambda r: float(r["time_ratio"]))
         print("time ratio mars/FD: median %.3f, worst %.3f (%s %s)" % (
             statistics.median(ratios), max(ratios), worst["domain"], worst["problem"]))
+        cpu_ratios = [float(r["cpu_ratio"]) for r in compared]
+        print("cpu time (user+sys) ratio mars/FD: median %.3f, worst %.3f (diagnostic: the "
+              "wall time above includes waiting for a busy CPU)" % (
+                  statistics.median(cpu_ratios), max(cpu_ratios)))
         slower = [r for r in compared if float(r["time_ratio"]) > 1.0]
         print("problems slower than FD: %d%s" % (len(slower), "".join(
             "\n  %s %s ratio %s" % (r["domain"], r["problem"], r["time_ratio"]) for r in slower)))
