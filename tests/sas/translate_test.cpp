@@ -209,7 +209,7 @@ TEST_CASE("costs, negative preconditions, conditional effects and quantifiers", 
         task.static_atoms.end());
 }
 
-TEST_CASE("--keep-static keeps a predicate as state variables through relevance", "[sas][translate]") {
+TEST_CASE("keep_static_predicates keeps a predicate as state variables through relevance", "[sas][translate]") {
   const fs::path src = test::source_dir();
   auto inst = instance("rovers", "p01");
   if (!inst) {
