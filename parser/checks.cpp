@@ -179,6 +179,11 @@ class Checker {
     return types.empty() ? "'object'" : type_text(types);
   }
   void check_atom(const Atom& atom, const Scope& scope) {
+    // Init facts come in runs of one predicate: the last one found is tried first.
+    if (last_predicate_ && last_predicate_->name == atom.predicate) {
+      check_args(atom, last_predicate_->parameters, "predicate", scope);
+      return;
+    }
     auto it = predicates_.find(atom.predicate);
     if (it == predicates_.end()) {
       // Kovacs-style MA-PDDL concurrency constraints use action names as atoms.
@@ -191,6 +196,7 @@ class Checker {
                                           atom.predicate));
       fail(atom.location, fmt::format("undefined predicate '{}'", atom.predicate));
     }
+    last_predicate_ = it->second;
     check_args(atom, it->second->parameters, "predicate", scope);
   }
   void check_function_term(const Atom& f, const Scope& scope) {
@@ -283,6 +289,7 @@ class Checker {
   std::unordered_map<std::string, const PredicateDecl*> predicates_;
   std::unordered_map<std::string, const FunctionDecl*> functions_;
   std::unordered_map<const TypedName*, std::vector<int>> param_ids_;
+  const PredicateDecl* last_predicate_ = nullptr;
   std::set<std::string> requirements_;
   std::set<std::string> warned_;
   std::vector<std::string> warnings_;
@@ -373,18 +380,23 @@ std::vector<std::string> Checker::problem_checks() {
     warn(p.domain_name_location,
          fmt::format("problem '{}' names domain '{}', but the domain file defines '{}'", p.name,
                      p.domain_name, domain_.name));
-  std::unordered_map<std::string, Location> constants;
-  for (const TypedName& c : domain_.constants) constants.emplace(c.name, c.location);
-  std::unordered_map<std::string, Location> objects;
-  objects.reserve(p.objects.size());
+  // Duplicates through the type table's object ids (constants come first there), so no
+  // second map over tens of thousands of objects is built.
+  std::vector<Location> declared(types_.all_objects().size());
+  for (const TypedName& c : domain_.constants) declared[types_.object_id(c.name)] = c.location;
+  std::vector<char> is_constant(declared.size(), 0);
+  for (size_t i = 0; i < declared.size(); ++i) is_constant[i] = declared[i].line > 0 ? 1 : 0;
+  std::vector<char> seen(declared.size(), 0);
   for (const TypedName& o : p.objects) {
     check_type_names(o.types, o.location);
-    auto [it, fresh] = objects.emplace(o.name, o.location);
-    if (!fresh)
-      fail(o.location,
-           fmt::format("duplicate object '{}' (first declared at {})", o.name, where(it->second)));
-    if (constants.count(o.name))
+    const int id = types_.object_id(o.name);
+    if (seen[id])
+      fail(o.location, fmt::format("duplicate object '{}' (first declared at {})", o.name,
+                                   where(declared[id])));
+    if (is_constant[id])
       warn(o.location, fmt::format("object '{}' is also a constant of the domain", o.name));
+    seen[id] = 1;
+    declared[id] = o.location;
   }
   const Scope ground;
   for (const Atom& fact : p.init) {
