@@ -189,7 +189,7 @@ TEST_CASE("h^max <= LM-cut <= h* on sampled states", "[planner][admissible]") {
   }
 }
 
-TEST_CASE("FF's preferred operators are applicable and lead towards the goal",
+TEST_CASE("FF's preferred operators exist off the goal and are applicable",
           "[planner][preferred]") {
   for (const sas::Task& task : toy_tasks()) {
     auto ff = make_heuristic("ff", task, CostType::One);
