@@ -1,1 +1,1 @@
-mars_library(NAME mars_core DEPS fmt::fmt)
+mars_library(NAME mars_core DEPS fmt::fmt-header-only)
