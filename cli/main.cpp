@@ -29,9 +29,9 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "Print nothing on stderr but errors");
   app.add_flag("-v,--verbose", verbose_flag, "More progress on stderr");
   app.footer(
-      "Exit codes: 0 success; 10/11 unsolvable (translation/search); 12 no answer within\n"
-      "the budget; 22/23/24 out of memory/time/both; 31 bad input; 32 internal error;\n"
-      "34 unsupported feature; 36 bad command-line use.\n"
+      "Exit codes: 0 success; 1 plan not valid (validate); 10/11 unsolvable (translation/\n"
+      "search); 12 no answer within the budget; 22/23/24 out of memory/time/both; 31 bad input;\n"
+      "32 internal error; 34 unsupported feature; 36 bad command-line use.\n"
       "Run `mars <subcommand> --help` for its options and an example.");
   app.parse_complete_callback([&] {
     set_verbosity(quiet ? Verbosity::Quiet : verbose_flag ? Verbosity::Verbose : Verbosity::Normal);
