@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/json_file.h"
 #include "sas/task_json.h"
 
 namespace mars::planner {
@@ -104,14 +105,7 @@ PlanFile plan_from_json(const nlohmann::json& json, const std::string& file) {
 }
 
 PlanFile read_plan_file(const std::string& path) {
-  const std::string text = read_file(path);
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError::in_file(path, fmt::format("not valid JSON: {}", e.what()));
-  }
-  return plan_from_json(json, path);
+  return plan_from_json(parse_json_text(read_file(path), path), path);
 }
 
 void write_plan_file(const std::string& path, const PlanFile& file) {

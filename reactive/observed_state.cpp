@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/json_file.h"
 
 namespace mars::reactive {
 namespace {
@@ -174,14 +175,7 @@ std::vector<GivenAtom> atoms_from_pddl(const std::string& text, const std::strin
 }
 
 std::vector<GivenAtom> read_state_json_file(const std::string& path) {
-  const std::string text = read_file(path);
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError::in_file(path, fmt::format("not valid JSON: {}", e.what()));
-  }
-  return atoms_from_state_json(json, path);
+  return atoms_from_state_json(parse_json_text(read_file(path), path), path);
 }
 
 std::vector<GivenAtom> read_state_pddl_file(const std::string& path) {

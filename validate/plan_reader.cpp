@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "core/error.h"
+#include "core/json_file.h"
 #include "core/file_io.h"
 
 namespace mars::validate {
@@ -200,48 +201,12 @@ ParsedPlan parse_ipc(const std::string& text, const std::string& file) {
   return plan;
 }
 
-// "line L, column C" of a byte offset, for JSON syntax errors.
-std::pair<int, int> line_column(const std::string& text, std::size_t offset) {
-  int line = 1, column = 1;
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
-
-std::string source_line(const std::string& text, int line) {
-  std::size_t start = 0;
-  for (int i = 1; i < line; ++i) {
-    start = text.find('\n', start);
-    if (start == std::string::npos) return {};
-    ++start;
-  }
-  std::size_t end = text.find('\n', start);
-  return text.substr(start, end == std::string::npos ? std::string::npos : end - start);
-}
-
 [[noreturn]] void json_fail(const std::string& file, const std::string& key, const std::string& message) {
   throw InputError::in_file(file, key.empty() ? message : key + ": " + message);
 }
 
 ParsedPlan parse_json(const std::string& text, const std::string& file) {
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.byte is 1-based and points just past the offending character.
-    auto [line, column] = line_column(text, e.byte > 0 ? e.byte - 1 : 0);
-    std::string what = e.what();
-    // nlohmann's message: "[json.exception.parse_error.101] parse error at line 1, column 5: ..."
-    std::size_t colon = what.find(": ", what.find("parse error"));
-    std::string reason = colon == std::string::npos ? what : what.substr(colon + 2);
-    fail_at(file, line, column, "not valid JSON: " + reason, source_line(text, line));
-  }
+  const nlohmann::json json = parse_json_text(text, file);
   if (!json.is_object()) json_fail(file, "", "a plan.json file must be a JSON object");
   auto format = json.find("format");
   if (format == json.end() || !format->is_string() || *format != "mars-plan")
