@@ -19,10 +19,7 @@ void EagerSearch::push(StateId id, int g, int h) {
 StepStatus EagerSearch::step() {
   if (!started_) {
     started_ = true;
-    std::vector<PackedWord> packed(packer_.num_words());
-    packer_.pack(task_.initial_state, packed.data());
-    const StateId id = registry_.insert(packed.data()).first;
-    info_.emplace_back();
+    const StateId id = initial_state_id();
     const int h = heuristic_->evaluate(task_.initial_state);
     ++stats_.evaluated;
     if (h == Heuristic::kDeadEnd) return StepStatus::Failed;

@@ -41,10 +41,7 @@ void LazySearch::expand(StateId id, int h, int h_landmarks) {
 StepStatus LazySearch::step() {
   if (!started_) {
     started_ = true;
-    std::vector<PackedWord> packed(packer_.num_words());
-    packer_.pack(task_.initial_state, packed.data());
-    const StateId id = registry_.insert(packed.data()).first;
-    info_.emplace_back();
+    const StateId id = initial_state_id();
     values_ = task_.initial_state;
     if (is_goal(values_)) {
       set_solution(id);

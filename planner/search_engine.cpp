@@ -41,6 +41,13 @@ StateId SearchEngine::successor_id(StateId parent, const std::vector<int>& value
   return id;
 }
 
+StateId SearchEngine::initial_state_id() {
+  packer_.pack(task_.initial_state, buffer_.data());
+  const auto [id, is_new] = registry_.insert(buffer_.data());
+  if (is_new) info_.emplace_back();
+  return id;
+}
+
 bool SearchEngine::is_goal(const std::vector<int>& values) const {
   for (const sas::Fact& g : task_.goal)
     if (values[g.var] != g.value) return false;

@@ -43,6 +43,8 @@ class SearchEngine {
     Status status = Status::New;
   };
 
+  // Registers the task's initial state (the first state of every search) and its info slot.
+  StateId initial_state_id();
   // Registers the state reached by applying `op` in `parent` (unpacked in `values`).
   StateId successor_id(StateId parent, const std::vector<int>& values, int op);
   StateInfo& info(StateId id) { return info_[id]; }
