@@ -5,18 +5,13 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "core/hash.h"
+
 namespace mars::planner {
 
 namespace {
 constexpr long long kCostCap = 100000000;  // h^add sums saturate here, as FD's
 
-struct KeyHash {
-  std::size_t operator()(const std::vector<int>& key) const {
-    std::size_t h = 0xcbf29ce484222325ULL;
-    for (int x : key) h = (h ^ static_cast<std::size_t>(x)) * 0x100000001b3ULL;
-    return h;
-  }
-};
 }  // namespace
 
 RelaxationHeuristic::RelaxationHeuristic(const sas::Task& task, CostType cost_type,
@@ -56,7 +51,7 @@ RelaxationHeuristic::RelaxationHeuristic(const sas::Task& task, CostType cost_ty
   // Drop unary operators dominated by another with the same effect, a subset of the
   // preconditions and no higher cost (as FD does, for operators with few preconditions):
   // fewer, cheaper explorations, same heuristic values.
-  std::unordered_map<std::vector<int>, int, KeyHash> cheapest;  // [effect, pre...] -> index
+  std::unordered_map<std::vector<int>, int, SpanHash> cheapest;  // [effect, pre...] -> index
   auto key_of = [](int effect, const std::vector<int>& pre) {
     std::vector<int> key{effect};
     key.insert(key.end(), pre.begin(), pre.end());

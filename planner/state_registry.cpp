@@ -1,6 +1,9 @@
 #include "planner/state_registry.h"
 
 #include <algorithm>
+#include <span>
+
+#include "core/hash.h"
 
 namespace mars::planner {
 
@@ -8,16 +11,9 @@ StateRegistry::StateRegistry(const IntPacker& packer)
     : packer_(packer), words_(packer.num_words()), table_(1024, -1), mask_(1023) {}
 
 std::uint64_t StateRegistry::hash(const PackedWord* packed) const {
-  // 64-bit mix per word (splitmix-style finaliser): cheap and spreads small values.
-  std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-  for (int i = 0; i < words_; ++i) {
-    h ^= packed[i];
-    h *= 0xbf58476d1ce4e5b9ULL;
-    h ^= h >> 29;
-  }
-  h *= 0x94d049bb133111ebULL;
-  h ^= h >> 32;
-  return h;
+  Hasher h;
+  h.add_all(std::span<const PackedWord>(packed, static_cast<std::size_t>(words_)));
+  return h.finish();
 }
 
 bool StateRegistry::equal(const PackedWord* a, const PackedWord* b) const {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/hash.h"
+
 namespace mars::reactive {
 
 StateStore::StateStore(int num_variables)
@@ -25,11 +27,7 @@ StateStore& StateStore::operator=(StateStore&& other) noexcept {
 }
 
 std::size_t StateStore::hash_span(std::span<const int> state) const {
-  std::size_t h = 0xcbf29ce484222325ULL;
-  for (int v : state) {
-    h ^= static_cast<std::size_t>(v) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-  }
-  return h;
+  return static_cast<std::size_t>(hash_values(state));
 }
 
 std::size_t StateStore::Hash::operator()(int id) const {

@@ -7,20 +7,16 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/hash.h"
 
 namespace mars::sas::ground {
 
 // ---------------------------------------------------------------- AtomTable
 
 std::uint64_t AtomTable::hash(int pred, const int* args) const {
-  std::uint64_t h = 1469598103934665603ULL ^ static_cast<std::uint64_t>(pred);
-  const int n = arity_[pred];
-  for (int i = 0; i < n; ++i) {
-    h ^= static_cast<std::uint64_t>(static_cast<std::uint32_t>(args[i])) + 0x9e3779b97f4a7c15ULL;
-    h *= 1099511628211ULL;
-    h ^= h >> 29;
-  }
-  return h;
+  Hasher h(static_cast<std::uint64_t>(pred));
+  h.add_all(std::span<const int>(args, static_cast<std::size_t>(arity_[pred])));
+  return h.finish();
 }
 
 int AtomTable::find(int pred, const int* args) const {

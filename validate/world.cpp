@@ -5,15 +5,12 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "core/hash.h"
 
 namespace mars::validate {
 
 std::size_t TupleTable::Hash::operator()(std::span<const int> t) const {
-  std::size_t h = 0x9e3779b97f4a7c15ull ^ t.size();
-  for (int v : t) {
-    h ^= static_cast<std::size_t>(v) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-  }
-  return h;
+  return static_cast<std::size_t>(hash_values(t));
 }
 
 bool TupleTable::Equal::operator()(std::span<const int> a, std::span<const int> b) const {
