@@ -578,6 +578,7 @@ class Grounder {
         op.name += task_.object_names[binding[i]];
       }
       op.cost = cost_of(branch, binding);
+      record_static_preconditions(branch, binding, op);
       for (std::size_t e = 0; e < branch.effects.size(); ++e) {
         const lifted::Effect& effect = branch.effects[e];
         for_each_tuple(effect.vars, 0, binding, [&] {
@@ -608,6 +609,28 @@ class Grounder {
         std::sort(copy.precondition.begin(), copy.precondition.end());
         g_.operators.push_back(std::move(copy));
       }
+    }
+  }
+
+  // Static literals of the precondition under the binding (all true, or the operator
+  // would not exist); those inside quantifiers are not recorded.
+  void record_static_preconditions(const lifted::ActionBranch& branch,
+                                   const std::vector<int>& binding, Operator& op) const {
+    int args[16];
+    for (const lifted::Literal& l : branch.precondition) {
+      const int pred = l.atom.pred;
+      if (pred == lifted::kEquality || task_.is_fluent[pred] || task_.is_type_predicate[pred])
+        continue;
+      for (std::size_t i = 0; i < l.atom.args.size(); ++i)
+        args[i] = l.atom.args[i].var ? binding[l.atom.args[i].id] : l.atom.args[i].id;
+      if (!l.negated) {
+        const int id = g_.atoms.find(pred, args);
+        if (id >= 0) op.static_true.push_back(id);
+        continue;
+      }
+      std::string text = "(" + task_.predicate_names[pred];
+      for (std::size_t i = 0; i < l.atom.args.size(); ++i) text += " " + task_.object_names[args[i]];
+      op.static_false.push_back(text + ")");
     }
   }
 

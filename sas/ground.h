@@ -55,6 +55,10 @@ struct Operator {
   std::vector<int> precondition;  // literals, sorted, no contradiction
   std::vector<Effect> adds, dels;
   int cost = 1;
+  // The static atoms the grounding relied on (top-level preconditions): ids of true ones,
+  // and "(pred a b)" texts of those required false (absent from the atom table).
+  std::vector<int> static_true;
+  std::vector<std::string> static_false;
 };
 
 struct Grounding {

@@ -46,6 +46,12 @@ void validate(const Task& task) {
       check_fact(task, {effect.var, effect.value}, where);
       for (const Fact& fact : effect.conditions) check_fact(task, fact, where);
     }
+    for (int atom : op.static_true)
+      if (atom < 0 || atom >= static_cast<int>(task.static_atoms.size()))
+        throw InternalError(where + ": static atom out of range");
+    for (int atom : op.static_false)
+      if (atom < 0 || atom >= static_cast<int>(task.static_false_atoms.size()))
+        throw InternalError(where + ": static false atom out of range");
   }
 }
 

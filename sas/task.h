@@ -39,6 +39,13 @@ struct Operator {
   std::vector<Fact> preconditions;  // sorted by var, at most one per var
   std::vector<Effect> effects;      // sorted by (var, conditions)
   int cost = 1;
+  // Not part of output.sas: the compiled-away atoms this operator's grounding relied on
+  // (top-level static preconditions, and preconditions on variables that turned out
+  // constant). static_true indexes Task::static_atoms (must hold), static_false indexes
+  // Task::static_false_atoms (must not hold). An observation that contradicts one of them
+  // disables the operator.
+  std::vector<int> static_true;
+  std::vector<int> static_false;
   friend bool operator==(const Operator&, const Operator&) = default;
 };
 
@@ -55,10 +62,20 @@ struct Task {
   std::vector<Fact> goal;          // sorted by var
   std::vector<Operator> operators;
 
-  // Not part of output.sas (empty when read from one): the static atoms that held in the
-  // PDDL initial state and were compiled away, as "(pred a b)". Lets a user's observed
-  // state mention them without being an error.
+  // Not part of output.sas (all empty when read from one); they let an observed state be
+  // read the way a user gives it (docs/ts-format.md, "Observed states"):
+  // - static_atoms: atoms true in the PDDL initial state that no operator changes, compiled
+  //   away, as "(pred a b)": those of static predicates, then fluent atoms whose variable
+  //   turned out constant;
+  // - static_false_atoms: atoms false in the initial state that some operator relied on
+  //   being false (a negative static precondition, or a constant negated value);
+  // - static_predicates: the predicates no action changes (type predicates excluded);
+  // - irrelevant_atoms: reachable fluent atoms whose variables were dropped as irrelevant
+  //   to the goal (an observation may list them; they are ignored).
   std::vector<std::string> static_atoms;
+  std::vector<std::string> static_false_atoms;
+  std::vector<std::string> static_predicates;
+  std::vector<std::string> irrelevant_atoms;
 
   int num_variables() const { return static_cast<int>(variables.size()); }
   int num_operators() const { return static_cast<int>(operators.size()); }

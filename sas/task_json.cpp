@@ -80,8 +80,11 @@ json task_to_json(const Task& task) {
       if (!effect.conditions.empty()) e.push_back(facts_to_json(effect.conditions));
       effects.push_back(std::move(e));
     }
-    operators.push_back({{"name", op.name}, {"cost", op.cost},
-                         {"pre", facts_to_json(op.preconditions)}, {"eff", std::move(effects)}});
+    json o = {{"name", op.name}, {"cost", op.cost}, {"pre", facts_to_json(op.preconditions)},
+              {"eff", std::move(effects)}};
+    if (!op.static_true.empty()) o["static_true"] = op.static_true;
+    if (!op.static_false.empty()) o["static_false"] = op.static_false;
+    operators.push_back(std::move(o));
   }
   return {{"use_metric", task.use_metric},
           {"variables", std::move(variables)},
@@ -89,7 +92,10 @@ json task_to_json(const Task& task) {
           {"initial_state", task.initial_state},
           {"goal", facts_to_json(task.goal)},
           {"operators", std::move(operators)},
-          {"static_atoms", task.static_atoms}};
+          {"static_atoms", task.static_atoms},
+          {"static_false_atoms", task.static_false_atoms},
+          {"static_predicates", task.static_predicates},
+          {"irrelevant_atoms", task.irrelevant_atoms}};
 }
 
 Task task_from_json(const json& root, const std::string& file, const std::string& prefix) {
@@ -156,11 +162,31 @@ Task task_from_json(const json& root, const std::string& file, const std::string
     }
     task.operators.push_back(std::move(op));
   }
-  if (root.contains("static_atoms")) {
-    const json& atoms = in.array(root["static_atoms"], prefix + ".static_atoms");
-    for (std::size_t i = 0; i < atoms.size(); ++i)
-      task.static_atoms.push_back(
-          in.string(atoms[i], fmt::format("{}.static_atoms[{}]", prefix, i)));
+  auto strings = [&](const char* name, std::vector<std::string>& out) {
+    if (!root.contains(name)) return;
+    const std::string key = prefix + "." + name;
+    const json& list = in.array(root[name], key);
+    for (std::size_t i = 0; i < list.size(); ++i)
+      out.push_back(in.string(list[i], fmt::format("{}[{}]", key, i)));
+  };
+  strings("static_atoms", task.static_atoms);
+  strings("static_false_atoms", task.static_false_atoms);
+  strings("static_predicates", task.static_predicates);
+  strings("irrelevant_atoms", task.irrelevant_atoms);
+  for (std::size_t i = 0; i < ops.size(); ++i) {
+    const std::string key = fmt::format("{}[{}]", ops_key, i);
+    auto indices = [&](const char* name, std::size_t limit, std::vector<int>& out) {
+      if (!ops[i].contains(name)) return;
+      const json& list = in.array(ops[i][name], key + "." + name);
+      for (std::size_t j = 0; j < list.size(); ++j) {
+        const std::string k = fmt::format("{}.{}[{}]", key, name, j);
+        const int index = in.integer(list[j], k);
+        if (index < 0 || static_cast<std::size_t>(index) >= limit) in.fail(k, "index out of range");
+        out.push_back(index);
+      }
+    };
+    indices("static_true", task.static_atoms.size(), task.operators[i].static_true);
+    indices("static_false", task.static_false_atoms.size(), task.operators[i].static_false);
   }
   try {
     validate(task);

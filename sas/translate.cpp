@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
+#include <unordered_map>
 
 #include "core/error.h"
 #include "core/progress.h"
@@ -33,10 +34,15 @@ struct FdOperator {
   CondDict prevail;
   std::vector<PrePost> pre_post;
   int cost = 1;
+  std::vector<int> static_true;           // ground atom ids relied on being true
+  std::vector<std::string> static_false;  // atoms relied on being false, "(pred a b)"
 };
 
 struct FdTask {
   std::vector<std::vector<std::string>> values;  // value names per variable
+  // The ground atom of each value ("Atom x" and "NegatedAtom x" both name x), -1 for
+  // "<none of those>": how a value that turns out constant is remembered as an atom.
+  std::vector<std::vector<int>> value_atom;
   std::vector<char> keep;                         // kept-static variable: never pruned
   std::vector<std::vector<Pair>> mutexes;
   std::vector<int> init;
@@ -97,6 +103,9 @@ class Translator {
                           ? "NegatedAtom " + ground::atom_fd_name(task_, g_.atoms, chosen[v][0])
                           : std::string(kNoneOfThose));
       fd_.values.push_back(std::move(names));
+      std::vector<int> atoms(chosen[v].begin(), chosen[v].end());
+      atoms.push_back(chosen[v].size() == 1 ? chosen[v][0] : -1);
+      fd_.value_atom.push_back(std::move(atoms));
       bool kept = false;
       for (int atom : chosen[v]) kept = kept || task_.is_kept_static[g_.atoms.pred(atom)];
       fd_.keep.push_back(kept ? 1 : 0);
@@ -445,6 +454,8 @@ class Translator {
     out.name = op.name;
     out.prevail = std::move(condition);
     out.cost = op.cost;
+    out.static_true = op.static_true;
+    out.static_false = op.static_false;
     fd_.operators.push_back(std::move(out));
   }
 
@@ -465,7 +476,9 @@ class Translator {
 // Fast Downward's filter_unreachable_propositions: values not reachable in their domain
 // transition graph are removed, variables left with one value disappear, operators that
 // need a removed value are dropped. Returns false when the goal becomes impossible.
-bool remove_unreachable_values(FdTask& t, std::vector<std::string>& constant_atoms) {
+// The constant values are remembered: `constant_atoms` gets the ground atoms of constant
+// "Atom" values, and each operator the atoms its dropped conditions relied on.
+bool remove_unreachable_values(FdTask& t, std::vector<int>& constant_atoms) {
   const int n = static_cast<int>(t.values.size());
   std::vector<std::vector<std::vector<int>>> arcs(n);
   std::vector<std::vector<char>> reach(n);
@@ -506,7 +519,7 @@ bool remove_unreachable_values(FdTask& t, std::vector<std::string>& constant_ato
     if (count == 1) {
       new_val[v][t.init[v]] = kTrue;
       const std::string& name = t.values[v][t.init[v]];
-      if (name.rfind("Atom ", 0) == 0) constant_atoms.push_back(value_name_to_pddl(name));
+      if (name.rfind("Atom ", 0) == 0) constant_atoms.push_back(t.value_atom[v][t.init[v]]);
       continue;
     }
     new_var[v] = static_cast<int>(out.values.size());
@@ -517,16 +530,30 @@ bool remove_unreachable_values(FdTask& t, std::vector<std::string>& constant_ato
         names.push_back(t.values[v][i]);
       }
     out.values.push_back(std::move(names));
+    std::vector<int> atoms;
+    for (std::size_t i = 0; i < r.size(); ++i)
+      if (r[i]) atoms.push_back(t.value_atom[v][i]);
+    out.value_atom.push_back(std::move(atoms));
     out.keep.push_back(t.keep[v]);
     out.init.push_back(new_val[v][t.init[v]]);
   }
-  // Translates pairs in place; false when one is always false.
-  auto translate = [&](CondDict& pairs) {
+  // Translates pairs in place; false when one is always false. A condition on a constant
+  // value is dropped and, for an operator, remembered as the atom it relied on.
+  auto translate = [&](CondDict& pairs, FdOperator* relying) {
     CondDict result;
     for (const Pair& p : pairs) {
       const int val = new_val[p.first][p.second];
       if (val == kFalse) return false;
-      if (val != kTrue) result.emplace_back(new_var[p.first], val);
+      if (val != kTrue) {
+        result.emplace_back(new_var[p.first], val);
+      } else if (relying != nullptr) {
+        const std::string& name = t.values[p.first][p.second];
+        const int atom = t.value_atom[p.first][p.second];
+        if (name.rfind("Atom ", 0) == 0)
+          relying->static_true.push_back(atom);
+        else if (name.rfind("NegatedAtom ", 0) == 0)
+          relying->static_false.push_back(value_name_to_pddl("Atom " + name.substr(12)));
+      }
     }
     pairs = std::move(result);
     return true;
@@ -540,9 +567,9 @@ bool remove_unreachable_values(FdTask& t, std::vector<std::string>& constant_ato
     if (facts.size() >= 2) out.mutexes.push_back(std::move(facts));
   }
   out.goal = t.goal;
-  if (!translate(out.goal)) return false;
+  if (!translate(out.goal, nullptr)) return false;
   for (FdOperator& op : t.operators) {
-    if (!translate(op.prevail)) continue;
+    if (!translate(op.prevail, &op)) continue;
     std::vector<PrePost> kept;
     bool impossible = false;
     for (PrePost& pp : op.pre_post) {
@@ -552,7 +579,11 @@ bool remove_unreachable_values(FdTask& t, std::vector<std::string>& constant_ato
         impossible = true;
         break;
       }
-      if (!translate(pp.cond)) continue;      // effect can never fire
+      if (pre == kTrue) {
+        CondDict constant{{pp.var, pp.pre}};
+        translate(constant, &op);
+      }
+      if (!translate(pp.cond, &op)) continue;      // effect can never fire
       if (pre == kTrue || post == kTrue) continue;  // changes nothing
       kept.push_back(PrePost{new_var[pp.var], pre, post, std::move(pp.cond)});
     }
@@ -566,7 +597,8 @@ bool remove_unreachable_values(FdTask& t, std::vector<std::string>& constant_ato
 
 // Fast Downward's causal-graph relevance: only variables that are the goal's ancestors in
 // the causal graph are kept (and the kept-static ones); operators left without effects go.
-void remove_irrelevant_variables(FdTask& t) {
+// The atoms of the dropped variables go to `irrelevant_atoms`.
+void remove_irrelevant_variables(FdTask& t, std::vector<std::string>& irrelevant_atoms) {
   const int n = static_cast<int>(t.values.size());
   std::vector<std::vector<int>> preds(n);
   for (const FdOperator& op : t.operators) {
@@ -597,9 +629,14 @@ void remove_irrelevant_variables(FdTask& t) {
   std::vector<int> new_var(n, -1);
   FdTask out;
   for (int v = 0; v < n; ++v) {
-    if (!necessary[v]) continue;
+    if (!necessary[v]) {
+      for (const std::string& name : t.values[v])
+        if (name.rfind("Atom ", 0) == 0) irrelevant_atoms.push_back(value_name_to_pddl(name));
+      continue;
+    }
     new_var[v] = static_cast<int>(out.values.size());
     out.values.push_back(std::move(t.values[v]));
+    out.value_atom.push_back(std::move(t.value_atom[v]));
     out.keep.push_back(t.keep[v]);
     out.init.push_back(t.init[v]);
   }
@@ -628,7 +665,12 @@ void remove_irrelevant_variables(FdTask& t) {
   t = std::move(out);
 }
 
-Task to_task(FdTask& t, bool use_metric) {
+// `static_index`: ground atom id -> index into the task's static_atoms (-1: none).
+Task to_task(FdTask& t, bool use_metric, const std::vector<int>& static_index,
+             std::vector<std::string>& static_false_atoms) {
+  std::unordered_map<std::string, int> false_index;
+  for (std::size_t i = 0; i < static_false_atoms.size(); ++i)
+    false_index.emplace(static_false_atoms[i], static_cast<int>(i));
   Task task;
   task.use_metric = use_metric;
   for (std::size_t v = 0; v < t.values.size(); ++v)
@@ -646,6 +688,17 @@ Task to_task(FdTask& t, bool use_metric) {
     Operator o;
     o.name = std::move(op.name);
     o.cost = op.cost;
+    for (int atom : op.static_true)
+      if (static_index[atom] >= 0) o.static_true.push_back(static_index[atom]);
+    for (const std::string& atom : op.static_false) {
+      auto [it, fresh] = false_index.emplace(atom, static_cast<int>(static_false_atoms.size()));
+      if (fresh) static_false_atoms.push_back(atom);
+      o.static_false.push_back(it->second);
+    }
+    for (auto* list : {&o.static_true, &o.static_false}) {
+      std::sort(list->begin(), list->end());
+      list->erase(std::unique(list->begin(), list->end()), list->end());
+    }
     for (const Pair& p : op.prevail) o.preconditions.push_back(Fact{p.first, p.second});
     for (const PrePost& pp : op.pre_post) {
       if (pp.pre != -1 && std::none_of(o.preconditions.begin(), o.preconditions.end(),
@@ -709,25 +762,40 @@ TranslationResult translate(const pddl::Domain& domain, const pddl::Problem& pro
           "operators before simplification",
           g.operators.size(), g.contradictory_actions, fd.operators.size());
 
-  std::vector<std::string> constant_atoms;
+  std::vector<int> constant_atoms;
   if (!remove_unreachable_values(fd, constant_atoms)) return unsolvable("simplified to a trivially false goal");
   verbose("translate: {} operators after removing unreachable values", fd.operators.size());
-  remove_irrelevant_variables(fd);
+  std::vector<std::string> irrelevant_atoms;
+  remove_irrelevant_variables(fd, irrelevant_atoms);
+  // Static atoms compiled away: those of static predicates, and the values that turned out
+  // constant; operators refer to them by index.
+  std::vector<std::string> static_atoms;
+  std::vector<int> static_index(g.atoms.size(), -1);
+  auto add_static = [&](int id) {
+    if (id < 0 || static_index[id] >= 0) return;
+    static_index[id] = static_cast<int>(static_atoms.size());
+    static_atoms.push_back(ground::atom_pddl_name(lifted, g.atoms, id));
+  };
+  std::vector<int> args;
+  for (const lifted::Atom& atom : lifted.init) {
+    if (lifted.is_fluent[atom.pred] || lifted.is_type_predicate[atom.pred]) continue;
+    args.clear();
+    for (const lifted::Term& t : atom.args) args.push_back(t.id);
+    add_static(g.atoms.find(atom.pred, args.data()));
+  }
+  for (int id : constant_atoms) add_static(id);
+  std::vector<std::string> static_false_atoms;
   if (fd.goal.empty()) {
     result.task = trivial_task(true);
   } else {
-    result.task = to_task(fd, lifted.use_metric);
+    result.task = to_task(fd, lifted.use_metric, static_index, static_false_atoms);
   }
-  // Static atoms compiled away: those of static predicates, and the values that turned out
-  // constant.
-  for (const lifted::Atom& atom : lifted.init) {
-    if (lifted.is_fluent[atom.pred] || lifted.is_type_predicate[atom.pred]) continue;
-    std::string text = "(" + lifted.predicate_names[atom.pred];
-    for (const lifted::Term& t : atom.args) text += " " + lifted.object_names[t.id];
-    result.task.static_atoms.push_back(text + ")");
-  }
-  result.task.static_atoms.insert(result.task.static_atoms.end(), constant_atoms.begin(),
-                                  constant_atoms.end());
+  result.task.static_atoms = std::move(static_atoms);
+  result.task.static_false_atoms = std::move(static_false_atoms);
+  result.task.irrelevant_atoms = std::move(irrelevant_atoms);
+  for (std::size_t p = 1; p < lifted.predicate_names.size(); ++p)
+    if (!lifted.is_fluent[p] && !lifted.is_type_predicate[p])
+      result.task.static_predicates.push_back(lifted.predicate_names[p]);
   validate(result.task);
   phase("simplify");
   result.figures.operators = result.task.num_operators();

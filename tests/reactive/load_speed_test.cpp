@@ -20,8 +20,8 @@ sas::Task switches(int k) {
     task.variables.push_back({"var" + std::to_string(v), -1, {"Atom " + atom, "NegatedAtom " + atom}});
     task.initial_state.push_back(1);
     task.goal.push_back({v, 0});
-    task.operators.push_back({"switch-on s" + std::to_string(v), {{v, 1}}, {{{}, v, 0}}, 1});
-    task.operators.push_back({"switch-off s" + std::to_string(v), {{v, 0}}, {{{}, v, 1}}, 1});
+    task.operators.push_back({"switch-on s" + std::to_string(v), {{v, 1}}, {{{}, v, 0}}, 1, {}, {}});
+    task.operators.push_back({"switch-off s" + std::to_string(v), {{v, 0}}, {{{}, v, 1}}, 1, {}, {}});
   }
   sas::validate(task);
   return task;

@@ -22,9 +22,9 @@ sas::Task small_task() {
   task.mutex_groups.push_back({{{0, 0}, {1, 0}}});
   task.initial_state = {0, 1};
   task.goal = {{0, 1}};
-  sas::Operator nav{"navigate rover0 waypoint1 waypoint2", {{0, 0}}, {{{}, 0, 1}}, 3};
-  sas::Operator fill{"fill store0", {{0, 1}}, {{{{0, 1}}, 1, 0}, {{}, 1, 0}}, 1};
-  sas::Operator cond{"drop store0", {{1, 0}}, {{{{0, 0}}, 0, 2}, {{}, 1, 1}}, 0};
+  sas::Operator nav{"navigate rover0 waypoint1 waypoint2", {{0, 0}}, {{{}, 0, 1}}, 3, {}, {}};
+  sas::Operator fill{"fill store0", {{0, 1}}, {{{{0, 1}}, 1, 0}, {{}, 1, 0}}, 1, {}, {}};
+  sas::Operator cond{"drop store0", {{1, 0}}, {{{{0, 0}}, 0, 2}, {{}, 1, 1}}, 0, {}, {}};
   task.operators = {nav, fill, cond};
   sas::validate(task);
   return task;
@@ -41,7 +41,13 @@ void require_same(const sas::Task& a, const sas::Task& b) {
   CHECK(a.initial_state == b.initial_state);
   CHECK(a.goal == b.goal);
   REQUIRE(a.operators.size() == b.operators.size());
-  for (std::size_t o = 0; o < a.operators.size(); ++o) CHECK(a.operators[o] == b.operators[o]);
+  for (std::size_t o = 0; o < a.operators.size(); ++o) {
+    // output.sas has no place for the static atoms an operator relied on.
+    sas::Operator op = a.operators[o];
+    op.static_true.clear();
+    op.static_false.clear();
+    CHECK(op == b.operators[o]);
+  }
 }
 
 std::string error_of(const std::string& text) {
