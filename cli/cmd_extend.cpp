@@ -2,6 +2,8 @@
 // the plan (the paper's section 3.1, with kernels) and writes it as ts.json.
 #include <fmt/format.h>
 
+#include <cctype>
+
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/limits.h"
@@ -9,6 +11,7 @@
 #include "planner/plan.h"
 #include "reactive/transition_system.h"
 #include "reactive/ts_file.h"
+#include "sas/load.h"
 
 namespace mars::cli {
 namespace {
@@ -23,6 +26,8 @@ struct ExtendCommand {
   bool no_first = false;
   bool no_exogenous = false;
   bool keep_unrecoverable = false;
+  std::string static_events = "on";
+  std::vector<std::string> exogenous_predicates;
 };
 
 void run_extend(const ExtendCommand& cmd) {
@@ -33,19 +38,34 @@ void run_extend(const ExtendCommand& cmd) {
   options.first_situation = !cmd.no_first;
   options.exogenous = !cmd.no_exogenous;
   options.prune_unrecoverable = !cmd.keep_unrecoverable;
+  options.static_events = cmd.static_events == "on";
+  for (const std::string& p : cmd.exogenous_predicates) {
+    std::string lower = p;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    options.exogenous_predicates.push_back(lower);
+  }
   if (!cmd.time_limit.empty()) options.time_limit_s = parse_duration_seconds(cmd.time_limit);
   if (options.seed_budget < 0 || options.max_states < 1)
     throw UsageError("--seed-budget must be >= 0 and --max-states >= 1");
-  const reactive::TransitionSystem ts = reactive::extend(plan.task, plan.plan, options);
+  const reactive::TransitionSystem ts =
+      reactive::extend(plan.task, plan.plan, options, sas::pddl_text_from_source(plan.source));
   Timer write_timer;
   reactive::write_ts_file(cmd.output, ts);
   const auto& f = ts.figures;
-  progress("T': {} states, {} transitions; seeds: {} no-effect, {} exogenous, {} connected, "
-           "{} without recovery, {} over budget; {} states without recovery dropped; {:.3f}s "
-           "(write {:.3f}s) -> {}",
+  progress("T': {} states, {} transitions; seeds: {} no-effect, {} exogenous ({} static "
+           "atoms as variables), {} connected, {} without recovery, {} cut by a budget, {} "
+           "untried; {} states without recovery dropped; {:.3f}s (write {:.3f}s) -> {}",
            ts.num_states(), ts.transitions.size(), f.seeds_no_effect, f.seeds_exogenous,
-           f.seeds_connected, f.seeds_unconnected, f.seeds_budget_hit, f.states_pruned, f.seconds,
-           write_timer.seconds(), cmd.output);
+           f.static_variables, f.seeds_connected, f.seeds_unconnected, f.seeds_budget_hit,
+           f.seeds_untried, f.states_pruned, f.seconds, write_timer.seconds(), cmd.output);
+  for (std::size_t i = 0; i < f.steps.size(); ++i) {
+    const auto& s = f.steps[i];
+    verbose("extend: step {}: no-effect {}/{} tried, {} connected, {} unconnected, {} cut; "
+            "exogenous {}/{} tried, {} connected, {} unconnected, {} cut",
+            i, s.no_effect.tried, s.no_effect.seeds, s.no_effect.connected,
+            s.no_effect.unconnected, s.no_effect.cut, s.exogenous.tried, s.exogenous.seeds,
+            s.exogenous.connected, s.exogenous.unconnected, s.exogenous.cut);
+  }
 }
 
 }  // namespace
@@ -75,6 +95,15 @@ void setup_extend(CLI::App& app, ExitCode& /*result*/) {
   sub->add_flag("--no-first-situation", cmd->no_first,
                 "Skip the searches for actions without effect");
   sub->add_flag("--no-exogenous", cmd->no_exogenous, "Skip the exogenous-event states");
+  sub->add_option("--static-events", cmd->static_events,
+                  "Seed the static preconditions of the plan's actions false too (a road "
+                  "closed, a traverse lost): on (default) or off")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->default_str("on");
+  sub->add_option("--exogenous", cmd->exogenous_predicates,
+                  "Seed only changes of atoms of these predicates (fluent and static), e.g. "
+                  "--exogenous can_traverse,at")
+      ->delimiter(',');
   sub->add_flag("--keep-unrecoverable", cmd->keep_unrecoverable,
                 "Keep the searched states that have no recovery (dropped by default; plan and "
                 "exogenous states are always kept)");

@@ -9,6 +9,7 @@
 #include "core/file_io.h"
 #include "core/limits.h"
 #include "core/progress.h"
+#include "reactive/answer_json.h"
 #include "reactive/observed_state.h"
 #include "reactive/repair.h"
 #include "reactive/ts_file.h"
@@ -22,8 +23,9 @@ struct RepairCommand {
   std::string state_json;
   std::string state_pddl;
   std::string rejoin = "any";
-  std::string replan_time_limit;
+  std::string time_limit;
   std::optional<int> failed_step;
+  std::optional<int> at_step;
   long long online_budget = 20000;
   bool replan = false;
   int time_queries = 0;
@@ -33,29 +35,29 @@ struct RepairCommand {
 ExitCode run_repair(const RepairCommand& cmd) {
   if (cmd.state_json.empty() == cmd.state_pddl.empty())
     throw UsageError("give the observed state with exactly one of --state or --state-pddl");
+  if (cmd.online_budget < 0) throw UsageError("--online-budget must be 0 or more");
   Timer total;
   Timer timer;
   const reactive::TransitionSystem ts = reactive::read_ts_file(cmd.ts_path);
   const double load_s = timer.seconds();
   timer.reset();
-  const std::vector<reactive::GivenAtom> atoms =
+  const reactive::ObservedAtoms atoms =
       cmd.state_json.empty() ? reactive::read_state_pddl_file(cmd.state_pddl)
                              : reactive::read_state_json_file(cmd.state_json);
   const std::string state_file = cmd.state_json.empty() ? cmd.state_pddl : cmd.state_json;
-  const reactive::AtomIndex index(ts.task);
   const reactive::RepairContext context(ts);
   const double prepare_s = timer.seconds();
 
   reactive::RepairQuery query;
   query.failed_step = cmd.failed_step;
+  query.at_step = cmd.at_step;
   query.rejoin = cmd.rejoin == "next" ? reactive::Rejoin::Next : reactive::Rejoin::Any;
   query.online_budget = cmd.online_budget;
   query.replan = cmd.replan;
-  if (!cmd.replan_time_limit.empty())
-    query.replan_time_limit_s = parse_duration_seconds(cmd.replan_time_limit);
+  if (!cmd.time_limit.empty()) query.time_limit_s = parse_duration_seconds(cmd.time_limit);
 
   timer.reset();
-  query.state = reactive::state_from_atoms(ts.task, index, atoms, state_file);
+  query.observation = context.observations().read(atoms, state_file);
   reactive::RepairAnswer answer = reactive::repair(context, query);
   nlohmann::json out = reactive::answer_to_json(ts, query, answer);
   const double query_s = timer.seconds();
@@ -67,7 +69,7 @@ ExitCode run_repair(const RepairCommand& cmd) {
     for (int k = 0; k < cmd.time_queries; ++k) {
       Timer t;
       reactive::RepairQuery q = query;
-      q.state = reactive::state_from_atoms(ts.task, index, atoms, state_file);
+      q.observation = context.observations().read(atoms, state_file);
       const reactive::RepairAnswer a = reactive::repair(context, q);
       const nlohmann::json j = reactive::answer_to_json(ts, q, a);
       times.push_back(t.seconds());
@@ -80,15 +82,20 @@ ExitCode run_repair(const RepairCommand& cmd) {
   }
   if (!cmd.write_sas.empty()) {
     // The task from the observed state, for a planning agent to replan (`mars plan FILE`).
+    if (query.observation.outside())
+      throw InputError::in_file(state_file, "the observed state is outside the task: no .sas "
+                                            "can hold it (use --replan to ground it again)");
     sas::Task task = ts.task;
-    task.initial_state = query.state;
+    task.initial_state = query.observation.state;
     write_file_atomically(cmd.write_sas, sas::write_output_sas(task));
   }
   timings["total_s"] = total.seconds();
   out["timings"] = timings;
   fmt::print("{}\n", out.dump(2));
-  return answer.status == reactive::RepairStatus::NeedsHelp ? ExitCode::Incomplete
-                                                            : ExitCode::Success;
+  return answer.status == reactive::RepairStatus::NeedsHelp ||
+                 answer.status == reactive::RepairStatus::NeedsReplan
+             ? ExitCode::Incomplete
+             : ExitCode::Success;
 }
 
 }  // namespace
@@ -103,21 +110,33 @@ void setup_repair(CLI::App& app, ExitCode& result) {
   sub->add_option("--state-pddl", cmd->state_pddl,
                   "Observed state as a PDDL (:init ...) list (or a problem file)");
   sub->add_option("--failed-step", cmd->failed_step,
-                  "Step N of the plan failed: do not start the recovery with its action");
-  sub->add_option("--rejoin", cmd->rejoin, "Rejoin at the next plan state or any later one")
+                  "Step N of the plan had no effect: the recovery does not use its action and "
+                  "rejoins the plan at step N or later");
+  sub->add_option("--step", cmd->at_step,
+                  "The plan had executed N steps when the state was observed (s_N expected)");
+  sub->add_option("--rejoin", cmd->rejoin,
+                  "next: back exactly at the kernel of the step after the failure (needs "
+                  "--failed-step or --step); any: at any plan step (default)")
       ->check(CLI::IsMember({"next", "any"}))
       ->default_str("any");
   sub->add_option("--online-budget", cmd->online_budget,
                   "Expansions of the online search when T' has no recovery (default 20000)");
   sub->add_flag("--replan", cmd->replan, "Fall back to the planner from the observed state");
-  sub->add_option("--replan-time-limit", cmd->replan_time_limit, "Time limit for --replan");
+  sub->add_option("--time-limit,--replan-time-limit", cmd->time_limit,
+                  "Time limit for the online search and --replan together (30s, 2m)");
   sub->add_option("--time-queries", cmd->time_queries,
                   "Repeat the in-process query K times and report its median time");
   sub->add_option("--write-sas", cmd->write_sas,
                   "Also write the task from the observed state as output.sas (for replanning)");
   sub->footer(
+      "What an observation says: the atoms listed under \"facts\" are true and every other\n"
+      "fluent atom is false; atoms under \"false\" are false. For a static predicate\n"
+      "(one no action changes, e.g. a road map), listing some of its atoms lists all of\n"
+      "them; listing none leaves them as in the problem (reported as assumed_static).\n"
+      "Atoms of variables the translator dropped are ignored (reported). A state the task\n"
+      "cannot express is needs-replan; --replan grounds the PDDL again from it.\n"
       "Status and exit code: on-plan, repaired (from T'), repaired-online, replanned: 0;\n"
-      "needs-help: 12; bad state or ts.json: 31.\n"
+      "needs-help, needs-replan: 12; bad state or ts.json: 31.\n"
       "Example: mars repair ts.json --state observed.json --failed-step 1");
   sub->callback([cmd, &result] { result = run_repair(*cmd); });
 }

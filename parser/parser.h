@@ -29,5 +29,8 @@ struct ParsedTask {
 // Reads both files, parses, runs all semantic checks. Throws InputError (31) or
 // UnsupportedError (34).
 ParsedTask load_task(const std::string& domain_path, const std::string& problem_path);
+// The same from texts already read (the paths name them in messages).
+ParsedTask load_task_text(const std::string& domain_text, const std::string& domain_path,
+                          const std::string& problem_text, const std::string& problem_path);
 
 }  // namespace mars::pddl

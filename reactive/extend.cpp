@@ -11,6 +11,7 @@
 #include "core/limits.h"
 #include "core/progress.h"
 #include "reactive/agents.h"
+#include "reactive/static_events.h"
 #include "reactive/transition_system.h"
 
 namespace mars::reactive {
@@ -41,6 +42,17 @@ int on_plan_step(const TransitionSystem& ts, std::span<const int> state) {
 }
 
 namespace {
+
+// How one seed search ended.
+enum class SeedOutcome { Connected, Unconnected, ExpansionBudget, StateAllowance, Stopped };
+
+// One seed of the extension: s_i with a_{i+1} without effect, or s_i[var := value].
+struct Seed {
+  int step = 0;
+  bool exogenous = false;
+  int var = -1;
+  int value = -1;
+};
 
 class Builder {
  public:
@@ -73,9 +85,9 @@ class Builder {
   bool stopped() const { return ts_.figures.state_budget_hit || ts_.figures.time_limit_hit; }
 
   // Generates the successors of `id` over the agent's operators once; later searches
-  // reuse the stored edges.
-  void expand(int id, StateKind new_kind, int step) {
-    if (expanded_[id]) return;
+  // reuse the stored edges. False when the state budget ran out on the way.
+  bool expand(int id, StateKind new_kind, int step) {
+    if (expanded_[id]) return true;
     const std::vector<int> state = ts_.states.copy(id);
     for (int op : agent_ops_) {
       if (!planner::is_applicable(ts_.task, state, op)) continue;
@@ -85,10 +97,11 @@ class Builder {
       std::vector<int> next = planner::successor(ts_.task, state, op);
       if (next == state) continue;
       const int to = add_state(next, new_kind, step, -1);
-      if (to < 0) return;  // state budget spent: leave `id` unexpanded
+      if (to < 0) return false;  // leave `id` unexpanded
       add_transition(id, to, op);
     }
     expanded_[id] = true;
+    return true;
   }
 
   bool is_target(int id, int lo, int hi) const {
@@ -107,37 +120,34 @@ class Builder {
   }
 
   // Uniform-cost search from `seed` to a state back on the plan at a step in [lo, hi],
-  // not using `excluded_op` as the first action.
-  void search(int seed, int lo, int hi, int excluded_op, StateKind new_kind, int step) {
+  // never using `excluded_op` (the paper's first situation: paths without a_{i+1}), adding
+  // at most `state_allowance` new states.
+  SeedOutcome search(int seed, int lo, int hi, int excluded_op, StateKind new_kind, int step,
+                     long long state_allowance) {
     using Entry = std::pair<long long, int>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
     std::unordered_map<int, long long> g;
     open.push({0, seed});
     g[seed] = 0;
     long long expansions = 0;
+    const long long states_before = ts_.num_states();
     while (!open.empty()) {
       const auto [cost, id] = open.top();
       open.pop();
       if (g[id] < cost) continue;
-      if (is_target(id, lo, hi)) {
-        ++ts_.figures.seeds_connected;
-        return;
-      }
-      if (expansions >= ts_.options.seed_budget) {
-        ++ts_.figures.seeds_budget_hit;
-        return;
-      }
+      if (is_target(id, lo, hi)) return SeedOutcome::Connected;
+      if (expansions >= ts_.options.seed_budget) return SeedOutcome::ExpansionBudget;
+      if (ts_.num_states() - states_before >= state_allowance) return SeedOutcome::StateAllowance;
       if (limits_.check() != LimitHit::None) {
         ts_.figures.time_limit_hit = true;
-        return;
+        return SeedOutcome::Stopped;
       }
       ++expansions;
       ++ts_.figures.expansions;
-      expand(id, new_kind, step);
-      if (stopped()) return;
+      if (!expand(id, new_kind, step)) return SeedOutcome::Stopped;
       for (int t : out_edges_[id]) {
         const Transition& tr = ts_.transitions[t];
-        if (id == seed && tr.op == excluded_op) continue;
+        if (tr.op == excluded_op) continue;
         const long long next_cost = cost + ts_.task.operators[tr.op].cost;
         auto it = g.find(tr.to);
         if (it == g.end() || next_cost < it->second) {
@@ -146,7 +156,64 @@ class Builder {
         }
       }
     }
-    ++ts_.figures.seeds_unconnected;
+    return SeedOutcome::Unconnected;
+  }
+
+  // The seeds of every step, step by step: a_{i+1} without effect, then each other value
+  // of each precondition variable of a_{i+1} (restricted to the chosen predicates).
+  std::vector<Seed> seeds(const std::vector<std::vector<int>>& plan_states) const {
+    const int n = ts_.plan_length();
+    std::vector<Seed> out;
+    for (int i = 0; i < n; ++i) {
+      if (ts_.options.first_situation) out.push_back({i, false, -1, -1});
+      if (!ts_.options.exogenous) continue;
+      const sas::Operator& op = ts_.task.operators[ts_.plan.operators[i]];
+      for (const sas::Fact& pre : op.preconditions) {
+        if (!variable_selected(pre.var)) continue;
+        for (int d = 0; d < ts_.task.variables[pre.var].domain_size(); ++d)
+          if (d != plan_states[i][pre.var]) out.push_back({i, true, pre.var, d});
+      }
+    }
+    return out;
+  }
+
+  bool variable_selected(int var) const {
+    const auto& wanted = ts_.options.exogenous_predicates;
+    if (wanted.empty()) return true;
+    for (const std::string& value : ts_.task.variables[var].values) {
+      const std::string atom = sas::value_name_to_pddl(value);
+      if (atom.rfind("(not ", 0) == 0 || atom.front() != '(') continue;
+      const std::string predicate = atom.substr(1, atom.find_first_of(" )") - 1);
+      if (std::find(wanted.begin(), wanted.end(), predicate) != wanted.end()) return true;
+    }
+    return false;
+  }
+
+  SeedOutcome run_seed(const Seed& seed, const std::vector<std::vector<int>>& plan_states,
+                       long long allowance) {
+    const int n = ts_.plan_length();
+    const int i = seed.step;
+    const bool next_only = ts_.options.rejoin == Rejoin::Next;
+    if (!seed.exogenous)
+      return search(ts_.plan_state_ids[i], i + 1, next_only ? i + 1 : n, ts_.plan.operators[i],
+                    StateKind::NoEffect, i, allowance);
+    std::vector<int> seed_state = plan_states[i];
+    seed_state[seed.var] = seed.value;
+    const int id = add_state(seed_state, StateKind::Exogenous, i, seed.var);
+    if (id < 0) return SeedOutcome::Stopped;
+    // The changed state may rejoin at s_i itself (the variable restored).
+    return search(id, i, next_only ? i + 1 : n, -1, StateKind::Intermediate, i, allowance);
+  }
+
+  void count(const Seed& seed, SeedOutcome outcome) {
+    SeedCounts& c = seed.exogenous ? ts_.figures.steps[seed.step].exogenous
+                                   : ts_.figures.steps[seed.step].no_effect;
+    ++c.tried;
+    switch (outcome) {
+      case SeedOutcome::Connected: ++c.connected; break;
+      case SeedOutcome::Unconnected: ++c.unconnected; break;
+      default: ++c.cut; break;
+    }
   }
 
   void run(const std::vector<std::vector<int>>& plan_states) {
@@ -163,31 +230,41 @@ class Builder {
     for (int i = 0; i < n; ++i)
       add_transition(ts_.plan_state_ids[i], ts_.plan_state_ids[i + 1], ts_.plan.operators[i]);
 
-    const bool next_only = ts_.options.rejoin == Rejoin::Next;
-    if (ts_.options.first_situation) {
-      for (int i = 0; i < n && !stopped(); ++i) {
-        ++ts_.figures.seeds_no_effect;
-        search(ts_.plan_state_ids[i], i + 1, next_only ? i + 1 : n, ts_.plan.operators[i],
-               StateKind::NoEffect, i);
-      }
+    const std::vector<Seed> all = seeds(plan_states);
+    ts_.figures.steps.assign(n, StepFigures{});
+    for (const Seed& seed : all) {
+      ++(seed.exogenous ? ts_.figures.steps[seed.step].exogenous.seeds
+                        : ts_.figures.steps[seed.step].no_effect.seeds);
+      ++(seed.exogenous ? ts_.figures.seeds_exogenous : ts_.figures.seeds_no_effect);
     }
-    if (ts_.options.exogenous) {
-      for (int i = 0; i < n && !stopped(); ++i) {
-        const sas::Operator& op = ts_.task.operators[ts_.plan.operators[i]];
-        for (const sas::Fact& pre : op.preconditions) {
-          for (int d = 0; d < ts_.task.variables[pre.var].domain_size() && !stopped(); ++d) {
-            if (d == pre.value) continue;
-            std::vector<int> seed_state = plan_states[i];
-            seed_state[pre.var] = d;
-            const int seed = add_state(seed_state, StateKind::Exogenous, i, pre.var);
-            if (seed < 0) break;
-            ++ts_.figures.seeds_exogenous;
-            // The changed state may rejoin at s_i itself (the variable restored).
-            search(seed, i, next_only ? i + 1 : n, -1, StateKind::Intermediate, i);
-          }
-        }
+    // Fair shares: every seed gets its search, with an equal share of the states left,
+    // before any seed gets more; the seeds cut by their share then share what is left.
+    std::vector<std::size_t> pending(all.size());
+    for (std::size_t k = 0; k < all.size(); ++k) pending[k] = k;
+    std::vector<SeedOutcome> outcome(all.size(), SeedOutcome::Stopped);
+    std::vector<char> attempted(all.size(), 0);
+    for (int round = 0; round < 2 && !pending.empty() && !stopped(); ++round) {
+      std::vector<std::size_t> cut;
+      for (std::size_t k = 0; k < pending.size() && !stopped(); ++k) {
+        const long long left = ts_.options.max_states - ts_.num_states();
+        const long long share =
+            std::max<long long>(1, left / static_cast<long long>(pending.size() - k));
+        outcome[pending[k]] = run_seed(all[pending[k]], plan_states, share);
+        attempted[pending[k]] = 1;
+        if (outcome[pending[k]] == SeedOutcome::StateAllowance) cut.push_back(pending[k]);
       }
+      pending = std::move(cut);
     }
+    // Seeds never reached (the time or state budget ran out first) stay untried.
+    for (std::size_t k = 0; k < all.size(); ++k)
+      if (attempted[k]) count(all[k], outcome[k]);
+    for (const StepFigures& step : ts_.figures.steps)
+      for (const SeedCounts* c : {&step.no_effect, &step.exogenous}) {
+        ts_.figures.seeds_connected += c->connected;
+        ts_.figures.seeds_unconnected += c->unconnected;
+        ts_.figures.seeds_budget_hit += c->cut;
+        ts_.figures.seeds_untried += c->seeds - c->tried;
+      }
   }
 
  private:
@@ -244,6 +321,30 @@ void compute_costs_to_go(TransitionSystem& ts) {
 
 namespace {
 
+// What the budgets cut, said on stderr (a cut budget is a warning, not silence).
+void report_budgets(const TransitionSystem& ts) {
+  const ExtendFigures& f = ts.figures;
+  int first_cut = -1, last_cut = -1;
+  for (int i = 0; i < static_cast<int>(f.steps.size()); ++i) {
+    const StepFigures& s = f.steps[i];
+    if (s.no_effect.cut + s.exogenous.cut + (s.no_effect.seeds - s.no_effect.tried) +
+            (s.exogenous.seeds - s.exogenous.tried) >
+        0) {
+      if (first_cut < 0) first_cut = i;
+      last_cut = i;
+    }
+  }
+  if (f.state_budget_hit)
+    warning("extend: the state budget (--max-states {}) was hit; T' keeps what it had",
+            ts.options.max_states);
+  if (f.time_limit_hit) warning("extend: the time limit was hit; T' keeps what it had");
+  if (first_cut >= 0)
+    warning("extend: {} seeds cut by a budget and {} never tried (steps {}..{}); repairs from "
+            "those states fall back to the online search. Raise --seed-budget or --max-states "
+            "to cover them",
+            f.seeds_budget_hit, f.seeds_untried, first_cut, last_cut);
+}
+
 void prune_unrecoverable(TransitionSystem& ts) {
   const int count = ts.num_states();
   std::vector<int> new_id(count, -1);
@@ -290,11 +391,19 @@ void prune_unrecoverable(TransitionSystem& ts) {
 
 }  // namespace
 
-TransitionSystem extend(const sas::Task& task, const planner::Plan& plan,
-                        const ExtendOptions& options) {
+TransitionSystem extend(const sas::Task& plan_task, const planner::Plan& plan,
+                        const ExtendOptions& options, sas::PddlText pddl) {
   Timer timer;
   TransitionSystem ts;
-  ts.task = task;
+  ts.pddl = std::move(pddl);
+  ts.task = plan_task;
+  if (options.exogenous && options.static_events) {
+    const std::vector<int> atoms =
+        plan_static_atoms(plan_task, plan.operators, options.exogenous_predicates);
+    ts.task = with_static_variables(plan_task, atoms);
+    ts.figures.static_variables = static_cast<int>(atoms.size());
+  }
+  const sas::Task& task = ts.task;
   ts.plan = plan;
   ts.options = options;
   ts.states = StateStore(task.num_variables());
@@ -312,10 +421,7 @@ TransitionSystem extend(const sas::Task& task, const planner::Plan& plan,
   compute_costs_to_go(ts);
   if (options.prune_unrecoverable) prune_unrecoverable(ts);
   ts.figures.seconds = timer.seconds();
-  if (ts.figures.state_budget_hit)
-    warning("extend: the state budget ({} states) was hit; T' keeps what it had",
-            options.max_states);
-  if (ts.figures.time_limit_hit) warning("extend: the time limit was hit; T' keeps what it had");
+  report_budgets(ts);
   return ts;
 }
 

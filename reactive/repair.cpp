@@ -3,13 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
 #include <queue>
-#include <unordered_map>
 
 #include "core/error.h"
 #include "core/limits.h"
-#include "planner/search.h"
 #include "reactive/agents.h"
+#include "reactive/help.h"
+#include "reactive/reground.h"
 
 namespace mars::reactive {
 
@@ -20,12 +21,15 @@ const char* status_name(RepairStatus status) {
     case RepairStatus::RepairedOnline: return "repaired-online";
     case RepairStatus::Replanned: return "replanned";
     case RepairStatus::NeedsHelp: return "needs-help";
+    case RepairStatus::NeedsReplan: return "needs-replan";
   }
   return "?";
 }
 
 RepairContext::RepairContext(const TransitionSystem& ts)
-    : ts_(ts), agent_ops_(agent_operators(ts.task, ts.options.agent)) {
+    : ts_(ts),
+      agent_ops_(agent_operators(ts.task, ts.options.agent)),
+      observations_(ts.task, ts.pddl) {
   const int count = ts.num_states();
   out_start_.assign(count + 1, 0);
   for (const Transition& t : ts.transitions) ++out_start_[t.from + 1];
@@ -38,48 +42,115 @@ RepairContext::RepairContext(const TransitionSystem& ts)
 
 namespace {
 
-// The steps a recovery may rejoin the plan at.
-struct Window {
-  int lo = 0;
+// The search over T''s own transitions is bounded by T' itself.
+constexpr long long kUnlimitedExpansions = std::numeric_limits<long long>::max();
+
+// What a recovery may use and where it may rejoin the plan.
+struct Constraints {
+  std::vector<char> allowed;  // per operator
+  int lo = 0;                 // rejoin at s_j for lo <= j <= hi
   int hi = 0;
-  int excluded_op = -1;  // not allowed as the first recovery action
+  bool unconstrained = true;  // the T' lookup (cost_to_go) answers as it is
+  std::vector<std::string> named;  // the constraints in force, for reasons
+
+  bool may_rejoin(int j) const { return j >= lo && j <= hi; }
 };
 
-// The highest step in the window the state is back on the plan at, or -1.
-int step_in_window(const TransitionSystem& ts, std::span<const int> state, const Window& w) {
-  const int id = ts.options.match == Match::Exact ? ts.states.find(state) : -1;
-  for (int i = w.hi; i >= w.lo; --i) {
-    if (ts.options.match == Match::Exact ? ts.plan_state_ids[i] == id && id >= 0
-                                         : satisfies(state, ts.kernels[i]))
-      return i;
+bool rejoins_at(const TransitionSystem& ts, std::span<const int> state, int j) {
+  if (ts.options.match == Match::Exact) {
+    const int id = ts.states.find(state);
+    return id >= 0 && ts.plan_state_ids[j] == id;
   }
+  return satisfies(state, ts.kernels[j]);
+}
+
+// The highest step the state may rejoin at, or -1 (the cheapest: costs are >= 0).
+int best_rejoin(const TransitionSystem& ts, std::span<const int> state, const Constraints& c) {
+  for (int j = c.hi; j >= c.lo; --j)
+    if (rejoins_at(ts, state, j)) return j;
   return -1;
 }
 
-// The stored recovery from state `id` (in T'): actions and cost.
-void walk_stored(const TransitionSystem& ts, int id, std::vector<int>& ops, long long& cost) {
-  while (ts.next_op[id] >= 0) {
-    ops.push_back(ts.next_op[id]);
-    cost += ts.task.operators[ts.next_op[id]].cost;
-    id = ts.next_state[id];
+Constraints make_constraints(const RepairContext& ctx, const RepairQuery& query,
+                             const std::vector<char>& disabled) {
+  const TransitionSystem& ts = ctx.ts();
+  const int n = ts.plan_length();
+  Constraints c;
+  c.allowed.assign(ts.task.num_operators(), 0);
+  for (int op : ctx.agent_ops()) c.allowed[op] = !disabled[op];
+  c.lo = 0;
+  c.hi = n;
+  for (int step : {query.failed_step.value_or(1), query.at_step.value_or(0)})
+    if (step < 0 || step > n)
+      throw UsageError(fmt::format("step {} is not a step of the plan (0 .. {})", step, n));
+  if (query.failed_step) {
+    const int failed = *query.failed_step;
+    if (failed < 1)
+      throw UsageError(fmt::format("--failed-step {} is not a step of the plan (1 .. {})", failed, n));
+    c.allowed[ts.plan.operators[failed - 1]] = 0;
+    c.lo = failed;
+    c.named.push_back(fmt::format("--failed-step {} (no {} in the recovery, rejoin at step {} "
+                                  "or later)",
+                                  failed, planner::pddl_action(ts.task.operators[ts.plan.operators[failed - 1]].name), failed));
   }
+  if (query.rejoin == Rejoin::Next) {
+    if (!query.failed_step && !query.at_step)
+      throw UsageError("--rejoin next needs the step the failure happened at: --failed-step N "
+                       "or --step N (the plan had executed N steps)");
+    const int next = std::min(n, query.failed_step ? *query.failed_step : *query.at_step + 1);
+    c.lo = c.hi = next;
+    c.named.push_back(fmt::format("--rejoin next (back exactly at the kernel of step {})", next));
+  }
+  // The rest of the plan must not need an operator the observation rules out.
+  for (int k = n; k >= 1; --k) {
+    if (disabled[ts.plan.operators[k - 1]]) {
+      if (k > c.lo) {
+        c.lo = k;
+        c.named.push_back(fmt::format(
+            "step {} of the plan, {}, relies on a static atom observed false: the recovery "
+            "must rejoin after it",
+            k, planner::pddl_action(ts.task.operators[ts.plan.operators[k - 1]].name)));
+      }
+      break;
+    }
+  }
+  const bool all_agent_ops_allowed = std::all_of(
+      ctx.agent_ops().begin(), ctx.agent_ops().end(), [&](int op) { return c.allowed[op]; });
+  c.unconstrained = all_agent_ops_allowed && c.lo == 0 && c.hi == n;
+  return c;
 }
 
-// Dijkstra on the total cost to the goal (recovery + plan suffix from the step rejoined),
-// either over T''s stored transitions only (`online` false) or generating successors with
-// the agent's operators. A state of T' whose stored recovery rejoins inside the window
-// finishes the search through that recovery.
-struct SearchResult {
+// The stored recovery from T' state `id` (its actions and cost), when it respects `c`.
+bool stored_recovery(const TransitionSystem& ts, int id, const Constraints& c,
+                     std::vector<int>* ops, long long* cost) {
+  if (ts.cost_to_go[id] == kNoPath || !c.may_rejoin(ts.rejoin_step[id])) return false;
+  for (int s = id; ts.next_op[s] >= 0; s = ts.next_state[s])
+    if (!c.allowed[ts.next_op[s]]) return false;
+  for (int s = id; ts.next_op[s] >= 0; s = ts.next_state[s]) {
+    if (ops) ops->push_back(ts.next_op[s]);
+    if (cost) *cost += ts.task.operators[ts.next_op[s]].cost;
+  }
+  return true;
+}
+
+struct Found {
   bool found = false;
   std::vector<int> ops;
-  long long cost = 0;
+  long long cost = 0;  // of the recovery
   int resume_step = -1;
   long long expanded = 0;
   bool budget_hit = false;
+  bool time_hit = false;
 };
 
-SearchResult best_first(const RepairContext& ctx, const std::vector<int>& start,
-                        const Window& window, bool online, long long budget) {
+// Dijkstra on the total cost to the goal (recovery + the plan from the step rejoined), over
+// T''s stored transitions (`generate` false) or generating successors with the allowed
+// operators. A completion (rejoining here, or through a stored recovery that respects the
+// constraints) is queued with its total and popped in order, so the first popped is the
+// cheapest; on equal totals the shorter recovery wins, so continuing the plan wins ties.
+Found dijkstra_to_plan(const RepairContext& ctx, const std::vector<int>& start,
+                       const Constraints& c, bool generate, long long budget,
+                       ResourceLimits* limits) {
   const TransitionSystem& ts = ctx.ts();
   StateStore local(ts.task.num_variables());
   struct Node {
@@ -88,214 +159,238 @@ SearchResult best_first(const RepairContext& ctx, const std::vector<int>& start,
     long long g;
     int ts_id;  // id in T' or -1
   };
-  std::vector<Node> nodes;
-  // Entries: (key, node, finish): finish >= 0 marks a completion through the stored
-  // recovery (1) or a kernel (2), keyed by the total cost.
+  enum class Kind { Expand, RejoinHere, ThroughStored };
   struct Entry {
-    long long key;
+    long long total;
+    long long g;
     int node;
-    int finish;
+    Kind kind;
     int resume;
-    bool operator>(const Entry& other) const { return key > other.key; }
+    bool operator>(const Entry& o) const {
+      return total != o.total ? total > o.total : g > o.g;
+    }
   };
+  std::vector<Node> nodes;
+  std::vector<char> closed;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  auto add = [&](std::span<const int> state, int parent, int op, long long g) {
+  auto add = [&](std::span<const int> state, int parent, int op, long long g, int ts_id) {
     auto [id, fresh] = local.insert(state);
     if (fresh) {
-      nodes.push_back({parent, op, g, ts.states.find(local.get(id))});
-    } else if (g < nodes[id].g) {
+      nodes.push_back({parent, op, g, ts_id >= 0 ? ts_id : ts.states.find(local.get(id))});
+      closed.push_back(0);
+    } else if (g < nodes[id].g && !closed[id]) {
       nodes[id] = {parent, op, g, nodes[id].ts_id};
     } else {
       return;
     }
-    open.push({g, id, 0, -1});
+    open.push({g, g, id, Kind::Expand, -1});
   };
-  add(start, -1, -1, 0);
-  SearchResult result;
-  std::vector<bool> closed;
+  add(start, -1, -1, 0, -1);
+  Found result;
   while (!open.empty()) {
     const Entry e = open.top();
     open.pop();
-    if (e.finish > 0) {
+    if (e.kind != Kind::Expand) {
       result.found = true;
       result.resume_step = e.resume;
       std::vector<int> reversed;
-      for (int n = e.node; nodes[n].parent >= 0; n = nodes[n].parent) reversed.push_back(nodes[n].op);
+      for (int k = e.node; nodes[k].parent >= 0; k = nodes[k].parent) reversed.push_back(nodes[k].op);
       result.ops.assign(reversed.rbegin(), reversed.rend());
       result.cost = nodes[e.node].g;
-      if (e.finish == 1) walk_stored(ts, nodes[e.node].ts_id, result.ops, result.cost);
+      if (e.kind == Kind::ThroughStored)
+        stored_recovery(ts, nodes[e.node].ts_id, c, &result.ops, &result.cost);
       return result;
     }
-    if (e.key > nodes[e.node].g) continue;
-    if (closed.size() <= static_cast<std::size_t>(e.node)) closed.resize(e.node + 1, false);
-    if (closed[e.node]) continue;
-    closed[e.node] = true;
+    if (closed[e.node] || e.g > nodes[e.node].g) continue;
+    closed[e.node] = 1;
     const Node node = nodes[e.node];
     const std::vector<int> state = local.copy(e.node);
-    // Completions: on the plan here, or through T''s stored recovery.
-    const bool at_start = node.parent < 0;
-    const int here = step_in_window(ts, state, window);
-    if (here >= 0 && !(at_start && window.excluded_op >= 0)) {
-      open.push({node.g + ts.suffix_cost[here], e.node, 2, here});
-    }
-    if (node.ts_id >= 0 && !at_start && ts.cost_to_go[node.ts_id] != kNoPath &&
-        ts.rejoin_step[node.ts_id] >= window.lo && ts.rejoin_step[node.ts_id] <= window.hi) {
-      open.push({node.g + ts.cost_to_go[node.ts_id], e.node, 1, ts.rejoin_step[node.ts_id]});
+    if (const int here = best_rejoin(ts, state, c); here >= 0)
+      open.push({node.g + ts.suffix_cost[here], node.g, e.node, Kind::RejoinHere, here});
+    if (node.ts_id >= 0 && ts.next_op[node.ts_id] >= 0) {
+      long long cost = 0;
+      if (stored_recovery(ts, node.ts_id, c, nullptr, &cost))
+        open.push({node.g + cost + ts.suffix_cost[ts.rejoin_step[node.ts_id]], node.g + cost,
+                   e.node, Kind::ThroughStored, ts.rejoin_step[node.ts_id]});
     }
     if (result.expanded >= budget) {
       result.budget_hit = true;
       continue;  // completions already queued may still be popped
     }
+    if (limits != nullptr && (result.expanded & 255) == 0 && limits->check() != LimitHit::None) {
+      result.time_hit = true;
+      continue;
+    }
     ++result.expanded;
-    auto allowed = [&](int op) { return !(at_start && op == window.excluded_op); };
-    if (online) {
-      for (int op : ctx.agent_ops()) {
-        if (!allowed(op) || !planner::is_applicable(ts.task, state, op)) continue;
+    if (generate) {
+      for (int op = 0; op < ts.task.num_operators(); ++op) {
+        if (!c.allowed[op] || !planner::is_applicable(ts.task, state, op)) continue;
         std::vector<int> next = planner::successor(ts.task, state, op);
         if (next == state) continue;
-        add(next, e.node, op, node.g + ts.task.operators[op].cost);
+        add(next, e.node, op, node.g + ts.task.operators[op].cost, -1);
       }
     } else if (node.ts_id >= 0) {
       for (int t : ctx.out_edges(node.ts_id)) {
         const Transition& tr = ts.transitions[t];
-        if (!allowed(tr.op)) continue;
-        add(ts.states.get(tr.to), e.node, tr.op, node.g + ts.task.operators[tr.op].cost);
+        if (!c.allowed[tr.op]) continue;
+        add(ts.states.get(tr.to), e.node, tr.op, node.g + ts.task.operators[tr.op].cost, tr.to);
       }
     }
   }
   return result;
 }
 
+void take(RepairAnswer& answer, RepairStatus status, Found&& found) {
+  answer.status = found.ops.empty() ? RepairStatus::OnPlan : status;
+  answer.recovery = std::move(found.ops);
+  answer.recovery_cost = found.cost;
+  answer.resume_step = found.resume_step;
+}
+
+std::string action_list(const sas::Task& task, const std::vector<int>& ops) {
+  std::string out;
+  for (int op : ops) out += (out.empty() ? "" : " ") + planner::pddl_action(task.operators[op].name);
+  return out;
+}
+
+// The planner from the observed state, with the allowed operators only.
+bool replan_in_task(const TransitionSystem& ts, const std::vector<int>& state,
+                    const Constraints& c, ResourceLimits& limits, RepairAnswer& answer) {
+  sas::Task task = ts.task;
+  task.initial_state = state;
+  std::vector<int> original;
+  task.operators.clear();
+  for (int op = 0; op < ts.task.num_operators(); ++op) {
+    if (!c.allowed[op]) continue;
+    original.push_back(op);
+    task.operators.push_back(ts.task.operators[op]);
+  }
+  planner::SearchResult result = planner::solve(task, planner::SearchConfig{}, limits);
+  const bool solved = result.plan.has_value();
+  if (solved) {
+    answer.status = RepairStatus::Replanned;
+    answer.recovery.clear();
+    for (int op : result.plan->operators) answer.recovery.push_back(original[op]);
+    answer.recovery_cost = result.plan->cost;
+    answer.resume_step = ts.plan_length();
+  }
+  answer.replan_search = std::move(result);
+  return solved;
+}
+
 }  // namespace
 
 RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
   const TransitionSystem& ts = ctx.ts();
-  const int n = ts.plan_length();
-  if (static_cast<int>(query.state.size()) != ts.task.num_variables())
-    throw InternalError("repair: the state does not have one value per variable");
+  const Observation& observation = query.observation;
   RepairAnswer answer;
-  answer.state_id = ts.states.find(query.state);
-  answer.on_plan_step = on_plan_step(ts, query.state);
+  ResourceLimits limits(query.time_limit_s, std::nullopt);
 
-  Window window{0, n, -1};
-  if (query.failed_step) {
-    const int failed = *query.failed_step;
-    if (failed < 1 || failed > n)
-      throw UsageError(fmt::format("--failed-step {} is not a step of the plan (1 .. {})", failed, n));
-    window = {failed, query.rejoin == Rejoin::Next ? failed : n, ts.plan.operators[failed - 1]};
-  } else if (query.rejoin == Rejoin::Next && answer.state_id >= 0 &&
-             ts.kind[answer.state_id] != StateKind::Plan) {
-    const int i = ts.step[answer.state_id];
-    const int lo = ts.kind[answer.state_id] == StateKind::NoEffect ? i + 1 : i;
-    window = {std::min(lo, n), std::min(i + 1, n), -1};
-  }
-  const bool unconstrained = window.lo == 0 && window.hi == n && window.excluded_op < 0;
-
-  // On the plan already: nothing to repair.
-  if (const int here = step_in_window(ts, query.state, window); here >= 0) {
-    answer.status = RepairStatus::OnPlan;
-    answer.resume_step = here;
-    return answer;
-  }
-  // In T': the stored recovery, or a search over T''s transitions under the constraints.
-  if (answer.state_id >= 0) {
-    if (unconstrained && ts.cost_to_go[answer.state_id] != kNoPath) {
-      walk_stored(ts, answer.state_id, answer.recovery, answer.recovery_cost);
-      answer.status = RepairStatus::Repaired;
-      answer.resume_step = ts.rejoin_step[answer.state_id];
+  if (observation.outside()) {
+    answer.reason = "the observed state is outside the task: " + observation.inexpressible[0];
+    if (observation.inexpressible.size() > 1)
+      answer.reason += fmt::format(" (and {} more)", observation.inexpressible.size() - 1);
+    answer.status = RepairStatus::NeedsReplan;
+    if (!query.replan) return answer;
+    if (!ts.pddl.present()) {
+      answer.reason += "; the task came from a .sas file, so it cannot be grounded again";
       return answer;
     }
-    if (!unconstrained) {
-      SearchResult found = best_first(ctx, query.state, window, false, 1LL << 40);
-      answer.expanded += found.expanded;
-      if (found.found) {
-        answer.status = RepairStatus::Repaired;
-        answer.recovery = std::move(found.ops);
-        answer.recovery_cost = found.cost;
-        answer.resume_step = found.resume_step;
-        return answer;
-      }
-    }
-  }
-  // Outside T' (or no recovery stored): a bounded search to the nearest kernel.
-  SearchResult online = best_first(ctx, query.state, window, true, query.online_budget);
-  answer.expanded += online.expanded;
-  answer.budget_hit = online.budget_hit;
-  if (online.found) {
-    answer.status = RepairStatus::RepairedOnline;
-    answer.recovery = std::move(online.ops);
-    answer.recovery_cost = online.cost;
-    answer.resume_step = online.resume_step;
-    return answer;
-  }
-  answer.reason = online.budget_hit
-                      ? fmt::format("no recovery in T' and none within the online budget of {} "
-                                    "expansions",
-                                    query.online_budget)
-                      : "no recovery: no plan state can be reached from this state with the "
-                        "agent's own actions";
-  if (query.replan) {
-    sas::Task task = ts.task;
-    task.initial_state = query.state;
-    ResourceLimits limits(query.replan_time_limit_s, std::nullopt);
-    planner::SearchResult result = planner::solve(task, planner::SearchConfig{}, limits);
-    answer.replan_search = result.to_json();
-    if (result.plan) {
-      answer.status = RepairStatus::Replanned;
-      answer.recovery = result.plan->operators;
-      answer.recovery_cost = result.plan->cost;
-      answer.resume_step = n;
+    RegroundResult replanned = replan_from_pddl(ts.pddl, observation.true_atoms,
+                                                ts.options.agent, limits);
+    answer.replan_search = std::move(replanned.search);
+    if (!replanned.actions) {
+      answer.reason += "; grounded again from the observed state: " + replanned.reason;
       return answer;
     }
-    answer.reason += "; replanning found no plan either";
+    answer.status = RepairStatus::Replanned;
+    answer.replan_actions = std::move(*replanned.actions);
+    answer.recovery_cost = replanned.cost;
+    answer.resume_step = ts.plan_length();
+    answer.reason.clear();
+    return answer;
   }
-  answer.status = RepairStatus::NeedsHelp;
-  return answer;
-}
 
-nlohmann::json answer_to_json(const TransitionSystem& ts, const RepairQuery& query,
-                              const RepairAnswer& answer) {
-  using nlohmann::json;
-  auto action = [&](int op) { return planner::pddl_action(ts.task.operators[op].name); };
-  json located = {{"in_ts", answer.state_id >= 0},
-                  {"on_plan_step", answer.on_plan_step >= 0 ? json(answer.on_plan_step) : json()}};
+  const std::vector<int>& state = observation.state;
+  if (static_cast<int>(state.size()) != ts.task.num_variables())
+    throw InternalError("repair: the state does not have one value per variable");
+  const std::vector<char> disabled = disabled_operators(ts.task, observation);
+  for (int op = 0; op < ts.task.num_operators(); ++op)
+    if (disabled[op]) answer.disabled_actions.push_back(planner::pddl_action(ts.task.operators[op].name));
+  const Constraints c = make_constraints(ctx, query, disabled);
+  answer.state_id = ts.states.find(state);
+  answer.on_plan_step = best_rejoin(ts, state, c);
+  if (answer.on_plan_step >= 0) answer.continue_cost = ts.suffix_cost[answer.on_plan_step];
+
+  // In T': the stored answer, or a Dijkstra over T''s transitions under the constraints.
   if (answer.state_id >= 0) {
     const int id = answer.state_id;
-    located["state"] = id;
-    located["kind"] = kind_name(ts.kind[id]);
-    located["step"] = ts.step[id];
-    if (ts.changed_var[id] >= 0) {
-      const int var = ts.changed_var[id];
-      const auto& values = ts.task.variables[var].values;
-      const int plan_value = ts.states.get(ts.plan_state_ids[ts.step[id]])[var];
-      located["changed"] = {{"variable", ts.task.variables[var].name},
-                            {"expected", sas::value_name_to_pddl(values[plan_value])},
-                            {"observed", sas::value_name_to_pddl(values[query.state[var]])}};
+    if (c.unconstrained && ts.cost_to_go[id] != kNoPath) {
+      Found stored;
+      stored.found = stored_recovery(ts, id, c, &stored.ops, &stored.cost);
+      stored.resume_step = ts.rejoin_step[id];
+      take(answer, RepairStatus::Repaired, std::move(stored));
+      return answer;
+    }
+    Found found = dijkstra_to_plan(ctx, state, c, false, kUnlimitedExpansions, nullptr);
+    answer.expanded += found.expanded;
+    if (found.found) {
+      take(answer, RepairStatus::Repaired, std::move(found));
+      return answer;
     }
   }
-  json out = {{"status", status_name(answer.status)}, {"located", located}};
-  json recovery = json::array();
-  for (int op : answer.recovery) recovery.push_back(action(op));
-  out["recovery"] = recovery;
-  out["recovery_cost"] = answer.recovery_cost;
-  if (answer.resume_step >= 0) {
-    json rest = json::array();
-    for (int i = answer.resume_step; i < ts.plan_length(); ++i)
-      rest.push_back(action(ts.plan.operators[i]));
-    out["resume_step"] = answer.resume_step;
-    out["rest_of_plan"] = rest;
-    out["rest_cost"] = ts.suffix_cost[answer.resume_step];
-    out["total_cost"] = answer.recovery_cost + ts.suffix_cost[answer.resume_step];
-  } else {
-    out["resume_step"] = nullptr;
-    out["rest_of_plan"] = json::array();
+  // On the plan but not in T': T' holds no path from here, so continuing is its answer.
+  if (answer.state_id < 0 && answer.on_plan_step >= 0) {
+    answer.status = RepairStatus::OnPlan;
+    answer.resume_step = answer.on_plan_step;
+    return answer;
   }
-  out["search"] = {{"expanded", answer.expanded},
-                   {"online_budget", query.online_budget},
-                   {"budget_hit", answer.budget_hit}};
-  if (!answer.reason.empty()) out["reason"] = answer.reason;
-  if (!answer.replan_search.is_null()) out["replan"] = answer.replan_search;
-  return out;
+  // Outside T' (or nothing there under the constraints): the nearest kernel, online.
+  Found online = dijkstra_to_plan(ctx, state, c, true, query.online_budget, &limits);
+  answer.expanded += online.expanded;
+  answer.budget_hit = online.budget_hit || online.time_hit;
+  if (online.found) {
+    take(answer, RepairStatus::RepairedOnline, std::move(online));
+    return answer;
+  }
+  answer.reason =
+      online.time_hit ? "no recovery in T', and the time limit stopped the online search"
+      : online.budget_hit
+          ? fmt::format("no recovery in T' and none within the online budget of {} expansions",
+                        query.online_budget)
+          : "no recovery: no allowed plan state can be reached from this state with the "
+            "agent's own actions";
+  if (!c.named.empty()) {
+    std::string named;
+    for (const std::string& n : c.named) named += (named.empty() ? "" : "; ") + n;
+    answer.reason += " under the constraints: " + named;
+    if (answer.state_id >= 0 && ts.cost_to_go[answer.state_id] != kNoPath) {
+      std::vector<int> ops;
+      for (int s = answer.state_id; ts.next_op[s] >= 0; s = ts.next_state[s]) ops.push_back(ts.next_op[s]);
+      answer.reason += fmt::format(
+          ". Without them T' holds a recovery of total cost {} rejoining at step {}: {}",
+          ts.cost_to_go[answer.state_id], ts.rejoin_step[answer.state_id],
+          ops.empty() ? "continue the plan" : action_list(ts.task, ops));
+    }
+  }
+  if (!answer.disabled_actions.empty())
+    answer.reason += fmt::format("; {} actions are ruled out by static atoms observed false ({})",
+                                 answer.disabled_actions.size(), observation.false_static[0]);
+
+  // Under --agent: would other agents' actions fix it? Then say what they would change.
+  if (!ts.options.agent.empty()) {
+    Constraints everyone = c;
+    for (int op = 0; op < ts.task.num_operators(); ++op)
+      everyone.allowed[op] = !disabled[op] &&
+                             !(query.failed_step && op == ts.plan.operators[*query.failed_step - 1]);
+    Found joint = dijkstra_to_plan(ctx, state, everyone, true, query.online_budget, &limits);
+    if (joint.found)
+      answer.help = help_needed(ts, ctx.agent_ops(), state, joint.ops, joint.resume_step);
+  }
+  if (query.replan && replan_in_task(ts, state, c, limits, answer)) return answer;
+  if (query.replan) answer.reason += "; replanning with the allowed actions found no plan either";
+  answer.status = RepairStatus::NeedsHelp;
+  return answer;
 }
 
 }  // namespace mars::reactive

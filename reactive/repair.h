@@ -1,41 +1,53 @@
 // Repair queries on T' (the paper's section 3.2, and past it): locate the observed state,
-// then walk the stored recovery, search the stored graph under the caller's constraints,
-// search online to the nearest kernel, or replan — and say which of these answered.
+// then take the cheapest answer T' holds under the caller's constraints (continuing the
+// plan, a stored recovery, or a path over T''s transitions), search online to the nearest
+// kernel, or replan — and say which of these answered and why the others did not.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "planner/search.h"
+#include "reactive/observation.h"
 #include "reactive/transition_system.h"
 
 namespace mars::reactive {
 
-enum class RepairStatus { OnPlan, Repaired, RepairedOnline, Replanned, NeedsHelp };
+enum class RepairStatus { OnPlan, Repaired, RepairedOnline, Replanned, NeedsHelp, NeedsReplan };
 const char* status_name(RepairStatus status);
 
 struct RepairQuery {
-  std::vector<int> state;          // the observed state, one value per variable
-  std::optional<int> failed_step;  // a_N failed: do not start the recovery with a_N
-  Rejoin rejoin = Rejoin::Any;     // back at the next plan state only, or any later one
+  Observation observation;         // the observed state, read by ObservationReader
+  std::optional<int> failed_step;  // a_N had no effect: no a_N in the recovery, rejoin >= N
+  std::optional<int> at_step;      // the plan had executed this many steps (s_i expected)
+  Rejoin rejoin = Rejoin::Any;     // Next: back exactly at the kernel after the failure
   long long online_budget = 20000; // expansions of the online search
   bool replan = false;             // fall back to the planner from the state
-  std::optional<double> replan_time_limit_s;
+  std::optional<double> time_limit_s;  // for the online search and replanning together
+};
+
+// A fluent another agent would have to change: `atom` made true by `action`.
+struct HelpNeeded {
+  std::string atom;
+  std::string action;
 };
 
 struct RepairAnswer {
   RepairStatus status = RepairStatus::NeedsHelp;
   int state_id = -1;        // the state in T', or -1
-  int on_plan_step = -1;    // the highest step whose kernel (or state) the state has
-  std::vector<int> recovery;
+  int on_plan_step = -1;    // the highest allowed step whose kernel (or state) the state has
+  std::vector<int> recovery;               // operators of ts.task
+  std::vector<std::string> replan_actions;  // a plan from a new grounding (status Replanned)
   long long recovery_cost = 0;
+  long long continue_cost = -1;  // cost of simply continuing the plan, when that is allowed
   int resume_step = -1;     // back on the plan at s_j: the plan goes on with step j+1
   long long expanded = 0;   // states expanded by the graph or online search
   bool budget_hit = false;
-  std::string reason;       // for needs-help
-  nlohmann::json replan_search;  // planner statistics when it replanned
+  std::vector<std::string> disabled_actions;  // operators the observation rules out
+  std::vector<HelpNeeded> help;   // needs-help under --agent: what others would have to do
+  std::string reason;             // why no cheaper or nearer answer
+  std::optional<planner::SearchResult> replan_search;  // planner statistics when it replanned
 };
 
 // What a repair needs besides T' itself, built once after loading.
@@ -44,6 +56,7 @@ class RepairContext {
   explicit RepairContext(const TransitionSystem& ts);
   const TransitionSystem& ts() const { return ts_; }
   const std::vector<int>& agent_ops() const { return agent_ops_; }
+  const ObservationReader& observations() const { return observations_; }
   // Outgoing transitions of a state, as indices into ts.transitions.
   std::span<const int> out_edges(int state) const {
     return {out_.data() + out_start_[state],
@@ -55,13 +68,10 @@ class RepairContext {
   std::vector<int> agent_ops_;
   std::vector<int> out_start_;
   std::vector<int> out_;
+  ObservationReader observations_;
 };
 
-// Throws UsageError for a failed step outside 1 .. n.
+// Throws UsageError for a step outside the plan or `--rejoin next` without a step.
 RepairAnswer repair(const RepairContext& context, const RepairQuery& query);
-
-// The answer as the JSON `mars repair` prints (without timings).
-nlohmann::json answer_to_json(const TransitionSystem& ts, const RepairQuery& query,
-                              const RepairAnswer& answer);
 
 }  // namespace mars::reactive

@@ -11,6 +11,7 @@
 #include "planner/plan.h"
 #include "reactive/kernels.h"
 #include "reactive/state_store.h"
+#include "sas/load.h"
 #include "sas/task.h"
 
 namespace mars::reactive {
@@ -33,10 +34,29 @@ struct ExtendOptions {
   std::optional<double> time_limit_s;
   bool first_situation = true;
   bool exogenous = true;
+  // Second situation on static atoms too: the static preconditions of the plan's actions
+  // become state variables of T' (reactive/static_events.h) and are seeded false.
+  bool static_events = true;
+  // Seed only changes of atoms of these predicates (fluent and static); empty: all.
+  std::vector<std::string> exogenous_predicates;
   // Drop the states found by the searches that have no recovery: a repair could only say
   // "no path" from them, which the online search says as well; they are most of T''s size.
   // Plan and exogenous states are always kept.
   bool prune_unrecoverable = true;
+};
+
+// Seeds of one situation at one step: tried = connected + unconnected + cut.
+struct SeedCounts {
+  int seeds = 0;        // seeds of this situation at this step
+  int tried = 0;
+  int connected = 0;    // its search reached a plan state
+  int unconnected = 0;  // its search exhausted its space: no recovery within T'
+  int cut = 0;          // stopped by a budget (per-seed expansions, states, time)
+};
+
+struct StepFigures {
+  SeedCounts no_effect;  // first situation
+  SeedCounts exogenous;  // second situation
 };
 
 struct ExtendFigures {
@@ -44,13 +64,16 @@ struct ExtendFigures {
   long long seeds_exogenous = 0;
   long long seeds_connected = 0;    // seed search reached a plan state
   long long seeds_unconnected = 0;  // exhausted its space: no recovery within T'
-  long long seeds_budget_hit = 0;   // stopped by the per-seed budget
+  long long seeds_budget_hit = 0;   // cut: stopped by a budget (expansions, states, time)
+  long long seeds_untried = 0;      // never searched: the state or time budget ran out first
   long long expansions = 0;
   long long states_pruned = 0;
   long long transitions_pruned = 0;
   bool state_budget_hit = false;
   bool time_limit_hit = false;
   double seconds = 0;
+  std::vector<StepFigures> steps;  // per plan step i = 0 .. n-1 (seeds at s_i)
+  int static_variables = 0;        // static atoms made variables for the static events
 };
 
 struct Transition {
@@ -62,7 +85,10 @@ struct Transition {
 inline constexpr long long kNoPath = -1;
 
 struct TransitionSystem {
+  // The task T' is built on: plan.json's, plus a variable per static atom when static
+  // events are on (the plan's operator indices are unchanged).
   sas::Task task;
+  sas::PddlText pddl;  // the PDDL the task came from, for grounding again (may be empty)
   planner::Plan plan;
   ExtendOptions options;
   ExtendFigures figures;
@@ -97,7 +123,7 @@ int on_plan_step(const TransitionSystem& ts, std::span<const int> state);
 
 // Builds T' for `plan` on `task` (the plan must be executable; throws InputError if not).
 TransitionSystem extend(const sas::Task& task, const planner::Plan& plan,
-                        const ExtendOptions& options);
+                        const ExtendOptions& options, sas::PddlText pddl = {});
 
 // The backward multi-source Dijkstra filling cost_to_go / next_op / next_state /
 // rejoin_step from on_plan_step and the transitions.

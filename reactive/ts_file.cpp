@@ -165,6 +165,31 @@ std::string extract_int_arrays(const std::string& text, const std::string& file,
 
 TransitionSystem ts_from_parts(const json& j, const Captured* captured, const std::string& file);
 
+json counts_to_json(const SeedCounts& c) {
+  return {{"seeds", c.seeds}, {"tried", c.tried}, {"connected", c.connected},
+          {"unconnected", c.unconnected}, {"cut", c.cut}};
+}
+
+SeedCounts counts_from_json(const json& j) {
+  SeedCounts c;
+  if (!j.is_object()) return c;
+  c.seeds = j.value("seeds", 0);
+  c.tried = j.value("tried", 0);
+  c.connected = j.value("connected", 0);
+  c.unconnected = j.value("unconnected", 0);
+  c.cut = j.value("cut", 0);
+  return c;
+}
+
+// Per step: {"no_effect": {...}, "exogenous": {...}} (figures only: read back leniently).
+json steps_to_json(const std::vector<StepFigures>& steps) {
+  json out = json::array();
+  for (const StepFigures& s : steps)
+    out.push_back({{"no_effect", counts_to_json(s.no_effect)},
+                   {"exogenous", counts_to_json(s.exogenous)}});
+  return out;
+}
+
 }  // namespace
 
 json ts_to_json(const TransitionSystem& ts) {
@@ -198,6 +223,8 @@ json ts_to_json(const TransitionSystem& ts) {
         {"max_states", ts.options.max_states},
         {"first_situation", ts.options.first_situation},
         {"exogenous", ts.options.exogenous},
+        {"static_events", ts.options.static_events},
+        {"exogenous_predicates", ts.options.exogenous_predicates},
         {"prune_unrecoverable", ts.options.prune_unrecoverable}}},
       {"figures",
        {{"states", ts.num_states()},
@@ -207,6 +234,9 @@ json ts_to_json(const TransitionSystem& ts) {
         {"seeds_connected", f.seeds_connected},
         {"seeds_unconnected", f.seeds_unconnected},
         {"seeds_budget_hit", f.seeds_budget_hit},
+        {"seeds_untried", f.seeds_untried},
+        {"static_variables", f.static_variables},
+        {"steps", steps_to_json(f.steps)},
         {"expansions", f.expansions},
         {"states_pruned", f.states_pruned},
         {"transitions_pruned", f.transitions_pruned},
@@ -228,7 +258,8 @@ json ts_to_json(const TransitionSystem& ts) {
       {"next_op", int_array(ts.next_op)},
       {"next_state", int_array(ts.next_state)},
       {"rejoin_step", int_array(ts.rejoin_step)},
-      {"task", sas::task_to_json(ts.task)}};
+      {"task", sas::task_to_json(ts.task)},
+      {"source", sas::pddl_text_to_source(ts.pddl)}};
   return out;
 }
 
@@ -265,6 +296,11 @@ TransitionSystem ts_from_parts(const json& j, const Captured* captured, const st
   ts.options.match = match == "exact" ? Match::Exact : Match::Kernel;
   ts.options.seed_budget = options.value("seed_budget", ts.options.seed_budget);
   ts.options.max_states = options.value("max_states", ts.options.max_states);
+  ts.options.static_events = options.value("static_events", ts.options.static_events);
+  if (options.contains("exogenous_predicates") && options["exogenous_predicates"].is_array())
+    for (const json& p : options["exogenous_predicates"])
+      if (p.is_string()) ts.options.exogenous_predicates.push_back(p.get<std::string>());
+  if (j.contains("source")) ts.pddl = sas::pddl_text_from_source(j["source"]);
   if (j.contains("figures") && j["figures"].is_object()) {
     const json& f = j["figures"];
     ts.figures.seeds_no_effect = f.value("seeds_no_effect", 0LL);
@@ -272,6 +308,12 @@ TransitionSystem ts_from_parts(const json& j, const Captured* captured, const st
     ts.figures.seeds_connected = f.value("seeds_connected", 0LL);
     ts.figures.seeds_unconnected = f.value("seeds_unconnected", 0LL);
     ts.figures.seeds_budget_hit = f.value("seeds_budget_hit", 0LL);
+    ts.figures.seeds_untried = f.value("seeds_untried", 0LL);
+    ts.figures.static_variables = f.value("static_variables", 0);
+    if (f.contains("steps") && f["steps"].is_array())
+      for (const json& s : f["steps"])
+        ts.figures.steps.push_back(
+            {counts_from_json(s.value("no_effect", json())), counts_from_json(s.value("exogenous", json()))});
     ts.figures.expansions = f.value("expansions", 0LL);
     ts.figures.states_pruned = f.value("states_pruned", 0LL);
     ts.figures.transitions_pruned = f.value("transitions_pruned", 0LL);

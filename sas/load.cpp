@@ -22,15 +22,44 @@ LoadedTask load_task_inputs(const std::vector<std::string>& inputs,
   if (inputs.size() != 2)
     throw UsageError(fmt::format(
         "expected a task as TASK.sas or as DOMAIN PROBLEM, got {} input files", inputs.size()));
-  pddl::ParsedTask parsed = pddl::load_task(inputs[0], inputs[1]);
+  const std::string domain_text = read_file(inputs[0]);
+  const std::string problem_text = read_file(inputs[1]);
+  pddl::ParsedTask parsed = pddl::load_task_text(domain_text, inputs[0], problem_text, inputs[1]);
   for (const std::string& w : parsed.warnings) warning("{}", w);
   loaded.warnings = std::move(parsed.warnings);
   TranslationResult result = translate(parsed.domain, parsed.problem, options, limits);
   loaded.task = std::move(result.task);
   loaded.proven_unsolvable = result.proven_unsolvable;
   loaded.figures = std::move(result.figures);
-  loaded.source = {{"kind", "pddl"}, {"domain", inputs[0]}, {"problem", inputs[1]}};
+  // The texts travel with the task, so that a later stage can ground again (from an
+  // observed state the task cannot express) without the files.
+  loaded.source = {{"kind", "pddl"},       {"domain", inputs[0]},
+                   {"problem", inputs[1]}, {"domain_text", domain_text},
+                   {"problem_text", problem_text}};
   return loaded;
+}
+
+PddlText pddl_text_from_source(const nlohmann::json& source) {
+  PddlText out;
+  if (!source.is_object()) return out;
+  auto get = [&](const char* key, std::string& into) {
+    auto it = source.find(key);
+    if (it != source.end() && it->is_string()) into = it->get<std::string>();
+  };
+  get("domain", out.domain_file);
+  get("problem", out.problem_file);
+  get("domain_text", out.domain);
+  get("problem_text", out.problem);
+  return out;
+}
+
+nlohmann::json pddl_text_to_source(const PddlText& text) {
+  if (!text.present()) return nlohmann::json::object();
+  return {{"kind", "pddl"},
+          {"domain", text.domain_file},
+          {"problem", text.problem_file},
+          {"domain_text", text.domain},
+          {"problem_text", text.problem}};
 }
 
 }  // namespace mars::sas

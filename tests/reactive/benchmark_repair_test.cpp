@@ -56,7 +56,7 @@ TEST_CASE("recoveries on benchmark plans reach the goal", "[reactive][benchmarks
       const int changes = 1 + k % 2;
       const int i = static_cast<int>(rng() % n);
       RepairQuery query;
-      query.state = ts.states.copy(ts.plan_state_ids[i]);
+      query.observation = observation_of_state(ts.states.copy(ts.plan_state_ids[i]));
       const sas::Operator& op = ts.task.operators[ts.plan.operators[i]];
       for (int c = 0; c < changes; ++c) {
         // The first change on a precondition variable of a_{i+1} (the paper's exogenous
@@ -66,7 +66,7 @@ TEST_CASE("recoveries on benchmark plans reach the goal", "[reactive][benchmarks
                             : static_cast<int>(rng() % ts.task.num_variables());
         const int size = ts.task.variables[var].domain_size();
         if (size < 2) continue;
-        query.state[var] = (query.state[var] + 1 + static_cast<int>(rng() % (size - 1))) % size;
+        query.observation.state[var] = (query.observation.state[var] + 1 + static_cast<int>(rng() % (size - 1))) % size;
       }
       query.replan = k % 5 == 0;  // sometimes let the planner take over
       query.online_budget = 5000;
@@ -75,13 +75,14 @@ TEST_CASE("recoveries on benchmark plans reach the goal", "[reactive][benchmarks
       INFO("step " << i << ", status " << status_name(a.status));
       switch (a.status) {
         case RepairStatus::NeedsHelp: ++help; continue;
+        case RepairStatus::NeedsReplan: FAIL("a SAS+ state is never outside the task"); break;
         case RepairStatus::Repaired: ++in_ts; break;
         case RepairStatus::RepairedOnline: ++online; break;
         case RepairStatus::Replanned: ++replanned; break;
         case RepairStatus::OnPlan: break;
       }
-      CHECK(reaches_goal(ts, query.state, a));
-      if (changes == 2 && ts.states.find(query.state) < 0 && a.status != RepairStatus::OnPlan)
+      CHECK(reaches_goal(ts, query.observation.state, a));
+      if (changes == 2 && ts.states.find(query.observation.state) < 0 && a.status != RepairStatus::OnPlan)
         CHECK(a.status != RepairStatus::Repaired);  // not in T': answered online or by replanning
     }
   }

@@ -4,7 +4,7 @@
 
 #include "core/error.h"
 #include "paper_task.h"
-#include "reactive/observed_state.h"
+#include "reactive/observation.h"
 
 using namespace mars;
 using namespace mars::reactive;
@@ -21,9 +21,8 @@ std::string error_of(const std::function<void()>& f) {
 }
 
 std::vector<int> from_json(const sas::Task& task, const std::string& text) {
-  const AtomIndex index(task);
-  return state_from_atoms(task, index, atoms_from_state_json(nlohmann::json::parse(text), "s.json"),
-                          "s.json");
+  const ObservationReader reader(task, {});
+  return reader.read(atoms_from_state_json(nlohmann::json::parse(text), "s.json"), "s.json").state;
 }
 
 }  // namespace
@@ -61,24 +60,56 @@ TEST_CASE("bad JSON states name the atom or key", "[reactive][state]") {
   CHECK_THAT(error_of([&] { from_json(task, R"J({"fact": []})J"); }), Catch::Contains("'fact'"));
   CHECK_THAT(error_of([&] { from_json(task, R"J({"facts": [3]})J"); }), Catch::Contains("facts[0]"));
   CHECK_THAT(error_of([&] { from_json(task, R"J([1, 2])J"); }), Catch::Contains("(root)"));
-  CHECK_THAT(error_of([&] { from_json(task, R"J({"facts": ["(at-lander lander-l w2)"]})J"); }),
-             Catch::Contains("no atom given") && Catch::Contains("(at rover-a w1)"));
   CHECK_THAT(error_of([&] { from_json(task, R"J({"facts": ["(not (rock-at w1))"]})J"); }),
              Catch::Contains("facts[0]"));
 }
 
 TEST_CASE("a PDDL :init list gives the same state; errors carry line and column", "[reactive][state]") {
   const sas::Task task = test::paper_task();
-  const AtomIndex index(task);
+  const ObservationReader reader(task, {});
   const std::string text =
       "; observed\n(:init (at rover-a w2) (at-lander lander-l w2)\n"
       "  (path w1 w2) (path w2 w1) (path w1 w3) (path w3 w1) (path w2 w3) (path w3 w2)\n"
       "  (empty rover-a-store) (rock-at w1) (landing-site w2))\n";
-  CHECK(state_from_atoms(task, index, atoms_from_pddl(text, "s.pddl"), "s.pddl") ==
-        task.initial_state);
+  CHECK(reader.read(atoms_from_pddl(text, "s.pddl"), "s.pddl").state == task.initial_state);
   const std::string bad = "(:init (at rover-a w2)\n   (at-lander lander-l w7))";
-  CHECK_THAT(error_of([&] { state_from_atoms(task, index, atoms_from_pddl(bad, "s.pddl"), "s.pddl"); }),
+  CHECK_THAT(error_of([&] { reader.read(atoms_from_pddl(bad, "s.pddl"), "s.pddl"); }),
              Catch::Contains("s.pddl:2:4") && Catch::Contains("(at-lander lander-l w7)"));
   CHECK_THAT(error_of([&] { atoms_from_pddl("(:init (at (r) w))", "s.pddl"); }),
              Catch::Contains("s.pddl:1:"));
+}
+
+TEST_CASE("a variable with none of its values is outside the task, not bad input", "[reactive][state]") {
+  const sas::Task task = test::paper_task();
+  const ObservationReader reader(task, {});
+  const Observation o =
+      reader.read(atoms_from_state_json(nlohmann::json::parse(R"J({"facts": ["(at-lander lander-l w2)"]})J"),
+                                        "s.json"),
+                  "s.json");
+  REQUIRE(o.outside());
+  CHECK_THAT(o.inexpressible[0], Catch::Contains("(at rover-a w1)") && Catch::Contains("none of"));
+}
+
+TEST_CASE("a PDDL problem's numeric values are skipped", "[reactive][state]") {
+  const ObservedAtoms atoms =
+      atoms_from_pddl("(:init (at r w) (= (total-cost) 0) (= (road-length a b) 7))", "p.pddl");
+  REQUIRE(atoms.true_atoms.size() == 1);
+  CHECK(atoms.true_atoms[0].text == "(at r w)");
+}
+
+TEST_CASE("false atoms are read from the \"false\" key", "[reactive][state]") {
+  const sas::Task task = test::paper_task();
+  const ObservationReader reader(task, {});
+  const std::string initial = R"J({"facts": ["(at rover-a w2)", "(at-lander lander-l w2)",
+      "(path w1 w2)", "(path w2 w1)", "(empty rover-a-store)", "(rock-at w1)"],
+      "false": ["(path w3 w1)"]})J";
+  const ObservedAtoms atoms = atoms_from_state_json(nlohmann::json::parse(initial), "s.json");
+  CHECK(atoms.false_atoms.size() == 1);
+  CHECK_THAT(error_of([&] {
+               reader.read(atoms_from_state_json(nlohmann::json::parse(
+                                                     R"J({"facts": ["(path w3 w1)"], "false": ["(path w3 w1)"]})J"),
+                                                 "s.json"),
+                           "s.json");
+             }),
+             Catch::Contains("both true and false"));
 }

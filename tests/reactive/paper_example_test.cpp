@@ -89,7 +89,7 @@ TEST_CASE("repair with the path w2-w1 blocked in s0 returns the detour", "[react
   const TransitionSystem ts = extend(task, test::paper_plan(task), rover_options());
   const RepairContext ctx(ts);
   RepairQuery query;
-  query.state = test::with_atoms(task, task.initial_state, {"(not (path w2 w1))"});
+  query.observation = observation_of_state(test::with_atoms(task, task.initial_state, {"(not (path w2 w1))"}));
   const RepairAnswer a = repair(ctx, query);
   CHECK(a.status == RepairStatus::Repaired);
   REQUIRE(a.state_id >= 0);
@@ -98,13 +98,13 @@ TEST_CASE("repair with the path w2-w1 blocked in s0 returns the detour", "[react
         std::vector<std::string>{"navigate rover-a w2 w3", "navigate rover-a w3 w1"});
   CHECK(a.resume_step == 1);
   CHECK(a.recovery_cost == 2);
-  CHECK(reaches_goal(ts, query.state, a));
+  CHECK(reaches_goal(ts, query.observation.state, a));
 
   SECTION("exact matching (the paper's mode) cannot rejoin: the path stays blocked") {
     ExtendOptions options = rover_options();
     options.match = Match::Exact;
     const TransitionSystem exact = extend(task, test::paper_plan(task), options);
-    const int id = exact.states.find(query.state);
+    const int id = exact.states.find(query.observation.state);
     REQUIRE(id >= 0);
     CHECK(exact.cost_to_go[id] == kNoPath);
   }
@@ -115,7 +115,7 @@ TEST_CASE("the first situation: navigate w2 w1 had no effect", "[reactive][paper
   const TransitionSystem ts = extend(task, test::paper_plan(task), rover_options());
   const RepairContext ctx(ts);
   RepairQuery query;
-  query.state = task.initial_state;
+  query.observation = observation_of_state(task.initial_state);
   CHECK(repair(ctx, query).status == RepairStatus::OnPlan);
   query.failed_step = 1;
   const RepairAnswer a = repair(ctx, query);
@@ -123,7 +123,7 @@ TEST_CASE("the first situation: navigate w2 w1 had no effect", "[reactive][paper
   CHECK(actions(task, a.recovery) ==
         std::vector<std::string>{"navigate rover-a w2 w3", "navigate rover-a w3 w1"});
   CHECK(a.resume_step == 1);
-  CHECK(reaches_goal(ts, query.state, a));
+  CHECK(reaches_goal(ts, query.observation.state, a));
 }
 
 TEST_CASE("lander moved to w3, in sight of w1: communicate directly to the goal", "[reactive][paper]") {
@@ -131,13 +131,13 @@ TEST_CASE("lander moved to w3, in sight of w1: communicate directly to the goal"
   const TransitionSystem ts = extend(task, test::paper_plan(task), rover_options());
   const RepairContext ctx(ts);
   RepairQuery query;
-  query.state = test::with_atoms(task, ts.states.copy(ts.plan_state_ids[2]), {"(at-lander lander-l w3)"});
+  query.observation = observation_of_state(test::with_atoms(task, ts.states.copy(ts.plan_state_ids[2]), {"(at-lander lander-l w3)"}));
   const RepairAnswer a = repair(ctx, query);
   CHECK(a.status == RepairStatus::Repaired);
   CHECK(actions(task, a.recovery) ==
         std::vector<std::string>{"communicate-rock-data rover-a lander-l w1 w1 w3"});
   CHECK(a.resume_step == 3);
-  CHECK(reaches_goal(ts, query.state, a));
+  CHECK(reaches_goal(ts, query.observation.state, a));
 }
 
 TEST_CASE("lander out of every waypoint's sight: the rover needs help", "[reactive][paper]") {
@@ -145,7 +145,7 @@ TEST_CASE("lander out of every waypoint's sight: the rover needs help", "[reacti
   const TransitionSystem ts = extend(task, test::paper_plan(task), rover_options());
   const RepairContext ctx(ts);
   RepairQuery query;
-  query.state = test::with_atoms(task, ts.states.copy(ts.plan_state_ids[2]), {"(at-lander lander-l w4)"});
+  query.observation = observation_of_state(test::with_atoms(task, ts.states.copy(ts.plan_state_ids[2]), {"(at-lander lander-l w4)"}));
   const RepairAnswer a = repair(ctx, query);
   CHECK(a.state_id >= 0);
   CHECK(a.status == RepairStatus::NeedsHelp);
@@ -158,19 +158,19 @@ TEST_CASE("a state outside T' (two variables changed) is repaired online", "[rea
   const TransitionSystem ts = extend(task, test::paper_plan(task), rover_options());
   const RepairContext ctx(ts);
   RepairQuery query;
-  query.state = test::with_atoms(task, task.initial_state,
-                                 {"(not (path w2 w1))", "(not (path w3 w1))", "(at rover-a w3)"});
-  REQUIRE(ts.states.find(query.state) < 0);
+  query.observation = observation_of_state(test::with_atoms(task, task.initial_state,
+                                 {"(not (path w2 w1))", "(not (path w3 w1))", "(at rover-a w3)"}));
+  REQUIRE(ts.states.find(query.observation.state) < 0);
   RepairAnswer a = repair(ctx, query);
   // w1 cannot be reached: w2->w1 and w3->w1 are blocked.
   CHECK(a.status == RepairStatus::NeedsHelp);
-  query.state = test::with_atoms(task, task.initial_state, {"(not (path w2 w1))", "(at-lander lander-l w3)"});
-  REQUIRE(ts.states.find(query.state) < 0);
+  query.observation = observation_of_state(test::with_atoms(task, task.initial_state, {"(not (path w2 w1))", "(at-lander lander-l w3)"}));
+  REQUIRE(ts.states.find(query.observation.state) < 0);
   a = repair(ctx, query);
   CHECK(a.status == RepairStatus::RepairedOnline);
   // Rejoining before step 3 would need the lander at w2 again; the recovery goes to the goal.
   CHECK(a.resume_step == 3);
-  CHECK(reaches_goal(ts, query.state, a));
+  CHECK(reaches_goal(ts, query.observation.state, a));
 }
 
 TEST_CASE("ts.json round trip keeps T' and its answers", "[reactive][ts-json]") {

@@ -139,11 +139,17 @@ TEST_CASE("lander out of the rover's reach: needs-help, exit 12", "[reactive][pd
   CHECK(answer["status"] == "needs-help");
   CHECK(answer["recovery"].empty());
   CHECK(answer.contains("reason"));
-  // The planning agent can still replan (it may move the lander).
+  // Only the lander can fix it: the answer names the fluent and the lander's action.
+  REQUIRE(answer.contains("help"));
+  CHECK(answer["help"][0]["by"].get<std::string>().rfind("(relocate lander-l w4 ", 0) == 0);
+  CHECK(answer["help"][0]["fluent"].get<std::string>().rfind("(at-lander lander-l ", 0) == 0);
+  // --replan under --agent rover-a plans with the rover's actions only: still needs help.
   const auto replanned = flow.repair(replace(state_s2(), "(at-lander lander-l w2)", "(at-lander lander-l w4)"),
                                      {"--replan"});
-  CHECK(replanned.exit_code == 0);
-  CHECK(json::parse(replanned.out)["status"] == "replanned");
+  CHECK(replanned.exit_code == 12);
+  const json again = json::parse(replanned.out);
+  CHECK(again["status"] == "needs-help");
+  CHECK_THAT(again["reason"].get<std::string>(), Catch::Contains("replanning"));
 }
 
 TEST_CASE("bad state files: exit 31 naming the atom or key", "[reactive][pddl]") {
