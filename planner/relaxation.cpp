@@ -119,7 +119,7 @@ std::string RelaxationHeuristic::name() const {
 
 void RelaxationHeuristic::push(int cost, int p) { queue_.push(cost, p); }
 
-void RelaxationHeuristic::explore(const std::vector<int>& state) {
+void RelaxationHeuristic::explore(const std::vector<int>& state, bool to_fixpoint) {
   for (Proposition& p : props_) p = Proposition{};
   std::copy(hot_init_.begin(), hot_init_.end(), hot_.begin());
   queue_.clear();
@@ -145,7 +145,7 @@ void RelaxationHeuristic::explore(const std::vector<int>& state) {
     is_goal.assign(props_.size(), 0);
     for (int g : goals_) is_goal[g] = 1;
   }
-  while (!queue_.empty() && goals_left > 0) {
+  while (!queue_.empty() && (goals_left > 0 || to_fixpoint)) {
     const auto [cost, p] = queue_.pop();
     if (cost > props_[p].cost) continue;  // stale entry
     if (is_goal[p] && cost > 0) --goals_left;

@@ -21,6 +21,13 @@ class RelaxationHeuristic final : public Heuristic {
   bool computes_preferred() const override { return combine_ == RelaxedCombine::FF; }
   std::string name() const override;
 
+  // Every fact's relaxed cost from `state` (h^max or h^add per fact, to the fixpoint, not
+  // only the goal's): then fact_cost(var, value) is that cost, -1 when unreachable. The
+  // reactive planner measures with it the distance to the nearest of several partial
+  // goals (the plan's kernels) from one exploration.
+  void explore_all(const std::vector<int>& state) { explore(state, true); }
+  int fact_cost(int var, int value) const { return props_[prop(var, value)].cost; }
+
  private:
   struct UnaryOperator {
     int pre_begin = 0;  // into preconditions_
@@ -36,7 +43,7 @@ class RelaxationHeuristic final : public Heuristic {
   };
 
   int prop(int var, int value) const { return offsets_[var] + value; }
-  void explore(const std::vector<int>& state);
+  void explore(const std::vector<int>& state, bool to_fixpoint = false);
   void mark_relaxed_plan(int goal);
   void push(int cost, int prop);
 

@@ -11,6 +11,7 @@
 #include "core/limits.h"
 #include "core/progress.h"
 #include "reactive/agents.h"
+#include "reactive/kernel_distance.h"
 #include "reactive/static_events.h"
 #include "reactive/transition_system.h"
 
@@ -57,7 +58,16 @@ struct Seed {
 class Builder {
  public:
   Builder(TransitionSystem& ts, ResourceLimits& limits)
-      : ts_(ts), limits_(limits), agent_ops_(agent_operators(ts.task, ts.options.agent)) {}
+      : ts_(ts),
+        limits_(limits),
+        agent_ops_(agent_operators(ts.task, ts.options.agent)),
+        distance_(ts.task, operator_mask(ts.task, agent_ops_), ts.kernels, ts.suffix_cost) {}
+
+  static std::vector<char> operator_mask(const sas::Task& task, const std::vector<int>& ops) {
+    std::vector<char> mask(task.num_operators(), 0);
+    for (int op : ops) mask[op] = 1;
+    return mask;
+  }
 
   // Adds a state (or finds it); returns its id, or -1 when the state budget is spent.
   int add_state(const std::vector<int>& state, StateKind kind, int step, int changed_var) {
@@ -119,22 +129,38 @@ class Builder {
     return false;
   }
 
-  // Uniform-cost search from `seed` to a state back on the plan at a step in [lo, hi],
-  // never using `excluded_op` (the paper's first situation: paths without a_{i+1}), adding
-  // at most `state_allowance` new states.
+  // Best-first search from `seed` to a state back on the plan at a step in [lo, hi], by
+  // g + the kernel distance (reactive/kernel_distance.h), never using `excluded_op` (the
+  // paper's first situation: paths without a_{i+1}), adding at most `state_allowance` new
+  // states. States from which no kernel is relaxed-reachable are pruned.
   SeedOutcome search(int seed, int lo, int hi, int excluded_op, StateKind new_kind, int step,
                      long long state_allowance) {
-    using Entry = std::pair<long long, int>;
+    struct Entry {
+      long long f, h, g;
+      int id;
+      bool operator>(const Entry& o) const { return f != o.f ? f > o.f : h > o.h; }
+    };
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
     std::unordered_map<int, long long> g;
-    open.push({0, seed});
+    std::unordered_map<int, long long> h_of;
+    auto estimate = [&](int id) {
+      auto it = h_of.find(id);
+      if (it != h_of.end()) return it->second;
+      const long long h = distance_.estimate(ts_.states.copy(id), lo, hi);
+      h_of.emplace(id, h);
+      return h;
+    };
+    const long long h0 = estimate(seed);
+    if (h0 == KernelDistance::kDeadEnd) return SeedOutcome::Unconnected;
+    open.push({h0, h0, 0, seed});
     g[seed] = 0;
     long long expansions = 0;
     const long long states_before = ts_.num_states();
     while (!open.empty()) {
-      const auto [cost, id] = open.top();
+      const Entry e = open.top();
       open.pop();
-      if (g[id] < cost) continue;
+      if (g[e.id] < e.g) continue;
+      const int id = e.id;
       if (is_target(id, lo, hi)) return SeedOutcome::Connected;
       if (expansions >= ts_.options.seed_budget) return SeedOutcome::ExpansionBudget;
       if (ts_.num_states() - states_before >= state_allowance) return SeedOutcome::StateAllowance;
@@ -148,12 +174,13 @@ class Builder {
       for (int t : out_edges_[id]) {
         const Transition& tr = ts_.transitions[t];
         if (tr.op == excluded_op) continue;
-        const long long next_cost = cost + ts_.task.operators[tr.op].cost;
+        const long long next_g = e.g + ts_.task.operators[tr.op].cost;
         auto it = g.find(tr.to);
-        if (it == g.end() || next_cost < it->second) {
-          g[tr.to] = next_cost;
-          open.push({next_cost, tr.to});
-        }
+        if (it != g.end() && next_g >= it->second) continue;
+        const long long h = estimate(tr.to);
+        if (h == KernelDistance::kDeadEnd) continue;
+        g[tr.to] = next_g;
+        open.push({next_g + h, h, next_g, tr.to});
       }
     }
     return SeedOutcome::Unconnected;
@@ -271,6 +298,7 @@ class Builder {
   TransitionSystem& ts_;
   ResourceLimits& limits_;
   std::vector<int> agent_ops_;
+  KernelDistance distance_;
   std::vector<std::vector<int>> out_edges_;
   std::vector<bool> expanded_;
 };

@@ -10,6 +10,7 @@
 #include "core/limits.h"
 #include "reactive/agents.h"
 #include "reactive/help.h"
+#include "reactive/kernel_distance.h"
 #include "reactive/reground.h"
 
 namespace mars::reactive {
@@ -26,10 +27,15 @@ const char* status_name(RepairStatus status) {
   return "?";
 }
 
+RepairContext::~RepairContext() = default;
+
 RepairContext::RepairContext(const TransitionSystem& ts)
     : ts_(ts),
       agent_ops_(agent_operators(ts.task, ts.options.agent)),
       observations_(ts.task, ts.pddl) {
+  std::vector<char> own(ts.task.num_operators(), 0);
+  for (int op : agent_ops_) own[op] = 1;
+  distance_ = std::make_unique<KernelDistance>(ts.task, own, ts.kernels, ts.suffix_cost);
   const int count = ts.num_states();
   out_start_.assign(count + 1, 0);
   for (const Transition& t : ts.transitions) ++out_start_[t.from + 1];
@@ -143,14 +149,17 @@ struct Found {
   bool time_hit = false;
 };
 
-// Dijkstra on the total cost to the goal (recovery + the plan from the step rejoined), over
-// T''s stored transitions (`generate` false) or generating successors with the allowed
-// operators. A completion (rejoining here, or through a stored recovery that respects the
-// constraints) is queued with its total and popped in order, so the first popped is the
-// cheapest; on equal totals the shorter recovery wins, so continuing the plan wins ties.
-Found dijkstra_to_plan(const RepairContext& ctx, const std::vector<int>& start,
-                       const Constraints& c, bool generate, long long budget,
-                       ResourceLimits* limits) {
+// A search on the total cost to the goal (recovery + the plan from the step rejoined).
+// Over T''s stored transitions (`distance` null) it is Dijkstra: a completion (rejoining
+// here, or through a stored recovery that respects the constraints) is queued with its
+// total and popped in order, so the first popped is the cheapest; on equal totals the
+// shorter recovery wins, so continuing the plan wins ties. Online (`distance` given) it
+// generates successors with the allowed operators and orders them by g + the kernel
+// distance, pruning dead ends: far fewer states, at the price of optimality.
+Found search_to_plan(const RepairContext& ctx, const std::vector<int>& start,
+                     const Constraints& c, KernelDistance* distance, long long budget,
+                     ResourceLimits* limits) {
+  const bool generate = distance != nullptr;
   const TransitionSystem& ts = ctx.ts();
   StateStore local(ts.task.num_variables());
   struct Node {
@@ -161,7 +170,7 @@ Found dijkstra_to_plan(const RepairContext& ctx, const std::vector<int>& start,
   };
   enum class Kind { Expand, RejoinHere, ThroughStored };
   struct Entry {
-    long long total;
+    long long total;  // f = g + h for expansions, the true total for completions
     long long g;
     int node;
     Kind kind;
@@ -183,7 +192,12 @@ Found dijkstra_to_plan(const RepairContext& ctx, const std::vector<int>& start,
     } else {
       return;
     }
-    open.push({g, g, id, Kind::Expand, -1});
+    long long h = 0;
+    if (generate) {
+      h = distance->estimate(local.copy(id), c.lo, c.hi);
+      if (h == KernelDistance::kDeadEnd) return;
+    }
+    open.push({g + h, g, id, Kind::Expand, -1});
   };
   add(start, -1, -1, 0, -1);
   Found result;
@@ -332,7 +346,7 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
       take(answer, RepairStatus::Repaired, std::move(stored));
       return answer;
     }
-    Found found = dijkstra_to_plan(ctx, state, c, false, kUnlimitedExpansions, nullptr);
+    Found found = search_to_plan(ctx, state, c, nullptr, kUnlimitedExpansions, nullptr);
     answer.expanded += found.expanded;
     if (found.found) {
       take(answer, RepairStatus::Repaired, std::move(found));
@@ -346,7 +360,13 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     return answer;
   }
   // Outside T' (or nothing there under the constraints): the nearest kernel, online.
-  Found online = dijkstra_to_plan(ctx, state, c, true, query.online_budget, &limits);
+  std::unique_ptr<KernelDistance> own_distance;
+  KernelDistance* distance = &ctx.distance();
+  if (!answer.disabled_actions.empty()) {
+    own_distance = std::make_unique<KernelDistance>(ts.task, c.allowed, ts.kernels, ts.suffix_cost);
+    distance = own_distance.get();
+  }
+  Found online = search_to_plan(ctx, state, c, distance, query.online_budget, &limits);
   answer.expanded += online.expanded;
   answer.budget_hit = online.budget_hit || online.time_hit;
   if (online.found) {
@@ -383,7 +403,8 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     for (int op = 0; op < ts.task.num_operators(); ++op)
       everyone.allowed[op] = !disabled[op] &&
                              !(query.failed_step && op == ts.plan.operators[*query.failed_step - 1]);
-    Found joint = dijkstra_to_plan(ctx, state, everyone, true, query.online_budget, &limits);
+    KernelDistance joint_distance(ts.task, everyone.allowed, ts.kernels, ts.suffix_cost);
+    Found joint = search_to_plan(ctx, state, everyone, &joint_distance, query.online_budget, &limits);
     if (joint.found)
       answer.help = help_needed(ts, ctx.agent_ops(), state, joint.ops, joint.resume_step);
   }

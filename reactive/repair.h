@@ -4,6 +4,7 @@
 // kernel, or replan — and say which of these answered and why the others did not.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,8 @@
 #include "reactive/transition_system.h"
 
 namespace mars::reactive {
+
+class KernelDistance;
 
 enum class RepairStatus { OnPlan, Repaired, RepairedOnline, Replanned, NeedsHelp, NeedsReplan };
 const char* status_name(RepairStatus status);
@@ -54,9 +57,12 @@ struct RepairAnswer {
 class RepairContext {
  public:
   explicit RepairContext(const TransitionSystem& ts);
+  ~RepairContext();
   const TransitionSystem& ts() const { return ts_; }
   const std::vector<int>& agent_ops() const { return agent_ops_; }
   const ObservationReader& observations() const { return observations_; }
+  // The online search's heuristic over the agent's operators (scratch state inside).
+  KernelDistance& distance() const { return *distance_; }
   // Outgoing transitions of a state, as indices into ts.transitions.
   std::span<const int> out_edges(int state) const {
     return {out_.data() + out_start_[state],
@@ -69,6 +75,7 @@ class RepairContext {
   std::vector<int> out_start_;
   std::vector<int> out_;
   ObservationReader observations_;
+  std::unique_ptr<KernelDistance> distance_;
 };
 
 // Throws UsageError for a step outside the plan or `--rejoin next` without a step.
