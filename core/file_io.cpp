@@ -1,18 +1,15 @@
 #include "core/file_io.h"
 
-#include <unistd.h>
-
 #include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "core/output_set.h"
 
 namespace mars {
 
@@ -29,35 +26,10 @@ std::string read_file(const std::string& path) {
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {
-  if (path == "-") {
-    std::cout << content;
-    std::cout.flush();
-    if (!std::cout) throw Error(ExitCode::InternalError, "cannot write to standard output");
-    return;
-  }
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path temp =
-      target.parent_path() / fmt::format(".{}.tmp.{}", target.filename().string(), getpid());
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw Error(ExitCode::BadUsage,
-                  fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temp, ignored);
-      throw Error(ExitCode::InternalError, fmt::format("cannot write '{}'", path));
-    }
-  }
-  std::error_code ec;
-  fs::rename(temp, target, ec);
-  if (ec) {
-    fs::remove(temp, ec);
-    throw Error(ExitCode::BadUsage, fmt::format("cannot write '{}': {}", path, ec.message()));
-  }
+  OutputSet output;
+  output.add(path);
+  output.stage(path, content);
+  output.commit();
 }
 
 }  // namespace mars
