@@ -4,7 +4,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
-#include "core/json_file.h"
+#include "core/json_reader.h"
 #include "sas/task_json.h"
 
 namespace mars::planner {
@@ -72,40 +72,37 @@ nlohmann::json plan_to_json(const PlanFile& file) {
 }
 
 PlanFile plan_from_json(const nlohmann::json& json, const std::string& file) {
-  auto fail = [&](const std::string& key, const std::string& what) {
-    throw InputError::in_file(file, fmt::format("key '{}': {}", key, what));
-  };
-  if (!json.is_object()) fail("(root)", "expected a JSON object");
-  if (json.value("format", "") != "mars-plan")
-    fail("format", "expected \"mars-plan\" (is this a plan.json written by `mars plan`?)");
-  if (!json.contains("version") || json["version"] != 1) fail("version", "expected 1");
-  if (!json.contains("task")) fail("task", "missing");
+  const JsonReader in(file);
+  in.object(json, "");
+  in.expect_string(in.member(json, "format", ""), "format", "mars-plan",
+                   "(is this a plan.json written by `mars plan`?)");
+  if (in.integer(in.member(json, "version", ""), "version") != 1)
+    in.fail("version", "expected 1, the only plan.json version this mars reads");
   PlanFile out;
-  out.task = sas::task_from_json(json["task"], file, "task");
-  if (!json.contains("plan") || !json["plan"].is_array()) fail("plan", "expected an array");
-  const auto& steps = json["plan"];
+  out.task = sas::task_from_json(in.member(json, "task", ""), file, "task");
+  const auto& steps = in.array(in.member(json, "plan", ""), "plan");
   for (std::size_t i = 0; i < steps.size(); ++i) {
-    const std::string key = fmt::format("plan[{}].operator", i);
-    if (!steps[i].is_object() || !steps[i].contains("operator") ||
-        !steps[i]["operator"].is_number_integer())
-      fail(key, "expected an operator index");
-    const int op = steps[i]["operator"].get<int>();
-    if (op < 0 || op >= out.task.num_operators()) fail(key, "operator index out of range");
+    const std::string key = json_index("plan", i);
+    const int op = in.integer(in.member(steps[i], "operator", key), key + ".operator");
+    if (op < 0 || op >= out.task.num_operators())
+      in.fail(key + ".operator", fmt::format("operator index {} out of range (the task has {})",
+                                             op, out.task.num_operators()));
     out.plan.operators.push_back(op);
     out.plan.cost += out.task.operators[op].cost;
   }
   try {
     execute(out.task, out.task.initial_state, out.plan.operators);
   } catch (const InputError& e) {
-    fail("plan", e.message());
+    in.fail("plan", e.message());
   }
-  if (json.contains("search")) out.search = json["search"];
-  if (json.contains("source")) out.source = json["source"];
+  if (const auto* search = in.find(json, "search", "")) out.search = *search;
+  if (const auto* source = in.find(json, "source", "")) out.source = *source;
   return out;
 }
 
 PlanFile read_plan_file(const std::string& path) {
-  return plan_from_json(parse_json_text(read_file(path), path), path);
+  return read_json_text(read_file(path), path,
+                        [&](const nlohmann::json& json) { return plan_from_json(json, path); });
 }
 
 void write_plan_file(const std::string& path, const PlanFile& file) {

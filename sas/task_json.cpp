@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/error.h"
+#include "core/json_reader.h"
 
 namespace mars::sas {
 namespace {
@@ -17,32 +18,10 @@ json facts_to_json(const std::vector<Fact>& facts) {
   return out;
 }
 
-// Reads JSON with a path for messages, so every error names the offending key.
-class Reader {
+// The SAS+ parts of a task, read with the key path for messages (core/json_reader.h).
+class Reader : public JsonReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw InputError::in_file(file_, fmt::format("key '{}': {}", key, what));
-  }
-  const json& member(const json& object, const char* name, const std::string& key) const {
-    if (!object.is_object()) fail(key, "expected an object");
-    auto it = object.find(name);
-    if (it == object.end()) fail(key + "." + name, "missing");
-    return *it;
-  }
-  const json& array(const json& value, const std::string& key) const {
-    if (!value.is_array()) fail(key, "expected an array");
-    return value;
-  }
-  int integer(const json& value, const std::string& key) const {
-    if (!value.is_number_integer()) fail(key, "expected an integer");
-    return value.get<int>();
-  }
-  std::string string(const json& value, const std::string& key) const {
-    if (!value.is_string()) fail(key, "expected a string");
-    return value.get<std::string>();
-  }
+  using JsonReader::JsonReader;
   Fact fact(const Task& task, const json& value, const std::string& key) const {
     if (!value.is_array() || value.size() != 2) fail(key, "expected [var, value]");
     Fact fact{integer(value[0], key + "[0]"), integer(value[1], key + "[1]")};
@@ -58,9 +37,6 @@ class Reader {
       out.push_back(fact(task, list[i], fmt::format("{}[{}]", key, i)));
     return out;
   }
-
- private:
-  std::string file_;
 };
 
 }  // namespace
@@ -95,9 +71,7 @@ json task_to_json(const Task& task) {
 Task task_from_json(const json& root, const std::string& file, const std::string& prefix) {
   Reader in(file);
   Task task;
-  const json& metric = in.member(root, "use_metric", prefix);
-  if (!metric.is_boolean()) in.fail(prefix + ".use_metric", "expected true or false");
-  task.use_metric = metric.get<bool>();
+  task.use_metric = in.boolean(in.member(root, "use_metric", prefix), prefix + ".use_metric");
 
   const std::string vars_key = prefix + ".variables";
   const json& vars = in.array(in.member(root, "variables", prefix), vars_key);

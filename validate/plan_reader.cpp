@@ -8,8 +8,9 @@
 #include <string_view>
 
 #include "core/error.h"
-#include "core/json_file.h"
+#include "core/json_reader.h"
 #include "core/file_io.h"
+#include "parser/atom_text.h"
 
 namespace mars::validate {
 namespace {
@@ -21,12 +22,6 @@ std::string lower(std::string_view text) {
 }
 
 bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
-
-// A name in a plan step: anything but blanks, control bytes, parentheses and the comment sign.
-bool is_name_char(char c) {
-  const auto byte = static_cast<unsigned char>(c);
-  return !is_space(c) && byte >= 0x20 && byte != 0x7f && c != '(' && c != ')' && c != ';';
-}
 
 [[noreturn]] void fail_at(const std::string& file, int line, int column, const std::string& message,
                           const std::string& source_line) {
@@ -74,55 +69,27 @@ class LineScanner {
   }
 
   PlanStep read_step() {
-    PlanStep step;
-    step.line = line_;
-    step.column = column();
-    if (peek() != '(') {
-      fail(fmt::format("expected '(' to open a plan step like '(action arg ...)', found {}",
-                       what_is_here()),
-           column());
+    try {
+      pddl::AtomText atom = pddl::read_atom(text_, pos_, "plan step");
+      PlanStep step;
+      step.line = line_;
+      step.column = atom.column;
+      step.action = std::move(atom.name);
+      step.args = std::move(atom.args);
+      return step;
+    } catch (const pddl::AtomSyntaxError& e) {
+      fail(e.what(), e.column());
     }
-    ++pos_;
-    std::vector<std::string> names;
-    while (true) {
-      skip_blanks();
-      char c = peek();
-      if (c == ')') {
-        ++pos_;
-        break;
-      }
-      if (pos_ >= text_.size() || c == ';')
-        fail("missing ')' to close the plan step opened here", step.column);
-      if (c == '(') fail("unexpected '(' inside a plan step (steps are not nested)", column());
-      const auto byte = static_cast<unsigned char>(c);
-      if (byte < 0x20 || byte == 0x7f) fail(fmt::format("unexpected {} in a plan step", what_is_here()), column());
-      std::size_t start = pos_;
-      while (pos_ < text_.size() && is_name_char(text_[pos_])) ++pos_;
-      names.push_back(lower(text_.substr(start, pos_ - start)));
-    }
-    if (names.empty()) fail("empty plan step '()': an action name is missing", step.column);
-    step.action = names.front();
-    step.args.assign(names.begin() + 1, names.end());
-    return step;
   }
 
-  // "text 'x'" or "byte 0x00", for messages about what stands at the current position.
-  std::string what_is_here() const {
-    const char c = peek();
-    return std::isprint(static_cast<unsigned char>(c)) ? fmt::format("text '{}'", c) : printable(c);
-  }
+  // "text 'x'", "byte 0x00" or "end of line", for messages about the current position.
+  std::string what_is_here() const { return pddl::describe_char_at(text_, pos_); }
 
   [[noreturn]] void fail(const std::string& message, int column) const {
     fail_at(file_, line_, column, message, std::string(text_));
   }
 
  private:
-  std::string printable(char c) const {
-    if (pos_ >= text_.size()) return "end of line";
-    if (!std::isprint(static_cast<unsigned char>(c))) return fmt::format("byte 0x{:02x}", static_cast<unsigned char>(c));
-    return std::string(1, c);
-  }
-
   std::string_view text_;
   const std::string& file_;
   int line_;
@@ -201,52 +168,42 @@ ParsedPlan parse_ipc(const std::string& text, const std::string& file) {
   return plan;
 }
 
-[[noreturn]] void json_fail(const std::string& file, const std::string& key, const std::string& message) {
-  throw InputError::in_file(file, key.empty() ? message : key + ": " + message);
-}
-
 ParsedPlan parse_json(const std::string& text, const std::string& file) {
-  const nlohmann::json json = parse_json_text(text, file);
-  if (!json.is_object()) json_fail(file, "", "a plan.json file must be a JSON object");
-  auto format = json.find("format");
-  if (format == json.end() || !format->is_string() || *format != "mars-plan")
-    json_fail(file, "format", "expected \"mars-plan\" (is this a mars plan.json file?)");
-  auto version = json.find("version");
-  if (version == json.end() || !version->is_number_integer() || *version != 1)
-    json_fail(file, "version", "expected 1, the only plan.json version this mars reads");
-  auto steps = json.find("plan");
-  if (steps == json.end() || !steps->is_array())
-    json_fail(file, "plan", "expected an array of steps");
+  return read_json_text(text, file, [&](const nlohmann::json& json) {
+    const JsonReader in(file);
+    in.object(json, "");
+    in.expect_string(in.member(json, "format", ""), "format", "mars-plan",
+                     "(is this a mars plan.json file?)");
+    if (in.integer(in.member(json, "version", ""), "version") != 1)
+      in.fail("version", "expected 1, the only plan.json version this mars reads");
+    const auto& steps = in.array(in.member(json, "plan", ""), "plan");
 
-  ParsedPlan plan;
-  plan.file = file;
-  plan.format = PlanFormat::Json;
-  for (std::size_t i = 0; i < steps->size(); ++i) {
-    const std::string key = fmt::format("plan[{}].action", i);
-    const auto& entry = (*steps)[i];
-    if (!entry.is_object()) json_fail(file, fmt::format("plan[{}]", i), "expected an object");
-    auto action = entry.find("action");
-    if (action == entry.end() || !action->is_string())
-      json_fail(file, key, "expected a string like \"(navigate rover-a w2 w1)\"");
-    const std::string action_text = action->get<std::string>();
-    LineScanner scan(action_text, file, 0);
-    scan.skip_blanks();
-    try {
-      PlanStep step = scan.read_step();
-      if (!scan.at_end_or_comment())
-        scan.fail(fmt::format("unexpected {} after the step", scan.what_is_here()), scan.column());
-      step.line = 0;
-      step.column = 0;
-      plan.steps.push_back(std::move(step));
-    } catch (const InputError& e) {
-      json_fail(file, key, fmt::format("\"{}\": {}", action_text, e.message()));
+    ParsedPlan plan;
+    plan.file = file;
+    plan.format = PlanFormat::Json;
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      const std::string key = json_index("plan", i);
+      const auto* action = in.find(steps[i], "action", key);
+      if (!action || !action->is_string())
+        in.fail(key + ".action", "expected a string like \"(navigate rover-a w2 w1)\"");
+      const std::string action_text = action->get<std::string>();
+      LineScanner scan(action_text, file, 0);
+      scan.skip_blanks();
+      try {
+        PlanStep step = scan.read_step();
+        if (!scan.at_end_or_comment())
+          scan.fail(fmt::format("unexpected {} after the step", scan.what_is_here()),
+                    scan.column());
+        step.line = 0;
+        step.column = 0;
+        plan.steps.push_back(std::move(step));
+      } catch (const InputError& e) {
+        in.fail(key + ".action", fmt::format("\"{}\": {}", action_text, e.message()));
+      }
     }
-  }
-  if (auto cost = json.find("cost"); cost != json.end()) {
-    if (!cost->is_number()) json_fail(file, "cost", "expected a number");
-    plan.reported_cost = cost->get<double>();
-  }
-  return plan;
+    if (const auto* cost = in.find(json, "cost", "")) plan.reported_cost = in.number(*cost, "cost");
+    return plan;
+  });
 }
 
 }  // namespace

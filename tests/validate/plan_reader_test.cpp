@@ -93,18 +93,18 @@ TEST_CASE("plan.json: reads the action strings and the cost only", "[validate][r
   CHECK(*plan.reported_cost == 2);
 }
 
-TEST_CASE("plan.json that does not fit names the key", "[validate][reader]") {
+TEST_CASE("plan.json that does not fit names the key, its line and column", "[validate][reader]") {
   CHECK_THAT(error_of(R"j({"format": "mars-plan", "version": 1, "plan": [{"action": "(a"}]})j", "plan.json"),
-             Catch::Contains("plan.json: error: plan[0].action: \"(a\": missing ')'"));
+             Catch::Contains("plan.json:1:59: error: key 'plan[0].action': \"(a\": missing ')'"));
   CHECK_THAT(error_of(R"j({"format": "mars-plan", "version": 1, "plan": [{"action": 3}]})j", "plan.json"),
-             Catch::Contains("plan[0].action: expected a string"));
+             Catch::Contains("plan.json:1:59: error: key 'plan[0].action': expected a string"));
   CHECK_THAT(error_of(R"j({"format": "mars-task", "version": 1, "plan": []})j", "plan.json"),
-             Catch::Contains("plan.json: error: format:"));
+             Catch::Contains("plan.json:1:12: error: key 'format': expected \"mars-plan\""));
   CHECK_THAT(error_of(R"j({"format": "mars-plan", "version": 2, "plan": []})j", "plan.json"),
-             Catch::Contains("version: expected 1"));
-  CHECK_THAT(error_of(R"j({"format": "mars-plan", "version": 1})j", "plan.json"), Catch::Contains("plan: expected an array"));
+             Catch::Contains("plan.json:1:36: error: key 'version': expected 1"));
+  CHECK_THAT(error_of(R"j({"format": "mars-plan", "version": 1})j", "plan.json"), Catch::Contains("plan.json:1:1: error: key 'plan': missing"));
   CHECK_THAT(error_of(R"j({"format": "mars-plan", "version": 1, "plan": [], "cost": "x"})j", "plan.json"),
-             Catch::Contains("cost: expected a number"));
+             Catch::Contains("key 'cost': expected a number, found a string"));
   CHECK_THAT(error_of("{\"format\": \"mars-plan\",\n  \"version\": 1,,\n}", "plan.json"),
              Catch::Contains("plan.json:2:16: error: not valid JSON"));
 }
