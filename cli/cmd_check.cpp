@@ -46,7 +46,7 @@ std::string name_list(const std::vector<std::string>& names, size_t limit = 20) 
 
 ExitCode run_check(const CheckOptions& options) {
   const pddl::ParsedTask task = pddl::load_task(options.domain, options.problem);
-  for (const auto& w : task.warnings) warning("{}", w);
+  pddl::report_warnings(task);
   const pddl::Domain& d = task.domain;
   const pddl::Problem& p = task.problem;
   const pddl::TypeTable types(d, &p);
@@ -81,6 +81,7 @@ ExitCode run_check(const CheckOptions& options) {
     j["metric"] = p.metric ? nlohmann::ordered_json(p.metric->minimize ? "minimize" : "maximize")
                            : nlohmann::ordered_json(nullptr);
     j["warnings"] = task.warnings;
+    j["leniencies"] = task.leniencies;
     fmt::print("{}\n", j.dump(2));
     return ExitCode::Success;
   }
@@ -99,6 +100,10 @@ ExitCode run_check(const CheckOptions& options) {
   if (!p.init_values.empty()) out += fmt::format(" (and {} function values)", p.init_values.size());
   out += fmt::format("\ngoal atoms: {}\n", goal_atoms);
   if (p.metric) out += fmt::format("metric: {}\n", p.metric->minimize ? "minimize" : "maximize");
+  if (!task.leniencies.empty())
+    out += fmt::format("read as Fast Downward reads it: {} construct{} outside PDDL ({})\n",
+                       task.leniencies.size(), task.leniencies.size() == 1 ? "" : "s",
+                       verbosity() == Verbosity::Verbose ? "on stderr" : "-v lists them");
   out += task.warnings.empty() ? "ok\n"
                                : fmt::format("ok, {} warning{} (on stderr)\n", task.warnings.size(),
                                              task.warnings.size() == 1 ? "" : "s");

@@ -6,7 +6,7 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
-#include "core/file_io.h"
+#include "core/output_set.h"
 #include "core/limits.h"
 #include "core/progress.h"
 #include "parser/parser.h"
@@ -26,6 +26,8 @@ struct TranslateArgs {
 };
 
 void run_translate(const TranslateArgs& args, ExitCode& result) {
+  OutputSet outputs;  // checked before the work
+  outputs.add(args.output);
   Timer total;
   std::optional<double> time_limit;
   std::optional<std::size_t> memory_limit;
@@ -36,7 +38,7 @@ void run_translate(const TranslateArgs& args, ExitCode& result) {
 
   Timer parse_timer;
   pddl::ParsedTask parsed = pddl::load_task(args.domain, args.problem);
-  for (const std::string& w : parsed.warnings) warning("{}", w);
+  pddl::report_warnings(parsed);
   const double parse_seconds = parse_timer.seconds();
 
   sas::TranslateOptions options;
@@ -44,7 +46,8 @@ void run_translate(const TranslateArgs& args, ExitCode& result) {
   sas::TranslationResult translated = sas::translate(parsed.domain, parsed.problem, options, limits);
 
   Timer write_timer;
-  write_file_atomically(args.output, sas::write_output_sas(translated.task));
+  outputs.stage(args.output, sas::write_output_sas(translated.task));
+  outputs.commit();
   const double write_seconds = write_timer.seconds();
 
   const sas::TranslationFigures& f = translated.figures;

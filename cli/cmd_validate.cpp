@@ -23,7 +23,7 @@ struct ValidateOptions {
 
 ExitCode run_validate(const ValidateOptions& options) {
   pddl::ParsedTask task = pddl::load_task(options.domain, options.problem);
-  for (const auto& w : task.warnings) warning("{}", w);
+  pddl::report_warnings(task);
   std::string text;
   if (options.plan == "-") {
     text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());

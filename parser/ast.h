@@ -103,6 +103,9 @@ struct Domain {
   std::vector<PredicateDecl> predicates;
   std::vector<FunctionDecl> functions;
   std::vector<Action> actions;
+  // Fast Downward's leniencies the parser applied, "file:line:col: message" each
+  // (parser/leniencies.h).
+  std::vector<std::string> leniencies;
 };
 
 // (= (f c1 c2) 5) in :init
@@ -127,9 +130,13 @@ struct Problem {
   std::vector<Requirement> requirements;
   std::vector<TypedName> objects;
   std::vector<pddl::Atom> init;  // ground atoms (args are constants)
+  // `(not (p a))` in :init: false anyway (closed world); kept only to be checked, as Fast
+  // Downward does, against the true facts.
+  std::vector<pddl::Atom> init_false;
   std::vector<FunctionValue> init_values;
   std::optional<Condition> goal;
   std::optional<Metric> metric;
+  std::vector<std::string> leniencies;  // as Domain::leniencies
 };
 
 }  // namespace mars::pddl

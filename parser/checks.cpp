@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "parser/leniencies.h"
 #include "parser/source.h"
 #include "parser/types.h"
 
@@ -19,6 +20,12 @@ std::string type_text(const std::vector<std::string>& types) {
 }
 
 std::string where(Location l) { return fmt::format("{}:{}", l.line, l.column); }
+
+std::string atom_text(const Atom& atom) {
+  std::string out = "(" + atom.predicate;
+  for (const Term& t : atom.args) out += " " + t.name;
+  return out + ")";
+}
 
 struct Scope {
   struct Binding {
@@ -40,19 +47,29 @@ class Checker {
         problem_(problem),
         source_(problem ? problem->file : domain.file, text),
         types_(domain, problem) {
-    for (const auto& r : domain.requirements) add_requirement(r.name);
+    // Leniencies are noted in the file being checked only.
+    for (const auto& r : domain.requirements) add_requirement(r, problem == nullptr);
     if (problem)
-      for (const auto& r : problem->requirements) add_requirement(r.name);
+      for (const auto& r : problem->requirements) add_requirement(r, true);
     for (const auto& p : domain.predicates) predicates_.try_emplace(p.name, &p);
     for (const auto& f : domain.functions) functions_.try_emplace(f.name, &f);
   }
 
   std::vector<std::string> domain_checks();
   std::vector<std::string> problem_checks();
+  std::vector<std::string> leniencies() const { return notes_.render(source_); }
 
  private:
-  void add_requirement(const std::string& r) {
+  void add_requirement(const Requirement& requirement, bool in_this_file) {
+    const std::string& r = requirement.name;
     requirements_.insert(r);
+    if (r == ":negation") {  // in Fast Downward's list of requirements, not in PDDL's
+      if (in_this_file)
+        notes_.note("negation", requirement.location,
+                  "requirement ':negation' is read as ':negative-preconditions', as Fast "
+                  "Downward does");
+      requirements_.insert(":negative-preconditions");
+    }
     // ADL domains of the IPC (miconic-fulladl) negate preconditions under :adl alone;
     // PDDL 1.2 had no :negative-preconditions, so :adl is taken to include it.
     if (r == ":adl") {
@@ -293,6 +310,7 @@ class Checker {
   std::set<std::string> requirements_;
   std::set<std::string> warned_;
   std::vector<std::string> warnings_;
+  Leniencies notes_;
 };
 
 void Checker::check_types() {
@@ -302,9 +320,11 @@ void Checker::check_types() {
     if (t.name == "object")
       fail(t.location, "type 'object' is built in and cannot have a parent type");
     auto [it, fresh] = declared.emplace(t.name, t.location);
-    if (!fresh)
-      fail(t.location,
-           fmt::format("duplicate type '{}' (first declared at {})", t.name, where(it->second)));
+    if (!fresh)  // IPC storage does it; the type table merges the parents, as FD does
+      notes_.note("type-twice", t.location,
+                  fmt::format("type '{}' declared again (first at {}): it has the parent "
+                              "types of both, as Fast Downward reads it",
+                              t.name, where(it->second)));
     for (const std::string& parent : t.types)
       if (parent == t.name || types_.is_subtype(parent, t.name))
         fail(t.location, fmt::format("cyclic type hierarchy: '{}' is its own ancestor", t.name));
@@ -321,12 +341,15 @@ void Checker::check_declarations() {
       fail(c.location, fmt::format("duplicate constant '{}' (first declared at {})", c.name,
                                    where(it->second)));
   }
-  std::unordered_map<std::string, Location> predicates;
+  std::unordered_map<std::string, const PredicateDecl*> predicates;
   for (const PredicateDecl& p : domain_.predicates) {
-    auto [it, fresh] = predicates.emplace(p.name, p.location);
+    auto [it, fresh] = predicates.emplace(p.name, &p);
+    // The parser keeps one of two equal declarations (parse_domain.cpp); two different
+    // ones are ambiguous.
     if (!fresh)
-      fail(p.location, fmt::format("duplicate predicate '{}' (first declared at {})", p.name,
-                                   where(it->second)));
+      fail(p.location, fmt::format("duplicate predicate '{}' with other parameters (first "
+                                   "declared at {})",
+                                   p.name, where(it->second->location)));
     std::set<std::string> seen;
     check_typed_vars(p.parameters, fmt::format("predicate '{}'", p.name), seen, false);
   }
@@ -409,6 +432,15 @@ std::vector<std::string> Checker::problem_checks() {
         fail(t.location, fmt::format("variable '{}' in ':init': facts must be ground", t.name));
     check_atom(fact, ground);
   }
+  if (!p.init_false.empty()) {  // `(not ...)` in :init, read as FD does: checked, then ignored
+    std::unordered_set<std::string> true_facts;
+    for (const Atom& fact : p.init) true_facts.insert(atom_text(fact));
+    for (const Atom& fact : p.init_false) {
+      check_atom(fact, ground);
+      if (true_facts.count(atom_text(fact)))
+        fail(fact.location, fmt::format("{} is both true and false in ':init'", atom_text(fact)));
+    }
+  }
   std::unordered_set<std::string> valued;
   valued.reserve(p.init_values.size());
   for (const FunctionValue& v : p.init_values) {
@@ -434,13 +466,27 @@ std::vector<std::string> Checker::problem_checks() {
 
 }  // namespace
 
-std::vector<std::string> check_domain(const Domain& domain, std::string_view source_text) {
-  return Checker(domain, nullptr, source_text).domain_checks();
+std::vector<std::string> check_domain(const Domain& domain, std::string_view source_text,
+                                      std::vector<std::string>* leniencies) {
+  Checker checker(domain, nullptr, source_text);
+  auto warnings = checker.domain_checks();
+  if (leniencies) {
+    auto notes = checker.leniencies();
+    leniencies->insert(leniencies->end(), notes.begin(), notes.end());
+  }
+  return warnings;
 }
 
 std::vector<std::string> check_problem(const Domain& domain, const Problem& problem,
-                                       std::string_view source_text) {
-  return Checker(domain, &problem, source_text).problem_checks();
+                                       std::string_view source_text,
+                                       std::vector<std::string>* leniencies) {
+  Checker checker(domain, &problem, source_text);
+  auto warnings = checker.problem_checks();
+  if (leniencies) {
+    auto notes = checker.leniencies();
+    leniencies->insert(leniencies->end(), notes.begin(), notes.end());
+  }
+  return warnings;
 }
 
 }  // namespace mars::pddl

@@ -19,7 +19,17 @@ size_t skip_bom(std::string_view text) {
 namespace {
 
 // Byte classes for the one pass over the raw text.
-enum : unsigned char { kPlain, kUpper, kSpace, kNewline, kSemicolon, kOpen, kClose, kControl };
+enum : unsigned char {
+  kPlain,
+  kUpper,
+  kSpace,
+  kNewline,
+  kSemicolon,
+  kOpen,
+  kClose,
+  kControl,
+  kQuestion
+};
 
 struct ByteClasses {
   unsigned char of[256];
@@ -38,6 +48,8 @@ struct ByteClasses {
         k = kOpen;
       else if (c == ')')
         k = kClose;
+      else if (c == '?')
+        k = kQuestion;
       else if (c < 0x20 || c == 0x7f)
         k = kControl;
       of[c] = k;
@@ -53,8 +65,11 @@ constexpr ByteClasses kClasses;
 
 }  // namespace
 
-Lexer::Lexer(const SourceFile& source)
-    : source_(source), text_(source.text()), lowered_(new char[source.text().size() + 1]) {
+Lexer::Lexer(const SourceFile& source, Leniencies* notes)
+    : source_(source),
+      notes_(notes),
+      text_(source.text()),
+      lowered_(new char[source.text().size() + 1]) {
   // A NUL byte anywhere means binary data: say so before any syntax error it would cause.
   if (const size_t nul = text_.find('\0'); nul != std::string_view::npos) {
     int line = 1;
@@ -135,6 +150,12 @@ Token Lexer::next() {
       low[pos] = static_cast<char>(c);
     } else if (ck == kUpper) {
       low[pos] = static_cast<char>(c - 'A' + 'a');
+    } else if (ck == kQuestion) {
+      if (pos > begin) {  // `name?var`: Fast Downward's tokenizer splits before '?'
+        note_split(begin, pos);
+        break;
+      }
+      low[pos] = static_cast<char>(c);
     } else if (ck == kControl) {
       fail_control(source_, at(pos), c);
     } else {
@@ -145,6 +166,17 @@ Token Lexer::next() {
   t.kind = Token::Kind::Symbol;
   t.text = std::string_view(low + begin, pos - begin);
   return t;
+}
+
+void Lexer::note_split(size_t begin, size_t pos) {
+  if (!notes_) return;
+  size_t end = pos + 1;
+  while (end < text_.size() && kClasses.of[static_cast<unsigned char>(text_[end])] <= kUpper) ++end;
+  const Location at{line_, static_cast<int>(pos - line_start_) + 1};
+  notes_->note("split-name", at,
+               fmt::format("'{}' directly followed by '{}' is read as two names, as Fast "
+                           "Downward reads it",
+                           text_.substr(begin, pos - begin), text_.substr(pos, end - pos)));
 }
 
 }  // namespace mars::pddl

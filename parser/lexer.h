@@ -3,7 +3,8 @@
 // costs no memory per token). The lexer also refuses what no parser should see: binary
 // data, a stray ')', nesting deeper than kMaxNestingDepth, and the end of the file inside
 // a list (reported at the '(' left open), so the parser's recursion depth is bounded and
-// it never meets the end of the file inside a list.
+// it never meets the end of the file inside a list. As Fast Downward's tokenizer, it ends a
+// name at a '?' (`(aircraft?a)` is `(aircraft ?a)`), noting that leniency.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "parser/leniencies.h"
 #include "parser/source.h"
 
 namespace mars::pddl {
@@ -26,14 +28,17 @@ struct Token {
 
 class Lexer {
  public:
-  // Throws InputError for a file with a NUL byte.
-  explicit Lexer(const SourceFile& source);
+  // Throws InputError for a file with a NUL byte. Leniencies go to `notes` when given.
+  explicit Lexer(const SourceFile& source, Leniencies* notes = nullptr);
   // End at the end, again and again. Throws InputError for a control byte, a stray ')',
   // too deep a nesting, or the end of the file with lists open.
   Token next();
 
  private:
+  void note_split(size_t begin, size_t pos);
+
   const SourceFile& source_;
+  Leniencies* notes_;
   std::string_view text_;            // the original text
   std::unique_ptr<char[]> lowered_;  // lower-cased symbol bytes, at the same offsets
   size_t pos_ = 0;

@@ -1,6 +1,8 @@
 // The domain file: (define (domain NAME) sections...), sections in any order.
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "parser/parser.h"
 #include "parser/reader.h"
 
@@ -129,6 +131,32 @@ Action action_section(Reader& in, const Token& keyword) {
   return out;
 }
 
+bool same_parameters(const PredicateDecl& a, const PredicateDecl& b) {
+  if (a.parameters.size() != b.parameters.size()) return false;
+  for (size_t i = 0; i < a.parameters.size(); ++i)
+    if (a.parameters[i].types != b.parameters[i].types) return false;
+  return true;
+}
+
+// A predicate declared twice the same way is kept once, as Fast Downward does; two
+// different declarations stay for the checks to refuse.
+void drop_repeated_predicates(Domain& domain, Leniencies& notes) {
+  std::vector<PredicateDecl> kept;
+  for (PredicateDecl& p : domain.predicates) {
+    const auto first = std::find_if(kept.begin(), kept.end(),
+                                    [&](const PredicateDecl& k) { return k.name == p.name; });
+    if (first != kept.end() && same_parameters(*first, p)) {
+      notes.note("predicate-twice", p.location,
+                 fmt::format("predicate '{}' declared twice the same way (first at {}:{}), "
+                             "read once as Fast Downward does",
+                             p.name, first->location.line, first->location.column));
+      continue;
+    }
+    kept.push_back(std::move(p));
+  }
+  domain.predicates = std::move(kept);
+}
+
 }  // namespace
 
 Domain parse_domain(std::string_view text, const std::string& file) {
@@ -188,6 +216,8 @@ Domain parse_domain(std::string_view text, const std::string& file) {
         fmt::format("unexpected text after the end of the domain definition (one ')' too "
                     "many before it?), {}",
                     Reader::describe(in.peek())));
+  drop_repeated_predicates(domain, in.leniencies());
+  domain.leniencies = in.rendered_leniencies();
   return domain;
 }
 

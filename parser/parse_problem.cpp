@@ -48,10 +48,17 @@ void init_section(Reader& in, Problem& problem) {
       problem.init_values.push_back(std::move(value));
       continue;
     }
-    if (head.kind == Token::Kind::Symbol && head.text == "not")
-      in.fail_at(head,
-                 "negative literal '(not ...)' in ':init': the initial state lists the "
-                 "true facts only");
+    if (head.kind == Token::Kind::Symbol && head.text == "not") {
+      const Location at = in.location();
+      in.next();
+      in.next();
+      problem.init_false.push_back(in.atom("'(not ...)' in ':init'"));
+      in.expect_rparen("'(not ...)' in ':init' (it takes one atom)");
+      in.leniencies().note("init-not", at,
+                           "'(not ...)' in ':init' is ignored, as Fast Downward does: facts "
+                           "not listed are false");
+      continue;
+    }
     if (head.kind == Token::Kind::Symbol && head.text == "at" &&
         in.peek(2).kind == Token::Kind::Symbol && in.peek(3).kind == Token::Kind::LParen)
       in.source().unsupported(in.location(),
@@ -134,6 +141,7 @@ Problem parse_problem(std::string_view text, const std::string& file) {
                     Reader::describe(in.peek())));
   if (!have_domain) source.fail(problem.location, "the problem has no '(:domain NAME)' section");
   if (!problem.goal) source.fail(problem.location, "the problem has no '(:goal ...)' section");
+  problem.leniencies = in.rendered_leniencies();
   return problem;
 }
 

@@ -23,11 +23,16 @@ Problem parse_problem(std::string_view text, const std::string& file);
 struct ParsedTask {
   Domain domain;
   Problem problem;
-  // "file:line:col: message" each, for the caller to print (e.g. with mars::warning).
+  // "file:line:col: message" each, for the caller to print (report_warnings).
   std::vector<std::string> warnings;
+  // Fast Downward's leniencies applied while reading (parser/leniencies.h), same form.
+  std::vector<std::string> leniencies;
 };
 // Reads both files, parses, runs all semantic checks. Throws InputError (31) or
 // UnsupportedError (34).
 ParsedTask load_task(const std::string& domain_path, const std::string& problem_path);
+
+// Prints the warnings on stderr, and the leniencies too with -v (mars::Verbosity::Verbose).
+void report_warnings(const ParsedTask& task);
 
 }  // namespace mars::pddl

@@ -20,6 +20,7 @@ bool is_variable(std::string_view s) { return s.size() >= 2 && s[0] == '?'; }
 constexpr std::string_view kSupported[] = {":strips",
                                            ":typing",
                                            ":negative-preconditions",
+                                           ":negation",  // Fast Downward's name for it
                                            ":disjunctive-preconditions",
                                            ":equality",
                                            ":existential-preconditions",
@@ -53,7 +54,7 @@ constexpr Refused kRefused[] = {
 
 }  // namespace
 
-Reader::Reader(const SourceFile& source) : source_(source), lexer_(source) {
+Reader::Reader(const SourceFile& source) : source_(source), lexer_(source, &notes_) {
   if (at_end())
     source_.fail({1, 1}, source.text().empty()
                              ? "empty file: expected '(define ...)'"
@@ -172,8 +173,11 @@ std::vector<TypedName> Reader::typed_list(bool variables, std::string_view what,
     if (at_end()) fail_here(fmt::format("unexpected end of file in {}", what));
     if (peek().kind == Token::Kind::Symbol && peek().text == "-") {
       const Token dash = next();
-      if (untyped_from == out.size())
-        fail_at(dash, fmt::format("'-' without a name before it in {}", what));
+      if (untyped_from == out.size())  // Fast Downward reads `- type` alone as no names
+        notes_.note("dash-alone", dash.location(),
+                    fmt::format("'-' without a name before it in {} is ignored, as Fast "
+                                "Downward does",
+                                what));
       if (typed) *typed = true;
       std::vector<std::string> types;
       if (at_list_of("either")) {

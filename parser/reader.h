@@ -38,6 +38,10 @@ class Reader {
   double expect_number(std::string_view what);
   void skip_list();  // at '(' : past its ')'
 
+  // Fast Downward's leniencies met so far (parser/leniencies.h).
+  Leniencies& leniencies() { return notes_; }
+  std::vector<std::string> rendered_leniencies() const { return notes_.render(source_); }
+
   [[noreturn]] void fail_here(const std::string& message) const;
   [[noreturn]] void fail_at(const Token& token, const std::string& message) const;
   // "found ')'", "found 'xyz'", "found end of file" for messages.
@@ -67,6 +71,7 @@ class Reader {
 
   static constexpr size_t kLookahead = 4;
   const SourceFile& source_;
+  Leniencies notes_;  // before lexer_, which writes to it
   mutable Lexer lexer_;
   mutable Token window_[kLookahead];  // ring buffer
   mutable size_t first_ = 0, filled_ = 0;

@@ -134,3 +134,65 @@ TEST_CASE("mars check passes on every benchmark pair", "[cli][check][benchmarks]
     CHECK(nlohmann::json::parse(r.out)["format"] == "mars-check");
   }
 }
+
+TEST_CASE("mars check -v names each Fast Downward leniency with its place", "[cli][check][lenient]") {
+  const std::string dir = (test::source_dir() / "tests/data/lenient").string();
+  const std::string domain = dir + "/domain.pddl", problem = dir + "/problem.pddl";
+  auto r = test::run_mars({"check", domain, problem});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.err.empty());  // not without -v
+  CHECK_THAT(r.out, Catch::Contains("read as Fast Downward reads it: 6 constructs outside PDDL "
+                                    "(-v lists them)"));
+  r = test::run_mars({"-v", "check", domain, problem});
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("warning: " + domain +
+                                    ":10:19: 'at' directly followed by '?x' is read as two names, "
+                                    "as Fast Downward reads it (4 times in this file)"));
+  CHECK_THAT(r.err, Catch::Contains("warning: " + domain + ":9:11: type 'car' declared again"));
+  CHECK_THAT(r.err, Catch::Contains("warning: " + problem + ":8:50: '(not ...)' in ':init'"));
+  r = test::run_mars({"check", domain, problem, "--json"});
+  const auto json = nlohmann::json::parse(r.out);
+  CHECK(json["leniencies"].size() == 6);
+  CHECK(json["predicates"].size() == 4);  // `free` once
+}
+
+TEST_CASE("the lenient ferry is planned, and the plan validates against the PDDL", "[cli][lenient]") {
+  const std::string dir = (test::source_dir() / "tests/data/lenient").string();
+  test::TempDir out;
+  const std::string plan = (out / "plan.ipc").string();
+  auto r = test::run_mars({"plan", dir + "/domain.pddl", dir + "/problem.pddl", "-o",
+                           (out / "plan.json").string(), "--ipc", plan});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  // board c1, sail, debark c1, sail back, board c2, sail, debark c2: car has both parents.
+  CHECK(nlohmann::json::parse(r.out)["length"] == 7);
+  r = test::run_mars({"validate", dir + "/domain.pddl", dir + "/problem.pddl", plan});
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::StartsWith("valid, 7 steps"));
+}
+
+TEST_CASE("the hard benchmarks load, IPC storage with its type declared twice", "[cli][check][benchmarks]") {
+  const auto root = test::benchmarks_dir();
+  const auto hard = root ? root->parent_path() / "benchmarks-hard" : std::filesystem::path();
+  if (!root || !std::filesystem::is_directory(hard)) {
+    WARN("benchmarks-hard not found next to the benchmarks: skipped");
+    return;
+  }
+  int pairs = 0;
+  for (const auto& folder : std::filesystem::directory_iterator(hard)) {
+    if (!folder.is_directory()) continue;
+    for (const char* p : {"p01.pddl", "p02.pddl", "p03.pddl"}) {
+      const auto problem = folder.path() / p;
+      if (!std::filesystem::exists(problem)) continue;
+      const auto r = test::run_mars(
+          {"-v", "check", (folder.path() / "domain.pddl").string(), problem.string()});
+      INFO(problem.string() << "\n" << r.err);
+      CHECK(r.exit_code == 0);
+      if (folder.path().filename() == "storage")
+        CHECK_THAT(r.err, Catch::Contains("type 'area' declared again"));
+      ++pairs;
+    }
+  }
+  CHECK(pairs >= 10);
+}

@@ -67,8 +67,9 @@ case('syn-problem-init-not-number', 'problem', 31, 'a number',
      "(define (problem p) (:domain rovers-lite)\n  (:init (= (total-cost) @@zero))\n  (:goal (and)))\n")
 case('syn-metric-direction', 'problem', 31, "expected 'minimize' or 'maximize'",
      "(define (problem p) (:domain rovers-lite)\n  (:init)\n  (:goal (and))\n  (:metric @@minimise (total-cost)))\n")
-case('syn-negative-init-literal', 'problem', 31, "negative literal '(not ...)' in ':init'",
-     "(define (problem p) (:domain rovers-lite)\n  (:objects r1 - rover)\n  (:init (@@not (free r1)))\n  (:goal (and)))\n")
+# '(not ...)' in ':init' is read as Fast Downward reads it (ignored), but not against a true fact.
+case('sem-init-true-and-false', 'problem', 31, "(free r1) is both true and false in ':init'",
+     "(define (problem p) (:domain rovers-lite)\n  (:objects r1 - rover)\n  (:init (free r1) (not @@(free r1)))\n  (:goal (and)))\n")
 case('syn-goal-twice', 'problem', 31, "section ':goal' given twice",
      "(define (problem p) (:domain rovers-lite)\n  (:init)\n  (:goal (and))\n  (@@:goal (and)))\n")
 # --- unsupported (exit 34) ---
@@ -117,13 +118,12 @@ case('sem-wrong-type-variable', 'domain', 31, "argument 2 of predicate 'at' has 
      dom(TYPES + PREDS + "  (:action a :parameters (?x ?y - thing)\n    :effect (at ?x @@?y)))\n"))
 case('sem-wrong-type-constant', 'domain', 31, "argument 1 of predicate 'free' has the wrong type: 'base' is of type 'place'",
      dom(TYPES + "  (:constants base - place)\n" + PREDS + "  (:action a :parameters (?x - thing)\n    :effect (and (at ?x base) (free @@base))))\n"))
-case('sem-duplicate-type', 'domain', 31, "duplicate type 'thing'",
-     dom("  (:types place thing - object\n          @@thing - place)\n" + PREDS))
+# A type declared twice is read as Fast Downward reads it: tests/parser/leniency_test.cpp.
 case('sem-cyclic-types', 'domain', 31, 'cyclic type hierarchy',
      dom("  (:types @@place - thing\n          thing - place)\n" + PREDS))
 case('sem-duplicate-constant', 'domain', 31, "duplicate constant 'base'",
      dom(TYPES + "  (:constants base - place box - thing @@base - place)\n" + PREDS))
-case('sem-duplicate-predicate', 'domain', 31, "duplicate predicate 'free'",
+case('sem-duplicate-predicate', 'domain', 31, "duplicate predicate 'free' with other parameters",
      dom(TYPES + "  (:predicates (at ?t - thing ?p - place) (free ?t - thing)\n               @@(free ?p - place)))\n"))
 case('sem-duplicate-function', 'domain', 31, "duplicate function 'total-cost'",
      dom(TYPES + PREDS + "  (:functions (total-cost) @@(total-cost))\n", ':strips :typing :action-costs'))

@@ -1,4 +1,4 @@
-; expect 31 7:16 duplicate predicate 'free'
+; expect 31 7:16 duplicate predicate 'free' with other parameters
 ; problem ../good/problem.pddl
 (define (domain d)
   (:requirements :strips :typing)

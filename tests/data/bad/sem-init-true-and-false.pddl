@@ -1,6 +1,6 @@
-; expect 31 5:11 negative literal '(not ...)' in ':init'
+; expect 31 5:25 (free r1) is both true and false in ':init'
 ; domain ../good/domain.pddl
 (define (problem p) (:domain rovers-lite)
   (:objects r1 - rover)
-  (:init (not (free r1)))
+  (:init (free r1) (not (free r1)))
   (:goal (and)))
