@@ -7,7 +7,7 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
-#include "core/file_io.h"
+#include "core/output_set.h"
 #include "core/limits.h"
 #include "core/progress.h"
 #include "planner/plan.h"
@@ -45,6 +45,9 @@ ExitCode exit_code_of(planner::SearchStatus status) {
 void print_summary(const nlohmann::json& summary) { fmt::print("{}\n", summary.dump()); }
 
 ExitCode run_plan(const PlanOptions& options) {
+  OutputSet outputs;  // checked before the search, written together after it
+  outputs.add(options.output);
+  if (!options.ipc.empty()) outputs.add(options.ipc);
   std::optional<double> time_limit;
   std::optional<std::size_t> memory_limit;
   if (!options.time_limit.empty()) time_limit = parse_duration_seconds(options.time_limit);
@@ -107,14 +110,15 @@ ExitCode run_plan(const PlanOptions& options) {
     file.plan = *result.plan;
     file.search = search;
     file.source = loaded.source;
-    planner::write_plan_file(options.output, file);
+    outputs.stage(options.output, planner::plan_to_json(file).dump(1) + "\n");
     summary["cost"] = result.plan->cost;
     summary["length"] = result.plan->operators.size();
     summary["file"] = options.output;
     if (!options.ipc.empty()) {
-      write_file_atomically(options.ipc, planner::plan_to_ipc(task, *result.plan));
+      outputs.stage(options.ipc, planner::plan_to_ipc(task, *result.plan));
       summary["ipc_file"] = options.ipc;
     }
+    outputs.commit();
     progress("plan: {} steps, cost {}, written to {}", result.plan->operators.size(),
              result.plan->cost, options.output);
   } else {
@@ -135,11 +139,12 @@ void setup_plan(CLI::App& app, ExitCode& result) {
       ->expected(1, 2);
   sub->add_flag("--optimal", options->optimal, "Optimal plan: A* with LM-cut");
   sub->add_option("--search", options->search,
-                  "default (= lazy-gbfs), lazy-gbfs, gbfs, astar, wastar");
+                  "default (= lazy-gbfs: lazy greedy, FF, preferred operators), lazy-gbfs,\n"
+                  "lama (lazy-gbfs alternating FF and a landmark count), gbfs, astar, wastar");
   sub->add_option("--heuristic", options->heuristic,
                   "default (ff; lmcut for astar), blind, goalcount, hmax, hadd, ff, lmcut");
   sub->add_option("--weight", options->weight, "Weight W of weighted A* (default 5)")
-      ->check(CLI::PositiveNumber);
+      ->check(at_least(1));
   sub->add_option("--cost-type", options->cost_type,
                   "Action costs for guidance: normal, one, plusone (default: one for greedy "
                   "searches, as lama-first; normal for A*)");

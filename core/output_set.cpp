@@ -1,6 +1,7 @@
 #include "core/output_set.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -18,6 +19,52 @@
 namespace mars {
 namespace {
 namespace fs = std::filesystem;
+
+// Staged files to remove when SIGINT, SIGTERM or SIGHUP ends the process before commit:
+// fixed slots of plain chars, because a signal handler may only call async-signal-safe
+// functions (unlink, raise). mars is single-threaded; a slot is written before it is
+// marked used.
+constexpr int kSignalSlots = 16;
+char g_staged_paths[kSignalSlots][4096];
+volatile sig_atomic_t g_staged_used[kSignalSlots];
+
+void remove_staged_and_die(int signal) {
+  for (int i = 0; i < kSignalSlots; ++i)
+    if (g_staged_used[i]) unlink(g_staged_paths[i]);
+  ::signal(signal, SIG_DFL);
+  raise(signal);
+}
+
+void install_signal_cleanup() {
+  static bool installed = false;
+  if (installed) return;
+  installed = true;
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction current {};
+    // Leave a signal alone that the caller chose to ignore (nohup).
+    if (sigaction(sig, nullptr, &current) == 0 && current.sa_handler == SIG_IGN) continue;
+    struct sigaction action {};
+    action.sa_handler = remove_staged_and_die;
+    sigemptyset(&action.sa_mask);
+    sigaction(sig, &action, nullptr);
+  }
+}
+
+void watch_staged(const std::string& path) {
+  if (path.size() >= sizeof g_staged_paths[0]) return;  // left behind, harmless
+  install_signal_cleanup();
+  for (int i = 0; i < kSignalSlots; ++i) {
+    if (g_staged_used[i]) continue;
+    std::memcpy(g_staged_paths[i], path.c_str(), path.size() + 1);
+    g_staged_used[i] = 1;
+    return;
+  }
+}
+
+void unwatch_staged(const std::string& path) {
+  for (int i = 0; i < kSignalSlots; ++i)
+    if (g_staged_used[i] && path == g_staged_paths[i]) g_staged_used[i] = 0;
+}
 
 // strerror's text in lower case, as the rest of mars's messages ("permission denied").
 std::string reason(int error) {
@@ -159,15 +206,18 @@ void OutputSet::stage(const std::string& path, std::string_view content) {
   }
   if (!output.temp.empty()) {
     unlink(output.temp.c_str());
+    unwatch_staged(output.temp);
     output.temp.clear();
   }
   auto [temp, fd] = create_temp(output.target);
   if (fd < 0) throw Error(ExitCode::InternalError, fmt::format("cannot write '{}': {}", path, reason(-fd)));
   output.temp = temp;
+  watch_staged(temp);
   const bool written = write_all(fd, content);
   const int write_error = errno;
   if (close(fd) != 0 || !written) {
     unlink(output.temp.c_str());
+    unwatch_staged(output.temp);
     output.temp.clear();
     throw Error(ExitCode::InternalError,
                 fmt::format("cannot write '{}': {}", path, reason(written ? errno : write_error)));
@@ -204,6 +254,7 @@ void OutputSet::commit() {
                   fmt::format("cannot write '{}': {}; no output was written", output.path,
                               reason(error)));
     }
+    unwatch_staged(output.temp);
     output.temp.clear();
     done.push_back({&output, backup});
   }
@@ -222,7 +273,10 @@ void OutputSet::commit() {
 
 void OutputSet::discard_staged() {
   for (Output& output : outputs_) {
-    if (!output.temp.empty()) unlink(output.temp.c_str());
+    if (!output.temp.empty()) {
+      unlink(output.temp.c_str());
+      unwatch_staged(output.temp);
+    }
     output.temp.clear();
   }
 }

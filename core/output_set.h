@@ -3,7 +3,8 @@
 // checks each path at once and says why it cannot be written ("is a directory", "no such
 // directory", "permission denied"). The contents are staged in temporary files beside their
 // targets, and commit() renames them onto the targets together; when the command fails
-// first (an error, a limit, a signal), no target is touched. If one rename fails during
+// first (an error, a limit, a signal), no target is touched; the staged files are removed
+// (on SIGINT, SIGTERM and SIGHUP too; after SIGKILL a hidden `.NAME.tmp.*` may remain). If one rename fails during
 // commit(), the targets renamed before it get their old content back: all or none.
 //
 //   OutputSet outputs;
