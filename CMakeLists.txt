@@ -45,6 +45,12 @@ add_subdirectory(validate)
 add_subdirectory(reactive)
 add_subdirectory(cli)
 
+# The Mars rover example (domain, problems, observed states) for `mars` on the PATH.
+include(GNUInstallDirs)
+install(DIRECTORY domains/mars DESTINATION ${CMAKE_INSTALL_DATADIR}/mars/domains)
+install(DIRECTORY problems/mars DESTINATION ${CMAKE_INSTALL_DATADIR}/mars/problems
+        PATTERN "*.py" EXCLUDE)
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(Catch2 2 REQUIRED)

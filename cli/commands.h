@@ -4,6 +4,8 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
 
 #include "core/exit_code.h"
 
@@ -16,5 +18,18 @@ void setup_validate(CLI::App& app, ExitCode& result);
 void setup_extend(CLI::App& app, ExitCode& result);
 void setup_repair(CLI::App& app, ExitCode& result);
 void setup_show(CLI::App& app, ExitCode& result);
+
+// The error for a command line without a known command word (`mars`, `mars frob`), listing
+// the commands; nullopt when the first word is a command or --help/--version is asked.
+std::optional<std::string> check_command_word(const CLI::App& app, int argc, char** argv);
+
+// The man page (troff) and a bash completion script for `app`, from its options
+// (cli/help_export.cpp).
+std::string man_page(const CLI::App& app, const std::string& version);
+std::string bash_completion(const CLI::App& app);
+
+// A CLI11 check for a whole number at least `min`, saying so in plain numbers (CLI11's own
+// PositiveNumber prints a range up to 1.8e308 with 300 digits).
+CLI::Validator at_least(long long min);
 
 }  // namespace mars::cli

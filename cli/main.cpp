@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <new>
+#include <string_view>
 
 #include "cli/commands.h"
 #include "core/error.h"
@@ -46,6 +47,20 @@ int main(int argc, char** argv) {
   cli::setup_repair(app, result);
   cli::setup_show(app, result);
 
+  // For the build: the man page and the bash completion from the options defined above.
+  if (argc == 2 && std::string_view(argv[1]) == "--export-man") {
+    fmt::print("{}", cli::man_page(app, std::string("mars ") + MARS_VERSION));
+    return 0;
+  }
+  if (argc == 2 && std::string_view(argv[1]) == "--export-bash-completion") {
+    fmt::print("{}", cli::bash_completion(app));
+    return 0;
+  }
+  // CLI11 says "A subcommand is required" for `mars frob` and for `mars`: name the commands.
+  if (const auto problem = cli::check_command_word(app, argc, argv)) {
+    fmt::print(stderr, "{}\n", *problem);
+    return to_int(ExitCode::BadUsage);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version

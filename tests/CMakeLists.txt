@@ -17,12 +17,22 @@ function(mars_test_suite folder)
   endif()
   add_executable(tests_${folder} ${sources})
   target_link_libraries(tests_${folder} PRIVATE mars_test_main ${ARGN})
+  # Test code is assertions and set-up around calls into the optimised libraries: -O1
+  # compiles in half the time of -O3. The headers every test file includes are
+  # precompiled once (tests/support/pch.h) and shared by all test executables.
+  target_compile_options(tests_${folder} PRIVATE -O1)
+  if(folder STREQUAL "core")
+    target_precompile_headers(tests_core PRIVATE support/pch.h)
+  else()
+    target_precompile_headers(tests_${folder} REUSE_FROM tests_core)
+  endif()
   if(MARS_WERROR)
     target_compile_options(tests_${folder} PRIVATE -Werror)
   endif()
   add_dependencies(tests_${folder} mars)
+  # Exit code 77: the test said it skipped (tests/support/catch_main.cpp).
   catch_discover_tests(tests_${folder} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       PROPERTIES TIMEOUT 600)
+                       PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 endfunction()
 
 mars_test_suite(core mars_core)
