@@ -30,9 +30,16 @@ function(mars_test_suite folder)
     target_compile_options(tests_${folder} PRIVATE -Werror)
   endif()
   add_dependencies(tests_${folder} mars)
-  # Exit code 77: the test said it skipped (tests/support/catch_main.cpp).
-  catch_discover_tests(tests_${folder} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+  # Exit code 77: the test said it skipped (tests/support/catch_main.cpp). Labels: `ctest -L
+  # unit` runs the tests on our own inputs, `ctest -L benchmark` those over the benchmark
+  # PDDL (Catch tag [benchmarks]). A folder without benchmark tests warns "contains no tests"
+  # for the second set.
+  catch_discover_tests(tests_${folder} TEST_SPEC "~[benchmarks]~[.]"
+                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 LABELS unit)
+  catch_discover_tests(tests_${folder} TEST_SPEC "[benchmarks]"
+                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 LABELS benchmark)
 endfunction()
 
 mars_test_suite(core mars_core)
@@ -42,3 +49,9 @@ mars_test_suite(planner mars_planner mars_validate)
 mars_test_suite(validate mars_validate)
 mars_test_suite(reactive mars_reactive)
 mars_test_suite(cli mars_core)
+
+# The README's examples, run as printed (tests/readme/run_examples.sh).
+add_test(NAME readme_examples
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme/run_examples.sh $<TARGET_FILE:mars>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(readme_examples PROPERTIES SKIP_RETURN_CODE 77 LABELS unit TIMEOUT 300)

@@ -92,7 +92,7 @@ BruteForce brute_force(const sas::lifted::Task& task) {
 
 }  // namespace
 
-TEST_CASE("relaxed exploration matches a brute-force grounding on small problems", "[sas][ground]") {
+TEST_CASE("relaxed exploration matches a brute-force grounding on small problems", "[sas][ground][benchmarks]") {
   auto instances = test::benchmark_instances();
   if (instances.empty()) {
     WARN("benchmark folder absent: brute-force comparison skipped");

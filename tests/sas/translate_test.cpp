@@ -209,7 +209,7 @@ TEST_CASE("costs, negative preconditions, conditional effects and quantifiers", 
         task.static_atoms.end());
 }
 
-TEST_CASE("keep_static_predicates keeps a predicate as state variables through relevance", "[sas][translate]") {
+TEST_CASE("keep_static_predicates keeps a predicate as state variables through relevance", "[sas][translate][benchmarks]") {
   const fs::path src = test::source_dir();
   auto inst = instance("rovers", "p01");
   if (!inst) {
@@ -240,7 +240,7 @@ TEST_CASE("keep_static_predicates keeps a predicate as state variables through r
       UsageError);
 }
 
-TEST_CASE("mars translate writes output.sas to stdout or atomically to -o", "[sas][cli]") {
+TEST_CASE("mars translate writes output.sas to stdout or atomically to -o", "[sas][cli][benchmarks]") {
   auto inst = instance("gripper", "p01");
   if (!inst) {
     WARN("benchmark folder absent: skipped");

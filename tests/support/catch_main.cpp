@@ -28,5 +28,6 @@ CATCH_REGISTER_LISTENER(SkipListener)
 int main(int argc, char* argv[]) {
   const int failures = Catch::Session().run(argc, argv);
   if (failures == 0 && g_skipped) return kSkipExitCode;
-  return failures;
+  // Catch returns the number of failed assertions: 77 of them must not read as "skipped".
+  return failures == kSkipExitCode ? kSkipExitCode + 1 : failures;
 }

@@ -44,7 +44,7 @@ TEST_CASE("plans of the shipped Mars problems are valid", "[validate][planner]")
   }
 }
 
-TEST_CASE("plans of small benchmark problems are valid", "[validate][planner]") {
+TEST_CASE("plans of small benchmark problems are valid", "[validate][planner][benchmarks]") {
   const auto instances = mars::test::benchmark_instances();
   if (instances.empty()) {
     WARN("benchmarks folder not found (set MARS_BENCHMARKS_DIR): skipped");

@@ -1,9 +1,8 @@
-// Validation is linear in plan length times action size: a 2000-step plan on the largest
-// visitall and miconic-fulladl problems takes milliseconds. The bound checked here is loose
-// (the machine may be busy); the measured time is printed for the record.
+// Long plans on the largest visitall and miconic-fulladl problems: 2000 steps validate, and
+// the failing step of a long plan is found with its reason. How fast is measured by
+// bench/validate.py, not here (a unit test does not assert wall-clock time).
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <fmt/format.h>
 
 #include "tests/validate/helpers.h"
@@ -38,37 +37,27 @@ std::string visitall_plan(int length, int& steps) {
   return plan;
 }
 
-double milliseconds_of(const std::function<void()>& work) {
-  const auto start = std::chrono::steady_clock::now();
-  work();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
 }  // namespace
 
-TEST_CASE("a 2000-step visitall plan validates in milliseconds", "[validate][speed]") {
+TEST_CASE("a 2000-step visitall plan validates", "[validate][benchmarks]") {
   auto task = mars::test::load_benchmark("visitall", "p10");
   if (!task) return;
   int steps = 0;
   const std::string plan = visitall_plan(2000, steps);
-  ValidationReport report;
-  const double ms = milliseconds_of([&] { report = validate_plan_text(task->domain, task->problem, plan, "v.plan"); });
+  const ValidationReport report = validate_plan_text(task->domain, task->problem, plan, "v.plan");
   INFO(report.to_text());
   CHECK(report.valid);
   CHECK(report.plan_length == 2000);
   CHECK(report.cost == 2000);
-  fmt::print("visitall p10, 2000 steps: validated in {:.1f} ms\n", ms);
-  CHECK(ms < 2000);
 }
 
-TEST_CASE("a 2000-step miconic-fulladl plan with quantified preconditions validates in milliseconds", "[validate][speed]") {
+TEST_CASE("a 2001-step miconic-fulladl plan with quantified preconditions fails at its last step", "[validate][benchmarks]") {
   auto task = mars::test::load_benchmark("miconic-fulladl", "p10");
   if (!task) return;
   std::string plan;
   for (int i = 0; i < 1000; ++i) plan += "(up f0 f1)\n(down f1 f0)\n";
   plan += "(stop f0)\n";
-  ValidationReport report;
-  const double ms = milliseconds_of([&] { report = validate_plan_text(task->domain, task->problem, plan, "m.plan"); });
+  const ValidationReport report = validate_plan_text(task->domain, task->problem, plan, "m.plan");
   // Every move is applicable (nobody is aboard). The stop at f0 is not: p10 is a VIP who
   // is not served and neither starts nor ends at f0.
   CHECK(report.steps_executed == 2000);
@@ -76,6 +65,4 @@ TEST_CASE("a 2000-step miconic-fulladl plan with quantified preconditions valida
   CHECK(report.issues[0].kind == IssueKind::NotApplicable);
   CHECK(report.issues[0].step == 2001);
   CHECK(mars::test::has_reason(report.issues[0], "for ?p = p10: (vip p10) holds, but (served p10) does not"));
-  fmt::print("miconic-fulladl p10, 2001 steps (2000 applied): validated in {:.1f} ms\n", ms);
-  CHECK(ms < 2000);
 }
