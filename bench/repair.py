@@ -44,12 +44,31 @@ def value_to_atom(name):
 
 
 def state_facts(task, state):
-    facts = []
+    """The observation a user would give for a SAS+ state of T': its fluent atoms under
+    "facts"; the static atoms T' keeps as variables that are false under "false" (listing
+    true static atoms would, by the observation rule, make the unlisted ones false)."""
+    static = set(task.get("static_predicates", []))
+    facts, false = [], []
     for var, value in enumerate(state):
-        atom = value_to_atom(task["variables"][var]["values"][value])
+        values = task["variables"][var]["values"]
+        atom = value_to_atom(values[value])
+        predicate = (value_to_atom(values[0]) or "( ").split()[0][1:].rstrip(")")
+        if predicate in static:
+            if atom is None:
+                false.append(value_to_atom(values[0]))
+            continue
         if atom:
             facts.append(atom)
-    return facts
+    # Fluent atoms whose variable the translator found constant ("(available rover0)") are
+    # true in every state; a user lists them like any true fluent.
+    for atom in task.get("static_atoms", []):
+        if atom[1:].split()[0].rstrip(")") not in static:
+            facts.append(atom)
+    return {"facts": facts, "false": false}
+
+
+def answer_plan(answer):
+    return "\n".join(answer.get("recovery", []) + answer.get("rest_of_plan", [])) + "\n"
 
 
 def instances(bench_dir, domains, per_domain):
@@ -147,13 +166,26 @@ def main():
                 for k in range(args.perturbations):
                     step, state, changed = perturb(rng, task, ts, changes)
                     state_file = tmp / "state.json"
-                    state_file.write_text(json.dumps({"facts": state_facts(task, state)}))
+                    state_file.write_text(json.dumps(state_facts(task, state)))
+                    observed_problem = tmp / "observed.pddl"
                     proc, repair_wall = run([mars, "-q", "repair", str(ts_json), "--state", str(state_file),
-                                             "--time-queries", str(args.time_queries)])
+                                             "--time-queries", str(args.time_queries),
+                                             "--write-problem", str(observed_problem)])
                     if proc.returncode not in (0, 12):
                         print(f"{tag}: repair exit {proc.returncode}: {proc.stderr.strip()}", file=sys.stderr)
                         continue
                     answer = json.loads(proc.stdout)
+                    # Checked in the world: the answer executed on the PDDL from the state.
+                    checked = valid = None
+                    if answer["status"] in ("on-plan", "repaired", "repaired-online", "replanned"):
+                        plan_file = tmp / "answer.plan"
+                        plan_file.write_text(answer_plan(answer))
+                        vproc, _ = run([mars, "-q", "validate", str(domain), str(observed_problem),
+                                        str(plan_file)])
+                        checked, valid = True, vproc.returncode == 0
+                        if not valid:
+                            print(f"{tag}: WRONG answer from step {step}: {vproc.stdout.strip()}",
+                                  file=sys.stderr)
                     sas_file = tmp / "observed.sas"
                     run([mars, "-q", "repair", str(ts_json), "--state", str(state_file),
                          "--write-sas", str(sas_file)])
@@ -168,6 +200,9 @@ def main():
                             replan = {}
                     rows_repair.append({
                         "instance": tag, "changes": changes, "step": step,
+                        "checked": checked, "valid": valid,
+                        "changed": [task["variables"][v]["values"][state[v]] for v in changed],
+                        "reason": answer.get("reason"),
                         "status": answer["status"], "exit": proc.returncode,
                         "repair_wall_s": repair_wall,
                         "query_median_s": answer["timings"].get("query_median_s"),
@@ -211,6 +246,11 @@ def summarize(rows_extend, rows_repair):
               f"{med([r['query_median_s'] for r in rows]) * 1e6:>9.1f} "
               f"{med([r['replan_wall_s'] for r in rows]) * 1e3:>9.2f} "
               f"{med(cmd_ratio):>6.1f} {med(inproc):>8.0f} {med(cost):>10.2f}")
+    checked = [r for r in rows_repair if r["checked"]]
+    wrong = [r for r in checked if not r["valid"]]
+    print(f"\nchecked at the PDDL level (mars validate from the observed state): {len(checked)} "
+          f"answers of {len(rows_repair)} ({len(rows_repair) - len(checked)} without a plan: "
+          f"needs-help / needs-replan); wrong: {len(wrong)}")
     print("\nrepair_ms / replan_ms: medians of wall time per command (process start included);")
     print("query_us: median in-process query (mars repair --time-queries); inproc_x: replanning's")
     print("in-process time (mars plan total_time_s on the .sas) / query; cost_ratio: median of")

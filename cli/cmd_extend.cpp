@@ -26,7 +26,7 @@ struct ExtendCommand {
   bool no_first = false;
   bool no_exogenous = false;
   bool keep_unrecoverable = false;
-  std::string static_events = "on";
+  std::string static_events = "relations";
   std::vector<std::string> exogenous_predicates;
 };
 
@@ -38,7 +38,7 @@ void run_extend(const ExtendCommand& cmd) {
   options.first_situation = !cmd.no_first;
   options.exogenous = !cmd.no_exogenous;
   options.prune_unrecoverable = !cmd.keep_unrecoverable;
-  options.static_events = cmd.static_events == "on";
+  options.static_events = reactive::parse_static_events(cmd.static_events);
   for (const std::string& p : cmd.exogenous_predicates) {
     std::string lower = p;
     for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -97,12 +97,14 @@ void setup_extend(CLI::App& app, ExitCode& /*result*/) {
   sub->add_flag("--no-exogenous", cmd->no_exogenous, "Skip the exogenous-event states");
   sub->add_option("--static-events", cmd->static_events,
                   "Seed the static preconditions of the plan's actions false too (a road "
-                  "closed, a traverse lost): on (default) or off")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->default_str("on");
+                  "closed, a traverse lost): relations (default: static predicates of two or "
+                  "more arguments), all (unary ones too: in untyped domains these are mostly "
+                  "types), off")
+      ->check(CLI::IsMember({"off", "relations", "all"}))
+      ->default_str("relations");
   sub->add_option("--exogenous", cmd->exogenous_predicates,
-                  "Seed only changes of atoms of these predicates (fluent and static), e.g. "
-                  "--exogenous can_traverse,at")
+                  "Seed only changes of atoms of these predicates (fluent and static, unary "
+                  "static ones included), e.g. --exogenous can_traverse,at")
       ->delimiter(',');
   sub->add_flag("--keep-unrecoverable", cmd->keep_unrecoverable,
                 "Keep the searched states that have no recovery (dropped by default; plan and "

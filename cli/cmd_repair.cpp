@@ -12,6 +12,7 @@
 #include "reactive/answer_json.h"
 #include "reactive/observed_state.h"
 #include "reactive/repair.h"
+#include "reactive/reground.h"
 #include "reactive/ts_file.h"
 #include "sas/output_sas.h"
 
@@ -30,6 +31,7 @@ struct RepairCommand {
   bool replan = false;
   int time_queries = 0;
   std::string write_sas;
+  std::string write_problem;
 };
 
 ExitCode run_repair(const RepairCommand& cmd) {
@@ -89,6 +91,14 @@ ExitCode run_repair(const RepairCommand& cmd) {
     task.initial_state = query.observation.state;
     write_file_atomically(cmd.write_sas, sas::write_output_sas(task));
   }
+  if (!cmd.write_problem.empty()) {
+    // The observed state as a PDDL problem, so the answer can be checked in the world
+    // (`mars validate DOMAIN FILE answer.plan`).
+    if (!ts.pddl.present())
+      throw UsageError("--write-problem needs the PDDL text, and this T' came from a .sas task");
+    write_file_atomically(cmd.write_problem,
+                          reactive::problem_from_state(ts.pddl, query.observation.true_atoms));
+  }
   timings["total_s"] = total.seconds();
   out["timings"] = timings;
   fmt::print("{}\n", out.dump(2));
@@ -126,6 +136,9 @@ void setup_repair(CLI::App& app, ExitCode& result) {
                   "Time limit for the online search and --replan together (30s, 2m)");
   sub->add_option("--time-queries", cmd->time_queries,
                   "Repeat the in-process query K times and report its median time");
+  sub->add_option("--write-problem", cmd->write_problem,
+                  "Also write the observed state as a PDDL problem (its :init the atoms held "
+                  "true), for `mars validate` of the answer");
   sub->add_option("--write-sas", cmd->write_sas,
                   "Also write the task from the observed state as output.sas (for replanning)");
   sub->footer(

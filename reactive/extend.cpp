@@ -27,6 +27,22 @@ const char* kind_name(StateKind kind) {
   return "?";
 }
 
+const char* static_events_name(StaticEvents mode) {
+  switch (mode) {
+    case StaticEvents::Off: return "off";
+    case StaticEvents::Relations: return "relations";
+    case StaticEvents::All: return "all";
+  }
+  return "?";
+}
+
+StaticEvents parse_static_events(const std::string& name) {
+  if (name == "off") return StaticEvents::Off;
+  if (name == "relations") return StaticEvents::Relations;
+  if (name == "all") return StaticEvents::All;
+  throw UsageError(fmt::format("static events '{}': expected off, relations or all", name));
+}
+
 int on_plan_step(const TransitionSystem& ts, std::span<const int> state) {
   const int n = static_cast<int>(ts.kernels.size()) - 1;
   if (ts.options.match == Match::Exact) {
@@ -425,9 +441,10 @@ TransitionSystem extend(const sas::Task& plan_task, const planner::Plan& plan,
   TransitionSystem ts;
   ts.pddl = std::move(pddl);
   ts.task = plan_task;
-  if (options.exogenous && options.static_events) {
+  if (options.exogenous && options.static_events != StaticEvents::Off) {
     const std::vector<int> atoms =
-        plan_static_atoms(plan_task, plan.operators, options.exogenous_predicates);
+        plan_static_atoms(plan_task, plan.operators, options.exogenous_predicates,
+                          options.static_events == StaticEvents::All);
     ts.task = with_static_variables(plan_task, atoms);
     ts.figures.static_variables = static_cast<int>(atoms.size());
   }

@@ -25,16 +25,18 @@ std::string fd_atom_name(const std::string& pddl_atom) {
 }
 
 std::vector<int> plan_static_atoms(const sas::Task& task, const std::vector<int>& plan_operators,
-                                   const std::vector<std::string>& predicates) {
+                                   const std::vector<std::string>& predicates, bool unary_too) {
   std::unordered_set<std::string> wanted(predicates.begin(), predicates.end());
   std::vector<int> out;
   std::unordered_set<int> seen;
   for (int op : plan_operators) {
     for (int atom : task.operators[op].static_true) {
+      const std::string& text = task.static_atoms[atom];
       if (!wanted.empty()) {
-        const std::string& text = task.static_atoms[atom];
         const std::string predicate = text.substr(1, text.find_first_of(" )") - 1);
         if (!wanted.count(predicate)) continue;
+      } else if (!unary_too && std::count(text.begin(), text.end(), ' ') < 2) {
+        continue;  // "(truck t1)": a type, in an untyped domain, more often than an event
       }
       if (seen.insert(atom).second) out.push_back(atom);
     }

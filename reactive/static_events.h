@@ -14,10 +14,11 @@
 
 namespace mars::reactive {
 
-// The static atoms (indices into task.static_atoms) that the plan's operators relied on,
-// restricted to atoms of `predicates` when it is not empty, in order of first use.
+// The static atoms (indices into task.static_atoms) that the plan's operators relied on, in
+// order of first use: of `predicates` when it is not empty; otherwise of static predicates
+// with two or more arguments, or of all of them when `unary_too`.
 std::vector<int> plan_static_atoms(const sas::Task& task, const std::vector<int>& plan_operators,
-                                   const std::vector<std::string>& predicates);
+                                   const std::vector<std::string>& predicates, bool unary_too);
 
 // The task with one variable per atom of `atoms` (appended after the task's variables).
 sas::Task with_static_variables(const sas::Task& task, const std::vector<int>& atoms);

@@ -22,6 +22,10 @@ namespace mars::reactive {
 enum class StateKind : std::uint8_t { Plan = 0, NoEffect = 1, Exogenous = 2, Intermediate = 3 };
 const char* kind_name(StateKind kind);
 
+enum class StaticEvents { Off, Relations, All };
+const char* static_events_name(StaticEvents mode);
+StaticEvents parse_static_events(const std::string& name);  // throws UsageError
+
 enum class Rejoin { Next, Any };  // recover to s_{i+1} only, or to any later plan state
 enum class Match { Kernel, Exact };
 
@@ -35,8 +39,11 @@ struct ExtendOptions {
   bool first_situation = true;
   bool exogenous = true;
   // Second situation on static atoms too: the static preconditions of the plan's actions
-  // become state variables of T' (reactive/static_events.h) and are seeded false.
-  bool static_events = true;
+  // become state variables of T' (reactive/static_events.h) and are seeded false. Relations
+  // (static predicates of two or more arguments: roads, traverses, visibility) by default;
+  // unary ones are mostly types in untyped domains ("(truck t1)"), seeded only under All or
+  // when named in exogenous_predicates.
+  StaticEvents static_events = StaticEvents::Relations;
   // Seed only changes of atoms of these predicates (fluent and static); empty: all.
   std::vector<std::string> exogenous_predicates;
   // Drop the states found by the searches that have no recovery: a repair could only say

@@ -223,7 +223,7 @@ json ts_to_json(const TransitionSystem& ts) {
         {"max_states", ts.options.max_states},
         {"first_situation", ts.options.first_situation},
         {"exogenous", ts.options.exogenous},
-        {"static_events", ts.options.static_events},
+        {"static_events", static_events_name(ts.options.static_events)},
         {"exogenous_predicates", ts.options.exogenous_predicates},
         {"prune_unrecoverable", ts.options.prune_unrecoverable}}},
       {"figures",
@@ -296,7 +296,13 @@ TransitionSystem ts_from_parts(const json& j, const Captured* captured, const st
   ts.options.match = match == "exact" ? Match::Exact : Match::Kernel;
   ts.options.seed_budget = options.value("seed_budget", ts.options.seed_budget);
   ts.options.max_states = options.value("max_states", ts.options.max_states);
-  ts.options.static_events = options.value("static_events", ts.options.static_events);
+  if (options.contains("static_events")) {
+    const json& mode = options["static_events"];
+    if (!mode.is_string() ||
+        (mode != "off" && mode != "relations" && mode != "all"))
+      r.fail("options.static_events", "expected \"off\", \"relations\" or \"all\"");
+    ts.options.static_events = parse_static_events(mode.get<std::string>());
+  }
   if (options.contains("exogenous_predicates") && options["exogenous_predicates"].is_array())
     for (const json& p : options["exogenous_predicates"])
       if (p.is_string()) ts.options.exogenous_predicates.push_back(p.get<std::string>());

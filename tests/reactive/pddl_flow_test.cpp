@@ -190,3 +190,51 @@ TEST_CASE("the problem file itself is a valid --state-pddl: on plan at s0", "[re
   CHECK(answer["status"] == "on-plan");
   CHECK(answer["resume_step"] == 0);
 }
+
+TEST_CASE("mars repair: rejoin next needs the step, a vanished rock exits 12 then replans",
+          "[reactive][pddl]") {
+  PaperFlow flow;
+  const auto no_step = flow.repair(kInitial, {"--rejoin", "next"});
+  CHECK(no_step.exit_code == 36);
+  CHECK_THAT(no_step.err, Catch::Contains("--failed-step N or --step N"));
+  const auto with_step = flow.repair(kInitial, {"--rejoin", "next", "--step", "0"});
+  CHECK(with_step.exit_code == 0);
+
+  // The rock at w1 gone before sampling: no variable value holds for it.
+  std::vector<std::string> facts = kInitial;
+  std::erase(facts, std::string("(rock-at w1)"));
+  const auto outside = flow.repair(facts);
+  CHECK(outside.exit_code == 12);
+  const json answer = json::parse(outside.out);
+  CHECK(answer["status"] == "needs-replan");
+  CHECK(answer["observation"].contains("outside_task"));
+  // Grounded again from that state there is no rock to sample: the goal is out of reach.
+  const auto replanned = flow.repair(facts, {"--replan"});
+  CHECK(replanned.exit_code == 12);
+  CHECK_THAT(json::parse(replanned.out)["reason"].get<std::string>(),
+             Catch::Contains("not reachable"));
+}
+
+TEST_CASE("mars repair --write-problem: the observed state as PDDL, the answer valid on it",
+          "[reactive][pddl]") {
+  PaperFlow flow;
+  const auto problem = flow.dir / "observed.pddl";
+  const auto out = flow.repair(replace(kInitial, "(path w2 w1)", ""),
+                               {"--write-problem", problem.string()});
+  REQUIRE(out.exit_code == 0);
+  const json answer = json::parse(out.out);
+  std::string plan;
+  for (const auto& a : answer["recovery"]) plan += a.get<std::string>() + "\n";
+  for (const auto& a : answer["rest_of_plan"]) plan += a.get<std::string>() + "\n";
+  const auto plan_file = flow.dir / "answer.plan";
+  test::write_text(plan_file, plan);
+  const auto src = test::source_dir();
+  const auto valid = test::run_mars({"validate", (src / "domains/mars/domain.pddl").string(),
+                                     problem.string(), plan_file.string()});
+  INFO(valid.out << valid.err);
+  CHECK(valid.exit_code == 0);
+  // The problem written holds the observed state: the original plan is not valid on it.
+  const auto original = test::run_mars({"validate", (src / "domains/mars/domain.pddl").string(),
+                                        problem.string(), flow.plan});
+  CHECK(original.exit_code == 1);
+}

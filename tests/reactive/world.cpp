@@ -31,6 +31,12 @@ std::vector<std::string> fluent_atoms(const sas::Task& task, const std::vector<i
     const auto& statics = task.static_predicates;
     if (std::find(statics.begin(), statics.end(), predicate) == statics.end()) out.push_back(atom);
   }
+  // Fluent atoms whose variable turned out constant are true in every state.
+  for (const std::string& atom : task.static_atoms) {
+    const std::string predicate = atom.substr(1, atom.find_first_of(" )") - 1);
+    const auto& statics = task.static_predicates;
+    if (std::find(statics.begin(), statics.end(), predicate) == statics.end()) out.push_back(atom);
+  }
   return out;
 }
 

@@ -23,8 +23,9 @@ struct Planned {
 std::optional<Planned> plan_pddl(const std::filesystem::path& domain,
                                  const std::filesystem::path& problem, double seconds = 20);
 
-// The true atoms of a SAS+ state of `task` ("(at rover0 waypoint1)"), fluents only (the
-// static atoms T' keeps as variables left out).
+// The true fluent atoms of a SAS+ state of `task` ("(at rover0 waypoint1)"), as a user
+// lists them: the constant ones too ("(available rover0)"), the static atoms T' keeps as
+// variables not (listing some atoms of a static predicate would make the others false).
 std::vector<std::string> fluent_atoms(const sas::Task& task, const std::vector<int>& state);
 
 // Observed atoms as a test writes them (no file behind them).
