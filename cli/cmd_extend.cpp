@@ -1,5 +1,6 @@
-// `mars extend plan.json [-o ts.json]`: builds the extended state-transition system T' of
-// the plan (the paper's section 3.1, with kernels) and writes it as ts.json.
+// `mars extend plan.json [-o ts.json | -o ts.mars]`: builds the extended state-transition
+// system T' of the plan (the paper's section 3.1, with kernels) and writes it as ts.json or
+// as the binary T' that `mars repair` maps in place.
 #include <fmt/format.h>
 
 #include <cctype>
@@ -10,6 +11,8 @@
 #include "core/progress.h"
 #include "planner/plan.h"
 #include "reactive/transition_system.h"
+#include "core/output_set.h"
+#include "reactive/ts_binary.h"
 #include "reactive/ts_file.h"
 #include "sas/load.h"
 
@@ -19,9 +22,12 @@ namespace {
 struct ExtendCommand {
   std::string plan_path;
   std::string output = "ts.json";
+  std::string format = "auto";
   std::string rejoin = "any";
   std::string match = "kernel";
+  std::string events = "preconditions";
   std::string time_limit;
+  std::string memory_limit;
   reactive::ExtendOptions options;
   bool no_first = false;
   bool no_exogenous = false;
@@ -30,11 +36,19 @@ struct ExtendCommand {
   std::vector<std::string> exogenous_predicates;
 };
 
+bool ends_with(const std::string& text, const std::string& tail) {
+  return text.size() >= tail.size() && text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
+}
+
 void run_extend(const ExtendCommand& cmd) {
-  const planner::PlanFile plan = planner::read_plan_file(cmd.plan_path);
+  OutputSet outputs;  // decided before the work
+  outputs.add(cmd.output);
+  const bool json = cmd.format == "json" ||
+                    (cmd.format == "auto" && (cmd.output == "-" || ends_with(cmd.output, ".json")));
   reactive::ExtendOptions options = cmd.options;
   options.rejoin = cmd.rejoin == "next" ? reactive::Rejoin::Next : reactive::Rejoin::Any;
   options.match = cmd.match == "exact" ? reactive::Match::Exact : reactive::Match::Kernel;
+  options.events = cmd.events == "kernel" ? reactive::Events::Kernel : reactive::Events::Preconditions;
   options.first_situation = !cmd.no_first;
   options.exogenous = !cmd.no_exogenous;
   options.prune_unrecoverable = !cmd.keep_unrecoverable;
@@ -45,19 +59,22 @@ void run_extend(const ExtendCommand& cmd) {
     options.exogenous_predicates.push_back(lower);
   }
   if (!cmd.time_limit.empty()) options.time_limit_s = parse_duration_seconds(cmd.time_limit);
-  if (options.seed_budget < 0 || options.max_states < 1)
-    throw UsageError("--seed-budget must be >= 0 and --max-states >= 1");
+  if (!cmd.memory_limit.empty()) options.memory_limit_bytes = parse_memory_bytes(cmd.memory_limit);
+  const planner::PlanFile plan = planner::read_plan_file(cmd.plan_path);
   const reactive::TransitionSystem ts =
       reactive::extend(plan.task, plan.plan, options, sas::pddl_text_from_source(plan.source));
   Timer write_timer;
-  reactive::write_ts_file(cmd.output, ts);
+  outputs.stage(cmd.output, json ? reactive::ts_to_json(ts).dump() + "\n" : reactive::ts_to_binary(ts));
+  outputs.commit();
   const auto& f = ts.figures;
-  progress("T': {} states, {} transitions; seeds: {} no-effect, {} exogenous ({} static "
-           "atoms as variables), {} connected, {} without recovery, {} cut by a budget, {} "
-           "untried; {} states without recovery dropped; {:.3f}s (write {:.3f}s) -> {}",
-           ts.num_states(), ts.transitions.size(), f.seeds_no_effect, f.seeds_exogenous,
-           f.static_variables, f.seeds_connected, f.seeds_unconnected, f.seeds_budget_hit,
-           f.seeds_untried, f.states_pruned, f.seconds, write_timer.seconds(), cmd.output);
+  progress("T': {} states ({} bytes each), {} transitions; seeds: {} no-effect, {} exogenous "
+           "({} static atoms as variables), {} connected, {} without recovery, {} cut by a "
+           "budget, {} untried; {} states without recovery dropped; {:.3f}s (write {:.3f}s) "
+           "-> {} ({})",
+           ts.num_states(), ts.bytes_per_state(), ts.num_transitions(), f.seeds_no_effect,
+           f.seeds_exogenous, f.static_variables, f.seeds_connected, f.seeds_unconnected,
+           f.seeds_budget_hit, f.seeds_untried, f.states_pruned, f.seconds,
+           write_timer.seconds(), cmd.output, json ? "json" : "binary");
   for (std::size_t i = 0; i < f.steps.size(); ++i) {
     const auto& s = f.steps[i];
     verbose("extend: step {}: no-effect {}/{} tried, {} connected, {} unconnected, {} cut; "
@@ -75,7 +92,18 @@ void setup_extend(CLI::App& app, ExitCode& /*result*/) {
   auto* sub = app.add_subcommand(
       "extend", "Build the extended state-transition system T' of a plan (ts.json)");
   sub->add_option("plan", cmd->plan_path, "plan.json written by `mars plan`")->required();
-  sub->add_option("-o,--output", cmd->output, "Where to write T' (default ts.json; - for stdout)");
+  sub->add_option("-o,--output", cmd->output,
+                  "Where to write T' (default ts.json; - for stdout). A name ending in .json "
+                  "(or -) gets ts.json, any other the binary T' that repair maps in place");
+  sub->add_option("--format", cmd->format,
+                  "auto (by the output's name, default), json, or binary")
+      ->check(CLI::IsMember({"auto", "json", "binary"}))
+      ->default_str("auto");
+  sub->add_option("--events", cmd->events,
+                  "Variables the second situation changes at step i: preconditions (of "
+                  "a_{i+1}, the paper; default) or kernel (every variable of K_i)")
+      ->check(CLI::IsMember({"preconditions", "kernel"}))
+      ->default_str("preconditions");
   sub->add_option("--agent", cmd->options.agent,
                   "Use only the operators with this object among their arguments "
                   "(default: all operators)");
@@ -88,10 +116,15 @@ void setup_extend(CLI::App& app, ExitCode& /*result*/) {
       ->check(CLI::IsMember({"kernel", "exact"}))
       ->default_str("kernel");
   sub->add_option("--seed-budget", cmd->options.seed_budget,
-                  "Expansions per recovery search (default 2000)");
+                  "Expansions per recovery search (default 2000)")
+      ->check(at_least(0));
   sub->add_option("--max-states", cmd->options.max_states,
-                  "States in T' at most (default 500000); stops cleanly, keeps what it had");
-  sub->add_option("--time-limit", cmd->time_limit, "Stop extending after this long (300s, 5m)");
+                  "States in T' at most (default 500000); stops cleanly, keeps what it had")
+      ->check(at_least(1));
+  sub->add_option("--time-limit", cmd->time_limit,
+                  "Stop extending after this long (300s, 5m); T' keeps what it had");
+  sub->add_option("--memory-limit", cmd->memory_limit,
+                  "Stop extending at this much memory (2G, 512M); T' keeps what it had");
   sub->add_flag("--no-first-situation", cmd->no_first,
                 "Skip the searches for actions without effect");
   sub->add_flag("--no-exogenous", cmd->no_exogenous, "Skip the exogenous-event states");

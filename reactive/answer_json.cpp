@@ -28,12 +28,12 @@ json answer_to_json(const TransitionSystem& ts, const RepairQuery& query,
   if (answer.state_id >= 0) {
     const int id = answer.state_id;
     located["state"] = id;
-    located["kind"] = kind_name(ts.kind[id]);
+    located["kind"] = kind_name(static_cast<StateKind>(ts.kind[id]));
     located["step"] = ts.step[id];
     if (ts.changed_var[id] >= 0) {
       const int var = ts.changed_var[id];
       const auto& values = ts.task.variables[var].values;
-      const int plan_value = ts.states.get(ts.plan_state_ids[ts.step[id]])[var];
+      const int plan_value = ts.state(ts.plan_state_ids[ts.step[id]])[var];
       located["changed"] = {{"expected", sas::value_name_to_pddl(values[plan_value])},
                             {"observed", sas::value_name_to_pddl(
                                              values[query.observation.state[var]])}};

@@ -1,6 +1,7 @@
-// Building T': the plan states, then one bounded uniform-cost search per seed (first
-// situation: s_i without a_{i+1} as first step; second situation: s_i[v := d']), all over
-// one shared graph, then the backward pass.
+// Building T': the plan states, then one bounded best-first search per seed (first
+// situation: s_i without a_{i+1}; second situation: s_i[v := d']), all over one shared
+// graph of packed states, then the backward pass and the pruning of states without
+// recovery.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include "core/error.h"
 #include "core/limits.h"
 #include "core/progress.h"
+#include "planner/successor_generator.h"
 #include "reactive/agents.h"
 #include "reactive/kernel_distance.h"
 #include "reactive/static_events.h"
@@ -46,7 +48,7 @@ StaticEvents parse_static_events(const std::string& name) {
 int on_plan_step(const TransitionSystem& ts, std::span<const int> state) {
   const int n = static_cast<int>(ts.kernels.size()) - 1;
   if (ts.options.match == Match::Exact) {
-    const int id = ts.states.find(state);
+    const int id = ts.find(state);
     if (id < 0) return -1;
     // While T' is being built the plan's ids may not all be known yet.
     for (int i = std::min(n, static_cast<int>(ts.plan_state_ids.size()) - 1); i >= 0; --i)
@@ -71,54 +73,62 @@ struct Seed {
   int value = -1;
 };
 
+std::vector<char> operator_mask(const sas::Task& task, const std::vector<int>& ops) {
+  std::vector<char> mask(task.num_operators(), 0);
+  for (int op : ops) mask[op] = 1;
+  return mask;
+}
+
 class Builder {
  public:
   Builder(TransitionSystem& ts, ResourceLimits& limits)
       : ts_(ts),
         limits_(limits),
-        agent_ops_(agent_operators(ts.task, ts.options.agent)),
-        distance_(ts.task, operator_mask(ts.task, agent_ops_), ts.kernels, ts.suffix_cost) {}
-
-  static std::vector<char> operator_mask(const sas::Task& task, const std::vector<int>& ops) {
-    std::vector<char> mask(task.num_operators(), 0);
-    for (int op : ops) mask[op] = 1;
-    return mask;
-  }
+        agent_mask_(operator_mask(ts.task, agent_operators(ts.task, ts.options.agent))),
+        successors_(ts.task),
+        distance_(ts.task, agent_mask_, ts.kernels, ts.suffix_cost),
+        packed_(ts.packer->num_words()) {}
 
   // Adds a state (or finds it); returns its id, or -1 when the state budget is spent.
   int add_state(const std::vector<int>& state, StateKind kind, int step, int changed_var) {
-    const int existing = ts_.states.find(state);
+    ts_.packer->pack(state, packed_.data());
+    const int existing = ts_.states->find(packed_.data());
     if (existing >= 0) return existing;
-    if (ts_.states.size() >= ts_.options.max_states) {
+    if (ts_.num_states() >= ts_.options.max_states) {
       ts_.figures.state_budget_hit = true;
       return -1;
     }
-    const int id = ts_.states.insert(state).first;
-    ts_.kind.push_back(kind);
-    ts_.step.push_back(step);
-    ts_.changed_var.push_back(changed_var);
-    ts_.on_plan_step.push_back(on_plan_step(ts_, ts_.states.get(id)));
+    const int id = ts_.states->insert(packed_.data()).first;
+    ts_.kind.owned().push_back(static_cast<std::uint8_t>(kind));
+    ts_.step.owned().push_back(step);
+    ts_.changed_var.owned().push_back(changed_var);
+    ts_.on_plan_step.owned().push_back(on_plan_step(ts_, state));
     out_edges_.emplace_back();
     expanded_.push_back(false);
     return id;
   }
 
   void add_transition(int from, int to, int op) {
-    out_edges_[from].push_back(static_cast<int>(ts_.transitions.size()));
-    ts_.transitions.push_back({from, to, op});
+    out_edges_[from].push_back(static_cast<int>(transitions_.size()));
+    transitions_.push_back({from, to, op});
   }
 
-  bool stopped() const { return ts_.figures.state_budget_hit || ts_.figures.time_limit_hit; }
+  bool stopped() const {
+    return ts_.figures.state_budget_hit || ts_.figures.time_limit_hit ||
+           ts_.figures.memory_limit_hit;
+  }
 
   // Generates the successors of `id` over the agent's operators once; later searches
   // reuse the stored edges. False when the state budget ran out on the way.
   bool expand(int id, StateKind new_kind, int step) {
     if (expanded_[id]) return true;
-    const std::vector<int> state = ts_.states.copy(id);
-    for (int op : agent_ops_) {
-      if (!planner::is_applicable(ts_.task, state, op)) continue;
+    const std::vector<int> state = ts_.state(id);
+    applicable_.clear();
+    successors_.applicable_operators(state, applicable_);
+    for (int op : applicable_) {
+      if (!agent_mask_[op]) continue;
       if (std::any_of(out_edges_[id].begin(), out_edges_[id].end(),
-                      [&](int t) { return ts_.transitions[t].op == op; }))
+                      [&](int t) { return transitions_[t].op == op; }))
         continue;  // the plan transition, added up front
       std::vector<int> next = planner::successor(ts_.task, state, op);
       if (next == state) continue;
@@ -136,7 +146,7 @@ class Builder {
     if (on_plan >= lo && on_plan <= hi) return true;
     if (hi >= static_cast<int>(ts_.kernels.size()) - 1) return false;  // `Any`: max says it
     // `Next`: the highest step may lie past hi while a step in [lo, hi] still holds.
-    auto state = ts_.states.get(id);
+    const std::vector<int> state = ts_.state(id);
     for (int i = lo; i <= hi; ++i) {
       if (ts_.options.match == Match::Exact ? ts_.plan_state_ids[i] == id
                                             : satisfies(state, ts_.kernels[i]))
@@ -162,7 +172,7 @@ class Builder {
     auto estimate = [&](int id) {
       auto it = h_of.find(id);
       if (it != h_of.end()) return it->second;
-      const long long h = distance_.estimate(ts_.states.copy(id), lo, hi);
+      const long long h = distance_.estimate(ts_.state(id), lo, hi);
       h_of.emplace(id, h);
       return h;
     };
@@ -180,15 +190,15 @@ class Builder {
       if (is_target(id, lo, hi)) return SeedOutcome::Connected;
       if (expansions >= ts_.options.seed_budget) return SeedOutcome::ExpansionBudget;
       if (ts_.num_states() - states_before >= state_allowance) return SeedOutcome::StateAllowance;
-      if (limits_.check() != LimitHit::None) {
-        ts_.figures.time_limit_hit = true;
+      if (const LimitHit hit = limits_.check(); hit != LimitHit::None) {
+        (hit == LimitHit::Time ? ts_.figures.time_limit_hit : ts_.figures.memory_limit_hit) = true;
         return SeedOutcome::Stopped;
       }
       ++expansions;
       ++ts_.figures.expansions;
       if (!expand(id, new_kind, step)) return SeedOutcome::Stopped;
       for (int t : out_edges_[id]) {
-        const Transition& tr = ts_.transitions[t];
+        const Transition& tr = transitions_[t];
         if (tr.op == excluded_op) continue;
         const long long next_g = e.g + ts_.task.operators[tr.op].cost;
         auto it = g.find(tr.to);
@@ -203,18 +213,24 @@ class Builder {
   }
 
   // The seeds of every step, step by step: a_{i+1} without effect, then each other value
-  // of each precondition variable of a_{i+1} (restricted to the chosen predicates).
+  // of each variable the second situation changes (restricted to the chosen predicates).
   std::vector<Seed> seeds(const std::vector<std::vector<int>>& plan_states) const {
     const int n = ts_.plan_length();
     std::vector<Seed> out;
     for (int i = 0; i < n; ++i) {
       if (ts_.options.first_situation) out.push_back({i, false, -1, -1});
       if (!ts_.options.exogenous) continue;
-      const sas::Operator& op = ts_.task.operators[ts_.plan.operators[i]];
-      for (const sas::Fact& pre : op.preconditions) {
-        if (!variable_selected(pre.var)) continue;
-        for (int d = 0; d < ts_.task.variables[pre.var].domain_size(); ++d)
-          if (d != plan_states[i][pre.var]) out.push_back({i, true, pre.var, d});
+      std::vector<int> vars;
+      if (ts_.options.events == Events::Kernel) {
+        for (const sas::Fact& f : ts_.kernels[i]) vars.push_back(f.var);
+      } else {
+        for (const sas::Fact& f : ts_.task.operators[ts_.plan.operators[i]].preconditions)
+          vars.push_back(f.var);
+      }
+      for (int var : vars) {
+        if (!variable_selected(var)) continue;
+        for (int d = 0; d < ts_.task.variables[var].domain_size(); ++d)
+          if (d != plan_states[i][var]) out.push_back({i, true, var, d});
       }
     }
     return out;
@@ -268,8 +284,7 @@ class Builder {
     }
     // on_plan_step of plan states was computed before all plan ids were known (exact mode).
     for (int i = 0; i <= n; ++i)
-      ts_.on_plan_step[ts_.plan_state_ids[i]] =
-          on_plan_step(ts_, ts_.states.get(ts_.plan_state_ids[i]));
+      ts_.on_plan_step.owned()[ts_.plan_state_ids[i]] = on_plan_step(ts_, plan_states[i]);
     for (int i = 0; i < n; ++i)
       add_transition(ts_.plan_state_ids[i], ts_.plan_state_ids[i + 1], ts_.plan.operators[i]);
 
@@ -295,6 +310,12 @@ class Builder {
         outcome[pending[k]] = run_seed(all[pending[k]], plan_states, share);
         attempted[pending[k]] = 1;
         if (outcome[pending[k]] == SeedOutcome::StateAllowance) cut.push_back(pending[k]);
+        if (clock_.seconds() >= next_progress_s_) {  // long extensions say where they are
+          progress("extend: seed {} of {} (round {}), step {} of {}, {} states, {:.0f}s", k + 1,
+                   pending.size(), round + 1, all[pending[k]].step, n, ts_.num_states(),
+                   clock_.seconds());
+          next_progress_s_ = clock_.seconds() + 2;
+        }
       }
       pending = std::move(cut);
     }
@@ -308,59 +329,73 @@ class Builder {
         ts_.figures.seeds_budget_hit += c->cut;
         ts_.figures.seeds_untried += c->seeds - c->tried;
       }
+    set_transitions(ts_, transitions_);
   }
 
  private:
   TransitionSystem& ts_;
   ResourceLimits& limits_;
-  std::vector<int> agent_ops_;
+  std::vector<char> agent_mask_;
+  planner::SuccessorGenerator successors_;
   KernelDistance distance_;
+  std::vector<planner::PackedWord> packed_;
+  std::vector<int> applicable_;
+  std::vector<Transition> transitions_;
   std::vector<std::vector<int>> out_edges_;
   std::vector<bool> expanded_;
+  Timer clock_;
+  double next_progress_s_ = 2;
 };
 
 }  // namespace
 
 void compute_costs_to_go(TransitionSystem& ts) {
   const int count = ts.num_states();
-  ts.cost_to_go.assign(count, kNoPath);
-  ts.next_op.assign(count, -1);
-  ts.next_state.assign(count, -1);
-  ts.rejoin_step.assign(count, -1);
+  std::vector<long long> cost(count, kNoPath);
+  std::vector<int> next_op(count, -1), next_state(count, -1), rejoin(count, -1);
   // Reverse adjacency in compressed form: incoming transitions per state.
-  std::vector<int> start(count + 1, 0);
-  for (const Transition& t : ts.transitions) ++start[t.to + 1];
+  const long long edges = ts.num_transitions();
+  std::vector<long long> start(count + 1, 0);
+  for (long long k = 0; k < edges; ++k) ++start[ts.edge_to[k] + 1];
   for (int s = 0; s < count; ++s) start[s + 1] += start[s];
-  std::vector<int> incoming(ts.transitions.size());
-  std::vector<int> fill(start.begin(), start.end() - 1);
-  for (int t = 0; t < static_cast<int>(ts.transitions.size()); ++t)
-    incoming[fill[ts.transitions[t].to]++] = t;
+  std::vector<int> from_of(edges), op_of(edges);
+  std::vector<long long> fill(start.begin(), start.end() - 1);
+  for (int s = 0; s < count; ++s)
+    for (long long k = ts.out_begin[s]; k < ts.out_begin[s + 1]; ++k) {
+      const long long slot = fill[ts.edge_to[k]]++;
+      from_of[slot] = s;
+      op_of[slot] = ts.edge_op[k];
+    }
 
   using Entry = std::pair<long long, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   for (int s = 0; s < count; ++s) {
     const int i = ts.on_plan_step[s];
     if (i < 0) continue;
-    ts.cost_to_go[s] = ts.suffix_cost[i];
-    ts.rejoin_step[s] = i;
-    open.push({ts.cost_to_go[s], s});
+    cost[s] = ts.suffix_cost[i];
+    rejoin[s] = i;
+    open.push({cost[s], s});
   }
   while (!open.empty()) {
-    const auto [cost, s] = open.top();
+    const auto [c, s] = open.top();
     open.pop();
-    if (cost > ts.cost_to_go[s]) continue;
-    for (int k = start[s]; k < start[s + 1]; ++k) {
-      const Transition& t = ts.transitions[incoming[k]];
-      const long long via = cost + ts.task.operators[t.op].cost;
-      if (ts.cost_to_go[t.from] == kNoPath || via < ts.cost_to_go[t.from]) {
-        ts.cost_to_go[t.from] = via;
-        ts.next_op[t.from] = t.op;
-        ts.next_state[t.from] = s;
-        ts.rejoin_step[t.from] = ts.rejoin_step[s];
-        open.push({via, t.from});
+    if (c > cost[s]) continue;
+    for (long long k = start[s]; k < start[s + 1]; ++k) {
+      const int from = from_of[k];
+      const long long via = c + ts.task.operators[op_of[k]].cost;
+      if (cost[from] == kNoPath || via < cost[from]) {
+        cost[from] = via;
+        next_op[from] = op_of[k];
+        next_state[from] = s;
+        rejoin[from] = rejoin[s];
+        open.push({via, from});
       }
     }
   }
+  ts.cost_to_go.assign(std::move(cost));
+  ts.next_op.assign(std::move(next_op));
+  ts.next_state.assign(std::move(next_state));
+  ts.rejoin_step.assign(std::move(rejoin));
 }
 
 namespace {
@@ -382,6 +417,7 @@ void report_budgets(const TransitionSystem& ts) {
     warning("extend: the state budget (--max-states {}) was hit; T' keeps what it had",
             ts.options.max_states);
   if (f.time_limit_hit) warning("extend: the time limit was hit; T' keeps what it had");
+  if (f.memory_limit_hit) warning("extend: the memory limit was hit; T' keeps what it had");
   if (first_cut >= 0)
     warning("extend: {} seeds cut by a budget and {} never tried (steps {}..{}); repairs from "
             "those states fall back to the online search. Raise --seed-budget or --max-states "
@@ -389,48 +425,40 @@ void report_budgets(const TransitionSystem& ts) {
             f.seeds_budget_hit, f.seeds_untried, first_cut, last_cut);
 }
 
+// Keeps the plan and exogenous states and those with a recovery; renumbers the rest.
 void prune_unrecoverable(TransitionSystem& ts) {
   const int count = ts.num_states();
   std::vector<int> new_id(count, -1);
-  std::vector<int> flat;
   int kept = 0;
   for (int id = 0; id < count; ++id) {
-    if (ts.kind[id] == StateKind::Plan || ts.kind[id] == StateKind::Exogenous ||
-        ts.cost_to_go[id] != kNoPath) {
+    const auto kind = static_cast<StateKind>(ts.kind[id]);
+    if (kind == StateKind::Plan || kind == StateKind::Exogenous || ts.cost_to_go[id] != kNoPath)
       new_id[id] = kept++;
-      auto state = ts.states.get(id);
-      flat.insert(flat.end(), state.begin(), state.end());
-    }
   }
   if (kept == count) return;
-  auto filter = [&](auto& values) {
+  auto registry = std::make_unique<planner::StateRegistry>(*ts.packer);
+  for (int id = 0; id < count; ++id)
+    if (new_id[id] >= 0) registry->insert(ts.states->get(id));
+  for_each_state_field(ts, [&](const char*, auto& column, long long, long long) {
+    auto& values = column.owned();
     std::size_t out = 0;
     for (int id = 0; id < count; ++id)
       if (new_id[id] >= 0) values[out++] = values[id];
     values.resize(out);
-  };
-  filter(ts.kind);
-  filter(ts.step);
-  filter(ts.changed_var);
-  filter(ts.on_plan_step);
-  filter(ts.cost_to_go);
-  filter(ts.next_op);
-  filter(ts.next_state);
-  filter(ts.rejoin_step);
-  for (int& s : ts.next_state)
+  });
+  for (int& s : ts.next_state.owned())
     if (s >= 0) s = new_id[s];
   for (int& s : ts.plan_state_ids) s = new_id[s];
   std::vector<Transition> transitions;
-  for (const Transition& t : ts.transitions)
-    if (new_id[t.from] >= 0 && new_id[t.to] >= 0)
-      transitions.push_back({new_id[t.from], new_id[t.to], t.op});
+  for (int s = 0; s < count; ++s)
+    for (long long k = ts.out_begin[s]; k < ts.out_begin[s + 1]; ++k)
+      if (new_id[s] >= 0 && new_id[ts.edge_to[k]] >= 0)
+        transitions.push_back({new_id[s], new_id[ts.edge_to[k]], ts.edge_op[k]});
   ts.figures.states_pruned = count - kept;
   ts.figures.transitions_pruned =
-      static_cast<long long>(ts.transitions.size() - transitions.size());
-  ts.transitions = std::move(transitions);
-  StateStore store(ts.task.num_variables());
-  store.assign(ts.task.num_variables(), std::move(flat));
-  ts.states = std::move(store);
+      ts.num_transitions() - static_cast<long long>(transitions.size());
+  ts.states = std::move(registry);
+  set_transitions(ts, transitions);
 }
 
 }  // namespace
@@ -451,7 +479,7 @@ TransitionSystem extend(const sas::Task& plan_task, const planner::Plan& plan,
   const sas::Task& task = ts.task;
   ts.plan = plan;
   ts.options = options;
-  ts.states = StateStore(task.num_variables());
+  init_states(ts);
   const std::vector<std::vector<int>> plan_states =
       planner::execute(task, task.initial_state, plan.operators);
   ts.kernels = compute_kernels(task, plan.operators, plan_states);
@@ -460,9 +488,11 @@ TransitionSystem extend(const sas::Task& plan_task, const planner::Plan& plan,
   for (int i = n - 1; i >= 0; --i)
     ts.suffix_cost[i] = ts.suffix_cost[i + 1] + task.operators[plan.operators[i]].cost;
 
-  ResourceLimits limits(options.time_limit_s, std::nullopt);
-  Builder builder(ts, limits);
-  builder.run(plan_states);
+  ResourceLimits limits(options.time_limit_s, options.memory_limit_bytes);
+  {
+    Builder builder(ts, limits);
+    builder.run(plan_states);
+  }
   compute_costs_to_go(ts);
   if (options.prune_unrecoverable) prune_unrecoverable(ts);
   ts.figures.seconds = timer.seconds();

@@ -26,11 +26,12 @@ std::vector<bool> kept_states(const TransitionSystem& ts, int max_states) {
   };
   for (int id : ts.plan_state_ids) keep[id] = true, ++kept;
   std::vector<bool> next_to_plan(ts.num_states(), false);
-  for (const Transition& t : ts.transitions)
-    if (ts.kind[t.from] == StateKind::Plan) next_to_plan[t.to] = true;
+  ts.for_each_transition([&](int from, int to, int) {
+    if (ts.kind_of(from) == StateKind::Plan) next_to_plan[to] = true;
+  });
   for (int id = 0; id < ts.num_states(); ++id) {
-    const bool wanted = ts.kind[id] == StateKind::Exogenous ||
-                        (ts.kind[id] == StateKind::NoEffect && next_to_plan[id]);
+    const bool wanted = ts.kind_of(id) == StateKind::Exogenous ||
+                        (ts.kind_of(id) == StateKind::NoEffect && next_to_plan[id]);
     if (!wanted || keep[id] || kept + 1 > max_states) continue;
     add(id);
     for (int s = ts.next_state[id]; s >= 0 && kept < max_states; s = ts.next_state[s]) add(s);
@@ -51,8 +52,8 @@ std::string difference(const TransitionSystem& ts, int id) {
   const auto& values = [&](int var) -> const std::vector<std::string>& {
     return ts.task.variables[var].values;
   };
-  const std::vector<int> plan = ts.states.copy(ts.plan_state_ids[ts.step[id]]);
-  const std::vector<int> state = ts.states.copy(id);
+  const std::vector<int> plan = ts.state(ts.plan_state_ids[ts.step[id]]);
+  const std::vector<int> state = ts.state(id);
   std::vector<std::string> parts;
   int shown = 0, differ = 0;
   for (int var = 0; var < ts.task.num_variables(); ++var) {
@@ -87,14 +88,14 @@ std::string render_dot(const TransitionSystem& ts, const RenderOptions& options)
   }
   int hidden = 0;
   for (int id = 0; id < ts.num_states(); ++id) {
-    if (ts.kind[id] == StateKind::Plan) continue;
+    if (ts.kind_of(id) == StateKind::Plan) continue;
     if (!keep[id]) {
       ++hidden;
       continue;
     }
     const std::string tail =
         ts.cost_to_go[id] == kNoPath ? "\\nno recovery" : fmt::format("\\nto go {}", ts.cost_to_go[id]);
-    switch (ts.kind[id]) {
+    switch (ts.kind_of(id)) {
       case StateKind::NoEffect:
         out += fmt::format("  x{} [shape=ellipse, style=dashed, color=\"#1f5fbf\", "
                            "label=\"x{} (no effect at s{})\\n{}{}\"];\n",
@@ -112,21 +113,22 @@ std::string render_dot(const TransitionSystem& ts, const RenderOptions& options)
         break;
     }
   }
-  for (const Transition& t : ts.transitions) {
-    if (!keep[t.from] || !keep[t.to]) continue;
-    const bool plan_edge = ts.kind[t.from] == StateKind::Plan &&
-                           ts.kind[t.to] == StateKind::Plan &&
+  ts.for_each_transition([&](int from, int to, int op) {
+    const Transition t{from, to, op};
+    if (!keep[t.from] || !keep[t.to]) return;
+    const bool plan_edge = ts.kind_of(t.from) == StateKind::Plan &&
+                           ts.kind_of(t.to) == StateKind::Plan &&
                            std::any_of(ts.plan.operators.begin(), ts.plan.operators.end(),
                                        [&](int op) { return op == t.op; });
     const bool best = ts.next_op[t.from] == t.op && ts.next_state[t.from] == t.to;
     out += fmt::format("  {} -> {} [label=\"{}\"{}];\n", state_name(ts, t.from),
                        state_name(ts, t.to), action_label(ts, t.op),
                        plan_edge ? ", penwidth=2.5, weight=20" : best ? ", color=\"#1f5fbf\"" : ", color=\"#999999\"");
-  }
+  });
   // A state back on the plan by its kernel (not equal to the plan state): a dotted link.
   for (int id = 0; id < ts.num_states(); ++id) {
     const int i = ts.on_plan_step[id];
-    if (!keep[id] || ts.kind[id] == StateKind::Plan || i < 0) continue;
+    if (!keep[id] || ts.kind_of(id) == StateKind::Plan || i < 0) continue;
     out += fmt::format("  x{} -> s{} [style=dotted, arrowhead=none, color=\"#2e8b57\", "
                        "fontcolor=\"#2e8b57\", label=\"has K{}\"];\n",
                        id, i, i);
@@ -141,7 +143,7 @@ std::string render_dot(const TransitionSystem& ts, const RenderOptions& options)
 std::string render_text(const TransitionSystem& ts, const RenderOptions& options) {
   const std::vector<bool> keep = kept_states(ts, options.max_states);
   std::string out = fmt::format("T': {} states, {} transitions, plan of {} steps (cost {})\n",
-                                ts.num_states(), ts.transitions.size(), ts.plan_length(),
+                                ts.num_states(), ts.num_transitions(), ts.plan_length(),
                                 ts.plan.cost);
   out += "plan:\n";
   for (int i = 0; i < ts.plan_length(); ++i)
@@ -160,8 +162,8 @@ std::string render_text(const TransitionSystem& ts, const RenderOptions& options
       ++hidden;
       continue;
     }
-    out += fmt::format("  {} [{} @ s{}]", state_name(ts, id), kind_name(ts.kind[id]), ts.step[id]);
-    if (ts.kind[id] != StateKind::Plan) out += " " + difference(ts, id);
+    out += fmt::format("  {} [{} @ s{}]", state_name(ts, id), kind_name(ts.kind_of(id)), ts.step[id]);
+    if (ts.kind_of(id) != StateKind::Plan) out += " " + difference(ts, id);
     if (ts.cost_to_go[id] == kNoPath) {
       out += "  no recovery\n";
     } else if (ts.next_op[id] < 0) {

@@ -32,18 +32,11 @@ RepairContext::~RepairContext() = default;
 RepairContext::RepairContext(const TransitionSystem& ts)
     : ts_(ts),
       agent_ops_(agent_operators(ts.task, ts.options.agent)),
-      observations_(ts.task, ts.pddl) {
+      observations_(ts.task, ts.pddl),
+      successors_(std::make_unique<planner::SuccessorGenerator>(ts.task)) {
   std::vector<char> own(ts.task.num_operators(), 0);
   for (int op : agent_ops_) own[op] = 1;
   distance_ = std::make_unique<KernelDistance>(ts.task, own, ts.kernels, ts.suffix_cost);
-  const int count = ts.num_states();
-  out_start_.assign(count + 1, 0);
-  for (const Transition& t : ts.transitions) ++out_start_[t.from + 1];
-  for (int s = 0; s < count; ++s) out_start_[s + 1] += out_start_[s];
-  out_.resize(ts.transitions.size());
-  std::vector<int> fill(out_start_.begin(), out_start_.end() - 1);
-  for (int t = 0; t < static_cast<int>(ts.transitions.size()); ++t)
-    out_[fill[ts.transitions[t].from]++] = t;
 }
 
 namespace {
@@ -64,7 +57,7 @@ struct Constraints {
 
 bool rejoins_at(const TransitionSystem& ts, std::span<const int> state, int j) {
   if (ts.options.match == Match::Exact) {
-    const int id = ts.states.find(state);
+    const int id = ts.find(state);
     return id >= 0 && ts.plan_state_ids[j] == id;
   }
   return satisfies(state, ts.kernels[j]);
@@ -161,7 +154,8 @@ Found search_to_plan(const RepairContext& ctx, const std::vector<int>& start,
                      ResourceLimits* limits) {
   const bool generate = distance != nullptr;
   const TransitionSystem& ts = ctx.ts();
-  StateStore local(ts.task.num_variables());
+  planner::StateRegistry local(*ts.packer);
+  std::vector<planner::PackedWord> packed(ts.packer->num_words());
   struct Node {
     int parent;
     int op;
@@ -182,10 +176,12 @@ Found search_to_plan(const RepairContext& ctx, const std::vector<int>& start,
   std::vector<Node> nodes;
   std::vector<char> closed;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  auto add = [&](std::span<const int> state, int parent, int op, long long g, int ts_id) {
-    auto [id, fresh] = local.insert(state);
+  std::vector<int> values;
+  auto add = [&](const std::vector<int>& state, int parent, int op, long long g, int ts_id) {
+    ts.packer->pack(state, packed.data());
+    auto [id, fresh] = local.insert(packed.data());
     if (fresh) {
-      nodes.push_back({parent, op, g, ts_id >= 0 ? ts_id : ts.states.find(local.get(id))});
+      nodes.push_back({parent, op, g, ts_id >= 0 ? ts_id : ts.states->find(packed.data())});
       closed.push_back(0);
     } else if (g < nodes[id].g && !closed[id]) {
       nodes[id] = {parent, op, g, nodes[id].ts_id};
@@ -194,11 +190,12 @@ Found search_to_plan(const RepairContext& ctx, const std::vector<int>& start,
     }
     long long h = 0;
     if (generate) {
-      h = distance->estimate(local.copy(id), c.lo, c.hi);
+      h = distance->estimate(state, c.lo, c.hi);
       if (h == KernelDistance::kDeadEnd) return;
     }
     open.push({g + h, g, id, Kind::Expand, -1});
   };
+  std::vector<int> applicable;
   add(start, -1, -1, 0, -1);
   Found result;
   while (!open.empty()) {
@@ -218,7 +215,8 @@ Found search_to_plan(const RepairContext& ctx, const std::vector<int>& start,
     if (closed[e.node] || e.g > nodes[e.node].g) continue;
     closed[e.node] = 1;
     const Node node = nodes[e.node];
-    const std::vector<int> state = local.copy(e.node);
+    std::vector<int> state;
+    ts.packer->unpack(local.get(e.node), state);
     if (const int here = best_rejoin(ts, state, c); here >= 0)
       open.push({node.g + ts.suffix_cost[here], node.g, e.node, Kind::RejoinHere, here});
     if (node.ts_id >= 0 && ts.next_op[node.ts_id] >= 0) {
@@ -237,17 +235,20 @@ Found search_to_plan(const RepairContext& ctx, const std::vector<int>& start,
     }
     ++result.expanded;
     if (generate) {
-      for (int op = 0; op < ts.task.num_operators(); ++op) {
-        if (!c.allowed[op] || !planner::is_applicable(ts.task, state, op)) continue;
+      applicable.clear();
+      ctx.successors().applicable_operators(state, applicable);
+      for (int op : applicable) {
+        if (!c.allowed[op]) continue;
         std::vector<int> next = planner::successor(ts.task, state, op);
         if (next == state) continue;
         add(next, e.node, op, node.g + ts.task.operators[op].cost, -1);
       }
     } else if (node.ts_id >= 0) {
-      for (int t : ctx.out_edges(node.ts_id)) {
-        const Transition& tr = ts.transitions[t];
-        if (!c.allowed[tr.op]) continue;
-        add(ts.states.get(tr.to), e.node, tr.op, node.g + ts.task.operators[tr.op].cost, tr.to);
+      for (long long k = ts.out_begin[node.ts_id]; k < ts.out_begin[node.ts_id + 1]; ++k) {
+        const int op = ts.edge_op[k];
+        if (!c.allowed[op]) continue;
+        ts.state(ts.edge_to[k], values);
+        add(values, e.node, op, node.g + ts.task.operators[op].cost, ts.edge_to[k]);
       }
     }
   }
@@ -332,7 +333,7 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
   for (int op = 0; op < ts.task.num_operators(); ++op)
     if (disabled[op]) answer.disabled_actions.push_back(planner::pddl_action(ts.task.operators[op].name));
   const Constraints c = make_constraints(ctx, query, disabled);
-  answer.state_id = ts.states.find(state);
+  answer.state_id = ts.find(state);
   answer.on_plan_step = best_rejoin(ts, state, c);
   if (answer.on_plan_step >= 0) answer.continue_cost = ts.suffix_cost[answer.on_plan_step];
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "planner/search.h"
+#include "planner/successor_generator.h"
 #include "reactive/observation.h"
 #include "reactive/transition_system.h"
 
@@ -63,19 +64,14 @@ class RepairContext {
   const ObservationReader& observations() const { return observations_; }
   // The online search's heuristic over the agent's operators (scratch state inside).
   KernelDistance& distance() const { return *distance_; }
-  // Outgoing transitions of a state, as indices into ts.transitions.
-  std::span<const int> out_edges(int state) const {
-    return {out_.data() + out_start_[state],
-            static_cast<std::size_t>(out_start_[state + 1] - out_start_[state])};
-  }
+  const planner::SuccessorGenerator& successors() const { return *successors_; }
 
  private:
   const TransitionSystem& ts_;
   std::vector<int> agent_ops_;
-  std::vector<int> out_start_;
-  std::vector<int> out_;
   ObservationReader observations_;
   std::unique_ptr<KernelDistance> distance_;
+  std::unique_ptr<planner::SuccessorGenerator> successors_;
 };
 
 // Throws UsageError for a step outside the plan or `--rejoin next` without a step.

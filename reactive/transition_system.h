@@ -4,13 +4,17 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/mapped_file.h"
+#include "planner/int_packer.h"
 #include "planner/plan.h"
+#include "planner/state_registry.h"
+#include "reactive/column.h"
 #include "reactive/kernels.h"
-#include "reactive/state_store.h"
 #include "sas/load.h"
 #include "sas/task.h"
 
@@ -26,6 +30,11 @@ enum class StaticEvents { Off, Relations, All };
 const char* static_events_name(StaticEvents mode);
 StaticEvents parse_static_events(const std::string& name);  // throws UsageError
 
+// Which variables the second situation changes at step i: those of a_{i+1}'s
+// preconditions (the paper), or every variable of the kernel K_i (a package that falls out
+// of a truck and is needed five steps later).
+enum class Events { Preconditions, Kernel };
+
 enum class Rejoin { Next, Any };  // recover to s_{i+1} only, or to any later plan state
 enum class Match { Kernel, Exact };
 
@@ -36,8 +45,10 @@ struct ExtendOptions {
   long long seed_budget = 2000;  // expansions per seed search
   long long max_states = 500000; // states in T' (stops cleanly, keeps what it had)
   std::optional<double> time_limit_s;
+  std::optional<std::size_t> memory_limit_bytes;  // resident memory; stops like the time limit
   bool first_situation = true;
   bool exogenous = true;
+  Events events = Events::Preconditions;
   // Second situation on static atoms too: the static preconditions of the plan's actions
   // become state variables of T' (reactive/static_events.h) and are seeded false. Relations
   // (static predicates of two or more arguments: roads, traverses, visibility) by default;
@@ -78,6 +89,7 @@ struct ExtendFigures {
   long long transitions_pruned = 0;
   bool state_budget_hit = false;
   bool time_limit_hit = false;
+  bool memory_limit_hit = false;
   double seconds = 0;
   std::vector<StepFigures> steps;  // per plan step i = 0 .. n-1 (seeds at s_i)
   int static_variables = 0;        // static atoms made variables for the static events
@@ -100,30 +112,79 @@ struct TransitionSystem {
   ExtendOptions options;
   ExtendFigures figures;
 
-  std::vector<int> plan_state_ids;  // s_0 .. s_n as state ids
-  std::vector<PartialState> kernels;  // K_0 .. K_n
+  std::vector<int> plan_state_ids;     // s_0 .. s_n as state ids
+  std::vector<PartialState> kernels;   // K_0 .. K_n
   std::vector<long long> suffix_cost;  // cost of a_{i+1} .. a_n, per step i
 
-  StateStore states;
-  std::vector<StateKind> kind;
-  std::vector<int> step;         // the plan step the state belongs to (its seed's s_i)
-  std::vector<int> changed_var;  // exogenous states: the variable changed; else -1
-  std::vector<Transition> transitions;
+  // The states, packed as the planner packs them, in a registry of ids.
+  std::unique_ptr<planner::IntPacker> packer;
+  std::unique_ptr<planner::StateRegistry> states;
 
-  // Per state: the highest step i it is back on the plan at (satisfies K_i, or equals
-  // s_i in exact mode), or -1.
-  std::vector<int> on_plan_step;
+  // Per state (declared once, in for_each_state_field below):
+  Column<std::uint8_t> kind;  // StateKind
+  Column<int> step;           // the plan step the state belongs to (its seed's s_i)
+  Column<int> changed_var;    // exogenous states: the variable changed; else -1
+  // The highest step i the state is back on the plan at (satisfies K_i, or equals s_i in
+  // exact mode), or -1.
+  Column<int> on_plan_step;
   // From the backward pass: cost to the goal (recovery + plan suffix from the step
   // rejoined; kNoPath when no recovery is known), the next action and state on the best
   // recovery, and the step the recovery rejoins the plan at.
-  std::vector<long long> cost_to_go;
-  std::vector<int> next_op;
-  std::vector<int> next_state;
-  std::vector<int> rejoin_step;
+  Column<long long> cost_to_go;
+  Column<int> next_op;
+  Column<int> next_state;
+  Column<int> rejoin_step;
 
-  int num_states() const { return states.size(); }
+  // Transitions in compressed sparse rows: those of state s are edge_to / edge_op at
+  // [out_begin[s], out_begin[s + 1]).
+  Column<long long> out_begin;
+  Column<int> edge_to;
+  Column<int> edge_op;
+
+  std::shared_ptr<const MappedFile> mapping;  // what the views point into, when mapped
+
+  int num_states() const { return states ? states->size() : 0; }
+  long long num_transitions() const { return static_cast<long long>(edge_to.size()); }
   int plan_length() const { return static_cast<int>(plan.operators.size()); }
+  int num_variables() const { return task.num_variables(); }
+
+  StateKind kind_of(int id) const { return static_cast<StateKind>(kind[id]); }
+  // f(from, to, op) for every transition, by source state.
+  template <typename F>
+  void for_each_transition(F&& f) const {
+    for (int s = 0; s < num_states(); ++s)
+      for (long long k = out_begin[s]; k < out_begin[s + 1]; ++k) f(s, edge_to[k], edge_op[k]);
+  }
+  std::vector<int> state(int id) const;
+  void state(int id, std::vector<int>& values) const;
+  int find(std::span<const int> values) const;  // -1 when absent
+  // Bytes per state: the packed state plus the per-state fields.
+  std::size_t bytes_per_state() const;
 };
+
+// The per-state fields, each with its name (the ts.json key and the binary section) and the
+// range its values must lie in: writers, readers and pruning walk this one list, so a new
+// field is one line here. f(name, column, lo, hi).
+template <typename TS, typename F>
+void for_each_state_field(TS& ts, F&& f) {
+  const long long n = ts.plan_length();
+  const long long vars = ts.task.num_variables();
+  const long long ops = ts.task.num_operators();
+  const long long count = ts.num_states();
+  f("kind", ts.kind, 0, 3);
+  f("step", ts.step, 0, n);
+  f("changed_var", ts.changed_var, -1, vars - 1);
+  f("on_plan_step", ts.on_plan_step, -1, n);
+  f("cost_to_go", ts.cost_to_go, -1, 1LL << 60);
+  f("next_op", ts.next_op, -1, ops - 1);
+  f("next_state", ts.next_state, -1, count - 1);
+  f("rejoin_step", ts.rejoin_step, -1, n);
+}
+
+// An empty T' for `task`: the packer and an empty registry.
+void init_states(TransitionSystem& ts);
+// Builds out_begin / edge_to / edge_op from transitions (kept in their order per state).
+void set_transitions(TransitionSystem& ts, const std::vector<Transition>& transitions);
 
 // The highest step `state` is back on the plan at under `match`, or -1.
 int on_plan_step(const TransitionSystem& ts, std::span<const int> state);

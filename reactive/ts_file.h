@@ -1,6 +1,7 @@
-// ts.json: T' on disk (layout in docs/ts-format.md). Written atomically; read back with an
-// error naming the key when anything does not fit. Per-state data are flat int arrays so
-// that loading stays a small part of a repair.
+// T' on disk, in two forms with the same content (layouts in docs/ts-format.md): ts.json for
+// people and scripts, and the binary T' that `mars repair` maps into memory
+// (reactive/ts_binary.h). Written atomically; read back with an error naming the key or
+// section (exit 31) when anything does not fit.
 #pragma once
 
 #include <string>
@@ -11,13 +12,15 @@
 
 namespace mars::reactive {
 
-inline constexpr int kTsFormatVersion = 1;
+inline constexpr int kTsFormatVersion = 2;
 
 nlohmann::json ts_to_json(const TransitionSystem& ts);
 void write_ts_file(const std::string& path, const TransitionSystem& ts);
 
-// Throws mars::InputError naming `file` and the key.
-TransitionSystem ts_from_json(const nlohmann::json& json, const std::string& file);
+// ts.json text; throws InputError naming `path` and the key (with line and column where the
+// key is in the text).
+TransitionSystem read_ts_json_text(const std::string& text, const std::string& path);
+// Either form, told apart by the binary T''s magic bytes.
 TransitionSystem read_ts_file(const std::string& path);
 
 }  // namespace mars::reactive

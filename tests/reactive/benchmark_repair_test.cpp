@@ -56,7 +56,7 @@ TEST_CASE("recoveries on benchmark plans reach the goal", "[reactive][benchmarks
       const int changes = 1 + k % 2;
       const int i = static_cast<int>(rng() % n);
       RepairQuery query;
-      query.observation = observation_of_state(ts.states.copy(ts.plan_state_ids[i]));
+      query.observation = observation_of_state(ts.state(ts.plan_state_ids[i]));
       const sas::Operator& op = ts.task.operators[ts.plan.operators[i]];
       for (int c = 0; c < changes; ++c) {
         // The first change on a precondition variable of a_{i+1} (the paper's exogenous
@@ -82,7 +82,7 @@ TEST_CASE("recoveries on benchmark plans reach the goal", "[reactive][benchmarks
         case RepairStatus::OnPlan: break;
       }
       CHECK(reaches_goal(ts, query.observation.state, a));
-      if (changes == 2 && ts.states.find(query.observation.state) < 0 && a.status != RepairStatus::OnPlan)
+      if (changes == 2 && ts.find(query.observation.state) < 0 && a.status != RepairStatus::OnPlan)
         CHECK(a.status != RepairStatus::Repaired);  // not in T': answered online or by replanning
     }
   }

@@ -22,9 +22,11 @@ std::vector<std::string> actions(const sas::Task& task, const std::vector<int>& 
 }
 
 bool has_transition(const TransitionSystem& ts, int from, int to, const std::string& name) {
-  return std::any_of(ts.transitions.begin(), ts.transitions.end(), [&](const Transition& t) {
-    return t.from == from && t.to == to && ts.task.operators[t.op].name == name;
+  bool found = false;
+  ts.for_each_transition([&](int f, int t, int op) {
+    found = found || (f == from && t == to && ts.task.operators[op].name == name);
   });
+  return found;
 }
 
 // Runs the recovery and the rest of the plan from `state`; true when the goal holds.
@@ -55,10 +57,10 @@ TEST_CASE("basic T of the paper's plan has s0..s3 and kernels regress the goal",
   CHECK(std::unique(ids.begin(), ids.end()) == ids.end());  // four distinct states
   CHECK(ts.kernels[3] == task.goal);
   // K_2 = pre(communicate) = rover at w1, lander at w2, analysis held.
-  const std::vector<int> s2 = ts.states.copy(ts.plan_state_ids[2]);
+  const std::vector<int> s2 = ts.state(ts.plan_state_ids[2]);
   CHECK(ts.kernels[2].size() == 3);
   // K_1 does not need the path w2-w1 any more (the rest of the plan never reads it).
-  const std::vector<int> blocked_s1 = test::with_atoms(task, ts.states.copy(ts.plan_state_ids[1]),
+  const std::vector<int> blocked_s1 = test::with_atoms(task, ts.state(ts.plan_state_ids[1]),
                                                        {"(not (path w2 w1))"});
   CHECK(satisfies(blocked_s1, ts.kernels[1]));
   CHECK_FALSE(satisfies(test::with_atoms(task, s2, {"(at-lander lander-l w3)"}), ts.kernels[2]));
@@ -73,14 +75,15 @@ TEST_CASE("T' holds the paper's detour navigate w2->w3, w3->w1 back to s1", "[re
     options.match = match;
     const TransitionSystem ts = extend(task, test::paper_plan(task), options);
     const int s0 = ts.plan_state_ids[0], s1 = ts.plan_state_ids[1];
-    const int s4 = ts.states.find(test::with_atoms(task, ts.states.copy(s0), {"(at rover-a w3)"}));
+    const int s4 = ts.find(test::with_atoms(task, ts.state(s0), {"(at rover-a w3)"}));
     REQUIRE(s4 >= 0);
-    CHECK(ts.kind[s4] == StateKind::NoEffect);
+    CHECK(ts.kind_of(s4) == StateKind::NoEffect);
     CHECK(has_transition(ts, s0, s4, "navigate rover-a w2 w3"));
     CHECK(has_transition(ts, s4, s1, "navigate rover-a w3 w1"));
     // Only the rover's own operators are used.
-    for (const Transition& t : ts.transitions)
-      CHECK(ts.task.operators[t.op].name.find("rover-a") != std::string::npos);
+    ts.for_each_transition([&](int, int, int op) {
+      CHECK(ts.task.operators[op].name.find("rover-a") != std::string::npos);
+    });
   }
 }
 
@@ -93,7 +96,7 @@ TEST_CASE("repair with the path w2-w1 blocked in s0 returns the detour", "[react
   const RepairAnswer a = repair(ctx, query);
   CHECK(a.status == RepairStatus::Repaired);
   REQUIRE(a.state_id >= 0);
-  CHECK(ts.kind[a.state_id] == StateKind::Exogenous);
+  CHECK(ts.kind_of(a.state_id) == StateKind::Exogenous);
   CHECK(actions(task, a.recovery) ==
         std::vector<std::string>{"navigate rover-a w2 w3", "navigate rover-a w3 w1"});
   CHECK(a.resume_step == 1);
@@ -104,7 +107,7 @@ TEST_CASE("repair with the path w2-w1 blocked in s0 returns the detour", "[react
     ExtendOptions options = rover_options();
     options.match = Match::Exact;
     const TransitionSystem exact = extend(task, test::paper_plan(task), options);
-    const int id = exact.states.find(query.observation.state);
+    const int id = exact.find(query.observation.state);
     REQUIRE(id >= 0);
     CHECK(exact.cost_to_go[id] == kNoPath);
   }
@@ -131,7 +134,7 @@ TEST_CASE("lander moved to w3, in sight of w1: communicate directly to the goal"
   const TransitionSystem ts = extend(task, test::paper_plan(task), rover_options());
   const RepairContext ctx(ts);
   RepairQuery query;
-  query.observation = observation_of_state(test::with_atoms(task, ts.states.copy(ts.plan_state_ids[2]), {"(at-lander lander-l w3)"}));
+  query.observation = observation_of_state(test::with_atoms(task, ts.state(ts.plan_state_ids[2]), {"(at-lander lander-l w3)"}));
   const RepairAnswer a = repair(ctx, query);
   CHECK(a.status == RepairStatus::Repaired);
   CHECK(actions(task, a.recovery) ==
@@ -145,7 +148,7 @@ TEST_CASE("lander out of every waypoint's sight: the rover needs help", "[reacti
   const TransitionSystem ts = extend(task, test::paper_plan(task), rover_options());
   const RepairContext ctx(ts);
   RepairQuery query;
-  query.observation = observation_of_state(test::with_atoms(task, ts.states.copy(ts.plan_state_ids[2]), {"(at-lander lander-l w4)"}));
+  query.observation = observation_of_state(test::with_atoms(task, ts.state(ts.plan_state_ids[2]), {"(at-lander lander-l w4)"}));
   const RepairAnswer a = repair(ctx, query);
   CHECK(a.state_id >= 0);
   CHECK(a.status == RepairStatus::NeedsHelp);
@@ -160,12 +163,12 @@ TEST_CASE("a state outside T' (two variables changed) is repaired online", "[rea
   RepairQuery query;
   query.observation = observation_of_state(test::with_atoms(task, task.initial_state,
                                  {"(not (path w2 w1))", "(not (path w3 w1))", "(at rover-a w3)"}));
-  REQUIRE(ts.states.find(query.observation.state) < 0);
+  REQUIRE(ts.find(query.observation.state) < 0);
   RepairAnswer a = repair(ctx, query);
   // w1 cannot be reached: w2->w1 and w3->w1 are blocked.
   CHECK(a.status == RepairStatus::NeedsHelp);
   query.observation = observation_of_state(test::with_atoms(task, task.initial_state, {"(not (path w2 w1))", "(at-lander lander-l w3)"}));
-  REQUIRE(ts.states.find(query.observation.state) < 0);
+  REQUIRE(ts.find(query.observation.state) < 0);
   a = repair(ctx, query);
   CHECK(a.status == RepairStatus::RepairedOnline);
   // Rejoining before step 3 would need the lander at w2 again; the recovery goes to the goal.
@@ -176,26 +179,28 @@ TEST_CASE("a state outside T' (two variables changed) is repaired online", "[rea
 TEST_CASE("ts.json round trip keeps T' and its answers", "[reactive][ts-json]") {
   const sas::Task task = test::paper_task();
   const TransitionSystem ts = extend(task, test::paper_plan(task), rover_options());
-  const TransitionSystem back = ts_from_json(ts_to_json(ts), "ts.json");
+  const TransitionSystem back = read_ts_json_text(ts_to_json(ts).dump(), "ts.json");
   CHECK(back.num_states() == ts.num_states());
-  CHECK(back.transitions.size() == ts.transitions.size());
-  CHECK(back.cost_to_go == ts.cost_to_go);
+  CHECK(back.num_transitions() == ts.num_transitions());
+  CHECK(std::ranges::equal(back.cost_to_go.span(), ts.cost_to_go.span()));
   CHECK(back.kernels == ts.kernels);
-  CHECK(back.states.flat() == ts.states.flat());
   CHECK(back.options.agent == "rover-a");
-  for (int id = 0; id < ts.num_states(); ++id) CHECK(back.states.find(ts.states.get(id)) == id);
+  for (int id = 0; id < ts.num_states(); ++id) {
+    CHECK(back.state(id) == ts.state(id));
+    CHECK(back.find(ts.state(id)) == id);
+  }
 
   nlohmann::json broken = ts_to_json(ts);
   broken["next_op"][0] = 100000;
   try {
-    ts_from_json(broken, "ts.json");
+    read_ts_json_text(broken.dump(), "ts.json");
     FAIL("out-of-range operator accepted");
   } catch (const InputError& e) {
     CHECK(std::string(e.what()).find("next_op[0]") != std::string::npos);
   }
   broken = ts_to_json(ts);
   broken["format"] = "mars-plan";
-  CHECK_THROWS_AS(ts_from_json(broken, "ts.json"), InputError);
+  CHECK_THROWS_AS(read_ts_json_text(broken.dump(), "ts.json"), InputError);
 }
 
 // Not run by default: writes the hand-built paper plan as plan.json to $MARS_WRITE_PLAN,

@@ -109,7 +109,7 @@ TEST_CASE("a road map without one road: the recovery avoids it and holds in the 
     std::string verb, truck, from, to;
     words >> verb >> truck >> from >> to;
     const std::string closed = "(link " + from + " " + to + ")";
-    std::vector<std::string> atoms = test::fluent_atoms(planned->task, ts.states.copy(ts.plan_state_ids[i]));
+    std::vector<std::string> atoms = test::fluent_atoms(planned->task, ts.state(ts.plan_state_ids[i]));
     for (const std::string& l : links)
       if (l != closed) atoms.push_back(l);  // the map as the user sees it, one road missing
     INFO("step " << i << ": " << closed << " closed");
@@ -201,7 +201,7 @@ TEST_CASE("rovers: can_traverse of the next move false is repaired from T' by a 
       const std::string traverse = "(can_traverse " + action.substr(10);
       RepairQuery query;
       query.observation = ctx.observations().read(
-          test::observed(test::fluent_atoms(ts.task, ts.states.copy(ts.plan_state_ids[i])),
+          test::observed(test::fluent_atoms(ts.task, ts.state(ts.plan_state_ids[i])),
                          {traverse}),
           "state.json");
       INFO(problem << " step " << i << ": " << traverse << " false");
@@ -288,7 +288,7 @@ TEST_CASE("failed step: the recovery never contains a_N and rejoins at N or late
       if (ts.task.operators[failed_op].name.find("rover-a") == std::string::npos) continue;
       RepairQuery query;
       query.observation = ctx.observations().read(
-          test::observed(test::fluent_atoms(ts.task, ts.states.copy(ts.plan_state_ids[step - 1]))),
+          test::observed(test::fluent_atoms(ts.task, ts.state(ts.plan_state_ids[step - 1]))),
           "state.json");
       query.failed_step = step;
       const RepairAnswer a = repair(ctx, query);
@@ -322,7 +322,7 @@ TEST_CASE("agent: recoveries and replans use only the agent's actions", "[reacti
   int answered = 0, helped = 0;
   for (int k = 0; k < 60; ++k) {
     const int i = static_cast<int>(rng() % (ts.plan_length() + 1));
-    std::vector<int> state = ts.states.copy(ts.plan_state_ids[i]);
+    std::vector<int> state = ts.state(ts.plan_state_ids[i]);
     const int var = static_cast<int>(rng() % planned->task.num_variables());
     const int size = ts.task.variables[var].domain_size();
     state[var] = (state[var] + 1 + static_cast<int>(rng() % (size - 1))) % size;
@@ -364,20 +364,20 @@ TEST_CASE("on states of T', the answer's cost is the cheapest path T' holds",
       bool changed = true;
       while (changed) {  // Bellman-Ford: T' is small, and it shares no code with repair
         changed = false;
-        for (const Transition& t : ts.transitions) {
-          if (g[t.from] < 0 || t.op == banned_op) continue;
-          const long long via = g[t.from] + ts.task.operators[t.op].cost;
-          if (g[t.to] < 0 || via < g[t.to]) {
-            g[t.to] = via;
+        ts.for_each_transition([&](int from, int to, int op) {
+          if (g[from] < 0 || op == banned_op) return;
+          const long long via = g[from] + ts.task.operators[op].cost;
+          if (g[to] < 0 || via < g[to]) {
+            g[to] = via;
             changed = true;
           }
-        }
+        });
       }
       long long best = -1;
       for (int s = 0; s < ts.num_states(); ++s) {
         if (g[s] < 0) continue;
         for (int j = lo; j <= n; ++j)
-          if (satisfies(ts.states.get(s), ts.kernels[j]) &&
+          if (satisfies(ts.state(s), ts.kernels[j]) &&
               (best < 0 || g[s] + ts.suffix_cost[j] < best))
             best = g[s] + ts.suffix_cost[j];
       }
@@ -387,7 +387,7 @@ TEST_CASE("on states of T', the answer's cost is the cheapest path T' holds",
     for (int k = 0; k < 40; ++k) {
       const int id = static_cast<int>(rng() % ts.num_states());
       RepairQuery query;
-      query.observation = observation_of_state(ts.states.copy(id));
+      query.observation = observation_of_state(ts.state(id));
       query.online_budget = 0;  // T' only
       const bool failed = k % 2 == 1 && ts.step[id] < n;
       int banned = -1, lo = 0;
