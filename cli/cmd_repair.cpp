@@ -1,13 +1,18 @@
-// `mars repair ts.json --state s.json`: the recovery from an observed state back onto the
-// plan, looked up in T' (or searched online, or replanned), as JSON on stdout.
+// `mars repair ts.mars --state s.json`: the recovery from an observed state back onto the
+// plan, looked up in T' (or searched online, or replanned), as JSON on stdout. With
+// `--stream`, a monitor keeps one process: one observed state a line on stdin, one answer a
+// line on stdout.
 #include <fmt/format.h>
 
-#include <algorithm>
+#include <cstdio>
+#include <iostream>
 
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/json_file.h"
 #include "core/limits.h"
+#include "core/output_set.h"
 #include "core/progress.h"
 #include "reactive/answer_json.h"
 #include "reactive/observed_state.h"
@@ -23,33 +28,19 @@ struct RepairCommand {
   std::string ts_path;
   std::string state_json;
   std::string state_pddl;
+  bool stream = false;
   std::string rejoin = "any";
   std::string time_limit;
+  std::string memory_limit;
   std::optional<int> failed_step;
   std::optional<int> at_step;
   long long online_budget = 20000;
   bool replan = false;
-  int time_queries = 0;
   std::string write_sas;
   std::string write_problem;
 };
 
-ExitCode run_repair(const RepairCommand& cmd) {
-  if (cmd.state_json.empty() == cmd.state_pddl.empty())
-    throw UsageError("give the observed state with exactly one of --state or --state-pddl");
-  if (cmd.online_budget < 0) throw UsageError("--online-budget must be 0 or more");
-  Timer total;
-  Timer timer;
-  const reactive::TransitionSystem ts = reactive::read_ts_file(cmd.ts_path);
-  const double load_s = timer.seconds();
-  timer.reset();
-  const reactive::ObservedAtoms atoms =
-      cmd.state_json.empty() ? reactive::read_state_pddl_file(cmd.state_pddl)
-                             : reactive::read_state_json_file(cmd.state_json);
-  const std::string state_file = cmd.state_json.empty() ? cmd.state_pddl : cmd.state_json;
-  const reactive::RepairContext context(ts);
-  const double prepare_s = timer.seconds();
-
+reactive::RepairQuery query_defaults(const RepairCommand& cmd) {
   reactive::RepairQuery query;
   query.failed_step = cmd.failed_step;
   query.at_step = cmd.at_step;
@@ -57,31 +48,119 @@ ExitCode run_repair(const RepairCommand& cmd) {
   query.online_budget = cmd.online_budget;
   query.replan = cmd.replan;
   if (!cmd.time_limit.empty()) query.time_limit_s = parse_duration_seconds(cmd.time_limit);
+  return query;
+}
+
+ExitCode exit_code_of(const reactive::RepairAnswer& answer) {
+  return answer.status == reactive::RepairStatus::NeedsHelp ||
+                 answer.status == reactive::RepairStatus::NeedsReplan
+             ? ExitCode::Incomplete
+             : ExitCode::Success;
+}
+
+// One line of the stream: the JSON of --state, and optionally "failed_step", "step" and
+// "rejoin" for this state only (the command line's are the defaults).
+nlohmann::json answer_line(const reactive::RepairContext& context,
+                           const reactive::RepairQuery& defaults, const std::string& line,
+                           const std::string& where) {
+  nlohmann::json state = parse_json_text(line, where);
+  reactive::RepairQuery query = defaults;
+  if (state.is_object()) {
+    auto take_int = [&](const char* key, std::optional<int>& into) {
+      auto it = state.find(key);
+      if (it == state.end()) return;
+      if (!it->is_number_integer())
+        throw InputError::in_file(where, fmt::format("key '{}': expected an integer", key));
+      into = it->get<int>();
+      state.erase(it);
+    };
+    take_int("failed_step", query.failed_step);
+    take_int("step", query.at_step);
+    if (auto it = state.find("rejoin"); it != state.end()) {
+      if (*it != "next" && *it != "any")
+        throw InputError::in_file(where, "key 'rejoin': expected \"next\" or \"any\"");
+      query.rejoin = *it == "next" ? reactive::Rejoin::Next : reactive::Rejoin::Any;
+      state.erase(it);
+    }
+  }
+  Timer timer;
+  query.observation =
+      context.observations().read(reactive::atoms_from_state_json(state, where), where);
+  const reactive::RepairAnswer answer = reactive::repair(context, query);
+  nlohmann::json out = reactive::answer_to_json(context.ts(), query, answer);
+  out["timings"] = {{"query_s", timer.seconds()}};
+  return out;
+}
+
+// Until end of input: each line answered on its own line, flushed; a bad line gets an
+// error answer and the stream goes on. Exit 0 once the input ends.
+ExitCode run_stream(const reactive::RepairContext& context, const RepairCommand& cmd) {
+  const reactive::RepairQuery defaults = query_defaults(cmd);
+  std::string line;
+  long long number = 0, answered = 0, failed = 0;
+  while (std::getline(std::cin, line)) {
+    ++number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string where = fmt::format("stdin line {}", number);
+    nlohmann::json out;
+    try {
+      out = answer_line(context, defaults, line, where);
+      ++answered;
+    } catch (const Error& e) {
+      out = {{"status", "error"},
+             {"line", number},
+             {"exit_code", static_cast<int>(e.code())},
+             {"error", e.what()}};
+      ++failed;
+    }
+    fmt::print("{}\n", out.dump());
+    std::fflush(stdout);
+  }
+  progress("repair --stream: {} states answered, {} lines refused", answered, failed);
+  return ExitCode::Success;
+}
+
+ExitCode run_repair(const RepairCommand& cmd) {
+  const int inputs = (cmd.state_json.empty() ? 0 : 1) + (cmd.state_pddl.empty() ? 0 : 1) +
+                     (cmd.stream ? 1 : 0);
+  if (inputs != 1)
+    throw UsageError("give the observed state with exactly one of --state, --state-pddl or "
+                     "--stream");
+  if (cmd.stream && (!cmd.write_sas.empty() || !cmd.write_problem.empty()))
+    throw UsageError("--write-sas and --write-problem take one state, not a --stream");
+  OutputSet outputs;  // decided before the work
+  if (!cmd.write_sas.empty()) outputs.add(cmd.write_sas);
+  if (!cmd.write_problem.empty()) outputs.add(cmd.write_problem);
+  std::optional<std::size_t> memory_limit;
+  if (!cmd.memory_limit.empty()) memory_limit = parse_memory_bytes(cmd.memory_limit);
+  ResourceLimits limits(std::nullopt, memory_limit);
+  if (memory_limit) limits.install_address_space_cap();
+  const reactive::RepairQuery defaults = query_defaults(cmd);  // usage errors first
+
+  Timer total;
+  Timer timer;
+  const reactive::TransitionSystem ts = reactive::read_ts_file(cmd.ts_path);
+  const double load_s = timer.seconds();
+  timer.reset();
+  const reactive::RepairContext context(ts);
+  const double prepare_s = timer.seconds();
+  if (cmd.stream) {
+    progress("repair --stream: T' of {} states loaded in {:.1f} ms; one state a line on stdin",
+             ts.num_states(), (load_s + prepare_s) * 1e3);
+    return run_stream(context, cmd);
+  }
 
   timer.reset();
+  const reactive::ObservedAtoms atoms =
+      cmd.state_json.empty() ? reactive::read_state_pddl_file(cmd.state_pddl)
+                             : reactive::read_state_json_file(cmd.state_json);
+  const std::string state_file = cmd.state_json.empty() ? cmd.state_pddl : cmd.state_json;
+  reactive::RepairQuery query = defaults;
   query.observation = context.observations().read(atoms, state_file);
-  reactive::RepairAnswer answer = reactive::repair(context, query);
+  const reactive::RepairAnswer answer = reactive::repair(context, query);
   nlohmann::json out = reactive::answer_to_json(ts, query, answer);
   const double query_s = timer.seconds();
 
-  nlohmann::json timings = {{"load_s", load_s}, {"prepare_s", prepare_s}, {"query_s", query_s}};
-  if (cmd.time_queries > 0) {
-    // The in-process query alone (state mapping, lookup or search, answer), repeated.
-    std::vector<double> times;
-    for (int k = 0; k < cmd.time_queries; ++k) {
-      Timer t;
-      reactive::RepairQuery q = query;
-      q.observation = context.observations().read(atoms, state_file);
-      const reactive::RepairAnswer a = reactive::repair(context, q);
-      const nlohmann::json j = reactive::answer_to_json(ts, q, a);
-      times.push_back(t.seconds());
-      if (j.is_null()) throw InternalError("empty answer");
-    }
-    std::sort(times.begin(), times.end());
-    timings["queries"] = cmd.time_queries;
-    timings["query_median_s"] = times[times.size() / 2];
-    timings["query_min_s"] = times.front();
-  }
   if (!cmd.write_sas.empty()) {
     // The task from the observed state, for a planning agent to replan (`mars plan FILE`).
     if (query.observation.outside())
@@ -89,23 +168,23 @@ ExitCode run_repair(const RepairCommand& cmd) {
                                             "can hold it (use --replan to ground it again)");
     sas::Task task = ts.task;
     task.initial_state = query.observation.state;
-    write_file_atomically(cmd.write_sas, sas::write_output_sas(task));
+    outputs.stage(cmd.write_sas, sas::write_output_sas(task));
   }
   if (!cmd.write_problem.empty()) {
     // The observed state as a PDDL problem, so the answer can be checked in the world
     // (`mars validate DOMAIN FILE answer.plan`).
     if (!ts.pddl.present())
       throw UsageError("--write-problem needs the PDDL text, and this T' came from a .sas task");
-    write_file_atomically(cmd.write_problem,
-                          reactive::problem_from_state(ts.pddl, query.observation.true_atoms));
+    outputs.stage(cmd.write_problem,
+                  reactive::problem_from_state(ts.pddl, query.observation.true_atoms));
   }
-  timings["total_s"] = total.seconds();
-  out["timings"] = timings;
+  outputs.commit();
+  out["timings"] = {{"load_s", load_s},
+                    {"prepare_s", prepare_s},
+                    {"query_s", query_s},
+                    {"total_s", total.seconds()}};
   fmt::print("{}\n", out.dump(2));
-  return answer.status == reactive::RepairStatus::NeedsHelp ||
-                 answer.status == reactive::RepairStatus::NeedsReplan
-             ? ExitCode::Incomplete
-             : ExitCode::Success;
+  return exit_code_of(answer);
 }
 
 }  // namespace
@@ -114,28 +193,35 @@ void setup_repair(CLI::App& app, ExitCode& result) {
   auto cmd = std::make_shared<RepairCommand>();
   auto* sub = app.add_subcommand(
       "repair", "Find the recovery from an observed state back onto the plan (JSON on stdout)");
-  sub->add_option("ts", cmd->ts_path, "ts.json written by `mars extend`")->required();
+  sub->add_option("ts", cmd->ts_path, "T' written by `mars extend` (binary or ts.json)")
+      ->required();
   sub->add_option("--state", cmd->state_json,
-                  "Observed state: {\"facts\": [\"(at rover-a w3)\", ...]} (true fluent atoms)");
+                  "Observed state: {\"facts\": [\"(at rover-a w3)\", ...], \"false\": [...]}");
   sub->add_option("--state-pddl", cmd->state_pddl,
                   "Observed state as a PDDL (:init ...) list (or a problem file)");
+  sub->add_flag("--stream", cmd->stream,
+                "Read one observed state a line on stdin (the JSON of --state, and optionally "
+                "\"failed_step\", \"step\", \"rejoin\"), answer each on one line of stdout");
   sub->add_option("--failed-step", cmd->failed_step,
                   "Step N of the plan had no effect: the recovery does not use its action and "
-                  "rejoins the plan at step N or later");
+                  "rejoins the plan at step N or later")
+      ->check(at_least(1));
   sub->add_option("--step", cmd->at_step,
-                  "The plan had executed N steps when the state was observed (s_N expected)");
+                  "The plan had executed N steps when the state was observed (s_N expected)")
+      ->check(at_least(0));
   sub->add_option("--rejoin", cmd->rejoin,
                   "next: back exactly at the kernel of the step after the failure (needs "
                   "--failed-step or --step); any: at any plan step (default)")
       ->check(CLI::IsMember({"next", "any"}))
       ->default_str("any");
   sub->add_option("--online-budget", cmd->online_budget,
-                  "Expansions of the online search when T' has no recovery (default 20000)");
+                  "Expansions of the online search when T' has no recovery (default 20000)")
+      ->check(at_least(0));
   sub->add_flag("--replan", cmd->replan, "Fall back to the planner from the observed state");
   sub->add_option("--time-limit,--replan-time-limit", cmd->time_limit,
                   "Time limit for the online search and --replan together (30s, 2m)");
-  sub->add_option("--time-queries", cmd->time_queries,
-                  "Repeat the in-process query K times and report its median time");
+  sub->add_option("--memory-limit", cmd->memory_limit,
+                  "Memory limit (2G, 512M): exit 22 beyond it");
   sub->add_option("--write-problem", cmd->write_problem,
                   "Also write the observed state as a PDDL problem (its :init the atoms held "
                   "true), for `mars validate` of the answer");
@@ -149,8 +235,9 @@ void setup_repair(CLI::App& app, ExitCode& result) {
       "Atoms of variables the translator dropped are ignored (reported). A state the task\n"
       "cannot express is needs-replan; --replan grounds the PDDL again from it.\n"
       "Status and exit code: on-plan, repaired (from T'), repaired-online, replanned: 0;\n"
-      "needs-help, needs-replan: 12; bad state or ts.json: 31.\n"
-      "Example: mars repair ts.json --state observed.json --failed-step 1");
+      "needs-help, needs-replan: 12; bad state or T' file: 31. --stream exits 0 at the end\n"
+      "of input; a bad line gets {\"status\": \"error\", \"line\": N, \"exit_code\": 31, ...}.\n"
+      "Example: mars repair ts.mars --state observed.json --failed-step 1");
   sub->callback([cmd, &result] { result = run_repair(*cmd); });
 }
 

@@ -63,7 +63,7 @@ int on_plan_step(const TransitionSystem& ts, std::span<const int> state) {
 namespace {
 
 // How one seed search ended.
-enum class SeedOutcome { Connected, Unconnected, ExpansionBudget, StateAllowance, Stopped };
+enum class SeedOutcome { Connected, Unconnected, ExpansionBudget, Stopped };
 
 // One seed of the extension: s_i with a_{i+1} without effect, or s_i[var := value].
 struct Seed {
@@ -86,7 +86,7 @@ class Builder {
         limits_(limits),
         agent_mask_(operator_mask(ts.task, agent_operators(ts.task, ts.options.agent))),
         successors_(ts.task),
-        distance_(ts.task, agent_mask_, ts.kernels, ts.suffix_cost),
+        distance_(ts.task, agent_mask_, ts.kernels, ts.suffix_cost, planner::CostType::One),
         packed_(ts.packer->num_words()) {}
 
   // Adds a state (or finds it); returns its id, or -1 when the state budget is spent.
@@ -104,11 +104,12 @@ class Builder {
     ts_.changed_var.owned().push_back(changed_var);
     ts_.on_plan_step.owned().push_back(on_plan_step(ts_, state));
     out_edges_.emplace_back();
-    expanded_.push_back(false);
     return id;
   }
 
   void add_transition(int from, int to, int op) {
+    for (int t : out_edges_[from])
+      if (transitions_[t].to == to && transitions_[t].op == op) return;  // found before
     out_edges_[from].push_back(static_cast<int>(transitions_.size()));
     transitions_.push_back({from, to, op});
   }
@@ -118,98 +119,113 @@ class Builder {
            ts_.figures.memory_limit_hit;
   }
 
-  // Generates the successors of `id` over the agent's operators once; later searches
-  // reuse the stored edges. False when the state budget ran out on the way.
-  bool expand(int id, StateKind new_kind, int step) {
-    if (expanded_[id]) return true;
-    const std::vector<int> state = ts_.state(id);
-    applicable_.clear();
-    successors_.applicable_operators(state, applicable_);
-    for (int op : applicable_) {
-      if (!agent_mask_[op]) continue;
-      if (std::any_of(out_edges_[id].begin(), out_edges_[id].end(),
-                      [&](int t) { return transitions_[t].op == op; }))
-        continue;  // the plan transition, added up front
-      std::vector<int> next = planner::successor(ts_.task, state, op);
-      if (next == state) continue;
-      const int to = add_state(next, new_kind, step, -1);
-      if (to < 0) return false;  // leave `id` unexpanded
-      add_transition(id, to, op);
-    }
-    expanded_[id] = true;
-    return true;
-  }
-
-  bool is_target(int id, int lo, int hi) const {
-    const int on_plan = ts_.on_plan_step[id];
+  // Back on the plan at a step in [lo, hi].
+  bool is_target(const std::vector<int>& state, int lo, int hi) const {
+    const int on_plan = on_plan_step(ts_, state);
     if (on_plan < 0) return false;
     if (on_plan >= lo && on_plan <= hi) return true;
     if (hi >= static_cast<int>(ts_.kernels.size()) - 1) return false;  // `Any`: max says it
     // `Next`: the highest step may lie past hi while a step in [lo, hi] still holds.
-    const std::vector<int> state = ts_.state(id);
     for (int i = lo; i <= hi; ++i) {
-      if (ts_.options.match == Match::Exact ? ts_.plan_state_ids[i] == id
+      if (ts_.options.match == Match::Exact ? ts_.find(state) == ts_.plan_state_ids[i]
                                             : satisfies(state, ts_.kernels[i]))
         return true;
     }
     return false;
   }
 
-  // Best-first search from `seed` to a state back on the plan at a step in [lo, hi], by
-  // g + the kernel distance (reactive/kernel_distance.h), never using `excluded_op` (the
-  // paper's first situation: paths without a_{i+1}), adding at most `state_allowance` new
-  // states. States from which no kernel is relaxed-reachable are pruned.
+  // Best-first search from T' state `seed` to a state back on the plan at a step in
+  // [lo, hi], never using `excluded_op` (the paper's first situation: paths without
+  // a_{i+1}). It wants a connection first: f = g + 2 h in unit costs, h the kernel distance
+  // (reactive/kernel_distance.h) evaluated when a state is popped, not when generated (as
+  // lama-first steers); on the benchmarks this connects several times the seeds that g + h
+  // in real costs does within the same budget. T' then costs the recoveries found with the
+  // real costs. The search keeps its states to itself; only the recovery enters T' (the
+  // states it passes by would be pruned as states without recovery anyway, and would
+  // crowd the state budget out). States from which no kernel is relaxed-reachable are
+  // pruned.
   SeedOutcome search(int seed, int lo, int hi, int excluded_op, StateKind new_kind, int step,
-                     long long state_allowance) {
+                     KernelDistance& distance) {
+    struct Node {
+      int parent;
+      int op;
+      long long g;
+    };
     struct Entry {
       long long f, h, g;
-      int id;
+      int node;
+      bool evaluated;  // h is the node's own (lazy evaluation: else its parent's)
       bool operator>(const Entry& o) const { return f != o.f ? f > o.f : h > o.h; }
     };
+    planner::StateRegistry local(*ts_.packer);
+    std::vector<Node> nodes;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-    std::unordered_map<int, long long> g;
-    std::unordered_map<int, long long> h_of;
-    auto estimate = [&](int id) {
-      auto it = h_of.find(id);
-      if (it != h_of.end()) return it->second;
-      const long long h = distance_.estimate(ts_.state(id), lo, hi);
-      h_of.emplace(id, h);
-      return h;
+    std::vector<int> state = ts_.state(seed), next;
+    constexpr long long W = 2;
+    auto push = [&](const std::vector<int>& values, int parent, int op, long long g,
+                    long long parent_h) {
+      ts_.packer->pack(values, packed_.data());
+      const auto [id, fresh] = local.insert(packed_.data());
+      if (!fresh && g >= nodes[id].g) return;
+      if (fresh) nodes.push_back({parent, op, g});
+      else nodes[id] = {parent, op, g};
+      open.push({g + W * parent_h, parent_h, g, id, false});
     };
-    const long long h0 = estimate(seed);
+    const long long h0 = distance.estimate(state, lo, hi);
     if (h0 == KernelDistance::kDeadEnd) return SeedOutcome::Unconnected;
-    open.push({h0, h0, 0, seed});
-    g[seed] = 0;
+    push(state, -1, -1, 0, h0);
     long long expansions = 0;
-    const long long states_before = ts_.num_states();
     while (!open.empty()) {
-      const Entry e = open.top();
+      Entry e = open.top();
       open.pop();
-      if (g[e.id] < e.g) continue;
-      const int id = e.id;
-      if (is_target(id, lo, hi)) return SeedOutcome::Connected;
+      if (e.g > nodes[e.node].g) continue;
+      ts_.packer->unpack(local.get(e.node), state);
+      if (!e.evaluated) {  // evaluated when first popped, not when generated
+        e.h = distance.estimate(state, lo, hi);
+        if (e.h == KernelDistance::kDeadEnd) continue;
+        e.f = e.g + W * e.h;
+        e.evaluated = true;
+        if (!open.empty() && open.top() > e) {
+          open.push(e);
+          continue;
+        }
+      }
+      if (is_target(state, lo, hi)) return store_path(local, nodes, e.node, seed, new_kind, step);
       if (expansions >= ts_.options.seed_budget) return SeedOutcome::ExpansionBudget;
-      if (ts_.num_states() - states_before >= state_allowance) return SeedOutcome::StateAllowance;
       if (const LimitHit hit = limits_.check(); hit != LimitHit::None) {
         (hit == LimitHit::Time ? ts_.figures.time_limit_hit : ts_.figures.memory_limit_hit) = true;
         return SeedOutcome::Stopped;
       }
       ++expansions;
       ++ts_.figures.expansions;
-      if (!expand(id, new_kind, step)) return SeedOutcome::Stopped;
-      for (int t : out_edges_[id]) {
-        const Transition& tr = transitions_[t];
-        if (tr.op == excluded_op) continue;
-        const long long next_g = e.g + ts_.task.operators[tr.op].cost;
-        auto it = g.find(tr.to);
-        if (it != g.end() && next_g >= it->second) continue;
-        const long long h = estimate(tr.to);
-        if (h == KernelDistance::kDeadEnd) continue;
-        g[tr.to] = next_g;
-        open.push({next_g + h, h, next_g, tr.to});
+      applicable_.clear();
+      successors_.applicable_operators(state, applicable_);
+      for (int op : applicable_) {
+        if (!agent_mask_[op] || op == excluded_op) continue;
+        next = planner::successor(ts_.task, state, op);
+        if (next == state) continue;
+        push(next, e.node, op, e.g + 1, e.h);
       }
     }
     return SeedOutcome::Unconnected;
+  }
+
+  // The recovery from the search's root (T' state `seed`) to `target`, into T'.
+  template <typename Nodes>
+  SeedOutcome store_path(const planner::StateRegistry& local, const Nodes& nodes, int target,
+                         int seed, StateKind new_kind, int step) {
+    std::vector<int> chain;
+    for (int k = target; k > 0; k = nodes[k].parent) chain.push_back(k);  // node 0: the root
+    int from = seed;
+    std::vector<int> values;
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      ts_.packer->unpack(local.get(*it), values);
+      const int to = add_state(values, new_kind, step, -1);
+      if (to < 0) return SeedOutcome::Stopped;  // the state budget is spent
+      add_transition(from, to, nodes[*it].op);
+      from = to;
+    }
+    return SeedOutcome::Connected;
   }
 
   // The seeds of every step, step by step: a_{i+1} without effect, then each other value
@@ -248,20 +264,26 @@ class Builder {
     return false;
   }
 
-  SeedOutcome run_seed(const Seed& seed, const std::vector<std::vector<int>>& plan_states,
-                       long long allowance) {
+  SeedOutcome run_seed(const Seed& seed, const std::vector<std::vector<int>>& plan_states) {
     const int n = ts_.plan_length();
     const int i = seed.step;
     const bool next_only = ts_.options.rejoin == Rejoin::Next;
-    if (!seed.exogenous)
+    if (!seed.exogenous) {
+      // Without a_{i+1} in the relaxation too, so that "only a_{i+1} does it" is proven at
+      // once instead of searched for.
+      std::vector<char> without = agent_mask_;
+      without[ts_.plan.operators[i]] = 0;
+      KernelDistance distance(ts_.task, without, ts_.kernels, ts_.suffix_cost,
+                              planner::CostType::One);
       return search(ts_.plan_state_ids[i], i + 1, next_only ? i + 1 : n, ts_.plan.operators[i],
-                    StateKind::NoEffect, i, allowance);
+                    StateKind::NoEffect, i, distance);
+    }
     std::vector<int> seed_state = plan_states[i];
     seed_state[seed.var] = seed.value;
     const int id = add_state(seed_state, StateKind::Exogenous, i, seed.var);
     if (id < 0) return SeedOutcome::Stopped;
     // The changed state may rejoin at s_i itself (the variable restored).
-    return search(id, i, next_only ? i + 1 : n, -1, StateKind::Intermediate, i, allowance);
+    return search(id, i, next_only ? i + 1 : n, -1, StateKind::Intermediate, i, distance_);
   }
 
   void count(const Seed& seed, SeedOutcome outcome) {
@@ -295,29 +317,25 @@ class Builder {
                         : ts_.figures.steps[seed.step].no_effect.seeds);
       ++(seed.exogenous ? ts_.figures.seeds_exogenous : ts_.figures.seeds_no_effect);
     }
-    // Fair shares: every seed gets its search, with an equal share of the states left,
-    // before any seed gets more; the seeds cut by their share then share what is left.
-    std::vector<std::size_t> pending(all.size());
-    for (std::size_t k = 0; k < all.size(); ++k) pending[k] = k;
+    // Step by step: every seed of every step gets its search, in plan order; each adds to
+    // T' only its recovery, so the state budget is spent on recoveries, not on the states
+    // a search passes by.
     std::vector<SeedOutcome> outcome(all.size(), SeedOutcome::Stopped);
     std::vector<char> attempted(all.size(), 0);
-    for (int round = 0; round < 2 && !pending.empty() && !stopped(); ++round) {
-      std::vector<std::size_t> cut;
-      for (std::size_t k = 0; k < pending.size() && !stopped(); ++k) {
-        const long long left = ts_.options.max_states - ts_.num_states();
-        const long long share =
-            std::max<long long>(1, left / static_cast<long long>(pending.size() - k));
-        outcome[pending[k]] = run_seed(all[pending[k]], plan_states, share);
-        attempted[pending[k]] = 1;
-        if (outcome[pending[k]] == SeedOutcome::StateAllowance) cut.push_back(pending[k]);
-        if (clock_.seconds() >= next_progress_s_) {  // long extensions say where they are
-          progress("extend: seed {} of {} (round {}), step {} of {}, {} states, {:.0f}s", k + 1,
-                   pending.size(), round + 1, all[pending[k]].step, n, ts_.num_states(),
-                   clock_.seconds());
-          next_progress_s_ = clock_.seconds() + 2;
-        }
+    for (std::size_t k = 0; k < all.size() && !stopped(); ++k) {
+      outcome[k] = run_seed(all[k], plan_states);
+      attempted[k] = 1;
+      if (outcome[k] == SeedOutcome::ExpansionBudget && all[k].exogenous)
+        verbose("extend: step {}: seed {} := {} cut by the seed budget", all[k].step,
+                ts_.task.variables[all[k].var].name,
+                sas::value_name_to_pddl(ts_.task.variables[all[k].var].values[all[k].value]));
+      else if (outcome[k] == SeedOutcome::ExpansionBudget)
+        verbose("extend: step {}: no-effect seed cut by the seed budget", all[k].step);
+      if (clock_.seconds() >= next_progress_s_) {  // long extensions say where they are
+        progress("extend: seed {} of {}, step {} of {}, {} states, {:.0f}s", k + 1, all.size(),
+                 all[k].step, n, ts_.num_states(), clock_.seconds());
+        next_progress_s_ = clock_.seconds() + 2;
       }
-      pending = std::move(cut);
     }
     // Seeds never reached (the time or state budget ran out first) stay untried.
     for (std::size_t k = 0; k < all.size(); ++k)
@@ -342,7 +360,6 @@ class Builder {
   std::vector<int> applicable_;
   std::vector<Transition> transitions_;
   std::vector<std::vector<int>> out_edges_;
-  std::vector<bool> expanded_;
   Timer clock_;
   double next_progress_s_ = 2;
 };

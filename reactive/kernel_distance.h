@@ -15,23 +15,36 @@
 
 namespace mars::reactive {
 
+// The kernels are stored as runs: a fact of K_j is usually in K_{j-1} and K_{j+1} too, so
+// K_0 .. K_n are a few runs (fact, first step, last step), and the sums of all kernels
+// from one exploration cost O(runs + n), not O(n * |K|).
 class KernelDistance {
  public:
   static constexpr long long kDeadEnd = std::numeric_limits<long long>::max();
 
-  // `allowed`: the operators the search may use (per operator of `task`).
+  // `allowed`: the operators the search may use (per operator of `task`). With
+  // CostType::One every action counts 1, the plan from step j included (n - j): the
+  // measure of a search that wants a connection first and a cheap one second.
   KernelDistance(const sas::Task& task, const std::vector<char>& allowed,
-                 const std::vector<PartialState>& kernels, const std::vector<long long>& suffix_cost);
+                 const std::vector<PartialState>& kernels, const std::vector<long long>& suffix_cost,
+                 planner::CostType cost_type = planner::CostType::Normal);
   ~KernelDistance();
 
   // The estimate for rejoining at a step in [lo, hi], or kDeadEnd.
   long long estimate(const std::vector<int>& state, int lo, int hi);
 
  private:
+  struct Run {
+    sas::Fact fact;
+    int first;  // steps first .. last have the fact in their kernel
+    int last;
+  };
   sas::Task task_;  // the allowed operators only
   std::unique_ptr<planner::RelaxationHeuristic> relaxation_;
-  const std::vector<PartialState>& kernels_;
-  const std::vector<long long>& suffix_cost_;
+  std::vector<Run> runs_;
+  std::vector<long long> suffix_;  // the plan's cost from each step, in the chosen costs
+  std::vector<long long> sum_;   // scratch, per step
+  std::vector<int> dead_;        // scratch, per step: kernels with an unreachable fact
 };
 
 }  // namespace mars::reactive
