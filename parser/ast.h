@@ -93,6 +93,15 @@ struct Action {
   Location location;
 };
 
+// The action's parameters as a ground action lists its arguments: MA-PDDL's `:agent`
+// first, then `:parameters` ("(navigate rover0 w1 w2)" for `:agent ?r` and (?from ?to)).
+inline std::vector<TypedName> all_parameters(const Action& action) {
+  std::vector<TypedName> out;
+  if (action.agent) out.push_back(*action.agent);
+  out.insert(out.end(), action.parameters.begin(), action.parameters.end());
+  return out;
+}
+
 struct Domain {
   std::string file;  // path it was read from, for messages
   std::string name;

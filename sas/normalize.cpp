@@ -335,6 +335,9 @@ class Normalizer {
     const pddl::Action& action = domain_.actions[index];
     std::vector<int> var_type;
     Scope scope;
+    // MA-PDDL's `:agent ?a - type` is the action's first parameter, as in the unfactored
+    // files' own conversions: "(navigate rover0 w1 w2)" names the agent that acts.
+    if (action.agent) scope.emplace_back(action.agent->name, new_var(var_type, *action.agent));
     for (const pddl::TypedName& p : action.parameters) scope.emplace_back(p.name, new_var(var_type, p));
     const int num_params = static_cast<int>(var_type.size());
     Formula pre;

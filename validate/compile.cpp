@@ -146,7 +146,7 @@ CAction compile_action(World& world, const pddl::Action& action, const std::stri
   Compiler compiler(world, file);
   CAction out;
   out.name = action.name;
-  out.parameters = compiler.open_scope(action.parameters);
+  out.parameters = compiler.open_scope(pddl::all_parameters(action));
   if (action.precondition) out.precondition = compiler.condition(*action.precondition);
   if (action.effect) out.effect = compiler.effect(*action.effect);
   out.num_slots = compiler.num_slots();

@@ -45,7 +45,7 @@ std::string suggestion(const std::string& name, const std::vector<std::string>& 
 
 std::string signature(const pddl::Action& action) {
   std::string out = "(" + action.name;
-  for (const auto& p : action.parameters) {
+  for (const auto& p : pddl::all_parameters(action)) {
     out += " " + p.name + " - ";
     if (p.types.size() == 1) {
       out += p.types.front();
