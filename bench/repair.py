@@ -1,15 +1,22 @@
 #!/usr/bin/env python3
-"""Benchmarks the reactive planner against replanning.
+"""Repair against replanning, with every answer checked in the world.
 
-For each problem: `mars plan` (the plan), `mars extend` (T': time, states, transitions,
-ts.json size, against plan length). Then, for perturbed states (one and two variables
-changed at random plan steps, seeded): `mars repair` as a command and its in-process query
-time (`--time-queries`), against replanning from the same state with `mars plan` on the
-task written from that state (`mars repair --write-sas`), and the cost of recovery + rest
-of the plan against the replanned cost.
+For each problem: `mars plan` (the plan), `mars extend -o ts.mars` (T', binary). Then, for
+seeded perturbed states (one and two variables changed at random plan steps, the first on
+a precondition of the next action: the paper's exogenous events):
+  - `mars repair ts.mars --state s.json` as a command (wall time, process start included),
+    and its answer executed on the PDDL with `mars validate` from the observed state
+    (`--write-problem`): checked and wrong counts;
+  - replanning from the same state: `mars plan` on the task written from it (`--write-sas`);
+  - the same states through one `mars repair --stream` process (per-state latency).
+With --kernel-events, T' is extended again with `--events kernel` and the share of
+one-variable perturbations answered from T' (no online search) is given for both.
+With --load-sweep, T's of 10^3 .. 10^6 states (`--keep-unrecoverable --max-states N`) are
+loaded by `mars repair` in both forms: load time against size.
 
   python3 bench/repair.py                                   # rovers, logistics00, depot, satellite, mars
   python3 bench/repair.py --domains rovers --problems 2 --perturbations 10 --seed 7
+  python3 bench/repair.py --kernel-events --load-sweep
 
 Standard library only. One process at a time; timings mean little on a loaded machine.
 """
@@ -24,12 +31,15 @@ import tempfile
 import time
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from ts_meta import read_meta  # noqa: E402
+
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def run(cmd, timeout=None):
+def run(cmd, stdin=None, timeout=None):
     start = time.perf_counter()
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    proc = subprocess.run(cmd, capture_output=True, text=True, input=stdin, timeout=timeout)
     return proc, time.perf_counter() - start
 
 
@@ -90,15 +100,20 @@ def instances(bench_dir, domains, per_domain):
     return out
 
 
-def perturb(rng, task, ts, changes):
+def plan_states(ts_json):
+    """The plan's states s_0 .. s_n, from a ts.json dict."""
+    nv = ts_json["num_variables"]
+    return [ts_json["states"][sid * nv:(sid + 1) * nv] for sid in ts_json["plan_states"]]
+
+
+def perturb(rng, task, plan_ops, states, changes):
     """A plan state s_i with `changes` variables changed: the first among the precondition
     variables of a_{i+1} (the paper's exogenous events), the others anywhere."""
-    n = len(ts["plan"]["operators"])
-    nv = ts["num_variables"]
+    n = len(plan_ops)
+    nv = len(task["variables"])
     i = rng.randrange(n)
-    sid = ts["plan_states"][i]
-    state = ts["states"][sid * nv:(sid + 1) * nv]
-    op = task["operators"][ts["plan"]["operators"][i]]
+    state = list(states[i])
+    op = task["operators"][plan_ops[i]]
     pre_vars = [v for v, _ in op["pre"] if len(task["variables"][v]["values"]) > 1]
     changed = []
     candidates = pre_vars or list(range(nv))
@@ -108,90 +123,103 @@ def perturb(rng, task, ts, changes):
         if not pool:
             break
         v = rng.choice(pool)
-        values = [d for d in range(len(task["variables"][v]["values"])) if d != state[v]]
-        state[v] = rng.choice(values)
+        state[v] = rng.choice([d for d in range(len(task["variables"][v]["values"])) if d != state[v]])
         changed.append(v)
     return i, state, changed
+
+
+def median_wall(cmd, runs=15):
+    return statistics.median(run(cmd)[1] for _ in range(runs))
+
+
+def stream(mars, ts_file, lines, repeats):
+    """Answers of one `--stream` process over `lines` (repeated); per-line query times."""
+    text = "".join(json.dumps(line) + "\n" for line in lines) * repeats
+    proc, wall = run([mars, "-q", "repair", str(ts_file), "--stream"], stdin=text)
+    answers = [json.loads(l) for l in proc.stdout.splitlines() if l.strip()]
+    return answers, wall
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--mars", default=str(ROOT / "build" / "cli" / "mars"))
-    ap.add_argument("--benchmarks", default=str(ROOT.parent / "shared" / "benchmarks"))
+    ap.add_argument("--benchmarks", default=os.environ.get("MARS_BENCHMARKS_DIR", str(ROOT.parent / "shared" / "benchmarks")))
     ap.add_argument("--domains", default="rovers,logistics00,depot,satellite,mars")
     ap.add_argument("--problems", type=int, default=3, help="first N problems per domain")
     ap.add_argument("--perturbations", type=int, default=10, help="per plan and per kind")
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--time-queries", type=int, default=20)
+    ap.add_argument("--stream-repeats", type=int, default=20)
     ap.add_argument("--extend-args", default="", help="extra arguments for mars extend")
     ap.add_argument("--plan-time-limit", default="60s")
+    ap.add_argument("--kernel-events", action="store_true", help="also extend with --events kernel")
+    ap.add_argument("--load-sweep", action="store_true", help="load time of T's of 10^3 .. 10^6 states")
     ap.add_argument("--json", help="write all rows here")
     args = ap.parse_args()
     mars = args.mars
     rng = random.Random(args.seed)
-    rows_extend, rows_repair = [], []
+    rows_extend, rows_repair, rows_stream, rows_load = [], [], [], []
+    version_s = median_wall([mars, "--version"], 30)
+    load_start = os.getloadavg()[0]
     with tempfile.TemporaryDirectory(prefix="mars-repair-bench-") as tmp:
         tmp = Path(tmp)
         for domain_name, problem_name, domain, problem in instances(
                 Path(args.benchmarks), args.domains.split(","), args.problems):
             tag = f"{domain_name}/{problem_name}"
-            plan_json = tmp / f"{domain_name}-{problem_name}.plan.json"
+            plan_json = tmp / "plan.json"
             proc, _ = run([mars, "-q", "plan", str(domain), str(problem), "-o", str(plan_json),
                            "--time-limit", args.plan_time_limit])
             if proc.returncode != 0:
                 print(f"{tag}: mars plan exit {proc.returncode}, skipped", file=sys.stderr)
                 continue
-            ts_json = tmp / f"{domain_name}-{problem_name}.ts.json"
-            proc, extend_wall = run([mars, "-q", "extend", str(plan_json), "-o", str(ts_json)]
+            ts_file = tmp / "ts.mars"
+            proc, extend_wall = run([mars, "-q", "extend", str(plan_json), "-o", str(ts_file)]
                                     + args.extend_args.split())
             if proc.returncode != 0:
                 print(f"{tag}: mars extend exit {proc.returncode}: {proc.stderr.strip()}", file=sys.stderr)
                 continue
-            ts = json.loads(ts_json.read_text())
-            task = ts["task"]
-            fig = ts["figures"]
-            row = {"instance": tag, "plan_length": len(ts["plan"]["operators"]),
-                   "states": fig["states"], "transitions": fig["transitions"],
-                   "extend_s": fig["seconds"], "extend_wall_s": extend_wall,
-                   "ts_bytes": ts_json.stat().st_size,
-                   "seeds_connected": fig["seeds_connected"],
-                   "seeds": fig["seeds_no_effect"] + fig["seeds_exogenous"]}
-            rows_extend.append(row)
-            print(f"{tag}: plan {row['plan_length']} steps, T' {row['states']} states "
-                  f"{row['transitions']} transitions, {row['ts_bytes'] / 1024:.0f} KiB, "
-                  f"extend {row['extend_s']:.3f}s", file=sys.stderr)
-            if row["plan_length"] == 0:
+            ts_json_file = tmp / "ts.json"
+            run([mars, "-q", "extend", str(plan_json), "-o", str(ts_json_file), "--seed-budget", "0",
+                 "--no-first-situation"] + args.extend_args.split())
+            ts_json = json.loads(ts_json_file.read_text())  # the same task and plan states
+            meta = read_meta(ts_file)
+            task, fig = meta["task"], meta["figures"]
+            plan_ops = meta["plan"]["operators"]
+            states = plan_states(ts_json)
+            rows_extend.append({"instance": tag, "plan_length": len(plan_ops), "states": fig["states"],
+                                "transitions": fig["transitions"], "extend_wall_s": extend_wall,
+                                "ts_bytes": ts_file.stat().st_size,
+                                "seeds": fig["seeds_no_effect"] + fig["seeds_exogenous"],
+                                "seeds_connected": fig["seeds_connected"], "seeds_cut": fig["seeds_budget_hit"]})
+            print(f"{tag}: plan {len(plan_ops)} steps, T' {fig['states']} states, "
+                  f"{ts_file.stat().st_size / 1024:.0f} KiB, extend {extend_wall:.2f}s", file=sys.stderr)
+            if not plan_ops:
                 continue
+            lines = []
             for changes in (1, 2):
-                for k in range(args.perturbations):
-                    step, state, changed = perturb(rng, task, ts, changes)
+                for _ in range(args.perturbations):
+                    step, state, changed = perturb(rng, task, plan_ops, states, changes)
+                    observation = state_facts(task, state)
+                    lines.append(observation)
                     state_file = tmp / "state.json"
-                    state_file.write_text(json.dumps(state_facts(task, state)))
-                    observed_problem = tmp / "observed.pddl"
-                    proc, repair_wall = run([mars, "-q", "repair", str(ts_json), "--state", str(state_file),
-                                             "--time-queries", str(args.time_queries),
-                                             "--write-problem", str(observed_problem)])
+                    state_file.write_text(json.dumps(observation))
+                    observed = tmp / "observed.pddl"
+                    proc, repair_wall = run([mars, "-q", "repair", str(ts_file), "--state", str(state_file),
+                                             "--write-problem", str(observed)])
                     if proc.returncode not in (0, 12):
                         print(f"{tag}: repair exit {proc.returncode}: {proc.stderr.strip()}", file=sys.stderr)
                         continue
                     answer = json.loads(proc.stdout)
-                    # Checked in the world: the answer executed on the PDDL from the state.
                     checked = valid = None
                     if answer["status"] in ("on-plan", "repaired", "repaired-online", "replanned"):
-                        plan_file = tmp / "answer.plan"
-                        plan_file.write_text(answer_plan(answer))
-                        vproc, _ = run([mars, "-q", "validate", str(domain), str(observed_problem),
-                                        str(plan_file)])
+                        (tmp / "answer.plan").write_text(answer_plan(answer))
+                        vproc, _ = run([mars, "-q", "validate", str(domain), str(observed), str(tmp / "answer.plan")])
                         checked, valid = True, vproc.returncode == 0
                         if not valid:
-                            print(f"{tag}: WRONG answer from step {step}: {vproc.stdout.strip()}",
-                                  file=sys.stderr)
+                            print(f"{tag}: WRONG answer from step {step}: {vproc.stdout.strip()}", file=sys.stderr)
                     sas_file = tmp / "observed.sas"
-                    run([mars, "-q", "repair", str(ts_json), "--state", str(state_file),
-                         "--write-sas", str(sas_file)])
-                    replan_proc, replan_wall = run([mars, "-q", "plan", str(sas_file), "-o",
-                                                    str(tmp / "replan.json"), "--time-limit",
-                                                    args.plan_time_limit])
+                    run([mars, "-q", "repair", str(ts_file), "--state", str(state_file), "--write-sas", str(sas_file)])
+                    replan_proc, replan_wall = run([mars, "-q", "plan", str(sas_file), "-o", str(tmp / "replan.json"),
+                                                    "--time-limit", args.plan_time_limit])
                     replan = {}
                     if replan_proc.stdout.strip():
                         try:
@@ -200,20 +228,65 @@ def main():
                             replan = {}
                     rows_repair.append({
                         "instance": tag, "changes": changes, "step": step,
-                        "checked": checked, "valid": valid,
                         "changed": [task["variables"][v]["values"][state[v]] for v in changed],
-                        "reason": answer.get("reason"),
-                        "status": answer["status"], "exit": proc.returncode,
-                        "repair_wall_s": repair_wall,
-                        "query_median_s": answer["timings"].get("query_median_s"),
-                        "load_s": answer["timings"]["load_s"],
-                        "total_cost": answer.get("total_cost"),
+                        "status": answer["status"], "exit": proc.returncode, "reason": answer.get("reason"),
+                        "checked": checked, "valid": valid, "repair_wall_s": repair_wall,
+                        "load_s": answer["timings"]["load_s"], "total_cost": answer.get("total_cost"),
                         "replan_exit": replan_proc.returncode, "replan_wall_s": replan_wall,
-                        "replan_total_s": replan.get("total_time_s"),
-                        "replan_cost": replan.get("cost")})
-    summarize(rows_extend, rows_repair)
+                        "replan_total_s": replan.get("total_time_s"), "replan_cost": replan.get("cost")})
+            answers, wall = stream(mars, ts_file, lines, args.stream_repeats)
+            row = {"instance": tag, "events": "preconditions", "lines": len(answers), "wall_s": wall,
+                   "query_s": [a["timings"]["query_s"] for a in answers if "timings" in a],
+                   "statuses": [a["status"] for a in answers[:len(lines)]],
+                   "changes": [1] * args.perturbations + [2] * args.perturbations}
+            rows_stream.append(row)
+            if args.kernel_events:
+                ts_k = tmp / "ts-kernel.mars"
+                run([mars, "-q", "extend", str(plan_json), "-o", str(ts_k), "--events", "kernel"]
+                    + args.extend_args.split())
+                answers, wall = stream(mars, ts_k, lines, 1)
+                rows_stream.append({"instance": tag, "events": "kernel", "lines": len(answers), "wall_s": wall,
+                                    "query_s": [a["timings"]["query_s"] for a in answers if "timings" in a],
+                                    "statuses": [a["status"] for a in answers],
+                                    "changes": [1] * args.perturbations + [2] * args.perturbations})
+        if args.load_sweep:
+            rows_load = load_sweep(mars, Path(args.benchmarks), tmp)
+    summarize(rows_extend, rows_repair, rows_stream, rows_load, version_s, load_start)
     if args.json:
-        Path(args.json).write_text(json.dumps({"extend": rows_extend, "repair": rows_repair}, indent=1))
+        Path(args.json).write_text(json.dumps({"extend": rows_extend, "repair": rows_repair,
+                                               "stream": rows_stream, "load": rows_load,
+                                               "version_s": version_s}, indent=1))
+
+
+def load_sweep(mars, bench, tmp):
+    """T's of 10^3 .. 10^6 states from logistics00 p10 (every state the searches meet kept):
+    `mars repair` load time for the binary T' and for ts.json."""
+    domain, problem = bench / "logistics00" / "domain.pddl", bench / "logistics00" / "p10.pddl"
+    plan = tmp / "sweep-plan.json"
+    run([mars, "-q", "plan", str(domain), str(problem), "-o", str(plan)])
+    state = tmp / "sweep-state.pddl"
+    state.write_text(problem.read_text())
+    rows = []
+    for size in (1000, 10000, 100000, 1000000):
+        for fmt in ("mars", "json"):
+            if fmt == "json" and size > 100000:
+                continue  # minutes to write and read; the point is made at 10^5
+            ts = tmp / f"sweep.{fmt}"
+            run([mars, "-q", "extend", str(plan), "-o", str(ts), "--keep-unrecoverable",
+                 "--max-states", str(size), "--seed-budget", "1000000"])
+            loads = []
+            for _ in range(5):
+                proc, wall = run([mars, "-q", "repair", str(ts), "--state-pddl", str(state)])
+                if proc.returncode in (0, 12):
+                    loads.append((json.loads(proc.stdout)["timings"]["load_s"], wall))
+            meta = read_meta(ts) if fmt == "mars" else None
+            states = meta["figures"]["states"] if meta else size
+            rows.append({"format": fmt, "states": states, "file_bytes": ts.stat().st_size,
+                         "load_s": statistics.median(l for l, _ in loads),
+                         "command_s": statistics.median(w for _, w in loads)})
+            print(f"load sweep: {fmt} {states} states, {ts.stat().st_size / 1e6:.1f} MB, "
+                  f"load {rows[-1]['load_s'] * 1e3:.1f} ms", file=sys.stderr)
+    return rows
 
 
 def med(values):
@@ -221,40 +294,60 @@ def med(values):
     return statistics.median(values) if values else float("nan")
 
 
-def summarize(rows_extend, rows_repair):
+def summarize(rows_extend, rows_repair, rows_stream, rows_load, version_s, load_start):
+    print(f"\n(load average {load_start:.2f} at start, {os.getloadavg()[0]:.2f} at end)")
     print("\n== T' per plan")
-    print(f"{'instance':22} {'len':>4} {'states':>8} {'trans':>8} {'KiB':>7} {'extend_s':>9} {'connected':>10}")
+    print(f"{'instance':22} {'len':>4} {'states':>8} {'trans':>8} {'KiB':>7} {'extend_s':>9} {'connected':>11} {'cut':>5}")
     for r in rows_extend:
         print(f"{r['instance']:22} {r['plan_length']:>4} {r['states']:>8} {r['transitions']:>8} "
-              f"{r['ts_bytes'] / 1024:>7.0f} {r['extend_s']:>9.3f} {r['seeds_connected']:>5}/{r['seeds']}")
-    print("\n== perturbed states")
-    print(f"{'changes':>7} {'n':>4} {'in_ts':>6} {'online':>6} {'on-plan':>7} {'help':>5} "
-          f"{'repair_ms':>9} {'query_us':>9} {'replan_ms':>9} {'cmd_x':>6} {'inproc_x':>8} {'cost_ratio':>10}")
+              f"{r['ts_bytes'] / 1024:>7.0f} {r['extend_wall_s']:>9.2f} {r['seeds_connected']:>5}/{r['seeds']:<5} {r['seeds_cut']:>5}")
+    print("\n== perturbed states (one command each)")
+    print(f"{'changes':>7} {'n':>4} {'in_ts':>6} {'online':>6} {'on-plan':>7} {'help':>5} {'replan?':>7} "
+          f"{'repair_ms':>9} {'replan_ms':>9} {'cmd_x':>6} {'cost_ratio':>10}")
     for changes in (1, 2):
         rows = [r for r in rows_repair if r["changes"] == changes]
         if not rows:
             continue
         count = lambda s: sum(1 for r in rows if r["status"] == s)
         cmd_ratio = [r["replan_wall_s"] / r["repair_wall_s"] for r in rows if r["replan_exit"] == 0]
-        inproc = [r["replan_total_s"] / r["query_median_s"] for r in rows
-                  if r["replan_exit"] == 0 and r["replan_total_s"] and r["query_median_s"]]
         cost = [r["total_cost"] / r["replan_cost"] for r in rows
                 if r["total_cost"] is not None and r["replan_cost"] and r["status"] != "on-plan"]
         print(f"{changes:>7} {len(rows):>4} {count('repaired'):>6} {count('repaired-online'):>6} "
-              f"{count('on-plan'):>7} {count('needs-help'):>5} "
+              f"{count('on-plan'):>7} {count('needs-help'):>5} {count('needs-replan'):>7} "
               f"{med([r['repair_wall_s'] for r in rows]) * 1e3:>9.2f} "
-              f"{med([r['query_median_s'] for r in rows]) * 1e6:>9.1f} "
               f"{med([r['replan_wall_s'] for r in rows]) * 1e3:>9.2f} "
-              f"{med(cmd_ratio):>6.1f} {med(inproc):>8.0f} {med(cost):>10.2f}")
+              f"{med(cmd_ratio):>6.2f} {med(cost):>10.2f}")
     checked = [r for r in rows_repair if r["checked"]]
     wrong = [r for r in checked if not r["valid"]]
     print(f"\nchecked at the PDDL level (mars validate from the observed state): {len(checked)} "
           f"answers of {len(rows_repair)} ({len(rows_repair) - len(checked)} without a plan: "
           f"needs-help / needs-replan); wrong: {len(wrong)}")
-    print("\nrepair_ms / replan_ms: medians of wall time per command (process start included);")
-    print("query_us: median in-process query (mars repair --time-queries); inproc_x: replanning's")
-    print("in-process time (mars plan total_time_s on the .sas) / query; cost_ratio: median of")
-    print("(recovery + rest of plan) / replanned cost, over states not on the plan.")
+    repair_ms = med([r["repair_wall_s"] for r in rows_repair]) * 1e3
+    print(f"`mars repair` as a command: median {repair_ms:.2f} ms; `mars --version`: {version_s * 1e3:.2f} ms "
+          f"(ratio {repair_ms / (version_s * 1e3):.2f}, goal <= 2)")
+    slow = [r for r in rows_repair if r["replan_exit"] == 0 and (r["replan_total_s"] or 0) >= 0.1]
+    if slow:
+        print(f"  against `mars plan` where it takes >= 0.1 s ({len(slow)} states): median repair/plan "
+              f"{med([r['repair_wall_s'] / r['replan_wall_s'] for r in slow]):.3f} (goal <= 0.1)")
+    else:
+        print("  no state here where `mars plan` takes 0.1 s or more")
+    pre = [r for r in rows_stream if r["events"] == "preconditions"]
+    if pre:
+        q = [x for r in pre for x in r["query_s"]]
+        print(f"--stream: median per-state latency {med(q) * 1e6:.1f} us over {len(q)} lines "
+              f"(goal <= 50 us); wall per line {sum(r['wall_s'] for r in pre) / max(1, sum(r['lines'] for r in pre)) * 1e6:.1f} us")
+    for events in ("preconditions", "kernel"):
+        rows = [r for r in rows_stream if r["events"] == events]
+        one = [s for r in rows for s, c in zip(r["statuses"], r["changes"]) if c == 1]
+        if one:
+            from_ts = sum(1 for s in one if s in ("repaired", "on-plan"))
+            print(f"one-variable perturbations answered from T' without online search (--events {events}): "
+                  f"{from_ts} of {len(one)} ({100 * from_ts / len(one):.0f}%)")
+    if rows_load:
+        print("\n== load time against size (mars repair timings.load_s, median of 5)")
+        print(f"{'format':>6} {'states':>9} {'MB':>8} {'load_ms':>9} {'command_ms':>11}")
+        for r in rows_load:
+            print(f"{r['format']:>6} {r['states']:>9} {r['file_bytes'] / 1e6:>8.1f} {r['load_s'] * 1e3:>9.2f} {r['command_s'] * 1e3:>11.2f}")
 
 
 if __name__ == "__main__":

@@ -140,8 +140,8 @@ void setup_extend(CLI::App& app, ExitCode& /*result*/) {
                   "static ones included), e.g. --exogenous can_traverse,at")
       ->delimiter(',');
   sub->add_flag("--keep-unrecoverable", cmd->keep_unrecoverable,
-                "Keep the searched states that have no recovery (dropped by default; plan and "
-                "exogenous states are always kept)");
+                "Keep every state the searches met, with or without recovery (by default T' "
+                "keeps the plan's states, the seeds and the recoveries found)");
   sub->footer("Example: mars extend plan.json --agent rover-a -o ts.json");
   sub->callback([cmd] { run_extend(*cmd); });
 }

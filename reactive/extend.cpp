@@ -190,8 +190,14 @@ class Builder {
           continue;
         }
       }
-      if (is_target(state, lo, hi)) return store_path(local, nodes, e.node, seed, new_kind, step);
-      if (expansions >= ts_.options.seed_budget) return SeedOutcome::ExpansionBudget;
+      if (is_target(state, lo, hi)) {
+        keep_searched(local, nodes, seed, new_kind, step);
+        return store_path(local, nodes, e.node, seed, new_kind, step);
+      }
+      if (expansions >= ts_.options.seed_budget) {
+        keep_searched(local, nodes, seed, new_kind, step);
+        return SeedOutcome::ExpansionBudget;
+      }
       if (const LimitHit hit = limits_.check(); hit != LimitHit::None) {
         (hit == LimitHit::Time ? ts_.figures.time_limit_hit : ts_.figures.memory_limit_hit) = true;
         return SeedOutcome::Stopped;
@@ -207,7 +213,24 @@ class Builder {
         push(next, e.node, op, e.g + 1, e.h);
       }
     }
+    keep_searched(local, nodes, seed, new_kind, step);
     return SeedOutcome::Unconnected;
+  }
+
+  // With --keep-unrecoverable, every state the search met enters T' too, with the edge
+  // that reached it (the states without recovery are then kept by the pruning as well).
+  template <typename Nodes>
+  void keep_searched(const planner::StateRegistry& local, const Nodes& nodes, int seed,
+                     StateKind new_kind, int step) {
+    if (ts_.options.prune_unrecoverable) return;
+    std::vector<int> id_of(nodes.size(), -1), values;
+    id_of[0] = seed;
+    for (std::size_t k = 1; k < nodes.size(); ++k) {  // a parent comes before its children
+      ts_.packer->unpack(local.get(static_cast<int>(k)), values);
+      id_of[k] = add_state(values, new_kind, step, -1);
+      if (id_of[k] < 0) return;  // the state budget is spent
+      if (id_of[nodes[k].parent] >= 0) add_transition(id_of[nodes[k].parent], id_of[k], nodes[k].op);
+    }
   }
 
   // The recovery from the search's root (T' state `seed`) to `target`, into T'.

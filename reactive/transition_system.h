@@ -57,9 +57,9 @@ struct ExtendOptions {
   StaticEvents static_events = StaticEvents::Relations;
   // Seed only changes of atoms of these predicates (fluent and static); empty: all.
   std::vector<std::string> exogenous_predicates;
-  // Drop the states found by the searches that have no recovery: a repair could only say
-  // "no path" from them, which the online search says as well; they are most of T''s size.
-  // Plan and exogenous states are always kept.
+  // T' keeps the plan's states, the seeds and the recoveries the searches found. False
+  // (--keep-unrecoverable): also every state the searches met, recoverable or not (a repair
+  // from those could only say "no path", which the online search says as well).
   bool prune_unrecoverable = true;
 };
 
