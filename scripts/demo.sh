@@ -19,11 +19,11 @@ $mars plan "$domain" "$problem" -o "$out/plan.json" --ipc "$out/plan.ipc"
 cat "$out/plan.ipc"
 
 echo "== mars extend: T' of rover-a"
-$mars extend "$out/plan.json" --agent rover-a -o "$out/ts.json"
+$mars extend "$out/plan.json" --agent rover-a -o "$out/ts.mars"
 
 echo "== mars show (text)"
-$mars show "$out/ts.json" --format text --max-states 16
-$mars show "$out/ts.json" --format dot -o "$out/ts.dot"
+$mars show "$out/ts.mars" --format text --max-states 16
+$mars show "$out/ts.mars" --format dot -o "$out/ts.dot"
 if command -v dot >/dev/null; then
   dot -Tsvg "$out/ts.dot" -o "$out/ts.svg" && echo "(T' drawn in $out/ts.svg)"
 fi
@@ -37,22 +37,22 @@ state() {  # the paper's s_0 with some atoms replaced: state FILE FROM TO [FROM 
 
 echo "== the path w2-w1 is blocked in s0: mars repair"
 state "$out/blocked.json" '(path w2 w1)' ''
-$mars repair "$out/ts.json" --state "$out/blocked.json"
+$mars repair "$out/ts.mars" --state "$out/blocked.json"
 
 echo "== navigate w2 w1 had no effect (first situation): mars repair --failed-step 1"
 state "$out/s0.json"
-$mars repair "$out/ts.json" --state "$out/s0.json" --failed-step 1
+$mars repair "$out/ts.mars" --state "$out/s0.json" --failed-step 1
 
 s2=('(at rover-a w2)' '(at rover-a w1)' '(empty rover-a-store)' '(full rover-a-store)'
     '(rock-at w1)' '(have-rock-analysis rover-a w1)')
 echo "== after sampling, the lander has moved to w3 (in sight of w1): mars repair"
 state "$out/lander-w3.json" "${s2[@]}" '(at-lander lander-l w2)' '(at-lander lander-l w3)'
-$mars repair "$out/ts.json" --state "$out/lander-w3.json"
+$mars repair "$out/ts.mars" --state "$out/lander-w3.json"
 
 echo "== the lander has moved to w4 (out of every waypoint's sight): needs help, exit 12"
 state "$out/lander-w4.json" "${s2[@]}" '(at-lander lander-l w2)' '(at-lander lander-l w4)'
 set +e
-$mars repair "$out/ts.json" --state "$out/lander-w4.json"
+$mars repair "$out/ts.mars" --state "$out/lander-w4.json"
 code=$?
 set -e
 echo "(exit code $code)"
