@@ -36,7 +36,7 @@ class LandmarkCount {
 
  private:
   static bool has(const std::uint64_t* bits, int i) { return (bits[i >> 6] >> (i & 63)) & 1u; }
-  sas::Task const& task_;
+  [[maybe_unused]] sas::Task const& task_;  // clang: -Wunused-private-field
   LandmarkGraph graph_;
   int words_ = 1;
 };

@@ -310,7 +310,7 @@ class Translator {
       if (var < 0) continue;
       auto& target = slot(var, val);
       target.insert(target.end(), list.begin(), list.end());
-      auto it = std::find_if(add_conds.begin(), add_conds.end(), [&](const auto& a) { return a.first == var; });
+      auto it = std::find_if(add_conds.begin(), add_conds.end(), [v = var](const auto& a) { return a.first == v; });
       if (it == add_conds.end()) {
         add_conds.emplace_back(var, std::vector<const std::vector<int>*>{});
         it = add_conds.end() - 1;
@@ -322,12 +322,12 @@ class Translator {
       if (!translate_conditions(e.condition, list)) continue;
       const auto [var, val] = sas_of_[e.atom];
       if (var < 0) continue;
-      auto vit = std::find_if(dels.begin(), dels.end(), [&](const auto& d) { return d.first == var; });
+      auto vit = std::find_if(dels.begin(), dels.end(), [v = var](const auto& d) { return d.first == v; });
       if (vit == dels.end()) {
         dels.emplace_back(var, std::vector<std::pair<int, std::vector<CondDict>>>{});
         vit = dels.end() - 1;
       }
-      auto it = std::find_if(vit->second.begin(), vit->second.end(), [&](const auto& d) { return d.first == val; });
+      auto it = std::find_if(vit->second.begin(), vit->second.end(), [v = val](const auto& d) { return d.first == v; });
       if (it == vit->second.end()) {
         vit->second.emplace_back(val, std::vector<CondDict>{});
         it = vit->second.end() - 1;
@@ -436,7 +436,7 @@ class Translator {
           added = true;
         }
       }
-      if (added) std::erase_if(condition, [&](const Pair& p) { return p.first == var; });
+      if (added) std::erase_if(condition, [v = var](const Pair& p) { return p.first == v; });
     }
     if (out.pre_post.empty()) {
       ++noop_operators_;
