@@ -24,6 +24,26 @@ if(MARS_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# A build of everything with AddressSanitizer and UndefinedBehaviorSanitizer (.ci/run runs
+# the unit tests in it); MARS_FUZZ adds the libFuzzer targets of tests/fuzz (clang only).
+option(MARS_SANITIZE "Build with ASan and UBSan" OFF)
+option(MARS_FUZZ "Build the libFuzzer targets (clang; implies MARS_SANITIZE)" OFF)
+if(MARS_FUZZ)
+  set(MARS_SANITIZE ON)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MARS_FUZZ needs clang (libFuzzer): CXX=clang++ cmake ...")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(MARS_SANITIZE)
+  # -O1 and line tables only: the usual sanitizer build, and half the compile time of -O2 -g.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -O1
+                      $<IF:$<CXX_COMPILER_ID:Clang>,-gline-tables-only,-g1>)
+  add_link_options(-fsanitize=address,undefined)
+  set(MARS_STATIC_BINARY OFF CACHE BOOL "" FORCE)  # the sanitizers' runtimes are shared
+endif()
+
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -55,4 +75,7 @@ include(CTest)
 if(BUILD_TESTING)
   find_package(Catch2 2 REQUIRED)
   add_subdirectory(tests)
+endif()
+if(MARS_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -7,8 +7,8 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
-#include "core/output_set.h"
 #include "core/limits.h"
+#include "core/output_set.h"
 #include "core/progress.h"
 #include "planner/plan.h"
 #include "planner/search.h"
@@ -33,11 +33,16 @@ struct PlanOptions {
 
 ExitCode exit_code_of(planner::SearchStatus status) {
   switch (status) {
-    case planner::SearchStatus::Solved: return ExitCode::Success;
-    case planner::SearchStatus::Unsolvable: return ExitCode::UnsolvableBySearch;
-    case planner::SearchStatus::Incomplete: return ExitCode::Incomplete;
-    case planner::SearchStatus::OutOfTime: return ExitCode::OutOfTime;
-    case planner::SearchStatus::OutOfMemory: return ExitCode::OutOfMemory;
+    case planner::SearchStatus::Solved:
+      return ExitCode::Success;
+    case planner::SearchStatus::Unsolvable:
+      return ExitCode::UnsolvableBySearch;
+    case planner::SearchStatus::Incomplete:
+      return ExitCode::Incomplete;
+    case planner::SearchStatus::OutOfTime:
+      return ExitCode::OutOfTime;
+    case planner::SearchStatus::OutOfMemory:
+      return ExitCode::OutOfMemory;
   }
   return ExitCode::InternalError;
 }

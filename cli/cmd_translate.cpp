@@ -6,8 +6,8 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
-#include "core/output_set.h"
 #include "core/limits.h"
+#include "core/output_set.h"
 #include "core/progress.h"
 #include "parser/parser.h"
 #include "sas/output_sas.h"
@@ -43,7 +43,8 @@ void run_translate(const TranslateArgs& args, ExitCode& result) {
 
   sas::TranslateOptions options;
   options.keep_static_predicates = args.keep_static;
-  sas::TranslationResult translated = sas::translate(parsed.domain, parsed.problem, options, limits);
+  sas::TranslationResult translated =
+      sas::translate(parsed.domain, parsed.problem, options, limits);
 
   Timer write_timer;
   outputs.stage(args.output, sas::write_output_sas(translated.task));
@@ -52,13 +53,16 @@ void run_translate(const TranslateArgs& args, ExitCode& result) {
 
   const sas::TranslationFigures& f = translated.figures;
   std::string phases = fmt::format("parse {:.3f}s", parse_seconds);
-  for (const sas::PhaseTime& p : f.phases) phases += fmt::format(", {} {:.3f}s", p.phase, p.seconds);
+  for (const sas::PhaseTime& p : f.phases)
+    phases += fmt::format(", {} {:.3f}s", p.phase, p.seconds);
   phases += fmt::format(", write {:.3f}s", write_seconds);
   progress("translate: {}", phases);
   progress("translate: {} reachable atoms, {} reachable actions, {} invariants ({} candidates)",
            f.reachable_atoms, f.reachable_actions, f.invariants, f.invariant_candidates);
-  verbose("translate: dropped {} actions with contradictory preconditions, {} operators without "
-          "effect", f.contradictory_actions, f.noop_operators);
+  verbose(
+      "translate: dropped {} actions with contradictory preconditions, {} operators without "
+      "effect",
+      f.contradictory_actions, f.noop_operators);
   progress("translate: {} variables, {} operators, {} mutex groups; total {:.3f}s", f.variables,
            f.operators, f.mutex_groups, total.seconds());
   if (translated.proven_unsolvable) {
@@ -76,7 +80,8 @@ void setup_translate(CLI::App& app, ExitCode& result) {
       "translate", "Translate a PDDL domain and problem into Fast Downward's output.sas (SAS+)");
   sub->add_option("domain", args->domain, "PDDL domain file")->required();
   sub->add_option("problem", args->problem, "PDDL problem file")->required();
-  sub->add_option("-o,--output", args->output, "Write output.sas here (atomically); default stdout");
+  sub->add_option("-o,--output", args->output,
+                  "Write output.sas here (atomically); default stdout");
   sub->add_option("--keep-static", args->keep_static,
                   "Keep these predicates as state variables although no action changes them "
                   "(for exogenous changes in the reactive planner)")

@@ -29,9 +29,12 @@ std::string roff(const std::string& text) {
   bool line_start = true;
   for (const char c : text) {
     if (line_start && (c == '.' || c == '\'')) out += "\\&";
-    if (c == '\\') out += "\\e";
-    else if (c == '-') out += "\\-";
-    else out += c;
+    if (c == '\\')
+      out += "\\e";
+    else if (c == '-')
+      out += "\\-";
+    else
+      out += c;
     line_start = c == '\n';
   }
   return out;
@@ -42,8 +45,7 @@ std::string option_names(const CLI::Option& opt) {
   for (const std::string& s : opt.get_snames()) names.push_back("-" + s);
   for (const std::string& l : opt.get_lnames()) names.push_back("--" + l);
   std::string out = fmt::format("{}", fmt::join(names, ", "));
-  if (opt.get_expected_max() != 0 && !opt.get_type_name().empty())
-    out += " " + opt.get_type_name();
+  if (opt.get_expected_max() != 0 && !opt.get_type_name().empty()) out += " " + opt.get_type_name();
   return out;
 }
 
@@ -74,8 +76,9 @@ std::string man_page(const CLI::App& app, const std::string& version) {
   out += ".SH NAME\nmars \\- planning, and repairing plans while they run\n";
   out += ".SH SYNOPSIS\n.B mars\n[\\-q|\\-v] COMMAND [options] [arguments]\n";
   out += ".SH DESCRIPTION\n" + roff(app.get_description()) + "\n";
-  out += ".PP\nThe Mars rover example of the README is installed in share/mars/domains and "
-         "share/mars/problems.\n";
+  out +=
+      ".PP\nThe Mars rover example of the README is installed in share/mars/domains and "
+      "share/mars/problems.\n";
   out += ".SH GLOBAL OPTIONS\n";
   add_options(out, app);
   out += ".SH COMMANDS\n";

@@ -17,11 +17,12 @@
 
 int main(int argc, char** argv) {
   using namespace mars;
-  CLI::App app{"mars: planning, and repairing plans while they run.\n"
-               "Plans with a built-in forward-search planner and compiles the plan into an\n"
-               "extended state-transition system, so that execution failures are repaired by\n"
-               "a lookup instead of replanning.",
-               "mars"};
+  CLI::App app{
+      "mars: planning, and repairing plans while they run.\n"
+      "Plans with a built-in forward-search planner and compiles the plan into an\n"
+      "extended state-transition system, so that execution failures are repaired by\n"
+      "a lookup instead of replanning.",
+      "mars"};
   app.set_version_flag("--version", std::string("mars ") + MARS_VERSION);
   app.require_subcommand(1);
   app.fallthrough();

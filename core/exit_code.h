@@ -13,10 +13,10 @@ enum class ExitCode : int {
   OutOfMemory = 22,
   OutOfTime = 23,
   OutOfTimeAndMemory = 24,
-  BadInput = 31,                 // PDDL, SAS+, JSON or a state that does not fit
+  BadInput = 31,  // PDDL, SAS+, JSON or a state that does not fit
   InternalError = 32,
-  Unsupported = 34,              // a feature mars does not support
-  BadUsage = 36,                 // bad command-line use
+  Unsupported = 34,  // a feature mars does not support
+  BadUsage = 36,     // bad command-line use
 };
 
 constexpr int to_int(ExitCode code) { return static_cast<int>(code); }

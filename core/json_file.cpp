@@ -23,7 +23,8 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& file)
     const std::string message =
         "not valid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2));
     SourceLocation where{file, line, column};
-    throw InputError(where, message, render_diagnostic(where, message, text.substr(begin, end - begin)));
+    throw InputError(where, message,
+                     render_diagnostic(where, message, text.substr(begin, end - begin)));
   }
 }
 

@@ -2,9 +2,8 @@
 // error for malformed JSON: file:line:column, the line and a caret, exit 31.
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace mars {
 

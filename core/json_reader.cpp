@@ -1,12 +1,12 @@
 #include "core/json_reader.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cstring>
 #include <limits>
-
-#include <fmt/format.h>
 
 namespace mars {
 namespace {
@@ -19,15 +19,23 @@ std::string key_message(const std::string& key, const std::string& what) {
 
 const char* type_of(const json& value) {
   switch (value.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::object: return "an object";
-    case json::value_t::array: return "an array";
-    case json::value_t::string: return "a string";
-    case json::value_t::boolean: return "true or false";
-    case json::value_t::number_float: return "a fraction";
+    case json::value_t::null:
+      return "null";
+    case json::value_t::object:
+      return "an object";
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::boolean:
+      return "true or false";
+    case json::value_t::number_float:
+      return "a fraction";
     case json::value_t::number_integer:
-    case json::value_t::number_unsigned: return "an integer";
-    default: return "something else";
+    case json::value_t::number_unsigned:
+      return "an integer";
+    default:
+      return "something else";
   }
 }
 
@@ -203,8 +211,8 @@ std::string JsonReader::string(const json& value, const std::string& key) const 
   return value.get<std::string>();
 }
 
-void JsonReader::expect_string(const json& value, const std::string& key,
-                               std::string_view expected, std::string_view hint) const {
+void JsonReader::expect_string(const json& value, const std::string& key, std::string_view expected,
+                               std::string_view hint) const {
   if (value.is_string() && value.get<std::string>() == expected) return;
   fail(key, fmt::format("expected \"{}\"{}{}", expected, hint.empty() ? "" : " ", hint));
 }
@@ -237,7 +245,8 @@ std::size_t find_json_key(std::string_view text, std::string_view key) {
 InputError locate_json_error(const JsonKeyError& error, std::string_view text) {
   const std::size_t offset = std::min(find_json_key(text, error.key()), text.size());
   const std::size_t line_start = offset == 0 ? 0 : text.rfind('\n', offset - 1);
-  const std::size_t begin = line_start == std::string_view::npos || offset == 0 ? 0 : line_start + 1;
+  const std::size_t begin =
+      line_start == std::string_view::npos || offset == 0 ? 0 : line_start + 1;
   const std::size_t end = std::min(text.find('\n', begin), text.size());
   SourceLocation where{error.where().file,
                        1 + static_cast<int>(std::count(text.begin(), text.begin() + begin, '\n')),
@@ -250,9 +259,9 @@ InputError locate_json_error(const JsonKeyError& error, std::string_view text) {
     const std::string shown = (from > 0 ? "..." : "") + line.substr(from, kWidth) +
                               (from + kWidth < line.size() ? "..." : "");
     const std::string pad(offset - begin - from + (from > 0 ? 3 : 0), ' ');
-    return InputError(where, error.message(),
-                      render_diagnostic(where, error.message()) +
-                          fmt::format("\n  {}\n  {}^", shown, pad));
+    return InputError(
+        where, error.message(),
+        render_diagnostic(where, error.message()) + fmt::format("\n  {}\n  {}^", shown, pad));
   }
   return InputError(where, error.message(), render_diagnostic(where, error.message(), line));
 }

@@ -17,10 +17,9 @@
 #pragma once
 
 #include <cstddef>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
-
-#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/json_file.h"
@@ -65,8 +64,8 @@ class JsonReader {
   bool boolean(const nlohmann::json& value, const std::string& key) const;
   std::string string(const nlohmann::json& value, const std::string& key) const;
   // `value` must be the string `expected` ("format": "mars-plan"); `hint` ends the message.
-  void expect_string(const nlohmann::json& value, const std::string& key,
-                     std::string_view expected, std::string_view hint = {}) const;
+  void expect_string(const nlohmann::json& value, const std::string& key, std::string_view expected,
+                     std::string_view hint = {}) const;
 
  private:
   std::string file_;

@@ -1,13 +1,12 @@
 #include "core/limits.h"
 
+#include <fmt/format.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
 #include <cctype>
 #include <cmath>
 #include <fstream>
-
-#include <fmt/format.h>
 
 #include "core/error.h"
 
@@ -54,11 +53,16 @@ double parse_duration_seconds(const std::string& text) {
 std::size_t parse_memory_bytes(const std::string& text) {
   auto [value, unit] = split_number(text, "memory size");
   double factor = 0;
-  if (unit == "b") factor = 1;
-  else if (unit == "k" || unit == "kb" || unit == "kib") factor = 1024.0;
-  else if (unit.empty() || unit == "m" || unit == "mb" || unit == "mib") factor = 1024.0 * 1024;
-  else if (unit == "g" || unit == "gb" || unit == "gib") factor = 1024.0 * 1024 * 1024;
-  else throw UsageError(fmt::format("invalid memory size '{}': use K, M or G", text));
+  if (unit == "b")
+    factor = 1;
+  else if (unit == "k" || unit == "kb" || unit == "kib")
+    factor = 1024.0;
+  else if (unit.empty() || unit == "m" || unit == "mb" || unit == "mib")
+    factor = 1024.0 * 1024;
+  else if (unit == "g" || unit == "gb" || unit == "gib")
+    factor = 1024.0 * 1024 * 1024;
+  else
+    throw UsageError(fmt::format("invalid memory size '{}': use K, M or G", text));
   return static_cast<std::size_t>(value * factor);
 }
 
@@ -75,8 +79,22 @@ ResourceLimits::ResourceLimits(std::optional<double> time_limit_s,
                                std::optional<std::size_t> memory_bytes)
     : time_limit_s_(time_limit_s), memory_bytes_(memory_bytes) {}
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 void ResourceLimits::install_address_space_cap() const {
-  if (!memory_bytes_) return;
+  // AddressSanitizer maps terabytes of shadow memory: under a cap it cannot start. The soft
+  // check in check() still stops the search (the sanitizer build of the tests).
+  if (!memory_bytes_ || kAddressSanitizer) return;
   // Headroom for code, stacks and allocator slack: the soft check in check() stops the
   // search cleanly first; the cap is only a backstop.
   const rlim_t cap = static_cast<rlim_t>(*memory_bytes_) + (256u << 20);

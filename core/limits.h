@@ -32,8 +32,8 @@ class ResourceLimits {
   // the kernel killing the process.
   void install_address_space_cap() const;
 
-  LimitHit check();          // amortised: real reads every `kCheckEvery` calls
-  LimitHit check_now();      // reads the clock and memory at once
+  LimitHit check();      // amortised: real reads every `kCheckEvery` calls
+  LimitHit check_now();  // reads the clock and memory at once
   double elapsed_seconds() const;
   std::optional<double> time_limit_seconds() const { return time_limit_s_; }
   std::optional<std::size_t> memory_limit_bytes() const { return memory_bytes_; }

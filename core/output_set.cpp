@@ -1,6 +1,7 @@
 #include "core/output_set.h"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -11,8 +12,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-
-#include <fmt/format.h>
 
 #include "core/error.h"
 
@@ -93,7 +92,7 @@ fs::path resolve(const std::string& path) {
 }
 
 bool writes_in_place(const fs::path& target) {
-  struct stat st{};
+  struct stat st {};
   return stat(target.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
 }
 
@@ -101,8 +100,9 @@ bool writes_in_place(const fs::path& target) {
 std::pair<std::string, int> create_temp(const fs::path& target) {
   static unsigned counter = 0;
   for (int attempt = 0; attempt < 100; ++attempt) {
-    const fs::path temp = folder_of(target) / fmt::format(".{}.tmp.{}.{}", target.filename().string(),
-                                                          getpid(), counter++);
+    const fs::path temp =
+        folder_of(target) /
+        fmt::format(".{}.tmp.{}.{}", target.filename().string(), getpid(), counter++);
     const int fd = open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0) return {temp.string(), fd};
     if (errno != EEXIST) return {std::string(), -errno};
@@ -150,7 +150,8 @@ void check_writable(const std::string& path) {
   }
   const fs::path folder = folder_of(target);
   const fs::file_status folder_status = fs::status(folder, ec);
-  if (!fs::exists(folder_status)) refuse(path, fmt::format("no such directory '{}'", folder.string()));
+  if (!fs::exists(folder_status))
+    refuse(path, fmt::format("no such directory '{}'", folder.string()));
   if (!fs::is_directory(folder_status))
     refuse(path, fmt::format("'{}' is not a directory", folder.string()));
   if (fs::exists(status) && access(target.c_str(), W_OK) != 0) refuse(path, reason(errno));
@@ -178,9 +179,10 @@ void OutputSet::add(const std::string& path) {
   output.in_place = path == "-" || writes_in_place(output.target);
   std::error_code ec;
   for (const Output& other : outputs_) {
-    const bool same = other.target == output.target ||
-                      (path != "-" && other.path != "-" &&
-                       fs::weakly_canonical(other.target, ec) == fs::weakly_canonical(output.target, ec));
+    const bool same =
+        other.target == output.target ||
+        (path != "-" && other.path != "-" &&
+         fs::weakly_canonical(other.target, ec) == fs::weakly_canonical(output.target, ec));
     if (same) {
       throw UsageError(path == other.path
                            ? fmt::format("'{}' is given for two outputs", path)
@@ -210,7 +212,8 @@ void OutputSet::stage(const std::string& path, std::string_view content) {
     output.temp.clear();
   }
   auto [temp, fd] = create_temp(output.target);
-  if (fd < 0) throw Error(ExitCode::InternalError, fmt::format("cannot write '{}': {}", path, reason(-fd)));
+  if (fd < 0)
+    throw Error(ExitCode::InternalError, fmt::format("cannot write '{}': {}", path, reason(-fd)));
   output.temp = temp;
   watch_staged(temp);
   const bool written = write_all(fd, content);
@@ -235,8 +238,10 @@ void OutputSet::commit() {
   std::vector<Done> done;
   auto roll_back = [&] {
     for (auto it = done.rbegin(); it != done.rend(); ++it) {
-      if (it->backup.empty()) unlink(it->output->target.c_str());
-      else rename(it->backup.c_str(), it->output->target.c_str());
+      if (it->backup.empty())
+        unlink(it->output->target.c_str());
+      else
+        rename(it->backup.c_str(), it->output->target.c_str());
     }
   };
   for (Output& output : outputs_) {
@@ -250,9 +255,9 @@ void OutputSet::commit() {
       const int error = errno;
       if (!backup.empty()) unlink(backup.c_str());
       roll_back();
-      throw Error(ExitCode::InternalError,
-                  fmt::format("cannot write '{}': {}; no output was written", output.path,
-                              reason(error)));
+      throw Error(
+          ExitCode::InternalError,
+          fmt::format("cannot write '{}': {}; no output was written", output.path, reason(error)));
     }
     unwatch_staged(output.temp);
     output.temp.clear();
@@ -264,9 +269,9 @@ void OutputSet::commit() {
   discard_staged();  // nothing left but in-place outputs
   for (Output& output : outputs_) {
     if (!output.staged || !output.in_place) continue;
-    write_in_place(Error(ExitCode::InternalError, output.path == "-"
-                                                      ? std::string("cannot write to standard output")
-                                                      : fmt::format("cannot write '{}'", output.path)),
+    write_in_place(Error(ExitCode::InternalError,
+                         output.path == "-" ? std::string("cannot write to standard output")
+                                            : fmt::format("cannot write '{}'", output.path)),
                    output.target, output.content);
   }
 }

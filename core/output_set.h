@@ -4,8 +4,9 @@
 // directory", "permission denied"). The contents are staged in temporary files beside their
 // targets, and commit() renames them onto the targets together; when the command fails
 // first (an error, a limit, a signal), no target is touched; the staged files are removed
-// (on SIGINT, SIGTERM and SIGHUP too; after SIGKILL a hidden `.NAME.tmp.*` may remain). If one rename fails during
-// commit(), the targets renamed before it get their old content back: all or none.
+// (on SIGINT, SIGTERM and SIGHUP too; after SIGKILL a hidden `.NAME.tmp.*` may remain). If one
+// rename fails during commit(), the targets renamed before it get their old content back: all or
+// none.
 //
 //   OutputSet outputs;
 //   outputs.add(options.output);               // UsageError (exit 36) when it cannot be written

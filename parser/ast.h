@@ -40,9 +40,9 @@ struct Condition {
   enum class Kind { And, Or, Not, Imply, Exists, Forall, Atom, Equals };
   Kind kind = Kind::And;  // an empty And is "true", e.g. `(and)` or `()`
   Location location;
-  pddl::Atom atom;                    // Atom, Equals (two args)
-  std::vector<Condition> children;    // And, Or: any; Not, Exists, Forall: 1; Imply: 2
-  std::vector<TypedName> variables;   // Exists, Forall
+  pddl::Atom atom;                   // Atom, Equals (two args)
+  std::vector<Condition> children;   // And, Or: any; Not, Exists, Forall: 1; Imply: 2
+  std::vector<TypedName> variables;  // Exists, Forall
 };
 
 // A numeric expression in an `increase` effect or the metric: a number or a function term.
@@ -58,12 +58,12 @@ struct Effect {
   enum class Kind { And, Add, Delete, Forall, When, Increase };
   Kind kind = Kind::And;
   Location location;
-  pddl::Atom atom;                    // Add, Delete
-  std::vector<Effect> children;       // And: any; Forall, When: 1
-  std::vector<TypedName> variables;   // Forall
-  std::vector<Condition> condition;   // When: exactly 1
-  pddl::Atom target;                  // Increase: (total-cost)
-  NumericExpr amount;                 // Increase
+  pddl::Atom atom;                   // Add, Delete
+  std::vector<Effect> children;      // And: any; Forall, When: 1
+  std::vector<TypedName> variables;  // Forall
+  std::vector<Condition> condition;  // When: exactly 1
+  pddl::Atom target;                 // Increase: (total-cost)
+  NumericExpr amount;                // Increase
 };
 
 struct Requirement {
@@ -87,9 +87,9 @@ struct FunctionDecl {
 struct Action {
   std::string name;
   std::vector<TypedName> parameters;
-  std::optional<TypedName> agent;          // MA-PDDL `:agent ?a - type`, when given
-  std::optional<Condition> precondition;   // absent = true
-  std::optional<Effect> effect;            // absent = no effect
+  std::optional<TypedName> agent;         // MA-PDDL `:agent ?a - type`, when given
+  std::optional<Condition> precondition;  // absent = true
+  std::optional<Effect> effect;           // absent = no effect
   Location location;
 };
 

@@ -33,10 +33,10 @@ AtomText read_atom(std::string_view text, std::size_t& pos, std::string_view wha
   AtomText atom;
   atom.column = column(pos);
   if (pos >= text.size() || text[pos] != '(')
-    throw AtomSyntaxError(column(pos),
-                          fmt::format("expected '(' to open a {} like '({} arg ...)', found {}",
-                                      what, what == "plan step" ? "action" : "predicate",
-                                      describe_char_at(text, pos)));
+    throw AtomSyntaxError(
+        column(pos),
+        fmt::format("expected '(' to open a {} like '({} arg ...)', found {}", what,
+                    what == "plan step" ? "action" : "predicate", describe_char_at(text, pos)));
   ++pos;
   std::vector<std::string> words;
   for (;;) {
@@ -52,8 +52,8 @@ AtomText read_atom(std::string_view text, std::size_t& pos, std::string_view wha
       throw AtomSyntaxError(column(pos),
                             fmt::format("unexpected '(' inside a {} (atoms are not nested)", what));
     if (is_control(text[pos]))
-      throw AtomSyntaxError(column(pos), fmt::format("unexpected {} in a {}",
-                                                     describe_char_at(text, pos), what));
+      throw AtomSyntaxError(
+          column(pos), fmt::format("unexpected {} in a {}", describe_char_at(text, pos), what));
     std::string word;
     for (; pos < text.size() && is_name_char(text[pos]); ++pos)
       word += static_cast<char>(std::tolower(static_cast<unsigned char>(text[pos])));

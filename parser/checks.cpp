@@ -66,8 +66,8 @@ class Checker {
     if (r == ":negation") {  // in Fast Downward's list of requirements, not in PDDL's
       if (in_this_file)
         notes_.note("negation", requirement.location,
-                  "requirement ':negation' is read as ':negative-preconditions', as Fast "
-                  "Downward does");
+                    "requirement ':negation' is read as ':negative-preconditions', as Fast "
+                    "Downward does");
       requirements_.insert(":negative-preconditions");
     }
     // ADL domains of the IPC (miconic-fulladl) negate preconditions under :adl alone;

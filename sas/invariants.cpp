@@ -67,7 +67,8 @@ class Finder {
   void check_limits() {
     const LimitHit hit = limits_.check();
     if (hit == LimitHit::Time) throw Error(ExitCode::OutOfTime, "translation: time limit reached");
-    if (hit == LimitHit::Memory) throw Error(ExitCode::OutOfMemory, "translation: memory limit reached");
+    if (hit == LimitHit::Memory)
+      throw Error(ExitCode::OutOfMemory, "translation: memory limit reached");
   }
 
   void enqueue(std::deque<Invariant>& queue, Invariant inv) {

@@ -17,7 +17,7 @@ namespace mars::sas::lifted {
 inline constexpr int kEquality = 0;  // predicate id of `=`
 
 struct Term {
-  int id = 0;        // variable index (in the action's variable table) or object id
+  int id = 0;  // variable index (in the action's variable table) or object id
   bool var = false;
   friend bool operator==(const Term&, const Term&) = default;
 };
@@ -57,17 +57,17 @@ struct Effect {
 struct CostTerm {
   bool is_function = false;
   double number = 0;
-  std::string function;     // a static function, looked up in the initial values
+  std::string function;  // a static function, looked up in the initial values
   std::vector<Term> args;
 };
 
 // One branch of an action: the action with one disjunct of its precondition.
 struct ActionBranch {
-  std::string name;                // the PDDL action name
-  int action_index = 0;            // index in the domain's actions
-  int num_external = 0;            // the PDDL parameters: variables 0 .. num_external-1
-  std::vector<int> var_type;       // per variable: a type predicate id
-  std::vector<int> params;         // bound by grounding: the PDDL parameters, then existentials
+  std::string name;           // the PDDL action name
+  int action_index = 0;       // index in the domain's actions
+  int num_external = 0;       // the PDDL parameters: variables 0 .. num_external-1
+  std::vector<int> var_type;  // per variable: a type predicate id
+  std::vector<int> params;    // bound by grounding: the PDDL parameters, then existentials
   std::vector<Literal> precondition;
   std::vector<Formula> universals;
   std::vector<Effect> effects;
@@ -85,7 +85,7 @@ struct Task {
   std::unordered_map<std::string, int> object_index;
   std::vector<std::vector<int>> type_objects;  // by predicate id (type predicates only)
 
-  std::vector<Atom> init;  // ground; includes type atoms
+  std::vector<Atom> init;                                   // ground; includes type atoms
   std::unordered_map<std::string, double> function_values;  // "(f a b)" -> value
   Formula goal;
   std::vector<int> goal_var_type;  // type predicate per quantified goal variable

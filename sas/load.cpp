@@ -30,8 +30,8 @@ bool looks_like_pddl(const std::string& text) {
 
 }  // namespace
 
-LoadedTask load_task_inputs(const std::vector<std::string>& inputs,
-                            const TranslateOptions& options, ResourceLimits& limits) {
+LoadedTask load_task_inputs(const std::vector<std::string>& inputs, const TranslateOptions& options,
+                            ResourceLimits& limits) {
   LoadedTask loaded;
   if (inputs.size() == 1) {
     const std::string& path = inputs[0];

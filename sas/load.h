@@ -3,10 +3,9 @@
 // and translated. Callers never need to know which it was, except through `source`.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/limits.h"
 #include "sas/task.h"
@@ -21,13 +20,13 @@ struct LoadedTask {
   bool proven_unsolvable = false;
   // {"kind": "sas", "file": path} or {"kind": "pddl", "domain": path, "problem": path}
   nlohmann::json source;
-  TranslationFigures figures;       // empty when read from a .sas file
+  TranslationFigures figures;         // empty when read from a .sas file
   std::vector<std::string> warnings;  // parser warnings, already printed on stderr
 };
 
 // inputs = {TASK.sas} or {DOMAIN, PROBLEM}. Throws UsageError for any other number of
 // inputs, InputError (exit 31, file:line located) for bad files, UnsupportedError (34).
-LoadedTask load_task_inputs(const std::vector<std::string>& inputs,
-                            const TranslateOptions& options, ResourceLimits& limits);
+LoadedTask load_task_inputs(const std::vector<std::string>& inputs, const TranslateOptions& options,
+                            ResourceLimits& limits);
 
 }  // namespace mars::sas

@@ -109,8 +109,8 @@ class Normalizer {
   }
 
   int new_var(std::vector<int>& var_type, const pddl::TypedName& typed) {
-    var_type.push_back(type_predicate(typed.types.empty() ? std::vector<std::string>{"object"}
-                                                          : typed.types));
+    var_type.push_back(
+        type_predicate(typed.types.empty() ? std::vector<std::string>{"object"} : typed.types));
     return static_cast<int>(var_type.size()) - 1;
   }
 
@@ -144,15 +144,17 @@ class Normalizer {
 
   std::vector<int> ground_atom_args(const pddl::Atom& a) {
     std::vector<int> args;
-    for (const pddl::Term& t : a.args) args.push_back(known_object(t.name, t.location, problem_.file));
+    for (const pddl::Term& t : a.args)
+      args.push_back(known_object(t.name, t.location, problem_.file));
     return args;
   }
 
   Atom ground_atom(const pddl::Atom& a) {
     Atom out;
     auto it = task_.predicate_index.find(a.predicate);
-    out.pred = it == task_.predicate_index.end() ? add_predicate(a.predicate, static_cast<int>(a.args.size()))
-                                                 : it->second;
+    out.pred = it == task_.predicate_index.end()
+                   ? add_predicate(a.predicate, static_cast<int>(a.args.size()))
+                   : it->second;
     for (int obj : ground_atom_args(a)) out.args.push_back(Term{obj, false});
     return out;
   }
@@ -228,7 +230,8 @@ class Normalizer {
       }
       case K::Exists: {
         std::vector<Conjunction> out = branches(f.children.at(0));
-        for (Conjunction& c : out) c.extra_vars.insert(c.extra_vars.begin(), f.vars.begin(), f.vars.end());
+        for (Conjunction& c : out)
+          c.extra_vars.insert(c.extra_vars.begin(), f.vars.begin(), f.vars.end());
         return out;
       }
       case K::Or: {
@@ -314,8 +317,9 @@ class Normalizer {
               "{}:{}: numeric effects other than (increase (total-cost) ...) are not supported",
               domain_.file, e.location.line));
         if (!conds.empty() || !vars.empty())
-          throw UnsupportedError(fmt::format("{}:{}: conditional or quantified cost effects are not supported",
-                                             domain_.file, e.location.line));
+          throw UnsupportedError(
+              fmt::format("{}:{}: conditional or quantified cost effects are not supported",
+                          domain_.file, e.location.line));
         CostTerm term;
         if (e.amount.kind == pddl::NumericExpr::Kind::Number) {
           term.number = e.amount.number;
@@ -335,7 +339,8 @@ class Normalizer {
     const pddl::Action& action = domain_.actions[index];
     std::vector<int> var_type;
     Scope scope;
-    for (const pddl::TypedName& p : action.parameters) scope.emplace_back(p.name, new_var(var_type, p));
+    for (const pddl::TypedName& p : action.parameters)
+      scope.emplace_back(p.name, new_var(var_type, p));
     const int num_params = static_cast<int>(var_type.size());
     Formula pre;
     if (action.precondition) pre = nnf(*action.precondition, false, scope, var_type);

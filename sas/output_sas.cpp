@@ -251,8 +251,8 @@ Task read_output_sas(const std::string& text, const std::string& file) {
     long long layer = in.ints<1>("the axiom layer")[0];
     if (layer != -1)
       throw UnsupportedError(fmt::format(
-          "{}: variable {} is a derived variable (axiom layer {}); mars supports no axioms",
-          file, var.name, layer));
+          "{}: variable {} is a derived variable (axiom layer {}); mars supports no axioms", file,
+          var.name, layer));
     var.axiom_layer = -1;
     const int size = in.count("the domain size");
     if (size < 1) in.fail("a variable needs at least one value");
@@ -307,8 +307,7 @@ Task read_output_sas(const std::string& text, const std::string& file) {
     const int num_effects = in.count("the number of effects");
     for (int i = 0; i < num_effects; ++i) {
       std::vector<long long> nums = in.all_ints("an effect line");
-      if (nums.empty() || nums[0] < 0 ||
-          static_cast<long long>(nums.size()) != 2 * nums[0] + 4)
+      if (nums.empty() || nums[0] < 0 || static_cast<long long>(nums.size()) != 2 * nums[0] + 4)
         in.fail("an effect line is: #conditions (var value)* var pre post");
       Effect effect;
       for (long long c = 0; c < nums[0]; ++c) {

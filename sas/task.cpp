@@ -1,8 +1,8 @@
 #include "sas/task.h"
 
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "core/error.h"
 

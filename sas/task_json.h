@@ -7,9 +7,8 @@
 //    "static_atoms": ["(pred a b)", ..]}
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "sas/task.h"
 

@@ -25,10 +25,10 @@ struct PhaseTime {
 
 struct TranslationFigures {
   std::vector<PhaseTime> phases;
-  long long reachable_atoms = 0;       // fluent atoms reached by the relaxed exploration
-  long long reachable_actions = 0;     // ground actions reached
-  long long invariant_candidates = 0;  // lifted candidates examined
-  long long invariants = 0;            // lifted invariants proven
+  long long reachable_atoms = 0;        // fluent atoms reached by the relaxed exploration
+  long long reachable_actions = 0;      // ground actions reached
+  long long invariant_candidates = 0;   // lifted candidates examined
+  long long invariants = 0;             // lifted invariants proven
   long long contradictory_actions = 0;  // reached, precondition contradicts itself: dropped
   long long noop_operators = 0;         // no effect can change the state: dropped
   long long operators = 0;              // in the final task

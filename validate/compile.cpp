@@ -1,10 +1,9 @@
-#include "validate/compiled.h"
-
 #include <fmt/format.h>
 
 #include <utility>
 
 #include "core/error.h"
+#include "validate/compiled.h"
 
 namespace mars::validate {
 namespace {
@@ -12,8 +11,8 @@ namespace {
 using CondKind = pddl::Condition::Kind;
 using EffKind = pddl::Effect::Kind;
 
-
-[[noreturn]] void fail(const std::string& file, const pddl::Location& at, const std::string& message) {
+[[noreturn]] void fail(const std::string& file, const pddl::Location& at,
+                       const std::string& message) {
   SourceLocation where{file, at.line, at.column};
   throw InputError(where, message, render_diagnostic(where, message));
 }
@@ -55,7 +54,8 @@ class Compiler {
     out.object = world_.object_id(t.name);
     if (out.object < 0)
       fail(file_, t.location,
-           fmt::format("'{}' is neither a constant of the domain nor an object of the problem", t.name));
+           fmt::format("'{}' is neither a constant of the domain nor an object of the problem",
+                       t.name));
     return out;
   }
 
@@ -120,7 +120,8 @@ class Compiler {
           SourceLocation where{file_, e.location.line, e.location.column};
           throw UnsupportedError(render_diagnostic(
               where, fmt::format("numeric fluent '{}': the validator evaluates only "
-                                 "(increase (total-cost) ...)", e.target.predicate)));
+                                 "(increase (total-cost) ...)",
+                                 e.target.predicate)));
         }
         out.amount_is_function = e.amount.kind == pddl::NumericExpr::Kind::Function;
         out.amount = e.amount.number;

@@ -25,8 +25,8 @@ struct CAtom {
 
 struct CVariable {
   int slot = 0;
-  std::string name;                 // "?b"
-  std::vector<std::string> types;   // declared type(s)
+  std::string name;                           // "?b"
+  std::vector<std::string> types;             // declared type(s)
   const std::vector<int>* objects = nullptr;  // candidates, from World::objects_of
 };
 

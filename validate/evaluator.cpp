@@ -36,7 +36,8 @@ std::string types_text(const std::vector<std::string>& types) {
 std::span<const int> Evaluator::ground(const CAtom& atom, const Binding& binding) {
   scratch_.resize(atom.args.size() + 1);
   scratch_[0] = atom.symbol;
-  for (std::size_t i = 0; i < atom.args.size(); ++i) scratch_[i + 1] = term_value(atom.args[i], binding);
+  for (std::size_t i = 0; i < atom.args.size(); ++i)
+    scratch_[i + 1] = term_value(atom.args[i], binding);
   return scratch_;
 }
 
@@ -78,7 +79,8 @@ std::string Evaluator::term_text(const CTerm& t, const Binding& binding) const {
   return value >= 0 ? world_.object_name(value) : t.name;
 }
 
-std::string Evaluator::bindings_text(const std::vector<CVariable>& vars, const Binding& binding) const {
+std::string Evaluator::bindings_text(const std::vector<CVariable>& vars,
+                                     const Binding& binding) const {
   std::string out;
   for (const auto& v : vars) {
     if (!out.empty()) out += ", ";
@@ -94,10 +96,14 @@ std::string Evaluator::text(const CCondition& c, Binding& binding) {
     return out + ")";
   };
   switch (c.kind) {
-    case CondKind::And: return list("and");
-    case CondKind::Or: return list("or");
-    case CondKind::Not: return list("not");
-    case CondKind::Imply: return list("imply");
+    case CondKind::And:
+      return list("and");
+    case CondKind::Or:
+      return list("or");
+    case CondKind::Not:
+      return list("not");
+    case CondKind::Imply:
+      return list("imply");
     case CondKind::Exists:
     case CondKind::Forall: {
       // The quantified variables print as variables, whatever the last evaluation left.
@@ -119,7 +125,8 @@ std::string Evaluator::text(const CCondition& c, Binding& binding) {
       return out + ")";
     }
     case CondKind::Equals:
-      return "(= " + term_text(c.atom.args[0], binding) + " " + term_text(c.atom.args[1], binding) + ")";
+      return "(= " + term_text(c.atom.args[0], binding) + " " + term_text(c.atom.args[1], binding) +
+             ")";
   }
   return "?";
 }
@@ -139,8 +146,8 @@ void Evaluator::explain(const CCondition& c, const State& state, Binding& bindin
       return;
     }
     case CondKind::Equals:
-      out.push_back(pad + fmt::format("{} is false: {} and {} are different objects", text(c, binding),
-                                      term_text(c.atom.args[0], binding),
+      out.push_back(pad + fmt::format("{} is false: {} and {} are different objects",
+                                      text(c, binding), term_text(c.atom.args[0], binding),
                                       term_text(c.atom.args[1], binding)));
       return;
     case CondKind::Not: {
@@ -160,17 +167,18 @@ void Evaluator::explain(const CCondition& c, const State& state, Binding& bindin
           witness = bindings_text(inner.variables, binding);
           return false;
         });
-        out.push_back(pad + fmt::format("{} is false: {} holds for {}", text(c, binding), text(inner, binding),
-                                        witness));
+        out.push_back(pad + fmt::format("{} is false: {} holds for {}", text(c, binding),
+                                        text(inner, binding), witness));
       } else if (inner.kind == CondKind::Or) {
         for (const auto& alternative : inner.children) {
           if (!holds(alternative, state, binding)) continue;
-          out.push_back(pad + fmt::format("{} is false: {} is true", text(c, binding), text(alternative, binding)));
+          out.push_back(pad + fmt::format("{} is false: {} is true", text(c, binding),
+                                          text(alternative, binding)));
           break;
         }
       } else {
-        out.push_back(pad + fmt::format("{} is false: {} is true", text(c, binding),
-                                        text(inner, binding)));
+        out.push_back(
+            pad + fmt::format("{} is false: {} is true", text(c, binding), text(inner, binding)));
       }
       return;
     }
@@ -178,7 +186,8 @@ void Evaluator::explain(const CCondition& c, const State& state, Binding& bindin
       // The alternatives are explained one per line below, so a long (or ...) is not repeated.
       std::string head = text(c, binding);
       if (head.size() > 100) head = "(or ...)";
-      out.push_back(pad + fmt::format("{} is false: none of its {} alternatives holds:", head, c.children.size()));
+      out.push_back(pad + fmt::format("{} is false: none of its {} alternatives holds:", head,
+                                      c.children.size()));
       for (const auto& child : c.children) explain(child, state, binding, depth + 1, out);
       return;
     }
@@ -206,13 +215,15 @@ void Evaluator::explain(const CCondition& c, const State& state, Binding& bindin
         }
         return true;
       });
-      out.push_back(pad + fmt::format("{} is false in {} of {} case{}:", text(c, binding), failing, total,
-                                      total == 1 ? "" : "s"));
+      out.push_back(pad + fmt::format("{} is false in {} of {} case{}:", text(c, binding), failing,
+                                      total, total == 1 ? "" : "s"));
       for (const auto& values : shown) {
-        for (std::size_t i = 0; i < c.variables.size(); ++i) binding[c.variables[i].slot] = values[i];
+        for (std::size_t i = 0; i < c.variables.size(); ++i)
+          binding[c.variables[i].slot] = values[i];
         std::vector<std::string> reasons;
         explain(c.children[0], state, binding, depth + 2, reasons);
-        const std::string head = indent(depth + 1) + "for " + bindings_text(c.variables, binding) + ":";
+        const std::string head =
+            indent(depth + 1) + "for " + bindings_text(c.variables, binding) + ":";
         if (reasons.size() == 1) {
           out.push_back(head + " " + reasons.front().substr(indent(depth + 2).size()));
         } else {
@@ -220,7 +231,8 @@ void Evaluator::explain(const CCondition& c, const State& state, Binding& bindin
           out.insert(out.end(), reasons.begin(), reasons.end());
         }
       }
-      if (failing > kShown) out.push_back(indent(depth + 1) + fmt::format("... and {} more", failing - kShown));
+      if (failing > kShown)
+        out.push_back(indent(depth + 1) + fmt::format("... and {} more", failing - kShown));
       return;
     }
     case CondKind::Exists: {
@@ -234,8 +246,8 @@ void Evaluator::explain(const CCondition& c, const State& state, Binding& bindin
         std::string empty_type;
         for (const auto& v : c.variables)
           if (v.objects->empty()) empty_type = types_text(v.types);
-        out.push_back(pad + fmt::format("{} is false: there is no object of type {}", text(c, binding),
-                                        empty_type));
+        out.push_back(pad + fmt::format("{} is false: there is no object of type {}",
+                                        text(c, binding), empty_type));
         return;
       }
       if (total > 3) {
@@ -243,11 +255,13 @@ void Evaluator::explain(const CCondition& c, const State& state, Binding& bindin
                                         text(c, binding), total, names));
         return;
       }
-      out.push_back(pad + fmt::format("{} is false: no choice of {} makes it true:", text(c, binding), names));
+      out.push_back(pad + fmt::format("{} is false: no choice of {} makes it true:",
+                                      text(c, binding), names));
       for_each_binding(c.variables, 0, binding, [&] {
         std::vector<std::string> reasons;
         explain(c.children[0], state, binding, depth + 2, reasons);
-        const std::string head = indent(depth + 1) + "with " + bindings_text(c.variables, binding) + ":";
+        const std::string head =
+            indent(depth + 1) + "with " + bindings_text(c.variables, binding) + ":";
         if (reasons.size() == 1) {
           out.push_back(head + " " + reasons.front().substr(indent(depth + 2).size()));
         } else {
@@ -290,7 +304,8 @@ std::string Evaluator::true_instead(std::span<const int> tuple, const State& sta
   return " (true: " + out + ")";
 }
 
-void Evaluator::collect(const CEffect& e, const State& state, Binding& binding, EffectOutcome& out) {
+void Evaluator::collect(const CEffect& e, const State& state, Binding& binding,
+                        EffectOutcome& out) {
   switch (e.kind) {
     case EffKind::And:
       for (const auto& child : e.children) collect(child, state, binding, out);

@@ -14,8 +14,8 @@
 
 namespace mars::validate {
 
-using State = std::vector<char>;    // one flag per interned atom; ids past the end are false
-using Binding = std::vector<int>;   // slot -> object id; -1 = unbound
+using State = std::vector<char>;   // one flag per interned atom; ids past the end are false
+using Binding = std::vector<int>;  // slot -> object id; -1 = unbound
 
 // What an action's effect does in a state: adds and deletes (applied deletes first, then
 // adds) and the cost it adds to total-cost.

@@ -8,8 +8,8 @@
 #include <string_view>
 
 #include "core/error.h"
-#include "core/json_reader.h"
 #include "core/file_io.h"
+#include "core/json_reader.h"
 #include "parser/atom_text.h"
 
 namespace mars::validate {
@@ -49,7 +49,8 @@ class LineScanner {
   // `0:` or `0.000:` before the action, as temporal and some classical planners print.
   void skip_timestamp() {
     std::size_t p = pos_;
-    while (p < text_.size() && (std::isdigit(static_cast<unsigned char>(text_[p])) || text_[p] == '.'))
+    while (p < text_.size() &&
+           (std::isdigit(static_cast<unsigned char>(text_[p])) || text_[p] == '.'))
       ++p;
     if (p > pos_ && p < text_.size() && text_[p] == ':') pos_ = p + 1;
   }
@@ -150,11 +151,13 @@ ParsedPlan parse_ipc(const std::string& text, const std::string& file) {
       plan.steps.push_back(scan.read_step());
       scan.skip_duration();
       if (!scan.at_end_or_comment())
-        scan.fail(fmt::format("unexpected {} after the plan step (one step per line)", scan.what_is_here()),
+        scan.fail(fmt::format("unexpected {} after the plan step (one step per line)",
+                              scan.what_is_here()),
                   scan.column());
     }
     if (scan.peek() == ';') {
-      auto cost = read_cost_comment(line.substr(scan.pos()), file, line_number, scan.pos(), line_text);
+      auto cost =
+          read_cost_comment(line.substr(scan.pos()), file, line_number, scan.pos(), line_text);
       if (cost) {
         if (plan.reported_cost)
           fail_at(file, line_number, static_cast<int>(scan.pos()) + 1,

@@ -11,10 +11,10 @@ namespace mars::validate {
 
 // One plan step as written, lower-cased (PDDL is case-insensitive).
 struct PlanStep {
-  std::string action;              // "navigate"
-  std::vector<std::string> args;   // {"rover-a", "w2", "w1"}
-  int line = 0;                    // 1-based line in the plan file; 0 when unknown (plan.json)
-  int column = 0;                  // column of the '(' ; 0 when unknown
+  std::string action;             // "navigate"
+  std::vector<std::string> args;  // {"rover-a", "w2", "w1"}
+  int line = 0;                   // 1-based line in the plan file; 0 when unknown (plan.json)
+  int column = 0;                 // column of the '(' ; 0 when unknown
 };
 
 // "(navigate rover-a w2 w1)"
@@ -23,7 +23,7 @@ std::string to_string(const PlanStep& step);
 enum class PlanFormat { Ipc, Json };
 
 struct ParsedPlan {
-  std::string file;                     // name used in messages
+  std::string file;  // name used in messages
   PlanFormat format = PlanFormat::Ipc;
   std::vector<PlanStep> steps;
   std::optional<double> reported_cost;  // `; cost = N ...` trailer or plan.json "cost"

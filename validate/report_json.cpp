@@ -23,16 +23,17 @@ nlohmann::json report_to_json(const ValidationReport& report) {
                       {"message", issue.message},
                       {"reasons", issue.reasons}});
   }
-  return {{"format", "mars-validation"},
-          {"version", 1},
-          {"valid", report.valid},
-          {"plan", report.plan_file},
-          {"length", report.plan_length},
-          {"steps_executed", report.steps_executed},
-          {"cost", number(report.cost)},
-          {"unit_cost", report.unit_cost},
-          {"reported_cost", report.reported_cost ? number(*report.reported_cost) : nlohmann::json()},
-          {"issues", issues}};
+  return {
+      {"format", "mars-validation"},
+      {"version", 1},
+      {"valid", report.valid},
+      {"plan", report.plan_file},
+      {"length", report.plan_length},
+      {"steps_executed", report.steps_executed},
+      {"cost", number(report.cost)},
+      {"unit_cost", report.unit_cost},
+      {"reported_cost", report.reported_cost ? number(*report.reported_cost) : nlohmann::json()},
+      {"issues", issues}};
 }
 
 }  // namespace mars::validate

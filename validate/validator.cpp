@@ -70,16 +70,15 @@ std::string type_list(const std::vector<std::string>& types) {
 
 // Why the arguments of `step` do not fit `action` (count, unknown object, type), or nothing;
 // fills `objects` with the argument ids.
-std::optional<std::pair<IssueKind, std::string>> check_arguments(World& world, const CAction& action,
-                                                                 const pddl::Action& source,
-                                                                 const PlanStep& step,
-                                                                 const std::function<std::string()>& where,
-                                                                 std::vector<int>& objects) {
+std::optional<std::pair<IssueKind, std::string>> check_arguments(
+    World& world, const CAction& action, const pddl::Action& source, const PlanStep& step,
+    const std::function<std::string()>& where, std::vector<int>& objects) {
   if (step.args.size() != action.parameters.size()) {
-    return std::pair{IssueKind::WrongArity,
-                     fmt::format("{}: {} has {} argument{}, but {} takes {}: {}", where(), to_string(step), step.args.size(),
-                                 step.args.size() == 1 ? "" : "s", action.name, action.parameters.size(),
-                                 signature(source))};
+    return std::pair{
+        IssueKind::WrongArity,
+        fmt::format("{}: {} has {} argument{}, but {} takes {}: {}", where(), to_string(step),
+                    step.args.size(), step.args.size() == 1 ? "" : "s", action.name,
+                    action.parameters.size(), signature(source))};
   }
   objects.clear();
   for (std::size_t a = 0; a < step.args.size(); ++a) {
@@ -88,17 +87,19 @@ std::optional<std::pair<IssueKind, std::string>> check_arguments(World& world, c
     if (object < 0) {
       std::vector<std::string> fitting;  // the objects the parameter accepts
       for (int o : *parameter.objects) fitting.push_back(world.object_name(o));
-      return std::pair{IssueKind::UnknownObject,
-                       fmt::format("{}: {}: argument {} ({}) is '{}', which is neither an object of the "
-                                   "problem nor a constant of the domain{}",
-                                   where(), to_string(step), a + 1, parameter.name, step.args[a],
-                                   suggestion(step.args[a], fitting))};
+      return std::pair{
+          IssueKind::UnknownObject,
+          fmt::format("{}: {}: argument {} ({}) is '{}', which is neither an object of the "
+                      "problem nor a constant of the domain{}",
+                      where(), to_string(step), a + 1, parameter.name, step.args[a],
+                      suggestion(step.args[a], fitting))};
     }
     if (!world.has_type(object, parameter.types)) {
-      return std::pair{IssueKind::WrongType,
-                       fmt::format("{}: {}: argument {} is {}, of type {}, but parameter {} of {} needs type {}",
-                                   where(), to_string(step), a + 1, step.args[a], world.object_type_text(object),
-                                   parameter.name, action.name, type_list(parameter.types))};
+      return std::pair{
+          IssueKind::WrongType,
+          fmt::format("{}: {}: argument {} is {}, of type {}, but parameter {} of {} needs type {}",
+                      where(), to_string(step), a + 1, step.args[a], world.object_type_text(object),
+                      parameter.name, action.name, type_list(parameter.types))};
     }
     objects.push_back(object);
   }
@@ -111,20 +112,29 @@ bool same_cost(double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(1
 
 const char* to_string(IssueKind kind) {
   switch (kind) {
-    case IssueKind::UnknownAction: return "unknown-action";
-    case IssueKind::WrongArity: return "wrong-arity";
-    case IssueKind::UnknownObject: return "unknown-object";
-    case IssueKind::WrongType: return "wrong-type";
-    case IssueKind::NotApplicable: return "not-applicable";
-    case IssueKind::BadCost: return "undefined-cost";
-    case IssueKind::GoalNotReached: return "goal-not-reached";
-    case IssueKind::CostMismatch: return "cost-mismatch";
+    case IssueKind::UnknownAction:
+      return "unknown-action";
+    case IssueKind::WrongArity:
+      return "wrong-arity";
+    case IssueKind::UnknownObject:
+      return "unknown-object";
+    case IssueKind::WrongType:
+      return "wrong-type";
+    case IssueKind::NotApplicable:
+      return "not-applicable";
+    case IssueKind::BadCost:
+      return "undefined-cost";
+    case IssueKind::GoalNotReached:
+      return "goal-not-reached";
+    case IssueKind::CostMismatch:
+      return "cost-mismatch";
   }
   return "unknown";
 }
 
 ValidationReport validate_plan(const pddl::Domain& domain, const pddl::Problem& problem,
-                               const std::vector<PlanStep>& steps, std::optional<double> reported_cost) {
+                               const std::vector<PlanStep>& steps,
+                               std::optional<double> reported_cost) {
   World world(domain, problem);
   std::vector<CAction> actions;
   std::unordered_map<std::string, int> action_ids;
@@ -154,7 +164,8 @@ ValidationReport validate_plan(const pddl::Domain& domain, const pddl::Problem& 
     const PlanStep& step = steps[i];
     // Messages are built only on failure: a valid step allocates no strings.
     auto where = [&] {
-      return step.line > 0 ? fmt::format("step {} (line {})", i + 1, step.line) : fmt::format("step {}", i + 1);
+      return step.line > 0 ? fmt::format("step {} (line {})", i + 1, step.line)
+                           : fmt::format("step {}", i + 1);
     };
     auto stop = [&](IssueKind kind, std::string message, std::vector<std::string> reasons = {}) {
       ValidationIssue issue;
@@ -170,12 +181,13 @@ ValidationReport validate_plan(const pddl::Domain& domain, const pddl::Problem& 
     auto found = action_ids.find(step.action);
     if (found == action_ids.end()) {
       stop(IssueKind::UnknownAction,
-           fmt::format("{}: {}: the domain has no action '{}'{}", where(), to_string(step), step.action,
-                       suggestion(step.action, action_names)));
+           fmt::format("{}: {}: the domain has no action '{}'{}", where(), to_string(step),
+                       step.action, suggestion(step.action, action_names)));
       break;
     }
     const CAction& action = actions[found->second];
-    if (auto misfit = check_arguments(world, action, domain.actions[found->second], step, where, objects)) {
+    if (auto misfit =
+            check_arguments(world, action, domain.actions[found->second], step, where, objects)) {
       stop(misfit->first, std::move(misfit->second));
       break;
     }
@@ -198,7 +210,8 @@ ValidationReport validate_plan(const pddl::Domain& domain, const pddl::Problem& 
     if (action.effect) evaluator.collect(*action.effect, state, binding, outcome);
     if (!report.unit_cost && !outcome.cost_errors.empty()) {
       stop(IssueKind::BadCost,
-           fmt::format("{}: {} increases total-cost by an undefined amount", where(), to_string(step)),
+           fmt::format("{}: {} increases total-cost by an undefined amount", where(),
+                       to_string(step)),
            outcome.cost_errors);
       break;
     }
@@ -215,8 +228,9 @@ ValidationReport validate_plan(const pddl::Domain& domain, const pddl::Problem& 
     if (goal && !evaluator.holds(*goal, state, binding)) {
       ValidationIssue issue;
       issue.kind = IssueKind::GoalNotReached;
-      issue.message = n == 0 ? "the goal does not hold in the initial state (the plan is empty)"
-                             : fmt::format("the goal does not hold after the last step (step {})", n);
+      issue.message = n == 0
+                          ? "the goal does not hold in the initial state (the plan is empty)"
+                          : fmt::format("the goal does not hold after the last step (step {})", n);
       evaluator.explain(*goal, state, binding, 0, issue.reasons);
       report.issues.push_back(std::move(issue));
     }

@@ -27,10 +27,10 @@ const char* to_string(IssueKind kind);
 
 struct ValidationIssue {
   IssueKind kind = IssueKind::NotApplicable;
-  int step = 0;                      // 1-based plan step; 0 for the goal / the cost
-  std::string action;                // "(navigate rover-a w2 w1)"; empty for goal / cost
-  int line = 0;                      // line of the step in the plan file; 0 when unknown
-  std::string message;               // one line: "precondition of (navigate rover-a w2 w1) is false"
+  int step = 0;         // 1-based plan step; 0 for the goal / the cost
+  std::string action;   // "(navigate rover-a w2 w1)"; empty for goal / cost
+  int line = 0;         // line of the step in the plan file; 0 when unknown
+  std::string message;  // one line: "precondition of (navigate rover-a w2 w1) is false"
   std::vector<std::string> reasons;  // "(at rover-a w1) is false", "for ?b = c: (clear c) is false"
 };
 

@@ -39,7 +39,8 @@ std::span<const int> TupleTable::tuple(int id) const {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& file, const pddl::Location& at, const std::string& message) {
+[[noreturn]] void fail(const std::string& file, const pddl::Location& at,
+                       const std::string& message) {
   SourceLocation where{file, at.line, at.column};
   throw InputError(where, message, render_diagnostic(where, message));
 }

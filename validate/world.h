@@ -29,7 +29,9 @@ class TupleTable {
   struct Hash {
     using is_transparent = void;
     std::size_t operator()(std::span<const int> t) const;
-    std::size_t operator()(const std::vector<int>& t) const { return (*this)(std::span<const int>(t)); }
+    std::size_t operator()(const std::vector<int>& t) const {
+      return (*this)(std::span<const int>(t));
+    }
   };
   struct Equal {
     using is_transparent = void;

@@ -135,7 +135,8 @@ TEST_CASE("mars check passes on every benchmark pair", "[cli][check][benchmarks]
   }
 }
 
-TEST_CASE("mars check -v names each Fast Downward leniency with its place", "[cli][check][lenient]") {
+TEST_CASE("mars check -v names each Fast Downward leniency with its place",
+          "[cli][check][lenient]") {
   const std::string dir = (test::source_dir() / "tests/data/lenient").string();
   const std::string domain = dir + "/domain.pddl", problem = dir + "/problem.pddl";
   auto r = test::run_mars({"check", domain, problem});
@@ -157,7 +158,8 @@ TEST_CASE("mars check -v names each Fast Downward leniency with its place", "[cl
   CHECK(json["predicates"].size() == 4);  // `free` once
 }
 
-TEST_CASE("the lenient ferry is planned, and the plan validates against the PDDL", "[cli][lenient]") {
+TEST_CASE("the lenient ferry is planned, and the plan validates against the PDDL",
+          "[cli][lenient]") {
   const std::string dir = (test::source_dir() / "tests/data/lenient").string();
   test::TempDir out;
   const std::string plan = (out / "plan.ipc").string();
@@ -172,7 +174,8 @@ TEST_CASE("the lenient ferry is planned, and the plan validates against the PDDL
   CHECK_THAT(r.out, Catch::StartsWith("valid, 7 steps"));
 }
 
-TEST_CASE("the hard benchmarks load, IPC storage with its type declared twice", "[cli][check][benchmarks]") {
+TEST_CASE("the hard benchmarks load, IPC storage with its type declared twice",
+          "[cli][check][benchmarks]") {
   const auto root = test::benchmarks_dir();
   const auto hard = root ? root->parent_path() / "benchmarks-hard" : std::filesystem::path();
   if (!root || !std::filesystem::is_directory(hard)) {

@@ -16,7 +16,8 @@ const char* kCommands = "check, translate, plan, validate, extend, repair, show"
 TEST_CASE("an unknown command lists the commands", "[cli][messages]") {
   auto r = test::run_mars({"frob"});
   CHECK(r.exit_code == 36);
-  CHECK_THAT(r.err, Contains(std::string("unknown command 'frob'; the commands are: ") + kCommands));
+  CHECK_THAT(r.err,
+             Contains(std::string("unknown command 'frob'; the commands are: ") + kCommands));
   r = test::run_mars({"-q", "plam", kDomain});
   CHECK(r.exit_code == 36);
   CHECK_THAT(r.err, Contains("unknown command 'plam'"));
@@ -59,12 +60,13 @@ TEST_CASE("the man page and the bash completion name every command and option", 
   REQUIRE(man.exit_code == 0);
   REQUIRE(completion.exit_code == 0);
   CHECK_THAT(man.out, Contains(".TH MARS 1"));
-  for (const char* command : {"check", "translate", "plan", "validate", "extend", "repair", "show"}) {
+  for (const char* command :
+       {"check", "translate", "plan", "validate", "extend", "repair", "show"}) {
     CHECK_THAT(man.out, Contains(std::string(".SS mars ") + command));
     CHECK_THAT(completion.out, Contains(std::string("    ") + command + ") opts="));
   }
-  for (const char* option : {"\\-\\-optimal", "\\-\\-ipc", "\\-\\-keep\\-static", "\\-\\-state\\-pddl",
-                             "\\-\\-max\\-states", "\\-\\-json"})
+  for (const char* option : {"\\-\\-optimal", "\\-\\-ipc", "\\-\\-keep\\-static",
+                             "\\-\\-state\\-pddl", "\\-\\-max\\-states", "\\-\\-json"})
     CHECK_THAT(man.out, Contains(option));
   CHECK_THAT(completion.out, Contains("--failed-step"));
   CHECK_THAT(completion.out, Contains("complete -o filenames -F _mars mars"));

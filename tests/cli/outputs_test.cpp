@@ -2,6 +2,7 @@
 // cannot be written stops the command before it parses or searches, with the reason; a
 // command killed while it writes leaves the old file or the complete new one, never a part.
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -11,8 +12,6 @@
 #include <chrono>
 #include <filesystem>
 #include <thread>
-
-#include <fmt/format.h>
 
 #include "tests/support/test_support.h"
 
@@ -51,7 +50,8 @@ void write_corridor(const fs::path& domain, const fs::path& problem, int cells) 
 }
 
 // Starts mars with `args` (output discarded), sends `signal` after `delay`, and waits.
-void run_and_kill(const std::vector<std::string>& args, std::chrono::microseconds delay, int signal) {
+void run_and_kill(const std::vector<std::string>& args, std::chrono::microseconds delay,
+                  int signal) {
   const pid_t pid = fork();
   REQUIRE(pid >= 0);
   if (pid == 0) {
@@ -78,13 +78,15 @@ TEST_CASE("an output that cannot be written stops mars plan before the search", 
   test::TempDir dir;
   auto r = test::run_mars({"plan", kDomain, kProblem, "-o", dir.path().string()});
   CHECK(r.exit_code == 36);
-  CHECK_THAT(r.err, Contains(fmt::format("cannot write '{}': is a directory", dir.path().string())));
+  CHECK_THAT(r.err,
+             Contains(fmt::format("cannot write '{}': is a directory", dir.path().string())));
   CHECK_THAT(r.err, !Contains("search:"));  // the search never started
   CHECK(r.out.empty());
 
   r = test::run_mars({"plan", kDomain, kProblem, "--optimal", "-o", "/nonexistent/x.json"});
   CHECK(r.exit_code == 36);
-  CHECK_THAT(r.err, Contains("cannot write '/nonexistent/x.json': no such directory '/nonexistent'"));
+  CHECK_THAT(r.err,
+             Contains("cannot write '/nonexistent/x.json': no such directory '/nonexistent'"));
   CHECK_THAT(r.err, !Contains("search:"));
 
   // The second output is refused: the first keeps its old content.
@@ -100,14 +102,16 @@ TEST_CASE("an output that cannot be written stops mars plan before the search", 
   CHECK_THAT(r.err, Contains("is given for two outputs"));
 
   // Both written when both can be.
-  r = test::run_mars({"plan", kDomain, kProblem, "-o", ok.string(), "--ipc", (dir / "p.ipc").string()});
+  r = test::run_mars(
+      {"plan", kDomain, kProblem, "-o", ok.string(), "--ipc", (dir / "p.ipc").string()});
   CHECK(r.exit_code == 0);
   CHECK_THAT(test::read_text(ok), Contains("\"mars-plan\""));
   CHECK_THAT(test::read_text(dir / "p.ipc"), Contains("(navigate rover-a w2 w1)"));
   CHECK(names_in(dir.path()) == std::vector<std::string>{"ok.json", "p.ipc"});
 }
 
-TEST_CASE("mars translate refuses an output folder that does not exist, before parsing", "[cli][outputs]") {
+TEST_CASE("mars translate refuses an output folder that does not exist, before parsing",
+          "[cli][outputs]") {
   test::TempDir dir;
   test::write_text(dir / "bad.pddl", "(define (problem");
   // The output is checked first: the bad problem file is never read.
@@ -117,7 +121,8 @@ TEST_CASE("mars translate refuses an output folder that does not exist, before p
   CHECK_THAT(r.err, Contains("no such directory"));
 }
 
-TEST_CASE("mars killed while it writes leaves the old output or the whole new one", "[cli][outputs]") {
+TEST_CASE("mars killed while it writes leaves the old output or the whole new one",
+          "[cli][outputs]") {
   test::TempDir dir;
   write_corridor(dir / "d.pddl", dir / "p.pddl", 8000);
   const fs::path target = dir / "out" / "task.sas";

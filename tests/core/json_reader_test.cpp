@@ -1,10 +1,11 @@
 // The JSON key-path reader: messages name the key, and read_json_text puts them at the
 // key's line and column.
+#include "core/json_reader.h"
+
 #include <catch2/catch.hpp>
 #include <string>
 
 #include "core/error.h"
-#include "core/json_reader.h"
 
 using namespace mars;
 using Catch::Matchers::Contains;
@@ -57,7 +58,8 @@ TEST_CASE("a missing key is put at its parent", "[core][json]") {
   const std::string text = "{\"task\": {\"operators\": [{\"name\": \"a\"}]}}";
   CHECK_THAT(error_of(text, "cost"),
              Contains("f.json:1:25: error: key 'task.operators[0].cost': missing"));
-  CHECK_THAT(error_of("{\"other\": 1}", "cost"), Contains("f.json:1:1: error: key 'task': missing"));
+  CHECK_THAT(error_of("{\"other\": 1}", "cost"),
+             Contains("f.json:1:1: error: key 'task': missing"));
   CHECK_THAT(error_of("[1, 2]", "cost"), Contains("f.json:1:1: error: expected an object"));
 }
 
@@ -66,23 +68,27 @@ TEST_CASE("a key in a long minified line is shown in a window", "[core][json]") 
   for (int i = 0; i < 200; ++i) text += "{\"name\": \"op\", \"cost\": 1},";
   text += "{\"name\": \"op\", \"cost\": -1.5}]}}";
   const std::string error = error_of(text, "cost");
-  CHECK_THAT(error, Contains("key 'task.operators[200].cost': expected an integer, found a fraction"));
+  CHECK_THAT(error,
+             Contains("key 'task.operators[200].cost': expected an integer, found a fraction"));
   CHECK_THAT(error, Contains(":1:5248: error:"));
   CHECK(error.size() < 500);
   CHECK_THAT(error, Contains("\"cost\": -1.5}]}}\n"));
 }
 
 TEST_CASE("malformed JSON is located too", "[core][json]") {
-  CHECK_THAT(error_of("{\"task\": \n  [1,,]}", "cost"), Contains("f.json:2:6: error: not valid JSON"));
+  CHECK_THAT(error_of("{\"task\": \n  [1,,]}", "cost"),
+             Contains("f.json:2:6: error: not valid JSON"));
   CHECK_THAT(error_of("", "cost"), Contains("f.json:1:1: error: not valid JSON"));
 }
 
 TEST_CASE("integers out of range and wrong types are named", "[core][json]") {
   const JsonReader in("f.json");
-  CHECK_THROWS_WITH(in.integer(json(1LL << 40), "n"), "f.json: error: key 'n': integer 1099511627776 out of range");
+  CHECK_THROWS_WITH(in.integer(json(1LL << 40), "n"),
+                    "f.json: error: key 'n': integer 1099511627776 out of range");
   CHECK_THROWS_WITH(in.integer64(json(18446744073709551615ULL), "n"),
                     "f.json: error: key 'n': integer too large");
-  CHECK_THROWS_WITH(in.boolean(json(nullptr), "b"), "f.json: error: key 'b': expected true or false, found null");
+  CHECK_THROWS_WITH(in.boolean(json(nullptr), "b"),
+                    "f.json: error: key 'b': expected true or false, found null");
   CHECK_THROWS_AS(in.member(json::array(), "x", "root"), JsonKeyError);
   CHECK(in.find(json::object(), "x", "") == nullptr);
   CHECK_THROWS_WITH(in.expect_string(json("x"), "format", "mars-plan", "(hint)"),

@@ -1,7 +1,8 @@
+#include "core/limits.h"
+
 #include <catch2/catch.hpp>
 
 #include "core/error.h"
-#include "core/limits.h"
 
 using namespace mars;
 

@@ -1,14 +1,14 @@
+#include "core/output_set.h"
+
+#include <fmt/format.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <filesystem>
 
-#include <fmt/format.h>
-
 #include "core/error.h"
-#include "core/output_set.h"
 #include "tests/support/test_support.h"
 
 using namespace mars;
@@ -41,13 +41,12 @@ TEST_CASE("an output path is refused before the work, saying why", "[core][outpu
   CHECK(usage_error_of(dir.path().string()) ==
         fmt::format("cannot write '{}': is a directory", dir.path().string()));
   const std::string missing = (dir / "no-such-folder" / "plan.json").string();
-  CHECK(usage_error_of(missing) == fmt::format("cannot write '{}': no such directory '{}'",
-                                               missing, (dir / "no-such-folder").string()));
+  CHECK(usage_error_of(missing) == fmt::format("cannot write '{}': no such directory '{}'", missing,
+                                               (dir / "no-such-folder").string()));
   test::write_text(dir / "file", "x");
   const std::string under_file = (dir / "file" / "plan.json").string();
-  CHECK(usage_error_of(under_file) ==
-        fmt::format("cannot write '{}': '{}' is not a directory", under_file,
-                    (dir / "file").string()));
+  CHECK(usage_error_of(under_file) == fmt::format("cannot write '{}': '{}' is not a directory",
+                                                  under_file, (dir / "file").string()));
   CHECK(usage_error_of("") == "an output file name is empty");
   CHECK(names_in(dir.path()) == std::vector<std::string>{"file"});  // the probe left nothing
 }

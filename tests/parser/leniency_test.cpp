@@ -121,12 +121,14 @@ TEST_CASE("'(not ...)' in :init is checked, then ignored", "[parser][lenient]") 
   CHECK_THAT(p.leniencies[0], Contains("p.pddl:3:10: '(not ...)' in ':init' is ignored"));
 
   // What FD refuses: an atom both true and false, an undefined predicate under `not`.
-  const std::string both = "(define (problem p) (:domain d) (:objects o)\n"
-                           "  (:init (p o) (not (p o))) (:goal (q o)))\n";
+  const std::string both =
+      "(define (problem p) (:domain d) (:objects o)\n"
+      "  (:init (p o) (not (p o))) (:goal (q o)))\n";
   CHECK_THROWS_WITH(check_problem(d, parse_problem(both, "p.pddl"), both),
                     Contains("p.pddl:2:21: error: (p o) is both true and false in ':init'"));
-  const std::string undefined = "(define (problem p) (:domain d) (:objects o)\n"
-                                "  (:init (not (r o))) (:goal (q o)))\n";
+  const std::string undefined =
+      "(define (problem p) (:domain d) (:objects o)\n"
+      "  (:init (not (r o))) (:goal (q o)))\n";
   CHECK_THROWS_WITH(check_problem(d, parse_problem(undefined, "p.pddl"), undefined),
                     Contains("undefined predicate 'r'"));
   CHECK_THROWS_AS(parse_problem("(define (problem p) (:domain d) (:init (not (p o) (q o))) "
@@ -146,8 +148,9 @@ TEST_CASE("a predicate declared twice the same way is read once", "[parser][leni
         "d.pddl:2:31: predicate 'p' declared twice the same way (first at 2:16), read once as "
         "Fast Downward does");
   // Two different declarations are ambiguous: refused.
-  const std::string other = "(define (domain d) (:requirements :typing) (:types t u)\n"
-                            "  (:predicates (p ?x - t) (p ?y - u)))\n";
+  const std::string other =
+      "(define (domain d) (:requirements :typing) (:types t u)\n"
+      "  (:predicates (p ?x - t) (p ?y - u)))\n";
   CHECK_THROWS_WITH(check_domain(parse_domain(other, "d.pddl"), other),
                     Contains("duplicate predicate 'p' with other parameters"));
 }

@@ -1,10 +1,9 @@
 // Grounding: the Datalog-style relaxed exploration reaches exactly the actions and atoms
 // that a brute-force grounding (every parameter tuple by type, naive fixpoint) reaches,
 // and every benchmark problem translates with Fast Downward's operator and variable counts.
-#include <catch2/catch.hpp>
-
 #include <fmt/format.h>
 
+#include <catch2/catch.hpp>
 #include <set>
 
 #include "sas/ground.h"
@@ -27,7 +26,8 @@ struct BruteForce {
 bool tuple_limit_ok(const sas::lifted::Task& task) {
   for (const auto& branch : task.actions) {
     double n = 1;
-    for (int v : branch.params) n *= static_cast<double>(task.type_objects[branch.var_type[v]].size());
+    for (int v : branch.params)
+      n *= static_cast<double>(task.type_objects[branch.var_type[v]].size());
     if (n > 200000) return false;
   }
   return true;
@@ -40,7 +40,9 @@ BruteForce brute_force(const sas::lifted::Task& task) {
     for (const auto& t : atom.args) a.push_back(t.id);
     out.atoms.insert(a);
   }
-  auto value = [](const sas::lifted::Term& t, const std::vector<int>& b) { return t.var ? b[t.id] : t.id; };
+  auto value = [](const sas::lifted::Term& t, const std::vector<int>& b) {
+    return t.var ? b[t.id] : t.id;
+  };
   auto holds = [&](const std::vector<sas::lifted::Literal>& lits, const std::vector<int>& b) {
     for (const auto& lit : lits) {
       if (lit.atom.pred == sas::lifted::kEquality) {
@@ -92,7 +94,8 @@ BruteForce brute_force(const sas::lifted::Task& task) {
 
 }  // namespace
 
-TEST_CASE("relaxed exploration matches a brute-force grounding on small problems", "[sas][ground][benchmarks]") {
+TEST_CASE("relaxed exploration matches a brute-force grounding on small problems",
+          "[sas][ground][benchmarks]") {
   auto instances = test::benchmark_instances();
   if (instances.empty()) {
     WARN("benchmark folder absent: brute-force comparison skipped");

@@ -1,12 +1,13 @@
 // output.sas: writing and reading back gives the same task, the text follows Fast
 // Downward's layout, and malformed files give located errors (exit 31).
-#include <catch2/catch.hpp>
+#include "sas/output_sas.h"
 
 #include <fmt/format.h>
 
+#include <catch2/catch.hpp>
+
 #include "core/error.h"
 #include "sas/load.h"
-#include "sas/output_sas.h"
 #include "sas_helpers.h"
 #include "tests/support/test_support.h"
 
@@ -17,7 +18,10 @@ namespace {
 sas::Task small_task() {
   sas::Task task;
   task.use_metric = true;
-  task.variables.push_back({"var0", -1, {"Atom at(rover0, waypoint1)", "Atom at(rover0, waypoint2)", "<none of those>"}});
+  task.variables.push_back(
+      {"var0",
+       -1,
+       {"Atom at(rover0, waypoint1)", "Atom at(rover0, waypoint2)", "<none of those>"}});
   task.variables.push_back({"var1", -1, {"Atom full(store0)", "NegatedAtom full(store0)"}});
   task.mutex_groups.push_back({{{0, 0}, {1, 0}}});
   task.initial_state = {0, 1};
@@ -118,7 +122,9 @@ TEST_CASE("malformed output.sas gives located errors", "[sas][output]") {
     }
     return out;
   };
-  SECTION("wrong version") { CHECK_THAT(error_of(replace_line(2, "2")), Catch::Contains("bad.sas:2:")); }
+  SECTION("wrong version") {
+    CHECK_THAT(error_of(replace_line(2, "2")), Catch::Contains("bad.sas:2:"));
+  }
   SECTION("not a number") {
     CHECK_THAT(error_of(replace_line(7, "two")), Catch::Contains("bad.sas:7:"));
   }
@@ -139,7 +145,9 @@ TEST_CASE("malformed output.sas gives located errors", "[sas][output]") {
   SECTION("missing section keyword") {
     CHECK_THAT(error_of(replace_line(1, "begin_versio")), Catch::Contains("bad.sas:1:"));
   }
-  SECTION("trailing garbage") { CHECK_THAT(error_of(good + "junk\n"), Catch::Contains("bad.sas:")); }
+  SECTION("trailing garbage") {
+    CHECK_THAT(error_of(good + "junk\n"), Catch::Contains("bad.sas:"));
+  }
   SECTION("effect line of the wrong length") {
     CHECK_THAT(error_of(replace_line(42, "0 0 0")), Catch::Contains("bad.sas:42:"));
   }
@@ -166,8 +174,8 @@ TEST_CASE("load_task_inputs reads .sas and PDDL, and refuses other input counts"
   const auto src = test::source_dir();
   if (std::filesystem::exists(src / "domains/mars/domain.pddl")) {
     sas::LoadedTask pddl = sas::load_task_inputs(
-        {(src / "domains/mars/domain.pddl").string(), (src / "problems/mars/paper.pddl").string()}, {},
-        limits);
+        {(src / "domains/mars/domain.pddl").string(), (src / "problems/mars/paper.pddl").string()},
+        {}, limits);
     CHECK(pddl.source["kind"] == "pddl");
     CHECK(pddl.task.num_operators() > 0);
   }

@@ -1,8 +1,7 @@
 // Translation: the variables one expects on the Mars domain and benchmark domains, the
 // trivially unsolvable task, kept static predicates, and `mars translate` itself.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 
 #include "core/error.h"
 #include "sas/output_sas.h"
@@ -14,7 +13,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::optional<test::BenchmarkInstance> instance(const std::string& domain, const std::string& problem) {
+std::optional<test::BenchmarkInstance> instance(const std::string& domain,
+                                                const std::string& problem) {
   for (const auto& inst : test::benchmark_instances())
     if (inst.domain_name == domain && inst.problem_name == problem) return inst;
   return std::nullopt;
@@ -29,9 +29,11 @@ std::vector<std::string> atom_values(const sas::Variable& var) {
 
 }  // namespace
 
-TEST_CASE("Mars domain: the rover's position is one variable over its waypoints", "[sas][translate]") {
+TEST_CASE("Mars domain: the rover's position is one variable over its waypoints",
+          "[sas][translate]") {
   const fs::path src = test::source_dir();
-  const fs::path domain = src / "domains/mars/domain.pddl", problem = src / "problems/mars/paper.pddl";
+  const fs::path domain = src / "domains/mars/domain.pddl",
+                 problem = src / "problems/mars/paper.pddl";
   if (!fs::exists(domain) || !fs::exists(problem)) {
     WARN("domains/mars/domain.pddl or problems/mars/paper.pddl absent: skipped");
     return;
@@ -55,7 +57,8 @@ TEST_CASE("Mars domain: the rover's position is one variable over its waypoints"
   CHECK(atom_values(task.variables[store[0]]).size() == 2);
 }
 
-TEST_CASE("benchmark domains give the expected finite-domain variables", "[sas][translate][benchmarks]") {
+TEST_CASE("benchmark domains give the expected finite-domain variables",
+          "[sas][translate][benchmarks]") {
   if (test::benchmark_instances().empty()) {
     WARN("benchmark folder absent: skipped");
     return;
@@ -98,7 +101,8 @@ TEST_CASE("benchmark domains give the expected finite-domain variables", "[sas][
       bool same_block = true;
       int ons = 0;
       for (const std::string& value : values) {
-        if (value.rfind("Atom on(" + block + ", ", 0) == 0) ++ons;
+        if (value.rfind("Atom on(" + block + ", ", 0) == 0)
+          ++ons;
         else if (value != "Atom holding(" + block + ")" && value != "Atom ontable(" + block + ")")
           same_block = false;
       }
@@ -124,7 +128,8 @@ TEST_CASE("benchmark domains give the expected finite-domain variables", "[sas][
   }
 }
 
-TEST_CASE("every atom is in exactly one variable and the task validates", "[sas][translate][benchmarks]") {
+TEST_CASE("every atom is in exactly one variable and the task validates",
+          "[sas][translate][benchmarks]") {
   auto instances = test::benchmark_instances();
   if (instances.empty()) {
     WARN("benchmark folder absent: skipped");
@@ -139,9 +144,12 @@ TEST_CASE("every atom is in exactly one variable and the task validates", "[sas]
     for (const auto& var : task.variables) {
       int none = 0;
       for (const std::string& value : var.values) {
-        if (value.rfind("Atom ", 0) == 0) atoms.push_back(value);
-        else if (value == "<none of those>") ++none;
-        else CHECK(value.rfind("NegatedAtom ", 0) == 0);
+        if (value.rfind("Atom ", 0) == 0)
+          atoms.push_back(value);
+        else if (value == "<none of those>")
+          ++none;
+        else
+          CHECK(value.rfind("NegatedAtom ", 0) == 0);
       }
       CHECK(none <= 1);
     }
@@ -165,7 +173,8 @@ TEST_CASE("an unreachable goal gives FD's trivially unsolvable task", "[sas][tra
   CHECK(result.task.operators.empty());
 }
 
-TEST_CASE("costs, negative preconditions, conditional effects and quantifiers", "[sas][translate]") {
+TEST_CASE("costs, negative preconditions, conditional effects and quantifiers",
+          "[sas][translate]") {
   test::TempDir dir;
   test::write_text(dir / "d.pddl", R"(
 (define (domain t) (:requirements :adl :action-costs)
@@ -209,7 +218,8 @@ TEST_CASE("costs, negative preconditions, conditional effects and quantifiers", 
         task.static_atoms.end());
 }
 
-TEST_CASE("keep_static_predicates keeps a predicate as state variables through relevance", "[sas][translate][benchmarks]") {
+TEST_CASE("keep_static_predicates keeps a predicate as state variables through relevance",
+          "[sas][translate][benchmarks]") {
   const fs::path src = test::source_dir();
   auto inst = instance("rovers", "p01");
   if (!inst) {
@@ -230,7 +240,8 @@ TEST_CASE("keep_static_predicates keeps a predicate as state variables through r
       mentioned = mentioned || std::find(vars.begin(), vars.end(), pre.var) != vars.end();
   CHECK(mentioned);
   CHECK(kept.task.num_operators() == plain.num_operators());
-  for (const std::string& atom : kept.task.static_atoms) CHECK(atom.rfind("(can_traverse ", 0) != 0);
+  for (const std::string& atom : kept.task.static_atoms)
+    CHECK(atom.rfind("(can_traverse ", 0) != 0);
   CHECK_THROWS_AS(
       [&] {
         sas::TranslateOptions bad;
@@ -240,7 +251,8 @@ TEST_CASE("keep_static_predicates keeps a predicate as state variables through r
       UsageError);
 }
 
-TEST_CASE("mars translate writes output.sas to stdout or atomically to -o", "[sas][cli][benchmarks]") {
+TEST_CASE("mars translate writes output.sas to stdout or atomically to -o",
+          "[sas][cli][benchmarks]") {
   auto inst = instance("gripper", "p01");
   if (!inst) {
     WARN("benchmark folder absent: skipped");

@@ -9,9 +9,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <random>
-#include <tuple>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace mars::test {
 namespace fs = std::filesystem;
@@ -83,9 +83,8 @@ CommandOutput run_mars(const std::vector<std::string>& args,
 TempDir::TempDir() {
   static std::atomic<unsigned> counter{0};
   std::random_device rd;
-  path_ = fs::temp_directory_path() /
-          ("mars-test-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + "-" +
-           std::to_string(rd()));
+  path_ = fs::temp_directory_path() / ("mars-test-" + std::to_string(getpid()) + "-" +
+                                       std::to_string(counter++) + "-" + std::to_string(rd()));
   fs::create_directories(path_);
 }
 

@@ -17,8 +17,8 @@ std::optional<std::filesystem::path> benchmarks_dir();
 
 // A benchmark instance: its domain (domain-pNN.pddl beside pNN.pddl wins) and problem.
 struct BenchmarkInstance {
-  std::string domain_name;  // folder name, "rovers"
-  std::string problem_name; // "p01"
+  std::string domain_name;   // folder name, "rovers"
+  std::string problem_name;  // "p01"
   std::filesystem::path domain;
   std::filesystem::path problem;
 };

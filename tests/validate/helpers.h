@@ -4,7 +4,6 @@
 #pragma once
 
 #include <catch2/catch.hpp>
-
 #include <optional>
 #include <string>
 
@@ -14,13 +13,16 @@
 
 namespace mars::test {
 
-inline std::optional<pddl::ParsedTask> load_benchmark(const std::string& domain, const std::string& problem) {
+inline std::optional<pddl::ParsedTask> load_benchmark(const std::string& domain,
+                                                      const std::string& problem) {
   auto root = benchmarks_dir();
   if (!root) {
-    WARN("benchmarks folder not found (set MARS_BENCHMARKS_DIR): skipped " << domain << " " << problem);
+    WARN("benchmarks folder not found (set MARS_BENCHMARKS_DIR): skipped " << domain << " "
+                                                                           << problem);
     return std::nullopt;
   }
-  return pddl::load_task((*root / domain / "domain.pddl").string(), (*root / domain / (problem + ".pddl")).string());
+  return pddl::load_task((*root / domain / "domain.pddl").string(),
+                         (*root / domain / (problem + ".pddl")).string());
 }
 
 inline std::string plan_path(const std::string& name) {
@@ -99,7 +101,8 @@ struct InlineTask {
 };
 
 inline InlineTask adl_task(const char* problem = kAdlProblem) {
-  return {pddl::parse_domain(kAdlDomain, "adl-domain.pddl"), pddl::parse_problem(problem, "adl-problem.pddl")};
+  return {pddl::parse_domain(kAdlDomain, "adl-domain.pddl"),
+          pddl::parse_problem(problem, "adl-problem.pddl")};
 }
 
 }  // namespace mars::test

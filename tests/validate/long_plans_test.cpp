@@ -1,9 +1,9 @@
 // Long plans on the largest visitall and miconic-fulladl problems: 2000 steps validate, and
 // the failing step of a long plan is found with its reason. How fast is measured by
 // bench/validate.py, not here (a unit test does not assert wall-clock time).
-#include <catch2/catch.hpp>
-
 #include <fmt/format.h>
+
+#include <catch2/catch.hpp>
 
 #include "tests/validate/helpers.h"
 
@@ -51,7 +51,8 @@ TEST_CASE("a 2000-step visitall plan validates", "[validate][benchmarks]") {
   CHECK(report.cost == 2000);
 }
 
-TEST_CASE("a 2001-step miconic-fulladl plan with quantified preconditions fails at its last step", "[validate][benchmarks]") {
+TEST_CASE("a 2001-step miconic-fulladl plan with quantified preconditions fails at its last step",
+          "[validate][benchmarks]") {
   auto task = mars::test::load_benchmark("miconic-fulladl", "p10");
   if (!task) return;
   std::string plan;
@@ -64,5 +65,6 @@ TEST_CASE("a 2001-step miconic-fulladl plan with quantified preconditions fails 
   REQUIRE(report.issues.size() == 1);
   CHECK(report.issues[0].kind == IssueKind::NotApplicable);
   CHECK(report.issues[0].step == 2001);
-  CHECK(mars::test::has_reason(report.issues[0], "for ?p = p10: (vip p10) holds, but (served p10) does not"));
+  CHECK(mars::test::has_reason(report.issues[0],
+                               "for ?p = p10: (vip p10) holds, but (served p10) does not"));
 }

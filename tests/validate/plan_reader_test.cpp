@@ -1,8 +1,9 @@
+#include "validate/plan_reader.h"
+
 #include <catch2/catch.hpp>
 
 #include "core/error.h"
 #include "tests/validate/helpers.h"
-#include "validate/plan_reader.h"
 
 using namespace mars;
 using namespace mars::validate;
@@ -23,7 +24,8 @@ std::string error_of(const std::string& text, const std::string& file = "p.plan"
 
 }  // namespace
 
-TEST_CASE("IPC plans: one step a line, comments, blank lines, the cost trailer", "[validate][reader]") {
+TEST_CASE("IPC plans: one step a line, comments, blank lines, the cost trailer",
+          "[validate][reader]") {
   const auto plan = parse_plan_text(
       "; a plan\n\n(Pick Ball1 RoomA left)   ; trailing comment\n  (move rooma roomb)\r\n"
       "\t(drop ball1 roomb left)\n; cost = 3 (unit cost)\n",
@@ -42,8 +44,10 @@ TEST_CASE("IPC plans: one step a line, comments, blank lines, the cost trailer",
   CHECK(*plan.reported_cost == 3);
 }
 
-TEST_CASE("IPC plans: no trailer means no reported cost; other comments are free text", "[validate][reader]") {
-  const auto plan = parse_plan_text("(a)\n; costs nothing = really\n;cost=7.5 (general cost)\n(b x)", "p.plan");
+TEST_CASE("IPC plans: no trailer means no reported cost; other comments are free text",
+          "[validate][reader]") {
+  const auto plan =
+      parse_plan_text("(a)\n; costs nothing = really\n;cost=7.5 (general cost)\n(b x)", "p.plan");
   REQUIRE(plan.steps.size() == 2);
   CHECK(plan.steps[1].args == std::vector<std::string>{"x"});
   REQUIRE(plan.reported_cost);
@@ -54,7 +58,8 @@ TEST_CASE("IPC plans: no trailer means no reported cost; other comments are free
 }
 
 TEST_CASE("IPC plans: the timestamped form '0: (a b) [1]'", "[validate][reader]") {
-  const auto plan = parse_plan_text("0: (move a b) [1]\n1.000: (move b c)  [1.000]\n2:(move c d)\n", "t.plan");
+  const auto plan =
+      parse_plan_text("0: (move a b) [1]\n1.000: (move b c)  [1.000]\n2:(move c d)\n", "t.plan");
   REQUIRE(plan.steps.size() == 3);
   CHECK(plan.steps[0].args == std::vector<std::string>{"a", "b"});
   CHECK(plan.steps[1].column == 8);
@@ -63,15 +68,22 @@ TEST_CASE("IPC plans: the timestamped form '0: (a b) [1]'", "[validate][reader]"
 
 TEST_CASE("malformed plan lines are located errors", "[validate][reader]") {
   CHECK_THAT(error_of("(a)\n(move a b\n"), Catch::Contains("p.plan:2:1: error: missing ')'"));
-  CHECK_THAT(error_of("(a)\n\n  move a b\n"), Catch::Contains("p.plan:3:3: error: expected '(' to open a plan step like '(action arg ...)', found text 'm'"));
-  CHECK_THAT(error_of("(a) (b)\n"), Catch::Contains("p.plan:1:5: error: unexpected text '(' after the plan step"));
-  CHECK_THAT(error_of(std::string("(a \0b)\n", 7)), Catch::Contains("p.plan:1:4: error: unexpected byte 0x00 in a plan step"));
-  CHECK_THAT(error_of("(ab\x01 c)\n"), Catch::Contains("p.plan:1:4: error: unexpected byte 0x01 in a plan step"));
-  CHECK_THAT(error_of(std::string("(a)\0\n", 5)), Catch::Contains("p.plan:1:4: error: unexpected byte 0x00 after"));
+  CHECK_THAT(error_of("(a)\n\n  move a b\n"),
+             Catch::Contains("p.plan:3:3: error: expected '(' to open a plan step like '(action "
+                             "arg ...)', found text 'm'"));
+  CHECK_THAT(error_of("(a) (b)\n"),
+             Catch::Contains("p.plan:1:5: error: unexpected text '(' after the plan step"));
+  CHECK_THAT(error_of(std::string("(a \0b)\n", 7)),
+             Catch::Contains("p.plan:1:4: error: unexpected byte 0x00 in a plan step"));
+  CHECK_THAT(error_of("(ab\x01 c)\n"),
+             Catch::Contains("p.plan:1:4: error: unexpected byte 0x01 in a plan step"));
+  CHECK_THAT(error_of(std::string("(a)\0\n", 5)),
+             Catch::Contains("p.plan:1:4: error: unexpected byte 0x00 after"));
   CHECK_THAT(error_of("(a (b))\n"), Catch::Contains("p.plan:1:4: error: unexpected '('"));
   CHECK_THAT(error_of("()\n"), Catch::Contains("p.plan:1:1: error: empty plan step"));
   CHECK_THAT(error_of("(a)\n; cost = lots\n"), Catch::Contains("p.plan:2:10: error: the cost"));
-  CHECK_THAT(error_of("(a)\n; cost = 1\n; cost = 2\n"), Catch::Contains("p.plan:3:1: error: a second"));
+  CHECK_THAT(error_of("(a)\n; cost = 1\n; cost = 2\n"),
+             Catch::Contains("p.plan:3:1: error: a second"));
   CHECK_THAT(error_of("0: (a) [x]\n"), Catch::Contains("p.plan:1:9: error: the duration"));
   CHECK_THAT(error_of("(a) ]\n"), Catch::Contains("p.plan:1:5"));
   // The offending line and a caret are shown under the message.
@@ -94,22 +106,27 @@ TEST_CASE("plan.json: reads the action strings and the cost only", "[validate][r
 }
 
 TEST_CASE("plan.json that does not fit names the key, its line and column", "[validate][reader]") {
-  CHECK_THAT(error_of(R"j({"format": "mars-plan", "version": 1, "plan": [{"action": "(a"}]})j", "plan.json"),
+  CHECK_THAT(error_of(R"j({"format": "mars-plan", "version": 1, "plan": [{"action": "(a"}]})j",
+                      "plan.json"),
              Catch::Contains("plan.json:1:59: error: key 'plan[0].action': \"(a\": missing ')'"));
-  CHECK_THAT(error_of(R"j({"format": "mars-plan", "version": 1, "plan": [{"action": 3}]})j", "plan.json"),
-             Catch::Contains("plan.json:1:59: error: key 'plan[0].action': expected a string"));
+  CHECK_THAT(
+      error_of(R"j({"format": "mars-plan", "version": 1, "plan": [{"action": 3}]})j", "plan.json"),
+      Catch::Contains("plan.json:1:59: error: key 'plan[0].action': expected a string"));
   CHECK_THAT(error_of(R"j({"format": "mars-task", "version": 1, "plan": []})j", "plan.json"),
              Catch::Contains("plan.json:1:12: error: key 'format': expected \"mars-plan\""));
   CHECK_THAT(error_of(R"j({"format": "mars-plan", "version": 2, "plan": []})j", "plan.json"),
              Catch::Contains("plan.json:1:36: error: key 'version': expected 1"));
-  CHECK_THAT(error_of(R"j({"format": "mars-plan", "version": 1})j", "plan.json"), Catch::Contains("plan.json:1:1: error: key 'plan': missing"));
-  CHECK_THAT(error_of(R"j({"format": "mars-plan", "version": 1, "plan": [], "cost": "x"})j", "plan.json"),
-             Catch::Contains("key 'cost': expected a number, found a string"));
+  CHECK_THAT(error_of(R"j({"format": "mars-plan", "version": 1})j", "plan.json"),
+             Catch::Contains("plan.json:1:1: error: key 'plan': missing"));
+  CHECK_THAT(
+      error_of(R"j({"format": "mars-plan", "version": 1, "plan": [], "cost": "x"})j", "plan.json"),
+      Catch::Contains("key 'cost': expected a number, found a string"));
   CHECK_THAT(error_of("{\"format\": \"mars-plan\",\n  \"version\": 1,,\n}", "plan.json"),
              Catch::Contains("plan.json:2:16: error: not valid JSON"));
 }
 
 TEST_CASE("read_plan names a file it cannot read", "[validate][reader]") {
   CHECK_THROWS_AS(read_plan("/nonexistent/dir/p.plan"), InputError);
-  CHECK_THROWS_WITH(read_plan("/nonexistent/dir/p.plan"), Catch::Contains("/nonexistent/dir/p.plan"));
+  CHECK_THROWS_WITH(read_plan("/nonexistent/dir/p.plan"),
+                    Catch::Contains("/nonexistent/dir/p.plan"));
 }

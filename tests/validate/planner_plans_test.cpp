@@ -1,9 +1,8 @@
 // End to end: what `mars plan` writes (plan.json and the IPC file) is checked by
 // `mars validate` against the PDDL, on the shipped Mars problems and small benchmarks.
-#include <catch2/catch.hpp>
-
 #include <fmt/format.h>
 
+#include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
 #include "tests/validate/helpers.h"
@@ -16,14 +15,14 @@ namespace {
 void plan_and_validate(const fs::path& domain, const fs::path& problem) {
   mars::test::TempDir dir;
   const std::string json = (dir / "plan.json").string(), ipc = (dir / "plan.ipc").string();
-  const auto plan = run_mars({"-q", "plan", domain.string(), problem.string(), "-o", json, "--ipc", ipc,
-                              "--time-limit", "60"});
+  const auto plan = run_mars({"-q", "plan", domain.string(), problem.string(), "-o", json, "--ipc",
+                              ipc, "--time-limit", "60"});
   INFO(problem.string() << "\n" << plan.err);
   REQUIRE(plan.exit_code == 0);
   const auto summary = nlohmann::json::parse(plan.out);
-  const std::string expected = fmt::format("valid, {} step{}, cost {}\n", summary["length"].get<int>(),
-                                           summary["length"].get<int>() == 1 ? "" : "s",
-                                           summary["cost"].get<long long>());
+  const std::string expected =
+      fmt::format("valid, {} step{}, cost {}\n", summary["length"].get<int>(),
+                  summary["length"].get<int>() == 1 ? "" : "s", summary["cost"].get<long long>());
   for (const auto& file : {json, ipc}) {
     const auto check = run_mars({"-q", "validate", domain.string(), problem.string(), file});
     INFO(file << "\n" << check.out << check.err);

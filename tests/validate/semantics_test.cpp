@@ -20,7 +20,8 @@ ValidationReport run(const std::string& plan, const char* problem = mars::test::
 // The problem with another goal (same objects and init).
 std::string with_goal(const std::string& goal) {
   std::string problem = mars::test::kAdlProblem;
-  return mars::test::replace_once(problem, "(:goal (and (marked a) (at r1 hall)))", "(:goal " + goal + ")");
+  return mars::test::replace_once(problem, "(:goal (and (marked a) (at r1 hall)))",
+                                  "(:goal " + goal + ")");
 }
 
 const ValidationIssue& only_issue(const ValidationReport& report) {
@@ -30,7 +31,8 @@ const ValidationIssue& only_issue(const ValidationReport& report) {
 
 }  // namespace
 
-TEST_CASE("a valid ADL plan: costs from :init, constants, forall and exists", "[validate][semantics]") {
+TEST_CASE("a valid ADL plan: costs from :init, constants, forall and exists",
+          "[validate][semantics]") {
   // go a -> b costs 3 (distance a b) and needs (light b); sweep a needs no box in a and some
   // marked room (c); go a -> hall is allowed by (= ?to hall) and costs 1.
   const auto report = run("(go r1 a b)\n(go r1 b a)\n(sweep r1 a)\n(go r1 a hall)\n; cost = 9\n");
@@ -42,7 +44,8 @@ TEST_CASE("a valid ADL plan: costs from :init, constants, forall and exists", "[
   CHECK(report.to_text() == "valid, 4 steps, cost 9");
 }
 
-TEST_CASE("equality and disjunction in a precondition explain themselves", "[validate][semantics]") {
+TEST_CASE("equality and disjunction in a precondition explain themselves",
+          "[validate][semantics]") {
   const auto same = only_issue(run("(go r1 a a)\n"));
   CHECK(same.kind == IssueKind::NotApplicable);
   CHECK(same.step == 1);
@@ -69,19 +72,22 @@ TEST_CASE("a false forall names the objects it fails for", "[validate][semantics
 }
 
 TEST_CASE("a false exists says no choice makes it true", "[validate][semantics]") {
-  // No room is marked: sweep's (exists (?y - room) (marked ?y)) fails for all 5 rooms (hall included).
+  // No room is marked: sweep's (exists (?y - room) (marked ?y)) fails for all 5 rooms (hall
+  // included).
   std::string problem = mars::test::replace_once(mars::test::kAdlProblem, "(marked c)", "");
   const auto issue = only_issue(run("(sweep r1 a)\n", problem.c_str()));
   CHECK(issue.kind == IssueKind::NotApplicable);
   REQUIRE(issue.reasons.size() == 1);
   CHECK(issue.reasons[0] ==
-        "(exists (?y - room) (marked ?y)) is false: none of the 5 choices of ?y - room makes it true");
+        "(exists (?y - room) (marked ?y)) is false: none of the 5 choices of ?y - room makes it "
+        "true");
 
   // push's exists ranges over heavy boxes: b1 is a box but not heavy, h1 is the only choice.
   const auto push = only_issue(run("(go r1 a b)\n(push r1 b1 b)\n"));
   CHECK(push.step == 2);
   REQUIRE(push.reasons.size() == 2);
-  CHECK(push.reasons[0] == "(exists (?h - heavy) (= ?h b1)) is false: no choice of ?h - heavy makes it true:");
+  CHECK(push.reasons[0] ==
+        "(exists (?h - heavy) (= ?h b1)) is false: no choice of ?h - heavy makes it true:");
   CHECK(push.reasons[1] == "  with ?h = h1: (= h1 b1) is false: h1 and b1 are different objects");
 }
 
@@ -105,14 +111,16 @@ TEST_CASE("deletes are applied before adds", "[validate][semantics]") {
 TEST_CASE("forall effects and imply preconditions", "[validate][semantics]") {
   // mark-lit marks the lit rooms only (a, b, c); its precondition (imply (flag) (other)) holds
   // vacuously while flag is false.
-  CHECK(run("(mark-lit r1)\n", with_goal("(and (marked a) (marked b) (not (marked d)))").c_str()).valid);
+  CHECK(run("(mark-lit r1)\n", with_goal("(and (marked a) (marked b) (not (marked d)))").c_str())
+            .valid);
   const auto issue = only_issue(run("(toggle)\n(mark-lit r1)\n", with_goal("(marked b)").c_str()));
   CHECK(issue.kind == IssueKind::NotApplicable);
   CHECK(issue.step == 2);
   CHECK(issue.reasons == std::vector<std::string>{"(flag) holds, but (other) does not"});
 }
 
-TEST_CASE("unknown actions, arity, unknown objects and types are reported at their step", "[validate][semantics]") {
+TEST_CASE("unknown actions, arity, unknown objects and types are reported at their step",
+          "[validate][semantics]") {
   const auto unknown = only_issue(run("(go r1 a b)\n(sweap r1 b)\n"));
   CHECK(unknown.kind == IssueKind::UnknownAction);
   CHECK(unknown.step == 2);
@@ -120,7 +128,9 @@ TEST_CASE("unknown actions, arity, unknown objects and types are reported at the
 
   const auto arity = only_issue(run("(go r1 a)\n"));
   CHECK(arity.kind == IssueKind::WrongArity);
-  CHECK_THAT(arity.message, Catch::Contains("has 2 arguments, but go takes 3: (go ?r - robot ?from - room ?to - room)"));
+  CHECK_THAT(
+      arity.message,
+      Catch::Contains("has 2 arguments, but go takes 3: (go ?r - robot ?from - room ?to - room)"));
 
   const auto object = only_issue(run("(go r1 a kitchen)\n"));
   CHECK(object.kind == IssueKind::UnknownObject);
@@ -130,10 +140,13 @@ TEST_CASE("unknown actions, arity, unknown objects and types are reported at the
 
   const auto type = only_issue(run("(go b1 a b)\n"));
   CHECK(type.kind == IssueKind::WrongType);
-  CHECK_THAT(type.message, Catch::Contains("argument 1 is b1, of type box, but parameter ?r of go needs type robot"));
+  CHECK_THAT(
+      type.message,
+      Catch::Contains("argument 1 is b1, of type box, but parameter ?r of go needs type robot"));
 
   // A heavy box is a box: the subtype fits a box parameter.
-  const auto heavy = run("(go r1 a hall)\n(go r1 hall c)\n(push r1 h1 c)\n", with_goal("(not (in h1 c))").c_str());
+  const auto heavy =
+      run("(go r1 a hall)\n(go r1 hall c)\n(push r1 h1 c)\n", with_goal("(not (in h1 c))").c_str());
   INFO(heavy.to_text());
   CHECK(heavy.valid);
   CHECK(heavy.cost == 6);
@@ -162,8 +175,10 @@ TEST_CASE("goal and cost are both checked at the end", "[validate][semantics]") 
   CHECK(stopped.steps_executed == 0);
 }
 
-TEST_CASE("without a metric every step costs 1; an empty plan is valid when the goal holds", "[validate][semantics]") {
-  std::string problem = mars::test::replace_once(mars::test::kAdlProblem, "(:metric minimize (total-cost))", "");
+TEST_CASE("without a metric every step costs 1; an empty plan is valid when the goal holds",
+          "[validate][semantics]") {
+  std::string problem =
+      mars::test::replace_once(mars::test::kAdlProblem, "(:metric minimize (total-cost))", "");
   const auto report = run("(go r1 a b)\n(go r1 b a)\n; cost = 2 (unit cost)\n", problem.c_str());
   CHECK(report.unit_cost);
   CHECK(report.cost == 2);
@@ -176,22 +191,27 @@ TEST_CASE("without a metric every step costs 1; an empty plan is valid when the 
 
 TEST_CASE("a malformed plan text throws a located InputError", "[validate][semantics]") {
   auto task = adl_task();
-  CHECK_THROWS_AS(validate_plan_text(task.domain, task.problem, "(go r1 a b\n", "t.plan"), InputError);
+  CHECK_THROWS_AS(validate_plan_text(task.domain, task.problem, "(go r1 a b\n", "t.plan"),
+                  InputError);
 }
 
-TEST_CASE("a path from another state: the problem's init replaced by that state", "[validate][semantics]") {
+TEST_CASE("a path from another state: the problem's init replaced by that state",
+          "[validate][semantics]") {
   auto task = adl_task();
   // An observed state: the robot is already in the hall, b is lit, a is marked.
   task.problem.init.clear();
-  for (const auto& [predicate, args] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+  for (const auto& [predicate, args] :
+       std::vector<std::pair<std::string, std::vector<std::string>>>{
            {"at", {"r1", "hall"}}, {"light", {"b"}}, {"marked", {"a"}}}) {
     pddl::Atom atom;
     atom.predicate = predicate;
     for (const auto& a : args) atom.args.push_back({pddl::Term::Kind::Constant, a, {}});
     task.problem.init.push_back(atom);
   }
-  CHECK(validate_plan_text(task.domain, task.problem, "", "repair.plan").valid);  // goal already holds
-  const auto report = validate_plan_text(task.domain, task.problem, "(go r1 a hall)\n", "repair.plan");
+  CHECK(validate_plan_text(task.domain, task.problem, "", "repair.plan")
+            .valid);  // goal already holds
+  const auto report =
+      validate_plan_text(task.domain, task.problem, "(go r1 a hall)\n", "repair.plan");
   REQUIRE(report.issues.size() == 1);
   CHECK(report.issues[0].reasons[0] == "(at r1 a) is false (true: (at r1 hall))");
 }
@@ -221,12 +241,14 @@ TEST_CASE("negated exists and or name what makes them true", "[validate][semanti
   // lock needs no box in the room and neither (marked ?x) nor (flag).
   CHECK(run("(lock a)\n", with_goal("(marked a)").c_str()).valid);
   const auto boxed = only_issue(run("(lock b)\n"));
-  CHECK(boxed.reasons == std::vector<std::string>{
-                             "(not (exists (?b - box) (in ?b b))) is false: (exists (?b - box) (in ?b b)) holds "
-                             "for ?b = b1"});
+  CHECK(boxed.reasons ==
+        std::vector<std::string>{
+            "(not (exists (?b - box) (in ?b b))) is false: (exists (?b - box) (in ?b b)) holds "
+            "for ?b = b1"});
   const auto marked = only_issue(run("(lock c)\n"));
-  CHECK(marked.reasons == std::vector<std::string>{
-                              "(not (exists (?b - box) (in ?b c))) is false: (exists (?b - box) (in ?b c)) holds "
-                              "for ?b = h1",
-                              "(not (or (marked c) (flag))) is false: (marked c) is true"});
+  CHECK(marked.reasons ==
+        std::vector<std::string>{
+            "(not (exists (?b - box) (in ?b c))) is false: (exists (?b - box) (in ?b c)) holds "
+            "for ?b = h1",
+            "(not (or (marked c) (flag))) is false: (marked c) is true"});
 }

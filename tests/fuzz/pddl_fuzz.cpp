@@ -1,7 +1,6 @@
-// libFuzzer target for the PDDL front end (not built by default; see build.sh). The first
-// byte picks what the rest is: a domain (parsed and checked), or a problem checked
-// against a fixed domain. Anything but mars::Error escaping, a crash, a sanitizer report
-// or a hang is a bug.
+// libFuzzer target for the PDDL front end. The first byte picks what the rest is: a domain
+// (parsed and checked), or a problem checked against a fixed domain. Anything but a
+// mars::Error escaping, a crash, a sanitizer report or a hang is a bug.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -32,13 +31,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size == 0) return 0;
   const std::string_view text(reinterpret_cast<const char*>(data) + 1, size - 1);
   static const mars::pddl::Domain domain = mars::pddl::parse_domain(kDomain, "fuzz.pddl");
+  std::vector<std::string> leniencies;
   try {
     if (data[0] & 1) {
       const auto problem = mars::pddl::parse_problem(text, "input.pddl");
-      mars::pddl::check_problem(domain, problem, text);
+      mars::pddl::check_problem(domain, problem, text, &leniencies);
     } else {
       const auto d = mars::pddl::parse_domain(text, "input.pddl");
-      mars::pddl::check_domain(d, text);
+      mars::pddl::check_domain(d, text, &leniencies);
     }
   } catch (const mars::Error&) {
     // Bad input, located: the expected outcome for most inputs.

@@ -1,0 +1,26 @@
+// libFuzzer target for the plan readers: plan.json as `mars extend` and `mars repair` read it
+// (planner/plan.h, with its SAS+ task) and as `mars validate` reads it (an IPC plan or a
+// plan.json, validate/plan_reader.h). Only mars::Error may come out.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "core/error.h"
+#include "core/json_reader.h"
+#include "planner/plan.h"
+#include "validate/plan_reader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    mars::read_json_text(text, "plan.json", [](const nlohmann::json& json) {
+      return mars::planner::plan_from_json(json, "plan.json");
+    });
+  } catch (const mars::Error&) {
+  }
+  try {
+    mars::validate::parse_plan_text(text, "plan.txt");
+  } catch (const mars::Error&) {
+  }
+  return 0;
+}
