@@ -17,14 +17,23 @@ std::string render_diagnostic(const SourceLocation& where, const std::string& me
     if (where.column > 0) out += fmt::format(":{}", where.column);
   }
   out += fmt::format(": error: {}", message);
-  if (!source_line.empty() && where.column > 0) {
-    // Tabs are kept in the padding so the caret lines up under the column in a terminal.
-    std::string pad;
-    for (int i = 0; i + 1 < where.column && i < static_cast<int>(source_line.size()); ++i)
-      pad += source_line[i] == '\t' ? '\t' : ' ';
-    out += fmt::format("\n  {}\n  {}^", source_line, pad);
+  if (source_line.empty() || where.column <= 0) return out;
+  // A long line (a generated or minified file) is cut to a window around the column, so
+  // the caret still points at the token.
+  constexpr std::size_t kBefore = 60, kWidth = 120;
+  const std::size_t column = static_cast<std::size_t>(where.column) - 1;
+  std::string shown = source_line;
+  std::size_t caret = column;
+  if (source_line.size() > kWidth) {
+    const std::size_t from = column > kBefore ? column - kBefore : 0;
+    shown = (from > 0 ? "..." : "") + source_line.substr(from, kWidth) +
+            (from + kWidth < source_line.size() ? "..." : "");
+    caret = column - from + (from > 0 ? 3 : 0);
   }
-  return out;
+  // Tabs are kept in the padding so the caret lines up under the column in a terminal.
+  std::string pad;
+  for (std::size_t i = 0; i < caret && i < shown.size(); ++i) pad += shown[i] == '\t' ? '\t' : ' ';
+  return out + fmt::format("\n  {}\n  {}^", shown, pad);
 }
 
 }  // namespace mars

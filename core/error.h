@@ -64,7 +64,7 @@ class InternalError : public Error {
 };
 
 // Formats "file:line:column: error: message" and, when `source_line` is not empty, that
-// line and a caret under `column`.
+// line (a window of it around `column` when it is long) and a caret under `column`.
 std::string render_diagnostic(const SourceLocation& where, const std::string& message,
                               const std::string& source_line = {});
 

@@ -30,7 +30,7 @@ const char* type_of(const json& value) {
     case json::value_t::boolean:
       return "true or false";
     case json::value_t::number_float:
-      return "a fraction";
+      return "a number that is not an integer";
     case json::value_t::number_integer:
     case json::value_t::number_unsigned:
       return "an integer";
@@ -251,18 +251,7 @@ InputError locate_json_error(const JsonKeyError& error, std::string_view text) {
   SourceLocation where{error.where().file,
                        1 + static_cast<int>(std::count(text.begin(), text.begin() + begin, '\n')),
                        1 + static_cast<int>(offset - begin)};
-  std::string line(text.substr(begin, end - begin));
-  // A minified file is one long line: show a window around the column.
-  constexpr std::size_t kBefore = 60, kWidth = 120;
-  if (line.size() > kWidth) {
-    const std::size_t from = offset - begin > kBefore ? offset - begin - kBefore : 0;
-    const std::string shown = (from > 0 ? "..." : "") + line.substr(from, kWidth) +
-                              (from + kWidth < line.size() ? "..." : "");
-    const std::string pad(offset - begin - from + (from > 0 ? 3 : 0), ' ');
-    return InputError(
-        where, error.message(),
-        render_diagnostic(where, error.message()) + fmt::format("\n  {}\n  {}^", shown, pad));
-  }
+  const std::string line(text.substr(begin, end - begin));
   return InputError(where, error.message(), render_diagnostic(where, error.message(), line));
 }
 

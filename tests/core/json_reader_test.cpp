@@ -68,8 +68,8 @@ TEST_CASE("a key in a long minified line is shown in a window", "[core][json]") 
   for (int i = 0; i < 200; ++i) text += "{\"name\": \"op\", \"cost\": 1},";
   text += "{\"name\": \"op\", \"cost\": -1.5}]}}";
   const std::string error = error_of(text, "cost");
-  CHECK_THAT(error,
-             Contains("key 'task.operators[200].cost': expected an integer, found a fraction"));
+  CHECK_THAT(error, Contains("key 'task.operators[200].cost': expected an integer, found a number "
+                             "that is not an integer"));
   CHECK_THAT(error, Contains(":1:5248: error:"));
   CHECK(error.size() < 500);
   CHECK_THAT(error, Contains("\"cost\": -1.5}]}}\n"));
@@ -93,4 +93,9 @@ TEST_CASE("integers out of range and wrong types are named", "[core][json]") {
   CHECK(in.find(json::object(), "x", "") == nullptr);
   CHECK_THROWS_WITH(in.expect_string(json("x"), "format", "mars-plan", "(hint)"),
                     "f.json: error: key 'format': expected \"mars-plan\" (hint)");
+}
+
+TEST_CASE("a number too large for a double is bad input at its place", "[core][json]") {
+  CHECK_THAT(error_of("{\"task\":\n  {\"operators\": 1e400}}", "cost"),
+             Contains("f.json:2:17: error: number out of range: 1e400"));
 }

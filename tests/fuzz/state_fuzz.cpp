@@ -30,10 +30,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   static const mars::reactive::AtomIndex index(paper_task());
   try {
-    const auto atoms =
-        data[0] & 1 ? mars::reactive::atoms_from_pddl(text, "state.pddl")
-                    : mars::reactive::atoms_from_state_json(mars::parse_json_text(text, "s.json"),
-                                                            "s.json");
+    const auto atoms = data[0] & 1 ? mars::reactive::atoms_from_pddl(text, "state.pddl")
+                                   : mars::reactive::atoms_from_state_json(
+                                         mars::parse_json_text(text, "s.json"), "s.json");
     mars::reactive::state_from_atoms(paper_task(), index, atoms, "state");
   } catch (const mars::Error&) {
   }

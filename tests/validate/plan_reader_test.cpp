@@ -86,6 +86,10 @@ TEST_CASE("malformed plan lines are located errors", "[validate][reader]") {
              Catch::Contains("p.plan:3:1: error: a second"));
   CHECK_THAT(error_of("0: (a) [x]\n"), Catch::Contains("p.plan:1:9: error: the duration"));
   CHECK_THAT(error_of("(a) ]\n"), Catch::Contains("p.plan:1:5"));
+  // A long line is shown as a window around the column.
+  const std::string long_line = error_of("(a" + std::string(100000, ' ') + "(b)\n");
+  CHECK_THAT(long_line, Catch::Contains("p.plan:1:100003: error: unexpected '('"));
+  CHECK(long_line.size() < 600);
   // The offending line and a caret are shown under the message.
   CHECK_THAT(error_of("(a)\n(move a b\n"), Catch::Contains("\n  (move a b\n  ^"));
 }
