@@ -3,10 +3,9 @@
 // and translated. Callers never need to know which it was, except through `source`.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/limits.h"
 #include "sas/task.h"
@@ -22,7 +21,7 @@ struct LoadedTask {
   // {"kind": "sas", "file": path} or
   // {"kind": "pddl", "domain": path, "problem": path, "domain_text": .., "problem_text": ..}
   nlohmann::json source;
-  TranslationFigures figures;       // empty when read from a .sas file
+  TranslationFigures figures;         // empty when read from a .sas file
   std::vector<std::string> warnings;  // parser warnings, already printed on stderr
 };
 
@@ -39,7 +38,7 @@ nlohmann::json pddl_text_to_source(const PddlText& text);
 
 // inputs = {TASK.sas} or {DOMAIN, PROBLEM}. Throws UsageError for any other number of
 // inputs, InputError (exit 31, file:line located) for bad files, UnsupportedError (34).
-LoadedTask load_task_inputs(const std::vector<std::string>& inputs,
-                            const TranslateOptions& options, ResourceLimits& limits);
+LoadedTask load_task_inputs(const std::vector<std::string>& inputs, const TranslateOptions& options,
+                            ResourceLimits& limits);
 
 }  // namespace mars::sas
