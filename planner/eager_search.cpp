@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "core/progress.h"
+
 namespace mars::planner {
 
 EagerSearch::EagerSearch(const sas::Task& task, std::unique_ptr<Heuristic> heuristic, Kind kind,
@@ -23,6 +25,7 @@ StepStatus EagerSearch::step() {
     const int h = heuristic_->evaluate(task_.initial_state);
     ++stats_.evaluated;
     if (h == Heuristic::kDeadEnd) return StepStatus::Failed;
+    progress("initial h = {}", h);
     info(id).h = h;
     info(id).status = Status::Open;
     best_h_ = h;

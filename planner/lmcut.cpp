@@ -97,8 +97,10 @@ void LmCutHeuristic::first_exploration(const std::vector<int>& state) {
 }
 
 void LmCutHeuristic::update_supporter(RelaxedOperator& op) {
-  int best = preconditions_[op.pre_begin];
-  for (int k = op.pre_begin + 1; k < op.pre_end; ++k)
+  // Ties keep the current supporter, then the first precondition in order (as Fast
+  // Downward's LM-cut): the supporter choice changes the cuts and so the values.
+  int best = op.supporter;
+  for (int k = op.pre_begin; k < op.pre_end; ++k)
     if (prop_cost_[preconditions_[k]] > prop_cost_[best]) best = preconditions_[k];
   op.supporter = best;
   op.supporter_cost = prop_cost_[best];
