@@ -13,11 +13,11 @@ LazySearch::LazySearch(const sas::Task& task, std::unique_ptr<Heuristic> heurist
   if (landmarks_ && landmarks_->num_landmarks() == 0) landmarks_.reset();
 }
 
-std::uint64_t* LazySearch::accepted(StateId id) {
-  const std::size_t words = landmarks_->words();
-  if (accepted_.size() < static_cast<std::size_t>(registry_.size()) * words)
-    accepted_.resize(static_cast<std::size_t>(registry_.size()) * words * 3 / 2 + words);
-  return accepted_.data() + static_cast<std::size_t>(id) * words;
+std::uint64_t* LazySearch::landmark_data(StateId id) {
+  const std::size_t words = 2 * static_cast<std::size_t>(landmarks_->words());
+  if (landmark_data_.size() < static_cast<std::size_t>(registry_.size()) * words)
+    landmark_data_.resize(static_cast<std::size_t>(registry_.size()) * words * 3 / 2 + words);
+  return landmark_data_.data() + static_cast<std::size_t>(id) * words;
 }
 
 void LazySearch::expand(StateId id, int h, int h_landmarks) {
@@ -28,10 +28,10 @@ void LazySearch::expand(StateId id, int h, int h_landmarks) {
   for (int op : applicable_) {
     const Entry entry{id, op};
     queues_[0].push(h, entry);
-    if (landmarks_) queues_[1].push(h_landmarks, entry);
-    if (is_preferred_[op]) {
-      queues_[2].push(h, entry);
-      if (landmarks_) queues_[3].push(h_landmarks, entry);
+    if (is_preferred_[op]) queues_[1].push(h, entry);
+    if (landmarks_) {
+      queues_[2].push(h_landmarks, entry);
+      if (is_preferred_[op]) queues_[3].push(h_landmarks, entry);
     }
   }
   if (use_preferred_)
@@ -55,8 +55,9 @@ StepStatus LazySearch::step() {
     best_h_ = h;
     int h_landmarks = 0;
     if (landmarks_) {
-      landmarks_->initial(values_, accepted(id));
-      h_landmarks = best_landmarks_ = landmarks_->evaluate(values_, accepted(id));
+      landmarks_->initial(values_, landmark_data(id));
+      h_landmarks = best_landmarks_ = landmarks_->evaluate(values_, landmark_data(id));
+      if (h_landmarks == Heuristic::kDeadEnd) return StepStatus::Failed;
     }
     expand(id, h, h_landmarks);
     return StepStatus::InProgress;
@@ -94,16 +95,20 @@ StepStatus LazySearch::step() {
   }
   int h_landmarks = 0;
   if (landmarks_) {
-    std::uint64_t* mine = accepted(child);  // may grow the array: take the parent after
-    landmarks_->successor(accepted(entry.parent), values_, mine);
+    std::uint64_t* mine = landmark_data(child);  // may grow the array: take the parent after
+    landmarks_->successor(landmark_data(entry.parent), values_, mine);
     h_landmarks = landmarks_->evaluate(values_, mine);
+    if (h_landmarks == Heuristic::kDeadEnd) {
+      info(child).status = Status::DeadEnd;
+      return StepStatus::InProgress;
+    }
     if (h_landmarks < best_landmarks_) {
       best_landmarks_ = h_landmarks;
       progress = true;
     }
   }
   if (progress && use_preferred_) {
-    priority_[2] -= boost_;
+    priority_[1] -= boost_;
     priority_[3] -= boost_;
   }
   expand(child, h, h_landmarks);

@@ -2,9 +2,9 @@
 // LAMA: a queued entry is (parent, operator), keyed by the parent's h; a state is built
 // and evaluated only when its entry comes out. Two queues alternate (all successors,
 // preferred successors only); whenever h improves, the preferred queue gets a boost of
-// extra turns. With a landmark count (lama-first's second heuristic) there are four
-// queues: by h and by the landmark count, each with a preferred-only twin (preferred
-// operators come from h). Ties: FIFO. Closed states are not reopened.
+// extra turns. With the landmark sum (lama-first's second heuristic) there are four
+// queues: by h and by the landmark sum, each with a preferred-only twin (preferred
+// operators come from h, as in lama-first). Ties: FIFO. Closed states are not reopened.
 #pragma once
 
 #include <memory>
@@ -30,7 +30,8 @@ class LazySearch final : public SearchEngine {
   };
   // Expands `id` (already evaluated, unpacked in values_): queues its successors.
   void expand(StateId id, int h, int h_landmarks);
-  std::uint64_t* accepted(StateId id);
+  // The landmark heuristic's past/future bitsets of `id` (grows the array as needed).
+  std::uint64_t* landmark_data(StateId id);
   std::string progress_line() const override;
 
   std::unique_ptr<Heuristic> heuristic_;
@@ -38,10 +39,11 @@ class LazySearch final : public SearchEngine {
   int boost_;
   bool started_ = false;
   std::unique_ptr<LandmarkCount> landmarks_;
-  // 0: all by h, 1: all by landmarks, 2: preferred by h, 3: preferred by landmarks.
+  // 0: all by h, 1: preferred by h, 2: all by landmarks, 3: preferred by landmarks
+  // (Fast Downward's order, which decides ties between queues with equal turns).
   BucketOpenList<Entry> queues_[4];
   long long priority_[4] = {0, 0, 0, 0};
-  std::vector<std::uint64_t> accepted_;  // landmark bitsets, words() per state
+  std::vector<std::uint64_t> landmark_data_;  // landmark bitsets, 2 * words() per state
   std::vector<int> values_;
   std::vector<int> applicable_;
   std::vector<char> is_preferred_;

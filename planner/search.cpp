@@ -4,6 +4,7 @@
 #include <new>
 
 #include "core/error.h"
+#include "core/progress.h"
 #include "planner/eager_search.h"
 #include "planner/lazy_search.h"
 
@@ -20,6 +21,20 @@ const char* status_name(SearchStatus status) {
     case SearchStatus::OutOfMemory: return "out-of-memory";
   }
   return "?";
+}
+
+std::unique_ptr<LandmarkCount> make_landmark_count(const sas::Task& task, CostType cost_type) {
+  Timer timer;
+  LandmarkGraph graph = find_landmarks(task);
+  int disjunctive = 0;
+  int by_type[3] = {0, 0, 0};
+  for (const Landmark& lm : graph.landmarks) disjunctive += lm.disjunctive;
+  for (const LandmarkEdge& e : graph.orderings) ++by_type[static_cast<int>(e.type)];
+  progress("landmarks: {} ({} disjunctive), orderings: {} greedy-necessary, {} natural, "
+           "{} reasonable, {:.2f}s",
+           graph.num_landmarks(), disjunctive, by_type[2], by_type[1], by_type[0],
+           timer.seconds());
+  return std::make_unique<LandmarkCount>(task, std::move(graph), cost_type);
 }
 
 }  // namespace
@@ -48,7 +63,7 @@ ResolvedConfig resolve_config(const SearchConfig& config) {
     r.search = "astar";
     r.heuristic = "lmcut";
   } else {
-    r.search = config.search == "default" ? "lazy-gbfs" : config.search;
+    r.search = config.search == "default" ? "lama" : config.search;
     if (r.search != "astar" && r.search != "wastar" && r.search != "gbfs" &&
         r.search != "lazy-gbfs" && r.search != "lama")
       throw UsageError("unknown search '" + config.search +
@@ -75,7 +90,7 @@ nlohmann::json ResolvedConfig::to_json() const {
   nlohmann::json j = {{"search", search}, {"heuristic", heuristic}, {"cost_type", cost_type}};
   if (search == "wastar") j["weight"] = weight;
   if (search == "lazy-gbfs" || search == "lama") j["preferred_operators"] = heuristic == "ff";
-  if (search == "lama") j["landmarks"] = "count";
+  if (search == "lama") j["landmarks"] = "rhw-sum";
   return j;
 }
 
@@ -89,9 +104,9 @@ SearchResult solve(const sas::Task& task, const SearchConfig& config, ResourceLi
     if (r.search == "lazy-gbfs")
       engine = std::make_unique<LazySearch>(task, std::move(heuristic), nullptr, cost_type, true);
     else if (r.search == "lama")
-      engine = std::make_unique<LazySearch>(
-          task, std::move(heuristic),
-          std::make_unique<LandmarkCount>(task, find_landmarks(task)), cost_type, true);
+      engine = std::make_unique<LazySearch>(task, std::move(heuristic),
+                                            make_landmark_count(task, cost_type), cost_type,
+                                            true);
     else if (r.search == "gbfs")
       engine = std::make_unique<EagerSearch>(task, std::move(heuristic), EagerSearch::Kind::Greedy,
                                              1, cost_type);

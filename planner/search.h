@@ -15,9 +15,9 @@
 namespace mars::planner {
 
 struct SearchConfig {
-  // "default" (= "lazy-gbfs": lazy greedy, FF, preferred operators, as lama-first without
-  // landmarks), "lama" (lazy-gbfs alternating FF and a landmark count), "gbfs" (eager
-  // greedy), "astar", "wastar".
+  // "default" (= "lama": lazy greedy alternating FF and the landmark sum over RHW
+  // landmarks, FF's preferred operators, as lama-first), "lazy-gbfs" (the same with FF
+  // alone), "gbfs" (eager greedy), "astar", "wastar".
   std::string search = "default";
   std::string heuristic = "default";  // "blind", "goalcount", "hmax", "hadd", "ff", "lmcut"
   int weight = 1;                     // for weighted A*

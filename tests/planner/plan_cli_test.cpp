@@ -93,7 +93,8 @@ TEST_CASE("mars plan solves a .sas task and writes plan.json and the IPC plan",
   const planner::PlanFile file = check_plan_file(dir / "p.json");
   CHECK(summary["cost"] == file.plan.cost);
   CHECK(summary["length"] == file.plan.operators.size());
-  CHECK(file.search["config"]["search"] == "lazy-gbfs");
+  CHECK(file.search["config"]["search"] == "lama");
+  CHECK(file.search["config"]["landmarks"] == "rhw-sum");
   CHECK(file.search["expanded"].get<long long>() > 0);
   const std::string ipc = test::read_text(dir / "p.ipc");
   CHECK(ipc.find("(drive t") != std::string::npos);
@@ -204,13 +205,13 @@ TEST_CASE("the shipped Mars domain is solved with valid plans", "[planner][mars]
     test::BenchmarkInstance instance{"mars", entry.path().stem().string(), domain, entry.path()};
     test::TempDir dir;
     const Solved satisficing = plan_and_validate(instance, {}, dir);
-    const Solved landmarks = plan_and_validate(instance, {"--search", "lama"}, dir);
+    const Solved ff_only = plan_and_validate(instance, {"--search", "lazy-gbfs"}, dir);
     // The larger generated problems take minutes optimally; the small ones are checked.
     const std::string name = instance.problem_name;
     if (name == "paper" || name == "p01" || name == "p02") {
       const Solved optimal = plan_and_validate(instance, {"--optimal"}, dir);
       CHECK(optimal.cost <= satisficing.cost);
-      CHECK(optimal.cost <= landmarks.cost);
+      CHECK(optimal.cost <= ff_only.cost);
     }
   }
   CHECK(count > 0);

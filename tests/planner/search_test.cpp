@@ -15,6 +15,7 @@
 #include "planner/state_registry.h"
 #include "planner/successor_generator.h"
 #include "sas/task.h"
+#include "landmark_checks.h"
 #include "toy_tasks.h"
 
 using namespace mars;
@@ -268,26 +269,41 @@ TEST_CASE("open lists pop the lowest key first, FIFO among equal keys", "[planne
 
 TEST_CASE("landmarks hold on every plan, in their order", "[planner][landmarks]") {
   for (const sas::Task& task : toy_tasks()) {
-    const LandmarkGraph graph = find_landmarks(task);
-    REQUIRE(graph.landmarks.size() >= task.goal.size());
+    const LandmarkCount count(task, find_landmarks(task), CostType::One);
+    const LandmarkGraph& graph = count.graph();
+    // The goals are landmarks, and the back-chaining finds more before them.
+    REQUIRE(graph.num_landmarks() > static_cast<int>(task.goal.size()));
+    for (const sas::Fact& g : task.goal) {
+      bool found = false;
+      for (const Landmark& lm : graph.landmarks)
+        found = found || (lm.is_goal && lm.facts == std::vector<sas::Fact>{g});
+      CHECK(found);
+    }
     for (const char* search : {"astar", "lama", "gbfs"}) {
       const SearchResult result = run(task, search, "default");
       require_valid(task, result);
-      const auto states = execute(task, task.initial_state, result.plan->operators);
-      // First step at which each landmark holds.
-      std::vector<int> first(graph.landmarks.size(), -1);
-      for (std::size_t i = 0; i < graph.landmarks.size(); ++i)
-        for (std::size_t t = 0; t < states.size() && first[i] < 0; ++t)
-          if (states[t][graph.landmarks[i].var] == graph.landmarks[i].value)
-            first[i] = static_cast<int>(t);
-      for (std::size_t i = 0; i < graph.landmarks.size(); ++i) {
-        REQUIRE(first[i] >= 0);
-        for (int j : graph.before[i]) CHECK(first[j] <= first[i]);
-      }
+      test::check_landmarks_on_plan(task, count, result.plan->operators);
     }
-    LandmarkCount count(task, find_landmarks(task));
-    std::vector<std::uint64_t> accepted(count.words());
-    count.initial(task.initial_state, accepted.data());
-    CHECK(count.evaluate(task.initial_state, accepted.data()) > 0);
+    std::vector<std::uint64_t> data(2 * count.words());
+    count.initial(task.initial_state, data.data());
+    int goals_left = 0;
+    for (const sas::Fact& g : task.goal) goals_left += task.initial_state[g.var] != g.value;
+    CHECK(count.evaluate(task.initial_state, data.data()) > goals_left);
   }
+}
+
+TEST_CASE("the landmark sum recognises a state that cannot reach a goal landmark",
+          "[planner][landmarks]") {
+  // In the grid task the key is picked up, never dropped: picked up and used for
+  // nothing is fine, but a grid without the key-pickup operator cannot reach the goal.
+  sas::Task task = test::grid_task(4);
+  std::vector<sas::Operator> kept;
+  for (const sas::Operator& op : task.operators)
+    if (op.name.find("pick") == std::string::npos) kept.push_back(op);
+  REQUIRE(kept.size() < task.operators.size());
+  task.operators = kept;
+  const LandmarkCount count(task, find_landmarks(task), CostType::One);
+  std::vector<std::uint64_t> data(2 * count.words());
+  count.initial(task.initial_state, data.data());
+  CHECK(count.evaluate(task.initial_state, data.data()) == Heuristic::kDeadEnd);
 }
