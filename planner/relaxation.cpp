@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <tuple>
-#include <unordered_map>
+#include <span>
 
 #include "core/hash.h"
 
@@ -50,36 +50,52 @@ RelaxationHeuristic::RelaxationHeuristic(const sas::Task& task, CostType cost_ty
   }
   // Drop unary operators dominated by another with the same effect, a subset of the
   // preconditions and no higher cost (as FD does, for operators with few preconditions):
-  // fewer, cheaper explorations, same heuristic values.
-  std::unordered_map<std::vector<int>, int, SpanHash> cheapest;  // [effect, pre...] -> index
-  auto key_of = [](int effect, const std::vector<int>& pre) {
-    std::vector<int> key{effect};
-    key.insert(key.end(), pre.begin(), pre.end());
-    return key;
+  // fewer, cheaper explorations, same heuristic values. The (effect, preconditions) keys
+  // live in a flat table of candidate indices: up to 31 subset lookups per candidate,
+  // hundreds of thousands of candidates on large tasks, no allocation per lookup.
+  auto key_hash = [](int effect, std::span<const int> pre) {
+    Hasher h(pre.size());
+    h.add(static_cast<std::uint64_t>(effect));
+    h.add_all(pre);
+    return h.finish();
+  };
+  std::size_t table_size = 16;
+  while (table_size < 2 * candidates.size()) table_size *= 2;
+  const std::size_t mask = table_size - 1;
+  std::vector<int> table(table_size, -1);
+  // The slot holding (effect, pre), or the empty slot where it would go.
+  auto slot_of = [&](int effect, std::span<const int> pre) {
+    std::size_t slot = key_hash(effect, pre) & mask;
+    while (table[slot] >= 0) {
+      const Candidate& c = candidates[table[slot]];
+      if (c.effect == effect && std::equal(c.pre.begin(), c.pre.end(), pre.begin(), pre.end()))
+        break;
+      slot = (slot + 1) & mask;
+    }
+    return slot;
   };
   auto better = [&](int a, int b) {
     return std::tie(candidates[a].base_cost, candidates[a].op) <
            std::tie(candidates[b].base_cost, candidates[b].op);
   };
   for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
-    auto [it, inserted] = cheapest.emplace(key_of(candidates[i].effect, candidates[i].pre), i);
-    if (!inserted && better(i, it->second)) it->second = i;
+    const std::size_t slot = slot_of(candidates[i].effect, candidates[i].pre);
+    if (table[slot] < 0 || better(i, table[slot])) table[slot] = i;
   }
   std::vector<std::vector<int>> precondition_of(num_props);
-  std::vector<int> subset;
+  int subset[5];
   for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
     const Candidate& c = candidates[i];
-    if (cheapest.at(key_of(c.effect, c.pre)) != i) continue;  // an exact duplicate
+    if (table[slot_of(c.effect, c.pre)] != i) continue;  // an exact duplicate
     bool dominated = false;
     const int n = static_cast<int>(c.pre.size());
     if (n <= 5)
-      for (unsigned mask = 0; mask + 1 < (1u << n) && !dominated; ++mask) {
-        subset.clear();
+      for (unsigned bits = 0; bits + 1 < (1u << n) && !dominated; ++bits) {
+        int size = 0;
         for (int k = 0; k < n; ++k)
-          if (mask & (1u << k)) subset.push_back(c.pre[k]);
-        const auto it = cheapest.find(key_of(c.effect, subset));
-        if (it != cheapest.end() && candidates[it->second].base_cost <= c.base_cost)
-          dominated = true;
+          if (bits & (1u << k)) subset[size++] = c.pre[k];
+        const int other = table[slot_of(c.effect, std::span<const int>(subset, size))];
+        if (other >= 0 && candidates[other].base_cost <= c.base_cost) dominated = true;
       }
     if (dominated) continue;
     UnaryOperator unary;
