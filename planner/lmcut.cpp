@@ -63,7 +63,10 @@ LmCutHeuristic::LmCutHeuristic(const sas::Task& task, CostType cost_type) {
   flatten(eff_of, eff_of_begin_, eff_of_);
   prop_cost_.resize(num_props);
   zone_.resize(num_props);
-  in_cut_.assign(ops_.size(), 0);
+  supported_head_.resize(num_props);
+  supported_next_.resize(ops_.size());
+  supported_prev_.resize(ops_.size());
+  into_goal_zone_.assign(ops_.size(), 0);
 }
 
 void LmCutHeuristic::enqueue(int prop, int cost) {
@@ -74,6 +77,7 @@ void LmCutHeuristic::enqueue(int prop, int cost) {
 
 void LmCutHeuristic::first_exploration(const std::vector<int>& state) {
   std::fill(prop_cost_.begin(), prop_cost_.end(), -1);
+  std::fill(supported_head_.begin(), supported_head_.end(), -1);
   for (RelaxedOperator& op : ops_) {
     op.unsatisfied = op.pre_end - op.pre_begin;
     op.supporter = -1;
@@ -90,19 +94,40 @@ void LmCutHeuristic::first_exploration(const std::vector<int>& state) {
         // Popped in cost order: the last precondition settled is an h^max supporter.
         op.supporter = p;
         op.supporter_cost = cost;
+        link_supported(pre_of_[i], p);
         for (int k = op.eff_begin; k < op.eff_end; ++k) enqueue(effects_[k], cost + op.cost);
       }
     }
   }
 }
 
-void LmCutHeuristic::update_supporter(RelaxedOperator& op) {
+void LmCutHeuristic::link_supported(int o, int p) {
+  supported_prev_[o] = -1;
+  supported_next_[o] = supported_head_[p];
+  if (supported_head_[p] >= 0) supported_prev_[supported_head_[p]] = o;
+  supported_head_[p] = o;
+}
+
+void LmCutHeuristic::unlink_supported(int o, int p) {
+  if (supported_prev_[o] >= 0)
+    supported_next_[supported_prev_[o]] = supported_next_[o];
+  else
+    supported_head_[p] = supported_next_[o];
+  if (supported_next_[o] >= 0) supported_prev_[supported_next_[o]] = supported_prev_[o];
+}
+
+void LmCutHeuristic::update_supporter(int o) {
+  RelaxedOperator& op = ops_[o];
   // Ties keep the current supporter, then the first precondition in order (as Fast
   // Downward's LM-cut): the supporter choice changes the cuts and so the values.
   int best = op.supporter;
   for (int k = op.pre_begin; k < op.pre_end; ++k)
     if (prop_cost_[preconditions_[k]] > prop_cost_[best]) best = preconditions_[k];
-  op.supporter = best;
+  if (best != op.supporter) {
+    unlink_supported(o, op.supporter);
+    link_supported(o, best);
+    op.supporter = best;
+  }
   op.supporter_cost = prop_cost_[best];
 }
 
@@ -116,12 +141,14 @@ void LmCutHeuristic::second_exploration(const std::vector<int>& cut) {
   while (!queue_.empty()) {
     const auto [cost, p] = queue_.pop();
     if (cost > prop_cost_[p]) continue;
+    // Through the precondition-of list, not the supported list: its order decides which
+    // of equally cheap facts is settled first, so the ties fall as in Fast Downward.
     for (int i = pre_of_begin_[p]; i < pre_of_begin_[p + 1]; ++i) {
       RelaxedOperator& op = ops_[pre_of_[i]];
       if (op.supporter != p) continue;
       const int old_cost = op.supporter_cost;
       if (old_cost <= cost) continue;
-      update_supporter(op);
+      update_supporter(pre_of_[i]);
       if (op.supporter_cost != old_cost)
         for (int k = op.eff_begin; k < op.eff_end; ++k)
           enqueue(effects_[k], op.supporter_cost + op.cost);
@@ -131,6 +158,12 @@ void LmCutHeuristic::second_exploration(const std::vector<int>& cut) {
 
 void LmCutHeuristic::mark_goal_zone() {
   // Facts from which the goal is reached through zero-cost operators' supporters.
+  // On the way, every operator achieving a goal-zone fact is stamped with this round,
+  // so the cut search tests "has an effect in the goal zone" in one look.
+  if (++round_ == 0) {
+    std::fill(into_goal_zone_.begin(), into_goal_zone_.end(), 0);
+    round_ = 1;
+  }
   stack_.clear();
   stack_.push_back(goal_prop_);
   zone_[goal_prop_] = Zone::Goal;
@@ -138,6 +171,7 @@ void LmCutHeuristic::mark_goal_zone() {
     const int p = stack_.back();
     stack_.pop_back();
     for (int i = eff_of_begin_[p]; i < eff_of_begin_[p + 1]; ++i) {
+      into_goal_zone_[eff_of_[i]] = round_;
       const RelaxedOperator& op = ops_[eff_of_[i]];
       if (op.cost != 0 || op.supporter < 0) continue;
       if (zone_[op.supporter] != Zone::Goal) {
@@ -161,25 +195,13 @@ void LmCutHeuristic::find_cut(const std::vector<int>& state, std::vector<int>& c
   while (!stack_.empty()) {
     const int p = stack_.back();
     stack_.pop_back();
-    for (int i = pre_of_begin_[p]; i < pre_of_begin_[p + 1]; ++i) {
-      const int o = pre_of_[i];
+    // The cut does not depend on the visiting order: only the operators p supports.
+    for (int o = supported_head_[p]; o >= 0; o = supported_next_[o]) {
+      if (into_goal_zone_[o] == round_) {
+        cut.push_back(o);  // visited once: from its one supporter
+        continue;          // FD: an operator into the goal zone is in the cut, not crossed
+      }
       const RelaxedOperator& op = ops_[o];
-      if (op.supporter != p) continue;
-      bool into_goal_zone = false;
-      for (int k = op.eff_begin; k < op.eff_end; ++k) {
-        const int e = effects_[k];
-        if (zone_[e] == Zone::Goal) {
-          into_goal_zone = true;
-          break;
-        }
-      }
-      if (into_goal_zone) {
-        if (!in_cut_[o]) {
-          in_cut_[o] = 1;
-          cut.push_back(o);
-        }
-        continue;  // FD: an operator into the goal zone is in the cut, not crossed
-      }
       for (int k = op.eff_begin; k < op.eff_end; ++k) reach(effects_[k]);
     }
   }
@@ -200,10 +222,7 @@ int LmCutHeuristic::evaluate(const std::vector<int>& state) {
     if (cut_.empty()) throw InternalError("LM-cut found an empty cut");
     int cut_cost = std::numeric_limits<int>::max();
     for (int o : cut_) cut_cost = std::min(cut_cost, ops_[o].cost);
-    for (int o : cut_) {
-      ops_[o].cost -= cut_cost;
-      in_cut_[o] = 0;
-    }
+    for (int o : cut_) ops_[o].cost -= cut_cost;
     total += cut_cost;
     second_exploration(cut_);
   }

@@ -32,7 +32,9 @@ class LmCutHeuristic final : public Heuristic {
 
   void first_exploration(const std::vector<int>& state);
   void second_exploration(const std::vector<int>& cut);
-  void update_supporter(RelaxedOperator& op);
+  void update_supporter(int op);
+  void link_supported(int op, int prop);
+  void unlink_supported(int op, int prop);
   void enqueue(int prop, int cost);
   void mark_goal_zone();
   void find_cut(const std::vector<int>& state, std::vector<int>& cut);
@@ -47,11 +49,15 @@ class LmCutHeuristic final : public Heuristic {
   std::vector<int> eff_of_begin_, eff_of_;  // CSR: prop -> operators achieving it
   // per evaluation
   std::vector<int> prop_cost_;  // -1: unreached
+  // The operators each fact is the h^max supporter of, as doubly linked lists over
+  // operator ids: the cut search visits these instead of all precondition-of entries.
+  std::vector<int> supported_head_, supported_next_, supported_prev_;
   std::vector<Zone> zone_;
   MonotoneQueue queue_;
   std::vector<int> stack_;
   std::vector<int> cut_;
-  std::vector<char> in_cut_;
+  std::vector<std::uint32_t> into_goal_zone_;  // == round_: an effect in the goal zone
+  std::uint32_t round_ = 0;
 };
 
 }  // namespace mars::planner
