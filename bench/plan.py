@@ -5,6 +5,11 @@ prints coverage and median time ratios against Fast Downward's reference figures
 
   python3 bench/plan.py                       # both configs, 300 s / 8G per run
   python3 bench/plan.py --configs default --time-limit 60 --domains blocks,rovers
+  python3 bench/plan.py --benchmarks ../shared/benchmarks-hard --configs default
+
+A benchmark folder named *-hard is compared with the reference's *-hard.tsv file. Besides the
+reference's columns the TSV has cpu_time_s (the mars process's user+system time, which a
+loaded machine inflates far less than wall-clock time).
 
 Standard library only. One instance at a time (timings mean little on a loaded machine).
 """
@@ -12,6 +17,7 @@ import argparse
 import csv
 import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -22,7 +28,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 COLUMNS = ["domain", "problem", "config", "solved", "status", "plan_length", "plan_cost",
            "total_time_s", "translate_time_s", "search_time_s", "expanded", "peak_memory_kb",
-           "sas_variables", "sas_operators", "exit_code"]
+           "sas_variables", "sas_operators", "exit_code", "cpu_time_s"]
 CONFIGS = {
     "default": {"name": "mars-default", "args": [], "reference": "fd-lama-first.tsv"},
     "optimal": {"name": "mars-optimal", "args": ["--optimal"], "reference": "fd-astar-lmcut.tsv"},
@@ -57,6 +63,7 @@ def run_one(mars, domain, problem, config, args):
                    "--ipc", str(plan_ipc), "--time-limit", str(args.time_limit),
                    "--memory-limit", args.memory_limit] + CONFIGS[config]["args"]
         start = time.monotonic()
+        cpu_start = cpu_of_children()
         try:
             proc = subprocess.run(command, capture_output=True, text=True,
                                   timeout=args.time_limit + 60)
@@ -64,6 +71,7 @@ def run_one(mars, domain, problem, config, args):
         except subprocess.TimeoutExpired:
             code, stdout, stderr = 23, "", "killed by bench/plan.py after the time limit"
         row["total_time_s"] = f"{time.monotonic() - start:.3f}"
+        row["cpu_time_s"] = f"{cpu_of_children() - cpu_start:.3f}"
         summary = {}
         try:
             summary = json.loads(stdout.strip().splitlines()[-1]) if stdout.strip() else {}
@@ -93,47 +101,85 @@ def run_one(mars, domain, problem, config, args):
     return row
 
 
+def cpu_of_children():
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
 def read_tsv(path):
     with open(path) as f:
         lines = [line for line in f if not line.startswith("#")]
     return {(r["domain"], r["problem"]): r for r in csv.DictReader(lines, delimiter="\t")}
 
 
+def median_text(values, digits=2):
+    return f"{statistics.median(values):.{digits}f}" if values else "-"
+
+
 def report(config, rows, reference_path):
+    """Per domain: coverage, and on problems both solve the medians of mars/FD ratios of
+    total time (wall, and mars's cpu time against FD's wall) and plan cost; for --optimal
+    also expansions and expansions per second of search time."""
     ref = read_tsv(reference_path) if reference_path.exists() else {}
+    optimal = config == "optimal"
     print(f"\n== {CONFIGS[config]['name']} vs {reference_path.name} ==")
-    print(f"{'domain':<18}{'FD solved':>10}{'mars solved':>12}{'both':>6}{'ratio':>8}"
-          f"{'median t ratio':>16}")
+    header = (f"{'domain':<20}{'FD':>4}{'mars':>6}{'both':>6}{'time':>7}{'cpu':>7}"
+              f"{'cost':>7}")
+    if optimal:
+        header += f"{'cost!=':>7}{'exp':>7}{'exp/s':>7}"
+    print(header)
     per_domain = {}
     for row in rows:
         per_domain.setdefault(row["domain"], []).append(row)
-    totals = [0, 0, 0]
-    all_ratios = []
+    totals = {"fd": 0, "mars": 0, "both": 0}
+    ratios_all = {"time": [], "cpu": [], "cost": [], "exp": [], "rate": []}
+    unequal_all = 0
     for domain, domain_rows in per_domain.items():
-        fd = mars = both = 0
-        ratios = []
+        counts = {"fd": 0, "mars": 0, "both": 0}
+        ratios = {"time": [], "cpu": [], "cost": [], "exp": [], "rate": []}
+        unequal = 0
         for row in domain_rows:
             r = ref.get((domain, row["problem"]))
             fd_ok = bool(r) and r["solved"] == "yes"
             ok = row["solved"] == "yes"
-            fd += fd_ok
-            mars += ok
-            if fd_ok and ok:
-                both += 1
-                fd_time = max(float(r["total_time_s"]), 1e-3)
-                ratios.append(float(row["total_time_s"]) / fd_time)
-        totals[0] += fd
-        totals[1] += mars
-        totals[2] += both
-        all_ratios += ratios
-        ratio = f"{mars / fd:.2f}" if fd else "-"
-        median = f"{statistics.median(ratios):.2f}" if ratios else "-"
-        print(f"{domain:<18}{fd:>10}{mars:>12}{both:>6}{ratio:>8}{median:>16}")
-    ratio = f"{totals[1] / totals[0]:.2f}" if totals[0] else "-"
-    median = f"{statistics.median(all_ratios):.2f}" if all_ratios else "-"
-    print(f"{'total':<18}{totals[0]:>10}{totals[1]:>12}{totals[2]:>6}{ratio:>8}{median:>16}")
+            counts["fd"] += fd_ok
+            counts["mars"] += ok
+            if not (fd_ok and ok):
+                continue
+            counts["both"] += 1
+            fd_time = max(float(r["total_time_s"]), 1e-3)
+            ratios["time"].append(float(row["total_time_s"]) / fd_time)
+            if row.get("cpu_time_s"):
+                ratios["cpu"].append(float(row["cpu_time_s"]) / fd_time)
+            ratios["cost"].append(float(row["plan_cost"]) / max(float(r["plan_cost"]), 1e-9))
+            unequal += row["plan_cost"] != r["plan_cost"]
+            if optimal and r["expanded"] and row["expanded"]:
+                ratios["exp"].append(int(row["expanded"]) / max(int(r["expanded"]), 1))
+                fd_search, search = float(r["search_time_s"]), float(row["search_time_s"])
+                if fd_search >= 0.1 and search > 0:  # FD rounds short searches to 4 ms
+                    ratios["rate"].append((int(row["expanded"]) / search) /
+                                          (int(r["expanded"]) / fd_search))
+        for key in totals:
+            totals[key] += counts[key]
+        for key in ratios_all:
+            ratios_all[key] += ratios[key]
+        unequal_all += unequal
+        line = (f"{domain:<20}{counts['fd']:>4}{counts['mars']:>6}{counts['both']:>6}"
+                f"{median_text(ratios['time']):>7}{median_text(ratios['cpu']):>7}"
+                f"{median_text(ratios['cost'], 3):>7}")
+        if optimal:
+            line += (f"{unequal:>7}{median_text(ratios['exp']):>7}"
+                     f"{median_text(ratios['rate']):>7}")
+        print(line)
+    line = (f"{'total':<20}{totals['fd']:>4}{totals['mars']:>6}{totals['both']:>6}"
+            f"{median_text(ratios_all['time']):>7}{median_text(ratios_all['cpu']):>7}"
+            f"{median_text(ratios_all['cost'], 3):>7}")
+    if optimal:
+        line += (f"{unequal_all:>7}{median_text(ratios_all['exp']):>7}"
+                 f"{median_text(ratios_all['rate']):>7}")
+    print(line)
     invalid = sum(row["status"] == "invalid-plan" for row in rows)
-    print(f"plans printed: {sum(row['exit_code'] == 0 for row in rows)}, invalid: {invalid}")
+    print(f"plans printed: {sum(str(row['exit_code']) == '0' for row in rows)}, invalid: {invalid}")
 
 
 def main():
@@ -150,7 +196,20 @@ def main():
                         help="skip the rest of a domain after a run fails (as FD's reference "
                              "runs for A*): status not-run-after-limit")
     parser.add_argument("--out", default=str(ROOT / "bench" / "results"))
+    parser.add_argument("--report", metavar="TSV", nargs="+",
+                        help="only print the comparison for result TSVs written before "
+                             "(config and tier taken from the file name)")
     args = parser.parse_args()
+    if args.report:
+        for path in args.report:
+            stem = Path(path).stem.removeprefix("plan-")
+            config = stem.removesuffix("-hard")
+            reference = CONFIGS[config]["reference"]
+            if stem.endswith("-hard"):
+                reference = reference.replace(".tsv", "-hard.tsv")
+            print(open(path).readline().strip())
+            report(config, list(read_tsv(path).values()), Path(args.reference) / reference)
+        return
     if not Path(args.mars).exists():
         sys.exit(f"no mars binary at {args.mars} (build it, or pass --mars)")
     bench_dir = Path(args.benchmarks)
@@ -179,17 +238,22 @@ def main():
             rows.append(row)
             print(f"{config} {domain_name} {problem_name}: {row['status']} "
                   f"cost={row['plan_cost']} t={row['total_time_s']}s", file=sys.stderr, flush=True)
-        tsv = out_dir / f"plan-{config}.tsv"
+        suffix = "-hard" if bench_dir.name.endswith("-hard") else ""
+        tsv = out_dir / f"plan-{config}{suffix}.tsv"
         with open(tsv, "w") as f:
             f.write(f"# mars plan {' '.join(CONFIGS[config]['args']) or '(default)'}; limits "
                     f"{args.time_limit}s/{args.memory_limit} per run; one at a time; "
-                    f"load average at start {load_at_start:.2f}; "
+                    f"load average at start {load_at_start:.2f}, at end "
+                    f"{os.getloadavg()[0]:.2f}; "
                     f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}\n")
             writer = csv.DictWriter(f, fieldnames=COLUMNS, delimiter="\t")
             writer.writeheader()
             writer.writerows(rows)
         print(f"wrote {tsv}", file=sys.stderr)
-        report(config, rows, Path(args.reference) / CONFIGS[config]["reference"])
+        reference = CONFIGS[config]["reference"]
+        if bench_dir.name.endswith("-hard"):
+            reference = reference.replace(".tsv", "-hard.tsv")
+        report(config, rows, Path(args.reference) / reference)
 
 
 if __name__ == "__main__":
