@@ -36,6 +36,10 @@ CONFIGS = {
     "lazy-ff": {"name": "mars-lazy-ff", "args": ["--search", "lazy-gbfs"],
                 "reference": "fd-lama-first.tsv"},
     "lama": {"name": "mars-lama", "args": ["--search", "lama"], "reference": "fd-lama-first.tsv"},
+    "no-fallback": {"name": "mars-no-fallback", "args": ["--no-fallback"],
+                    "reference": "fd-lama-first.tsv"},
+    "lm-preferred": {"name": "mars-lm-preferred", "args": ["--landmark-preferred"],
+                     "reference": "fd-lama-first.tsv"},
 }
 STATUS = {0: "solved", 10: "unsolvable", 11: "unsolvable", 12: "incomplete", 22: "memout",
           23: "timeout", 24: "timeout", 31: "bad-input", 32: "error", 34: "unsupported",

@@ -24,6 +24,8 @@ struct PlanOptions {
   std::string heuristic = "default";
   std::optional<int> weight;
   std::string cost_type = "default";
+  bool no_fallback = false;
+  bool landmark_preferred = false;
   std::string time_limit;
   std::string memory_limit;
   std::string output = "plan.json";
@@ -57,6 +59,8 @@ ExitCode run_plan(const PlanOptions& options) {
   config.search = options.search;
   config.heuristic = options.heuristic;
   config.cost_type = options.cost_type;
+  config.fallback = !options.no_fallback;
+  config.landmark_preferred = options.landmark_preferred;
   config.weight = options.weight.value_or(options.search == "wastar" ? 5 : 1);
   const planner::ResolvedConfig resolved = planner::resolve_config(config);  // usage errors first
 
@@ -135,7 +139,8 @@ void setup_plan(CLI::App& app, ExitCode& result) {
       ->expected(1, 2);
   sub->add_flag("--optimal", options->optimal, "Optimal plan: A* with LM-cut");
   sub->add_option("--search", options->search,
-                  "default (= lazy-gbfs), lazy-gbfs, gbfs, astar, wastar");
+                  "default (= lama: FF and landmark sum, as lama-first), lama, lazy-gbfs "
+                  "(FF alone), gbfs, astar, wastar");
   sub->add_option("--heuristic", options->heuristic,
                   "default (ff; lmcut for astar), blind, goalcount, hmax, hadd, ff, lmcut");
   sub->add_option("--weight", options->weight, "Weight W of weighted A* (default 5)")
@@ -143,6 +148,11 @@ void setup_plan(CLI::App& app, ExitCode& result) {
   sub->add_option("--cost-type", options->cost_type,
                   "Action costs for guidance: normal, one, plusone (default: one for greedy "
                   "searches, as lama-first; normal for A*)");
+  sub->add_flag("--no-fallback", options->no_fallback,
+                "lama, lazy-gbfs: no second search with the other successor order when the "
+                "first stalls");
+  sub->add_flag("--landmark-preferred", options->landmark_preferred,
+                "lama: operators reaching a future landmark are preferred too");
   sub->add_option("--time-limit", options->time_limit, "e.g. 300, 300s, 5m (default: none)");
   sub->add_option("--memory-limit", options->memory_limit, "e.g. 8G, 512M (default: none)");
   sub->add_option("-o,--output", options->output, "plan.json to write (default plan.json)");

@@ -18,6 +18,7 @@ class EagerSearch final : public SearchEngine {
   EagerSearch(const sas::Task& task, std::unique_ptr<Heuristic> heuristic, Kind kind, int weight,
               CostType cost_type);
   StepStatus step() override;
+  std::string progress_line() const override;
 
  private:
   struct Entry {
@@ -25,7 +26,6 @@ class EagerSearch final : public SearchEngine {
     int g;
   };
   void push(StateId id, int g, int h);
-  std::string progress_line() const override;
 
   std::unique_ptr<Heuristic> heuristic_;
   Kind kind_;

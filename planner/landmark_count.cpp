@@ -22,6 +22,15 @@ int cheapest(const std::vector<int>& ops, const sas::Task& task, CostType cost_t
 LandmarkCount::LandmarkCount(const sas::Task& task, LandmarkGraph graph, CostType cost_type)
     : graph_(std::move(graph)), words_(std::max(1, (graph_.num_landmarks() + 63) / 64)) {
   const int n = graph_.num_landmarks();
+  int facts = 0;
+  for (const sas::Variable& v : task.variables) {
+    offsets_.push_back(facts);
+    facts += v.domain_size();
+  }
+  landmarks_of_fact_.resize(facts);
+  for (int i = 0; i < n; ++i)
+    for (const sas::Fact& f : graph_.landmarks[i].facts)
+      landmarks_of_fact_[offsets_[f.var] + f.value].push_back(i);
   has_parents_.assign(n, 0);
   for (const LandmarkEdge& e : graph_.orderings) {
     has_parents_[e.to] = 1;
@@ -73,6 +82,20 @@ void LandmarkCount::successor(const std::uint64_t* parent, const std::vector<int
   // Reached too early: a landmark whose reasonable predecessor is not past yet.
   for (const auto& [tail, head] : reasonable_)
     if (!has(past, tail)) set(future, head);
+}
+
+bool LandmarkCount::achieves_future(const sas::Operator& op, const std::vector<int>& state,
+                                    const std::uint64_t* data) const {
+  const std::uint64_t* future = data + words_;
+  for (const sas::Effect& e : op.effects) {
+    bool fires = true;
+    for (const sas::Fact& c : e.conditions)
+      if (state[c.var] != c.value) fires = false;
+    if (!fires) continue;
+    for (int i : landmarks_of_fact_[offsets_[e.var] + e.value])
+      if (has(future, i)) return true;
+  }
+  return false;
 }
 
 int LandmarkCount::evaluate(const std::vector<int>& state, const std::uint64_t* data) const {

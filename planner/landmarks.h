@@ -69,6 +69,9 @@ class LandmarkCount {
   // The sum, or Heuristic::kDeadEnd when a landmark that must still be reached has no
   // achiever left.
   int evaluate(const std::vector<int>& state, const std::uint64_t* data) const;
+  // Whether `op`, applied in `state`, makes a fact of a future landmark true.
+  bool achieves_future(const sas::Operator& op, const std::vector<int>& state,
+                       const std::uint64_t* data) const;
 
  private:
   static bool has(const std::uint64_t* bits, int i) { return (bits[i >> 6] >> (i & 63)) & 1u; }
@@ -81,6 +84,8 @@ class LandmarkCount {
   std::vector<std::pair<int, int>> greedy_necessary_;  // (tail, head)
   std::vector<std::pair<int, int>> reasonable_;        // (tail, head)
   std::vector<char> has_parents_;
+  std::vector<int> offsets_;                       // var -> first fact id
+  std::vector<std::vector<int>> landmarks_of_fact_;  // fact id -> landmarks with it
   std::vector<int> first_cost_;     // cheapest first achiever; kNoAchiever if none
   std::vector<int> possible_cost_;  // cheapest possible achiever; kNoAchiever if none
   static constexpr int kNoAchiever = -1;

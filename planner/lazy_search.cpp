@@ -1,16 +1,18 @@
 #include "planner/lazy_search.h"
 
 #include <fmt/format.h>
+#include <algorithm>
 
 namespace mars::planner {
 
 LazySearch::LazySearch(const sas::Task& task, std::unique_ptr<Heuristic> heuristic,
-                       std::unique_ptr<LandmarkCount> landmarks, CostType cost_type,
-                       bool use_preferred, int boost)
-    : SearchEngine(task, cost_type), heuristic_(std::move(heuristic)),
-      use_preferred_(use_preferred && heuristic_->computes_preferred()), boost_(boost),
+                       std::shared_ptr<const LandmarkCount> landmarks, CostType cost_type,
+                       const LazyOptions& options)
+    : SearchEngine(task, cost_type), heuristic_(std::move(heuristic)), options_(options),
       landmarks_(std::move(landmarks)), is_preferred_(task.operators.size(), 0) {
+  options_.use_preferred = options_.use_preferred && heuristic_->computes_preferred();
   if (landmarks_ && landmarks_->num_landmarks() == 0) landmarks_.reset();
+  if (!landmarks_) options_.landmark_preferred = false;
 }
 
 std::uint64_t* LazySearch::landmark_data(StateId id) {
@@ -23,8 +25,21 @@ std::uint64_t* LazySearch::landmark_data(StateId id) {
 void LazySearch::expand(StateId id, int h, int h_landmarks) {
   applicable_.clear();
   successors_.applicable_operators(values_, applicable_);
-  if (use_preferred_)
-    for (int op : heuristic_->preferred_operators()) is_preferred_[op] = 1;
+  if (options_.reverse_successors) std::reverse(applicable_.begin(), applicable_.end());
+  marked_.clear();
+  if (options_.use_preferred)
+    for (int op : heuristic_->preferred_operators()) {
+      is_preferred_[op] = 1;
+      marked_.push_back(op);
+    }
+  if (options_.landmark_preferred) {
+    const std::uint64_t* data = landmark_data(id);
+    for (int op : applicable_)
+      if (!is_preferred_[op] && landmarks_->achieves_future(task_.operators[op], values_, data)) {
+        is_preferred_[op] = 1;
+        marked_.push_back(op);
+      }
+  }
   for (int op : applicable_) {
     const Entry entry{id, op};
     queues_[0].push(h, entry);
@@ -34,8 +49,7 @@ void LazySearch::expand(StateId id, int h, int h_landmarks) {
       if (is_preferred_[op]) queues_[3].push(h_landmarks, entry);
     }
   }
-  if (use_preferred_)
-    for (int op : heuristic_->preferred_operators()) is_preferred_[op] = 0;
+  for (int op : marked_) is_preferred_[op] = 0;
 }
 
 StepStatus LazySearch::step() {
@@ -86,13 +100,6 @@ StepStatus LazySearch::step() {
     info(child).status = Status::DeadEnd;
     return StepStatus::InProgress;
   }
-  info(child).h = h;
-  ++stats_.expanded;
-  bool progress = false;
-  if (h < best_h_) {
-    best_h_ = h;
-    progress = true;
-  }
   int h_landmarks = 0;
   if (landmarks_) {
     std::uint64_t* mine = landmark_data(child);  // may grow the array: take the parent after
@@ -102,14 +109,24 @@ StepStatus LazySearch::step() {
       info(child).status = Status::DeadEnd;
       return StepStatus::InProgress;
     }
-    if (h_landmarks < best_landmarks_) {
-      best_landmarks_ = h_landmarks;
-      progress = true;
-    }
   }
-  if (progress && use_preferred_) {
-    priority_[1] -= boost_;
-    priority_[3] -= boost_;
+  info(child).h = h;
+  ++stats_.expanded;
+  bool progress = false;
+  if (h < best_h_) {
+    best_h_ = h;
+    progress = true;
+  }
+  if (landmarks_ && h_landmarks < best_landmarks_) {
+    best_landmarks_ = h_landmarks;
+    progress = true;
+  }
+  if (progress) {
+    evaluated_at_progress_ = stats_.evaluated;
+    if (options_.use_preferred || options_.landmark_preferred) {
+      priority_[1] -= options_.boost;
+      priority_[3] -= options_.boost;
+    }
   }
   expand(child, h, h_landmarks);
   return StepStatus::InProgress;

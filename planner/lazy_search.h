@@ -15,30 +15,43 @@
 
 namespace mars::planner {
 
+struct LazyOptions {
+  bool use_preferred = true;        // the heuristic's preferred operators (FF's)
+  bool landmark_preferred = false;  // also operators that reach a future landmark
+  // Queue each state's successors in the reverse of the successor generator's order: the
+  // same search with other tie-breaking, for the fallback when a search stalls.
+  bool reverse_successors = false;
+  int boost = 1000;
+};
+
 class LazySearch final : public SearchEngine {
  public:
-  // `landmarks` may be null (h alone).
+  // `landmarks` may be null (h alone); it is only read, so searches can share it.
   LazySearch(const sas::Task& task, std::unique_ptr<Heuristic> heuristic,
-             std::unique_ptr<LandmarkCount> landmarks, CostType cost_type, bool use_preferred,
-             int boost = 1000);
+             std::shared_ptr<const LandmarkCount> landmarks, CostType cost_type,
+             const LazyOptions& options = {});
   StepStatus step() override;
+  std::string progress_line() const override;
+  // Evaluations since a heuristic last reached a new best value (or since the start).
+  long long evaluations_since_progress() const {
+    return stats_.evaluated - evaluated_at_progress_;
+  }
+  long long evaluated_at_progress() const { return evaluated_at_progress_; }
 
  private:
   struct Entry {
-    StateId parent;
-    int op;
+    StateId parent = -1;
+    int op = -1;
   };
   // Expands `id` (already evaluated, unpacked in values_): queues its successors.
   void expand(StateId id, int h, int h_landmarks);
   // The landmark heuristic's past/future bitsets of `id` (grows the array as needed).
   std::uint64_t* landmark_data(StateId id);
-  std::string progress_line() const override;
 
   std::unique_ptr<Heuristic> heuristic_;
-  bool use_preferred_;
-  int boost_;
+  LazyOptions options_;
   bool started_ = false;
-  std::unique_ptr<LandmarkCount> landmarks_;
+  std::shared_ptr<const LandmarkCount> landmarks_;
   // 0: all by h, 1: preferred by h, 2: all by landmarks, 3: preferred by landmarks
   // (Fast Downward's order, which decides ties between queues with equal turns).
   BucketOpenList<Entry> queues_[4];
@@ -47,8 +60,10 @@ class LazySearch final : public SearchEngine {
   std::vector<int> values_;
   std::vector<int> applicable_;
   std::vector<char> is_preferred_;
+  std::vector<int> marked_;  // operators marked in is_preferred_
   int best_h_ = -1;
   int best_landmarks_ = -1;
+  long long evaluated_at_progress_ = 0;
 };
 
 }  // namespace mars::planner

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "planner/eager_search.h"
+#include "planner/fallback_search.h"
 #include "planner/lazy_search.h"
 
 namespace mars::planner {
@@ -74,6 +75,8 @@ ResolvedConfig resolve_config(const SearchConfig& config) {
       r.heuristic = config.heuristic;
   }
   r.weight = r.search == "wastar" ? config.weight : 1;
+  r.fallback = config.fallback;
+  r.landmark_preferred = config.landmark_preferred && r.search == "lama";
   if (r.weight < 1) throw UsageError("--weight must be at least 1");
   // Greedy searches ignore action costs for guidance, as lama-first does (plans are still
   // costed by the real costs); A* and weighted A* use them.
@@ -91,6 +94,10 @@ nlohmann::json ResolvedConfig::to_json() const {
   if (search == "wastar") j["weight"] = weight;
   if (search == "lazy-gbfs" || search == "lama") j["preferred_operators"] = heuristic == "ff";
   if (search == "lama") j["landmarks"] = "rhw-sum";
+  if (search == "lazy-gbfs" || search == "lama") {
+    j["fallback"] = fallback;
+    if (landmark_preferred) j["landmark_preferred_operators"] = true;
+  }
   return j;
 }
 
@@ -99,20 +106,31 @@ SearchResult solve(const sas::Task& task, const SearchConfig& config, ResourceLi
   const CostType cost_type = parse_cost_type(r.cost_type);
   SearchResult result;
   try {
-    std::unique_ptr<SearchEngine> engine;
-    auto heuristic = make_heuristic(r.heuristic, task, cost_type);
-    if (r.search == "lazy-gbfs")
-      engine = std::make_unique<LazySearch>(task, std::move(heuristic), nullptr, cost_type, true);
-    else if (r.search == "lama")
-      engine = std::make_unique<LazySearch>(task, std::move(heuristic),
-                                            make_landmark_count(task, cost_type), cost_type,
-                                            true);
-    else if (r.search == "gbfs")
-      engine = std::make_unique<EagerSearch>(task, std::move(heuristic), EagerSearch::Kind::Greedy,
-                                             1, cost_type);
-    else
-      engine = std::make_unique<EagerSearch>(task, std::move(heuristic), EagerSearch::Kind::AStar,
-                                             r.weight, cost_type);
+    std::unique_ptr<Searcher> engine;
+    if (r.search == "lazy-gbfs" || r.search == "lama") {
+      std::shared_ptr<const LandmarkCount> landmarks;
+      if (r.search == "lama") landmarks = make_landmark_count(task, cost_type);
+      LazyOptions options;
+      options.landmark_preferred = config.landmark_preferred;
+      auto make = [&task, &r, cost_type, landmarks, options](bool reverse) {
+        LazyOptions o = options;
+        o.reverse_successors = reverse;
+        return std::make_unique<LazySearch>(task, make_heuristic(r.heuristic, task, cost_type),
+                                            landmarks, cost_type, o);
+      };
+      if (config.fallback)
+        engine = std::make_unique<FallbackSearch>(make);
+      else
+        engine = make(false);
+    } else {
+      auto heuristic = make_heuristic(r.heuristic, task, cost_type);
+      if (r.search == "gbfs")
+        engine = std::make_unique<EagerSearch>(task, std::move(heuristic),
+                                               EagerSearch::Kind::Greedy, 1, cost_type);
+      else
+        engine = std::make_unique<EagerSearch>(task, std::move(heuristic),
+                                               EagerSearch::Kind::AStar, r.weight, cost_type);
+    }
     result = engine->run(limits);
   } catch (const std::bad_alloc&) {
     result = SearchResult{};

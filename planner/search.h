@@ -24,6 +24,11 @@ struct SearchConfig {
   bool optimal = false;               // A* with LM-cut
   std::string cost_type = "default";  // "normal", "one", "plusone"; default: one for greedy
                                       // searches (as lama-first), normal for A*
+  // lazy-gbfs and lama: when the search stalls, a second one with the other successor
+  // order takes turns with it (see planner/fallback_search.h).
+  bool fallback = true;
+  // lama: operators that reach a future landmark are preferred too (beside FF's).
+  bool landmark_preferred = false;
 };
 
 // A SearchConfig with every "default" replaced by what it means. Throws UsageError for an
@@ -33,6 +38,8 @@ struct ResolvedConfig {
   std::string heuristic;
   int weight = 1;
   std::string cost_type;
+  bool fallback = true;
+  bool landmark_preferred = false;
   nlohmann::json to_json() const;
 };
 ResolvedConfig resolve_config(const SearchConfig& config);

@@ -67,7 +67,7 @@ std::size_t SearchEngine::memory_estimate_bytes() const {
   return registry_.memory_bytes() + info_.capacity() * sizeof(StateInfo);
 }
 
-SearchResult SearchEngine::run(ResourceLimits& limits) {
+SearchResult Searcher::run(ResourceLimits& limits) {
   Timer timer;
   Timer since_report;
   SearchResult result;
@@ -94,15 +94,15 @@ SearchResult SearchEngine::run(ResourceLimits& limits) {
   }
   if (status == StepStatus::Solved) {
     result.status = SearchStatus::Solved;
-    result.plan = plan_;
+    result.plan = plan();
   } else if (status == StepStatus::Failed) {
     result.status = complete() ? SearchStatus::Unsolvable : SearchStatus::Incomplete;
   }
-  stats_.search_time_s = timer.seconds();
-  stats_.peak_memory_bytes = peak_rss_bytes();
-  result.statistics = stats_;
-  progress("search finished: {}, {:.2f}s, peak {} MB", progress_line(), stats_.search_time_s,
-           stats_.peak_memory_bytes / (1024 * 1024));
+  result.statistics = statistics();
+  result.statistics.search_time_s = timer.seconds();
+  result.statistics.peak_memory_bytes = peak_rss_bytes();
+  progress("search finished: {}, {:.2f}s, peak {} MB", progress_line(),
+           result.statistics.search_time_s, result.statistics.peak_memory_bytes / (1024 * 1024));
   return result;
 }
 

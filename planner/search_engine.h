@@ -19,19 +19,29 @@ namespace mars::planner {
 
 enum class StepStatus { InProgress, Solved, Failed };
 
-class SearchEngine {
+// Anything run step by step until it solves or fails: a search engine, or several.
+class Searcher {
  public:
-  SearchEngine(const sas::Task& task, CostType cost_type);
-  virtual ~SearchEngine() = default;
-  SearchEngine(const SearchEngine&) = delete;
-  SearchEngine& operator=(const SearchEngine&) = delete;
-
-  // Runs step() until it finishes or a limit is hit; polls limits every step.
-  SearchResult run(ResourceLimits& limits);
+  virtual ~Searcher() = default;
   virtual StepStatus step() = 0;
   // Whether a Failed search proved the task unsolvable (it explored every reachable state
   // not pruned by a safe dead-end test).
   virtual bool complete() const { return true; }
+  virtual std::string progress_line() const = 0;
+  virtual SearchStatistics statistics() const = 0;
+  virtual const std::optional<Plan>& plan() const = 0;
+  // Runs step() until it finishes or a limit is hit; polls limits by the clock.
+  SearchResult run(ResourceLimits& limits);
+};
+
+class SearchEngine : public Searcher {
+ public:
+  SearchEngine(const sas::Task& task, CostType cost_type);
+  SearchEngine(const SearchEngine&) = delete;
+  SearchEngine& operator=(const SearchEngine&) = delete;
+
+  SearchStatistics statistics() const override { return stats_; }
+  const std::optional<Plan>& plan() const override { return plan_; }
 
  protected:
   enum class Status : std::uint8_t { New, Open, Closed, DeadEnd };
@@ -51,7 +61,6 @@ class SearchEngine {
   bool is_goal(const std::vector<int>& values) const;
   int cost(int op) const { return op_costs_[op]; }
   void set_solution(StateId goal);
-  virtual std::string progress_line() const = 0;
   std::size_t memory_estimate_bytes() const;
 
   const sas::Task& task_;
