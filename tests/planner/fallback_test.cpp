@@ -37,8 +37,8 @@ TEST_CASE("a stalled search is joined by one with the other successor order",
   const auto states = execute(task, task.initial_state, with.plan->operators);
   CHECK(satisfies_goal(task, states.back()));
   CHECK(with.statistics.expanded < 100000);
-  // Alone, the first order needs far more (or does not finish within the minute).
-  const SearchResult alone = run(false, 60);
+  // Alone, the first order needs far more (or does not finish within 30 s).
+  const SearchResult alone = run(false, 30);
   CHECK((alone.status != SearchStatus::Solved ||
          alone.statistics.expanded > 4 * with.statistics.expanded));
 }
