@@ -135,7 +135,17 @@ std::string RelaxationHeuristic::name() const {
 
 void RelaxationHeuristic::push(int cost, int p) { queue_.push(cost, p); }
 
-void RelaxationHeuristic::explore(const std::vector<int>& state) {
+int RelaxationHeuristic::facts_cost(const std::vector<sas::Fact>& facts) const {
+  long long total = 0;
+  for (const sas::Fact& f : facts) {
+    const int c = fact_cost(f.var, f.value);
+    if (c < 0) return -1;
+    total = combine_ == RelaxedCombine::Max ? std::max<long long>(total, c) : total + c;
+  }
+  return static_cast<int>(std::min(total, kCostCap));
+}
+
+void RelaxationHeuristic::explore(const std::vector<int>& state, bool stop_at_goals) {
   for (Proposition& p : props_) p = Proposition{};
   std::copy(hot_init_.begin(), hot_init_.end(), hot_.begin());
   queue_.clear();
@@ -161,7 +171,7 @@ void RelaxationHeuristic::explore(const std::vector<int>& state) {
     is_goal.assign(props_.size(), 0);
     for (int g : goals_) is_goal[g] = 1;
   }
-  while (!queue_.empty() && goals_left > 0) {
+  while (!queue_.empty() && (goals_left > 0 || !stop_at_goals)) {
     const auto [cost, p] = queue_.pop();
     if (cost > props_[p].cost) continue;  // stale entry
     if (is_goal[p] && cost > 0) --goals_left;
@@ -214,7 +224,7 @@ void RelaxationHeuristic::mark_relaxed_plan(int goal) {
 
 int RelaxationHeuristic::evaluate(const std::vector<int>& state) {
   preferred_.clear();
-  explore(state);
+  explore(state, true);
   long long total = 0;
   int max = 0;
   for (int g : goals_) {

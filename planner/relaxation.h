@@ -21,6 +21,14 @@ class RelaxationHeuristic final : public Heuristic {
   bool computes_preferred() const override { return combine_ == RelaxedCombine::FF; }
   std::string name() const override;
 
+  // For distances to other targets than the goal: explore(state) runs the whole relaxed
+  // exploration from `state` (evaluate() stops once the goals are settled); then
+  // fact_cost() is a fact's h^max (Max) or h^add (Add, FF) cost and facts_cost() the cost
+  // of a set of facts combined the same way (max, or sum); -1 when unreachable.
+  void explore(const std::vector<int>& state) { explore(state, false); }
+  int fact_cost(int var, int value) const { return props_[prop(var, value)].cost; }
+  int facts_cost(const std::vector<sas::Fact>& facts) const;
+
  private:
   struct UnaryOperator {
     int pre_begin = 0;  // into preconditions_
@@ -36,7 +44,8 @@ class RelaxationHeuristic final : public Heuristic {
   };
 
   int prop(int var, int value) const { return offsets_[var] + value; }
-  void explore(const std::vector<int>& state);
+  // Stops once every goal fact is settled when `stop_at_goals`.
+  void explore(const std::vector<int>& state, bool stop_at_goals);
   void mark_relaxed_plan(int goal);
   void push(int cost, int prop);
 

@@ -11,6 +11,7 @@
 #include "planner/landmarks.h"
 #include "planner/open_list.h"
 #include "planner/plan.h"
+#include "planner/relaxation.h"
 #include "planner/search.h"
 #include "planner/state_registry.h"
 #include "planner/successor_generator.h"
@@ -306,4 +307,28 @@ TEST_CASE("the landmark sum recognises a state that cannot reach a goal landmark
   std::vector<std::uint64_t> data(2 * count.words());
   count.initial(task.initial_state, data.data());
   CHECK(count.evaluate(task.initial_state, data.data()) == Heuristic::kDeadEnd);
+}
+
+TEST_CASE("one relaxed exploration gives the h^max and h^add cost of any set of facts",
+          "[planner][relaxation]") {
+  for (const sas::Task& task : toy_tasks()) {
+    for (const RelaxedCombine combine : {RelaxedCombine::Max, RelaxedCombine::Add}) {
+      RelaxationHeuristic h(task, CostType::Normal, combine);
+      for (const auto& state : sample_states(task, 15, 17)) {
+        const int value = h.evaluate(state);
+        h.explore(state);
+        // The goal is one set of facts among others: its cost is h.
+        CHECK(h.facts_cost(task.goal) == (value == Heuristic::kDeadEnd ? -1 : value));
+        for (int var = 0; var < task.num_variables(); ++var) {
+          CHECK(h.fact_cost(var, state[var]) == 0);
+          CHECK(h.facts_cost({{var, state[var]}}) == 0);
+        }
+      }
+    }
+  }
+  // The unreachable goal room has no cost.
+  const sas::Task task = test::unsolvable_task();
+  RelaxationHeuristic h(task, CostType::Normal, RelaxedCombine::Max);
+  h.explore(task.initial_state);
+  CHECK(h.facts_cost(task.goal) == -1);
 }
