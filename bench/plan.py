@@ -156,7 +156,7 @@ def report(config, rows, reference_path):
             if row.get("cpu_time_s"):
                 ratios["cpu"].append(float(row["cpu_time_s"]) / fd_time)
             ratios["cost"].append(float(row["plan_cost"]) / max(float(r["plan_cost"]), 1e-9))
-            unequal += row["plan_cost"] != r["plan_cost"]
+            unequal += float(row["plan_cost"]) != float(r["plan_cost"])
             if optimal and r["expanded"] and row["expanded"]:
                 ratios["exp"].append(int(row["expanded"]) / max(int(r["expanded"]), 1))
                 fd_search, search = float(r["search_time_s"]), float(row["search_time_s"])
