@@ -36,6 +36,7 @@ class LandmarkTask {
   bool possibly_reaches(int op, const std::vector<char>& reached,
                         const std::vector<int>& facts) const;
   long long work() const { return work_; }
+  void add_work(long long amount) { work_ += amount; }
 
  private:
   struct Unary {

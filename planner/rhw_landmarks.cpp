@@ -19,8 +19,8 @@ void add_reasonable_orderings(LandmarkTask& lt, LandmarkGraph& graph);  // reaso
 
 namespace {
 
-// Back-chaining stops once the explorations have touched this many operator entries
-// (about a second); the landmarks and orderings found until then are kept.
+// Back-chaining stops once the explorations (and fact scans) have touched this many
+// entries (about a second); the landmarks and orderings found until then are kept.
 constexpr long long kWorkBudget = 400LL * 1000 * 1000;
 constexpr std::size_t kMaxDisjunctionSize = 4;
 
@@ -53,6 +53,8 @@ class RhwBuilder {
     bool alive = true;
     std::map<int, LandmarkOrdering> parents, children;
     std::vector<int> forward;  // facts reachable only after this landmark
+    bool first_known = false;  // first_achievers computed (when the node was processed)
+    std::vector<int> first_achievers;
   };
 
   void build_dtg();
@@ -260,6 +262,7 @@ void RhwBuilder::lookahead_orders(int n, const std::vector<char>& reached) {
   const std::vector<int> facts = nodes_[n].facts;
   for (int p : facts)
     for (int op : lt_.achievers(p)) marked_op_[op] = 1;
+  lt_.add_work(lt_.num_facts());
   for (int q = 0; q < lt_.num_facts(); ++q) {
     if (reached[q] || std::find(facts.begin(), facts.end(), q) != facts.end()) continue;
     bool shared = false;
@@ -297,6 +300,12 @@ void RhwBuilder::process(int n) {
   for (int p : facts)
     for (int op : lt_.achievers(p))
       if (lt_.possibly_reaches(op, reached, facts)) achievers.push_back(op);
+  nodes_[n].first_achievers = achievers;  // the same relaxation decides the first achievers
+  std::sort(nodes_[n].first_achievers.begin(), nodes_[n].first_achievers.end());
+  nodes_[n].first_achievers.erase(
+      std::unique(nodes_[n].first_achievers.begin(), nodes_[n].first_achievers.end()),
+      nodes_[n].first_achievers.end());
+  nodes_[n].first_known = true;
   std::vector<Conditions> pre;
   for (int op : achievers) pre.push_back(approximate_preconditions(op, nodes_[n]));
   if (!pre.empty()) {
@@ -344,9 +353,11 @@ LandmarkGraph RhwBuilder::run() {
   // Compact the live nodes into the graph.
   LandmarkGraph graph;
   std::vector<int> index(nodes_.size(), -1);
+  std::vector<int> node_of;
   for (int n = 0; n < static_cast<int>(nodes_.size()); ++n) {
     if (!nodes_[n].alive) continue;
     index[n] = graph.num_landmarks();
+    node_of.push_back(n);
     Landmark lm;
     for (int p : nodes_[n].facts) lm.facts.push_back(lt_.fact_of(p));
     lm.disjunctive = nodes_[n].disjunctive;
@@ -357,7 +368,8 @@ LandmarkGraph RhwBuilder::run() {
     for (const auto& [child, type] : nodes_[n].children)
       graph.orderings.push_back({index[n], index[child], type});
   // Achievers: possible ones by effect, first ones by the relaxation without the landmark.
-  for (Landmark& lm : graph.landmarks) {
+  for (int i = 0; i < graph.num_landmarks(); ++i) {
+    Landmark& lm = graph.landmarks[i];
     std::vector<int> facts;
     for (const sas::Fact& f : lm.facts) facts.push_back(lt_.fact(f));
     for (int p : facts)
@@ -367,6 +379,11 @@ LandmarkGraph RhwBuilder::run() {
     lm.possible_achievers.erase(
         std::unique(lm.possible_achievers.begin(), lm.possible_achievers.end()),
         lm.possible_achievers.end());
+    const Node& node = nodes_[node_of[i]];
+    if (node.first_known) {
+      lm.first_achievers = node.first_achievers;
+      continue;
+    }
     const std::vector<char> reached = lt_.reachable_without(facts);
     for (int op : lm.possible_achievers)
       if (lt_.possibly_reaches(op, reached, facts)) lm.first_achievers.push_back(op);
