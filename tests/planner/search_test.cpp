@@ -332,3 +332,20 @@ TEST_CASE("one relaxed exploration gives the h^max and h^add cost of any set of 
   h.explore(task.initial_state);
   CHECK(h.facts_cost(task.goal) == -1);
 }
+
+TEST_CASE("lama without the fallback and with landmark preferred operators finds valid plans",
+          "[planner][search]") {
+  for (const sas::Task& task : toy_tasks()) {
+    for (const bool fallback : {false, true})
+      for (const bool landmark_preferred : {false, true}) {
+        SearchConfig config;
+        config.fallback = fallback;
+        config.landmark_preferred = landmark_preferred;
+        ResourceLimits limits(60.0, std::nullopt);
+        const SearchResult result = solve(task, config, limits);
+        INFO("fallback " << fallback << " landmark_preferred " << landmark_preferred);
+        require_valid(task, result);
+        CHECK(resolve_config(config).to_json()["fallback"] == fallback);
+      }
+  }
+}
