@@ -199,6 +199,10 @@ def main():
     parser.add_argument("--stop-domain-after-failure", action="store_true",
                         help="skip the rest of a domain after a run fails (as FD's reference "
                              "runs for A*): status not-run-after-limit")
+    parser.add_argument("--only-reference-solved", action="store_true",
+                        help="run only the problems the reference solved (the others get "
+                             "status not-run-reference-unsolved): coverage against the "
+                             "reference in a fraction of the time")
     parser.add_argument("--out", default=str(ROOT / "bench" / "results"))
     parser.add_argument("--report", metavar="TSV", nargs="+",
                         help="only print the comparison for result TSVs written before "
@@ -227,9 +231,19 @@ def main():
             sys.exit(f"unknown config {config} ({', '.join(CONFIGS)})")
         rows = []
         failed_domains = set()
+        reference_name = CONFIGS[config]["reference"]
+        if bench_dir.name.endswith("-hard"):
+            reference_name = reference_name.replace(".tsv", "-hard.tsv")
+        reference_path = Path(args.reference) / reference_name
+        reference_rows = read_tsv(reference_path) if reference_path.exists() else {}
         load_at_start = os.getloadavg()[0]
         for domain_name, problem_name, domain, problem in instances(bench_dir, domains):
-            if args.stop_domain_after_failure and domain_name in failed_domains:
+            ref_row = reference_rows.get((domain_name, problem_name))
+            if args.only_reference_solved and not (ref_row and ref_row["solved"] == "yes"):
+                row = dict.fromkeys(COLUMNS, "")
+                row.update(domain=domain_name, problem=problem_name, solved="no",
+                           status="not-run-reference-unsolved")
+            elif args.stop_domain_after_failure and domain_name in failed_domains:
                 row = dict.fromkeys(COLUMNS, "")
                 row.update(domain=domain_name, problem=problem_name, solved="no",
                            status="not-run-after-limit")
@@ -245,8 +259,11 @@ def main():
         suffix = "-hard" if bench_dir.name.endswith("-hard") else ""
         tsv = out_dir / f"plan-{config}{suffix}.tsv"
         with open(tsv, "w") as f:
+            selection = ("; only problems the reference solved" if args.only_reference_solved
+                         else "; domains stop after a failure" if args.stop_domain_after_failure
+                         else "")
             f.write(f"# mars plan {' '.join(CONFIGS[config]['args']) or '(default)'}; limits "
-                    f"{args.time_limit}s/{args.memory_limit} per run; one at a time; "
+                    f"{args.time_limit}s/{args.memory_limit} per run; one at a time{selection}; "
                     f"load average at start {load_at_start:.2f}, at end "
                     f"{os.getloadavg()[0]:.2f}; "
                     f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}\n")
@@ -254,10 +271,7 @@ def main():
             writer.writeheader()
             writer.writerows(rows)
         print(f"wrote {tsv}", file=sys.stderr)
-        reference = CONFIGS[config]["reference"]
-        if bench_dir.name.endswith("-hard"):
-            reference = reference.replace(".tsv", "-hard.tsv")
-        report(config, rows, Path(args.reference) / reference)
+        report(config, rows, reference_path)
 
 
 if __name__ == "__main__":
