@@ -123,24 +123,25 @@ def median_text(values, digits=2):
 def report(config, rows, reference_path):
     """Per domain: coverage, and on problems both solve the medians of mars/FD ratios of
     total time (wall, and mars's cpu time against FD's wall) and plan cost; for --optimal
-    also expansions and expansions per second of search time."""
+    also expansions and expansions per second of search time (wall, and mars's CPU time
+    less translation against FD's search time)."""
     ref = read_tsv(reference_path) if reference_path.exists() else {}
     optimal = config == "optimal"
     print(f"\n== {CONFIGS[config]['name']} vs {reference_path.name} ==")
     header = (f"{'domain':<20}{'FD':>4}{'mars':>6}{'both':>6}{'time':>7}{'cpu':>7}"
               f"{'cost':>7}")
     if optimal:
-        header += f"{'cost!=':>7}{'exp':>7}{'exp/s':>7}"
+        header += f"{'cost!=':>7}{'exp':>7}{'exp/s':>7}{'exp/cpu':>8}"
     print(header)
     per_domain = {}
     for row in rows:
         per_domain.setdefault(row["domain"], []).append(row)
     totals = {"fd": 0, "mars": 0, "both": 0}
-    ratios_all = {"time": [], "cpu": [], "cost": [], "exp": [], "rate": []}
+    ratios_all = {"time": [], "cpu": [], "cost": [], "exp": [], "rate": [], "cpu_rate": []}
     unequal_all = 0
     for domain, domain_rows in per_domain.items():
         counts = {"fd": 0, "mars": 0, "both": 0}
-        ratios = {"time": [], "cpu": [], "cost": [], "exp": [], "rate": []}
+        ratios = {"time": [], "cpu": [], "cost": [], "exp": [], "rate": [], "cpu_rate": []}
         unequal = 0
         for row in domain_rows:
             r = ref.get((domain, row["problem"]))
@@ -161,8 +162,12 @@ def report(config, rows, reference_path):
                 ratios["exp"].append(int(row["expanded"]) / max(int(r["expanded"]), 1))
                 fd_search, search = float(r["search_time_s"]), float(row["search_time_s"])
                 if fd_search >= 0.1 and search > 0:  # FD rounds short searches to 4 ms
-                    ratios["rate"].append((int(row["expanded"]) / search) /
-                                          (int(r["expanded"]) / fd_search))
+                    fd_rate = int(r["expanded"]) / fd_search
+                    ratios["rate"].append((int(row["expanded"]) / search) / fd_rate)
+                    # CPU seconds of the search: the process's CPU time less translation.
+                    cpu = float(row.get("cpu_time_s") or 0) - float(row["translate_time_s"] or 0)
+                    if cpu > 0:
+                        ratios["cpu_rate"].append((int(row["expanded"]) / cpu) / fd_rate)
         for key in totals:
             totals[key] += counts[key]
         for key in ratios_all:
@@ -173,14 +178,14 @@ def report(config, rows, reference_path):
                 f"{median_text(ratios['cost'], 3):>7}")
         if optimal:
             line += (f"{unequal:>7}{median_text(ratios['exp']):>7}"
-                     f"{median_text(ratios['rate']):>7}")
+                     f"{median_text(ratios['rate']):>7}{median_text(ratios['cpu_rate']):>8}")
         print(line)
     line = (f"{'total':<20}{totals['fd']:>4}{totals['mars']:>6}{totals['both']:>6}"
             f"{median_text(ratios_all['time']):>7}{median_text(ratios_all['cpu']):>7}"
             f"{median_text(ratios_all['cost'], 3):>7}")
     if optimal:
         line += (f"{unequal_all:>7}{median_text(ratios_all['exp']):>7}"
-                 f"{median_text(ratios_all['rate']):>7}")
+                 f"{median_text(ratios_all['rate']):>7}{median_text(ratios_all['cpu_rate']):>8}")
     print(line)
     invalid = sum(row["status"] == "invalid-plan" for row in rows)
     print(f"plans printed: {sum(str(row['exit_code']) == '0' for row in rows)}, invalid: {invalid}")
