@@ -1,41 +1,55 @@
 #include "planner/lazy_search.h"
 
 #include <fmt/format.h>
+#include <algorithm>
 
 namespace mars::planner {
 
 LazySearch::LazySearch(const sas::Task& task, std::unique_ptr<Heuristic> heuristic,
-                       std::unique_ptr<LandmarkCount> landmarks, CostType cost_type,
-                       bool use_preferred, int boost)
-    : SearchEngine(task, cost_type), heuristic_(std::move(heuristic)),
-      use_preferred_(use_preferred && heuristic_->computes_preferred()), boost_(boost),
+                       std::shared_ptr<const LandmarkCount> landmarks, CostType cost_type,
+                       const LazyOptions& options)
+    : SearchEngine(task, cost_type), heuristic_(std::move(heuristic)), options_(options),
       landmarks_(std::move(landmarks)), is_preferred_(task.operators.size(), 0) {
+  options_.use_preferred = options_.use_preferred && heuristic_->computes_preferred();
   if (landmarks_ && landmarks_->num_landmarks() == 0) landmarks_.reset();
+  if (!landmarks_) options_.landmark_preferred = false;
 }
 
-std::uint64_t* LazySearch::accepted(StateId id) {
-  const std::size_t words = landmarks_->words();
-  if (accepted_.size() < static_cast<std::size_t>(registry_.size()) * words)
-    accepted_.resize(static_cast<std::size_t>(registry_.size()) * words * 3 / 2 + words);
-  return accepted_.data() + static_cast<std::size_t>(id) * words;
+std::uint64_t* LazySearch::landmark_data(StateId id) {
+  const std::size_t words = 2 * static_cast<std::size_t>(landmarks_->words());
+  if (landmark_data_.size() < static_cast<std::size_t>(registry_.size()) * words)
+    landmark_data_.resize(static_cast<std::size_t>(registry_.size()) * words * 3 / 2 + words);
+  return landmark_data_.data() + static_cast<std::size_t>(id) * words;
 }
 
 void LazySearch::expand(StateId id, int h, int h_landmarks) {
   applicable_.clear();
   successors_.applicable_operators(values_, applicable_);
-  if (use_preferred_)
-    for (int op : heuristic_->preferred_operators()) is_preferred_[op] = 1;
+  if (options_.reverse_successors) std::reverse(applicable_.begin(), applicable_.end());
+  marked_.clear();
+  if (options_.use_preferred)
+    for (int op : heuristic_->preferred_operators()) {
+      is_preferred_[op] = 1;
+      marked_.push_back(op);
+    }
+  if (options_.landmark_preferred) {
+    const std::uint64_t* data = landmark_data(id);
+    for (int op : applicable_)
+      if (!is_preferred_[op] && landmarks_->achieves_future(task_.operators[op], values_, data)) {
+        is_preferred_[op] = 1;
+        marked_.push_back(op);
+      }
+  }
   for (int op : applicable_) {
     const Entry entry{id, op};
     queues_[0].push(h, entry);
-    if (landmarks_) queues_[1].push(h_landmarks, entry);
-    if (is_preferred_[op]) {
-      queues_[2].push(h, entry);
-      if (landmarks_) queues_[3].push(h_landmarks, entry);
+    if (is_preferred_[op]) queues_[1].push(h, entry);
+    if (landmarks_) {
+      queues_[2].push(h_landmarks, entry);
+      if (is_preferred_[op]) queues_[3].push(h_landmarks, entry);
     }
   }
-  if (use_preferred_)
-    for (int op : heuristic_->preferred_operators()) is_preferred_[op] = 0;
+  for (int op : marked_) is_preferred_[op] = 0;
 }
 
 StepStatus LazySearch::step() {
@@ -55,8 +69,9 @@ StepStatus LazySearch::step() {
     best_h_ = h;
     int h_landmarks = 0;
     if (landmarks_) {
-      landmarks_->initial(values_, accepted(id));
-      h_landmarks = best_landmarks_ = landmarks_->evaluate(values_, accepted(id));
+      landmarks_->initial(values_, landmark_data(id));
+      h_landmarks = best_landmarks_ = landmarks_->evaluate(values_, landmark_data(id));
+      if (h_landmarks == Heuristic::kDeadEnd) return StepStatus::Failed;
     }
     expand(id, h, h_landmarks);
     return StepStatus::InProgress;
@@ -85,6 +100,16 @@ StepStatus LazySearch::step() {
     info(child).status = Status::DeadEnd;
     return StepStatus::InProgress;
   }
+  int h_landmarks = 0;
+  if (landmarks_) {
+    std::uint64_t* mine = landmark_data(child);  // may grow the array: take the parent after
+    landmarks_->successor(landmark_data(entry.parent), values_, mine);
+    h_landmarks = landmarks_->evaluate(values_, mine);
+    if (h_landmarks == Heuristic::kDeadEnd) {
+      info(child).status = Status::DeadEnd;
+      return StepStatus::InProgress;
+    }
+  }
   info(child).h = h;
   ++stats_.expanded;
   bool progress = false;
@@ -92,19 +117,16 @@ StepStatus LazySearch::step() {
     best_h_ = h;
     progress = true;
   }
-  int h_landmarks = 0;
-  if (landmarks_) {
-    std::uint64_t* mine = accepted(child);  // may grow the array: take the parent after
-    landmarks_->successor(accepted(entry.parent), values_, mine);
-    h_landmarks = landmarks_->evaluate(values_, mine);
-    if (h_landmarks < best_landmarks_) {
-      best_landmarks_ = h_landmarks;
-      progress = true;
-    }
+  if (landmarks_ && h_landmarks < best_landmarks_) {
+    best_landmarks_ = h_landmarks;
+    progress = true;
   }
-  if (progress && use_preferred_) {
-    priority_[2] -= boost_;
-    priority_[3] -= boost_;
+  if (progress) {
+    evaluated_at_progress_ = stats_.evaluated;
+    if (options_.use_preferred || options_.landmark_preferred) {
+      priority_[1] -= options_.boost;
+      priority_[3] -= options_.boost;
+    }
   }
   expand(child, h, h_landmarks);
   return StepStatus::InProgress;

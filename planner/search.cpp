@@ -4,7 +4,9 @@
 #include <new>
 
 #include "core/error.h"
+#include "core/progress.h"
 #include "planner/eager_search.h"
+#include "planner/fallback_search.h"
 #include "planner/lazy_search.h"
 
 namespace mars::planner {
@@ -20,6 +22,20 @@ const char* status_name(SearchStatus status) {
     case SearchStatus::OutOfMemory: return "out-of-memory";
   }
   return "?";
+}
+
+std::unique_ptr<LandmarkCount> make_landmark_count(const sas::Task& task, CostType cost_type) {
+  Timer timer;
+  LandmarkGraph graph = find_landmarks(task);
+  int disjunctive = 0;
+  int by_type[3] = {0, 0, 0};
+  for (const Landmark& lm : graph.landmarks) disjunctive += lm.disjunctive;
+  for (const LandmarkEdge& e : graph.orderings) ++by_type[static_cast<int>(e.type)];
+  progress("landmarks: {} ({} disjunctive), orderings: {} greedy-necessary, {} natural, "
+           "{} reasonable, {:.2f}s",
+           graph.num_landmarks(), disjunctive, by_type[2], by_type[1], by_type[0],
+           timer.seconds());
+  return std::make_unique<LandmarkCount>(task, std::move(graph), cost_type);
 }
 
 }  // namespace
@@ -48,7 +64,7 @@ ResolvedConfig resolve_config(const SearchConfig& config) {
     r.search = "astar";
     r.heuristic = "lmcut";
   } else {
-    r.search = config.search == "default" ? "lazy-gbfs" : config.search;
+    r.search = config.search == "default" ? "lama" : config.search;
     if (r.search != "astar" && r.search != "wastar" && r.search != "gbfs" &&
         r.search != "lazy-gbfs" && r.search != "lama")
       throw UsageError("unknown search '" + config.search +
@@ -59,6 +75,8 @@ ResolvedConfig resolve_config(const SearchConfig& config) {
       r.heuristic = config.heuristic;
   }
   r.weight = r.search == "wastar" ? config.weight : 1;
+  r.fallback = config.fallback;
+  r.landmark_preferred = config.landmark_preferred && r.search == "lama";
   if (r.weight < 1) throw UsageError("--weight must be at least 1");
   // Greedy searches ignore action costs for guidance, as lama-first does (plans are still
   // costed by the real costs); A* and weighted A* use them.
@@ -75,7 +93,11 @@ nlohmann::json ResolvedConfig::to_json() const {
   nlohmann::json j = {{"search", search}, {"heuristic", heuristic}, {"cost_type", cost_type}};
   if (search == "wastar") j["weight"] = weight;
   if (search == "lazy-gbfs" || search == "lama") j["preferred_operators"] = heuristic == "ff";
-  if (search == "lama") j["landmarks"] = "count";
+  if (search == "lama") j["landmarks"] = "rhw-sum";
+  if (search == "lazy-gbfs" || search == "lama") {
+    j["fallback"] = fallback;
+    if (landmark_preferred) j["landmark_preferred_operators"] = true;
+  }
   return j;
 }
 
@@ -84,20 +106,31 @@ SearchResult solve(const sas::Task& task, const SearchConfig& config, ResourceLi
   const CostType cost_type = parse_cost_type(r.cost_type);
   SearchResult result;
   try {
-    std::unique_ptr<SearchEngine> engine;
-    auto heuristic = make_heuristic(r.heuristic, task, cost_type);
-    if (r.search == "lazy-gbfs")
-      engine = std::make_unique<LazySearch>(task, std::move(heuristic), nullptr, cost_type, true);
-    else if (r.search == "lama")
-      engine = std::make_unique<LazySearch>(
-          task, std::move(heuristic),
-          std::make_unique<LandmarkCount>(task, find_landmarks(task)), cost_type, true);
-    else if (r.search == "gbfs")
-      engine = std::make_unique<EagerSearch>(task, std::move(heuristic), EagerSearch::Kind::Greedy,
-                                             1, cost_type);
-    else
-      engine = std::make_unique<EagerSearch>(task, std::move(heuristic), EagerSearch::Kind::AStar,
-                                             r.weight, cost_type);
+    std::unique_ptr<Searcher> engine;
+    if (r.search == "lazy-gbfs" || r.search == "lama") {
+      std::shared_ptr<const LandmarkCount> landmarks;
+      if (r.search == "lama") landmarks = make_landmark_count(task, cost_type);
+      LazyOptions options;
+      options.landmark_preferred = config.landmark_preferred;
+      auto make = [&task, &r, cost_type, landmarks, options](bool reverse) {
+        LazyOptions o = options;
+        o.reverse_successors = reverse;
+        return std::make_unique<LazySearch>(task, make_heuristic(r.heuristic, task, cost_type),
+                                            landmarks, cost_type, o);
+      };
+      if (config.fallback)
+        engine = std::make_unique<FallbackSearch>(make);
+      else
+        engine = make(false);
+    } else {
+      auto heuristic = make_heuristic(r.heuristic, task, cost_type);
+      if (r.search == "gbfs")
+        engine = std::make_unique<EagerSearch>(task, std::move(heuristic),
+                                               EagerSearch::Kind::Greedy, 1, cost_type);
+      else
+        engine = std::make_unique<EagerSearch>(task, std::move(heuristic),
+                                               EagerSearch::Kind::AStar, r.weight, cost_type);
+    }
     result = engine->run(limits);
   } catch (const std::bad_alloc&) {
     result = SearchResult{};

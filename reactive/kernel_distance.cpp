@@ -42,7 +42,7 @@ KernelDistance::KernelDistance(const sas::Task& task, const std::vector<char>& a
 KernelDistance::~KernelDistance() = default;
 
 long long KernelDistance::estimate(const std::vector<int>& state, int lo, int hi) {
-  relaxation_->explore_all(state);
+  relaxation_->explore(state);
   // Difference arrays over [lo, hi]: each run adds its fact's cost to the steps it covers.
   std::fill(sum_.begin() + lo, sum_.begin() + hi + 2, 0);
   std::fill(dead_.begin() + lo, dead_.begin() + hi + 2, 0);
