@@ -8,10 +8,10 @@
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/limits.h"
+#include "core/output_set.h"
 #include "core/progress.h"
 #include "planner/plan.h"
 #include "reactive/transition_system.h"
-#include "core/output_set.h"
 #include "reactive/ts_binary.h"
 #include "reactive/ts_file.h"
 #include "sas/load.h"
@@ -37,7 +37,8 @@ struct ExtendCommand {
 };
 
 bool ends_with(const std::string& text, const std::string& tail) {
-  return text.size() >= tail.size() && text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
+  return text.size() >= tail.size() &&
+         text.compare(text.size() - tail.size(), tail.size(), tail) == 0;
 }
 
 void run_extend(const ExtendCommand& cmd) {
@@ -48,7 +49,8 @@ void run_extend(const ExtendCommand& cmd) {
   reactive::ExtendOptions options = cmd.options;
   options.rejoin = cmd.rejoin == "next" ? reactive::Rejoin::Next : reactive::Rejoin::Any;
   options.match = cmd.match == "exact" ? reactive::Match::Exact : reactive::Match::Kernel;
-  options.events = cmd.events == "kernel" ? reactive::Events::Kernel : reactive::Events::Preconditions;
+  options.events =
+      cmd.events == "kernel" ? reactive::Events::Kernel : reactive::Events::Preconditions;
   options.first_situation = !cmd.no_first;
   options.exogenous = !cmd.no_exogenous;
   options.prune_unrecoverable = !cmd.keep_unrecoverable;
@@ -64,24 +66,27 @@ void run_extend(const ExtendCommand& cmd) {
   const reactive::TransitionSystem ts =
       reactive::extend(plan.task, plan.plan, options, sas::pddl_text_from_source(plan.source));
   Timer write_timer;
-  outputs.stage(cmd.output, json ? reactive::ts_to_json(ts).dump() + "\n" : reactive::ts_to_binary(ts));
+  outputs.stage(cmd.output,
+                json ? reactive::ts_to_json(ts).dump() + "\n" : reactive::ts_to_binary(ts));
   outputs.commit();
   const auto& f = ts.figures;
-  progress("T': {} states ({} bytes each), {} transitions; seeds: {} no-effect, {} exogenous "
-           "({} static atoms as variables), {} connected, {} without recovery, {} cut by a "
-           "budget, {} untried; {} states without recovery dropped; {:.3f}s (write {:.3f}s) "
-           "-> {} ({})",
-           ts.num_states(), ts.bytes_per_state(), ts.num_transitions(), f.seeds_no_effect,
-           f.seeds_exogenous, f.static_variables, f.seeds_connected, f.seeds_unconnected,
-           f.seeds_budget_hit, f.seeds_untried, f.states_pruned, f.seconds,
-           write_timer.seconds(), cmd.output, json ? "json" : "binary");
+  progress(
+      "T': {} states ({} bytes each), {} transitions; seeds: {} no-effect, {} exogenous "
+      "({} static atoms as variables), {} connected, {} without recovery, {} cut by a "
+      "budget, {} untried; {} states without recovery dropped; {:.3f}s (write {:.3f}s) "
+      "-> {} ({})",
+      ts.num_states(), ts.bytes_per_state(), ts.num_transitions(), f.seeds_no_effect,
+      f.seeds_exogenous, f.static_variables, f.seeds_connected, f.seeds_unconnected,
+      f.seeds_budget_hit, f.seeds_untried, f.states_pruned, f.seconds, write_timer.seconds(),
+      cmd.output, json ? "json" : "binary");
   for (std::size_t i = 0; i < f.steps.size(); ++i) {
     const auto& s = f.steps[i];
-    verbose("extend: step {}: no-effect {}/{} tried, {} connected, {} unconnected, {} cut; "
-            "exogenous {}/{} tried, {} connected, {} unconnected, {} cut",
-            i, s.no_effect.tried, s.no_effect.seeds, s.no_effect.connected,
-            s.no_effect.unconnected, s.no_effect.cut, s.exogenous.tried, s.exogenous.seeds,
-            s.exogenous.connected, s.exogenous.unconnected, s.exogenous.cut);
+    verbose(
+        "extend: step {}: no-effect {}/{} tried, {} connected, {} unconnected, {} cut; "
+        "exogenous {}/{} tried, {} connected, {} unconnected, {} cut",
+        i, s.no_effect.tried, s.no_effect.seeds, s.no_effect.connected, s.no_effect.unconnected,
+        s.no_effect.cut, s.exogenous.tried, s.exogenous.seeds, s.exogenous.connected,
+        s.exogenous.unconnected, s.exogenous.cut);
   }
 }
 
@@ -95,8 +100,7 @@ void setup_extend(CLI::App& app, ExitCode& /*result*/) {
   sub->add_option("-o,--output", cmd->output,
                   "Where to write T' (default ts.json; - for stdout). A name ending in .json "
                   "(or -) gets ts.json, any other the binary T' that repair maps in place");
-  sub->add_option("--format", cmd->format,
-                  "auto (by the output's name, default), json, or binary")
+  sub->add_option("--format", cmd->format, "auto (by the output's name, default), json, or binary")
       ->check(CLI::IsMember({"auto", "json", "binary"}))
       ->default_str("auto");
   sub->add_option("--events", cmd->events,

@@ -16,8 +16,8 @@
 #include "core/progress.h"
 #include "reactive/answer_json.h"
 #include "reactive/observed_state.h"
-#include "reactive/repair.h"
 #include "reactive/reground.h"
+#include "reactive/repair.h"
 #include "reactive/ts_file.h"
 #include "sas/output_sas.h"
 
@@ -121,11 +121,12 @@ ExitCode run_stream(const reactive::RepairContext& context, const RepairCommand&
 }
 
 ExitCode run_repair(const RepairCommand& cmd) {
-  const int inputs = (cmd.state_json.empty() ? 0 : 1) + (cmd.state_pddl.empty() ? 0 : 1) +
-                     (cmd.stream ? 1 : 0);
+  const int inputs =
+      (cmd.state_json.empty() ? 0 : 1) + (cmd.state_pddl.empty() ? 0 : 1) + (cmd.stream ? 1 : 0);
   if (inputs != 1)
-    throw UsageError("give the observed state with exactly one of --state, --state-pddl or "
-                     "--stream");
+    throw UsageError(
+        "give the observed state with exactly one of --state, --state-pddl or "
+        "--stream");
   if (cmd.stream && (!cmd.write_sas.empty() || !cmd.write_problem.empty()))
     throw UsageError("--write-sas and --write-problem take one state, not a --stream");
   OutputSet outputs;  // decided before the work
@@ -151,9 +152,9 @@ ExitCode run_repair(const RepairCommand& cmd) {
   }
 
   timer.reset();
-  const reactive::ObservedAtoms atoms =
-      cmd.state_json.empty() ? reactive::read_state_pddl_file(cmd.state_pddl)
-                             : reactive::read_state_json_file(cmd.state_json);
+  const reactive::ObservedAtoms atoms = cmd.state_json.empty()
+                                            ? reactive::read_state_pddl_file(cmd.state_pddl)
+                                            : reactive::read_state_json_file(cmd.state_json);
   const std::string state_file = cmd.state_json.empty() ? cmd.state_pddl : cmd.state_json;
   reactive::RepairQuery query = defaults;
   query.observation = context.observations().read(atoms, state_file);
@@ -164,8 +165,9 @@ ExitCode run_repair(const RepairCommand& cmd) {
   if (!cmd.write_sas.empty()) {
     // The task from the observed state, for a planning agent to replan (`mars plan FILE`).
     if (query.observation.outside())
-      throw InputError::in_file(state_file, "the observed state is outside the task: no .sas "
-                                            "can hold it (use --replan to ground it again)");
+      throw InputError::in_file(state_file,
+                                "the observed state is outside the task: no .sas "
+                                "can hold it (use --replan to ground it again)");
     sas::Task task = ts.task;
     task.initial_state = query.observation.state;
     outputs.stage(cmd.write_sas, sas::write_output_sas(task));

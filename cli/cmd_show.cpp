@@ -21,8 +21,10 @@ void run_show(const ShowCommand& cmd) {
   const reactive::TransitionSystem ts = reactive::read_ts_file(cmd.ts_path);
   const std::string text = cmd.format == "dot" ? reactive::render_dot(ts, cmd.options)
                                                : reactive::render_text(ts, cmd.options);
-  if (cmd.output == "-") fmt::print("{}", text);
-  else write_file_atomically(cmd.output, text);
+  if (cmd.output == "-")
+    fmt::print("{}", text);
+  else
+    write_file_atomically(cmd.output, text);
 }
 
 }  // namespace

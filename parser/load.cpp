@@ -9,8 +9,7 @@
 namespace mars::pddl {
 
 ParsedTask load_task(const std::string& domain_path, const std::string& problem_path) {
-  return load_task_text(read_file(domain_path), domain_path, read_file(problem_path),
-                        problem_path);
+  return load_task_text(read_file(domain_path), domain_path, read_file(problem_path), problem_path);
 }
 
 ParsedTask load_task_text(const std::string& domain_text, const std::string& domain_path,

@@ -8,7 +8,9 @@ namespace mars::planner {
 
 EagerSearch::EagerSearch(const sas::Task& task, std::unique_ptr<Heuristic> heuristic, Kind kind,
                          int weight, CostType cost_type)
-    : SearchEngine(task, cost_type), heuristic_(std::move(heuristic)), kind_(kind),
+    : SearchEngine(task, cost_type),
+      heuristic_(std::move(heuristic)),
+      kind_(kind),
       weight_(weight) {}
 
 void EagerSearch::push(StateId id, int g, int h) {
@@ -79,8 +81,8 @@ std::string EagerSearch::progress_line() const {
   if (kind_ == Kind::Greedy)
     return fmt::format("expanded {}, evaluated {}, states {}, best h {}", stats_.expanded,
                        stats_.evaluated, registry_.size(), best_h_);
-  return fmt::format("expanded {}, evaluated {}, states {}, f bound {}, best h {}",
-                     stats_.expanded, stats_.evaluated, registry_.size(), f_bound_, best_h_);
+  return fmt::format("expanded {}, evaluated {}, states {}, f bound {}, best h {}", stats_.expanded,
+                     stats_.evaluated, registry_.size(), f_bound_, best_h_);
 }
 
 }  // namespace mars::planner

@@ -15,9 +15,10 @@ StepStatus FallbackSearch::step() {
   if (searches_.size() == 1) {
     const LazySearch& first = *searches_[0];
     if (first.evaluations_since_progress() > std::max(kMinStall, first.evaluated_at_progress())) {
-      progress("no progress in {} evaluations: a second search with the successors in the "
-               "other order takes turns",
-               first.evaluations_since_progress());
+      progress(
+          "no progress in {} evaluations: a second search with the successors in the "
+          "other order takes turns",
+          first.evaluations_since_progress());
       searches_.push_back(make_(true));
       evaluated_at_start_.push_back(0);
       evaluated_at_start_[0] = first.statistics().evaluated;

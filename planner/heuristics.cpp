@@ -10,9 +10,12 @@ namespace mars::planner {
 
 int adapted_cost(const sas::Operator& op, CostType type) {
   switch (type) {
-    case CostType::Normal: return op.cost;
-    case CostType::One: return 1;
-    case CostType::PlusOne: return op.cost + 1;
+    case CostType::Normal:
+      return op.cost;
+    case CostType::One:
+      return 1;
+    case CostType::PlusOne:
+      return op.cost + 1;
   }
   return op.cost;
 }
@@ -78,8 +81,7 @@ std::unique_ptr<Heuristic> make_heuristic(const std::string& name, const sas::Ta
   if (name == "ff")
     return std::make_unique<RelaxationHeuristic>(task, cost_type, RelaxedCombine::FF);
   if (name == "lmcut") return std::make_unique<LmCutHeuristic>(task, cost_type);
-  throw UsageError("unknown heuristic '" + name +
-                   "' (blind, goalcount, hmax, hadd, ff, lmcut)");
+  throw UsageError("unknown heuristic '" + name + "' (blind, goalcount, hmax, hadd, ff, lmcut)");
 }
 
 }  // namespace mars::planner

@@ -25,9 +25,9 @@ enum class LandmarkOrdering : std::uint8_t { Reasonable, Natural, GreedyNecessar
 struct Landmark {
   std::vector<sas::Fact> facts;  // one fact, or 2-4 for a disjunctive landmark
   bool disjunctive = false;
-  bool is_goal = false;                  // a goal fact (simple landmarks only)
-  std::vector<int> possible_achievers;   // operators with an effect on one of the facts
-  std::vector<int> first_achievers;      // those that can make it true the first time
+  bool is_goal = false;                 // a goal fact (simple landmarks only)
+  std::vector<int> possible_achievers;  // operators with an effect on one of the facts
+  std::vector<int> first_achievers;     // those that can make it true the first time
   bool holds(const std::vector<int>& state) const {
     for (const sas::Fact& f : facts)
       if (state[f.var] == f.value) return true;
@@ -84,9 +84,9 @@ class LandmarkCount {
   std::vector<std::pair<int, int>> greedy_necessary_;  // (tail, head)
   std::vector<std::pair<int, int>> reasonable_;        // (tail, head)
   std::vector<char> has_parents_;
-  std::vector<int> offsets_;                       // var -> first fact id
+  std::vector<int> offsets_;                         // var -> first fact id
   std::vector<std::vector<int>> landmarks_of_fact_;  // fact id -> landmarks with it
-  std::vector<int> first_cost_;     // cheapest first achiever; kNoAchiever if none
+  std::vector<int> first_cost_;                      // cheapest first achiever; kNoAchiever if none
   std::vector<int> possible_cost_;  // cheapest possible achiever; kNoAchiever if none
   static constexpr int kNoAchiever = -1;
 };

@@ -1,6 +1,7 @@
 #include "planner/lazy_search.h"
 
 #include <fmt/format.h>
+
 #include <algorithm>
 
 namespace mars::planner {
@@ -8,8 +9,11 @@ namespace mars::planner {
 LazySearch::LazySearch(const sas::Task& task, std::unique_ptr<Heuristic> heuristic,
                        std::shared_ptr<const LandmarkCount> landmarks, CostType cost_type,
                        const LazyOptions& options)
-    : SearchEngine(task, cost_type), heuristic_(std::move(heuristic)), options_(options),
-      landmarks_(std::move(landmarks)), is_preferred_(task.operators.size(), 0) {
+    : SearchEngine(task, cost_type),
+      heuristic_(std::move(heuristic)),
+      options_(options),
+      landmarks_(std::move(landmarks)),
+      is_preferred_(task.operators.size(), 0) {
   options_.use_preferred = options_.use_preferred && heuristic_->computes_preferred();
   if (landmarks_ && landmarks_->num_landmarks() == 0) landmarks_.reset();
   if (!landmarks_) options_.landmark_preferred = false;

@@ -33,9 +33,7 @@ class LazySearch final : public SearchEngine {
   StepStatus step() override;
   std::string progress_line() const override;
   // Evaluations since a heuristic last reached a new best value (or since the start).
-  long long evaluations_since_progress() const {
-    return stats_.evaluated - evaluated_at_progress_;
-  }
+  long long evaluations_since_progress() const { return stats_.evaluated - evaluated_at_progress_; }
   long long evaluated_at_progress() const { return evaluated_at_progress_; }
 
  private:

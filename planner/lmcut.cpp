@@ -48,7 +48,8 @@ LmCutHeuristic::LmCutHeuristic(const sas::Task& task, CostType cost_type) {
 
   std::vector<std::vector<int>> pre_of(num_props), eff_of(num_props);
   for (int i = 0; i < static_cast<int>(ops_.size()); ++i) {
-    for (int k = ops_[i].pre_begin; k < ops_[i].pre_end; ++k) pre_of[preconditions_[k]].push_back(i);
+    for (int k = ops_[i].pre_begin; k < ops_[i].pre_end; ++k)
+      pre_of[preconditions_[k]].push_back(i);
     for (int k = ops_[i].eff_begin; k < ops_[i].eff_end; ++k) eff_of[effects_[k]].push_back(i);
   }
   auto flatten = [](const std::vector<std::vector<int>>& lists, std::vector<int>& begin,

@@ -85,8 +85,8 @@ PlanFile plan_from_json(const nlohmann::json& json, const std::string& file) {
     const std::string key = json_index("plan", i);
     const int op = in.integer(in.member(steps[i], "operator", key), key + ".operator");
     if (op < 0 || op >= out.task.num_operators())
-      in.fail(key + ".operator", fmt::format("operator index {} out of range (the task has {})",
-                                             op, out.task.num_operators()));
+      in.fail(key + ".operator", fmt::format("operator index {} out of range (the task has {})", op,
+                                             out.task.num_operators()));
     out.plan.operators.push_back(op);
     out.plan.cost += out.task.operators[op].cost;
   }

@@ -3,10 +3,9 @@
 // stages never re-read PDDL.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sas/task.h"
 

@@ -94,8 +94,7 @@ std::set<int> ReasonableOrders::candidates(int node) const {
   }
   for (std::size_t head = 0; head < queue.size(); ++head)
     for (const auto& [parent, ptype] : parents_[queue[head]])
-      if (ptype >= LandmarkOrdering::Natural && out.insert(parent).second)
-        queue.push_back(parent);
+      if (ptype >= LandmarkOrdering::Natural && out.insert(parent).second) queue.push_back(parent);
   return out;
 }
 

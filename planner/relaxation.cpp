@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <functional>
-#include <tuple>
 #include <span>
+#include <tuple>
 
 #include "core/hash.h"
 
@@ -110,8 +110,8 @@ RelaxationHeuristic::RelaxationHeuristic(const sas::Task& task, CostType cost_ty
       precondition_of[preconditions_[p]].push_back(index);
     if (unary.pre_begin == unary.pre_end) no_precondition_ops_.push_back(index);
     unary_.push_back(unary);
-    hot_init_.push_back(Hot{unary.pre_end - unary.pre_begin, unary.base_cost, unary.effect,
-                            unary.base_cost});
+    hot_init_.push_back(
+        Hot{unary.pre_end - unary.pre_begin, unary.base_cost, unary.effect, unary.base_cost});
   }
   precondition_of_begin_.push_back(0);
   for (const auto& list : precondition_of) {
@@ -126,9 +126,12 @@ RelaxationHeuristic::RelaxationHeuristic(const sas::Task& task, CostType cost_ty
 
 std::string RelaxationHeuristic::name() const {
   switch (combine_) {
-    case RelaxedCombine::Max: return "hmax";
-    case RelaxedCombine::Add: return "hadd";
-    case RelaxedCombine::FF: return "ff";
+    case RelaxedCombine::Max:
+      return "hmax";
+    case RelaxedCombine::Add:
+      return "hadd";
+    case RelaxedCombine::FF:
+      return "ff";
   }
   return "?";
 }

@@ -33,13 +33,13 @@ class RelaxationHeuristic final : public Heuristic {
   struct UnaryOperator {
     int pre_begin = 0;  // into preconditions_
     int pre_end = 0;
-    int effect = 0;     // proposition id
+    int effect = 0;  // proposition id
     int base_cost = 0;
-    int op = 0;         // the task operator it comes from
+    int op = 0;  // the task operator it comes from
   };
   struct Proposition {
-    int cost = -1;       // -1: not reached
-    int reached_by = -1; // unary operator, for the relaxed plan
+    int cost = -1;        // -1: not reached
+    int reached_by = -1;  // unary operator, for the relaxed plan
     bool marked = false;
   };
 
@@ -53,8 +53,8 @@ class RelaxationHeuristic final : public Heuristic {
   RelaxedCombine combine_;
   std::vector<int> offsets_;
   std::vector<UnaryOperator> unary_;
-  std::vector<int> preconditions_;         // proposition ids
-  std::vector<int> precondition_of_begin_; // CSR: prop -> unary operators
+  std::vector<int> preconditions_;          // proposition ids
+  std::vector<int> precondition_of_begin_;  // CSR: prop -> unary operators
   std::vector<int> precondition_of_;
   std::vector<int> no_precondition_ops_;
   std::vector<int> goals_;

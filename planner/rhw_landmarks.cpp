@@ -220,8 +220,7 @@ void RhwBuilder::found_simple(int fact, int node, LandmarkOrdering type) {
   for (int p : predecessors) add_edge(p, n, LandmarkOrdering::Natural);
 }
 
-void RhwBuilder::found_disjunctive(const std::set<int>& facts, int node,
-                                   LandmarkOrdering type) {
+void RhwBuilder::found_disjunctive(const std::set<int>& facts, int node, LandmarkOrdering type) {
   int existing = -1;
   for (int p : facts) {
     if (lt_.initially(p) || simple_of_[p] >= 0) return;

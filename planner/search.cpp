@@ -15,11 +15,16 @@ namespace {
 
 const char* status_name(SearchStatus status) {
   switch (status) {
-    case SearchStatus::Solved: return "solved";
-    case SearchStatus::Unsolvable: return "unsolvable";
-    case SearchStatus::Incomplete: return "incomplete";
-    case SearchStatus::OutOfTime: return "out-of-time";
-    case SearchStatus::OutOfMemory: return "out-of-memory";
+    case SearchStatus::Solved:
+      return "solved";
+    case SearchStatus::Unsolvable:
+      return "unsolvable";
+    case SearchStatus::Incomplete:
+      return "incomplete";
+    case SearchStatus::OutOfTime:
+      return "out-of-time";
+    case SearchStatus::OutOfMemory:
+      return "out-of-memory";
   }
   return "?";
 }
@@ -31,10 +36,10 @@ std::unique_ptr<LandmarkCount> make_landmark_count(const sas::Task& task, CostTy
   int by_type[3] = {0, 0, 0};
   for (const Landmark& lm : graph.landmarks) disjunctive += lm.disjunctive;
   for (const LandmarkEdge& e : graph.orderings) ++by_type[static_cast<int>(e.type)];
-  progress("landmarks: {} ({} disjunctive), orderings: {} greedy-necessary, {} natural, "
-           "{} reasonable, {:.2f}s",
-           graph.num_landmarks(), disjunctive, by_type[2], by_type[1], by_type[0],
-           timer.seconds());
+  progress(
+      "landmarks: {} ({} disjunctive), orderings: {} greedy-necessary, {} natural, "
+      "{} reasonable, {:.2f}s",
+      graph.num_landmarks(), disjunctive, by_type[2], by_type[1], by_type[0], timer.seconds());
   return std::make_unique<LandmarkCount>(task, std::move(graph), cost_type);
 }
 
@@ -59,8 +64,9 @@ ResolvedConfig resolve_config(const SearchConfig& config) {
   if (config.optimal) {
     if ((config.search != "default" && config.search != "astar") ||
         (config.heuristic != "default" && config.heuristic != "lmcut"))
-      throw UsageError("--optimal is A* with LM-cut; it does not combine with another "
-                       "--search or --heuristic");
+      throw UsageError(
+          "--optimal is A* with LM-cut; it does not combine with another "
+          "--search or --heuristic");
     r.search = "astar";
     r.heuristic = "lmcut";
   } else {
@@ -128,8 +134,8 @@ SearchResult solve(const sas::Task& task, const SearchConfig& config, ResourceLi
         engine = std::make_unique<EagerSearch>(task, std::move(heuristic),
                                                EagerSearch::Kind::Greedy, 1, cost_type);
       else
-        engine = std::make_unique<EagerSearch>(task, std::move(heuristic),
-                                               EagerSearch::Kind::AStar, r.weight, cost_type);
+        engine = std::make_unique<EagerSearch>(task, std::move(heuristic), EagerSearch::Kind::AStar,
+                                               r.weight, cost_type);
     }
     result = engine->run(limits);
   } catch (const std::bad_alloc&) {

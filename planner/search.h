@@ -3,10 +3,9 @@
 // whose initial state is the observed state.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "core/limits.h"
 #include "planner/plan.h"

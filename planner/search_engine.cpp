@@ -80,8 +80,7 @@ SearchResult Searcher::run(ResourceLimits& limits) {
       since_check.reset();
       const LimitHit hit = limits.check_now();
       if (hit != LimitHit::None) {
-        result.status =
-            hit == LimitHit::Time ? SearchStatus::OutOfTime : SearchStatus::OutOfMemory;
+        result.status = hit == LimitHit::Time ? SearchStatus::OutOfTime : SearchStatus::OutOfMemory;
         break;
       }
     }

@@ -32,9 +32,7 @@ class StateRegistry {
   std::pair<StateId, bool> insert(const PackedWord* packed);
   // The id of `packed`, or -1 when it is not registered.
   StateId find(const PackedWord* packed) const;
-  const PackedWord* get(StateId id) const {
-    return data_ + static_cast<std::size_t>(id) * words_;
-  }
+  const PackedWord* get(StateId id) const { return data_ + static_cast<std::size_t>(id) * words_; }
   std::span<const PackedWord> storage() const {
     return {data_, static_cast<std::size_t>(size_) * words_};
   }
@@ -54,8 +52,8 @@ class StateRegistry {
   const IntPacker& packer_;
   int words_;
   int size_ = 0;
-  std::vector<PackedWord> storage_;  // empty for a view
-  std::vector<StateId> table_;       // -1: empty slot; empty for a view
+  std::vector<PackedWord> storage_;   // empty for a view
+  std::vector<StateId> table_;        // -1: empty slot; empty for a view
   const PackedWord* data_ = nullptr;  // storage_.data() or the viewed array
   const StateId* slots_ = nullptr;    // table_.data() or the viewed array
   std::size_t mask_ = 0;

@@ -19,11 +19,11 @@ class SuccessorGenerator {
 
  private:
   struct Node {
-    int var = -1;             // -1: a leaf with only immediate operators
-    int ops_begin = 0;        // operators applicable once this node is reached
+    int var = -1;       // -1: a leaf with only immediate operators
+    int ops_begin = 0;  // operators applicable once this node is reached
     int ops_end = 0;
-    int children_begin = 0;   // one child per value of `var` in children_ (-1: none)
-    int dont_care = -1;       // operators with no precondition on `var`
+    int children_begin = 0;  // one child per value of `var` in children_ (-1: none)
+    int dont_care = -1;      // operators with no precondition on `var`
   };
   int build(std::vector<int>& ops, std::vector<int>& cursor);
   void collect(int node, const std::vector<int>& state, std::vector<int>& out) const;

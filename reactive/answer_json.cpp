@@ -34,9 +34,9 @@ json answer_to_json(const TransitionSystem& ts, const RepairQuery& query,
       const int var = ts.changed_var[id];
       const auto& values = ts.task.variables[var].values;
       const int plan_value = ts.state(ts.plan_state_ids[ts.step[id]])[var];
-      located["changed"] = {{"expected", sas::value_name_to_pddl(values[plan_value])},
-                            {"observed", sas::value_name_to_pddl(
-                                             values[query.observation.state[var]])}};
+      located["changed"] = {
+          {"expected", sas::value_name_to_pddl(values[plan_value])},
+          {"observed", sas::value_name_to_pddl(values[query.observation.state[var]])}};
     }
   }
   json out = {{"status", status_name(answer.status)},

@@ -21,19 +21,26 @@ namespace mars::reactive {
 
 const char* kind_name(StateKind kind) {
   switch (kind) {
-    case StateKind::Plan: return "plan";
-    case StateKind::NoEffect: return "no-effect";
-    case StateKind::Exogenous: return "exogenous";
-    case StateKind::Intermediate: return "intermediate";
+    case StateKind::Plan:
+      return "plan";
+    case StateKind::NoEffect:
+      return "no-effect";
+    case StateKind::Exogenous:
+      return "exogenous";
+    case StateKind::Intermediate:
+      return "intermediate";
   }
   return "?";
 }
 
 const char* static_events_name(StaticEvents mode) {
   switch (mode) {
-    case StaticEvents::Off: return "off";
-    case StaticEvents::Relations: return "relations";
-    case StaticEvents::All: return "all";
+    case StaticEvents::Off:
+      return "off";
+    case StaticEvents::Relations:
+      return "relations";
+    case StaticEvents::All:
+      return "all";
   }
   return "?";
 }
@@ -167,8 +174,10 @@ class Builder {
       ts_.packer->pack(values, packed_.data());
       const auto [id, fresh] = local.insert(packed_.data());
       if (!fresh && g >= nodes[id].g) return;
-      if (fresh) nodes.push_back({parent, op, g});
-      else nodes[id] = {parent, op, g};
+      if (fresh)
+        nodes.push_back({parent, op, g});
+      else
+        nodes[id] = {parent, op, g};
       open.push({g + W * parent_h, parent_h, g, id, false});
     };
     const long long h0 = distance.estimate(state, lo, hi);
@@ -229,7 +238,8 @@ class Builder {
       ts_.packer->unpack(local.get(static_cast<int>(k)), values);
       id_of[k] = add_state(values, new_kind, step, -1);
       if (id_of[k] < 0) return;  // the state budget is spent
-      if (id_of[nodes[k].parent] >= 0) add_transition(id_of[nodes[k].parent], id_of[k], nodes[k].op);
+      if (id_of[nodes[k].parent] >= 0)
+        add_transition(id_of[nodes[k].parent], id_of[k], nodes[k].op);
     }
   }
 
@@ -314,9 +324,15 @@ class Builder {
                                    : ts_.figures.steps[seed.step].no_effect;
     ++c.tried;
     switch (outcome) {
-      case SeedOutcome::Connected: ++c.connected; break;
-      case SeedOutcome::Unconnected: ++c.unconnected; break;
-      default: ++c.cut; break;
+      case SeedOutcome::Connected:
+        ++c.connected;
+        break;
+      case SeedOutcome::Unconnected:
+        ++c.unconnected;
+        break;
+      default:
+        ++c.cut;
+        break;
     }
   }
 
@@ -459,10 +475,11 @@ void report_budgets(const TransitionSystem& ts) {
   if (f.time_limit_hit) warning("extend: the time limit was hit; T' keeps what it had");
   if (f.memory_limit_hit) warning("extend: the memory limit was hit; T' keeps what it had");
   if (first_cut >= 0)
-    warning("extend: {} seeds cut by a budget and {} never tried (steps {}..{}); repairs from "
-            "those states fall back to the online search. Raise --seed-budget or --max-states "
-            "to cover them",
-            f.seeds_budget_hit, f.seeds_untried, first_cut, last_cut);
+    warning(
+        "extend: {} seeds cut by a budget and {} never tried (steps {}..{}); repairs from "
+        "those states fall back to the online search. Raise --seed-budget or --max-states "
+        "to cover them",
+        f.seeds_budget_hit, f.seeds_untried, first_cut, last_cut);
 }
 
 // Keeps the plan and exogenous states and those with a recovery; renumbers the rest.
@@ -495,8 +512,7 @@ void prune_unrecoverable(TransitionSystem& ts) {
       if (new_id[s] >= 0 && new_id[ts.edge_to[k]] >= 0)
         transitions.push_back({new_id[s], new_id[ts.edge_to[k]], ts.edge_op[k]});
   ts.figures.states_pruned = count - kept;
-  ts.figures.transitions_pruned =
-      ts.num_transitions() - static_cast<long long>(transitions.size());
+  ts.figures.transitions_pruned = ts.num_transitions() - static_cast<long long>(transitions.size());
   ts.states = std::move(registry);
   set_transitions(ts, transitions);
 }

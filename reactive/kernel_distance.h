@@ -26,7 +26,8 @@ class KernelDistance {
   // CostType::One every action counts 1, the plan from step j included (n - j): the
   // measure of a search that wants a connection first and a cheap one second.
   KernelDistance(const sas::Task& task, const std::vector<char>& allowed,
-                 const std::vector<PartialState>& kernels, const std::vector<long long>& suffix_cost,
+                 const std::vector<PartialState>& kernels,
+                 const std::vector<long long>& suffix_cost,
                  planner::CostType cost_type = planner::CostType::Normal);
   ~KernelDistance();
 
@@ -43,8 +44,8 @@ class KernelDistance {
   std::unique_ptr<planner::RelaxationHeuristic> relaxation_;
   std::vector<Run> runs_;
   std::vector<long long> suffix_;  // the plan's cost from each step, in the chosen costs
-  std::vector<long long> sum_;   // scratch, per step
-  std::vector<int> dead_;        // scratch, per step: kernels with an unreachable fact
+  std::vector<long long> sum_;     // scratch, per step
+  std::vector<int> dead_;          // scratch, per step: kernels with an unreachable fact
 };
 
 }  // namespace mars::reactive

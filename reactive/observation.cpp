@@ -181,11 +181,14 @@ Observation ObservationReader::read(const ObservedAtoms& atoms, const std::strin
     const int predicate = static_var_predicate_[var];
     if (predicate >= 0 && out.state[var] < 0) {
       // A static atom kept as a variable (T' with static events): the same rule.
-      const std::string atom = normalize_atom(sas::value_name_to_pddl(task.variables[var].values[0]));
+      const std::string atom =
+          normalize_atom(sas::value_name_to_pddl(task.variables[var].values[0]));
       const bool held = !listed[predicate] && !seen_false.count(atom);
       out.state[var] = held ? 0 : 1;
-      if (held) out.true_atoms.push_back(atom);
-      else out.false_static.push_back(atom);
+      if (held)
+        out.true_atoms.push_back(atom);
+      else
+        out.false_static.push_back(atom);
       continue;
     }
     if (out.state[var] >= 0) continue;

@@ -30,8 +30,8 @@ struct Observation {
   // Atoms the task takes as always true (static or constant) that the observation makes
   // false, and atoms it takes as always false that it makes true: the operators that
   // relied on them cannot be used (disabled_operators).
-  std::vector<int> broken_static_true;   // indices into task.static_atoms
-  std::vector<int> broken_static_false;  // indices into task.static_false_atoms
+  std::vector<int> broken_static_true;    // indices into task.static_atoms
+  std::vector<int> broken_static_false;   // indices into task.static_false_atoms
   std::vector<std::string> false_static;  // every static atom observed false, as atoms
   // Static atoms observed true that were false in the problem: no operator of the task
   // uses them, so answers stay valid but may miss what they would allow.
@@ -57,21 +57,21 @@ class ObservationReader {
 
  private:
   struct StaticAtom {
-    int index;       // into task.static_atoms
-    int predicate;   // index into static_predicate_names_, -1 for a constant fluent atom
+    int index;      // into task.static_atoms
+    int predicate;  // index into static_predicate_names_, -1 for a constant fluent atom
   };
   const Vocabulary* vocabulary() const;
 
   const sas::Task& task_;
   sas::PddlText pddl_;
   mutable std::unique_ptr<Vocabulary> vocabulary_;
-  std::unordered_map<std::string, sas::Fact> values_;        // "(at r w)" -> fact
+  std::unordered_map<std::string, sas::Fact> values_;         // "(at r w)" -> fact
   std::unordered_map<std::string, StaticAtom> static_atoms_;  // not held by a variable
   std::unordered_map<std::string, int> static_false_;         // -> task.static_false_atoms
   std::unordered_map<std::string, int> static_predicate_;     // name -> index
   std::vector<std::string> static_predicate_names_;
   std::unordered_map<std::string, int> irrelevant_;
-  std::vector<int> default_value_;      // value when none of the atoms is given, or -1
+  std::vector<int> default_value_;         // value when none of the atoms is given, or -1
   std::vector<int> static_var_predicate_;  // variables holding a static atom (in T'): its predicate
 };
 

@@ -47,8 +47,8 @@ ObservedAtoms atoms_from_state_json(const nlohmann::json& json, const std::strin
     if (it.key() != "facts" && it.key() != "false" && it.key() != "format" &&
         it.key() != "version" && it.key() != "comment")
       throw InputError::in_file(
-          file, fmt::format("key '{}': unknown key (expected \"facts\" and maybe \"false\")",
-                            it.key()));
+          file,
+          fmt::format("key '{}': unknown key (expected \"facts\" and maybe \"false\")", it.key()));
   auto list = [&](const char* name, std::vector<GivenAtom>& out) {
     auto atoms = json.find(name);
     if (atoms == json.end()) return false;
@@ -74,8 +74,10 @@ ObservedAtoms atoms_from_pddl(const std::string& text, const std::string& file) 
   // text has one (a whole problem file works too).
   std::vector<std::string> lines{""};
   for (char c : text) {
-    if (c == '\n') lines.emplace_back();
-    else lines.back() += c;
+    if (c == '\n')
+      lines.emplace_back();
+    else
+      lines.back() += c;
   }
   struct Token {
     char kind;  // '(' ')' or 'w'
@@ -98,8 +100,8 @@ ObservedAtoms atoms_from_pddl(const std::string& text, const std::string& file) 
         while (e < s.size() && !std::isspace(static_cast<unsigned char>(s[e])) && s[e] != '(' &&
                s[e] != ')' && s[e] != ';')
           ++e;
-        tokens.push_back({'w', s.substr(c, e - c), static_cast<int>(l + 1),
-                          static_cast<int>(c + 1)});
+        tokens.push_back(
+            {'w', s.substr(c, e - c), static_cast<int>(l + 1), static_cast<int>(c + 1)});
         c = e;
       }
     }
@@ -114,7 +116,8 @@ ObservedAtoms atoms_from_pddl(const std::string& text, const std::string& file) 
   };
   std::size_t begin = 0, end = tokens.size();
   for (std::size_t i = 0; i + 1 < tokens.size(); ++i) {
-    if (tokens[i].kind == '(' && tokens[i + 1].kind == 'w' && lower(tokens[i + 1].word) == ":init") {
+    if (tokens[i].kind == '(' && tokens[i + 1].kind == 'w' &&
+        lower(tokens[i + 1].word) == ":init") {
       int depth = 1;
       std::size_t j = i + 2;
       for (; j < tokens.size() && depth > 0; ++j) {

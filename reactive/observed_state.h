@@ -4,11 +4,9 @@
 // atom or key (exit 31).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
-
 
 namespace mars::reactive {
 

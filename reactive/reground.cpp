@@ -69,8 +69,8 @@ RegroundResult replan_from_pddl(const sas::PddlText& pddl,
   check_problem(domain, problem);
   sas::TranslationResult translated = sas::translate(domain, problem, {}, limits);
   if (translated.proven_unsolvable) {
-    out.reason = "the goal is not reachable from the observed state (" +
-                 translated.unsolvable_reason + ")";
+    out.reason =
+        "the goal is not reachable from the observed state (" + translated.unsolvable_reason + ")";
     return out;
   }
   sas::Task task = std::move(translated.task);

@@ -31,6 +31,7 @@ RegroundResult replan_from_pddl(const sas::PddlText& pddl,
 
 // The problem text with its :init replaced by `true_atoms` (and its numeric values), for
 // `mars validate` of an answer from the observed state.
-std::string problem_from_state(const sas::PddlText& pddl, const std::vector<std::string>& true_atoms);
+std::string problem_from_state(const sas::PddlText& pddl,
+                               const std::vector<std::string>& true_atoms);
 
 }  // namespace mars::reactive

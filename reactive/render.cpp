@@ -75,16 +75,18 @@ std::string action_label(const TransitionSystem& ts, int op) {
 
 std::string render_dot(const TransitionSystem& ts, const RenderOptions& options) {
   const std::vector<bool> keep = kept_states(ts, options.max_states);
-  std::string out = "digraph ts {\n  rankdir=LR;\n  node [fontname=\"Helvetica\", fontsize=11];\n"
-                    "  edge [fontname=\"Helvetica\", fontsize=9];\n";
+  std::string out =
+      "digraph ts {\n  rankdir=LR;\n  node [fontname=\"Helvetica\", fontsize=11];\n"
+      "  edge [fontname=\"Helvetica\", fontsize=9];\n";
   // The plan runs left to right in one straight row (one group, heavy edges); the other
   // states hang around it.
   for (int i = 0; i <= ts.plan_length(); ++i) {
     const int id = ts.plan_state_ids[i];
     if (state_name(ts, id) != fmt::format("s{}", i)) continue;  // a repeated plan state
-    out += fmt::format("  s{} [group=plan, shape=doublecircle, style=filled, fillcolor=\"#cfe8cf\", "
-                       "label=\"s{}{}\"];\n",
-                       i, i, i == ts.plan_length() ? "\\n(goal)" : "");
+    out += fmt::format(
+        "  s{} [group=plan, shape=doublecircle, style=filled, fillcolor=\"#cfe8cf\", "
+        "label=\"s{}{}\"];\n",
+        i, i, i == ts.plan_length() ? "\\n(goal)" : "");
   }
   int hidden = 0;
   for (int id = 0; id < ts.num_states(); ++id) {
@@ -93,23 +95,27 @@ std::string render_dot(const TransitionSystem& ts, const RenderOptions& options)
       ++hidden;
       continue;
     }
-    const std::string tail =
-        ts.cost_to_go[id] == kNoPath ? "\\nno recovery" : fmt::format("\\nto go {}", ts.cost_to_go[id]);
+    const std::string tail = ts.cost_to_go[id] == kNoPath
+                                 ? "\\nno recovery"
+                                 : fmt::format("\\nto go {}", ts.cost_to_go[id]);
     switch (ts.kind_of(id)) {
       case StateKind::NoEffect:
-        out += fmt::format("  x{} [shape=ellipse, style=dashed, color=\"#1f5fbf\", "
-                           "label=\"x{} (no effect at s{})\\n{}{}\"];\n",
-                           id, id, ts.step[id], difference(ts, id), tail);
+        out += fmt::format(
+            "  x{} [shape=ellipse, style=dashed, color=\"#1f5fbf\", "
+            "label=\"x{} (no effect at s{})\\n{}{}\"];\n",
+            id, id, ts.step[id], difference(ts, id), tail);
         break;
       case StateKind::Exogenous:
-        out += fmt::format("  x{} [shape=box, style=\"filled,rounded\", fillcolor=\"#f8d0c8\", "
-                           "color=\"#b22222\", label=\"x{} (exogenous at s{})\\n{}{}\"];\n",
-                           id, id, ts.step[id], difference(ts, id), tail);
+        out += fmt::format(
+            "  x{} [shape=box, style=\"filled,rounded\", fillcolor=\"#f8d0c8\", "
+            "color=\"#b22222\", label=\"x{} (exogenous at s{})\\n{}{}\"];\n",
+            id, id, ts.step[id], difference(ts, id), tail);
         break;
       default:
-        out += fmt::format("  x{} [shape=ellipse, color=\"#777777\", fontcolor=\"#444444\", "
-                           "label=\"x{}\\n{}{}\"];\n",
-                           id, id, difference(ts, id), tail);
+        out += fmt::format(
+            "  x{} [shape=ellipse, color=\"#777777\", fontcolor=\"#444444\", "
+            "label=\"x{}\\n{}{}\"];\n",
+            id, id, difference(ts, id), tail);
         break;
     }
   }
@@ -123,31 +129,35 @@ std::string render_dot(const TransitionSystem& ts, const RenderOptions& options)
     const bool best = ts.next_op[t.from] == t.op && ts.next_state[t.from] == t.to;
     out += fmt::format("  {} -> {} [label=\"{}\"{}];\n", state_name(ts, t.from),
                        state_name(ts, t.to), action_label(ts, t.op),
-                       plan_edge ? ", penwidth=2.5, weight=20" : best ? ", color=\"#1f5fbf\"" : ", color=\"#999999\"");
+                       plan_edge ? ", penwidth=2.5, weight=20"
+                       : best    ? ", color=\"#1f5fbf\""
+                                 : ", color=\"#999999\"");
   });
   // A state back on the plan by its kernel (not equal to the plan state): a dotted link.
   for (int id = 0; id < ts.num_states(); ++id) {
     const int i = ts.on_plan_step[id];
     if (!keep[id] || ts.kind_of(id) == StateKind::Plan || i < 0) continue;
-    out += fmt::format("  x{} -> s{} [style=dotted, arrowhead=none, color=\"#2e8b57\", "
-                       "fontcolor=\"#2e8b57\", label=\"has K{}\"];\n",
-                       id, i, i);
+    out += fmt::format(
+        "  x{} -> s{} [style=dotted, arrowhead=none, color=\"#2e8b57\", "
+        "fontcolor=\"#2e8b57\", label=\"has K{}\"];\n",
+        id, i, i);
   }
   if (hidden > 0)
-    out += fmt::format("  hidden [shape=note, label=\"{} more states not drawn\\n(--max-states)\"];\n",
-                       hidden);
+    out += fmt::format(
+        "  hidden [shape=note, label=\"{} more states not drawn\\n(--max-states)\"];\n", hidden);
   out += "}\n";
   return out;
 }
 
 std::string render_text(const TransitionSystem& ts, const RenderOptions& options) {
   const std::vector<bool> keep = kept_states(ts, options.max_states);
-  std::string out = fmt::format("T': {} states, {} transitions, plan of {} steps (cost {})\n",
-                                ts.num_states(), ts.num_transitions(), ts.plan_length(),
-                                ts.plan.cost);
+  std::string out =
+      fmt::format("T': {} states, {} transitions, plan of {} steps (cost {})\n", ts.num_states(),
+                  ts.num_transitions(), ts.plan_length(), ts.plan.cost);
   out += "plan:\n";
   for (int i = 0; i < ts.plan_length(); ++i)
-    out += fmt::format("  s{} --{}--> s{}\n", i, planner::pddl_action(ts.task.operators[ts.plan.operators[i]].name), i + 1);
+    out += fmt::format("  s{} --{}--> s{}\n", i,
+                       planner::pddl_action(ts.task.operators[ts.plan.operators[i]].name), i + 1);
   out += "kernels:\n";
   for (int i = 0; i <= ts.plan_length(); ++i) {
     out += fmt::format("  K{}:", i);
@@ -162,7 +172,8 @@ std::string render_text(const TransitionSystem& ts, const RenderOptions& options
       ++hidden;
       continue;
     }
-    out += fmt::format("  {} [{} @ s{}]", state_name(ts, id), kind_name(ts.kind_of(id)), ts.step[id]);
+    out +=
+        fmt::format("  {} [{} @ s{}]", state_name(ts, id), kind_name(ts.kind_of(id)), ts.step[id]);
     if (ts.kind_of(id) != StateKind::Plan) out += " " + difference(ts, id);
     if (ts.cost_to_go[id] == kNoPath) {
       out += "  no recovery\n";

@@ -17,12 +17,18 @@ namespace mars::reactive {
 
 const char* status_name(RepairStatus status) {
   switch (status) {
-    case RepairStatus::OnPlan: return "on-plan";
-    case RepairStatus::Repaired: return "repaired";
-    case RepairStatus::RepairedOnline: return "repaired-online";
-    case RepairStatus::Replanned: return "replanned";
-    case RepairStatus::NeedsHelp: return "needs-help";
-    case RepairStatus::NeedsReplan: return "needs-replan";
+    case RepairStatus::OnPlan:
+      return "on-plan";
+    case RepairStatus::Repaired:
+      return "repaired";
+    case RepairStatus::RepairedOnline:
+      return "repaired-online";
+    case RepairStatus::Replanned:
+      return "replanned";
+    case RepairStatus::NeedsHelp:
+      return "needs-help";
+    case RepairStatus::NeedsReplan:
+      return "needs-replan";
   }
   return "?";
 }
@@ -49,7 +55,7 @@ struct Constraints {
   std::vector<char> allowed;  // per operator
   int lo = 0;                 // rejoin at s_j for lo <= j <= hi
   int hi = 0;
-  bool unconstrained = true;  // the T' lookup (cost_to_go) answers as it is
+  bool unconstrained = true;       // the T' lookup (cost_to_go) answers as it is
   std::vector<std::string> named;  // the constraints in force, for reasons
 
   bool may_rejoin(int j) const { return j >= lo && j <= hi; }
@@ -85,17 +91,21 @@ Constraints make_constraints(const RepairContext& ctx, const RepairQuery& query,
   if (query.failed_step) {
     const int failed = *query.failed_step;
     if (failed < 1)
-      throw UsageError(fmt::format("--failed-step {} is not a step of the plan (1 .. {})", failed, n));
+      throw UsageError(
+          fmt::format("--failed-step {} is not a step of the plan (1 .. {})", failed, n));
     c.allowed[ts.plan.operators[failed - 1]] = 0;
     c.lo = failed;
-    c.named.push_back(fmt::format("--failed-step {} (no {} in the recovery, rejoin at step {} "
-                                  "or later)",
-                                  failed, planner::pddl_action(ts.task.operators[ts.plan.operators[failed - 1]].name), failed));
+    c.named.push_back(fmt::format(
+        "--failed-step {} (no {} in the recovery, rejoin at step {} "
+        "or later)",
+        failed, planner::pddl_action(ts.task.operators[ts.plan.operators[failed - 1]].name),
+        failed));
   }
   if (query.rejoin == Rejoin::Next) {
     if (!query.failed_step && !query.at_step)
-      throw UsageError("--rejoin next needs the step the failure happened at: --failed-step N "
-                       "or --step N (the plan had executed N steps)");
+      throw UsageError(
+          "--rejoin next needs the step the failure happened at: --failed-step N "
+          "or --step N (the plan had executed N steps)");
     const int next = std::min(n, query.failed_step ? *query.failed_step : *query.at_step + 1);
     c.lo = c.hi = next;
     c.named.push_back(fmt::format("--rejoin next (back exactly at the kernel of step {})", next));
@@ -113,8 +123,8 @@ Constraints make_constraints(const RepairContext& ctx, const RepairQuery& query,
       break;
     }
   }
-  const bool all_agent_ops_allowed = std::all_of(
-      ctx.agent_ops().begin(), ctx.agent_ops().end(), [&](int op) { return c.allowed[op]; });
+  const bool all_agent_ops_allowed = std::all_of(ctx.agent_ops().begin(), ctx.agent_ops().end(),
+                                                 [&](int op) { return c.allowed[op]; });
   c.unconstrained = all_agent_ops_allowed && c.lo == 0 && c.hi == n;
   return c;
 }
@@ -149,9 +159,8 @@ struct Found {
 // shorter recovery wins, so continuing the plan wins ties. Online (`distance` given) it
 // generates successors with the allowed operators and orders them by g + the kernel
 // distance, pruning dead ends: far fewer states, at the price of optimality.
-Found search_to_plan(const RepairContext& ctx, const std::vector<int>& start,
-                     const Constraints& c, KernelDistance* distance, long long budget,
-                     ResourceLimits* limits) {
+Found search_to_plan(const RepairContext& ctx, const std::vector<int>& start, const Constraints& c,
+                     KernelDistance* distance, long long budget, ResourceLimits* limits) {
   const bool generate = distance != nullptr;
   const TransitionSystem& ts = ctx.ts();
   planner::StateRegistry local(*ts.packer);
@@ -169,9 +178,7 @@ Found search_to_plan(const RepairContext& ctx, const std::vector<int>& start,
     int node;
     Kind kind;
     int resume;
-    bool operator>(const Entry& o) const {
-      return total != o.total ? total > o.total : g > o.g;
-    }
+    bool operator>(const Entry& o) const { return total != o.total ? total > o.total : g > o.g; }
   };
   std::vector<Node> nodes;
   std::vector<char> closed;
@@ -205,7 +212,8 @@ Found search_to_plan(const RepairContext& ctx, const std::vector<int>& start,
       result.found = true;
       result.resume_step = e.resume;
       std::vector<int> reversed;
-      for (int k = e.node; nodes[k].parent >= 0; k = nodes[k].parent) reversed.push_back(nodes[k].op);
+      for (int k = e.node; nodes[k].parent >= 0; k = nodes[k].parent)
+        reversed.push_back(nodes[k].op);
       result.ops.assign(reversed.rbegin(), reversed.rend());
       result.cost = nodes[e.node].g;
       if (e.kind == Kind::ThroughStored)
@@ -264,13 +272,14 @@ void take(RepairAnswer& answer, RepairStatus status, Found&& found) {
 
 std::string action_list(const sas::Task& task, const std::vector<int>& ops) {
   std::string out;
-  for (int op : ops) out += (out.empty() ? "" : " ") + planner::pddl_action(task.operators[op].name);
+  for (int op : ops)
+    out += (out.empty() ? "" : " ") + planner::pddl_action(task.operators[op].name);
   return out;
 }
 
 // The planner from the observed state, with the allowed operators only.
-bool replan_in_task(const TransitionSystem& ts, const std::vector<int>& state,
-                    const Constraints& c, ResourceLimits& limits, RepairAnswer& answer) {
+bool replan_in_task(const TransitionSystem& ts, const std::vector<int>& state, const Constraints& c,
+                    ResourceLimits& limits, RepairAnswer& answer) {
   sas::Task task = ts.task;
   task.initial_state = state;
   std::vector<int> original;
@@ -311,8 +320,8 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
       answer.reason += "; the task came from a .sas file, so it cannot be grounded again";
       return answer;
     }
-    RegroundResult replanned = replan_from_pddl(ts.pddl, observation.true_atoms,
-                                                ts.options.agent, limits);
+    RegroundResult replanned =
+        replan_from_pddl(ts.pddl, observation.true_atoms, ts.options.agent, limits);
     answer.replan_search = std::move(replanned.search);
     if (!replanned.actions) {
       answer.reason += "; grounded again from the observed state: " + replanned.reason;
@@ -331,7 +340,8 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     throw InternalError("repair: the state does not have one value per variable");
   const std::vector<char> disabled = disabled_operators(ts.task, observation);
   for (int op = 0; op < ts.task.num_operators(); ++op)
-    if (disabled[op]) answer.disabled_actions.push_back(planner::pddl_action(ts.task.operators[op].name));
+    if (disabled[op])
+      answer.disabled_actions.push_back(planner::pddl_action(ts.task.operators[op].name));
   const Constraints c = make_constraints(ctx, query, disabled);
   answer.state_id = ts.find(state);
   answer.on_plan_step = best_rejoin(ts, state, c);
@@ -387,7 +397,8 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     answer.reason += " under the constraints: " + named;
     if (answer.state_id >= 0 && ts.cost_to_go[answer.state_id] != kNoPath) {
       std::vector<int> ops;
-      for (int s = answer.state_id; ts.next_op[s] >= 0; s = ts.next_state[s]) ops.push_back(ts.next_op[s]);
+      for (int s = answer.state_id; ts.next_op[s] >= 0; s = ts.next_state[s])
+        ops.push_back(ts.next_op[s]);
       answer.reason += fmt::format(
           ". Without them T' holds a recovery of total cost {} rejoining at step {}: {}",
           ts.cost_to_go[answer.state_id], ts.rejoin_step[answer.state_id],
@@ -402,10 +413,11 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
   if (!ts.options.agent.empty()) {
     Constraints everyone = c;
     for (int op = 0; op < ts.task.num_operators(); ++op)
-      everyone.allowed[op] = !disabled[op] &&
-                             !(query.failed_step && op == ts.plan.operators[*query.failed_step - 1]);
+      everyone.allowed[op] =
+          !disabled[op] && !(query.failed_step && op == ts.plan.operators[*query.failed_step - 1]);
     KernelDistance joint_distance(ts.task, everyone.allowed, ts.kernels, ts.suffix_cost);
-    Found joint = search_to_plan(ctx, state, everyone, &joint_distance, query.online_budget, &limits);
+    Found joint =
+        search_to_plan(ctx, state, everyone, &joint_distance, query.online_budget, &limits);
     if (joint.found)
       answer.help = help_needed(ts, ctx.agent_ops(), state, joint.ops, joint.resume_step);
   }

@@ -22,12 +22,12 @@ enum class RepairStatus { OnPlan, Repaired, RepairedOnline, Replanned, NeedsHelp
 const char* status_name(RepairStatus status);
 
 struct RepairQuery {
-  Observation observation;         // the observed state, read by ObservationReader
-  std::optional<int> failed_step;  // a_N had no effect: no a_N in the recovery, rejoin >= N
-  std::optional<int> at_step;      // the plan had executed this many steps (s_i expected)
-  Rejoin rejoin = Rejoin::Any;     // Next: back exactly at the kernel after the failure
-  long long online_budget = 20000; // expansions of the online search
-  bool replan = false;             // fall back to the planner from the state
+  Observation observation;             // the observed state, read by ObservationReader
+  std::optional<int> failed_step;      // a_N had no effect: no a_N in the recovery, rejoin >= N
+  std::optional<int> at_step;          // the plan had executed this many steps (s_i expected)
+  Rejoin rejoin = Rejoin::Any;         // Next: back exactly at the kernel after the failure
+  long long online_budget = 20000;     // expansions of the online search
+  bool replan = false;                 // fall back to the planner from the state
   std::optional<double> time_limit_s;  // for the online search and replanning together
 };
 
@@ -39,18 +39,18 @@ struct HelpNeeded {
 
 struct RepairAnswer {
   RepairStatus status = RepairStatus::NeedsHelp;
-  int state_id = -1;        // the state in T', or -1
-  int on_plan_step = -1;    // the highest allowed step whose kernel (or state) the state has
-  std::vector<int> recovery;               // operators of ts.task
+  int state_id = -1;          // the state in T', or -1
+  int on_plan_step = -1;      // the highest allowed step whose kernel (or state) the state has
+  std::vector<int> recovery;  // operators of ts.task
   std::vector<std::string> replan_actions;  // a plan from a new grounding (status Replanned)
   long long recovery_cost = 0;
   long long continue_cost = -1;  // cost of simply continuing the plan, when that is allowed
-  int resume_step = -1;     // back on the plan at s_j: the plan goes on with step j+1
-  long long expanded = 0;   // states expanded by the graph or online search
+  int resume_step = -1;          // back on the plan at s_j: the plan goes on with step j+1
+  long long expanded = 0;        // states expanded by the graph or online search
   bool budget_hit = false;
   std::vector<std::string> disabled_actions;  // operators the observation rules out
-  std::vector<HelpNeeded> help;   // needs-help under --agent: what others would have to do
-  std::string reason;             // why no cheaper or nearer answer
+  std::vector<HelpNeeded> help;  // needs-help under --agent: what others would have to do
+  std::string reason;            // why no cheaper or nearer answer
   std::optional<planner::SearchResult> replan_search;  // planner statistics when it replanned
 };
 

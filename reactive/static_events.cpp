@@ -50,15 +50,17 @@ sas::Task with_static_variables(const sas::Task& task, const std::vector<int>& a
   for (int atom : atoms) {
     var_of[atom] = out.num_variables();
     const std::string name = fd_atom_name(task.static_atoms[atom]);
-    out.variables.push_back(sas::Variable{"var" + std::to_string(out.num_variables()), -1,
-                                          {"Atom " + name, "NegatedAtom " + name}});
+    out.variables.push_back(sas::Variable{
+        "var" + std::to_string(out.num_variables()), -1, {"Atom " + name, "NegatedAtom " + name}});
     out.initial_state.push_back(0);
   }
   for (sas::Operator& op : out.operators) {
     std::vector<int> still_static;
     for (int atom : op.static_true) {
-      if (var_of[atom] >= 0) op.preconditions.push_back(sas::Fact{var_of[atom], 0});
-      else still_static.push_back(atom);
+      if (var_of[atom] >= 0)
+        op.preconditions.push_back(sas::Fact{var_of[atom], 0});
+      else
+        still_static.push_back(atom);
     }
     op.static_true = std::move(still_static);
     std::sort(op.preconditions.begin(), op.preconditions.end());

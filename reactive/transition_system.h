@@ -39,11 +39,11 @@ enum class Rejoin { Next, Any };  // recover to s_{i+1} only, or to any later pl
 enum class Match { Kernel, Exact };
 
 struct ExtendOptions {
-  std::string agent;             // empty: all operators
+  std::string agent;  // empty: all operators
   Rejoin rejoin = Rejoin::Any;
   Match match = Match::Kernel;
-  long long seed_budget = 2000;  // expansions per seed search
-  long long max_states = 500000; // states in T' (stops cleanly, keeps what it had)
+  long long seed_budget = 2000;   // expansions per seed search
+  long long max_states = 500000;  // states in T' (stops cleanly, keeps what it had)
   std::optional<double> time_limit_s;
   std::optional<std::size_t> memory_limit_bytes;  // resident memory; stops like the time limit
   bool first_situation = true;
@@ -65,7 +65,7 @@ struct ExtendOptions {
 
 // Seeds of one situation at one step: tried = connected + unconnected + cut.
 struct SeedCounts {
-  int seeds = 0;        // seeds of this situation at this step
+  int seeds = 0;  // seeds of this situation at this step
   int tried = 0;
   int connected = 0;    // its search reached a plan state
   int unconnected = 0;  // its search exhausted its space: no recovery within T'

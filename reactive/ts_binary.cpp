@@ -79,9 +79,8 @@ void for_each_array(TS& ts, F&& f) {
   f("out_begin", ts.out_begin);
   f("edge_to", ts.edge_to);
   f("edge_op", ts.edge_op);
-  for_each_state_field(ts, [&](const char* name, auto& column, long long, long long) {
-    f(name, column);
-  });
+  for_each_state_field(
+      ts, [&](const char* name, auto& column, long long, long long) { f(name, column); });
 }
 
 class Writer {
@@ -106,14 +105,17 @@ class Writer {
     header.file_bytes = offset;
     header.num_sections = static_cast<std::uint32_t>(parts_.size());
     std::string table;
-    for (const auto& [s, bytes] : parts_) table.append(reinterpret_cast<const char*>(&s), kSectionBytes);
-    header.table_checksum = checksum(reinterpret_cast<const std::byte*>(table.data()), table.size());
+    for (const auto& [s, bytes] : parts_)
+      table.append(reinterpret_cast<const char*>(&s), kSectionBytes);
+    header.table_checksum =
+        checksum(reinterpret_cast<const std::byte*>(table.data()), table.size());
     header.header_checksum =
         checksum(reinterpret_cast<const std::byte*>(&header), offsetof(Header, header_checksum));
     std::string out(offset, '\0');
     std::memcpy(out.data(), &header, kHeaderBytes);
     std::memcpy(out.data() + kHeaderBytes, table.data(), table.size());
-    for (const auto& [s, bytes] : parts_) std::memcpy(out.data() + s.offset, bytes.data(), bytes.size());
+    for (const auto& [s, bytes] : parts_)
+      std::memcpy(out.data() + s.offset, bytes.data(), bytes.size());
     return out;
   }
 
@@ -156,26 +158,28 @@ class Reader {
   explicit Reader(std::shared_ptr<const MappedFile> file) : file_(std::move(file)) {}
 
   [[noreturn]] void fail(const std::string& what) const {
-    throw InputError::in_file(file_->path(), what + " (a binary T' from `mars extend`, damaged or "
-                                                    "truncated? extend again)");
+    throw InputError::in_file(file_->path(), what +
+                                                 " (a binary T' from `mars extend`, damaged or "
+                                                 "truncated? extend again)");
   }
 
   const Header& header() {
     const auto bytes = file_->bytes();
-    if (bytes.size() < kHeaderBytes) fail(fmt::format("{} bytes, shorter than the header", bytes.size()));
+    if (bytes.size() < kHeaderBytes)
+      fail(fmt::format("{} bytes, shorter than the header", bytes.size()));
     std::memcpy(&header_, bytes.data(), kHeaderBytes);
     if (header_.magic != kMagic) fail("not a binary T' (wrong magic bytes)");
     if (header_.byte_order != kByteOrder) fail("written on a machine of another byte order");
     if (header_.version != kTsBinaryVersion)
       fail(fmt::format("format version {}, this mars reads {}", header_.version, kTsBinaryVersion));
-    if (header_.header_checksum !=
-        checksum(bytes.data(), offsetof(Header, header_checksum)))
+    if (header_.header_checksum != checksum(bytes.data(), offsetof(Header, header_checksum)))
       fail("header checksum mismatch");
     if (header_.file_bytes != bytes.size())
       fail(fmt::format("{} bytes where the header says {}: truncated", bytes.size(),
                        header_.file_bytes));
     const std::size_t table_end = kHeaderBytes + kSectionBytes * std::size_t{header_.num_sections};
-    if (header_.num_sections > 64 || table_end > bytes.size()) fail("section table out of the file");
+    if (header_.num_sections > 64 || table_end > bytes.size())
+      fail("section table out of the file");
     if (checksum(bytes.data() + kHeaderBytes, table_end - kHeaderBytes) != header_.table_checksum)
       fail("section table checksum mismatch");
     for (std::uint32_t i = 0; i < header_.num_sections; ++i) {
@@ -262,7 +266,8 @@ TransitionSystem read_ts_binary(const std::string& path) {
   const std::uint64_t count = header.num_states;
   const std::uint64_t words = static_cast<std::uint64_t>(ts.packer->num_words());
   if (header.words_per_state != words)
-    r.fail(fmt::format("{} words per state, the task packs into {}", header.words_per_state, words));
+    r.fail(
+        fmt::format("{} words per state, the task packs into {}", header.words_per_state, words));
   if (count > (1ULL << 31) - 1 || header.num_transitions > (1ULL << 40))
     r.fail("implausible sizes in the header");
 

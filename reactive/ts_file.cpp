@@ -1,10 +1,10 @@
 #include "reactive/ts_file.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <charconv>
 #include <unordered_map>
-
-#include <fmt/format.h>
 
 #include "core/error.h"
 #include "core/file_io.h"
@@ -33,9 +33,8 @@ using Captured = std::unordered_map<std::string, std::vector<long long>>;
 std::vector<std::string> array_keys() {
   std::vector<std::string> keys = {"states", "transitions"};
   TransitionSystem none;
-  for_each_state_field(none, [&](const char* name, auto&, long long, long long) {
-    keys.push_back(name);
-  });
+  for_each_state_field(
+      none, [&](const char* name, auto&, long long, long long) { keys.push_back(name); });
   return keys;
 }
 
@@ -69,8 +68,7 @@ std::string extract_int_arrays(const std::string& text, const std::string& file,
       continue;
     }
     if (c == '[' && depth == 1 && after_key &&
-        std::find(captured_keys.begin(), captured_keys.end(), last_string) !=
-            captured_keys.end()) {
+        std::find(captured_keys.begin(), captured_keys.end(), last_string) != captured_keys.end()) {
       std::vector<long long>& out = captured[last_string];
       out.clear();
       std::size_t p = i + 1;
@@ -110,7 +108,7 @@ std::string extract_int_arrays(const std::string& text, const std::string& file,
 }
 
 const std::vector<long long>& captured_array(const Captured& captured, const std::string& key,
-                                            const std::string& file) {
+                                             const std::string& file) {
   auto it = captured.find(key);
   if (it == captured.end())
     throw InputError::in_file(file, fmt::format("key '{}': missing (an array of integers)", key));
@@ -121,12 +119,12 @@ void check_range(const std::vector<long long>& values, const std::string& key, l
                  long long hi, const std::string& file) {
   for (std::size_t i = 0; i < values.size(); ++i)
     if (values[i] < lo || values[i] > hi)
-      throw InputError::in_file(file, fmt::format("key '{}[{}]': {} is out of range [{}, {}]",
-                                                  key, i, values[i], lo, hi));
+      throw InputError::in_file(file, fmt::format("key '{}[{}]': {} is out of range [{}, {}]", key,
+                                                  i, values[i], lo, hi));
 }
 
-void check_length(const std::vector<long long>& values, const std::string& key,
-                  long long length, const std::string& file) {
+void check_length(const std::vector<long long>& values, const std::string& key, long long length,
+                  const std::string& file) {
   if (static_cast<long long>(values.size()) != length)
     throw InputError::in_file(
         file, fmt::format("key '{}': expected {} entries, found {}", key, length, values.size()));
@@ -180,8 +178,8 @@ TransitionSystem read_ts_json_text(const std::string& text, const std::string& p
                      "(is this a T' written by `mars extend`?)");
     const json& version = in.member(j, "version", "");
     if (in.integer(version, "version") != kTsFormatVersion)
-      in.fail("version", fmt::format("expected {} (written by another mars: extend again)",
-                                     kTsFormatVersion));
+      in.fail("version",
+              fmt::format("expected {} (written by another mars: extend again)", kTsFormatVersion));
     ts_meta_from_json(j, in, ts);
   } catch (const JsonKeyError& e) {
     throw locate_json_error(e, text);
@@ -225,8 +223,8 @@ TransitionSystem read_ts_json_text(const std::string& text, const std::string& p
         raw[t + 2] >= task.num_operators())
       throw InputError::in_file(
           path, fmt::format("key 'transitions[{}]': state or operator out of range", t));
-    transitions.push_back({static_cast<int>(raw[t]), static_cast<int>(raw[t + 1]),
-                           static_cast<int>(raw[t + 2])});
+    transitions.push_back(
+        {static_cast<int>(raw[t]), static_cast<int>(raw[t + 1]), static_cast<int>(raw[t + 2])});
   }
   set_transitions(ts, transitions);
   return ts;

@@ -4,9 +4,8 @@
 // section (exit 31) when anything does not fit.
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "reactive/transition_system.h"
 

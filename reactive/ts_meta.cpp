@@ -14,8 +14,11 @@ const char* match_name(Match m) { return m == Match::Exact ? "exact" : "kernel";
 const char* events_name(Events e) { return e == Events::Kernel ? "kernel" : "preconditions"; }
 
 json counts_to_json(const SeedCounts& c) {
-  return {{"seeds", c.seeds}, {"tried", c.tried}, {"connected", c.connected},
-          {"unconnected", c.unconnected}, {"cut", c.cut}};
+  return {{"seeds", c.seeds},
+          {"tried", c.tried},
+          {"connected", c.connected},
+          {"unconnected", c.unconnected},
+          {"cut", c.cut}};
 }
 
 SeedCounts counts_from_json(const json& j) {
@@ -44,47 +47,46 @@ json ts_meta_to_json(const TransitionSystem& ts) {
   const ExtendFigures& f = ts.figures;
   json steps = json::array();
   for (const StepFigures& s : f.steps)
-    steps.push_back({{"no_effect", counts_to_json(s.no_effect)},
-                     {"exogenous", counts_to_json(s.exogenous)}});
-  return {
-      {"options",
-       {{"agent", ts.options.agent},
-        {"rejoin", rejoin_name(ts.options.rejoin)},
-        {"match", match_name(ts.options.match)},
-        {"seed_budget", ts.options.seed_budget},
-        {"max_states", ts.options.max_states},
-        {"first_situation", ts.options.first_situation},
-        {"exogenous", ts.options.exogenous},
-        {"events", events_name(ts.options.events)},
-        {"static_events", static_events_name(ts.options.static_events)},
-        {"exogenous_predicates", ts.options.exogenous_predicates},
-        {"prune_unrecoverable", ts.options.prune_unrecoverable}}},
-      {"figures",
-       {{"states", ts.num_states()},
-        {"transitions", ts.num_transitions()},
-        {"bytes_per_state", ts.bytes_per_state()},
-        {"seeds_no_effect", f.seeds_no_effect},
-        {"seeds_exogenous", f.seeds_exogenous},
-        {"seeds_connected", f.seeds_connected},
-        {"seeds_unconnected", f.seeds_unconnected},
-        {"seeds_budget_hit", f.seeds_budget_hit},
-        {"seeds_untried", f.seeds_untried},
-        {"static_variables", f.static_variables},
-        {"steps", std::move(steps)},
-        {"expansions", f.expansions},
-        {"states_pruned", f.states_pruned},
-        {"transitions_pruned", f.transitions_pruned},
-        {"state_budget_hit", f.state_budget_hit},
-        {"time_limit_hit", f.time_limit_hit},
-        {"memory_limit_hit", f.memory_limit_hit},
-        {"seconds", f.seconds}}},
-      {"plan", {{"operators", ts.plan.operators}, {"cost", ts.plan.cost}}},
-      {"num_variables", ts.task.num_variables()},
-      {"num_states", ts.num_states()},
-      {"plan_states", ts.plan_state_ids},
-      {"kernels", std::move(kernels)},
-      {"task", sas::task_to_json(ts.task)},
-      {"source", sas::pddl_text_to_source(ts.pddl)}};
+    steps.push_back(
+        {{"no_effect", counts_to_json(s.no_effect)}, {"exogenous", counts_to_json(s.exogenous)}});
+  return {{"options",
+           {{"agent", ts.options.agent},
+            {"rejoin", rejoin_name(ts.options.rejoin)},
+            {"match", match_name(ts.options.match)},
+            {"seed_budget", ts.options.seed_budget},
+            {"max_states", ts.options.max_states},
+            {"first_situation", ts.options.first_situation},
+            {"exogenous", ts.options.exogenous},
+            {"events", events_name(ts.options.events)},
+            {"static_events", static_events_name(ts.options.static_events)},
+            {"exogenous_predicates", ts.options.exogenous_predicates},
+            {"prune_unrecoverable", ts.options.prune_unrecoverable}}},
+          {"figures",
+           {{"states", ts.num_states()},
+            {"transitions", ts.num_transitions()},
+            {"bytes_per_state", ts.bytes_per_state()},
+            {"seeds_no_effect", f.seeds_no_effect},
+            {"seeds_exogenous", f.seeds_exogenous},
+            {"seeds_connected", f.seeds_connected},
+            {"seeds_unconnected", f.seeds_unconnected},
+            {"seeds_budget_hit", f.seeds_budget_hit},
+            {"seeds_untried", f.seeds_untried},
+            {"static_variables", f.static_variables},
+            {"steps", std::move(steps)},
+            {"expansions", f.expansions},
+            {"states_pruned", f.states_pruned},
+            {"transitions_pruned", f.transitions_pruned},
+            {"state_budget_hit", f.state_budget_hit},
+            {"time_limit_hit", f.time_limit_hit},
+            {"memory_limit_hit", f.memory_limit_hit},
+            {"seconds", f.seconds}}},
+          {"plan", {{"operators", ts.plan.operators}, {"cost", ts.plan.cost}}},
+          {"num_variables", ts.task.num_variables()},
+          {"num_states", ts.num_states()},
+          {"plan_states", ts.plan_state_ids},
+          {"kernels", std::move(kernels)},
+          {"task", sas::task_to_json(ts.task)},
+          {"source", sas::pddl_text_to_source(ts.pddl)}};
 }
 
 void ts_meta_from_json(const json& j, const JsonReader& in, TransitionSystem& ts) {

@@ -3,9 +3,8 @@
 // as the same JSON object: ts.json at its top level, the binary T' in its "meta" section.
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "core/json_reader.h"
 #include "reactive/transition_system.h"

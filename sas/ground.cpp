@@ -155,8 +155,10 @@ void plan_rule(Rule& rule) {
         if (used[i]) continue;
         int bound_args = 0, unbound = 0;
         for (const Term& t : rule.body[i].args) {
-          if (!t.var || bound[t.id]) ++bound_args;
-          else ++unbound;
+          if (!t.var || bound[t.id])
+            ++bound_args;
+          else
+            ++unbound;
         }
         long score = (unbound == 0 ? 1000000L : 0) + bound_args * 1000L - unbound * 10L;
         if (score > best_score) {
@@ -230,7 +232,8 @@ class Grounder {
       Rule rule;
       rule.num_vars = static_cast<int>(branch.var_type.size());
       add_body(rule, branch.precondition);
-      for (int v : branch.params) rule.body.push_back(RuleAtom{branch.var_type[v], {Term{v, true}}});
+      for (int v : branch.params)
+        rule.body.push_back(RuleAtom{branch.var_type[v], {Term{v, true}}});
       rule.head.pred = action_pred;
       for (int v : branch.params) rule.head.args.push_back(Term{v, true});
       rules_.push_back(std::move(rule));
@@ -293,7 +296,8 @@ class Grounder {
       for (int i = 0; i < n; ++i) {
         auto& by_obj = idx[i];
         const int obj = args[i];
-        if (by_obj.size() <= static_cast<std::size_t>(obj)) by_obj.resize(task_.object_names.size() + 1);
+        if (by_obj.size() <= static_cast<std::size_t>(obj))
+          by_obj.resize(task_.object_names.size() + 1);
         by_obj[obj].push_back(id);
       }
     }
@@ -367,7 +371,8 @@ class Grounder {
       }
       const auto& idx = index_[ra.pred];
       std::size_t size = 0;
-      if (!idx.empty() && static_cast<std::size_t>(value) < idx[i].size()) size = idx[i][value].size();
+      if (!idx.empty() && static_cast<std::size_t>(value) < idx[i].size())
+        size = idx[i][value].size();
       if (size < best_size) {
         best_size = size;
         best_pos = static_cast<int>(i);
@@ -453,7 +458,8 @@ class Grounder {
         std::vector<int> c = x;
         if (merge_into(c, y)) out.push_back(std::move(c));
       }
-    if (out.size() > 10000) throw UnsupportedError("a quantified condition expands to more than 10000 cases");
+    if (out.size() > 10000)
+      throw UnsupportedError("a quantified condition expands to more than 10000 cases");
     return out;
   }
 
@@ -629,7 +635,8 @@ class Grounder {
         continue;
       }
       std::string text = "(" + task_.predicate_names[pred];
-      for (std::size_t i = 0; i < l.atom.args.size(); ++i) text += " " + task_.object_names[args[i]];
+      for (std::size_t i = 0; i < l.atom.args.size(); ++i)
+        text += " " + task_.object_names[args[i]];
       op.static_false.push_back(text + ")");
     }
   }
@@ -650,7 +657,8 @@ class Grounder {
         throw UnsupportedError(fmt::format("the cost {} has no value in the initial state", key));
       total += it->second;
     }
-    if (total < 0) throw UnsupportedError(fmt::format("action '{}' has a negative cost", branch.name));
+    if (total < 0)
+      throw UnsupportedError(fmt::format("action '{}' has a negative cost", branch.name));
     return static_cast<int>(std::lround(total));
   }
 

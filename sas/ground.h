@@ -63,10 +63,10 @@ struct Operator {
 
 struct Grounding {
   explicit Grounding(std::vector<int> arity) : atoms(std::move(arity)) {}
-  AtomTable atoms;               // static, type, fluent and action atoms
-  int num_predicates = 0;        // predicates of the lifted task (action atoms come after)
-  std::vector<int> fluent_atoms; // reachable atoms of fluent predicates, in derivation order
-  std::vector<char> in_init;     // by atom id
+  AtomTable atoms;                // static, type, fluent and action atoms
+  int num_predicates = 0;         // predicates of the lifted task (action atoms come after)
+  std::vector<int> fluent_atoms;  // reachable atoms of fluent predicates, in derivation order
+  std::vector<char> in_init;      // by atom id
   std::vector<Operator> operators;
   long long reachable_actions = 0;
   // Reached actions dropped because their instantiated precondition contradicts itself.

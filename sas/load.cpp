@@ -59,8 +59,10 @@ LoadedTask load_task_inputs(const std::vector<std::string>& inputs, const Transl
   loaded.figures = std::move(result.figures);
   // The texts travel with the task, so that a later stage can ground again (from an
   // observed state the task cannot express) without the files.
-  loaded.source = {{"kind", "pddl"},       {"domain", inputs[0]},
-                   {"problem", inputs[1]}, {"domain_text", domain_text},
+  loaded.source = {{"kind", "pddl"},
+                   {"domain", inputs[0]},
+                   {"problem", inputs[1]},
+                   {"domain_text", domain_text},
                    {"problem_text", problem_text}};
   return loaded;
 }

@@ -35,7 +35,7 @@ struct Effect {
 };
 
 struct Operator {
-  std::string name;                // "navigate rover0 waypoint1 waypoint2" (FD style)
+  std::string name;                 // "navigate rover0 waypoint1 waypoint2" (FD style)
   std::vector<Fact> preconditions;  // sorted by var, at most one per var
   std::vector<Effect> effects;      // sorted by (var, conditions)
   int cost = 1;

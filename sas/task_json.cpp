@@ -44,8 +44,8 @@ class Reader : public JsonReader {
 json task_to_json(const Task& task) {
   json variables = json::array();
   for (const Variable& var : task.variables)
-    variables.push_back({{"name", var.name}, {"axiom_layer", var.axiom_layer},
-                         {"values", var.values}});
+    variables.push_back(
+        {{"name", var.name}, {"axiom_layer", var.axiom_layer}, {"values", var.values}});
   json mutexes = json::array();
   for (const MutexGroup& group : task.mutex_groups) mutexes.push_back(facts_to_json(group.facts));
   json operators = json::array();
@@ -56,7 +56,9 @@ json task_to_json(const Task& task) {
       if (!effect.conditions.empty()) e.push_back(facts_to_json(effect.conditions));
       effects.push_back(std::move(e));
     }
-    json o = {{"name", op.name}, {"cost", op.cost}, {"pre", facts_to_json(op.preconditions)},
+    json o = {{"name", op.name},
+              {"cost", op.cost},
+              {"pre", facts_to_json(op.preconditions)},
               {"eff", std::move(effects)}};
     if (!op.static_true.empty()) o["static_true"] = op.static_true;
     if (!op.static_false.empty()) o["static_false"] = op.static_false;
@@ -95,8 +97,7 @@ Task task_from_json(const json& root, const std::string& file, const std::string
 
   const std::string init_key = prefix + ".initial_state";
   const json& init = in.array(in.member(root, "initial_state", prefix), init_key);
-  if (init.size() != task.variables.size())
-    in.fail(init_key, "must give one value per variable");
+  if (init.size() != task.variables.size()) in.fail(init_key, "must give one value per variable");
   for (std::size_t var = 0; var < init.size(); ++var) {
     const std::string key = fmt::format("{}[{}]", init_key, var);
     int value = in.integer(init[var], key);

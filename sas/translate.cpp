@@ -18,8 +18,8 @@ namespace {
 
 using ground::lit_atom;
 using ground::lit_negated;
-using Pair = std::pair<int, int>;     // (var, value)
-using CondDict = std::vector<Pair>;   // sorted by var
+using Pair = std::pair<int, int>;    // (var, value)
+using CondDict = std::vector<Pair>;  // sorted by var
 
 constexpr const char* kNoneOfThose = "<none of those>";
 
@@ -43,7 +43,7 @@ struct FdTask {
   // The ground atom of each value ("Atom x" and "NegatedAtom x" both name x), -1 for
   // "<none of those>": how a value that turns out constant is remembered as an atom.
   std::vector<std::vector<int>> value_atom;
-  std::vector<char> keep;                         // kept-static variable: never pruned
+  std::vector<char> keep;  // kept-static variable: never pruned
   std::vector<std::vector<Pair>> mutexes;
   std::vector<int> init;
   CondDict goal;
@@ -119,9 +119,11 @@ class Translator {
     }
     // Initial state: closed world, "none" by default.
     fd_.init.resize(chosen.size());
-    for (std::size_t v = 0; v < chosen.size(); ++v) fd_.init[v] = static_cast<int>(chosen[v].size());
+    for (std::size_t v = 0; v < chosen.size(); ++v)
+      fd_.init[v] = static_cast<int>(chosen[v].size());
     for (int atom = 0; atom < static_cast<int>(g_.in_init.size()); ++atom)
-      if (g_.in_init[atom] && sas_of_[atom].first >= 0) fd_.init[sas_of_[atom].first] = sas_of_[atom].second;
+      if (g_.in_init[atom] && sas_of_[atom].first >= 0)
+        fd_.init[sas_of_[atom].first] = sas_of_[atom].second;
 
     std::vector<CondDict> goal;
     if (!translate_conditions(g_.goal, goal)) {
@@ -129,7 +131,8 @@ class Translator {
       return false;
     }
     if (goal.size() != 1)
-      throw UnsupportedError("a negative goal on a variable with more than two values is not supported");
+      throw UnsupportedError(
+          "a negative goal on a variable with more than two values is not supported");
     fd_.goal = goal[0];
     for (std::size_t o = 0; o < g_.operators.size(); ++o) {
       if ((o & 255) == 0) check_limits();
@@ -145,7 +148,8 @@ class Translator {
   void check_limits() {
     const LimitHit hit = limits_.check();
     if (hit == LimitHit::Time) throw Error(ExitCode::OutOfTime, "translation: time limit reached");
-    if (hit == LimitHit::Memory) throw Error(ExitCode::OutOfMemory, "translation: memory limit reached");
+    if (hit == LimitHit::Memory)
+      throw Error(ExitCode::OutOfMemory, "translation: memory limit reached");
   }
 
   // Fast Downward sorts atoms by predicate name, then argument names.
@@ -175,7 +179,8 @@ class Translator {
       max_size = std::max(max_size, live[i].size());
     }
     std::vector<std::vector<int>> by_size(max_size + 1);
-    for (std::size_t i = 0; i < live.size(); ++i) by_size[live[i].size()].push_back(static_cast<int>(i));
+    for (std::size_t i = 0; i < live.size(); ++i)
+      by_size[live[i].size()].push_back(static_cast<int>(i));
     std::vector<char> removed(g_.atoms.size(), 0);
     std::vector<std::size_t> size(live.size());
     for (std::size_t i = 0; i < live.size(); ++i) size[i] = live[i].size();
@@ -261,8 +266,9 @@ class Translator {
         cond.push_back(std::move(nv));
       }
     }
-    std::stable_sort(cond.begin(), cond.end(),
-                     [](const VarValues& a, const VarValues& b) { return a.values.size() < b.values.size(); });
+    std::stable_sort(cond.begin(), cond.end(), [](const VarValues& a, const VarValues& b) {
+      return a.values.size() < b.values.size();
+    });
     out.emplace_back();
     for (const VarValues& vv : cond) {
       if (vv.values.size() == 1) {
@@ -298,20 +304,23 @@ class Translator {
     // var -> (value -> conditions), in order of first appearance
     std::vector<std::pair<int, std::vector<std::pair<int, std::vector<CondDict>>>>> effects;
     auto slot = [&](int var, int val) -> std::vector<CondDict>& {
-      auto vit = std::find_if(effects.begin(), effects.end(), [&](const auto& e) { return e.first == var; });
+      auto vit = std::find_if(effects.begin(), effects.end(),
+                              [&](const auto& e) { return e.first == var; });
       if (vit == effects.end()) {
         effects.emplace_back(var, std::vector<std::pair<int, std::vector<CondDict>>>{});
         vit = effects.end() - 1;
       }
       auto& vals = vit->second;
-      auto it = std::find_if(vals.begin(), vals.end(), [&](const auto& e) { return e.first == val; });
+      auto it =
+          std::find_if(vals.begin(), vals.end(), [&](const auto& e) { return e.first == val; });
       if (it == vals.end()) {
         vals.emplace_back(val, std::vector<CondDict>{});
         it = vals.end() - 1;
       }
       return it->second;
     };
-    std::vector<std::pair<int, std::vector<const std::vector<int>*>>> add_conds;  // var -> STRIPS conditions
+    std::vector<std::pair<int, std::vector<const std::vector<int>*>>>
+        add_conds;  // var -> STRIPS conditions
     std::vector<CondDict> list;
     for (const ground::Effect& e : op.adds) {
       if (!translate_conditions(e.condition, list)) continue;
@@ -319,7 +328,8 @@ class Translator {
       if (var < 0) continue;
       auto& target = slot(var, val);
       target.insert(target.end(), list.begin(), list.end());
-      auto it = std::find_if(add_conds.begin(), add_conds.end(), [v = var](const auto& a) { return a.first == v; });
+      auto it = std::find_if(add_conds.begin(), add_conds.end(),
+                             [v = var](const auto& a) { return a.first == v; });
       if (it == add_conds.end()) {
         add_conds.emplace_back(var, std::vector<const std::vector<int>*>{});
         it = add_conds.end() - 1;
@@ -331,12 +341,14 @@ class Translator {
       if (!translate_conditions(e.condition, list)) continue;
       const auto [var, val] = sas_of_[e.atom];
       if (var < 0) continue;
-      auto vit = std::find_if(dels.begin(), dels.end(), [v = var](const auto& d) { return d.first == v; });
+      auto vit =
+          std::find_if(dels.begin(), dels.end(), [v = var](const auto& d) { return d.first == v; });
       if (vit == dels.end()) {
         dels.emplace_back(var, std::vector<std::pair<int, std::vector<CondDict>>>{});
         vit = dels.end() - 1;
       }
-      auto it = std::find_if(vit->second.begin(), vit->second.end(), [v = val](const auto& d) { return d.first == v; });
+      auto it = std::find_if(vit->second.begin(), vit->second.end(),
+                             [v = val](const auto& d) { return d.first == v; });
       if (it == vit->second.end()) {
         vit->second.emplace_back(val, std::vector<CondDict>{});
         it = vit->second.end() - 1;
@@ -382,7 +394,8 @@ class Translator {
 
   // The negation of "some add effect on this variable fires" (a DNF of conditions), in
   // finite-domain form; false when an add effect is unconditional.
-  bool negate_conditions(const std::vector<const std::vector<int>*>& conds, std::vector<CondDict>& out) {
+  bool negate_conditions(const std::vector<const std::vector<int>*>& conds,
+                         std::vector<CondDict>& out) {
     out.clear();
     for (const auto* c : conds)
       if (c->empty()) return false;
@@ -397,17 +410,20 @@ class Translator {
       bool contradiction = false;
       for (std::size_t i = 0; i + 1 < lits.size(); ++i)
         if ((lits[i] ^ 1) == lits[i + 1]) contradiction = true;
-      if (!contradiction && translate_conditions(lits, part)) out.insert(out.end(), part.begin(), part.end());
+      if (!contradiction && translate_conditions(lits, part))
+        out.insert(out.end(), part.begin(), part.end());
       std::size_t i = 0;
       while (i < conds.size() && ++choice[i] == conds[i]->size()) choice[i++] = 0;
       if (i == conds.size()) break;
-      if (out.size() > 100000) throw UnsupportedError("conditional effects too complex to translate");
+      if (out.size() > 100000)
+        throw UnsupportedError("conditional effects too complex to translate");
     }
     return !out.empty();
   }
 
-  void build_operator(const ground::Operator& op, const CondDict& condition_in,
-                      std::vector<std::pair<int, std::vector<std::pair<int, std::vector<CondDict>>>>>& effects) {
+  void build_operator(
+      const ground::Operator& op, const CondDict& condition_in,
+      std::vector<std::pair<int, std::vector<std::pair<int, std::vector<CondDict>>>>>& effects) {
     CondDict condition = condition_in;
     const CondDict prevail_and_pre = condition_in;
     FdOperator out;
@@ -488,8 +504,10 @@ bool remove_unreachable_values(FdTask& t, std::vector<int>& constant_atoms) {
   }
   for (const FdOperator& op : t.operators)
     for (const PrePost& pp : op.pre_post) {
-      if (pp.pre == -1) reach[pp.var][pp.post] = 1;
-      else arcs[pp.var][pp.pre].push_back(pp.post);
+      if (pp.pre == -1)
+        reach[pp.var][pp.post] = 1;
+      else
+        arcs[pp.var][pp.pre].push_back(pp.post);
     }
   constexpr int kFalse = -3, kTrue = -2;  // distinct from -1 ("no precondition")
   std::vector<int> new_var(n, -1);
@@ -583,7 +601,7 @@ bool remove_unreachable_values(FdTask& t, std::vector<int>& constant_atoms) {
         CondDict constant{{pp.var, pp.pre}};
         translate(constant, &op);
       }
-      if (!translate(pp.cond, &op)) continue;      // effect can never fire
+      if (!translate(pp.cond, &op)) continue;       // effect can never fire
       if (pre == kTrue || post == kTrue) continue;  // changes nothing
       kept.push_back(PrePost{new_var[pp.var], pre, post, std::move(pp.cond)});
     }
@@ -656,7 +674,8 @@ void remove_irrelevant_variables(FdTask& t, std::vector<std::string>& irrelevant
   for (FdOperator& op : t.operators) {
     std::vector<PrePost> kept;
     for (PrePost& pp : op.pre_post)
-      if (new_var[pp.var] >= 0) kept.push_back(PrePost{new_var[pp.var], pp.pre, pp.post, remap(pp.cond)});
+      if (new_var[pp.var] >= 0)
+        kept.push_back(PrePost{new_var[pp.var], pp.pre, pp.post, remap(pp.cond)});
     if (kept.empty()) continue;
     op.pre_post = std::move(kept);
     op.prevail = remap(op.prevail);
@@ -758,12 +777,14 @@ TranslationResult translate(const pddl::Domain& domain, const pddl::Problem& pro
   result.figures.contradictory_actions = g.contradictory_actions;
   result.figures.noop_operators = translator.noop_operators_;
   phase("variables+operators");
-  verbose("translate: {} ground operators ({} with contradictory preconditions dropped), {} SAS+ "
-          "operators before simplification",
-          g.operators.size(), g.contradictory_actions, fd.operators.size());
+  verbose(
+      "translate: {} ground operators ({} with contradictory preconditions dropped), {} SAS+ "
+      "operators before simplification",
+      g.operators.size(), g.contradictory_actions, fd.operators.size());
 
   std::vector<int> constant_atoms;
-  if (!remove_unreachable_values(fd, constant_atoms)) return unsolvable("simplified to a trivially false goal");
+  if (!remove_unreachable_values(fd, constant_atoms))
+    return unsolvable("simplified to a trivially false goal");
   verbose("translate: {} operators after removing unreachable values", fd.operators.size());
   std::vector<std::string> irrelevant_atoms;
   remove_irrelevant_variables(fd, irrelevant_atoms);

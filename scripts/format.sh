@@ -7,11 +7,8 @@ cd "$(dirname "$0")/.."
 check=0
 if [ "${1:-}" = "--check" ]; then check=1; shift; fi
 
-# Files whose owners format them when they merge their branches (issue 13); remove an entry
-# once its files are formatted. Not an exemption for new code.
-pending='^(reactive/|tests/reactive/|planner/|tests/planner/|cli/cmd_(repair|extend|show)\.cpp$|sas/(translate\.cpp|ground\.(cpp|h)|task\.h|task_json\.cpp)$)'
 
-mapfile -t files < <(git ls-files -- "${@:-.}" | grep -E '\.(cpp|h)$' | grep -Ev "$pending" || true)
+mapfile -t files < <(git ls-files -- "${@:-.}" | grep -E '\.(cpp|h)$' || true)
 if ((check)); then
   differ=()
   for f in "${files[@]}"; do

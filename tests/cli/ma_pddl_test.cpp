@@ -22,7 +22,8 @@ TEST_CASE("MA-PDDL :agent domains plan, and the plans validate", "[cli][ma-pddl]
       if (!std::filesystem::exists(p)) continue;
       INFO(domain << " " << problem);
       const std::string plan = (dir / "plan.json").string();
-      const auto planned = test::run_mars({"plan", d.string(), p.string(), "-o", plan, "--time-limit", "60s"});
+      const auto planned =
+          test::run_mars({"plan", d.string(), p.string(), "-o", plan, "--time-limit", "60s"});
       INFO(planned.err);
       REQUIRE(planned.exit_code == 0);
       const auto valid = test::run_mars({"validate", d.string(), p.string(), plan});

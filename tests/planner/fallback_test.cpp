@@ -21,11 +21,10 @@ TEST_CASE("a stalled search is joined by one with the other successor order",
     return;
   }
   ResourceLimits load_limits(60.0, std::nullopt);
-  const sas::Task task =
-      sas::load_task_inputs({(*dir / "depot/domain.pddl").string(),
-                             (*dir / "depot/p05.pddl").string()},
-                            {}, load_limits)
-          .task;
+  const sas::Task task = sas::load_task_inputs({(*dir / "depot/domain.pddl").string(),
+                                                (*dir / "depot/p05.pddl").string()},
+                                               {}, load_limits)
+                             .task;
   auto run = [&](bool fallback, double seconds) {
     SearchConfig config;
     config.fallback = fallback;

@@ -1,15 +1,15 @@
 // RHW landmarks on the benchmark problems: what was found holds on the plans of two
 // different searches, in its orderings, and the default search uses it.
-#include <catch2/catch.hpp>
+#include "planner/landmarks.h"
 
+#include <catch2/catch.hpp>
 #include <map>
 
 #include "core/limits.h"
-#include "planner/landmarks.h"
+#include "landmark_checks.h"
 #include "planner/search.h"
 #include "sas/load.h"
 #include "tests/support/test_support.h"
-#include "landmark_checks.h"
 
 using namespace mars;
 using namespace mars::planner;
@@ -22,8 +22,8 @@ TEST_CASE("RHW landmarks and their orderings hold on plans of benchmark problems
     if (taken[instance.domain_name]++ >= 2) continue;
     INFO(instance.domain_name << " " << instance.problem_name);
     ResourceLimits limits(120.0, std::nullopt);
-    const sas::LoadedTask loaded = sas::load_task_inputs(
-        {instance.domain.string(), instance.problem.string()}, {}, limits);
+    const sas::LoadedTask loaded =
+        sas::load_task_inputs({instance.domain.string(), instance.problem.string()}, {}, limits);
     const sas::Task& task = loaded.task;
     const LandmarkCount count(task, find_landmarks(task), CostType::One);
     for (const Landmark& lm : count.graph().landmarks) disjunctive += lm.disjunctive;

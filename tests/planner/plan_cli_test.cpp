@@ -2,12 +2,10 @@
 // problems and on the shipped Mars domain. Every plan is executed on its SAS+ task and
 // validated against the PDDL by the independent validator.
 #include <catch2/catch.hpp>
-
 #include <map>
 #include <nlohmann/json.hpp>
 
 #include "core/limits.h"
-
 #include "parser/parser.h"
 #include "planner/plan.h"
 #include "sas/output_sas.h"
@@ -54,8 +52,16 @@ struct Solved {
 Solved plan_and_validate(const test::BenchmarkInstance& instance,
                          const std::vector<std::string>& extra, const test::TempDir& dir) {
   const fs::path json = dir / "plan.json", ipc = dir / "plan.ipc";
-  std::vector<std::string> args{"-q",  "plan", instance.domain.string(), instance.problem.string(),
-                                "-o", json.string(), "--ipc", ipc.string(), "--time-limit", "120"};
+  std::vector<std::string> args{"-q",
+                                "plan",
+                                instance.domain.string(),
+                                instance.problem.string(),
+                                "-o",
+                                json.string(),
+                                "--ipc",
+                                ipc.string(),
+                                "--time-limit",
+                                "120"};
   args.insert(args.end(), extra.begin(), extra.end());
   const auto out = test::run_mars(args);
   INFO(instance.domain_name << " " << instance.problem_name << "\n" << out.err);
@@ -78,8 +84,7 @@ std::vector<test::BenchmarkInstance> small_instances(int per_domain) {
 
 }  // namespace
 
-TEST_CASE("mars plan solves a .sas task and writes plan.json and the IPC plan",
-          "[planner][cli]") {
+TEST_CASE("mars plan solves a .sas task and writes plan.json and the IPC plan", "[planner][cli]") {
   test::TempDir dir;
   const sas::Task task = planner::test::logistics_task(2, 2);
   test::write_text(dir / "task.sas", sas::write_output_sas(task));
@@ -103,8 +108,8 @@ TEST_CASE("mars plan solves a .sas task and writes plan.json and the IPC plan",
   // Progress and the final figures go to stderr.
   CHECK(out.err.find("expanded") != std::string::npos);
 
-  const auto optimal = test::run_mars({"-q", "plan", (dir / "task.sas").string(), "--optimal",
-                                       "-o", (dir / "o.json").string()});
+  const auto optimal = test::run_mars(
+      {"-q", "plan", (dir / "task.sas").string(), "--optimal", "-o", (dir / "o.json").string()});
   REQUIRE(optimal.exit_code == 0);
   const planner::PlanFile best = check_plan_file(dir / "o.json");
   CHECK(best.plan.cost <= file.plan.cost);
@@ -114,8 +119,8 @@ TEST_CASE("mars plan solves a .sas task and writes plan.json and the IPC plan",
 TEST_CASE("mars plan exits 11 on a task proven unsolvable by search", "[planner][cli]") {
   test::TempDir dir;
   test::write_text(dir / "task.sas", sas::write_output_sas(planner::test::unsolvable_task()));
-  const auto out = test::run_mars({"-q", "plan", (dir / "task.sas").string(), "-o",
-                                   (dir / "p.json").string()});
+  const auto out =
+      test::run_mars({"-q", "plan", (dir / "task.sas").string(), "-o", (dir / "p.json").string()});
   CHECK(out.exit_code == 11);
   CHECK(summary_of(out)["status"] == "unsolvable");
   CHECK_FALSE(fs::exists(dir / "p.json"));
@@ -139,8 +144,8 @@ TEST_CASE("mars plan --memory-limit stops a hard search with exit 22", "[planner
   test::TempDir dir;
   test::write_text(dir / "task.sas", sas::write_output_sas(planner::test::logistics_task(6, 8)));
   const auto out = test::run_mars({"plan", (dir / "task.sas").string(), "--search", "astar",
-                                   "--heuristic", "blind", "--memory-limit", "64M",
-                                   "--time-limit", "120", "-o", (dir / "p.json").string()});
+                                   "--heuristic", "blind", "--memory-limit", "64M", "--time-limit",
+                                   "120", "-o", (dir / "p.json").string()});
   INFO(out.err);
   CHECK(out.exit_code == 22);
   CHECK(summary_of(out)["status"] == "out-of-memory");
@@ -225,14 +230,15 @@ TEST_CASE("mars plan --keep-static keeps static predicates as variables", "[plan
   }
   const fs::path domain = *dir / "logistics00/domain.pddl", problem = *dir / "logistics00/p01.pddl";
   test::TempDir tmp;
-  const auto plain = test::run_mars({"-q", "plan", domain.string(), problem.string(), "-o",
-                                     (tmp / "a.json").string()});
-  const auto kept = test::run_mars({"-q", "plan", "--keep-static", "in-city,airport",
-                                    domain.string(), problem.string(), "-o",
-                                    (tmp / "b.json").string()});
+  const auto plain = test::run_mars(
+      {"-q", "plan", domain.string(), problem.string(), "-o", (tmp / "a.json").string()});
+  const auto kept =
+      test::run_mars({"-q", "plan", "--keep-static", "in-city,airport", domain.string(),
+                      problem.string(), "-o", (tmp / "b.json").string()});
   REQUIRE(plain.exit_code == 0);
   REQUIRE(kept.exit_code == 0);
-  CHECK(summary_of(kept)["sas_variables"].get<int>() > summary_of(plain)["sas_variables"].get<int>());
+  CHECK(summary_of(kept)["sas_variables"].get<int>() >
+        summary_of(plain)["sas_variables"].get<int>());
   CHECK(summary_of(kept)["cost"] == summary_of(plain)["cost"]);
 }
 
@@ -247,8 +253,8 @@ TEST_CASE("mars plan --time-limit 1s stops a hard benchmark problem with exit 23
   test::TempDir tmp;
   Timer timer;
   const auto out = test::run_mars({"plan", (*dir / "blocks/domain.pddl").string(),
-                                   (*dir / "blocks/p10.pddl").string(), "--optimal",
-                                   "--time-limit", "1s", "-o", (tmp / "p.json").string()});
+                                   (*dir / "blocks/p10.pddl").string(), "--optimal", "--time-limit",
+                                   "1s", "-o", (tmp / "p.json").string()});
   INFO(out.err);
   CHECK(out.exit_code == 23);
   CHECK(summary_of(out)["status"] == "out-of-time");

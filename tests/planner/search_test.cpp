@@ -1,22 +1,22 @@
 // Engines and heuristics on the toy tasks: plans are executable and reach the goal, A*
 // agrees on the optimum across admissible heuristics, h^max <= LM-cut <= h* on sampled
 // states, unsolvable tasks are proven so, limits stop cleanly.
-#include <catch2/catch.hpp>
+#include "planner/search.h"
 
+#include <catch2/catch.hpp>
 #include <random>
 
 #include "core/error.h"
+#include "landmark_checks.h"
 #include "planner/heuristic.h"
 #include "planner/int_packer.h"
 #include "planner/landmarks.h"
 #include "planner/open_list.h"
 #include "planner/plan.h"
 #include "planner/relaxation.h"
-#include "planner/search.h"
 #include "planner/state_registry.h"
 #include "planner/successor_generator.h"
 #include "sas/task.h"
-#include "landmark_checks.h"
 #include "toy_tasks.h"
 
 using namespace mars;
@@ -122,10 +122,10 @@ TEST_CASE("successor generator returns exactly the applicable operators", "[plan
 
 TEST_CASE("every search and heuristic finds valid plans on the toy tasks", "[planner][search]") {
   const std::vector<std::pair<std::string, std::string>> configs{
-      {"default", "default"}, {"lazy-gbfs", "ff"},  {"lazy-gbfs", "hadd"},
-      {"lazy-gbfs", "goalcount"}, {"gbfs", "ff"},  {"gbfs", "hadd"},
-      {"astar", "blind"},     {"astar", "hmax"},    {"astar", "lmcut"},
-      {"wastar", "ff"},       {"astar", "goalcount"}, {"lama", "default"}};
+      {"default", "default"},     {"lazy-gbfs", "ff"},    {"lazy-gbfs", "hadd"},
+      {"lazy-gbfs", "goalcount"}, {"gbfs", "ff"},         {"gbfs", "hadd"},
+      {"astar", "blind"},         {"astar", "hmax"},      {"astar", "lmcut"},
+      {"wastar", "ff"},           {"astar", "goalcount"}, {"lama", "default"}};
   for (const sas::Task& task : toy_tasks()) {
     sas::validate(task);
     for (const auto& [search, heuristic] : configs) {
@@ -254,8 +254,8 @@ TEST_CASE("unknown search or heuristic names are usage errors", "[planner][confi
 TEST_CASE("open lists pop the lowest key first, FIFO among equal keys", "[planner][open]") {
   BucketOpenList<int> buckets;
   HeapOpenList<int> heap;
-  const std::vector<std::pair<int, int>> pushes{{3, 0}, {1, 1}, {3, 2}, {100000, 3}, {1, 4},
-                                                {0, 5}, {100000, 6}, {70000, 7}};
+  const std::vector<std::pair<int, int>> pushes{{3, 0}, {1, 1}, {3, 2},      {100000, 3},
+                                                {1, 4}, {0, 5}, {100000, 6}, {70000, 7}};
   for (auto [key, value] : pushes) {
     buckets.push(key, value);
     heap.push(key, 0, value);

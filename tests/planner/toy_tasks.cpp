@@ -1,8 +1,8 @@
 #include "toy_tasks.h"
 
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 namespace mars::planner::test {
 
@@ -76,9 +76,9 @@ sas::Task logistics_task(int cities, int packages) {
   task.use_metric = true;
   std::vector<int> trucks;
   for (int c = 0; c < cities; ++c)
-    trucks.push_back(add_var(task, fmt::format("var{}", task.num_variables()),
-                             {fmt::format("Atom at(t{}, l{}-0)", c, c),
-                              fmt::format("Atom at(t{}, l{}-1)", c, c)}));
+    trucks.push_back(add_var(
+        task, fmt::format("var{}", task.num_variables()),
+        {fmt::format("Atom at(t{}, l{}-0)", c, c), fmt::format("Atom at(t{}, l{}-1)", c, c)}));
   std::vector<std::string> plane_values;
   for (int c = 0; c < cities; ++c) plane_values.push_back(fmt::format("Atom at(a, l{}-0)", c));
   const int plane = add_var(task, fmt::format("var{}", task.num_variables()), plane_values);
@@ -132,9 +132,9 @@ sas::Task conditional_task(int lights) {
     light.push_back(add_var(task, fmt::format("var{}", task.num_variables()),
                             {fmt::format("Atom off(l{})", i), fmt::format("Atom on(l{})", i)}));
   for (int i = 0; i < lights; ++i)
-    mode.push_back(add_var(task, fmt::format("var{}", task.num_variables()),
-                           {fmt::format("NegatedAtom armed(l{})", i),
-                            fmt::format("Atom armed(l{})", i)}));
+    mode.push_back(
+        add_var(task, fmt::format("var{}", task.num_variables()),
+                {fmt::format("NegatedAtom armed(l{})", i), fmt::format("Atom armed(l{})", i)}));
   std::vector<sas::Effect> flips;
   for (int i = 0; i < lights; ++i) {
     flips.push_back(eff(light[i], 1, {{light[i], 0}, {mode[i], 1}}));

@@ -3,7 +3,6 @@
 // observed state (executed on the task); states outside T' (two variables changed) go
 // through the online search.
 #include <catch2/catch.hpp>
-
 #include <random>
 
 #include "planner/plan.h"
@@ -66,7 +65,8 @@ TEST_CASE("recoveries on benchmark plans reach the goal", "[reactive][benchmarks
                             : static_cast<int>(rng() % ts.task.num_variables());
         const int size = ts.task.variables[var].domain_size();
         if (size < 2) continue;
-        query.observation.state[var] = (query.observation.state[var] + 1 + static_cast<int>(rng() % (size - 1))) % size;
+        query.observation.state[var] =
+            (query.observation.state[var] + 1 + static_cast<int>(rng() % (size - 1))) % size;
       }
       query.replan = k % 5 == 0;  // sometimes let the planner take over
       query.online_budget = 5000;
@@ -74,12 +74,23 @@ TEST_CASE("recoveries on benchmark plans reach the goal", "[reactive][benchmarks
       ++tried;
       INFO("step " << i << ", status " << status_name(a.status));
       switch (a.status) {
-        case RepairStatus::NeedsHelp: ++help; continue;
-        case RepairStatus::NeedsReplan: FAIL("a SAS+ state is never outside the task"); break;
-        case RepairStatus::Repaired: ++in_ts; break;
-        case RepairStatus::RepairedOnline: ++online; break;
-        case RepairStatus::Replanned: ++replanned; break;
-        case RepairStatus::OnPlan: break;
+        case RepairStatus::NeedsHelp:
+          ++help;
+          continue;
+        case RepairStatus::NeedsReplan:
+          FAIL("a SAS+ state is never outside the task");
+          break;
+        case RepairStatus::Repaired:
+          ++in_ts;
+          break;
+        case RepairStatus::RepairedOnline:
+          ++online;
+          break;
+        case RepairStatus::Replanned:
+          ++replanned;
+          break;
+        case RepairStatus::OnPlan:
+          break;
       }
       CHECK(reaches_goal(ts, query.observation.state, a));
       if (changes == 2 && ts.find(query.observation.state) < 0 && a.status != RepairStatus::OnPlan)
@@ -87,7 +98,8 @@ TEST_CASE("recoveries on benchmark plans reach the goal", "[reactive][benchmarks
     }
   }
   WARN("benchmark repairs: " << tried << " tried, " << in_ts << " from T', " << online
-                             << " online, " << replanned << " replanned, " << help << " needs help");
+                             << " online, " << replanned << " replanned, " << help
+                             << " needs help");
   CHECK(tried > 0);
   CHECK(in_ts > 0);
   CHECK(online > 0);

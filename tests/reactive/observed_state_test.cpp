@@ -52,19 +52,24 @@ TEST_CASE("bad JSON states name the atom or key", "[reactive][state]") {
   const sas::Task task = test::paper_task();
   CHECK_THAT(error_of([&] { from_json(task, R"J({"facts": ["(at rover-a w9)"]})J"); }),
              Catch::Contains("facts[0]") && Catch::Contains("(at rover-a w9)"));
-  CHECK_THAT(error_of([&] {
-               from_json(task, R"J({"facts": ["(at rover-a w2)", "(at-lander lander-l w2)", "(at rover-a w1)"]})J");
-             }),
-             Catch::Contains("facts[2]") && Catch::Contains("two values") &&
-                 Catch::Contains("(at rover-a w2)"));
+  CHECK_THAT(
+      error_of([&] {
+        from_json(
+            task,
+            R"J({"facts": ["(at rover-a w2)", "(at-lander lander-l w2)", "(at rover-a w1)"]})J");
+      }),
+      Catch::Contains("facts[2]") && Catch::Contains("two values") &&
+          Catch::Contains("(at rover-a w2)"));
   CHECK_THAT(error_of([&] { from_json(task, R"J({"fact": []})J"); }), Catch::Contains("'fact'"));
-  CHECK_THAT(error_of([&] { from_json(task, R"J({"facts": [3]})J"); }), Catch::Contains("facts[0]"));
+  CHECK_THAT(error_of([&] { from_json(task, R"J({"facts": [3]})J"); }),
+             Catch::Contains("facts[0]"));
   CHECK_THAT(error_of([&] { from_json(task, R"J([1, 2])J"); }), Catch::Contains("(root)"));
   CHECK_THAT(error_of([&] { from_json(task, R"J({"facts": ["(not (rock-at w1))"]})J"); }),
              Catch::Contains("facts[0]"));
 }
 
-TEST_CASE("a PDDL :init list gives the same state; errors carry line and column", "[reactive][state]") {
+TEST_CASE("a PDDL :init list gives the same state; errors carry line and column",
+          "[reactive][state]") {
   const sas::Task task = test::paper_task();
   const ObservationReader reader(task, {});
   const std::string text =
@@ -79,13 +84,14 @@ TEST_CASE("a PDDL :init list gives the same state; errors carry line and column"
              Catch::Contains("s.pddl:1:"));
 }
 
-TEST_CASE("a variable with none of its values is outside the task, not bad input", "[reactive][state]") {
+TEST_CASE("a variable with none of its values is outside the task, not bad input",
+          "[reactive][state]") {
   const sas::Task task = test::paper_task();
   const ObservationReader reader(task, {});
-  const Observation o =
-      reader.read(atoms_from_state_json(nlohmann::json::parse(R"J({"facts": ["(at-lander lander-l w2)"]})J"),
-                                        "s.json"),
-                  "s.json");
+  const Observation o = reader.read(
+      atoms_from_state_json(nlohmann::json::parse(R"J({"facts": ["(at-lander lander-l w2)"]})J"),
+                            "s.json"),
+      "s.json");
   REQUIRE(o.outside());
   CHECK_THAT(o.inexpressible[0], Catch::Contains("(at rover-a w1)") && Catch::Contains("none of"));
 }
@@ -106,9 +112,10 @@ TEST_CASE("false atoms are read from the \"false\" key", "[reactive][state]") {
   const ObservedAtoms atoms = atoms_from_state_json(nlohmann::json::parse(initial), "s.json");
   CHECK(atoms.false_atoms.size() == 1);
   CHECK_THAT(error_of([&] {
-               reader.read(atoms_from_state_json(nlohmann::json::parse(
-                                                     R"J({"facts": ["(path w3 w1)"], "false": ["(path w3 w1)"]})J"),
-                                                 "s.json"),
+               reader.read(atoms_from_state_json(
+                               nlohmann::json::parse(
+                                   R"J({"facts": ["(path w3 w1)"], "false": ["(path w3 w1)"]})J"),
+                               "s.json"),
                            "s.json");
              }),
              Catch::Contains("both true and false"));

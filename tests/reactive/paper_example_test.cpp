@@ -1,8 +1,7 @@
 // The paper's section 4 on the hand-built SAS+ task: T, T' with the detour, and the three
 // repairs (blocked path, lander moved in sight, lander out of reach).
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 
 #include "core/error.h"
 #include "paper_task.h"
@@ -48,7 +47,8 @@ ExtendOptions rover_options() {
 
 }  // namespace
 
-TEST_CASE("basic T of the paper's plan has s0..s3 and kernels regress the goal", "[reactive][paper]") {
+TEST_CASE("basic T of the paper's plan has s0..s3 and kernels regress the goal",
+          "[reactive][paper]") {
   const sas::Task task = test::paper_task();
   const TransitionSystem ts = extend(task, test::paper_plan(task), rover_options());
   REQUIRE(ts.plan_state_ids.size() == 4);
@@ -60,8 +60,8 @@ TEST_CASE("basic T of the paper's plan has s0..s3 and kernels regress the goal",
   const std::vector<int> s2 = ts.state(ts.plan_state_ids[2]);
   CHECK(ts.kernels[2].size() == 3);
   // K_1 does not need the path w2-w1 any more (the rest of the plan never reads it).
-  const std::vector<int> blocked_s1 = test::with_atoms(task, ts.state(ts.plan_state_ids[1]),
-                                                       {"(not (path w2 w1))"});
+  const std::vector<int> blocked_s1 =
+      test::with_atoms(task, ts.state(ts.plan_state_ids[1]), {"(not (path w2 w1))"});
   CHECK(satisfies(blocked_s1, ts.kernels[1]));
   CHECK_FALSE(satisfies(test::with_atoms(task, s2, {"(at-lander lander-l w3)"}), ts.kernels[2]));
   for (int i = 0; i <= 3; ++i) CHECK(ts.on_plan_step[ts.plan_state_ids[i]] == i);
@@ -92,7 +92,8 @@ TEST_CASE("repair with the path w2-w1 blocked in s0 returns the detour", "[react
   const TransitionSystem ts = extend(task, test::paper_plan(task), rover_options());
   const RepairContext ctx(ts);
   RepairQuery query;
-  query.observation = observation_of_state(test::with_atoms(task, task.initial_state, {"(not (path w2 w1))"}));
+  query.observation =
+      observation_of_state(test::with_atoms(task, task.initial_state, {"(not (path w2 w1))"}));
   const RepairAnswer a = repair(ctx, query);
   CHECK(a.status == RepairStatus::Repaired);
   REQUIRE(a.state_id >= 0);
@@ -129,12 +130,14 @@ TEST_CASE("the first situation: navigate w2 w1 had no effect", "[reactive][paper
   CHECK(reaches_goal(ts, query.observation.state, a));
 }
 
-TEST_CASE("lander moved to w3, in sight of w1: communicate directly to the goal", "[reactive][paper]") {
+TEST_CASE("lander moved to w3, in sight of w1: communicate directly to the goal",
+          "[reactive][paper]") {
   const sas::Task task = test::paper_task();
   const TransitionSystem ts = extend(task, test::paper_plan(task), rover_options());
   const RepairContext ctx(ts);
   RepairQuery query;
-  query.observation = observation_of_state(test::with_atoms(task, ts.state(ts.plan_state_ids[2]), {"(at-lander lander-l w3)"}));
+  query.observation = observation_of_state(
+      test::with_atoms(task, ts.state(ts.plan_state_ids[2]), {"(at-lander lander-l w3)"}));
   const RepairAnswer a = repair(ctx, query);
   CHECK(a.status == RepairStatus::Repaired);
   CHECK(actions(task, a.recovery) ==
@@ -148,7 +151,8 @@ TEST_CASE("lander out of every waypoint's sight: the rover needs help", "[reacti
   const TransitionSystem ts = extend(task, test::paper_plan(task), rover_options());
   const RepairContext ctx(ts);
   RepairQuery query;
-  query.observation = observation_of_state(test::with_atoms(task, ts.state(ts.plan_state_ids[2]), {"(at-lander lander-l w4)"}));
+  query.observation = observation_of_state(
+      test::with_atoms(task, ts.state(ts.plan_state_ids[2]), {"(at-lander lander-l w4)"}));
   const RepairAnswer a = repair(ctx, query);
   CHECK(a.state_id >= 0);
   CHECK(a.status == RepairStatus::NeedsHelp);
@@ -161,13 +165,14 @@ TEST_CASE("a state outside T' (two variables changed) is repaired online", "[rea
   const TransitionSystem ts = extend(task, test::paper_plan(task), rover_options());
   const RepairContext ctx(ts);
   RepairQuery query;
-  query.observation = observation_of_state(test::with_atoms(task, task.initial_state,
-                                 {"(not (path w2 w1))", "(not (path w3 w1))", "(at rover-a w3)"}));
+  query.observation = observation_of_state(test::with_atoms(
+      task, task.initial_state, {"(not (path w2 w1))", "(not (path w3 w1))", "(at rover-a w3)"}));
   REQUIRE(ts.find(query.observation.state) < 0);
   RepairAnswer a = repair(ctx, query);
   // w1 cannot be reached: w2->w1 and w3->w1 are blocked.
   CHECK(a.status == RepairStatus::NeedsHelp);
-  query.observation = observation_of_state(test::with_atoms(task, task.initial_state, {"(not (path w2 w1))", "(at-lander lander-l w3)"}));
+  query.observation = observation_of_state(test::with_atoms(
+      task, task.initial_state, {"(not (path w2 w1))", "(at-lander lander-l w3)"}));
   REQUIRE(ts.find(query.observation.state) < 0);
   a = repair(ctx, query);
   CHECK(a.status == RepairStatus::RepairedOnline);

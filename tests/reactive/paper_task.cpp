@@ -8,7 +8,8 @@ namespace {
 struct Builder {
   sas::Task task;
   int add_binary(const std::string& atom, bool initially) {
-    task.variables.push_back({"var" + std::to_string(task.variables.size()), -1,
+    task.variables.push_back({"var" + std::to_string(task.variables.size()),
+                              -1,
                               {"Atom " + atom, "NegatedAtom " + atom}});
     task.initial_state.push_back(initially ? 0 : 1);
     return task.num_variables() - 1;
@@ -20,8 +21,7 @@ struct Builder {
     task.initial_state.push_back(initial);
     return task.num_variables() - 1;
   }
-  void add_op(const std::string& name, std::vector<sas::Fact> pre,
-              std::vector<sas::Fact> eff) {
+  void add_op(const std::string& name, std::vector<sas::Fact> pre, std::vector<sas::Fact> eff) {
     sas::Operator op;
     op.name = name;
     std::sort(pre.begin(), pre.end());
@@ -38,11 +38,12 @@ sas::Task paper_task() {
   Builder b;
   const std::vector<std::string> w = {"w1", "w2", "w3"};
   const int pos = b.add_multi({"at(rover-a, w1)", "at(rover-a, w2)", "at(rover-a, w3)"}, 1);
-  const int lander =
-      b.add_multi({"at-lander(lander-l, w2)", "at-lander(lander-l, w3)", "at-lander(lander-l, w4)"}, 0);
+  const int lander = b.add_multi(
+      {"at-lander(lander-l, w2)", "at-lander(lander-l, w3)", "at-lander(lander-l, w4)"}, 0);
   const std::vector<std::pair<int, int>> paths = {{0, 1}, {1, 0}, {0, 2}, {2, 0}, {1, 2}, {2, 1}};
   std::vector<int> path_var;
-  for (auto [a, c] : paths) path_var.push_back(b.add_binary("path(" + w[a] + ", " + w[c] + ")", true));
+  for (auto [a, c] : paths)
+    path_var.push_back(b.add_binary("path(" + w[a] + ", " + w[c] + ")", true));
   const int store = b.add_multi({"empty(rover-a-store)", "full(rover-a-store)"}, 0);
   const int rock = b.add_binary("rock-at(w1)", true);
   const int have = b.add_binary("have-rock-analysis(rover-a, w1)", false);
@@ -62,14 +63,16 @@ sas::Task paper_task() {
              {{pos, x}, {lander, y}, {have, 0}}, {{comm, 0}});
   for (int from = 0; from < 3; ++from)
     for (int to = 0; to < 3; ++to)
-      if (from != to) b.add_op("relocate lander-l " + lw[from] + " " + lw[to], {{lander, from}}, {{lander, to}});
+      if (from != to)
+        b.add_op("relocate lander-l " + lw[from] + " " + lw[to], {{lander, from}}, {{lander, to}});
   for (std::size_t p = 0; p < paths.size(); ++p) {
     auto [a, c] = paths[p];
     b.add_op("block-path dust-storm " + w[a] + " " + w[c], {{path_var[p], 0}}, {{path_var[p], 1}});
   }
   b.task.goal = {{comm, 0}};
-  b.task.static_atoms = {"(landing-site w2)", "(landing-site w3)", "(landing-site w4)",
-                         "(visible w1 w2)",   "(visible w1 w3)",   "(visible w2 w3)",
+  b.task.static_atoms = {"(landing-site w2)", "(landing-site w3)",
+                         "(landing-site w4)", "(visible w1 w2)",
+                         "(visible w1 w3)",   "(visible w2 w3)",
                          "(visible w3 w2)",   "(store-of rover-a-store rover-a)"};
   sas::validate(b.task);
   return b.task;

@@ -2,7 +2,6 @@
 // `mars plan` (parse, translate, search) to plan.json, then `mars extend`, `mars repair` and
 // `mars show` as a user runs them.
 #include <catch2/catch.hpp>
-
 #include <nlohmann/json.hpp>
 
 #include "planner/plan.h"
@@ -14,10 +13,11 @@ using nlohmann::json;
 
 namespace {
 
-const std::vector<std::string> kInitial = {
-    "(at rover-a w2)", "(at-lander lander-l w2)", "(path w1 w2)", "(path w2 w1)",
-    "(path w1 w3)",    "(path w3 w1)",            "(path w2 w3)", "(path w3 w2)",
-    "(empty rover-a-store)", "(rock-at w1)"};
+const std::vector<std::string> kInitial = {"(at rover-a w2)",       "(at-lander lander-l w2)",
+                                           "(path w1 w2)",          "(path w2 w1)",
+                                           "(path w1 w3)",          "(path w3 w1)",
+                                           "(path w2 w3)",          "(path w3 w2)",
+                                           "(empty rover-a-store)", "(rock-at w1)"};
 
 std::vector<std::string> replace(std::vector<std::string> facts, const std::string& from,
                                  const std::string& to) {
@@ -83,11 +83,15 @@ TEST_CASE("mars plan gives the paper's three-step plan; T has s0..s3", "[reactiv
   // The detour (navigate w2 w3, navigate w3 w1) from s0 back to s1 is in T'.
   const auto text = test::run_mars({"show", flow.ts, "--format", "text", "--max-states", "1000"});
   REQUIRE(text.exit_code == 0);
-  CHECK_THAT(text.out, Catch::Contains("[no-effect @ s0] (at rover-a w3)  next (navigate rover-a w3 w1) -> s1, rejoins s1"));
+  CHECK_THAT(
+      text.out,
+      Catch::Contains(
+          "[no-effect @ s0] (at rover-a w3)  next (navigate rover-a w3 w1) -> s1, rejoins s1"));
   const auto dot = test::run_mars({"show", flow.ts, "--format", "dot"});
   REQUIRE(dot.exit_code == 0);
   CHECK_THAT(dot.out, Catch::Contains("s0 -> s1 [label=\"navigate rover-a w2 w1\", penwidth=2.5"));
-  CHECK_THAT(dot.out, Catch::Contains("s0 -> x") && Catch::Contains("label=\"navigate rover-a w2 w3\""));
+  CHECK_THAT(dot.out,
+             Catch::Contains("s0 -> x") && Catch::Contains("label=\"navigate rover-a w2 w3\""));
 }
 
 TEST_CASE("path w2-w1 blocked in s0: repair returns the detour", "[reactive][pddl]") {
@@ -121,7 +125,8 @@ TEST_CASE("navigate w2 w1 had no effect (--failed-step 1): the detour", "[reacti
 
 TEST_CASE("lander moved to w3: communicate from w1 straight to the goal", "[reactive][pddl]") {
   PaperFlow flow;
-  const auto out = flow.repair(replace(state_s2(), "(at-lander lander-l w2)", "(at-lander lander-l w3)"));
+  const auto out =
+      flow.repair(replace(state_s2(), "(at-lander lander-l w2)", "(at-lander lander-l w3)"));
   REQUIRE(out.exit_code == 0);
   const json answer = json::parse(out.out);
   CHECK(answer["status"] == "repaired");
@@ -133,7 +138,8 @@ TEST_CASE("lander moved to w3: communicate from w1 straight to the goal", "[reac
 
 TEST_CASE("lander out of the rover's reach: needs-help, exit 12", "[reactive][pddl]") {
   PaperFlow flow;
-  const auto out = flow.repair(replace(state_s2(), "(at-lander lander-l w2)", "(at-lander lander-l w4)"));
+  const auto out =
+      flow.repair(replace(state_s2(), "(at-lander lander-l w2)", "(at-lander lander-l w4)"));
   CHECK(out.exit_code == 12);
   const json answer = json::parse(out.out);
   CHECK(answer["status"] == "needs-help");
@@ -144,8 +150,8 @@ TEST_CASE("lander out of the rover's reach: needs-help, exit 12", "[reactive][pd
   CHECK(answer["help"][0]["by"].get<std::string>().rfind("(relocate lander-l w4 ", 0) == 0);
   CHECK(answer["help"][0]["fluent"].get<std::string>().rfind("(at-lander lander-l ", 0) == 0);
   // --replan under --agent rover-a plans with the rover's actions only: still needs help.
-  const auto replanned = flow.repair(replace(state_s2(), "(at-lander lander-l w2)", "(at-lander lander-l w4)"),
-                                     {"--replan"});
+  const auto replanned = flow.repair(
+      replace(state_s2(), "(at-lander lander-l w2)", "(at-lander lander-l w4)"), {"--replan"});
   CHECK(replanned.exit_code == 12);
   const json again = json::parse(replanned.out);
   CHECK(again["status"] == "needs-help");
@@ -219,8 +225,8 @@ TEST_CASE("mars repair --write-problem: the observed state as PDDL, the answer v
           "[reactive][pddl]") {
   PaperFlow flow;
   const auto problem = flow.dir / "observed.pddl";
-  const auto out = flow.repair(replace(kInitial, "(path w2 w1)", ""),
-                               {"--write-problem", problem.string()});
+  const auto out =
+      flow.repair(replace(kInitial, "(path w2 w1)", ""), {"--write-problem", problem.string()});
   REQUIRE(out.exit_code == 0);
   const json answer = json::parse(out.out);
   std::string plan;
@@ -234,7 +240,7 @@ TEST_CASE("mars repair --write-problem: the observed state as PDDL, the answer v
   INFO(valid.out << valid.err);
   CHECK(valid.exit_code == 0);
   // The problem written holds the observed state: the original plan is not valid on it.
-  const auto original = test::run_mars({"validate", (src / "domains/mars/domain.pddl").string(),
-                                        problem.string(), flow.plan});
+  const auto original = test::run_mars(
+      {"validate", (src / "domains/mars/domain.pddl").string(), problem.string(), flow.plan});
   CHECK(original.exit_code == 1);
 }

@@ -2,7 +2,6 @@
 // same answers; a truncated, damaged or empty file is bad input (exit 31), never a crash;
 // `mars repair --stream` answers line by line and survives a bad line.
 #include <catch2/catch.hpp>
-
 #include <fstream>
 #include <random>
 
@@ -131,7 +130,8 @@ TEST_CASE("a damaged binary T' is refused with a message, never read wrong",
   }
 }
 
-TEST_CASE("mars repair --stream answers every line and survives a bad one", "[reactive][ts-forms]") {
+TEST_CASE("mars repair --stream answers every line and survives a bad one",
+          "[reactive][ts-forms]") {
   const TransitionSystem ts = mars_ts("paper");
   test::TempDir dir;
   const auto path = dir / "ts.mars";

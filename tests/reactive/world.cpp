@@ -16,7 +16,8 @@ std::optional<Planned> plan_pddl(const std::filesystem::path& domain,
   sas::LoadedTask loaded = sas::load_task_inputs({domain.string(), problem.string()}, {}, limits);
   if (loaded.proven_unsolvable) return std::nullopt;
   ResourceLimits search_limits(seconds, std::nullopt);
-  planner::SearchResult result = planner::solve(loaded.task, planner::SearchConfig{}, search_limits);
+  planner::SearchResult result =
+      planner::solve(loaded.task, planner::SearchConfig{}, search_limits);
   if (!result.plan) return std::nullopt;
   return Planned{std::move(loaded.task), *result.plan, sas::pddl_text_from_source(loaded.source)};
 }

@@ -2,9 +2,8 @@
 // files, road maps with a road missing, static atoms named false, a rock that vanished),
 // answered from T' or by grounding again, and every answer executed on the PDDL itself
 // from a problem whose :init is the observed state.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <random>
 #include <sstream>
 
@@ -94,7 +93,8 @@ TEST_CASE("each benchmark problem file, given as the observed state, is s_0 of i
 
 TEST_CASE("a road map without one road: the recovery avoids it and holds in the world",
           "[reactive][world]") {
-  const auto planned = test::plan_pddl(world_file("roads-domain.pddl"), world_file("roads-p01.pddl"));
+  const auto planned =
+      test::plan_pddl(world_file("roads-domain.pddl"), world_file("roads-p01.pddl"));
   REQUIRE(planned);
   const TransitionSystem ts = extend(planned->task, planned->plan, ExtendOptions{}, planned->pddl);
   const RepairContext ctx(ts);
@@ -109,7 +109,8 @@ TEST_CASE("a road map without one road: the recovery avoids it and holds in the 
     std::string verb, truck, from, to;
     words >> verb >> truck >> from >> to;
     const std::string closed = "(link " + from + " " + to + ")";
-    std::vector<std::string> atoms = test::fluent_atoms(planned->task, ts.state(ts.plan_state_ids[i]));
+    std::vector<std::string> atoms =
+        test::fluent_atoms(planned->task, ts.state(ts.plan_state_ids[i]));
     for (const std::string& l : links)
       if (l != closed) atoms.push_back(l);  // the map as the user sees it, one road missing
     INFO("step " << i << ": " << closed << " closed");
@@ -133,7 +134,8 @@ TEST_CASE("a road map without one road: the recovery avoids it and holds in the 
 }
 
 TEST_CASE("the observation rule for static predicates", "[reactive][world]") {
-  const auto planned = test::plan_pddl(world_file("roads-domain.pddl"), world_file("roads-p01.pddl"));
+  const auto planned =
+      test::plan_pddl(world_file("roads-domain.pddl"), world_file("roads-p01.pddl"));
   REQUIRE(planned);
   const TransitionSystem ts = extend(planned->task, planned->plan, ExtendOptions{}, planned->pddl);
   const RepairContext ctx(ts);
@@ -158,8 +160,7 @@ TEST_CASE("the observation rule for static predicates", "[reactive][world]") {
       if (ts.task.operators[op].name == "drive truck1 s1 s2 driver1") CHECK(disabled[op]);
   }
   SECTION("an atom under \"false\" is false, the rest of its predicate as in the problem") {
-    const Observation o =
-        ctx.observations().read(test::observed(s0, {"(link s2 s0)"}), "s.json");
+    const Observation o = ctx.observations().read(test::observed(s0, {"(link s2 s0)"}), "s.json");
     CHECK(o.false_static == std::vector<std::string>{"(link s2 s0)"});
     CHECK(contains(o.assumed_predicates, "link"));
   }
@@ -190,9 +191,11 @@ TEST_CASE("rovers: can_traverse of the next move false is repaired from T' by a 
   int from_ts = 0, moves = 0, impossible = 0;
   for (const char* problem : {"p01", "p02", "p03", "p04", "p05", "p06"}) {
     const auto root = *test::benchmarks_dir() / "rovers";
-    const auto planned = test::plan_pddl(root / "domain.pddl", root / (std::string(problem) + ".pddl"));
+    const auto planned =
+        test::plan_pddl(root / "domain.pddl", root / (std::string(problem) + ".pddl"));
     REQUIRE(planned);
-    const TransitionSystem ts = extend(planned->task, planned->plan, ExtendOptions{}, planned->pddl);
+    const TransitionSystem ts =
+        extend(planned->task, planned->plan, ExtendOptions{}, planned->pddl);
     const RepairContext ctx(ts);
     for (int i = 0; i < ts.plan_length(); ++i) {
       const std::string action = planner::pddl_action(ts.task.operators[ts.plan.operators[i]].name);
@@ -201,8 +204,7 @@ TEST_CASE("rovers: can_traverse of the next move false is repaired from T' by a 
       const std::string traverse = "(can_traverse " + action.substr(10);
       RepairQuery query;
       query.observation = ctx.observations().read(
-          test::observed(test::fluent_atoms(ts.task, ts.state(ts.plan_state_ids[i])),
-                         {traverse}),
+          test::observed(test::fluent_atoms(ts.task, ts.state(ts.plan_state_ids[i])), {traverse}),
           "state.json");
       INFO(problem << " step " << i << ": " << traverse << " false");
       CHECK(contains(query.observation.false_static, traverse));
@@ -222,7 +224,7 @@ TEST_CASE("rovers: can_traverse of the next move false is repaired from T' by a 
     }
   }
   WARN(from_ts << " of " << moves << " blocked traverses repaired from T' (" << impossible
-                << " have no other way)");
+               << " have no other way)");
   CHECK(from_ts == moves - impossible);
   CHECK(from_ts >= 2);  // IPC rovers maps are mostly trees: few traverses have a detour
 }
@@ -251,16 +253,17 @@ TEST_CASE("a vanished rock is outside the task: needs-replan, and --replan groun
   const auto report = test::check_in_world(ts, query.observation, a);
   INFO(report.to_text());
   CHECK(report.valid);
-
 }
 
 TEST_CASE("a truck where no road leads is outside the task, not bad input", "[reactive][world]") {
-  const auto planned = test::plan_pddl(world_file("roads-domain.pddl"), world_file("roads-p01.pddl"));
+  const auto planned =
+      test::plan_pddl(world_file("roads-domain.pddl"), world_file("roads-p01.pddl"));
   REQUIRE(planned);
   const TransitionSystem ts = extend(planned->task, planned->plan, ExtendOptions{}, planned->pddl);
   const RepairContext ctx(ts);
   std::vector<std::string> atoms = test::fluent_atoms(ts.task, ts.task.initial_state);
-  std::replace(atoms.begin(), atoms.end(), std::string("(at truck1 s0)"), std::string("(at truck1 s4)"));
+  std::replace(atoms.begin(), atoms.end(), std::string("(at truck1 s0)"),
+               std::string("(at truck1 s4)"));
   RepairQuery query;
   query.observation = ctx.observations().read(test::observed(atoms), "s.json");
   REQUIRE(query.observation.outside());
@@ -311,8 +314,8 @@ TEST_CASE("failed step: the recovery never contains a_N and rejoins at N or late
 }
 
 TEST_CASE("agent: recoveries and replans use only the agent's actions", "[reactive][world]") {
-  const auto planned = test::plan_pddl(mars_file("domains/mars/domain.pddl"),
-                                       mars_file("problems/mars/p03.pddl"));
+  const auto planned =
+      test::plan_pddl(mars_file("domains/mars/domain.pddl"), mars_file("problems/mars/p03.pddl"));
   REQUIRE(planned);
   ExtendOptions options;
   options.agent = "rover-a";
@@ -345,8 +348,7 @@ TEST_CASE("agent: recoveries and replans use only the agent's actions", "[reacti
   CHECK(answered > 0);
 }
 
-TEST_CASE("on states of T', the answer's cost is the cheapest path T' holds",
-          "[reactive][world]") {
+TEST_CASE("on states of T', the answer's cost is the cheapest path T' holds", "[reactive][world]") {
   for (const char* p : {"p01", "p03"}) {
     const auto planned = test::plan_pddl(mars_file("domains/mars/domain.pddl"),
                                          mars_file(std::string("problems/mars/") + p + ".pddl"));
