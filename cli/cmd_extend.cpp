@@ -11,6 +11,7 @@
 #include "core/output_set.h"
 #include "core/progress.h"
 #include "planner/plan.h"
+#include "reactive/team_json.h"
 #include "reactive/transition_system.h"
 #include "reactive/ts_binary.h"
 #include "reactive/ts_file.h"
@@ -63,6 +64,11 @@ void run_extend(const ExtendCommand& cmd) {
   if (!cmd.time_limit.empty()) options.time_limit_s = parse_duration_seconds(cmd.time_limit);
   if (!cmd.memory_limit.empty()) options.memory_limit_bytes = parse_memory_bytes(cmd.memory_limit);
   const planner::PlanFile plan = planner::read_plan_file(cmd.plan_path);
+  if (!plan.team.is_null()) {  // written by `mars plan --agents`: an agent's T' in its team
+    const reactive::TeamOfPlan team = reactive::team_of_plan(plan.team, cmd.plan_path);
+    options.team = team.agents;
+    if (options.agent.empty()) options.agent = team.agent;
+  }
   const reactive::TransitionSystem ts =
       reactive::extend(plan.task, plan.plan, options, sas::pddl_text_from_source(plan.source));
   Timer write_timer;

@@ -12,6 +12,9 @@
 #include "core/progress.h"
 #include "planner/plan.h"
 #include "planner/search.h"
+#include "reactive/schedule.h"
+#include "reactive/team.h"
+#include "reactive/team_json.h"
 #include "sas/load.h"
 
 namespace mars::cli {
@@ -31,6 +34,9 @@ struct PlanOptions {
   std::string output = "plan.json";
   std::string ipc;
   std::vector<std::string> keep_static;
+  reactive::AgentSpec agents;
+  std::string team_dir;  // one plan.json per agent, for each agent's own T'
+  bool team() const { return !agents.empty() || !team_dir.empty(); }
 };
 
 ExitCode exit_code_of(planner::SearchStatus status) {
@@ -50,6 +56,27 @@ ExitCode exit_code_of(planner::SearchStatus status) {
 }
 
 void print_summary(const nlohmann::json& summary) { fmt::print("{}\n", summary.dump()); }
+
+std::string team_file(const std::string& dir, const std::string& agent) {
+  return dir + "/" + agent + ".json";
+}
+
+// The plan as the team's: the schedule and monitor parameters into plan.json, and with
+// --team-dir one file per agent (the same task and plan, "team.agent" naming its owner).
+void stage_team_files(const PlanOptions& options, const reactive::Team& team,
+                      planner::PlanFile& file, OutputSet& outputs, nlohmann::json& summary) {
+  const reactive::Schedule schedule = reactive::schedule_plan(file.task, file.plan.operators);
+  file.team = reactive::team_plan_json(file.task, team, file.plan.operators, schedule);
+  summary["agents"] = team.agents;
+  summary["makespan"] = schedule.makespan;
+  if (options.team_dir.empty()) return;
+  planner::PlanFile own = file;
+  for (const std::string& agent : team.agents) {
+    own.team = reactive::team_plan_json(file.task, team, file.plan.operators, schedule, agent);
+    outputs.stage(team_file(options.team_dir, agent), planner::plan_to_json(own).dump(1) + "\n");
+  }
+  summary["team_dir"] = options.team_dir;
+}
 
 ExitCode run_plan(const PlanOptions& options) {
   OutputSet outputs;  // checked before the search, written together after it
@@ -94,6 +121,14 @@ ExitCode run_plan(const PlanOptions& options) {
   summary["translate_time_s"] = translate_time;
   summary["sas_variables"] = task.num_variables();
   summary["sas_operators"] = task.num_operators();
+  std::optional<reactive::Team> team;
+  if (options.team()) {  // the agents are known now: their files are checked before the search
+    team = reactive::make_team(
+        task,
+        reactive::resolve_agents(options.agents, sas::pddl_text_from_source(loaded.source), task));
+    if (!options.team_dir.empty())
+      for (const std::string& agent : team->agents) outputs.add(team_file(options.team_dir, agent));
+  }
   if (loaded.proven_unsolvable) {
     progress("translation proved the task unsolvable");
     summary["status"] = "unsolvable";
@@ -119,6 +154,7 @@ ExitCode run_plan(const PlanOptions& options) {
     file.plan = *result.plan;
     file.search = search;
     file.source = loaded.source;
+    if (team) stage_team_files(options, *team, file, outputs, summary);
     outputs.stage(options.output, planner::plan_to_json(file).dump(1) + "\n");
     summary["cost"] = result.plan->cost;
     summary["length"] = result.plan->operators.size();
@@ -171,6 +207,10 @@ void setup_plan(CLI::App& app, ExitCode& result) {
                   "(repeat, or PRED1,PRED2)")
       ->allow_extra_args(false)
       ->delimiter(',');
+  add_agent_options(*sub, options->agents);
+  sub->add_option("--team-dir", options->team_dir,
+                  "With agents: also write DIR/AGENT.json, each agent's plan file for its "
+                  "own T' (`mars extend DIR/AGENT.json`)");
   sub->footer(
       "Example:\n"
       "  mars plan domains/mars/domain.pddl problems/mars/p01.pddl --time-limit 5m \\\n"

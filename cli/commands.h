@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/exit_code.h"
+#include "reactive/team.h"
 
 namespace mars::cli {
 
@@ -18,6 +19,11 @@ void setup_validate(CLI::App& app, ExitCode& result);
 void setup_extend(CLI::App& app, ExitCode& result);
 void setup_repair(CLI::App& app, ExitCode& result);
 void setup_show(CLI::App& app, ExitCode& result);
+void setup_agents(CLI::App& app, ExitCode& result);
+void setup_assist(CLI::App& app, ExitCode& result);
+
+// --agents and --agent-type, shared by `mars agents` and `mars plan`.
+void add_agent_options(CLI::App& sub, reactive::AgentSpec& spec);
 
 // The error for a command line without a known command word (`mars`, `mars frob`), listing
 // the commands; nullopt when the first word is a command or --help/--version is asked.

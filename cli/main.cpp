@@ -47,6 +47,8 @@ int main(int argc, char** argv) {
   cli::setup_extend(app, result);
   cli::setup_repair(app, result);
   cli::setup_show(app, result);
+  cli::setup_agents(app, result);
+  cli::setup_assist(app, result);
 
   // For the build: the man page and the bash completion from the options defined above.
   if (argc == 2 && std::string_view(argv[1]) == "--export-man") {

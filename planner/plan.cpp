@@ -60,15 +60,14 @@ nlohmann::json plan_to_json(const PlanFile& file) {
                      {"action", pddl_action(op.name)},
                      {"cost", op.cost}});
   }
-  return {{"format", "mars-plan"},
-          {"version", 1},
-          {"plan", std::move(steps)},
-          {"length", file.plan.operators.size()},
-          {"cost", file.plan.cost},
-          {"unit_cost", unit_cost && !file.task.use_metric},
-          {"search", file.search},
-          {"source", file.source},
-          {"task", sas::task_to_json(file.task)}};
+  nlohmann::json out = {
+      {"format", "mars-plan"},    {"version", 1},
+      {"plan", std::move(steps)}, {"length", file.plan.operators.size()},
+      {"cost", file.plan.cost},   {"unit_cost", unit_cost && !file.task.use_metric},
+      {"search", file.search},    {"source", file.source}};
+  if (!file.team.is_null()) out["team"] = file.team;
+  out["task"] = sas::task_to_json(file.task);
+  return out;
 }
 
 PlanFile plan_from_json(const nlohmann::json& json, const std::string& file) {
@@ -97,6 +96,7 @@ PlanFile plan_from_json(const nlohmann::json& json, const std::string& file) {
   }
   if (const auto* search = in.find(json, "search", "")) out.search = *search;
   if (const auto* source = in.find(json, "source", "")) out.source = *source;
+  if (const auto* team = in.find(json, "team", "")) out.team = in.object(*team, "team");
   return out;
 }
 

@@ -1,11 +1,14 @@
 #include "reactive/agents.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cctype>
 #include <sstream>
 
 #include "core/error.h"
+#include "reactive/team.h"
 
 namespace mars::reactive {
 namespace {
@@ -26,11 +29,21 @@ bool has_argument(const std::string& operator_name, const std::string& agent) {
 
 }  // namespace
 
-std::vector<int> agent_operators(const sas::Task& task, const std::string& agent) {
+std::vector<int> agent_operators(const sas::Task& task, const std::string& agent,
+                                 const std::vector<std::string>& team) {
   std::vector<int> out;
   const std::string wanted = lower(agent);
-  for (int op = 0; op < task.num_operators(); ++op)
-    if (wanted.empty() || has_argument(task.operators[op].name, wanted)) out.push_back(op);
+  const auto in_team = std::find(team.begin(), team.end(), wanted);
+  if (!wanted.empty() && !team.empty() && in_team == team.end())
+    throw UsageError(
+        fmt::format("agent '{}' is not one of the team ({})", agent, fmt::join(team, ", ")));
+  const int index = static_cast<int>(in_team - team.begin());
+  for (int op = 0; op < task.num_operators(); ++op) {
+    const std::string& name = task.operators[op].name;
+    if (wanted.empty() ||
+        (team.empty() ? has_argument(name, wanted) : operator_owner(name, team) == index))
+      out.push_back(op);
+  }
   if (!wanted.empty() && out.empty())
     throw UsageError(fmt::format("no operator has the agent '{}' among its arguments", agent));
   return out;

@@ -42,6 +42,7 @@ json answer_to_json(const TransitionSystem& ts, const RepairQuery& query,
   json out = {{"status", status_name(answer.status)},
               {"located", located},
               {"observation", observation_to_json(query.observation)}};
+  if (!ts.options.agent.empty()) out["agent"] = ts.options.agent;  // who asks, for `mars assist`
   json recovery = json::array();
   for (int op : answer.recovery) recovery.push_back(action(op));
   for (const std::string& a : answer.replan_actions) recovery.push_back(a);

@@ -91,7 +91,8 @@ class Builder {
   Builder(TransitionSystem& ts, ResourceLimits& limits)
       : ts_(ts),
         limits_(limits),
-        agent_mask_(operator_mask(ts.task, agent_operators(ts.task, ts.options.agent))),
+        agent_mask_(
+            operator_mask(ts.task, agent_operators(ts.task, ts.options.agent, ts.options.team))),
         successors_(ts.task),
         distance_(ts.task, agent_mask_, ts.kernels, ts.suffix_cost, planner::CostType::One),
         packed_(ts.packer->num_words()) {}
@@ -267,6 +268,8 @@ class Builder {
     const int n = ts_.plan_length();
     std::vector<Seed> out;
     for (int i = 0; i < n; ++i) {
+      // In a team, an agent's T' covers the failures of its own steps.
+      if (!ts_.options.team.empty() && !agent_mask_[ts_.plan.operators[i]]) continue;
       if (ts_.options.first_situation) out.push_back({i, false, -1, -1});
       if (!ts_.options.exogenous) continue;
       std::vector<int> vars;

@@ -68,4 +68,10 @@ long long KernelDistance::estimate(const std::vector<int>& state, int lo, int hi
   return best;
 }
 
+long long KernelDistance::estimate_facts(const std::vector<int>& state, const PartialState& facts) {
+  relaxation_->explore(state);
+  const int c = relaxation_->facts_cost(facts);
+  return c < 0 ? kDeadEnd : c;
+}
+
 }  // namespace mars::reactive

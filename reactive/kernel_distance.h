@@ -33,6 +33,9 @@ class KernelDistance {
 
   // The estimate for rejoining at a step in [lo, hi], or kDeadEnd.
   long long estimate(const std::vector<int>& state, int lo, int hi);
+  // The relaxed cost of making every fact of `facts` true from `state` with the same
+  // operators (h^add), or kDeadEnd: how far a helper is from fluents it is asked for.
+  long long estimate_facts(const std::vector<int>& state, const PartialState& facts);
 
  private:
   struct Run {

@@ -9,6 +9,7 @@
 #include "parser/checks.h"
 #include "parser/parser.h"
 #include "reactive/agents.h"
+#include "reactive/team.h"
 #include "sas/translate.h"
 
 namespace mars::reactive {
@@ -59,7 +60,8 @@ std::string problem_from_state(const sas::PddlText& pddl,
 
 RegroundResult replan_from_pddl(const sas::PddlText& pddl,
                                 const std::vector<std::string>& true_atoms,
-                                const std::string& agent, ResourceLimits& limits) {
+                                const std::string& agent, const std::vector<std::string>& team,
+                                ResourceLimits& limits) {
   RegroundResult out;
   pddl::Domain domain = pddl::parse_domain(pddl.domain, pddl.domain_file);
   pddl::Problem problem = pddl::parse_problem(pddl.problem, pddl.problem_file);
@@ -74,10 +76,14 @@ RegroundResult replan_from_pddl(const sas::PddlText& pddl,
     return out;
   }
   sas::Task task = std::move(translated.task);
-  if (!agent.empty()) {
-    const std::vector<int> own = agent_operators(task, agent);
+  if (!agent.empty() || !team.empty()) {
     std::vector<sas::Operator> kept;
-    for (int op : own) kept.push_back(std::move(task.operators[op]));
+    if (!agent.empty()) {
+      for (int op : agent_operators(task, agent, team)) kept.push_back(task.operators[op]);
+    } else {
+      for (sas::Operator& op : task.operators)
+        if (operator_owner(op.name, team) >= 0) kept.push_back(std::move(op));
+    }
     task.operators = std::move(kept);
   }
   planner::SearchResult result = planner::solve(task, planner::SearchConfig{}, limits);
@@ -88,8 +94,9 @@ RegroundResult replan_from_pddl(const sas::PddlText& pddl,
     out.actions = std::move(actions);
     out.cost = result.plan->cost;
   } else {
-    out.reason = agent.empty() ? "the planner found no plan"
-                               : fmt::format("the planner found no plan with {}'s actions", agent);
+    out.reason = !agent.empty()  ? fmt::format("the planner found no plan with {}'s actions", agent)
+                 : !team.empty() ? "the planner found no plan with the team's actions"
+                                 : "the planner found no plan";
   }
   out.search = std::move(result);
   return out;

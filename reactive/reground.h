@@ -23,11 +23,13 @@ struct RegroundResult {
 };
 
 // `true_atoms`: every atom that holds, "(pred a b)", fluent and static (Observation::
-// true_atoms); the problem's numeric values are kept. With `agent` set, only operators
-// with the agent among their arguments are used.
+// true_atoms); the problem's numeric values are kept. With `agent` set, only its operators
+// are used (reactive/agents.h, within `team` when that is given); with only `team` set,
+// the operators of every agent of the team (not those of no agent: a storm's).
 RegroundResult replan_from_pddl(const sas::PddlText& pddl,
                                 const std::vector<std::string>& true_atoms,
-                                const std::string& agent, ResourceLimits& limits);
+                                const std::string& agent, const std::vector<std::string>& team,
+                                ResourceLimits& limits);
 
 // The problem text with its :init replaced by `true_atoms` (and its numeric values), for
 // `mars validate` of an answer from the observed state.

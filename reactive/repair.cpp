@@ -12,6 +12,7 @@
 #include "reactive/help.h"
 #include "reactive/kernel_distance.h"
 #include "reactive/reground.h"
+#include "reactive/team.h"
 
 namespace mars::reactive {
 
@@ -37,7 +38,7 @@ RepairContext::~RepairContext() = default;
 
 RepairContext::RepairContext(const TransitionSystem& ts)
     : ts_(ts),
-      agent_ops_(agent_operators(ts.task, ts.options.agent)),
+      agent_ops_(agent_operators(ts.task, ts.options.agent, ts.options.team)),
       observations_(ts.task, ts.pddl),
       successors_(std::make_unique<planner::SuccessorGenerator>(ts.task)) {
   std::vector<char> own(ts.task.num_operators(), 0);
@@ -320,8 +321,8 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
       answer.reason += "; the task came from a .sas file, so it cannot be grounded again";
       return answer;
     }
-    RegroundResult replanned =
-        replan_from_pddl(ts.pddl, observation.true_atoms, ts.options.agent, limits);
+    RegroundResult replanned = replan_from_pddl(ts.pddl, observation.true_atoms, ts.options.agent,
+                                                ts.options.team, limits);
     answer.replan_search = std::move(replanned.search);
     if (!replanned.actions) {
       answer.reason += "; grounded again from the observed state: " + replanned.reason;
@@ -412,9 +413,14 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
   // Under --agent: would other agents' actions fix it? Then say what they would change.
   if (!ts.options.agent.empty()) {
     Constraints everyone = c;
+    // Within a team, "everyone" is the team's agents: an action of no agent (a storm's)
+    // is nobody to ask.
     for (int op = 0; op < ts.task.num_operators(); ++op)
       everyone.allowed[op] =
-          !disabled[op] && !(query.failed_step && op == ts.plan.operators[*query.failed_step - 1]);
+          !disabled[op] &&
+          !(query.failed_step && op == ts.plan.operators[*query.failed_step - 1]) &&
+          (ts.options.team.empty() ||
+           operator_owner(ts.task.operators[op].name, ts.options.team) >= 0);
     KernelDistance joint_distance(ts.task, everyone.allowed, ts.kernels, ts.suffix_cost);
     Found joint =
         search_to_plan(ctx, state, everyone, &joint_distance, query.online_budget, &limits);

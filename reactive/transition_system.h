@@ -40,6 +40,10 @@ enum class Match { Kernel, Exact };
 
 struct ExtendOptions {
   std::string agent;  // empty: all operators
+  // The team `agent` belongs to (plan.json "team" of `mars plan --agents`): its operators
+  // are those it owns, and only its own steps are seeded (the other agents' steps are
+  // what it sees happen). Empty: the operators with `agent` among their arguments.
+  std::vector<std::string> team;
   Rejoin rejoin = Rejoin::Any;
   Match match = Match::Kernel;
   long long seed_budget = 2000;   // expansions per seed search

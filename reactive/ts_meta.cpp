@@ -51,6 +51,7 @@ json ts_meta_to_json(const TransitionSystem& ts) {
         {{"no_effect", counts_to_json(s.no_effect)}, {"exogenous", counts_to_json(s.exogenous)}});
   return {{"options",
            {{"agent", ts.options.agent},
+            {"team", ts.options.team},
             {"rejoin", rejoin_name(ts.options.rejoin)},
             {"match", match_name(ts.options.match)},
             {"seed_budget", ts.options.seed_budget},
@@ -97,6 +98,11 @@ void ts_meta_from_json(const json& j, const JsonReader& in, TransitionSystem& ts
 
   const json& options = in.object(in.member(j, "options", ""), "options");
   ts.options.agent = in.string(in.member(options, "agent", "options"), "options.agent");
+  if (const json* team = in.find(options, "team", "options")) {
+    const json& names = in.array(*team, "options.team");
+    for (std::size_t k = 0; k < names.size(); ++k)
+      ts.options.team.push_back(in.string(names[k], fmt::format("options.team[{}]", k)));
+  }
   const std::string rejoin = in.string(in.member(options, "rejoin", "options"), "options.rejoin");
   const std::string match = in.string(in.member(options, "match", "options"), "options.match");
   if (rejoin != "next" && rejoin != "any") in.fail("options.rejoin", "expected next or any");

@@ -1,0 +1,333 @@
+#include "reactive/assist.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <queue>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "parser/atom_text.h"
+#include "planner/plan.h"
+#include "planner/state_registry.h"
+#include "reactive/kernel_distance.h"
+#include "reactive/reground.h"
+#include "reactive/team.h"
+
+namespace mars::reactive {
+
+Policy parse_policy(const std::string& name) {
+  if (name == "always") return Policy::Always;
+  if (name == "keep-goals") return Policy::KeepGoals;
+  if (name == "never") return Policy::Never;
+  throw UsageError(fmt::format("unknown policy '{}': expected always, keep-goals or never", name));
+}
+
+const char* policy_name(Policy policy) {
+  switch (policy) {
+    case Policy::Always:
+      return "always";
+    case Policy::KeepGoals:
+      return "keep-goals";
+    case Policy::Never:
+      return "never";
+  }
+  return "?";
+}
+
+const char* verdict_name(HelpVerdict verdict) {
+  switch (verdict) {
+    case HelpVerdict::CanHelp:
+      return "can-help";
+    case HelpVerdict::Cannot:
+      return "cannot";
+    case HelpVerdict::WillNot:
+      return "will-not";
+  }
+  return "?";
+}
+
+const char* assist_status_name(AssistStatus status) {
+  switch (status) {
+    case AssistStatus::Helped:
+      return "helped";
+    case AssistStatus::NeedsReplan:
+      return "needs-replan";
+    case AssistStatus::Replanned:
+      return "replanned";
+  }
+  return "?";
+}
+
+namespace {
+
+// Every helper's T' must be built on the same task and plan: answers are merged into one
+// continuation of one plan.
+void check_same_task(const TransitionSystem& a, const TransitionSystem& b,
+                     const std::string& file) {
+  auto differs = [&] {
+    if (a.task.num_variables() != b.task.num_variables() ||
+        a.task.num_operators() != b.task.num_operators() || a.plan.operators != b.plan.operators)
+      return true;
+    for (int v = 0; v < a.task.num_variables(); ++v)
+      if (a.task.variables[v].values != b.task.variables[v].values) return true;
+    for (int op = 0; op < a.task.num_operators(); ++op)
+      if (a.task.operators[op].name != b.task.operators[op].name) return true;
+    return false;
+  };
+  if (differs())
+    throw InputError::in_file(
+        file,
+        "built on another task or plan than the first helper's T': the helpers' T's must "
+        "all come from one `mars plan --agents ... --team-dir` run");
+}
+
+std::vector<sas::Fact> request_facts(const sas::Task& task, const Team& team, int asker,
+                                     const AssistRequest& request) {
+  const std::vector<std::string>& fluents = request.fluents;
+  auto bad = [&](const std::string& message) {
+    return InputError::in_file(request.source, message);
+  };
+  if (fluents.empty()) throw bad("the request names no fluent to achieve");
+  std::vector<sas::Fact> out;
+  for (const std::string& text : fluents) {
+    const std::string atom = pddl::normalize_atom(text);
+    if (atom.empty()) throw bad(fmt::format("fluent '{}' is not one atom \"(pred a b)\"", text));
+    std::optional<sas::Fact> found;
+    for (int var = 0; var < task.num_variables() && !found; ++var)
+      for (int d = 0; d < task.variables[var].domain_size(); ++d)
+        if (sas::value_name_to_pddl(task.variables[var].values[d]) == atom)
+          found = sas::Fact{var, d};
+    if (!found)
+      throw bad(fmt::format(
+          "fluent '{}' is no value of a state variable of the task (static, unknown, or "
+          "irrelevant to the goal): no agent can be asked to change it",
+          atom));
+    const auto& agents = team.touched_by[found->var];
+    const bool asker_touches = std::find(agents.begin(), agents.end(), asker) != agents.end();
+    if (!asker_touches || agents.size() < 2)
+      throw bad(fmt::format(
+          "fluent '{}' is on a variable {} does not share with another agent of the team", atom,
+          team.agents[asker]));
+    out.push_back(*found);
+  }
+  return out;
+}
+
+struct PathFound {
+  bool found = false;
+  std::vector<int> ops;
+  long long cost = 0;
+  long long expanded = 0;
+  std::vector<int> end_state;
+  std::string why_not;
+};
+
+// Best-first on g + h^add(fluents) with the allowed operators, from `start` to a state
+// holding every fact of `target`.
+PathFound search_for_fluents(const RepairContext& ctx, const std::vector<int>& start,
+                             const std::vector<char>& allowed, const std::vector<sas::Fact>& target,
+                             long long budget, ResourceLimits& limits) {
+  const TransitionSystem& ts = ctx.ts();
+  // The context's relaxation over the helper's own operators (built once per T').
+  KernelDistance& distance = ctx.distance();
+  planner::StateRegistry seen(*ts.packer);
+  std::vector<planner::PackedWord> packed(ts.packer->num_words());
+  struct Node {
+    int parent;
+    int op;
+    long long g;
+  };
+  struct Entry {
+    long long f, g;
+    int node;
+    bool operator>(const Entry& o) const { return f != o.f ? f > o.f : g < o.g; }
+  };
+  std::vector<Node> nodes;
+  std::vector<char> closed;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  auto add = [&](const std::vector<int>& state, int parent, int op, long long g) {
+    ts.packer->pack(state, packed.data());
+    auto [id, fresh] = seen.insert(packed.data());
+    if (fresh) {
+      nodes.push_back({parent, op, g});
+      closed.push_back(0);
+    } else if (g < nodes[id].g && !closed[id]) {
+      nodes[id] = {parent, op, g};
+    } else {
+      return;
+    }
+    const long long h = distance.estimate_facts(state, target);
+    if (h != KernelDistance::kDeadEnd) open.push({g + h, g, id});
+  };
+  PathFound out;
+  add(start, -1, -1, 0);
+  std::vector<int> state, applicable;
+  while (!open.empty()) {
+    const Entry e = open.top();
+    open.pop();
+    if (closed[e.node] || e.g > nodes[e.node].g) continue;
+    closed[e.node] = 1;
+    ts.packer->unpack(seen.get(e.node), state);
+    if (satisfies(state, target)) {
+      out.found = true;
+      for (int k = e.node; nodes[k].parent >= 0; k = nodes[k].parent)
+        out.ops.push_back(nodes[k].op);
+      std::reverse(out.ops.begin(), out.ops.end());
+      out.cost = nodes[e.node].g;
+      out.end_state = state;
+      return out;
+    }
+    if (out.expanded >= budget) {
+      out.why_not = fmt::format("no path within {} expansions", budget);
+      return out;
+    }
+    if ((out.expanded & 255) == 0 && limits.check() != LimitHit::None) {
+      out.why_not = "the time or memory limit was reached";
+      return out;
+    }
+    ++out.expanded;
+    applicable.clear();
+    ctx.successors().applicable_operators(state, applicable);
+    for (int op : applicable) {
+      if (!allowed[op]) continue;
+      std::vector<int> next = planner::successor(ts.task, state, op);
+      if (next != state) add(next, e.node, op, e.g + ts.task.operators[op].cost);
+    }
+  }
+  out.why_not = "no state holding the fluents is reachable with its actions";
+  return out;
+}
+
+bool back_on_plan(const RepairAnswer& back) {
+  return back.status == RepairStatus::OnPlan || back.status == RepairStatus::Repaired ||
+         back.status == RepairStatus::RepairedOnline;
+}
+
+HelperAnswer answer_of(const HelperInput& helper, const std::vector<sas::Fact>& target,
+                       const AssistOptions& options, ResourceLimits& limits) {
+  const RepairContext& ctx = *helper.context;
+  const TransitionSystem& ts = ctx.ts();
+  Timer timer;
+  HelperAnswer out;
+  out.agent = ts.options.agent;
+  if (options.policy == Policy::Never) {
+    out.verdict = HelpVerdict::WillNot;
+    out.reason = "the cooperation policy is never";
+    return out;
+  }
+  if (helper.observation.outside()) {
+    out.reason = "its observed state is outside the task: " + helper.observation.inexpressible[0];
+    return out;
+  }
+  std::vector<char> allowed = disabled_operators(ts.task, helper.observation);
+  for (char& a : allowed) a = !a;
+  std::vector<char> own(ts.task.num_operators(), 0);
+  for (int op : ctx.agent_ops()) own[op] = allowed[op];
+  const PathFound path =
+      search_for_fluents(ctx, helper.observation.state, own, target, options.online_budget, limits);
+  out.expanded = path.expanded;
+  if (!path.found) {
+    out.verdict = HelpVerdict::Cannot;
+    out.reason = path.why_not;
+    out.seconds = timer.seconds();
+    return out;
+  }
+  out.path = path.ops;
+  out.path_cost = path.cost;
+  // Its way back: a repair on its own T' from where the path leaves it.
+  RepairQuery back_query;
+  back_query.observation = helper.observation;
+  back_query.observation.state = path.end_state;
+  back_query.online_budget = options.online_budget;
+  back_query.time_limit_s = options.time_limit_s;
+  RepairAnswer back = repair(ctx, back_query);
+  out.expanded += back.expanded;
+  if (back_on_plan(back)) {
+    out.verdict = HelpVerdict::CanHelp;
+    out.total_cost = out.path_cost + back.recovery_cost + ts.suffix_cost[back.resume_step];
+  } else if (options.policy == Policy::KeepGoals) {
+    out.verdict = HelpVerdict::WillNot;
+    out.reason = "after helping it would not get back onto the team's plan (" + back.reason +
+                 "): its own goals would not stay reachable";
+  } else {
+    out.verdict = HelpVerdict::CanHelp;
+    out.total_cost = out.path_cost;
+    out.reason = "helps without a way back onto the team's plan (" + back.reason + ")";
+  }
+  out.back = std::move(back);
+  out.seconds = timer.seconds();
+  return out;
+}
+
+std::vector<std::string> continuation_of(const TransitionSystem& ts, const HelperAnswer& h) {
+  auto action = [&](int op) { return planner::pddl_action(ts.task.operators[op].name); };
+  std::vector<std::string> out;
+  for (int op : h.path) out.push_back(action(op));
+  if (!h.back || !back_on_plan(*h.back)) return out;
+  for (int op : h.back->recovery) out.push_back(action(op));
+  for (int i = h.back->resume_step; i < ts.plan_length(); ++i)
+    out.push_back(action(ts.plan.operators[i]));
+  return out;
+}
+
+}  // namespace
+
+AssistAnswer assist(const AssistRequest& request, const std::vector<HelperInput>& helpers,
+                    const AssistOptions& options, ResourceLimits& limits) {
+  if (helpers.empty()) throw UsageError("give the helpers' T' files (--helper TS)");
+  const TransitionSystem& first = helpers[0].context->ts();
+  if (first.options.team.empty())
+    throw InputError::in_file(
+        helpers[0].file,
+        "not built on a team plan file (`mars plan --agents ... --team-dir DIR`, then "
+        "`mars extend DIR/AGENT.json`)");
+  const Team team = make_team(first.task, first.options.team);
+  const int asker = team.agent_index(request.from);
+  if (asker < 0)
+    throw UsageError(fmt::format("the asking agent '{}' is not one of the team ({})", request.from,
+                                 fmt::join(team.agents, ", ")));
+  for (const HelperInput& h : helpers) {
+    const TransitionSystem& ts = h.context->ts();
+    if (ts.options.agent.empty())
+      throw InputError::in_file(h.file,
+                                "this T' belongs to no agent: build it from DIR/AGENT.json");
+    check_same_task(first, ts, h.file);
+    if (team.agent_index(ts.options.agent) == asker)
+      throw UsageError(
+          fmt::format("'{}' cannot help itself: give the other agents' T's", request.from));
+  }
+  const std::vector<sas::Fact> target = request_facts(first.task, team, asker, request);
+
+  AssistAnswer out;
+  for (const HelperInput& h : helpers) out.helpers.push_back(answer_of(h, target, options, limits));
+  for (int k = 0; k < static_cast<int>(out.helpers.size()); ++k) {
+    const HelperAnswer& h = out.helpers[k];
+    if (h.verdict != HelpVerdict::CanHelp) continue;
+    if (out.chosen < 0 || h.total_cost < out.helpers[out.chosen].total_cost) out.chosen = k;
+  }
+  if (out.chosen >= 0) {
+    out.status = AssistStatus::Helped;
+    out.continuation = continuation_of(helpers[out.chosen].context->ts(), out.helpers[out.chosen]);
+    return out;
+  }
+  out.status = AssistStatus::NeedsReplan;
+  out.reason = "no agent can or will achieve the fluents";
+  if (!options.replan) return out;
+  if (!first.pddl.present()) {
+    out.reason += "; replanning needs the PDDL, and these T's came from a .sas task";
+    return out;
+  }
+  // The team replans from the joint observed state with every agent's actions.
+  const RegroundResult replanned =
+      replan_from_pddl(first.pddl, helpers[0].observation.true_atoms, "", team.agents, limits);
+  if (replanned.actions) {
+    out.status = AssistStatus::Replanned;
+    out.replan_actions = *replanned.actions;
+  } else {
+    out.reason += "; " + replanned.reason;
+  }
+  return out;
+}
+
+}  // namespace mars::reactive

@@ -1,0 +1,77 @@
+// Execution-execution coordination (the paper's section 2 and 3.2): an agent that cannot
+// repair a failure alone asks the other agents of its team for fluents <v, d> it needs.
+// Each helper looks from its own current state for a path to a state holding them, with
+// its own operators, and for its way back onto the team's plan afterwards (a repair on its
+// own T'); a cooperation policy says whether it will. The cheapest helper by total cost
+// answers; with none, the team replans.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/limits.h"
+#include "reactive/repair.h"
+
+namespace mars::reactive {
+
+enum class Policy { Always, KeepGoals, Never };
+Policy parse_policy(const std::string& name);  // always, keep-goals, never; UsageError
+const char* policy_name(Policy policy);
+
+struct AssistRequest {
+  std::string from;                  // the agent asking
+  std::vector<std::string> fluents;  // atoms "(pred a b)" it needs true
+  std::string source = "--fluent";   // where it came from, for messages (a file, or --fluent)
+};
+
+// One helper: its T' (built on its team plan file) and what it observes now.
+struct HelperInput {
+  const RepairContext* context = nullptr;
+  Observation observation;
+  std::string file;  // its T', for messages
+};
+
+enum class HelpVerdict { CanHelp, Cannot, WillNot };
+const char* verdict_name(HelpVerdict verdict);
+
+struct HelperAnswer {
+  std::string agent;
+  HelpVerdict verdict = HelpVerdict::Cannot;
+  std::vector<int> path;  // the helper's operators, to a state holding the fluents
+  long long path_cost = 0;
+  std::optional<RepairAnswer> back;  // its way back onto the plan after the path
+  long long total_cost = -1;         // path + way back + the plan from where it rejoins
+  long long expanded = 0;
+  double seconds = 0;  // this helper's search and way back, in process
+  std::string reason;
+};
+
+enum class AssistStatus { Helped, NeedsReplan, Replanned };
+const char* assist_status_name(AssistStatus status);
+
+struct AssistAnswer {
+  AssistStatus status = AssistStatus::NeedsReplan;
+  std::vector<HelperAnswer> helpers;
+  int chosen = -1;  // index into helpers
+  // The team's continuation from the observed state: the chosen helper's path, its way
+  // back, then the plan from the step it rejoins at (PDDL actions).
+  std::vector<std::string> continuation;
+  std::vector<std::string> replan_actions;  // status Replanned: the team's new plan
+  std::string reason;
+};
+
+struct AssistOptions {
+  Policy policy = Policy::KeepGoals;
+  long long online_budget = 20000;  // expansions of each helper's search for the fluents
+  bool replan = false;              // with no helper: the team replans from the state
+  std::optional<double> time_limit_s;
+};
+
+// Throws InputError for a request the helpers' task cannot take (a fluent that is no value
+// of a variable, one the team does not share, T's of different tasks) and UsageError for
+// agents outside the team.
+AssistAnswer assist(const AssistRequest& request, const std::vector<HelperInput>& helpers,
+                    const AssistOptions& options, ResourceLimits& limits);
+
+}  // namespace mars::reactive
