@@ -2,6 +2,7 @@
 // (and an IPC plan on request). stdout gets one JSON summary line; progress goes to stderr.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -79,6 +80,10 @@ void stage_team_files(const PlanOptions& options, const reactive::Team& team,
 }
 
 ExitCode run_plan(const PlanOptions& options) {
+  if (!options.team_dir.empty()) {
+    std::error_code ignored;  // a folder that cannot be made is named by the checks below
+    std::filesystem::create_directories(options.team_dir, ignored);
+  }
   OutputSet outputs;  // checked before the search, written together after it
   outputs.add(options.output);
   if (!options.ipc.empty()) outputs.add(options.ipc);
@@ -209,8 +214,8 @@ void setup_plan(CLI::App& app, ExitCode& result) {
       ->delimiter(',');
   add_agent_options(*sub, options->agents);
   sub->add_option("--team-dir", options->team_dir,
-                  "With agents: also write DIR/AGENT.json, each agent's plan file for its "
-                  "own T' (`mars extend DIR/AGENT.json`)");
+                  "With agents: also write DIR/AGENT.json (DIR made if missing), each agent's "
+                  "plan file for its own T' (`mars extend DIR/AGENT.json`)");
   sub->footer(
       "Example:\n"
       "  mars plan domains/mars/domain.pddl problems/mars/p01.pddl --time-limit 5m \\\n"

@@ -1,0 +1,177 @@
+#!/usr/bin/env python3
+"""Help between agents (`mars assist`), with every answer checked in the world.
+
+For each problem: `mars plan --agents ... --team-dir` (the team's plan and one plan file
+per agent), `mars extend` of each agent's file (its own T'). Then, for each step of the
+plan and its agent X, the failures the paper names:
+  - step i had no effect (X's T', `--failed-step i`);
+  - seeded changes of a precondition variable of step i (exogenous events);
+X's `mars repair` answers from its own T'. Each needs-help answer is given as it is to
+`mars assist` with the other agents' T's (`--request`), policy keep-goals, `--replan`;
+the team's continuation (or new plan) is executed on the PDDL with `mars validate` from
+the observed state (`--write-problem`). Reported: answers by kind, helpers' verdicts, the
+in-process time per helper (the answers' `time_us`), and checked / wrong counts.
+
+  python3 bench/assist.py                        # mars team, rovers, satellite, logistics00
+  python3 bench/assist.py --domains rovers --problems 3 --perturbations 5
+
+Standard library only; timings mean little on a loaded machine.
+"""
+import argparse
+import json
+import os
+import random
+import statistics
+import sys
+import tempfile
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from repair import plan_states, run, state_facts  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+AGENT_TYPES = {"rovers": "rover", "satellite": "satellite", "logistics00": "truck,airplane",
+               "transport": "vehicle", "depot": "truck,hoist"}
+
+
+def instances(bench, domains, per_domain):
+    out = []
+    for name in domains:
+        if name == "mars":
+            out.append(("mars", "team", ROOT / "domains/mars/domain.pddl",
+                        ROOT / "problems/mars/team.pddl", ["--agents", "rover-a,rover-b,lander-l"]))
+            continue
+        folder = bench / name
+        if not folder.is_dir():
+            print(f"warning: {folder} not found, skipping {name}", file=sys.stderr)
+            continue
+        for p in sorted(folder.glob("p*.pddl"))[:per_domain]:
+            d = folder / f"domain-{p.stem}.pddl"
+            out.append((name, p.stem, d if d.exists() else folder / "domain.pddl", p,
+                        ["--agent-type", AGENT_TYPES[name]]))
+    return out
+
+
+def owner_of(action, agents):
+    for word in action.strip("()").split()[1:]:
+        if word in agents:
+            return word
+    return None
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--mars", default=str(ROOT / "build" / "cli" / "mars"))
+    ap.add_argument("--benchmarks", default=os.environ.get("MARS_BENCHMARKS_DIR", str(ROOT.parent / "shared" / "benchmarks")))
+    ap.add_argument("--domains", default="mars,rovers,satellite,logistics00")
+    ap.add_argument("--problems", type=int, default=3)
+    ap.add_argument("--perturbations", type=int, default=3, help="exogenous changes per step")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--json", help="write all rows here")
+    args = ap.parse_args()
+    mars, rng = args.mars, random.Random(args.seed)
+    if not Path(args.benchmarks).is_dir():
+        print(f"benchmark folder {args.benchmarks} absent: only the bundled team problem", file=sys.stderr)
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="mars-assist-bench-") as tmp:
+        tmp = Path(tmp)
+        for name, prob, domain, problem, agent_args in instances(Path(args.benchmarks), args.domains.split(","), args.problems):
+            tag = f"{name}/{prob}"
+            team_dir = tmp / tag.replace("/", "-")
+            team_dir.mkdir()
+            proc, _ = run([mars, "-q", "plan", str(domain), str(problem), *agent_args, "--team-dir",
+                           str(team_dir), "-o", str(team_dir / "plan.json"), "--time-limit", "60s"])
+            if proc.returncode != 0:
+                print(f"{tag}: mars plan exit {proc.returncode}, skipped", file=sys.stderr)
+                continue
+            plan = json.loads((team_dir / "plan.json").read_text())
+            agents = plan["team"]["agents"]
+            for agent in agents:
+                proc, _ = run([mars, "-q", "extend", str(team_dir / f"{agent}.json"), "-o", str(team_dir / f"{agent}.mars")])
+                if proc.returncode != 0:
+                    print(f"{tag}: extend {agent} exit {proc.returncode}", file=sys.stderr)
+            ts_json = team_dir / "joint.json"
+            run([mars, "-q", "extend", str(team_dir / "plan.json"), "-o", str(ts_json), "--seed-budget", "0", "--no-first-situation"])
+            joint = json.loads(ts_json.read_text())
+            task, states = plan["task"], plan_states(joint)
+            ops = [s["operator"] for s in plan["plan"]]
+            failures = []
+            for i, step in enumerate(plan["plan"]):
+                agent = owner_of(step["action"], agents)
+                if agent is None:
+                    continue
+                failures.append((agent, states[i], ["--failed-step", str(i + 1)], "no-effect", i + 1))
+                pre_vars = [v for v, _ in task["operators"][ops[i]]["pre"] if len(task["variables"][v]["values"]) > 1]
+                for _ in range(args.perturbations if pre_vars else 0):
+                    state = list(states[i])
+                    v = rng.choice(pre_vars)
+                    state[v] = rng.choice([d for d in range(len(task["variables"][v]["values"])) if d != state[v]])
+                    failures.append((agent, state, [], "exogenous", i + 1))
+            for agent, state, extra, kind, step in failures:
+                state_file = team_dir / "state.json"
+                state_file.write_text(json.dumps(state_facts(joint["task"], state)))
+                proc, _ = run([mars, "-q", "repair", str(team_dir / f"{agent}.mars"), "--state", str(state_file), *extra])
+                try:
+                    answer = json.loads(proc.stdout)
+                except json.JSONDecodeError:
+                    print(f"{tag}: repair exit {proc.returncode}: {proc.stderr.strip()[:200]}", file=sys.stderr)
+                    continue
+                row = {"instance": tag, "agent": agent, "kind": kind, "step": step, "repair": answer["status"]}
+                if answer["status"] == "needs-help" and answer.get("help"):
+                    need = team_dir / "need.json"
+                    need.write_text(proc.stdout)
+                    helpers = []
+                    for other in agents:
+                        if other != agent:
+                            helpers += ["--helper", str(team_dir / f"{other}.mars")]
+                    observed = team_dir / "observed.pddl"
+                    proc, wall = run([mars, "-q", "assist", *helpers, "--state", str(state_file), "--request", str(need),
+                                      "--replan", "--write-problem", str(observed)])
+                    if proc.returncode not in (0, 12):
+                        print(f"{tag}: assist exit {proc.returncode}: {proc.stderr.strip()[:300]}", file=sys.stderr)
+                        row["assist"] = f"exit {proc.returncode}"
+                        rows.append(row)
+                        continue
+                    a = json.loads(proc.stdout)
+                    row.update({"assist": a["status"], "chosen": a["chosen"], "assist_wall_s": wall,
+                                "helper_us": [h["time_us"] for h in a["helpers"]],
+                                "verdicts": [h["answer"] for h in a["helpers"]]})
+                    actions = a["continuation"] if a["status"] == "helped" else a.get("replan", {}).get("plan", [])
+                    if a["status"] in ("helped", "replanned"):
+                        plan_file = team_dir / "answer.plan"
+                        plan_file.write_text("\n".join(actions) + "\n")
+                        v, _ = run([mars, "-q", "validate", str(domain), str(observed), str(plan_file)])
+                        row["valid"] = v.returncode == 0
+                rows.append(row)
+            print(f"{tag}: {len(agents)} agents, makespan {plan['team']['makespan']} for {len(ops)} steps, "
+                  f"{len(failures)} failures", file=sys.stderr)
+    summarize(rows)
+    if args.json:
+        Path(args.json).write_text(json.dumps(rows, indent=1))
+
+
+def summarize(rows):
+    by = {}
+    for r in rows:
+        by[r["repair"]] = by.get(r["repair"], 0) + 1
+    print(f"{len(rows)} failures; repair alone: " + ", ".join(f"{k} {v}" for k, v in sorted(by.items())))
+    asked = [r for r in rows if "assist" in r]
+    outcome = {}
+    for r in asked:
+        outcome[r["assist"]] = outcome.get(r["assist"], 0) + 1
+    print(f"needs-help given to mars assist: {len(asked)}: " + ", ".join(f"{k} {v}" for k, v in sorted(outcome.items())))
+    checked = [r for r in asked if "valid" in r]
+    print(f"continuations checked with mars validate: {len(checked)}, wrong: {sum(1 for r in checked if not r['valid'])}")
+    us = [t for r in asked for t in r.get("helper_us", [])]
+    if us:
+        print(f"time per helper in process: median {statistics.median(us):.0f} us, max {max(us):.0f} us "
+              f"over {len(us)} helper answers; load average {os.getloadavg()[0]:.1f}")
+    verdicts = {}
+    for r in asked:
+        for v in r.get("verdicts", []):
+            verdicts[v] = verdicts.get(v, 0) + 1
+    print("helper verdicts: " + ", ".join(f"{k} {v}" for k, v in sorted(verdicts.items())))
+
+
+if __name__ == "__main__":
+    main()
