@@ -86,6 +86,9 @@ def main():
                 continue
             plan = json.loads((team_dir / "plan.json").read_text())
             agents = plan["team"]["agents"]
+            if len(agents) < 2:
+                print(f"{tag}: one agent only, nobody to ask: skipped", file=sys.stderr)
+                continue
             for agent in agents:
                 proc, _ = run([mars, "-q", "extend", str(team_dir / f"{agent}.json"), "-o", str(team_dir / f"{agent}.mars")])
                 if proc.returncode != 0:
