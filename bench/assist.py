@@ -138,6 +138,7 @@ def main():
                     a = json.loads(proc.stdout)
                     row.update({"assist": a["status"], "chosen": a["chosen"], "assist_wall_s": wall,
                                 "helper_us": [h["time_us"] for h in a["helpers"]],
+                                "helper_cpu_us": [h["cpu_us"] for h in a["helpers"]],
                                 "verdicts": [h["answer"] for h in a["helpers"]]})
                     actions = a["continuation"] if a["status"] == "helped" else a.get("replan", {}).get("plan", [])
                     if a["status"] in ("helped", "replanned"):
@@ -166,9 +167,12 @@ def summarize(rows):
     checked = [r for r in asked if "valid" in r]
     print(f"continuations checked with mars validate: {len(checked)}, wrong: {sum(1 for r in checked if not r['valid'])}")
     us = [t for r in asked for t in r.get("helper_us", [])]
+    cpu = [t for r in asked for t in r.get("helper_cpu_us", [])]
     if us:
         print(f"time per helper in process: median {statistics.median(us):.0f} us, max {max(us):.0f} us "
-              f"over {len(us)} helper answers; load average {os.getloadavg()[0]:.1f}")
+              f"(wall clock); CPU median {statistics.median(cpu):.0f} us, p95 "
+              f"{sorted(cpu)[int(0.95 * (len(cpu) - 1))]:.0f} us, max {max(cpu):.0f} us; over {len(us)} "
+              f"helper answers; load average {os.getloadavg()[0]:.1f}")
     verdicts = {}
     for r in asked:
         for v in r.get("verdicts", []):

@@ -83,7 +83,8 @@ nlohmann::json helper_json(const reactive::TransitionSystem& ts, const reactive:
   nlohmann::json out = {{"agent", h.agent},
                         {"answer", reactive::verdict_name(h.verdict)},
                         {"expanded", h.expanded},
-                        {"time_us", h.seconds * 1e6}};
+                        {"time_us", h.seconds * 1e6},
+                        {"cpu_us", h.cpu_seconds * 1e6}};
   if (!h.path.empty() || h.verdict == reactive::HelpVerdict::CanHelp) {
     out["path"] = actions(h.path);
     out["path_cost"] = h.path_cost;

@@ -6,6 +6,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 
 #include "core/error.h"
@@ -108,6 +109,12 @@ void ResourceLimits::install_address_space_cap() const {
 
 double ResourceLimits::elapsed_seconds() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
 }
 
 LimitHit ResourceLimits::check() {

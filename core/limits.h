@@ -47,6 +47,10 @@ class ResourceLimits {
   LimitHit last_ = LimitHit::None;
 };
 
+// CPU time of the calling thread, in seconds: what a computation cost, without the time
+// the scheduler gave other processes (a loaded machine inflates wall clocks, not this).
+double thread_cpu_seconds();
+
 class Timer {
  public:
   double seconds() const {

@@ -209,6 +209,7 @@ HelperAnswer answer_of(const HelperInput& helper, const std::vector<sas::Fact>& 
   const RepairContext& ctx = *helper.context;
   const TransitionSystem& ts = ctx.ts();
   Timer timer;
+  const double cpu_start = thread_cpu_seconds();
   HelperAnswer out;
   out.agent = ts.options.agent;
   if (options.policy == Policy::Never) {
@@ -231,6 +232,7 @@ HelperAnswer answer_of(const HelperInput& helper, const std::vector<sas::Fact>& 
     out.verdict = HelpVerdict::Cannot;
     out.reason = path.why_not;
     out.seconds = timer.seconds();
+    out.cpu_seconds = thread_cpu_seconds() - cpu_start;
     return out;
   }
   out.path = path.ops;
@@ -257,6 +259,7 @@ HelperAnswer answer_of(const HelperInput& helper, const std::vector<sas::Fact>& 
   }
   out.back = std::move(back);
   out.seconds = timer.seconds();
+  out.cpu_seconds = thread_cpu_seconds() - cpu_start;
   return out;
 }
 

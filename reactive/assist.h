@@ -43,7 +43,8 @@ struct HelperAnswer {
   std::optional<RepairAnswer> back;  // its way back onto the plan after the path
   long long total_cost = -1;         // path + way back + the plan from where it rejoins
   long long expanded = 0;
-  double seconds = 0;  // this helper's search and way back, in process
+  double seconds = 0;      // this helper's search and way back, in process (wall clock)
+  double cpu_seconds = 0;  // the same in CPU time of the thread
   std::string reason;
 };
 

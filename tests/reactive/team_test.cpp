@@ -357,3 +357,36 @@ TEST_CASE("mars plan --agents, extend, repair and assist chain in a script",
   REQUIRE(r.exit_code == 0);
   CHECK(nlohmann::json::parse(r.out)["agents"].size() == 3);
 }
+
+TEST_CASE("CoDMAP MA-PDDL: the agents are the :agent objects, every action has its agent",
+          "[reactive][team][benchmarks]") {
+  const auto root = test::benchmarks_dir();
+  const auto ma = root ? root->parent_path() / "benchmarks-ma" : std::filesystem::path();
+  if (!root || !std::filesystem::is_directory(ma)) {
+    WARN("benchmarks-ma not found next to the benchmarks: skipped");
+    return;
+  }
+  int checked = 0;
+  for (const char* domain : {"rovers", "satellites", "logistics00", "depot"}) {
+    for (const char* problem : {"p01", "p02"}) {
+      INFO(domain << " " << problem);
+      const auto planned = test::plan_pddl(ma / domain / "domain.pddl",
+                                           ma / domain / (std::string(problem) + ".pddl"), 30);
+      REQUIRE(planned);
+      // No --agents and no --agent-type: the types of the actions' :agent parameters.
+      const Team team = make_team(planned->task, resolve_agents({}, planned->pddl, planned->task));
+      CHECK(team.agents.size() >= 2);
+      CHECK(team.unowned_operators().empty());
+      const Schedule schedule = schedule_plan(planned->task, planned->plan.operators);
+      std::string text;
+      for (int op : linearize(schedule, planned->plan.operators, true))
+        text += action(planned->task, op) + "\n";
+      const pddl::ParsedTask parsed =
+          pddl::load_task_text(planned->pddl.domain, planned->pddl.domain_file,
+                               planned->pddl.problem, planned->pddl.problem_file);
+      CHECK(validate::validate_plan_text(parsed.domain, parsed.problem, text, "team.plan").valid);
+      ++checked;
+    }
+  }
+  CHECK(checked == 8);
+}
