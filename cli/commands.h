@@ -21,6 +21,7 @@ void setup_repair(CLI::App& app, ExitCode& result);
 void setup_show(CLI::App& app, ExitCode& result);
 void setup_agents(CLI::App& app, ExitCode& result);
 void setup_assist(CLI::App& app, ExitCode& result);
+void setup_simulate(CLI::App& app, ExitCode& result);
 
 // --agents and --agent-type, shared by `mars agents` and `mars plan`.
 void add_agent_options(CLI::App& sub, reactive::AgentSpec& spec);

@@ -44,7 +44,9 @@ std::vector<int> agent_operators(const sas::Task& task, const std::string& agent
         (team.empty() ? has_argument(name, wanted) : operator_owner(name, team) == index))
       out.push_back(op);
   }
-  if (!wanted.empty() && out.empty())
+  // In a team an agent may have nothing to do in a task (a replan that needs none of its
+  // actions); alone, an agent without operators is a misspelt name.
+  if (!wanted.empty() && out.empty() && team.empty())
     throw UsageError(fmt::format("no operator has the agent '{}' among its arguments", agent));
   return out;
 }

@@ -204,8 +204,23 @@ bool back_on_plan(const RepairAnswer& back) {
          back.status == RepairStatus::RepairedOnline;
 }
 
-HelperAnswer answer_of(const HelperInput& helper, const std::vector<sas::Fact>& target,
-                       const AssistOptions& options, ResourceLimits& limits) {
+// The goals the helper's own steps achieve in the plan (the last writer of the goal's
+// variable is its step).
+std::vector<sas::Fact> own_goals(const TransitionSystem& ts, const Team& team, int agent) {
+  std::vector<sas::Fact> out;
+  for (const sas::Fact& g : ts.task.goal) {
+    int last = -1;
+    for (int i = 0; i < ts.plan_length(); ++i)
+      for (const sas::Effect& e : ts.task.operators[ts.plan.operators[i]].effects)
+        if (e.var == g.var) last = i;
+    if (last >= 0 && team.owner[ts.plan.operators[last]] == agent) out.push_back(g);
+  }
+  return out;
+}
+
+HelperAnswer answer_of(const HelperInput& helper, const Team& team,
+                       const std::vector<sas::Fact>& target, const AssistOptions& options,
+                       ResourceLimits& limits) {
   const RepairContext& ctx = *helper.context;
   const TransitionSystem& ts = ctx.ts();
   Timer timer;
@@ -249,9 +264,23 @@ HelperAnswer answer_of(const HelperInput& helper, const std::vector<sas::Fact>& 
     out.verdict = HelpVerdict::CanHelp;
     out.total_cost = out.path_cost + back.recovery_cost + ts.suffix_cost[back.resume_step];
   } else if (options.policy == Policy::KeepGoals) {
-    out.verdict = HelpVerdict::WillNot;
-    out.reason = "after helping it would not get back onto the team's plan (" + back.reason +
-                 "): its own goals would not stay reachable";
+    // Not back onto the whole plan (it may wait on the asker's own recovery): does it keep
+    // its own goals, those its steps of the plan achieve, within reach?
+    const std::vector<sas::Fact> goals = own_goals(ts, team, team.agent_index(ts.options.agent));
+    const PathFound keep = goals.empty() ? PathFound{true, {}, 0, 0, path.end_state, {}}
+                                         : search_for_fluents(ctx, path.end_state, own, goals,
+                                                              options.online_budget, limits);
+    if (keep.found) {
+      out.verdict = HelpVerdict::CanHelp;
+      out.total_cost = out.path_cost + keep.cost;
+      out.reason = fmt::format(
+          "does not rejoin the team's plan by itself ({}), but its own goals stay reachable "
+          "(cost {})",
+          back.reason, keep.cost);
+    } else {
+      out.verdict = HelpVerdict::WillNot;
+      out.reason = "after helping its own goals would not stay reachable (" + keep.why_not + ")";
+    }
   } else {
     out.verdict = HelpVerdict::CanHelp;
     out.total_cost = out.path_cost;
@@ -303,7 +332,8 @@ AssistAnswer assist(const AssistRequest& request, const std::vector<HelperInput>
   const std::vector<sas::Fact> target = request_facts(first.task, team, asker, request);
 
   AssistAnswer out;
-  for (const HelperInput& h : helpers) out.helpers.push_back(answer_of(h, target, options, limits));
+  for (const HelperInput& h : helpers)
+    out.helpers.push_back(answer_of(h, team, target, options, limits));
   for (int k = 0; k < static_cast<int>(out.helpers.size()); ++k) {
     const HelperAnswer& h = out.helpers[k];
     if (h.verdict != HelpVerdict::CanHelp) continue;

@@ -1,0 +1,162 @@
+// The execution architecture end to end (`simulate`): scripted and seeded failures on the
+// team problem and on benchmark domains, recovered in the paper's order (T', online search,
+// another agent, replanning), and runs that end with the goal true in the simulated world.
+#include "reactive/simulate.h"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/file_io.h"
+#include "parser/parser.h"
+#include "reactive/team.h"
+#include "tests/support/test_support.h"
+
+using namespace mars;
+using namespace mars::reactive;
+
+namespace {
+
+std::filesystem::path mars_file(const std::string& name) { return test::source_dir() / name; }
+
+sas::PddlText pddl_of(const std::filesystem::path& domain, const std::filesystem::path& problem) {
+  return {domain.string(), problem.string(), read_file(domain.string()),
+          read_file(problem.string())};
+}
+
+SimulateResult run(const sas::PddlText& pddl, SimulateOptions options,
+                   std::vector<Message>* log = nullptr) {
+  InProcessTransport transport([&](const Message& m) {
+    if (log) log->push_back(m);
+  });
+  ResourceLimits limits(std::nullopt, std::nullopt);
+  return simulate(pddl, options, transport, limits);
+}
+
+}  // namespace
+
+TEST_CASE("the team scenario: T', online search, another agent and replanning, in order",
+          "[reactive][simulate]") {
+  const auto pddl =
+      pddl_of(mars_file("domains/mars/domain.pddl"), mars_file("problems/mars/team.pddl"));
+  const pddl::ParsedTask parsed =
+      pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file);
+  SimulateOptions options;
+  options.agents = {"rover-a", "rover-b", "lander-l"};
+  options.scenario = read_scenario(mars_file("problems/mars/team-scenario.json").string(),
+                                   parsed.domain, parsed.problem, options.max_ticks);
+  std::vector<Message> log;
+  const SimulateResult result = run(pddl, options, &log);
+  CHECK(result.goal_reached);
+  std::vector<std::pair<std::string, FixedBy>> seen;
+  for (const FailureRecord& f : result.failures) seen.emplace_back(f.agent, f.fixed_by);
+  // Rover A's message that did not go out: the detour T' holds (send from w3); rover B's
+  // full store and its own lost message: online; the lander moved away: the lander helps;
+  // a rock where the task has none: the world left the task, the planner replans.
+  const std::vector<std::pair<std::string, FixedBy>> expected = {{"rover-a", FixedBy::TPrime},
+                                                                 {"rover-b", FixedBy::Online},
+                                                                 {"rover-b", FixedBy::Online},
+                                                                 {"rover-b", FixedBy::OtherAgent},
+                                                                 {"lander-l", FixedBy::Replan}};
+  CHECK(seen == expected);
+  CHECK(result.plans_made == 2);
+  // The lander's help went through the transport as a request and answers.
+  const auto count = [&](MessageKind kind) {
+    return std::count_if(log.begin(), log.end(), [&](const Message& m) { return m.kind == kind; });
+  };
+  CHECK(count(MessageKind::HelpRequest) == 1);
+  CHECK(count(MessageKind::HelpAnswer) == 2);
+  CHECK(count(MessageKind::NewPlan) == 2);
+
+  // The baseline replans at every failure and gets there too.
+  options.strategy = Strategy::Replan;
+  const SimulateResult baseline = run(pddl, options);
+  CHECK(baseline.goal_reached);
+  for (const FailureRecord& f : baseline.failures) CHECK(f.fixed_by == FixedBy::Replan);
+}
+
+TEST_CASE("seeded random failures: same seed, same events; runs reach the goal",
+          "[reactive][simulate]") {
+  test::TempDir dir;
+  const std::string domain = mars_file("domains/mars/domain.pddl").string();
+  const std::string problem = mars_file("problems/mars/p03.pddl").string();
+  auto once = [&](const std::string& name, const std::string& seed) {
+    return test::run_mars({"-q", "simulate", domain, problem, "--agent-type", "rover", "--seed",
+                           seed, "--no-effect", "0.2", "--event-rate", "0.1", "--events",
+                           (dir / name).string()});
+  };
+  const auto a = once("a.jsonl", "5");
+  const auto b = once("b.jsonl", "5");
+  const auto c = once("c.jsonl", "6");
+  // A random event can destroy what the goal needs (a rock taken away): then the run ends
+  // with no plan left, exit 12. Either way the exit code says what the summary says.
+  const auto summary = nlohmann::json::parse(a.out);
+  CHECK((a.exit_code == 0) == (summary["status"] == "goal-reached"));
+  CHECK(b.exit_code == a.exit_code);
+  CHECK(test::read_text(dir / "a.jsonl") == test::read_text(dir / "b.jsonl"));
+  CHECK(test::read_text(dir / "a.jsonl") != test::read_text(dir / "c.jsonl"));
+  CHECK(summary["failures"].get<int>() > 0);
+}
+
+TEST_CASE("a scenario that does not fit the task is refused before the run",
+          "[reactive][simulate]") {
+  test::TempDir dir;
+  const std::string domain = mars_file("domains/mars/domain.pddl").string();
+  const std::string problem = mars_file("problems/mars/team.pddl").string();
+  auto refused = [&](const std::string& scenario, const std::string& key) {
+    test::write_text(dir / "s.json", scenario);
+    const auto r = test::run_mars({"-q", "simulate", domain, problem, "--scenario",
+                                   (dir / "s.json").string(), "--max-ticks", "50"});
+    INFO(scenario << "\n" << r.err);
+    CHECK(r.exit_code == 31);
+    CHECK_THAT(r.err, Catch::Contains(key));
+    CHECK(r.out.empty());
+  };
+  refused(R"json({"events": [{"tick": 0, "no_effect": "(fly rover-a w1)"}]})json",
+          "events[0].no_effect");
+  refused(R"json({"events": [{"tick": 0, "set": "(at rover-z w1)", "value": true}]})json",
+          "events[0].set");
+  refused(R"json({"events": [{"tick": 80, "remove": "(rock-at w1)"}]})json", "events[0].tick");
+  refused(R"json({"events": [{"tick": 1}]})json", "events[0]");
+  const auto r = test::run_mars({"-q", "simulate", domain, problem, "--agents", "rover-q"});
+  CHECK(r.exit_code == 36);
+}
+
+TEST_CASE("benchmark teams under random failures reach their goals",
+          "[reactive][simulate][benchmarks]") {
+  const auto root = test::benchmarks_dir();
+  if (!root) {
+    WARN("benchmark folder absent (MARS_BENCHMARKS_DIR): skipped");
+    return;
+  }
+  int reached = 0, runs = 0, failures = 0;
+  for (const auto& [domain, problem, type] :
+       std::vector<std::tuple<std::string, std::string, std::vector<std::string>>>{
+           {"rovers", "p03", {"rover"}},
+           {"logistics00", "p02", {"truck", "airplane"}},
+           {"satellite", "p03", {"satellite"}}}) {
+    const auto pddl = pddl_of(*root / domain / "domain.pddl", *root / domain / (problem + ".pddl"));
+    const pddl::ParsedTask parsed =
+        pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file);
+    SimulateOptions options;
+    options.agents = resolve_agents({{}, type}, pddl, sas::Task{});
+    options.random = {0.15, 0.05, 0};
+    options.max_ticks = 300;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      INFO(domain << " " << problem << " seed " << seed);
+      options.random.seed = seed;
+      const SimulateResult result = run(pddl, options);
+      ++runs;
+      failures += static_cast<int>(result.failures.size());
+      if (result.goal_reached) {
+        ++reached;
+      } else {
+        // Only when no way is left: the planner, from the world as it is, finds no plan.
+        CHECK(result.reason.find("no plan") != std::string::npos);
+        REQUIRE_FALSE(result.failures.empty());
+        CHECK(result.failures.back().fixed_by == FixedBy::NotFixed);
+      }
+    }
+  }
+  CHECK(failures > 0);
+  CHECK(reached * 2 >= runs);
+}
