@@ -141,7 +141,8 @@ def main():
                                 "helper_cpu_us": [h["cpu_us"] for h in a["helpers"]],
                                 "verdicts": [h["answer"] for h in a["helpers"]]})
                     actions = a["continuation"] if a["status"] == "helped" else a.get("replan", {}).get("plan", [])
-                    if a["status"] in ("helped", "replanned"):
+                    row["complete"] = a.get("continuation_complete", False) or a["status"] == "replanned"
+                    if a["status"] == "replanned" or (a["status"] == "helped" and row["complete"]):
                         plan_file = team_dir / "answer.plan"
                         plan_file.write_text("\n".join(actions) + "\n")
                         v, _ = run([mars, "-q", "validate", str(domain), str(observed), str(plan_file)])
@@ -164,6 +165,9 @@ def summarize(rows):
     for r in asked:
         outcome[r["assist"]] = outcome.get(r["assist"], 0) + 1
     print(f"needs-help given to mars assist: {len(asked)}: " + ", ".join(f"{k} {v}" for k, v in sorted(outcome.items())))
+    partial = [r for r in asked if r.get("assist") == "helped" and not r.get("complete")]
+    print(f"helped with a partial continuation (the helper keeps its own goals but does not rejoin the "
+          f"plan; the asker repairs again after it): {len(partial)}")
     checked = [r for r in asked if "valid" in r]
     print(f"continuations checked with mars validate: {len(checked)}, wrong: {sum(1 for r in checked if not r['valid'])}")
     us = [t for r in asked for t in r.get("helper_us", [])]

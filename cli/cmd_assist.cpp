@@ -144,6 +144,7 @@ ExitCode run_assist(const AssistCommand& cmd) {
   out["chosen"] =
       answer.chosen >= 0 ? nlohmann::json(answer.helpers[answer.chosen].agent) : nlohmann::json();
   out["continuation"] = answer.continuation;
+  out["continuation_complete"] = answer.complete;
   if (answer.status == reactive::AssistStatus::Replanned) {
     const std::vector<std::string>& team = systems[0]->options.team;
     nlohmann::json per_agent = nlohmann::json::object();

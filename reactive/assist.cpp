@@ -258,6 +258,7 @@ HelperAnswer answer_of(const HelperInput& helper, const Team& team,
   back_query.observation.state = path.end_state;
   back_query.online_budget = options.online_budget;
   back_query.time_limit_s = options.time_limit_s;
+  back_query.find_help = false;
   RepairAnswer back = repair(ctx, back_query);
   out.expanded += back.expanded;
   if (back_on_plan(back)) {
@@ -334,14 +335,20 @@ AssistAnswer assist(const AssistRequest& request, const std::vector<HelperInput>
   AssistAnswer out;
   for (const HelperInput& h : helpers)
     out.helpers.push_back(answer_of(h, team, target, options, limits));
+  // The cheapest helper by total cost, among those that get back onto the plan first.
+  auto rejoins = [&](int k) { return out.helpers[k].back && back_on_plan(*out.helpers[k].back); };
   for (int k = 0; k < static_cast<int>(out.helpers.size()); ++k) {
     const HelperAnswer& h = out.helpers[k];
     if (h.verdict != HelpVerdict::CanHelp) continue;
-    if (out.chosen < 0 || h.total_cost < out.helpers[out.chosen].total_cost) out.chosen = k;
+    const bool better =
+        out.chosen < 0 || (rejoins(k) && !rejoins(out.chosen)) ||
+        (rejoins(k) == rejoins(out.chosen) && h.total_cost < out.helpers[out.chosen].total_cost);
+    if (better) out.chosen = k;
   }
   if (out.chosen >= 0) {
     out.status = AssistStatus::Helped;
     out.continuation = continuation_of(helpers[out.chosen].context->ts(), out.helpers[out.chosen]);
+    out.complete = rejoins(out.chosen);
     return out;
   }
   out.status = AssistStatus::NeedsReplan;

@@ -58,6 +58,10 @@ struct AssistAnswer {
   // The team's continuation from the observed state: the chosen helper's path, its way
   // back, then the plan from the step it rejoins at (PDDL actions).
   std::vector<std::string> continuation;
+  // True when the continuation reaches the goal: the helper gets back onto the plan. False
+  // when it only keeps its own goals: the asker then repairs again from where the help
+  // leaves it (as `mars simulate` does).
+  bool complete = false;
   std::vector<std::string> replan_actions;  // status Replanned: the team's new plan
   std::string reason;
 };

@@ -411,7 +411,7 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
                                  answer.disabled_actions.size(), observation.false_static[0]);
 
   // Under --agent: would other agents' actions fix it? Then say what they would change.
-  if (!ts.options.agent.empty()) {
+  if (!ts.options.agent.empty() && query.find_help) {
     Constraints everyone = c;
     // Within a team, "everyone" is the team's agents: an action of no agent (a storm's)
     // is nobody to ask.

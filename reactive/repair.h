@@ -29,6 +29,10 @@ struct RepairQuery {
   long long online_budget = 20000;     // expansions of the online search
   bool replan = false;                 // fall back to the planner from the state
   std::optional<double> time_limit_s;  // for the online search and replanning together
+  // Under --agent with no recovery: search with every agent's actions for the fluents the
+  // others would have to change (answer.help). Off where nobody would ask (a helper's way
+  // back in `assist`).
+  bool find_help = true;
 };
 
 // A fluent another agent would have to change: `atom` made true by `action`.
