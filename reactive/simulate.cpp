@@ -120,6 +120,12 @@ std::optional<TeamRuntime> plan_team(const sas::PddlText& pddl,
   const int n_agents = agents.empty() ? 1 : static_cast<int>(agents.size());
   for (int a = 0; a < n_agents; ++a) {
     ExtendOptions extend_options = options.extend;
+    if (options.strategy ==
+        Strategy::Replan) {  // the baseline never repairs: T' holds the plan only
+      extend_options.first_situation = false;
+      extend_options.exogenous = false;
+      extend_options.static_events = StaticEvents::Off;
+    }
     if (!agents.empty()) {
       extend_options.agent = agents[a];
       extend_options.team = agents;
@@ -129,6 +135,11 @@ std::optional<TeamRuntime> plan_team(const sas::PddlText& pddl,
     rt.contexts.push_back(std::make_unique<RepairContext>(*rt.systems.back()));
   }
   return rt;
+}
+
+bool recovered(const RepairAnswer& answer) {
+  return answer.status == RepairStatus::OnPlan || answer.status == RepairStatus::Repaired ||
+         answer.status == RepairStatus::RepairedOnline;
 }
 
 struct Item {
@@ -322,9 +333,14 @@ class Run {
       query.observation = seen;
       query.failed_step = failed_step;
       (void)at_index;
-      const RepairAnswer answer = repair(*rt_.contexts[agent], query);
-      if (answer.status == RepairStatus::OnPlan || answer.status == RepairStatus::Repaired ||
-          answer.status == RepairStatus::RepairedOnline) {
+      RepairAnswer answer = repair(*rt_.contexts[agent], query);
+      if (failed_step && !recovered(answer)) {
+        // No way around the action that did nothing: try it again (the plan from s_{N-1},
+        // which T' holds), as an executor would before anyone replans.
+        query.failed_step.reset();
+        answer = repair(*rt_.contexts[agent], query);
+      }
+      if (recovered(answer)) {
         take_recovery(answer.recovery,
                       answer.resume_step >= 0 ? answer.resume_step : answer.on_plan_step);
         record.fixed_by =
