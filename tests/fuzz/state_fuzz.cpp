@@ -1,6 +1,7 @@
 // libFuzzer target for the observed-state readers (reactive/observed_state.h): the JSON form
 // {"facts": [...]} and the PDDL (:init ...) form (first byte: even JSON, odd PDDL), then the
-// atoms mapped onto the task of the paper's Mars example. Only mars::Error may come out.
+// atoms read by the observation rule (reactive/observation.h) onto the task of the paper's
+// Mars example. Only mars::Error may come out.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -8,6 +9,7 @@
 #include "core/error.h"
 #include "core/json_file.h"
 #include "parser/parser.h"
+#include "reactive/observation.h"
 #include "reactive/observed_state.h"
 #include "sas/translate.h"
 
@@ -28,12 +30,12 @@ const mars::sas::Task& paper_task() {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
-  static const mars::reactive::AtomIndex index(paper_task());
+  static const mars::reactive::ObservationReader reader(paper_task(), mars::sas::PddlText{});
   try {
     const auto atoms = data[0] & 1 ? mars::reactive::atoms_from_pddl(text, "state.pddl")
                                    : mars::reactive::atoms_from_state_json(
                                          mars::parse_json_text(text, "s.json"), "s.json");
-    mars::reactive::state_from_atoms(paper_task(), index, atoms, "state");
+    reader.read(atoms, "state");
   } catch (const mars::Error&) {
   }
   return 0;
