@@ -378,7 +378,17 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     own_distance = std::make_unique<KernelDistance>(ts.task, c.allowed, ts.kernels, ts.suffix_cost);
     distance = own_distance.get();
   }
-  Found online = search_to_plan(ctx, state, c, distance, query.online_budget, &limits);
+  // a_N had no effect in s_{N-1} itself: T''s own search of that seed (the paper's first
+  // situation) has already proved that no path avoids a_N; searching again would only
+  // prove it twice.
+  const int failed = query.failed_step.value_or(0);
+  const bool proven_none = failed >= 1 && failed <= static_cast<int>(ts.figures.steps.size()) &&
+                           answer.state_id >= 0 &&
+                           answer.state_id == ts.plan_state_ids[failed - 1] &&
+                           ts.figures.steps[failed - 1].no_effect.unconnected == 1 &&
+                           query.rejoin == Rejoin::Any && answer.disabled_actions.empty();
+  Found online;
+  if (!proven_none) online = search_to_plan(ctx, state, c, distance, query.online_budget, &limits);
   answer.expanded += online.expanded;
   answer.budget_hit = online.budget_hit || online.time_hit;
   if (online.found) {
@@ -386,7 +396,11 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     return answer;
   }
   answer.reason =
-      online.time_hit ? "no recovery in T', and the time limit stopped the online search"
+      proven_none ? fmt::format(
+                        "no recovery: T''s search of the first situation at step {} proved "
+                        "that no path avoids a_{}",
+                        failed - 1, failed)
+      : online.time_hit ? "no recovery in T', and the time limit stopped the online search"
       : online.budget_hit
           ? fmt::format("no recovery in T' and none within the online budget of {} expansions",
                         query.online_budget)

@@ -65,7 +65,8 @@ nlohmann::json SimulateResult::summary() const {
                         {"deliberation_total_s", total},
                         {"executed_cost", executed_cost},
                         {"plan_cost", plan_cost},
-                        {"plans_made", plans_made}};
+                        {"plans_made", plans_made},
+                        {"preparation_s", preparation_s}};
   if (!reason.empty()) out["reason"] = reason;
   return out;
 }
@@ -78,8 +79,27 @@ struct TeamRuntime {
   planner::Plan plan;
   sas::PddlText pddl;
   Team team;
+  // What every agent senses, read by one reader; made where the runtime stays (it refers
+  // to `task`, so not before the runtime is moved into place).
+  std::unique_ptr<ObservationReader> reader;
+  // Each agent's T', built when its reactive planner is first needed: an agent that never
+  // fails costs no extension (and the replanning baseline builds none).
   std::vector<std::unique_ptr<TransitionSystem>> systems;  // one per agent (or one)
   std::vector<std::unique_ptr<RepairContext>> contexts;
+  ExtendOptions extend_options;
+
+  RepairContext& context(int agent) {
+    if (!contexts[agent]) {
+      ExtendOptions o = extend_options;
+      if (!team.agents.empty()) {
+        o.agent = team.agents[agent];
+        o.team = team.agents;
+      }
+      systems[agent] = std::make_unique<TransitionSystem>(extend(task, plan, o, pddl));
+      contexts[agent] = std::make_unique<RepairContext>(*systems[agent]);
+    }
+    return *contexts[agent];
+  }
 
   int agent_of(int op) const { return team.agents.empty() ? 0 : std::max(0, team.owner[op]); }
   std::string agent_name(int agent) const {
@@ -118,22 +138,9 @@ std::optional<TeamRuntime> plan_team(const sas::PddlText& pddl,
   }
   rt.plan = *result.plan;
   const int n_agents = agents.empty() ? 1 : static_cast<int>(agents.size());
-  for (int a = 0; a < n_agents; ++a) {
-    ExtendOptions extend_options = options.extend;
-    if (options.strategy ==
-        Strategy::Replan) {  // the baseline never repairs: T' holds the plan only
-      extend_options.first_situation = false;
-      extend_options.exogenous = false;
-      extend_options.static_events = StaticEvents::Off;
-    }
-    if (!agents.empty()) {
-      extend_options.agent = agents[a];
-      extend_options.team = agents;
-    }
-    rt.systems.push_back(
-        std::make_unique<TransitionSystem>(extend(rt.task, rt.plan, extend_options, rt.pddl)));
-    rt.contexts.push_back(std::make_unique<RepairContext>(*rt.systems.back()));
-  }
+  rt.systems.resize(n_agents);
+  rt.contexts.resize(n_agents);
+  rt.extend_options = options.extend;
   return rt;
 }
 
@@ -171,6 +178,11 @@ class Run {
       return result_;
     }
     rt_ = std::move(*first);
+    // Before execution, as in the paper: every agent's T' is built offline. After a replan
+    // they are rebuilt when first needed, inside that failure's deliberation.
+    if (options_.strategy == Strategy::Paper)
+      for (int a = 0; a < static_cast<int>(rt_.contexts.size()); ++a) rt_.context(a);
+    result_.preparation_s = timer.seconds();
     result_.plan_cost = rt_.plan.cost;
     result_.plans_made = 1;
     send_new_plan("planner");
@@ -216,11 +228,23 @@ class Run {
 
   std::string action(int op) const { return planner::pddl_action(rt_.task.operators[op].name); }
 
-  Observation observe(int agent) {
+  ObservedAtoms world_atoms() const {
     ObservedAtoms atoms;
     for (const std::string& a : world_.true_atoms())
       atoms.true_atoms.push_back({a, "world", 0, 0, {}});
-    return rt_.contexts[agent]->observations().read(atoms, "the simulated world");
+    return atoms;
+  }
+
+  // What the monitors sense, over the plan's task (every agent sees the same world here).
+  Observation sense() {
+    if (!rt_.reader) rt_.reader = std::make_unique<ObservationReader>(rt_.task, rt_.pddl);
+    return rt_.reader->read(world_atoms(), "the simulated world");
+  }
+
+  // The same world as an agent's reactive planner reads it: over its T''s task (which may
+  // hold static atoms as variables).
+  Observation sense_for(int agent) {
+    return rt_.context(agent).observations().read(world_atoms(), "the simulated world");
   }
 
   void set_world_atom(const std::string& atom, bool value, const std::string& cause) {
@@ -246,7 +270,7 @@ class Run {
     const int var = vars[rng_() % vars.size()];
     const auto& values = rt_.task.variables[var].values;
     if (values.size() < 2) return;
-    const Observation now = observe(0);
+    const Observation now = sense();
     int value = static_cast<int>(rng_() % (values.size() - 1));
     if (value >= now.state[var]) ++value;
     const std::string old_atom = sas::value_name_to_pddl(values[now.state[var]]);
@@ -278,7 +302,7 @@ class Run {
     const Item item = todo_.front();
     const int agent = rt_.agent_of(item.op);
     const std::string name = rt_.agent_name(agent);
-    const Observation before = observe(agent);
+    const Observation before = sense();
     // The monitor checks the monitor parameters that end here: the causal links the next
     // action consumes, i.e. its preconditions (the paper's <v, d, t_s, t_e> at t_e).
     const bool holds = !before.outside() && planner::is_applicable(rt_.task, before.state, item.op);
@@ -300,7 +324,7 @@ class Run {
       if (refused)
         send(MessageKind::Event, "world", name, {{"refused", text}, {"why", refused->message}});
     }
-    const Observation after = observe(agent);
+    const Observation after = sense();
     const bool no_effect = !after.outside() && after.state == before.state &&
                            planner::successor(rt_.task, before.state, item.op) != before.state;
     send(MessageKind::Observation, name, name,
@@ -326,19 +350,20 @@ class Run {
     record.what = what;
     send(MessageKind::Discrepancy, record.agent, record.agent, {{"what", what}});
     Timer timer;
-    const Observation seen = observe(agent);
     bool fixed = false;
-    if (options_.strategy == Strategy::Paper && !seen.outside()) {
+    // The replanning baseline never asks its reactive planner (and builds no T').
+    const bool reactive = options_.strategy == Strategy::Paper && !sense().outside();
+    if (reactive) {
       RepairQuery query;
-      query.observation = seen;
+      query.observation = sense_for(agent);
       query.failed_step = failed_step;
       (void)at_index;
-      RepairAnswer answer = repair(*rt_.contexts[agent], query);
+      RepairAnswer answer = repair(rt_.context(agent), query);
       if (failed_step && !recovered(answer)) {
         // No way around the action that did nothing: try it again (the plan from s_{N-1},
         // which T' holds), as an executor would before anyone replans.
         query.failed_step.reset();
-        answer = repair(*rt_.contexts[agent], query);
+        answer = repair(rt_.context(agent), query);
       }
       if (recovered(answer)) {
         take_recovery(answer.recovery,
@@ -389,7 +414,7 @@ class Run {
     std::vector<HelperInput> helpers;
     for (int other = 0; other < static_cast<int>(rt_.team.agents.size()); ++other) {
       if (other == agent) continue;
-      helpers.push_back({rt_.contexts[other].get(), observe(other), rt_.team.agents[other]});
+      helpers.push_back({&rt_.context(other), sense_for(other), rt_.team.agents[other]});
     }
     send(MessageKind::HelpRequest, record.agent, "all", {{"fluents", fluents}});
     AssistOptions assist_options;
@@ -405,12 +430,12 @@ class Run {
     // After the helper's path the asker goes on with its own recovery (the fluents it
     // needed now hold); failing that, the helper's own way back onto the plan.
     std::vector<int> ops = chosen.path;
-    std::vector<int> state = observe(agent).state;
-    for (int op : chosen.path) state = planner::successor(rt_.task, state, op);
     RepairQuery after;
-    after.observation = observe(agent);
-    after.observation.state = state;
-    const RepairAnswer own = repair(*rt_.contexts[agent], after);
+    after.observation = sense_for(agent);
+    const sas::Task& own_task = rt_.context(agent).ts().task;
+    for (int op : chosen.path)
+      after.observation.state = planner::successor(own_task, after.observation.state, op);
+    const RepairAnswer own = repair(rt_.context(agent), after);
     int resume = static_cast<int>(rt_.plan.operators.size());
     if (own.status == RepairStatus::OnPlan || own.status == RepairStatus::Repaired ||
         own.status == RepairStatus::RepairedOnline) {

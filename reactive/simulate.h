@@ -54,6 +54,7 @@ struct SimulateResult {
   long long executed_cost = 0;  // of the actions that ran (failed ones included)
   long long plan_cost = 0;      // of the first plan
   int plans_made = 0;           // the first one and every replan
+  double preparation_s = 0;     // before execution: the first plan and the agents' T's
   std::vector<FailureRecord> failures;
   std::string reason;  // why it stopped without the goal
   nlohmann::json summary() const;
