@@ -102,7 +102,8 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
   nlohmann::json summary = result.summary();
   summary["strategy"] = cmd.strategy;
   fmt::print("{}\n", summary.dump(2));
-  return result.goal_reached ? ExitCode::Success : ExitCode::Incomplete;
+  if (result.goal_reached) return ExitCode::Success;
+  return result.limit_hit ? ExitCode::OutOfTime : ExitCode::Incomplete;
 }
 
 }  // namespace
@@ -132,8 +133,8 @@ void setup_simulate(CLI::App& app, ExitCode& result) {
       "\"(rock-at w1)\"}]}\n"
       "Example: mars simulate domains/mars/domain.pddl problems/mars/team.pddl \\\n"
       "  --agents rover-a,rover-b,lander-l --scenario problems/mars/team-scenario.json\n"
-      "Exit codes: 0 the goal holds; 12 it does not (no way left, or --max-ticks); 31 bad\n"
-      "input (a scenario's key named); 36 bad usage.");
+      "Exit codes: 0 the goal holds; 12 it does not (no way left, or --max-ticks); 23 the\n"
+      "time limit stopped it; 31 bad input (a scenario's key named); 36 bad usage.");
   sub->callback([cmd, &result] { result = run_simulate(*cmd); });
 }
 

@@ -194,6 +194,11 @@ class Run {
         result_.goal_reached = true;
         return result_;
       }
+      if (limits_.check_now() != LimitHit::None) {
+        result_.reason = "the time or memory limit stopped the run";
+        result_.limit_hit = true;
+        return result_;
+      }
       if (!step()) return result_;
       if (timer.seconds() >= next_progress_s_) {
         progress("simulate: tick {}, {} failures, {} actions to go", tick_, result_.failures.size(),

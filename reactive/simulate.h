@@ -56,7 +56,8 @@ struct SimulateResult {
   int plans_made = 0;           // the first one and every replan
   double preparation_s = 0;     // before execution: the first plan and the agents' T's
   std::vector<FailureRecord> failures;
-  std::string reason;  // why it stopped without the goal
+  std::string reason;      // why it stopped without the goal
+  bool limit_hit = false;  // --time-limit / --memory-limit stopped it (exit 23)
   nlohmann::json summary() const;
 };
 

@@ -160,3 +160,13 @@ TEST_CASE("benchmark teams under random failures reach their goals",
   CHECK(failures > 0);
   CHECK(reached * 2 >= runs);
 }
+
+TEST_CASE("simulate stops cleanly at its time limit", "[reactive][simulate]") {
+  const auto r = test::run_mars({"-q", "simulate", mars_file("domains/mars/domain.pddl").string(),
+                                 mars_file("problems/mars/team.pddl").string(), "--agent-type",
+                                 "rover,lander", "--time-limit", "0.001"});
+  CHECK(r.exit_code == 23);
+  const auto summary = nlohmann::json::parse(r.out);
+  CHECK(summary["status"] == "failed");
+  CHECK_THAT(summary["reason"].get<std::string>(), Catch::Contains("limit"));
+}
