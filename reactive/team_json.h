@@ -1,5 +1,5 @@
 // The team as JSON: what `mars agents` prints, and the "team" section `mars plan --agents`
-// writes into plan.json (docs/team.md): the agents, the schedule, the monitor parameters,
+// writes into plan.json (README, "Teams"): the agents, the schedule, the monitor parameters,
 // and in an agent's own plan file which agent it is.
 #pragma once
 
