@@ -7,8 +7,8 @@ target_link_libraries(mars PRIVATE mars_reactive mars_validate CLI11::CLI11)
 # touching one command still rebuilds only its batch.
 set_target_properties(mars PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
 # A static binary starts in a few milliseconds less (no dynamic loading of libstdc++), which
-# is most of the time of `mars translate` or `mars repair` on small tasks. fmt is used
-# header-only (core/) because Debian ships no static libfmt.
+# is most of the time of `mars translate` or `mars repair` on small tasks. fmt is compiled
+# into mars_core (core/fmt_library.cpp) because Debian ships no static libfmt.
 option(MARS_STATIC_BINARY "Link the mars executable statically" ON)
 if(MARS_STATIC_BINARY)
   target_link_options(mars PRIVATE -static)

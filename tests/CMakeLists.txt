@@ -4,6 +4,7 @@ include(Catch)
 
 add_library(mars_test_main OBJECT support/catch_main.cpp support/test_support.cpp)
 target_link_libraries(mars_test_main PUBLIC Catch2::Catch2 mars_core)
+target_compile_options(mars_test_main PRIVATE -O1)  # Catch's runner: -O3 buys nothing here
 target_include_directories(mars_test_main PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(mars_test_main PUBLIC
   MARS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

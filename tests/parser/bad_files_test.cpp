@@ -69,7 +69,7 @@ TEST_CASE("200 000 nested lists are bad input, not a stack overflow", "[parser][
   std::string deep = "(define (domain d) (:predicates (p)) (:action a :precondition ";
   const size_t first = deep.size();
   for (int i = 0; i < 200000; ++i) deep += "(and ";
-  deep += std::string(200000, ')') + "))";
+  deep.append(200000, ')').append("))");
   try {
     pddl::parse_domain(deep, "deep.pddl");
     FAIL("no error");
@@ -80,9 +80,10 @@ TEST_CASE("200 000 nested lists are bad input, not a stack overflow", "[parser][
     CHECK_THAT(e.message(), Catch::Contains("nested deeper than 1000"));
   }
   // Bare parentheses, with and without their closing ones: located bad input too.
+  const std::string open(200000, '(');
+  const std::string header = "(define (domain d) (:action a :precondition ";
   for (const std::string& bare :
-       {std::string(200000, '('), std::string(200000, '(') + std::string(200000, ')'),
-        "(define (domain d) (:action a :precondition " + std::string(200000, '(')}) {
+       {open, std::string(open).append(200000, ')'), std::string(header).append(open)}) {
     try {
       pddl::parse_domain(bare, "bare.pddl");
       FAIL("no error");
@@ -94,6 +95,6 @@ TEST_CASE("200 000 nested lists are bad input, not a stack overflow", "[parser][
   // Exactly the limit is fine.
   std::string ok = "(define (domain d) (:predicates (p)) (:action a :parameters () :precondition ";
   for (int i = 0; i < pddl::kMaxNestingDepth - 2; ++i) ok += "(and ";
-  ok += std::string(pddl::kMaxNestingDepth - 2, ')') + "))";
+  ok.append(pddl::kMaxNestingDepth - 2, ')').append("))");
   CHECK_NOTHROW(pddl::parse_domain(ok, "ok.pddl"));
 }
