@@ -126,7 +126,8 @@ void setup_extend(CLI::App& app, ExitCode& /*result*/) {
                   "States in T' at most (default 500000); stops cleanly, keeps what it had")
       ->check(at_least(1));
   sub->add_option("--time-limit", cmd->time_limit,
-                  "Stop extending after this long (300s, 5m); T' keeps what it had");
+                  "Stop extending after this long (300s, 5m): T' keeps what it had, is written "
+                  "whole, a warning says so, exit 0");
   sub->add_option("--memory-limit", cmd->memory_limit,
                   "Stop extending at this much memory (2G, 512M); T' keeps what it had");
   sub->add_flag("--no-first-situation", cmd->no_first,

@@ -51,11 +51,20 @@ reactive::RepairQuery query_defaults(const RepairCommand& cmd) {
   return query;
 }
 
-ExitCode exit_code_of(const reactive::RepairAnswer& answer) {
-  return answer.status == reactive::RepairStatus::NeedsHelp ||
-                 answer.status == reactive::RepairStatus::NeedsReplan
-             ? ExitCode::Incomplete
-             : ExitCode::Success;
+// No answer: 23 when the time limit stopped the online search or the replanning (as
+// `mars plan` out of time), else 12. `seconds` is how long reactive::repair took; its
+// ResourceLimits start with the call, so a search stopped at or after the limit was stopped
+// by it.
+ExitCode exit_code_of(const reactive::RepairAnswer& answer, const reactive::RepairQuery& query,
+                      double seconds) {
+  if (answer.status != reactive::RepairStatus::NeedsHelp &&
+      answer.status != reactive::RepairStatus::NeedsReplan)
+    return ExitCode::Success;
+  const bool replan_timed_out =
+      answer.replan_search && answer.replan_search->status == planner::SearchStatus::OutOfTime;
+  const bool search_timed_out =
+      answer.budget_hit && query.time_limit_s && seconds >= *query.time_limit_s;
+  return replan_timed_out || search_timed_out ? ExitCode::OutOfTime : ExitCode::Incomplete;
 }
 
 // One line of the stream: the JSON of --state, and optionally "failed_step", "step" and
@@ -158,7 +167,9 @@ ExitCode run_repair(const RepairCommand& cmd) {
   const std::string state_file = cmd.state_json.empty() ? cmd.state_pddl : cmd.state_json;
   reactive::RepairQuery query = defaults;
   query.observation = context.observations().read(atoms, state_file);
+  Timer repair_timer;
   const reactive::RepairAnswer answer = reactive::repair(context, query);
+  const double repair_s = repair_timer.seconds();
   nlohmann::json out = reactive::answer_to_json(ts, query, answer);
   const double query_s = timer.seconds();
 
@@ -186,7 +197,7 @@ ExitCode run_repair(const RepairCommand& cmd) {
                     {"query_s", query_s},
                     {"total_s", total.seconds()}};
   fmt::print("{}\n", out.dump(2));
-  return exit_code_of(answer);
+  return exit_code_of(answer, query, repair_s);
 }
 
 }  // namespace
@@ -221,7 +232,8 @@ void setup_repair(CLI::App& app, ExitCode& result) {
       ->check(at_least(0));
   sub->add_flag("--replan", cmd->replan, "Fall back to the planner from the observed state");
   sub->add_option("--time-limit,--replan-time-limit", cmd->time_limit,
-                  "Time limit for the online search and --replan together (30s, 2m)");
+                  "Time limit for the online search and --replan together (30s, 2m): no answer "
+                  "within it is needs-help, exit 23");
   sub->add_option("--memory-limit", cmd->memory_limit,
                   "Memory limit (2G, 512M): exit 22 beyond it");
   sub->add_option("--write-problem", cmd->write_problem,
@@ -237,8 +249,9 @@ void setup_repair(CLI::App& app, ExitCode& result) {
       "Atoms of variables the translator dropped are ignored (reported). A state the task\n"
       "cannot express is needs-replan; --replan grounds the PDDL again from it.\n"
       "Status and exit code: on-plan, repaired (from T'), repaired-online, replanned: 0;\n"
-      "needs-help, needs-replan: 12; bad state or T' file: 31. --stream exits 0 at the end\n"
-      "of input; a bad line gets {\"status\": \"error\", \"line\": N, \"exit_code\": 31, ...}.\n"
+      "needs-help, needs-replan: 12, or 23 when --time-limit stopped the search; bad state or\n"
+      "T' file: 31. --stream exits 0 at the end of input; a bad line gets\n"
+      "{\"status\": \"error\", \"line\": N, \"exit_code\": 31, ...}.\n"
       "Example: mars repair ts.mars --state observed.json --failed-step 1");
   sub->callback([cmd, &result] { result = run_repair(*cmd); });
 }
