@@ -23,12 +23,14 @@ void write_counter(const test::TempDir& dir, int bits) {
   for (int i = 0; i < bits; ++i) domain += fmt::format(" b{}", i);
   domain += ")\n  (:predicates (one ?b) (zero ?b) (done))\n";
   for (int i = 0; i < bits; ++i) {
-    std::string pre = fmt::format("(zero b{})", i), eff = fmt::format("(one b{}) (not (zero b{}))", i, i);
+    std::string pre = fmt::format("(zero b{})", i),
+                eff = fmt::format("(one b{}) (not (zero b{}))", i, i);
     for (int j = 0; j < i; ++j) {
       pre += fmt::format(" (one b{})", j);
       eff += fmt::format(" (zero b{}) (not (one b{}))", j, j);
     }
-    domain += fmt::format("  (:action inc{} :precondition (and {}) :effect (and {}))\n", i, pre, eff);
+    domain +=
+        fmt::format("  (:action inc{} :precondition (and {}) :effect (and {}))\n", i, pre, eff);
   }
   domain += "  (:action reset :effect (and";
   for (int i = 0; i < bits; ++i) domain += fmt::format(" (zero b{}) (not (one b{}))", i, i);
@@ -42,18 +44,17 @@ void write_counter(const test::TempDir& dir, int bits) {
     init += fmt::format(" (one b{})", i);
     zeros += fmt::format("{}\"(zero b{})\"", i == 0 ? "" : ", ", i);
   }
-  test::write_text(dir / "problem.pddl",
-                   fmt::format("(define (problem c) (:domain counter)\n"
-                               "  (:init{}) (:goal (done)))\n",
-                               init));
+  test::write_text(dir / "problem.pddl", fmt::format("(define (problem c) (:domain counter)\n"
+                                                     "  (:init{}) (:goal (done)))\n",
+                                                     init));
   test::write_text(dir / "zeros.json", fmt::format("{{\"facts\": [{}]}}\n", zeros));
 }
 
 std::string plan_counter(const test::TempDir& dir, int bits) {
   write_counter(dir, bits);
   const std::string plan = (dir / "plan.json").string();
-  const auto planned = test::run_mars({"plan", (dir / "domain.pddl").string(),
-                                       (dir / "problem.pddl").string(), "-o", plan});
+  const auto planned = test::run_mars(
+      {"plan", (dir / "domain.pddl").string(), (dir / "problem.pddl").string(), "-o", plan});
   INFO(planned.err);
   REQUIRE(planned.exit_code == 0);
   return plan;
@@ -82,12 +83,14 @@ TEST_CASE("mars extend --time-limit stops the seed searches and writes the T' it
   const auto limited = test::run_mars({"extend", plan, "-o", cut, "--time-limit", "0s"});
   INFO(limited.err);
   CHECK(limited.exit_code == 0);
-  CHECK_THAT(limited.err, Contains("warning: extend: the time limit was hit; T' keeps what it had"));
+  CHECK_THAT(limited.err,
+             Contains("warning: extend: the time limit was hit; T' keeps what it had"));
   CHECK(states_of(cut) >= 2);  // s_0 and s_1, the plan
   CHECK(states_of(cut) < states_of(full));
 
   // The T' written is whole: repair reads it and answers from it.
-  const auto on_plan = test::run_mars({"repair", cut, "--state-pddl", (dir / "problem.pddl").string()});
+  const auto on_plan =
+      test::run_mars({"repair", cut, "--state-pddl", (dir / "problem.pddl").string()});
   INFO(on_plan.err);
   CHECK(on_plan.exit_code == 0);
   CHECK_THAT(on_plan.out, Contains("\"on-plan\""));

@@ -36,17 +36,19 @@ if [ -d "$bench" ]; then
   for f in "$bench"/*/p01.pddl; do seed pddl "$f" '\001'; done
 fi
 
-# output.sas, plan.json, ts.json and states from the Mars example, made by mars itself.
+# output.sas, plan.json, T' (ts.json and binary) and states from the Mars example, made by mars itself.
 domain=$src/domains/mars/domain.pddl
 for p in "$src"/problems/mars/paper.pddl "$src"/problems/mars/p01.pddl; do
   n=$(basename "$p" .pddl)
   "$mars" -q translate "$domain" "$p" -o "$work/$n.sas"
   "$mars" -q plan "$domain" "$p" -o "$work/$n.plan.json" --ipc "$work/$n.ipc" >/dev/null
   "$mars" -q extend "$work/$n.plan.json" --agent rover-a -o "$work/$n.ts.json"
+  "$mars" -q extend "$work/$n.plan.json" --agent rover-a -o "$work/$n.ts.mars"
   seed sas "$work/$n.sas"
   seed plan "$work/$n.plan.json"
   seed plan "$work/$n.ipc"
   seed ts "$work/$n.ts.json"
+  seed ts "$work/$n.ts.mars"
 done
 for f in "$src"/tests/data/plans/*; do seed plan "$f"; done
 for f in "$src"/problems/mars/*.json; do seed state "$f" '\000'; done

@@ -1,6 +1,7 @@
-// libFuzzer target for the ts.json readers (reactive/ts_file.h): the DOM path (ts_from_json)
-// and the file path `mars repair` takes (read_ts_file, its own scanner), fed the same bytes.
-// Only mars::Error may come out.
+// libFuzzer target for the T' readers (reactive/ts_file.h): the ts.json text reader
+// (read_ts_json_text) and the file path `mars repair` takes (read_ts_file: the binary T' when
+// the bytes start with its magic, else ts.json), fed the same bytes. Only mars::Error may
+// come out.
 #include <unistd.h>
 
 #include <cstddef>
@@ -9,13 +10,12 @@
 #include <string>
 
 #include "core/error.h"
-#include "core/json_file.h"
 #include "reactive/ts_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    mars::reactive::ts_from_json(mars::parse_json_text(text, "ts.json"), "ts.json");
+    mars::reactive::read_ts_json_text(text, "ts.json");
   } catch (const mars::Error&) {
   }
   static const std::string path = "/tmp/mars-ts-fuzz-" + std::to_string(getpid()) + ".json";

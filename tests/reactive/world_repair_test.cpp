@@ -322,7 +322,7 @@ TEST_CASE("agent: recoveries and replans use only the agent's actions", "[reacti
   const TransitionSystem ts = extend(planned->task, planned->plan, options, planned->pddl);
   const RepairContext ctx(ts);
   std::mt19937 rng(816);
-  int answered = 0, helped = 0;
+  int answered = 0;
   for (int k = 0; k < 60; ++k) {
     const int i = static_cast<int>(rng() % (ts.plan_length() + 1));
     std::vector<int> state = ts.state(ts.plan_state_ids[i]);
@@ -335,7 +335,6 @@ TEST_CASE("agent: recoveries and replans use only the agent's actions", "[reacti
     query.online_budget = 3000;
     const RepairAnswer a = repair(ctx, query);
     if (a.status == RepairStatus::NeedsHelp) {
-      helped += a.help.empty() ? 0 : 1;
       for (const HelpNeeded& h : a.help) CHECK(h.action.find("rover-a") == std::string::npos);
       continue;
     }
