@@ -1,6 +1,7 @@
-// libFuzzer target for the T' readers (reactive/ts_file.h): the ts.json text reader and the
-// file path `mars repair` takes (read_ts_file, which tells the binary T' from ts.json by its
-// first bytes and maps the binary one), fed the same bytes. Only mars::Error may come out.
+// libFuzzer target for the T' readers (reactive/ts_file.h): the ts.json text reader
+// (read_ts_json_text) and the file path `mars repair` takes (read_ts_file: the binary T' when
+// the bytes start with its magic, else ts.json), fed the same bytes. Only mars::Error may
+// come out.
 #include <unistd.h>
 
 #include <cstddef>
