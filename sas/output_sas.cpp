@@ -156,6 +156,12 @@ class Reader {
   int count(const char* what, long long max = 1LL << 30) {
     long long value = ints<1>(what)[0];
     if (value < 0 || value > max) fail(fmt::format("{} out of range: {}", what, value));
+    // Every counted item takes a line of its own, so a count beyond the bytes left cannot be
+    // right; refused before anything is allocated for it (fuzz_sas: 90 bytes declaring 260
+    // million variables allocated gigabytes).
+    const std::size_t left = text_.size() - std::min(pos_, text_.size());
+    if (static_cast<unsigned long long>(value) > left)
+      fail(fmt::format("{} is {}, but only {} bytes follow", what, value, left));
     return static_cast<int>(value);
   }
 

@@ -186,3 +186,23 @@ TEST_CASE("load_task_inputs reads .sas and PDDL, and refuses other input counts"
     CHECK(pddl.task.num_operators() > 0);
   }
 }
+
+TEST_CASE("a count larger than the rest of the file is refused before allocating for it",
+          "[sas][output]") {
+  // fuzz_sas's timeout (tests/fuzz, 2026-12-16): 90 bytes declaring 260 million variables
+  // made the reader allocate them all first.
+  const std::string found =
+      "begin_version\n3\nend_version\nbegin_metric\n0\nend_metric\n00000000000260419706";
+  const std::string e = error_of(found);
+  CHECK_THAT(e, Catch::Contains("bad.sas:7:"));
+  CHECK_THAT(e, Catch::Contains("the number of variables is 260419706, but only 0 bytes follow"));
+  // The same for a domain size, a mutex group, the operators: every count is checked.
+  const std::string good = sas::write_output_sas(small_task());
+  const std::size_t at = good.find("begin_operator\n");
+  REQUIRE(at != std::string::npos);
+  const std::size_t count_start = good.rfind('\n', at - 2) + 1;  // the line before: the count
+  std::string many_ops = good.substr(0, count_start) + "1000000\n" + good.substr(at);
+  CHECK_THAT(error_of(many_ops), Catch::Contains("the number of operators is 1000000, but only"));
+  // A count the file can hold is still read as before.
+  CHECK_NOTHROW(sas::read_output_sas(good, "good.sas"));
+}
