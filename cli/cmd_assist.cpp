@@ -37,6 +37,7 @@ struct AssistCommand {
   long long online_budget = 20000;
   bool replan = false;
   std::string time_limit;
+  std::string memory_limit;
   std::string write_problem;
 };
 
@@ -112,7 +113,10 @@ ExitCode run_assist(const AssistCommand& cmd) {
   const reactive::AssistRequest request = read_request(cmd);  // usage errors first
   OutputSet outputs;
   if (!cmd.write_problem.empty()) outputs.add(cmd.write_problem);
-  ResourceLimits limits(options.time_limit_s, std::nullopt);
+  std::optional<std::size_t> memory_limit;
+  if (!cmd.memory_limit.empty()) memory_limit = parse_memory_bytes(cmd.memory_limit);
+  ResourceLimits limits(options.time_limit_s, memory_limit);
+  if (memory_limit) limits.install_address_space_cap();
 
   Timer timer;
   std::vector<std::unique_ptr<reactive::TransitionSystem>> systems;
@@ -166,8 +170,16 @@ ExitCode run_assist(const AssistCommand& cmd) {
   outputs.commit();
   out["timings"] = {{"load_s", load_s}, {"query_s", query_s}};
   fmt::print("{}\n", out.dump(2));
-  return answer.status == reactive::AssistStatus::NeedsReplan ? ExitCode::Incomplete
-                                                              : ExitCode::Success;
+  if (answer.status != reactive::AssistStatus::NeedsReplan) return ExitCode::Success;
+  // Nobody helped because a limit stopped the searches: say which (as mars repair does).
+  switch (limits.check_now()) {
+    case LimitHit::Time:
+      return ExitCode::OutOfTime;
+    case LimitHit::Memory:
+      return ExitCode::OutOfMemory;
+    default:
+      return ExitCode::Incomplete;
+  }
 }
 
 }  // namespace
@@ -195,11 +207,13 @@ void setup_assist(CLI::App& app, ExitCode& result) {
                 "With no helper: the team replans from the observed state with every "
                 "agent's actions");
   sub->add_option("--time-limit", cmd->time_limit, "e.g. 10, 10s, 1m (default: none)");
+  sub->add_option("--memory-limit", cmd->memory_limit, "e.g. 2G, 512M (default: none)");
   sub->add_option("--write-problem", cmd->write_problem,
                   "Also write the observed state as a PDDL problem (for mars validate)");
   sub->footer(
       "Example: mars assist --helper team/rover-b.mars --state s.json --request need.json\n"
-      "Exit codes: 0 helped or replanned; 12 nobody helps (needs-replan); 31 bad input (a\n"
+      "Exit codes: 0 helped or replanned; 12 nobody helps (needs-replan); 22 / 23 the memory /\n"
+      "time limit stopped the searches; 31 bad input (a\n"
       "fluent the team does not share, T's of different tasks); 36 an agent outside the team.");
   sub->callback([cmd, &result] { result = run_assist(*cmd); });
 }

@@ -31,6 +31,7 @@ struct SimulateCommand {
   double event_rate = 0;
   std::uint64_t seed = 1;
   std::string time_limit;
+  std::string memory_limit;
 };
 
 std::string readable(const reactive::Message& m) {
@@ -88,7 +89,10 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
   }
   std::optional<double> time_limit;
   if (!cmd.time_limit.empty()) time_limit = parse_duration_seconds(cmd.time_limit);
-  ResourceLimits limits(time_limit, std::nullopt);
+  std::optional<std::size_t> memory_limit;
+  if (!cmd.memory_limit.empty()) memory_limit = parse_memory_bytes(cmd.memory_limit);
+  ResourceLimits limits(time_limit, memory_limit);
+  if (memory_limit) limits.install_address_space_cap();
 
   std::string events;
   reactive::InProcessTransport transport([&](const reactive::Message& m) {
@@ -103,7 +107,8 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
   summary["strategy"] = cmd.strategy;
   fmt::print("{}\n", summary.dump(2));
   if (result.goal_reached) return ExitCode::Success;
-  return result.limit_hit ? ExitCode::OutOfTime : ExitCode::Incomplete;
+  if (result.limit_hit) return result.memory_hit ? ExitCode::OutOfMemory : ExitCode::OutOfTime;
+  return ExitCode::Incomplete;
 }
 
 }  // namespace
@@ -127,14 +132,16 @@ void setup_simulate(CLI::App& app, ExitCode& result) {
       ->check(at_least(1));
   sub->add_option("--events", cmd->events, "Write every message and event here (JSON lines)");
   sub->add_option("--time-limit", cmd->time_limit, "e.g. 60, 5m (default: none)");
+  sub->add_option("--memory-limit", cmd->memory_limit,
+                  "e.g. 2G, 512M (default: none); stops the run cleanly like the time limit");
   sub->footer(
       "Scenario: {\"events\": [{\"tick\": 0, \"no_effect\": \"(navigate rover-a w2 w1)\"},\n"
       "  {\"tick\": 1, \"set\": \"(path w2 w1)\", \"value\": false}, {\"tick\": 2, \"remove\": "
       "\"(rock-at w1)\"}]}\n"
       "Example: mars simulate domains/mars/domain.pddl problems/mars/team.pddl \\\n"
       "  --agents rover-a,rover-b,lander-l --scenario problems/mars/team-scenario.json\n"
-      "Exit codes: 0 the goal holds; 12 it does not (no way left, or --max-ticks); 23 the\n"
-      "time limit stopped it; 31 bad input (a scenario's key named); 36 bad usage.");
+      "Exit codes: 0 the goal holds; 12 it does not (no way left, or --max-ticks); 22 / 23 the\n"
+      "memory / time limit stopped it; 31 bad input (a scenario's key named); 36 bad usage.");
   sub->callback([cmd, &result] { result = run_simulate(*cmd); });
 }
 

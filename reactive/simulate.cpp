@@ -194,8 +194,10 @@ class Run {
         result_.goal_reached = true;
         return result_;
       }
-      if (limits_.check_now() != LimitHit::None) {
-        result_.reason = "the time or memory limit stopped the run";
+      if (const LimitHit hit = limits_.check_now(); hit != LimitHit::None) {
+        result_.memory_hit = hit == LimitHit::Memory;
+        result_.reason = result_.memory_hit ? "the memory limit stopped the run"
+                                            : "the time limit stopped the run";
         result_.limit_hit = true;
         return result_;
       }

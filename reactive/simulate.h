@@ -56,8 +56,9 @@ struct SimulateResult {
   int plans_made = 0;           // the first one and every replan
   double preparation_s = 0;     // before execution: the first plan and the agents' T's
   std::vector<FailureRecord> failures;
-  std::string reason;      // why it stopped without the goal
-  bool limit_hit = false;  // --time-limit / --memory-limit stopped it (exit 23)
+  std::string reason;       // why it stopped without the goal
+  bool limit_hit = false;   // --time-limit / --memory-limit stopped it (exit 23 / 22)
+  bool memory_hit = false;  // it was the memory limit
   nlohmann::json summary() const;
 };
 
