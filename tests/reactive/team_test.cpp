@@ -101,7 +101,7 @@ TEST_CASE("the team problem: agents, shared variables, schedule and monitors", "
     if (name.rfind("communicate", 0) == 0)
       CHECK(team.owner[op] == (name.find("rover-a") != std::string::npos ? 0 : 1));
   }
-  CHECK(team.unowned_operators().size() == 7);  // the storm's, one a road
+  CHECK(team.unowned_operators().size() == 7);  // the storm's block-path, one per road
   // Shared: what both rovers can change, the lander's place every rover reads; private:
   // where a rover is and its store.
   const int rock_sent = var_of(task, "(communicated-rock-data w1)");
