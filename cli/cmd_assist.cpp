@@ -113,10 +113,7 @@ ExitCode run_assist(const AssistCommand& cmd) {
   const reactive::AssistRequest request = read_request(cmd);  // usage errors first
   OutputSet outputs;
   if (!cmd.write_problem.empty()) outputs.add(cmd.write_problem);
-  std::optional<std::size_t> memory_limit;
-  if (!cmd.memory_limit.empty()) memory_limit = parse_memory_bytes(cmd.memory_limit);
-  ResourceLimits limits(options.time_limit_s, memory_limit);
-  if (memory_limit) limits.install_address_space_cap();
+  ResourceLimits limits = limits_from_options(cmd.time_limit, cmd.memory_limit);
 
   Timer timer;
   std::vector<std::unique_ptr<reactive::TransitionSystem>> systems;

@@ -87,12 +87,7 @@ ExitCode run_plan(const PlanOptions& options) {
   OutputSet outputs;  // checked before the search, written together after it
   outputs.add(options.output);
   if (!options.ipc.empty()) outputs.add(options.ipc);
-  std::optional<double> time_limit;
-  std::optional<std::size_t> memory_limit;
-  if (!options.time_limit.empty()) time_limit = parse_duration_seconds(options.time_limit);
-  if (!options.memory_limit.empty()) memory_limit = parse_memory_bytes(options.memory_limit);
-  ResourceLimits limits(time_limit, memory_limit);
-  if (memory_limit) limits.install_address_space_cap();
+  ResourceLimits limits = limits_from_options(options.time_limit, options.memory_limit);
 
   planner::SearchConfig config;
   config.optimal = options.optimal;

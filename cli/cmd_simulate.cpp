@@ -87,12 +87,7 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
     sas::Task no_task;
     options.agents = reactive::resolve_agents(cmd.agents, pddl, no_task);
   }
-  std::optional<double> time_limit;
-  if (!cmd.time_limit.empty()) time_limit = parse_duration_seconds(cmd.time_limit);
-  std::optional<std::size_t> memory_limit;
-  if (!cmd.memory_limit.empty()) memory_limit = parse_memory_bytes(cmd.memory_limit);
-  ResourceLimits limits(time_limit, memory_limit);
-  if (memory_limit) limits.install_address_space_cap();
+  ResourceLimits limits = limits_from_options(cmd.time_limit, cmd.memory_limit);
 
   std::string events;
   reactive::InProcessTransport transport([&](const reactive::Message& m) {

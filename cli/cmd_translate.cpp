@@ -29,12 +29,7 @@ void run_translate(const TranslateArgs& args, ExitCode& result) {
   OutputSet outputs;  // checked before the work
   outputs.add(args.output);
   Timer total;
-  std::optional<double> time_limit;
-  std::optional<std::size_t> memory_limit;
-  if (!args.time_limit.empty()) time_limit = parse_duration_seconds(args.time_limit);
-  if (!args.memory_limit.empty()) memory_limit = parse_memory_bytes(args.memory_limit);
-  ResourceLimits limits(time_limit, memory_limit);
-  if (memory_limit) limits.install_address_space_cap();
+  ResourceLimits limits = limits_from_options(args.time_limit, args.memory_limit);
 
   Timer parse_timer;
   pddl::ParsedTask parsed = pddl::load_task(args.domain, args.problem);

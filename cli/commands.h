@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/exit_code.h"
+#include "core/limits.h"
 #include "reactive/team.h"
 
 namespace mars::cli {
@@ -34,6 +35,10 @@ std::optional<std::string> check_command_word(const CLI::App& app, int argc, cha
 // (cli/help_export.cpp).
 std::string man_page(const CLI::App& app, const std::string& version);
 std::string bash_completion(const CLI::App& app);
+
+// The limits of --time-limit and --memory-limit as given ("" = none); with a memory limit
+// the address space is capped too, so an overshooting allocation is exit 22, not a kill.
+ResourceLimits limits_from_options(const std::string& time_limit, const std::string& memory_limit);
 
 // A CLI11 check for a whole number at least `min`, saying so in plain numbers (CLI11's own
 // PositiveNumber prints a range up to 1.8e308 with 300 digits).

@@ -38,4 +38,14 @@ CLI::Validator at_least(long long min) {
       fmt::format("INT>={}", min));
 }
 
+ResourceLimits limits_from_options(const std::string& time_limit, const std::string& memory_limit) {
+  std::optional<double> seconds;
+  std::optional<std::size_t> bytes;
+  if (!time_limit.empty()) seconds = parse_duration_seconds(time_limit);
+  if (!memory_limit.empty()) bytes = parse_memory_bytes(memory_limit);
+  ResourceLimits limits(seconds, bytes);
+  if (bytes) limits.install_address_space_cap();
+  return limits;
+}
+
 }  // namespace mars::cli

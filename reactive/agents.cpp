@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <sstream>
 
 #include "core/error.h"
 #include "reactive/team.h"
@@ -16,15 +15,6 @@ namespace {
 std::string lower(std::string text) {
   for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return text;
-}
-
-bool has_argument(const std::string& operator_name, const std::string& agent) {
-  std::istringstream words(lower(operator_name));
-  std::string word;
-  words >> word;  // the action's name is not an argument
-  while (words >> word)
-    if (word == agent) return true;
-  return false;
 }
 
 }  // namespace
@@ -40,8 +30,9 @@ std::vector<int> agent_operators(const sas::Task& task, const std::string& agent
   const int index = static_cast<int>(in_team - team.begin());
   for (int op = 0; op < task.num_operators(); ++op) {
     const std::string& name = task.operators[op].name;
+    // Alone: `agent` anywhere among the arguments; in a team: the first agent argument.
     if (wanted.empty() ||
-        (team.empty() ? has_argument(name, wanted) : operator_owner(name, team) == index))
+        (team.empty() ? operator_owner(name, {wanted}) >= 0 : operator_owner(name, team) == index))
       out.push_back(op);
   }
   // In a team an agent may have nothing to do in a task (a replan that needs none of its

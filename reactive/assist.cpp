@@ -199,17 +199,6 @@ PathFound search_for_fluents(const RepairContext& ctx, const std::vector<int>& s
   return out;
 }
 
-bool back_on_plan(const RepairAnswer& back) {
-  return (back.status == RepairStatus::OnPlan || back.status == RepairStatus::Repaired ||
-          back.status == RepairStatus::RepairedOnline) &&
-         (back.resume_step >= 0 || back.on_plan_step >= 0);
-}
-
-// The plan step a way back rejoins at (an on-plan answer may give only its plan step).
-int resume_of(const RepairAnswer& back) {
-  return back.resume_step >= 0 ? back.resume_step : back.on_plan_step;
-}
-
 // The goals the helper's own steps achieve in the plan (the last writer of the goal's
 // variable is its step).
 std::vector<sas::Fact> own_goals(const TransitionSystem& ts, const Team& team, int agent) {
@@ -269,7 +258,7 @@ HelperAnswer answer_of(const HelperInput& helper, const Team& team,
   out.expanded += back.expanded;
   if (back_on_plan(back)) {
     out.verdict = HelpVerdict::CanHelp;
-    out.total_cost = out.path_cost + back.recovery_cost + ts.suffix_cost[resume_of(back)];
+    out.total_cost = out.path_cost + back.recovery_cost + ts.suffix_cost[rejoin_step(back)];
   } else if (options.policy == Policy::KeepGoals) {
     // Not back onto the whole plan (it may wait on the asker's own recovery): does it keep
     // its own goals, those its steps of the plan achieve, within reach?
@@ -305,7 +294,7 @@ std::vector<std::string> continuation_of(const TransitionSystem& ts, const Helpe
   for (int op : h.path) out.push_back(action(op));
   if (!h.back || !back_on_plan(*h.back)) return out;
   for (int op : h.back->recovery) out.push_back(action(op));
-  for (int i = resume_of(*h.back); i < ts.plan_length(); ++i)
+  for (int i = rejoin_step(*h.back); i < ts.plan_length(); ++i)
     out.push_back(action(ts.plan.operators[i]));
   return out;
 }

@@ -447,4 +447,14 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
   return answer;
 }
 
+bool back_on_plan(const RepairAnswer& answer) {
+  return (answer.status == RepairStatus::OnPlan || answer.status == RepairStatus::Repaired ||
+          answer.status == RepairStatus::RepairedOnline) &&
+         rejoin_step(answer) >= 0;
+}
+
+int rejoin_step(const RepairAnswer& answer) {
+  return answer.resume_step >= 0 ? answer.resume_step : answer.on_plan_step;
+}
+
 }  // namespace mars::reactive

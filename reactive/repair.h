@@ -81,4 +81,9 @@ class RepairContext {
 // Throws UsageError for a step outside the plan or `--rejoin next` without a step.
 RepairAnswer repair(const RepairContext& context, const RepairQuery& query);
 
+// The answer leads back onto the plan (on-plan, repaired, repaired online), and the plan
+// step it rejoins at (an on-plan answer may give only its on_plan_step).
+bool back_on_plan(const RepairAnswer& answer);
+int rejoin_step(const RepairAnswer& answer);
+
 }  // namespace mars::reactive

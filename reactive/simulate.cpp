@@ -144,11 +144,6 @@ std::optional<TeamRuntime> plan_team(const sas::PddlText& pddl,
   return rt;
 }
 
-bool recovered(const RepairAnswer& answer) {
-  return answer.status == RepairStatus::OnPlan || answer.status == RepairStatus::Repaired ||
-         answer.status == RepairStatus::RepairedOnline;
-}
-
 struct Item {
   int op;
   int plan_index;  // the plan step it is (0-based), or -1 for a recovery action
@@ -204,7 +199,7 @@ class Run {
       if (!step()) return result_;
       if (timer.seconds() >= next_progress_s_) {
         progress("simulate: tick {}, {} failures, {} actions to go", tick_, result_.failures.size(),
-                 todo_.size());
+                 upcoming_.size());
         next_progress_s_ = timer.seconds() + 2;
       }
     }
@@ -228,9 +223,9 @@ class Run {
   }
 
   void load_plan() {
-    todo_.clear();
+    upcoming_.clear();
     for (int i = 0; i < static_cast<int>(rt_.plan.operators.size()); ++i)
-      todo_.push_back({rt_.plan.operators[i], i});
+      upcoming_.push_back({rt_.plan.operators[i], i});
   }
 
   std::string action(int op) const { return planner::pddl_action(rt_.task.operators[op].name); }
@@ -271,7 +266,7 @@ class Run {
   // A variable the rest of the plan reads takes another value.
   void random_event() {
     std::vector<int> vars;
-    for (const Item& item : todo_)
+    for (const Item& item : upcoming_)
       for (const sas::Fact& f : rt_.task.operators[item.op].preconditions) vars.push_back(f.var);
     if (vars.empty()) return;
     const int var = vars[rng_() % vars.size()];
@@ -302,11 +297,11 @@ class Run {
 
   // One tick: the monitor checks the next action's parameters, the executor runs it.
   bool step() {
-    if (todo_.empty()) {
+    if (upcoming_.empty()) {
       return handle_failure(0, "plan ended without the goal", std::nullopt,
                             static_cast<int>(rt_.plan.operators.size()));
     }
-    const Item item = todo_.front();
+    const Item item = upcoming_.front();
     const int agent = rt_.agent_of(item.op);
     const std::string name = rt_.agent_name(agent);
     const Observation before = sense();
@@ -339,7 +334,7 @@ class Run {
           {"effect", no_effect ? "none"
                      : changed ? "applied"
                                : "refused"}});
-    todo_.pop_front();
+    upcoming_.pop_front();
     if (no_effect)
       return handle_failure(
           agent, "no effect: " + text,
@@ -366,15 +361,14 @@ class Run {
       query.failed_step = failed_step;
       (void)at_index;
       RepairAnswer answer = repair(rt_.context(agent), query);
-      if (failed_step && !recovered(answer)) {
+      if (failed_step && !back_on_plan(answer)) {
         // No way around the action that did nothing: try it again (the plan from s_{N-1},
         // which T' holds), as an executor would before anyone replans.
         query.failed_step.reset();
         answer = repair(rt_.context(agent), query);
       }
-      if (recovered(answer)) {
-        take_recovery(answer.recovery,
-                      answer.resume_step >= 0 ? answer.resume_step : answer.on_plan_step);
+      if (back_on_plan(answer)) {
+        take_recovery(answer.recovery, rejoin_step(answer));
         record.fixed_by =
             answer.status == RepairStatus::RepairedOnline ? FixedBy::Online : FixedBy::TPrime;
         send(MessageKind::Recovery, record.agent, record.agent,
@@ -444,13 +438,12 @@ class Run {
       after.observation.state = planner::successor(own_task, after.observation.state, op);
     const RepairAnswer own = repair(rt_.context(agent), after);
     int resume = static_cast<int>(rt_.plan.operators.size());
-    if (own.status == RepairStatus::OnPlan || own.status == RepairStatus::Repaired ||
-        own.status == RepairStatus::RepairedOnline) {
+    if (back_on_plan(own)) {
       ops.insert(ops.end(), own.recovery.begin(), own.recovery.end());
-      resume = own.resume_step >= 0 ? own.resume_step : own.on_plan_step;
-    } else if (chosen.back && chosen.back->resume_step >= 0) {
+      resume = rejoin_step(own);
+    } else if (chosen.back && back_on_plan(*chosen.back)) {
       ops.insert(ops.end(), chosen.back->recovery.begin(), chosen.back->recovery.end());
-      resume = chosen.back->resume_step;
+      resume = rejoin_step(*chosen.back);
     }
     take_recovery(ops, resume);
     record.fixed_by = FixedBy::OtherAgent;
@@ -464,10 +457,10 @@ class Run {
   }
 
   void take_recovery(const std::vector<int>& recovery, int resume_step) {
-    todo_.clear();
-    for (int op : recovery) todo_.push_back({op, -1});
+    upcoming_.clear();
+    for (int op : recovery) upcoming_.push_back({op, -1});
     for (int i = std::max(0, resume_step); i < static_cast<int>(rt_.plan.operators.size()); ++i)
-      todo_.push_back({rt_.plan.operators[i], i});
+      upcoming_.push_back({rt_.plan.operators[i], i});
   }
 
   const sas::PddlText& pddl_;
@@ -479,7 +472,7 @@ class Run {
   std::mt19937_64 rng_;
   std::vector<char> pending_no_effect_;
   TeamRuntime rt_;
-  std::deque<Item> todo_;
+  std::deque<Item> upcoming_;  // the actions still to run: recovery, then the plan
   SimulateResult result_;
   int tick_ = 0;
   double next_progress_s_ = 2;

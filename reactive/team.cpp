@@ -26,14 +26,8 @@ void add_unique(std::vector<std::string>& out, const std::string& name) {
 
 // Without PDDL (a task read from output.sas) the operators' arguments are all we know.
 bool is_some_argument(const sas::Task& task, const std::string& name) {
-  for (const sas::Operator& op : task.operators) {
-    std::istringstream words(lower(op.name));
-    std::string word;
-    words >> word;
-    while (words >> word)
-      if (word == name) return true;
-  }
-  return false;
+  return std::any_of(task.operators.begin(), task.operators.end(),
+                     [&](const sas::Operator& op) { return operator_owner(op.name, {name}) >= 0; });
 }
 
 // Untyped STRIPS domains (logistics, depot, satellite) name their types by predicates:
