@@ -13,6 +13,7 @@
 #include "core/output_set.h"
 #include "core/progress.h"
 #include "parser/parser.h"
+#include "reactive/bus.h"
 #include "reactive/simulate.h"
 #include "reactive/team.h"
 
@@ -61,6 +62,8 @@ std::string readable(const reactive::Message& m) {
       return fmt::format("{} asks the planner to replan", m.from);
     case reactive::MessageKind::NewPlan:
       return fmt::format("new plan: {} actions, cost {}", b["plan"].size(), b["cost"].dump());
+    default:
+      return {};
   }
   return {};
 }
@@ -90,7 +93,7 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
   ResourceLimits limits = limits_from_options(cmd.time_limit, cmd.memory_limit);
 
   std::string events;
-  reactive::InProcessTransport transport([&](const reactive::Message& m) {
+  reactive::InProcessBus transport([&](const reactive::Message& m) {
     events += m.to_json().dump() + "\n";
     const std::string line = readable(m);
     if (!line.empty()) progress("tick {}: {}", m.tick, line);

@@ -1,53 +1,67 @@
 #include "reactive/messages.h"
 
-#include <algorithm>
+#include <array>
+#include <utility>
+
+#include "core/json_reader.h"
 
 namespace mars::reactive {
 
+namespace {
+
+constexpr std::array<std::pair<MessageKind, const char*>, 14> kKindNames = {{
+    {MessageKind::Tick, "tick"},
+    {MessageKind::Execute, "execute"},
+    {MessageKind::Act, "act"},
+    {MessageKind::Sensed, "sensed"},
+    {MessageKind::Observation, "observation"},
+    {MessageKind::Discrepancy, "discrepancy"},
+    {MessageKind::Recovery, "recovery"},
+    {MessageKind::HelpRequest, "help-request"},
+    {MessageKind::HelpAnswer, "help-answer"},
+    {MessageKind::ReplanRequest, "replan-request"},
+    {MessageKind::NewPlan, "new-plan"},
+    {MessageKind::Event, "event"},
+    {MessageKind::TickDone, "tick-done"},
+    {MessageKind::Stop, "stop"},
+}};
+
+}  // namespace
+
 const char* message_kind_name(MessageKind kind) {
-  switch (kind) {
-    case MessageKind::Execute:
-      return "execute";
-    case MessageKind::Observation:
-      return "observation";
-    case MessageKind::Discrepancy:
-      return "discrepancy";
-    case MessageKind::Recovery:
-      return "recovery";
-    case MessageKind::HelpRequest:
-      return "help-request";
-    case MessageKind::HelpAnswer:
-      return "help-answer";
-    case MessageKind::ReplanRequest:
-      return "replan-request";
-    case MessageKind::NewPlan:
-      return "new-plan";
-    case MessageKind::Event:
-      return "event";
-  }
+  for (const auto& [k, name] : kKindNames)
+    if (k == kind) return name;
   return "?";
 }
 
+std::optional<MessageKind> message_kind_of(const std::string& name) {
+  for (const auto& [k, n] : kKindNames)
+    if (name == n) return k;
+  return std::nullopt;
+}
+
 nlohmann::json Message::to_json() const {
-  return {{"tick", tick},
-          {"kind", message_kind_name(kind)},
-          {"from", from},
-          {"to", to},
+  return {{"tick", tick}, {"kind", message_kind_name(kind)}, {"from", from}, {"to", to}, {"id", id},
           {"body", body}};
 }
 
-void InProcessTransport::send(const Message& message) {
-  if (log_) log_(message);
-  queue_.push_back(message);
-}
-
-std::optional<Message> InProcessTransport::receive(const std::string& to) {
-  const auto it = std::find_if(queue_.begin(), queue_.end(),
-                               [&](const Message& m) { return m.to == to || m.to == "all"; });
-  if (it == queue_.end()) return std::nullopt;
-  Message out = *it;
-  queue_.erase(it);
-  return out;
+Message Message::from_json(const nlohmann::json& json, const std::string& where) {
+  const JsonReader in(where);
+  in.object(json, "");
+  Message m;
+  const std::string kind = in.string(in.member(json, "kind", ""), "kind");
+  const auto known = message_kind_of(kind);
+  if (!known) in.fail("kind", "unknown message kind '" + kind + "'");
+  m.kind = *known;
+  m.tick = in.integer(in.member(json, "tick", ""), "tick");
+  if (m.tick < 0) in.fail("tick", "a tick is 0 or more");
+  m.from = in.string(in.member(json, "from", ""), "from");
+  m.to = in.string(in.member(json, "to", ""), "to");
+  if (m.from.empty()) in.fail("from", "the sender's name is empty");
+  if (m.to.empty()) in.fail("to", "the addressee's name is empty");
+  if (const nlohmann::json* id = in.find(json, "id", "")) m.id = in.string(*id, "id");
+  if (const nlohmann::json* body = in.find(json, "body", "")) m.body = in.object(*body, "body");
+  return m;
 }
 
 }  // namespace mars::reactive

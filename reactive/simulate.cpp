@@ -212,8 +212,7 @@ class Run {
 
  private:
   void send(MessageKind kind, const std::string& from, const std::string& to, nlohmann::json body) {
-    transport_.send({kind, tick_, from, to, std::move(body)});
-    transport_.receive(to);  // in process, the addressee takes it at once
+    transport_.send({kind, tick_, from, to, std::move(body), {}});
   }
 
   void send_new_plan(const std::string& from) {

@@ -8,6 +8,7 @@
 
 #include "core/file_io.h"
 #include "parser/parser.h"
+#include "reactive/bus.h"
 #include "reactive/team.h"
 #include "tests/support/test_support.h"
 
@@ -25,7 +26,7 @@ sas::PddlText pddl_of(const std::filesystem::path& domain, const std::filesystem
 
 SimulateResult run(const sas::PddlText& pddl, SimulateOptions options,
                    std::vector<Message>* log = nullptr) {
-  InProcessTransport transport([&](const Message& m) {
+  InProcessBus transport([&](const Message& m) {
     if (log) log->push_back(m);
   });
   ResourceLimits limits(std::nullopt, std::nullopt);
