@@ -26,6 +26,7 @@ struct SimulateCommand {
   std::string scenario;
   std::string strategy = "paper";
   std::string policy = "keep-goals";
+  std::string composition = "parties";
   std::string events;
   int max_ticks = 1000;
   double no_effect = 0;
@@ -35,43 +36,52 @@ struct SimulateCommand {
   std::string memory_limit;
 };
 
+// One line of the readable log on stderr; empty for the protocol's bookkeeping (ticks,
+// sensing, the end of each tick).
 std::string readable(const reactive::Message& m) {
+  using reactive::MessageKind;
   const auto& b = m.body;
+  const auto text = [&](const char* key) { return b.value(key, std::string()); };
   switch (m.kind) {
-    case reactive::MessageKind::Execute:
-      return fmt::format("{} executes {}", m.to, b["action"].get<std::string>());
-    case reactive::MessageKind::Event:
-      if (b.contains("refused"))
-        return fmt::format("the world refuses {}", b["refused"].get<std::string>());
-      return fmt::format("event: {} becomes {}", b["atom"].get<std::string>(),
-                         b["value"].get<bool>() ? "true" : "false");
-    case reactive::MessageKind::Observation:
-      return b["effect"] == "none"
-                 ? fmt::format("{}: {} had no effect", m.from, b["action"].get<std::string>())
-                 : std::string();
-    case reactive::MessageKind::Discrepancy:
-      return fmt::format("{} monitor: {}", m.from, b["what"].get<std::string>());
-    case reactive::MessageKind::Recovery:
-      return fmt::format("{} repairs ({}): {} actions, back at step {}", m.from,
-                         b["by"].get<std::string>(), b["actions"].size(), b["resume_step"].dump());
-    case reactive::MessageKind::HelpRequest:
-      return fmt::format("{} asks for {}", m.from, b["fluents"].dump());
-    case reactive::MessageKind::HelpAnswer:
-      return fmt::format("{} answers {}", m.from, b["answer"].get<std::string>());
-    case reactive::MessageKind::ReplanRequest:
-      return fmt::format("{} asks the planner to replan", m.from);
-    case reactive::MessageKind::NewPlan:
-      return fmt::format("new plan: {} actions, cost {}", b["plan"].size(), b["cost"].dump());
+    case MessageKind::Act:
+      return fmt::format("{} executes {}", m.from, text("action"));
+    case MessageKind::Event:
+      if (b.contains("refused")) return fmt::format("the world refuses {}", text("refused"));
+      return fmt::format("event: {} becomes {}", text("atom"),
+                         b.value("value", false) ? "true" : "false");
+    case MessageKind::Observation:
+      return text("effect") == "none" ? fmt::format("{}: {} had no effect", m.from, text("action"))
+                                      : std::string();
+    case MessageKind::Discrepancy:
+      return fmt::format("{} monitor: {}", m.from, text("what"));
+    case MessageKind::Recovery:
+      return fmt::format("{} repairs ({}): {} actions, back at step {}", m.from, text("by"),
+                         b.value("actions", nlohmann::json::array()).size(),
+                         b.value("resume_step", -1));
+    case MessageKind::HelpRequest:
+      return fmt::format("{} asks {} for {}", m.from, m.to,
+                         b.value("fluents", nlohmann::json()).dump());
+    case MessageKind::HelpAnswer:
+      return fmt::format("{} answers {}", m.from, text("answer"));
+    case MessageKind::ReplanRequest:
+      return m.from == reactive::kControlName
+                 ? fmt::format("control asks {} for the first plan", m.to)
+                 : fmt::format("{} asks its planning agent to replan", m.from);
+    case MessageKind::NewPlan:
+      return fmt::format("{}: new plan, {} actions, cost {}", m.from,
+                         b.value("plan", nlohmann::json::array()).size(), b.value("cost", 0LL));
+    case MessageKind::Stop:
+      return fmt::format("the run stops: {}", text("status"));
     default:
       return {};
   }
-  return {};
 }
 
 ExitCode run_simulate(const SimulateCommand& cmd) {
   reactive::SimulateOptions options;
-  options.strategy = reactive::parse_strategy(cmd.strategy);
-  options.policy = reactive::parse_policy(cmd.policy);
+  options.parties.strategy = reactive::parse_strategy(cmd.strategy);
+  options.parties.policy = reactive::parse_policy(cmd.policy);
+  options.parties.composition = reactive::parse_composition(cmd.composition);
   options.max_ticks = cmd.max_ticks;
   options.random = {cmd.no_effect, cmd.event_rate, cmd.seed};
   if (cmd.no_effect < 0 || cmd.no_effect > 1 || cmd.event_rate < 0 || cmd.event_rate > 1)
@@ -88,7 +98,7 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
   if (!cmd.agents.empty()) {
     // Resolved against the PDDL before the run (a name that is no object: exit 36).
     sas::Task no_task;
-    options.agents = reactive::resolve_agents(cmd.agents, pddl, no_task);
+    options.parties.team = reactive::resolve_agents(cmd.agents, pddl, no_task);
   }
   ResourceLimits limits = limits_from_options(cmd.time_limit, cmd.memory_limit);
 
@@ -126,6 +136,9 @@ void setup_simulate(CLI::App& app, ExitCode& result) {
   sub->add_option("--strategy", cmd->strategy,
                   "paper (reactive planner, other agents, then replanning: default) or replan");
   sub->add_option("--policy", cmd->policy, "Helpers' policy: always, keep-goals, never");
+  sub->add_option("--composition", cmd->composition,
+                  "parties (each agent its own monitor, reactive and planning agent: default) "
+                  "or one-monitor (one for all the executors)");
   sub->add_option("--max-ticks", cmd->max_ticks, "Stop after this many ticks (default 1000)")
       ->check(at_least(1));
   sub->add_option("--events", cmd->events, "Write every message and event here (JSON lines)");

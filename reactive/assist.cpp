@@ -301,6 +301,43 @@ std::vector<std::string> continuation_of(const TransitionSystem& ts, const Helpe
 
 }  // namespace
 
+HelperAnswer answer_request(const AssistRequest& request, const HelperInput& helper,
+                            const AssistOptions& options, ResourceLimits& limits) {
+  const TransitionSystem& ts = helper.context->ts();
+  const Team team = make_team(ts.task, ts.options.team);
+  HelperAnswer out;
+  out.agent = ts.options.agent;
+  const int asker = team.agent_index(request.from);
+  if (asker < 0 || ts.options.agent.empty() || asker == team.agent_index(ts.options.agent)) {
+    out.reason = fmt::format("'{}' is not another agent of {}'s team", request.from, out.agent);
+    return out;
+  }
+  try {
+    return answer_of(helper, team, request_facts(ts.task, team, asker, request), options, limits);
+  } catch (const InputError& e) {
+    out.reason = e.what();
+    return out;
+  }
+}
+
+HelpOffer offer_of(const HelperAnswer& answer) {
+  return {answer.verdict == HelpVerdict::CanHelp, answer.back && back_on_plan(*answer.back),
+          answer.total_cost};
+}
+
+int choose_helper(const std::vector<HelpOffer>& offers) {
+  int chosen = -1;
+  for (int k = 0; k < static_cast<int>(offers.size()); ++k) {
+    const HelpOffer& h = offers[k];
+    if (!h.can_help) continue;
+    const bool better =
+        chosen < 0 || (h.rejoins && !offers[chosen].rejoins) ||
+        (h.rejoins == offers[chosen].rejoins && h.total_cost < offers[chosen].total_cost);
+    if (better) chosen = k;
+  }
+  return chosen;
+}
+
 AssistAnswer assist(const AssistRequest& request, const std::vector<HelperInput>& helpers,
                     const AssistOptions& options, ResourceLimits& limits) {
   if (helpers.empty()) throw UsageError("give the helpers' T' files (--helper TS)");
@@ -330,20 +367,14 @@ AssistAnswer assist(const AssistRequest& request, const std::vector<HelperInput>
   AssistAnswer out;
   for (const HelperInput& h : helpers)
     out.helpers.push_back(answer_of(h, team, target, options, limits));
-  // The cheapest helper by total cost, among those that get back onto the plan first.
-  auto rejoins = [&](int k) { return out.helpers[k].back && back_on_plan(*out.helpers[k].back); };
-  for (int k = 0; k < static_cast<int>(out.helpers.size()); ++k) {
-    const HelperAnswer& h = out.helpers[k];
-    if (h.verdict != HelpVerdict::CanHelp) continue;
-    const bool better =
-        out.chosen < 0 || (rejoins(k) && !rejoins(out.chosen)) ||
-        (rejoins(k) == rejoins(out.chosen) && h.total_cost < out.helpers[out.chosen].total_cost);
-    if (better) out.chosen = k;
-  }
+  std::vector<HelpOffer> offers;
+  for (const HelperAnswer& h : out.helpers) offers.push_back(offer_of(h));
+  out.chosen = choose_helper(offers);
   if (out.chosen >= 0) {
+    const HelperAnswer& chosen = out.helpers[out.chosen];
     out.status = AssistStatus::Helped;
-    out.continuation = continuation_of(helpers[out.chosen].context->ts(), out.helpers[out.chosen]);
-    out.complete = rejoins(out.chosen);
+    out.continuation = continuation_of(helpers[out.chosen].context->ts(), chosen);
+    out.complete = chosen.back && back_on_plan(*chosen.back);
     return out;
   }
   out.status = AssistStatus::NeedsReplan;

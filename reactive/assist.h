@@ -73,6 +73,23 @@ struct AssistOptions {
   std::optional<double> time_limit_s;
 };
 
+// One helper's answer, as `assist` asks each (and as an agent answers a help request from
+// another process): from its T' and its observation. A request it cannot take (a fluent
+// that is no value of its task, or one the asker does not share) is a Cannot, with why.
+HelperAnswer answer_request(const AssistRequest& request, const HelperInput& helper,
+                            const AssistOptions& options, ResourceLimits& limits);
+
+// What the asker weighs of each answer (its own or one read from a message).
+struct HelpOffer {
+  bool can_help = false;
+  bool rejoins = false;  // the helper gets back onto the plan after its path
+  long long total_cost = -1;
+};
+HelpOffer offer_of(const HelperAnswer& answer);
+// The helper that answers: the cheapest by total cost among those that get back onto the
+// plan first, then among the others that can; -1 when none can.
+int choose_helper(const std::vector<HelpOffer>& offers);
+
 // Throws InputError for a request the helpers' task cannot take (a fluent that is no value
 // of a variable, one the team does not share, T's of different tasks) and UsageError for
 // agents outside the team.

@@ -49,6 +49,11 @@ bool InProcessBus::run_one_other(const std::string& me) {
   return false;
 }
 
+void InProcessBus::settle() {
+  while (run_one_other("")) {
+  }
+}
+
 std::optional<Message> InProcessBus::receive(const std::string& me,
                                              std::chrono::milliseconds timeout) {
   (void)timeout;  // in one thread nothing arrives while we wait: no message is no message

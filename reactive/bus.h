@@ -27,6 +27,7 @@ class InProcessBus : public Transport {
 
   void send(Message message) override;  // "all": every party but the sender
   std::optional<Message> receive(const std::string& me, std::chrono::milliseconds timeout) override;
+  void settle() override;
 
  private:
   struct Party {

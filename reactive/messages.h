@@ -38,6 +38,8 @@ struct Message {
   int tick = 0;
   std::string from;  // "control", "world", an agent's name, a planning agent
   std::string to;    // a party's name, or "all"
+  // Timings (which differ from run to run) are only in body["time"]: without it, two runs
+  // with the same seed say the same, byte for byte.
   nlohmann::json body = nlohmann::json::object();
   std::string id;  // "<from>#<n>": set by the transport that sends it; duplicates share it
 
@@ -56,6 +58,9 @@ class Transport {
   // The next message for `me` (or "all"), waiting at most `timeout`; nullopt when none came.
   virtual std::optional<Message> receive(const std::string& me,
                                          std::chrono::milliseconds timeout) = 0;
+  // Lets the parties that share this process catch up on what they were sent (in process:
+  // runs them until none has a message waiting). Parties in other processes run anyway.
+  virtual void settle() {}
   // Whether the party `name` is there to answer (it said so and has not gone). A transport
   // that cannot lose parties says true.
   virtual bool present(const std::string& name) const {

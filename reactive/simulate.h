@@ -1,49 +1,39 @@
-// The execution architecture of the paper (section 2.1, Fig. 2) as a simulation: Control
-// (the clock, the agents, termination), the Simulation (the true world, PDDL atoms with
-// the validator's semantics), and per agent an executor, a monitor that checks the monitor
-// parameters the planning side selected (the kernel of the step about to run, or the
-// preconditions of a recovery action), and a reactive planner (its own T'). On a
-// discrepancy: the agent's reactive planner, then the other agents (`assist`), then the
-// planning agent replans from the world; `Strategy::Replan` replans at every failure.
+// The execution architecture of the paper (section 2.1, Fig. 2) as a simulation. Control
+// keeps the clock and the Simulation, the true world (PDDL atoms with the validator's
+// semantics, so an event can change a static fact or put the world outside an agent's
+// task), and runs the protocol of docs/messages.md with the parties of reactive/agent_node.h:
+// each tick it tells every party what the sensors read, the party whose action is next
+// checks its monitor parameters and acts (or repairs, asks the others, replans), and the
+// world applies the action or refuses it.
 #pragma once
 
-#include <functional>
+#include <chrono>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/limits.h"
-#include "reactive/assist.h"
+#include "reactive/agent_node.h"
+#include "reactive/bus.h"
 #include "reactive/messages.h"
 #include "reactive/scenario.h"
-#include "reactive/transition_system.h"
 #include "sas/load.h"
 
 namespace mars::reactive {
 
-enum class Strategy { Paper, Replan };
-Strategy parse_strategy(const std::string& name);  // paper, replan; UsageError
-
-// How a failure was fixed.
-enum class FixedBy { TPrime, Online, OtherAgent, Replan, NotFixed };
-const char* fixed_by_name(FixedBy by);
-
 struct SimulateOptions {
-  std::vector<std::string> agents;  // empty: one agent that owns every operator
-  Strategy strategy = Strategy::Paper;
-  Policy policy = Policy::KeepGoals;
+  AgentOptions parties;  // the team, the composition, the strategy and what the agents use
   int max_ticks = 1000;
   std::vector<ScenarioEvent> scenario;
   RandomFailures random;
-  ExtendOptions extend;           // agent and team are set per agent
-  double plan_time_limit_s = 60;  // each call of the planning agent
+  // How long Control waits for the party whose turn it is (its deliberation included).
+  std::chrono::milliseconds reply_timeout{180000};
 };
 
 struct FailureRecord {
   int tick = 0;
   std::string agent;
-  std::string what;  // "no-effect", "discrepancy"
+  std::string what;  // "no effect: ...", "a monitor parameter does not hold before ..."
   FixedBy fixed_by = FixedBy::NotFixed;
   double deliberation_s = 0;  // the reactive planner's, the helpers' and the planner's time
 };
@@ -54,17 +44,24 @@ struct SimulateResult {
   long long executed_cost = 0;  // of the actions that ran (failed ones included)
   long long plan_cost = 0;      // of the first plan
   int plans_made = 0;           // the first one and every replan
-  double preparation_s = 0;     // before execution: the first plan and the agents' T's
+  double preparation_s = 0;     // before execution: the first plan and the lead's T'
+  nlohmann::json agents = nlohmann::json::object();  // what each party reported at the end
   std::vector<FailureRecord> failures;
-  std::string reason;       // why it stopped without the goal
-  bool limit_hit = false;   // --time-limit / --memory-limit stopped it (exit 23 / 22)
-  bool memory_hit = false;  // it was the memory limit
+  std::string reason;        // why it stopped without the goal
+  bool limit_hit = false;    // --time-limit / --memory-limit stopped it (exit 23 / 22)
+  bool memory_hit = false;   // it was the memory limit
+  bool unavailable = false;  // a party did not answer in time (exit 35)
   nlohmann::json summary() const;
 };
 
-// Plans from the problem in `pddl`, then runs the loop. Every message goes through
-// `transport`. Throws InputError / UsageError for bad input before the run starts.
+// Control and the Simulation over `transport`; the parties of options.parties take part
+// elsewhere (on the same bus, or as `mars agent` processes over a broker). Throws
+// InputError / UsageError for bad input before the run starts.
+SimulateResult run_control(const sas::PddlText& pddl, const SimulateOptions& options,
+                           Transport& transport, ResourceLimits& limits);
+
+// Everything in one process: every party joins `bus`, then Control runs.
 SimulateResult simulate(const sas::PddlText& pddl, const SimulateOptions& options,
-                        Transport& transport, ResourceLimits& limits);
+                        InProcessBus& bus, ResourceLimits& limits);
 
 }  // namespace mars::reactive

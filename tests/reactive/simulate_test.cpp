@@ -42,7 +42,7 @@ TEST_CASE("the team scenario: T', online search, another agent and replanning, i
   const pddl::ParsedTask parsed =
       pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file);
   SimulateOptions options;
-  options.agents = {"rover-a", "rover-b", "lander-l"};
+  options.parties.team = {"rover-a", "rover-b", "lander-l"};
   options.scenario = read_scenario(mars_file("problems/mars/team-scenario.json").string(),
                                    parsed.domain, parsed.problem, options.max_ticks);
   std::vector<Message> log;
@@ -64,12 +64,13 @@ TEST_CASE("the team scenario: T', online search, another agent and replanning, i
   const auto count = [&](MessageKind kind) {
     return std::count_if(log.begin(), log.end(), [&](const Message& m) { return m.kind == kind; });
   };
-  CHECK(count(MessageKind::HelpRequest) == 1);
+  // One request to each of the two other agents, one answer from each.
+  CHECK(count(MessageKind::HelpRequest) == 2);
   CHECK(count(MessageKind::HelpAnswer) == 2);
   CHECK(count(MessageKind::NewPlan) == 2);
 
   // The baseline replans at every failure and gets there too.
-  options.strategy = Strategy::Replan;
+  options.parties.strategy = Strategy::Replan;
   const SimulateResult baseline = run(pddl, options);
   CHECK(baseline.goal_reached);
   for (const FailureRecord& f : baseline.failures) CHECK(f.fixed_by == FixedBy::Replan);
@@ -93,8 +94,10 @@ TEST_CASE("seeded random failures: same seed, same events; runs reach the goal",
   const auto summary = nlohmann::json::parse(a.out);
   CHECK((a.exit_code == 0) == (summary["status"] == "goal-reached"));
   CHECK(b.exit_code == a.exit_code);
-  CHECK(test::read_text(dir / "a.jsonl") == test::read_text(dir / "b.jsonl"));
-  CHECK(test::read_text(dir / "a.jsonl") != test::read_text(dir / "c.jsonl"));
+  CHECK(test::events_without_timings(dir / "a.jsonl") ==
+        test::events_without_timings(dir / "b.jsonl"));
+  CHECK(test::events_without_timings(dir / "a.jsonl") !=
+        test::events_without_timings(dir / "c.jsonl"));
   CHECK(summary["failures"].get<int>() > 0);
 }
 
@@ -139,7 +142,7 @@ TEST_CASE("benchmark teams under random failures reach their goals",
     const pddl::ParsedTask parsed =
         pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file);
     SimulateOptions options;
-    options.agents = resolve_agents({{}, type}, pddl, sas::Task{});
+    options.parties.team = resolve_agents({{}, type}, pddl, sas::Task{});
     options.random = {0.15, 0.05, 0};
     options.max_ticks = 300;
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -103,6 +104,17 @@ std::string read_text(const fs::path& path) {
 void write_text(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << text;
+}
+
+std::string events_without_timings(const std::filesystem::path& path) {
+  std::istringstream in(read_text(path));
+  std::string line, out;
+  while (std::getline(in, line)) {
+    nlohmann::json message = nlohmann::json::parse(line);
+    if (message.contains("body")) message["body"].erase("time");
+    out += message.dump() + "\n";
+  }
+  return out;
 }
 
 }  // namespace mars::test

@@ -50,6 +50,9 @@ class TempDir {
 };
 
 std::string read_text(const std::filesystem::path& path);
+// An events file of `mars simulate --events` with each message's body "time" (timings)
+// taken out: what must be equal byte for byte between two runs of the same scenario.
+std::string events_without_timings(const std::filesystem::path& path);
 void write_text(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace mars::test
