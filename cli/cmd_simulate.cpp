@@ -4,9 +4,11 @@
 // stderr: a readable log and progress.
 #include <fmt/format.h>
 
-#include <fstream>
+#include <mutex>
 
+#include "cli/agent_processes.h"
 #include "cli/commands.h"
+#include "cli/message_text.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/limits.h"
@@ -16,17 +18,21 @@
 #include "reactive/bus.h"
 #include "reactive/simulate.h"
 #include "reactive/team.h"
+#ifdef MARS_HAVE_MQTT
+#include "net/mqtt_transport.h"
+#endif
 
 namespace mars::cli {
 namespace {
 
 struct SimulateCommand {
   std::string domain, problem;
-  reactive::AgentSpec agents;
+  PartyFlags parties;
+  BrokerFlags broker;
+  bool spawn = false;
+  double wait_agents_s = 30;
+  double reply_timeout_s = 180;
   std::string scenario;
-  std::string strategy = "paper";
-  std::string policy = "keep-goals";
-  std::string composition = "parties";
   std::string events;
   int max_ticks = 1000;
   double no_effect = 0;
@@ -36,86 +42,123 @@ struct SimulateCommand {
   std::string memory_limit;
 };
 
-// One line of the readable log on stderr; empty for the protocol's bookkeeping (ticks,
-// sensing, the end of each tick).
-std::string readable(const reactive::Message& m) {
-  using reactive::MessageKind;
-  const auto& b = m.body;
-  const auto text = [&](const char* key) { return b.value(key, std::string()); };
-  switch (m.kind) {
-    case MessageKind::Act:
-      return fmt::format("{} executes {}", m.from, text("action"));
-    case MessageKind::Event:
-      if (b.contains("refused")) return fmt::format("the world refuses {}", text("refused"));
-      return fmt::format("event: {} becomes {}", text("atom"),
-                         b.value("value", false) ? "true" : "false");
-    case MessageKind::Observation:
-      return text("effect") == "none" ? fmt::format("{}: {} had no effect", m.from, text("action"))
-                                      : std::string();
-    case MessageKind::Discrepancy:
-      return fmt::format("{} monitor: {}", m.from, text("what"));
-    case MessageKind::Recovery:
-      return fmt::format("{} repairs ({}): {} actions, back at step {}", m.from, text("by"),
-                         b.value("actions", nlohmann::json::array()).size(),
-                         b.value("resume_step", -1));
-    case MessageKind::HelpRequest:
-      return fmt::format("{} asks {} for {}", m.from, m.to,
-                         b.value("fluents", nlohmann::json()).dump());
-    case MessageKind::HelpAnswer:
-      return fmt::format("{} answers {}", m.from, text("answer"));
-    case MessageKind::ReplanRequest:
-      return m.from == reactive::kControlName
-                 ? fmt::format("control asks {} for the first plan", m.to)
-                 : fmt::format("{} asks its planning agent to replan", m.from);
-    case MessageKind::NewPlan:
-      return fmt::format("{}: new plan, {} actions, cost {}", m.from,
-                         b.value("plan", nlohmann::json::array()).size(), b.value("cost", 0LL));
-    case MessageKind::Stop:
-      return fmt::format("the run stops: {}", text("status"));
-    default:
-      return {};
+// The events file and the readable log, from whichever thread sees the messages.
+class EventLog {
+ public:
+  void add(const reactive::Message& m) {
+    const std::string line = readable_message(m);
+    std::lock_guard<std::mutex> lock(mutex_);
+    text_ += m.to_json().dump() + "\n";
+    if (!line.empty()) progress("tick {}: {}", m.tick, line);
   }
+  std::string text() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return text_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::string text_;
+};
+
+#ifdef MARS_HAVE_MQTT
+// The `mars agent` command line of one party, agreeing with this run on everything.
+std::vector<std::string> agent_command(const SimulateCommand& cmd,
+                                       const reactive::AgentOptions& options,
+                                       const reactive::Party& party) {
+  std::vector<std::string> args;
+  if (verbosity() == Verbosity::Quiet) args.push_back("-q");
+  args.insert(args.end(), {"agent", "--broker", cmd.broker.url, "--team", cmd.broker.team,
+                           "--name", party.name, "--role", reactive::role_name(party.role),
+                           "--composition", cmd.parties.composition, "--strategy",
+                           cmd.parties.strategy, "--policy", cmd.parties.policy,
+                           "--help-timeout", fmt::format("{}", cmd.parties.help_timeout_s)});
+  if (!options.team.empty())
+    args.insert(args.end(), {"--agents", fmt::format("{}", fmt::join(options.team, ","))});
+  args.insert(args.end(), {cmd.domain, cmd.problem});
+  return args;
 }
 
+reactive::SimulateResult run_over_broker(const SimulateCommand& cmd, const sas::PddlText& pddl,
+                                         const reactive::SimulateOptions& options,
+                                         ResourceLimits& limits, EventLog& log) {
+  net::MqttOptions mqtt;
+  mqtt.broker_url = cmd.broker.url;
+  mqtt.team = cmd.broker.team;
+  mqtt.me = reactive::kControlName;
+  mqtt.observe_all = true;  // the events file is every message of the team
+  mqtt.log = [&log](const reactive::Message& m) { log.add(m); };
+  net::MqttTransport transport(mqtt);
+  AgentProcesses children;
+  const std::vector<reactive::Party> parties = reactive::parties_of(options.parties);
+  if (cmd.spawn)
+    for (const reactive::Party& party : parties)
+      children.start(party.name, agent_command(cmd, options.parties, party));
+  std::vector<std::string> names;
+  for (const reactive::Party& party : parties) names.push_back(party.name);
+  const auto wait = std::chrono::milliseconds(static_cast<long long>(cmd.wait_agents_s * 1000));
+  if (!transport.wait_for_presence(names, wait)) {
+    std::vector<std::string> missing;
+    for (const std::string& n : names)
+      if (!transport.present(n)) missing.push_back(n);
+    throw UnavailableError(fmt::format(
+        "{}: team '{}': no agent {} within {} s (start them with `mars agent`, or --spawn)",
+        cmd.broker.url, cmd.broker.team, fmt::join(missing, ", "), cmd.wait_agents_s));
+  }
+  reactive::SimulateResult result = reactive::run_control(pddl, options, transport, limits);
+  for (const std::string& name : children.stop(std::chrono::milliseconds(5000)))
+    warning("agent {} did not stop cleanly", name);
+  return result;
+}
+#endif
+
 ExitCode run_simulate(const SimulateCommand& cmd) {
-  reactive::SimulateOptions options;
-  options.parties.strategy = reactive::parse_strategy(cmd.strategy);
-  options.parties.policy = reactive::parse_policy(cmd.policy);
-  options.parties.composition = reactive::parse_composition(cmd.composition);
-  options.max_ticks = cmd.max_ticks;
-  options.random = {cmd.no_effect, cmd.event_rate, cmd.seed};
   if (cmd.no_effect < 0 || cmd.no_effect > 1 || cmd.event_rate < 0 || cmd.event_rate > 1)
     throw UsageError("--no-effect and --event-rate are probabilities between 0 and 1");
+  if (cmd.spawn && cmd.broker.url.empty()) throw UsageError("--spawn needs --broker");
+#ifndef MARS_HAVE_MQTT
+  if (!cmd.broker.url.empty())
+    throw Error(ExitCode::Unsupported,
+                "--broker: this mars was built without MQTT (install libmosquitto-dev and "
+                "build again); in process is the default");
+#endif
   OutputSet outputs;  // decided before the work
   if (!cmd.events.empty()) outputs.add(cmd.events);
 
   sas::PddlText pddl{cmd.domain, cmd.problem, read_file(cmd.domain), read_file(cmd.problem)};
   const pddl::ParsedTask parsed =
       pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file);
+  reactive::SimulateOptions options;
+  options.parties = party_options(cmd.parties, pddl);
+  options.max_ticks = cmd.max_ticks;
+  options.random = {cmd.no_effect, cmd.event_rate, cmd.seed};
+  options.reply_timeout =
+      std::chrono::milliseconds(static_cast<long long>(cmd.reply_timeout_s * 1000));
   if (!cmd.scenario.empty())
     options.scenario =
         reactive::read_scenario(cmd.scenario, parsed.domain, parsed.problem, cmd.max_ticks);
-  if (!cmd.agents.empty()) {
-    // Resolved against the PDDL before the run (a name that is no object: exit 36).
-    sas::Task no_task;
-    options.parties.team = reactive::resolve_agents(cmd.agents, pddl, no_task);
-  }
   ResourceLimits limits = limits_from_options(cmd.time_limit, cmd.memory_limit);
 
-  std::string events;
-  reactive::InProcessBus transport([&](const reactive::Message& m) {
-    events += m.to_json().dump() + "\n";
-    const std::string line = readable(m);
-    if (!line.empty()) progress("tick {}: {}", m.tick, line);
-  });
-  const reactive::SimulateResult result = reactive::simulate(pddl, options, transport, limits);
-  if (!cmd.events.empty()) outputs.stage(cmd.events, events);
+  EventLog log;
+  reactive::SimulateResult result;
+  if (cmd.broker.url.empty()) {
+    reactive::InProcessBus bus([&log](const reactive::Message& m) { log.add(m); });
+    result = reactive::simulate(pddl, options, bus, limits);
+  } else {
+#ifdef MARS_HAVE_MQTT
+    result = run_over_broker(cmd, pddl, options, limits, log);
+#endif
+  }
+  if (!cmd.events.empty()) outputs.stage(cmd.events, log.text());
   outputs.commit();
   nlohmann::json summary = result.summary();
-  summary["strategy"] = cmd.strategy;
+  summary["strategy"] = cmd.parties.strategy;
+  summary["composition"] = cmd.parties.composition;
+  summary["transport"] = cmd.broker.url.empty() ? "in-process" : cmd.broker.url;
   fmt::print("{}\n", summary.dump(2));
   if (result.goal_reached) return ExitCode::Success;
   if (result.limit_hit) return result.memory_hit ? ExitCode::OutOfMemory : ExitCode::OutOfTime;
+  if (result.unavailable) return ExitCode::Unavailable;
   return ExitCode::Incomplete;
 }
 
@@ -127,21 +170,25 @@ void setup_simulate(CLI::App& app, ExitCode& result) {
       "simulate", "Run plan, execution, monitoring and repair against a simulated world");
   sub->add_option("domain", cmd->domain, "PDDL domain")->required();
   sub->add_option("problem", cmd->problem, "PDDL problem")->required();
-  add_agent_options(*sub, cmd->agents);
+  add_party_options(*sub, cmd->parties);
   sub->add_option("--scenario", cmd->scenario, "Scripted failures (JSON, see --help footer)");
   sub->add_option("--no-effect", cmd->no_effect, "Probability that an action does nothing");
   sub->add_option("--event-rate", cmd->event_rate,
                   "Probability per tick that a variable the plan reads changes");
   sub->add_option("--seed", cmd->seed, "Seed of the random failures (default 1)");
-  sub->add_option("--strategy", cmd->strategy,
-                  "paper (reactive planner, other agents, then replanning: default) or replan");
-  sub->add_option("--policy", cmd->policy, "Helpers' policy: always, keep-goals, never");
-  sub->add_option("--composition", cmd->composition,
-                  "parties (each agent its own monitor, reactive and planning agent: default) "
-                  "or one-monitor (one for all the executors)");
   sub->add_option("--max-ticks", cmd->max_ticks, "Stop after this many ticks (default 1000)")
       ->check(at_least(1));
   sub->add_option("--events", cmd->events, "Write every message and event here (JSON lines)");
+  sub->add_option("--broker", cmd->broker.url,
+                  "mqtt://HOST:PORT: the agents are `mars agent` processes on this broker");
+  sub->add_option("--team", cmd->broker.team, "The team's topic name on the broker (default mars)");
+  sub->add_flag("--spawn", cmd->spawn, "Start the agents as child processes (with --broker)");
+  sub->add_option("--wait-agents", cmd->wait_agents_s,
+                  "Seconds to wait for every agent to be present (default 30)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--reply-timeout", cmd->reply_timeout_s,
+                  "Seconds Control waits for the agent whose turn it is (default 180)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--time-limit", cmd->time_limit, "e.g. 60, 5m (default: none)");
   sub->add_option("--memory-limit", cmd->memory_limit,
                   "e.g. 2G, 512M (default: none); stops the run cleanly like the time limit");
@@ -151,8 +198,10 @@ void setup_simulate(CLI::App& app, ExitCode& result) {
       "\"(rock-at w1)\"}]}\n"
       "Example: mars simulate domains/mars/domain.pddl problems/mars/team.pddl \\\n"
       "  --agents rover-a,rover-b,lander-l --scenario problems/mars/team-scenario.json\n"
+      "Messages, topics and the protocol: docs/messages.md.\n"
       "Exit codes: 0 the goal holds; 12 it does not (no way left, or --max-ticks); 22 / 23 the\n"
-      "memory / time limit stopped it; 31 bad input (a scenario's key named); 36 bad usage.");
+      "memory / time limit stopped it; 31 bad input (a scenario's key named); 34 --broker in a\n"
+      "mars built without MQTT; 35 the broker or an agent could not be reached; 36 bad usage.");
   sub->callback([cmd, &result] { result = run_simulate(*cmd); });
 }
 

@@ -206,7 +206,11 @@ void AgentNode::on_start(const Message& m) {
   Timer timer;
   std::string why_not;
   auto plan = AgentPlan::translate(pddl_, options_.team, limits_, why_not);
-  if (plan && plan->make_plan(options_.plan_time_limit_s, why_not)) {
+  const bool planned =
+      plan && (options_.first_plan.empty()
+                   ? plan->make_plan(options_.plan_time_limit_s, why_not)
+                   : plan->adopt_plan(options_.first_plan, options_.first_plan_cost, why_not));
+  if (planned) {
     nlohmann::json actions = nlohmann::json::array();
     for (int op : plan->plan().operators) actions.push_back(plan->action(op));
     send(MessageKind::NewPlan, "all", {{"plan", actions}, {"cost", plan->plan().cost}});

@@ -51,6 +51,9 @@ struct AgentOptions {
   ExtendOptions extend;                           // agent and team are set per agent
   double plan_time_limit_s = 60;                  // each call of the planning agent
   std::chrono::milliseconds help_timeout{10000};  // for each helper's answer
+  // The lead's first plan as given (`mars agent PLAN.json`); empty: its planning agent plans.
+  std::vector<std::string> first_plan;
+  long long first_plan_cost = 0;
 };
 
 // The parties a run has: names and roles, the lead (who makes the first plan) first.

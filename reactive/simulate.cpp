@@ -180,16 +180,22 @@ class Control {
     return false;
   }
 
+  // Tells each party in turn that the run is over and takes its report: one at a time, so
+  // the events come in the same order whatever carries them; one that is gone does not
+  // hold the end up.
   SimulateResult stop() {
     transport_.settle();
-    send(MessageKind::Stop, "all", {{"status", result_.goal_reached ? "goal-reached" : "failed"}});
-    // Each party reports its times; one that is gone does not hold the end up.
-    for (std::size_t reported = 0; reported < parties_.size();) {
-      auto m = transport_.receive(kControlName, std::chrono::milliseconds(2000));
-      if (!m) break;
-      if (m->kind == MessageKind::TickDone && m->body.contains("report")) {
-        result_.agents[m->from] = m->body.value("time", nlohmann::json::object());
-        ++reported;
+    const std::string status = result_.goal_reached ? "goal-reached" : "failed";
+    for (const Party& party : parties_) {
+      send(MessageKind::Stop, party.name, {{"status", status}});
+      for (;;) {
+        auto m = transport_.receive(kControlName, std::chrono::milliseconds(2000));
+        if (!m) break;
+        if (m->kind == MessageKind::TickDone && m->body.contains("report") &&
+            m->from == party.name) {
+          result_.agents[m->from] = m->body.value("time", nlohmann::json::object());
+          break;
+        }
       }
     }
     return result_;

@@ -1,0 +1,33 @@
+#include "cli/commands.h"
+
+namespace mars::cli {
+
+void add_party_options(CLI::App& sub, PartyFlags& flags) {
+  add_agent_options(sub, flags.agents);
+  sub.add_option("--composition", flags.composition,
+                 "parties (each agent its own monitor, reactive and planning agent: default) "
+                 "or one-monitor (one for all the executors)");
+  sub.add_option("--strategy", flags.strategy,
+                 "paper (reactive planner, other agents, then replanning: default) or replan");
+  sub.add_option("--policy", flags.policy, "Helpers' policy: always, keep-goals, never");
+  sub.add_option("--help-timeout", flags.help_timeout_s,
+                 "Seconds an agent waits for each help answer (default 10)")
+      ->check(CLI::PositiveNumber);
+}
+
+reactive::AgentOptions party_options(const PartyFlags& flags, const sas::PddlText& pddl) {
+  reactive::AgentOptions options;
+  options.strategy = reactive::parse_strategy(flags.strategy);
+  options.policy = reactive::parse_policy(flags.policy);
+  options.composition = reactive::parse_composition(flags.composition);
+  options.help_timeout =
+      std::chrono::milliseconds(static_cast<long long>(flags.help_timeout_s * 1000));
+  if (!flags.agents.empty()) {
+    sas::Task no_task;  // checked against the PDDL's objects and types
+    options.team = reactive::resolve_agents(flags.agents, pddl, no_task);
+  }
+  reactive::parties_of(options);  // a composition the team cannot have: exit 36 now
+  return options;
+}
+
+}  // namespace mars::cli
