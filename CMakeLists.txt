@@ -48,6 +48,27 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
+# Agents as separate processes talk through an MQTT broker (net/). libmosquitto is optional:
+# without it mars builds and runs as before, with the in-process bus only.
+option(MARS_MQTT "Talk MQTT through libmosquitto when it is found" ON)
+set(MARS_HAVE_MQTT OFF)
+if(MARS_MQTT)
+  find_package(PkgConfig)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(MOSQUITTO IMPORTED_TARGET libmosquitto)
+  endif()
+  if(MOSQUITTO_FOUND)
+    set(MARS_HAVE_MQTT ON)
+  endif()
+endif()
+if(MARS_HAVE_MQTT)
+  message(STATUS "MQTT: on (libmosquitto ${MOSQUITTO_VERSION})")
+elseif(MARS_MQTT)
+  message(STATUS "MQTT: off (libmosquitto not found; apt-get install libmosquitto-dev)")
+else()
+  message(STATUS "MQTT: off (MARS_MQTT=OFF)")
+endif()
+
 # Where the benchmark PDDL lives; tests and bench/ read it from here and skip with a
 # plain message when it is absent. It is not ours to ship.
 set(MARS_BENCHMARKS_DIR "${CMAKE_SOURCE_DIR}/../shared/benchmarks" CACHE PATH
@@ -56,13 +77,16 @@ set(MARS_BENCHMARKS_DIR "${CMAKE_SOURCE_DIR}/../shared/benchmarks" CACHE PATH
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(MarsLibrary)
 
-# Dependencies run one way: cli -> reactive -> planner -> sas -> parser -> core.
+# Dependencies run one way: cli -> net -> reactive -> planner -> sas -> parser -> core.
 add_subdirectory(core)
 add_subdirectory(parser)
 add_subdirectory(sas)
 add_subdirectory(planner)
 add_subdirectory(validate)
 add_subdirectory(reactive)
+if(MARS_HAVE_MQTT)
+  add_subdirectory(net)
+endif()
 add_subdirectory(cli)
 
 # The Mars rover example (domain, problems, observed states) for `mars` on the PATH.

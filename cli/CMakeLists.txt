@@ -2,6 +2,9 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(mars ${cli_sources})
 target_compile_definitions(mars PRIVATE MARS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mars PRIVATE mars_reactive mars_validate CLI11::CLI11)
+if(TARGET mars_net)
+  target_link_libraries(mars PRIVATE mars_net)
+endif()
 # CLI11 is header-only: each file that adds options compiles most of it again (about 15 s
 # of optimised code each). Two unity batches compile it twice instead of ten times, and
 # touching one command still rebuilds only its batch.
@@ -10,7 +13,11 @@ set_target_properties(mars PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
 # is most of the time of `mars translate` or `mars repair` on small tasks. fmt is compiled
 # into mars_core (core/fmt_library.cpp) because Debian ships no static libfmt.
 option(MARS_STATIC_BINARY "Link the mars executable statically" ON)
-if(MARS_STATIC_BINARY)
+if(MARS_STATIC_BINARY AND TARGET mars_net)
+  # Debian ships no static libmosquitto: with MQTT, glibc and libmosquitto stay shared and
+  # only the C++ and GCC runtimes are linked in (they are most of the loading time).
+  target_link_options(mars PRIVATE -static-libstdc++ -static-libgcc)
+elseif(MARS_STATIC_BINARY)
   target_link_options(mars PRIVATE -static)
 endif()
 

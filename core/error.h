@@ -52,6 +52,14 @@ class UnsupportedError : public Error {
       : Error(ExitCode::Unsupported, std::move(message)) {}
 };
 
+// A broker or a peer that could not be reached (exit 35): the input was fine, the network
+// was not, so a retry later may succeed.
+class UnavailableError : public Error {
+ public:
+  explicit UnavailableError(std::string message)
+      : Error(ExitCode::Unavailable, std::move(message)) {}
+};
+
 class UsageError : public Error {
  public:
   explicit UsageError(std::string message) : Error(ExitCode::BadUsage, std::move(message)) {}

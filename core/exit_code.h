@@ -16,6 +16,7 @@ enum class ExitCode : int {
   BadInput = 31,  // PDDL, SAS+, JSON or a state that does not fit
   InternalError = 32,
   Unsupported = 34,  // a feature mars does not support
+  Unavailable = 35,  // a broker or a peer that could not be reached
   BadUsage = 36,     // bad command-line use
 };
 

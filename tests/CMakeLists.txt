@@ -50,6 +50,12 @@ mars_test_suite(planner mars_planner mars_validate)
 mars_test_suite(validate mars_validate)
 mars_test_suite(reactive mars_reactive mars_validate)
 mars_test_suite(cli mars_core)
+if(TARGET mars_net)
+  # A broker of the test's own (tests/support/broker.h), for any suite that talks MQTT.
+  add_library(mars_test_broker OBJECT support/broker.cpp)
+  target_link_libraries(mars_test_broker PUBLIC mars_test_main)
+  mars_test_suite(net mars_net mars_test_broker)
+endif()
 
 # The README's examples, run as printed (tests/readme/run_examples.sh).
 add_test(NAME readme_examples

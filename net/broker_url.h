@@ -1,0 +1,18 @@
+// Where the broker is: `mqtt://HOST[:PORT]`, the form every MQTT tool takes.
+#pragma once
+
+#include <string>
+
+namespace mars::net {
+
+struct BrokerUrl {
+  std::string host;  // a host name or an IPv4 address
+  int port = 1883;   // MQTT's registered port when the URL gives none
+  std::string text;  // the URL as given, for messages
+};
+
+// Throws UsageError naming the URL and what is wrong with it: another scheme, no host, a
+// port that is not a number in 1..65535, a path or a user name (not supported).
+BrokerUrl parse_broker_url(const std::string& url);
+
+}  // namespace mars::net
