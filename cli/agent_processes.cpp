@@ -42,6 +42,16 @@ void AgentProcesses::start(const std::string& name, const std::vector<std::strin
   children_.push_back({name, pid});
 }
 
+std::optional<std::string> AgentProcesses::exited() {
+  for (const Child& c : children_) {
+    siginfo_t info{};  // peeks: stop() still reaps it
+    if (waitid(P_PID, static_cast<id_t>(c.pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 &&
+        info.si_pid == c.pid)
+      return c.name;
+  }
+  return std::nullopt;
+}
+
 std::vector<std::string> AgentProcesses::stop(std::chrono::milliseconds grace) {
   std::vector<std::string> unclean;
   const auto deadline = std::chrono::steady_clock::now() + grace;

@@ -6,6 +6,7 @@
 #include <sys/types.h>
 
 #include <chrono>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,8 @@ class AgentProcesses {
   // Starts this program with `args` (args[0] is the subcommand word); throws Error when it
   // cannot.
   void start(const std::string& name, const std::vector<std::string>& args);
+  // The name of a child that has exited already, if any.
+  std::optional<std::string> exited();
   // Waits up to `grace` for every child to exit, then terminates the rest. The names of
   // those that did not exit cleanly (exit 0).
   std::vector<std::string> stop(std::chrono::milliseconds grace);

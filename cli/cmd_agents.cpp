@@ -35,12 +35,16 @@ void run_agents(const AgentsCommand& cmd) {
 }  // namespace
 
 void add_agent_options(CLI::App& sub, reactive::AgentSpec& spec) {
+  // One word each (A,B,C; or the option again): without allow_extra_args(false) a list
+  // option would also take the DOMAIN and PROBLEM that follow it.
   sub.add_option("--agents", spec.names, "The agents, objects of the problem: A,B,...")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->allow_extra_args(false);
   sub.add_option("--agent-type", spec.types,
                  "Every object of TYPE is an agent (repeat, or T1,T2; default: the "
                  "MA-PDDL :agent types of the domain)")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->allow_extra_args(false);
 }
 
 void setup_agents(CLI::App& app, ExitCode& /*result*/) {

@@ -32,6 +32,7 @@ struct SimulateCommand {
   bool spawn = false;
   double wait_agents_s = 30;
   double reply_timeout_s = 180;
+  double tick_seconds = 0;
   std::string scenario;
   std::string events;
   int max_ticks = 1000;
@@ -73,8 +74,8 @@ std::vector<std::string> agent_command(const SimulateCommand& cmd,
                            "--composition", cmd.parties.composition, "--strategy",
                            cmd.parties.strategy, "--policy", cmd.parties.policy,
                            "--help-timeout", fmt::format("{}", cmd.parties.help_timeout_s)});
-  if (!options.team.empty())
-    args.insert(args.end(), {"--agents", fmt::format("{}", fmt::join(options.team, ","))});
+  if (!options.team.empty())  // one word: a list option would take the files that follow
+    args.push_back(fmt::format("--agents={}", fmt::join(options.team, ",")));
   args.insert(args.end(), {cmd.domain, cmd.problem});
   return args;
 }
@@ -96,8 +97,16 @@ reactive::SimulateResult run_over_broker(const SimulateCommand& cmd, const sas::
       children.start(party.name, agent_command(cmd, options.parties, party));
   std::vector<std::string> names;
   for (const reactive::Party& party : parties) names.push_back(party.name);
-  const auto wait = std::chrono::milliseconds(static_cast<long long>(cmd.wait_agents_s * 1000));
-  if (!transport.wait_for_presence(names, wait)) {
+  // Every party present, or the reason why not: a spawned agent that exited says so at once.
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::milliseconds(static_cast<long long>(cmd.wait_agents_s * 1000));
+  bool all_there = false;
+  while (!all_there && std::chrono::steady_clock::now() < deadline) {
+    all_there = transport.wait_for_presence(names, std::chrono::milliseconds(200));
+    if (const auto gone = children.exited())
+      throw UnavailableError(fmt::format("agent {} exited before the run (its error is above)", *gone));
+  }
+  if (!all_there) {
     std::vector<std::string> missing;
     for (const std::string& n : names)
       if (!transport.present(n)) missing.push_back(n);
@@ -132,6 +141,7 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
   options.parties = party_options(cmd.parties, pddl);
   options.max_ticks = cmd.max_ticks;
   options.random = {cmd.no_effect, cmd.event_rate, cmd.seed};
+  options.tick_seconds = cmd.tick_seconds;
   options.reply_timeout =
       std::chrono::milliseconds(static_cast<long long>(cmd.reply_timeout_s * 1000));
   if (!cmd.scenario.empty())
@@ -189,6 +199,9 @@ void setup_simulate(CLI::App& app, ExitCode& result) {
   sub->add_option("--reply-timeout", cmd->reply_timeout_s,
                   "Seconds Control waits for the agent whose turn it is (default 180)")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--tick-seconds", cmd->tick_seconds,
+                  "Each tick lasts at least this long (default 0: as fast as it goes)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--time-limit", cmd->time_limit, "e.g. 60, 5m (default: none)");
   sub->add_option("--memory-limit", cmd->memory_limit,
                   "e.g. 2G, 512M (default: none); stops the run cleanly like the time limit");

@@ -254,7 +254,8 @@ void AgentNode::on_new_plan(const Message& m) {
     now.problem_file = "the simulated world";
   }
   std::string why_not;
-  auto plan = AgentPlan::translate(now, options_.team, limits_, why_not);
+  auto plan = AgentPlan::translate(now, options_.team, limits_, why_not,
+                                   strings_of(m.body.value("without", nlohmann::json())));
   if (plan && !plan->adopt_plan(strings_of(m.body.value("plan", nlohmann::json())),
                                 m.body.value("cost", 0LL), why_not))
     plan.reset();
@@ -499,17 +500,23 @@ bool AgentNode::replan(Failure& failure) {
   sas::PddlText now = pddl_;
   now.problem = problem_from_state(pddl_, world_);
   now.problem_file = "the simulated world";
+  // The agents that are gone (their presence lost) get no part in the new plan.
+  std::vector<std::string> without;
+  for (const std::string& a : options_.team)
+    if (a != party_.name && !transport_.present(a)) without.push_back(a);
   std::string why_not;
-  auto plan = AgentPlan::translate(now, options_.team, limits_, why_not);
+  auto plan = AgentPlan::translate(now, options_.team, limits_, why_not, without);
   if (!plan || !plan->make_plan(options_.plan_time_limit_s, why_not)) {
+    if (!without.empty()) why_not += fmt::format(" (without {})", fmt::join(without, ", "));
     failure.fixed_by = FixedBy::NotFixed;
     failure.reason = why_not;
     return false;
   }
   nlohmann::json actions = nlohmann::json::array();
   for (int op : plan->plan().operators) actions.push_back(plan->action(op));
-  send(MessageKind::NewPlan, "all",
-       {{"plan", actions}, {"cost", plan->plan().cost}, {"state", world_}});
+  nlohmann::json body = {{"plan", actions}, {"cost", plan->plan().cost}, {"state", world_}};
+  if (!without.empty()) body["without"] = without;
+  send(MessageKind::NewPlan, "all", body);
   take_plan(std::move(*plan), false);  // its T' after the tick (finish_tick)
   failure.fixed_by = FixedBy::Replan;
   return true;

@@ -1,5 +1,7 @@
 #include "reactive/agent_plan.h"
 
+#include <algorithm>
+
 #include "parser/parser.h"
 #include "planner/search.h"
 #include "sas/translate.h"
@@ -14,7 +16,8 @@ ObservedAtoms atoms_as_observed(const std::vector<std::string>& true_atoms) {
 
 std::optional<AgentPlan> AgentPlan::translate(const sas::PddlText& pddl,
                                               const std::vector<std::string>& agents,
-                                              ResourceLimits& limits, std::string& why_not) {
+                                              ResourceLimits& limits, std::string& why_not,
+                                              const std::vector<std::string>& without) {
   const pddl::ParsedTask parsed =
       pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file);
   sas::TranslationResult translated = sas::translate(parsed.domain, parsed.problem, {}, limits);
@@ -28,8 +31,11 @@ std::optional<AgentPlan> AgentPlan::translate(const sas::PddlText& pddl,
   out.task_ = std::make_unique<sas::Task>(std::move(translated.task));
   if (!agents.empty()) {
     std::vector<sas::Operator> kept;
-    for (sas::Operator& op : out.task_->operators)
-      if (operator_owner(op.name, agents) >= 0) kept.push_back(std::move(op));
+    for (sas::Operator& op : out.task_->operators) {
+      const int owner = operator_owner(op.name, agents);
+      if (owner >= 0 && std::find(without.begin(), without.end(), agents[owner]) == without.end())
+        kept.push_back(std::move(op));
+    }
     out.task_->operators = std::move(kept);
     out.team_ = make_team(*out.task_, agents);
   }

@@ -24,11 +24,12 @@ namespace mars::reactive {
 class AgentPlan {
  public:
   // The team's task of `pddl`: only the team's actions when `agents` is not empty (a
-  // storm's actions are nobody's to run). nullopt with `why_not` when the goal is proven
-  // out of reach.
+  // storm's actions are nobody's to run), and none of the agents in `without` (gone from
+  // the team). nullopt with `why_not` when the goal is proven out of reach.
   static std::optional<AgentPlan> translate(const sas::PddlText& pddl,
                                             const std::vector<std::string>& agents,
-                                            ResourceLimits& limits, std::string& why_not);
+                                            ResourceLimits& limits, std::string& why_not,
+                                            const std::vector<std::string>& without = {});
   // Plans with the built-in planner (at most `time_limit_s`); false with `why_not`.
   bool make_plan(double time_limit_s, std::string& why_not);
   // Takes a plan given as PDDL actions; false with `why_not` naming an action the task has not.

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <thread>
 
 #include "core/error.h"
 #include "core/progress.h"
@@ -102,6 +103,7 @@ class Control {
         result_.limit_hit = true;
         return stop();
       }
+      if (options_.tick_seconds > 0) pace();
       transport_.settle();  // the others take in the last tick's news before this one
       send(MessageKind::Tick, "all", {{"atoms", world_.true_atoms()}});
       const auto done = await_tick_done();
@@ -162,6 +164,13 @@ class Control {
     }
   }
 
+  // Sleeps until this tick's start on the clock of --tick-seconds.
+  void pace() {
+    const double start = tick_ * options_.tick_seconds;
+    const double wait = start - timer_.seconds() + result_.preparation_s;
+    if (wait > 0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));
+  }
+
   bool record_failure(const Message& done) {
     const nlohmann::json& f = done.body["failure"];
     FailureRecord record;
@@ -187,6 +196,7 @@ class Control {
     transport_.settle();
     const std::string status = result_.goal_reached ? "goal-reached" : "failed";
     for (const Party& party : parties_) {
+      if (!transport_.present(party.name)) continue;  // gone: nobody to tell
       send(MessageKind::Stop, party.name, {{"status", status}});
       for (;;) {
         auto m = transport_.receive(kControlName, std::chrono::milliseconds(2000));

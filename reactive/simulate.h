@@ -26,6 +26,9 @@ struct SimulateOptions {
   int max_ticks = 1000;
   std::vector<ScenarioEvent> scenario;
   RandomFailures random;
+  // Each tick lasts at least this long (0: as fast as the parties go): a run paced like
+  // the field, or slow enough to watch.
+  double tick_seconds = 0;
   // How long Control waits for the party whose turn it is (its deliberation included).
   std::chrono::milliseconds reply_timeout{180000};
 };

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/error.h"
 #include "core/file_io.h"
 #include "parser/parser.h"
 #include "reactive/bus.h"
@@ -74,6 +75,100 @@ TEST_CASE("the team scenario: T', online search, another agent and replanning, i
   const SimulateResult baseline = run(pddl, options);
   CHECK(baseline.goal_reached);
   for (const FailureRecord& f : baseline.failures) CHECK(f.fixed_by == FixedBy::Replan);
+}
+
+TEST_CASE("the Mars scenarios: each kind of failure meets its recovery", "[reactive][simulate]") {
+  const auto domain = mars_file("domains/mars/domain.pddl");
+  struct Case {
+    std::string problem, scenario;
+    std::vector<std::string> team;
+    std::vector<std::pair<std::string, FixedBy>> expected;
+  };
+  const std::vector<std::string> team = {"rover-a", "rover-b", "lander-l"};
+  const std::vector<Case> cases = {
+      // An action that did nothing once: rover A's reactive planner, from T' (try again).
+      {"team.pddl", "failed-once.json", team, {{"rover-a", FixedBy::TPrime}}},
+      // The storm closes the road w2-w1: the detour through w3, from T'.
+      {"paper.pddl", "blocked-path.json", {"rover-a"}, {{"rover-a", FixedBy::TPrime}}},
+      // Rover A's store breaks: it cannot sample; rover B fetches the rock and sends it.
+      {"team.pddl", "broken-store.json", team, {{"rover-a", FixedBy::OtherAgent}}},
+      // The road closed and the lander gone to w6: nobody helps alone, the team replans.
+      {"team.pddl", "unreachable-lander.json", team, {{"rover-a", FixedBy::Replan}}},
+  };
+  for (const Case& c : cases) {
+    INFO(c.scenario);
+    const auto pddl = pddl_of(domain, mars_file("problems/mars/" + c.problem));
+    const pddl::ParsedTask parsed =
+        pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file);
+    SimulateOptions options;
+    options.parties.team = c.team;
+    options.scenario = read_scenario(mars_file("problems/mars/scenarios/" + c.scenario).string(),
+                                     parsed.domain, parsed.problem, options.max_ticks);
+    std::vector<Message> log;
+    const SimulateResult result = run(pddl, options, &log);
+    CHECK(result.goal_reached);
+    std::vector<std::pair<std::string, FixedBy>> seen;
+    for (const FailureRecord& f : result.failures) seen.emplace_back(f.agent, f.fixed_by);
+    CHECK(seen == c.expected);
+    const auto recovery = std::find_if(
+        log.begin(), log.end(), [](const Message& m) { return m.kind == MessageKind::Recovery; });
+    if (c.scenario == "blocked-path.json") {
+      REQUIRE(recovery != log.end());
+      CHECK(recovery->body["actions"].front() == "(navigate rover-a w2 w3)");
+    }
+    if (c.scenario == "broken-store.json") {
+      REQUIRE(recovery != log.end());
+      CHECK(recovery->body["helper"] == "rover-b");
+      // Rover A's own sampling never runs: nothing was executed by it after the break.
+      for (const Message& m : log)
+        if (m.kind == MessageKind::Act)
+          CHECK(m.body["action"] != "(sample-rock rover-a rover-a-store w1)");
+    }
+    if (c.scenario == "unreachable-lander.json") CHECK(result.plans_made == 2);
+  }
+}
+
+TEST_CASE("one monitor for several executors runs the team scenario", "[reactive][simulate]") {
+  const auto pddl =
+      pddl_of(mars_file("domains/mars/domain.pddl"), mars_file("problems/mars/team.pddl"));
+  const pddl::ParsedTask parsed =
+      pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file);
+  SimulateOptions options;
+  options.parties.team = {"rover-a", "rover-b", "lander-l"};
+  options.parties.composition = Composition::OneMonitor;
+  options.scenario = read_scenario(mars_file("problems/mars/team-scenario.json").string(),
+                                   parsed.domain, parsed.problem, options.max_ticks);
+  std::vector<Message> log;
+  const SimulateResult result = run(pddl, options, &log);
+  CHECK(result.goal_reached);
+  REQUIRE_FALSE(result.failures.empty());
+  // The monitor sees every failure and its T' holds every agent's actions: nobody is asked.
+  for (const FailureRecord& f : result.failures) {
+    CHECK(f.agent == "monitor");
+    CHECK(f.fixed_by != FixedBy::OtherAgent);
+  }
+  int executes = 0, acts = 0, observations = 0;
+  for (const Message& m : log) {
+    CHECK(m.kind != MessageKind::HelpRequest);
+    if (m.kind == MessageKind::Execute) {
+      ++executes;
+      CHECK(m.from == "monitor");
+    }
+    if (m.kind == MessageKind::Act) {
+      ++acts;
+      CHECK(m.from != "monitor");  // the executors act, the monitor tells them
+    }
+    if (m.kind == MessageKind::Observation) {
+      ++observations;
+      CHECK(m.to == "monitor");
+    }
+  }
+  CHECK(executes == acts);
+  CHECK(observations == acts);
+  CHECK(acts > 0);
+  // Without a team there is nobody to execute for.
+  options.parties.team.clear();
+  CHECK_THROWS_AS(run(pddl, options), UsageError);
 }
 
 TEST_CASE("seeded random failures: same seed, same events; runs reach the goal",
