@@ -48,8 +48,10 @@ class EventLog {
  public:
   void add(const reactive::Message& m) {
     const std::string line = readable_message(m);
+    nlohmann::json json = m.to_json();
+    json["body"]["time"]["logged_us"] = reactive::monotonic_us();  // when Control saw it
     std::lock_guard<std::mutex> lock(mutex_);
-    text_ += m.to_json().dump() + "\n";
+    text_ += json.dump() + "\n";
     if (!line.empty()) progress("tick {}: {}", m.tick, line);
   }
   std::string text() const {

@@ -111,7 +111,9 @@ AgentNode::AgentNode(Party party, sas::PddlText pddl, AgentOptions options, Tran
       limits_(limits) {}
 
 void AgentNode::send(MessageKind kind, const std::string& to, nlohmann::json body) {
-  transport_.send({kind, tick_, party_.name, to, std::move(body), {}});
+  Message m{kind, tick_, party_.name, to, std::move(body), {}};
+  stamp_sent(m);
+  transport_.send(std::move(m));
 }
 
 bool AgentNode::is_lead() const { return parties_of(options_).front().name == party_.name; }

@@ -40,6 +40,17 @@ std::optional<MessageKind> message_kind_of(const std::string& name) {
   return std::nullopt;
 }
 
+long long monotonic_us() {
+  return std::chrono::duration_cast<std::chrono::microseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+void stamp_sent(Message& message) {
+  if (!message.body.contains("time")) message.body["time"] = nlohmann::json::object();
+  message.body["time"]["sent_us"] = monotonic_us();
+}
+
 nlohmann::json Message::to_json() const {
   return {{"tick", tick}, {"kind", message_kind_name(kind)}, {"from", from}, {"to", to}, {"id", id},
           {"body", body}};

@@ -48,6 +48,12 @@ struct Message {
   static Message from_json(const nlohmann::json& json, const std::string& where);
 };
 
+// Microseconds on the machine's monotonic clock (CLOCK_MONOTONIC: the same in every
+// process of one machine). A message's sender puts it in body.time.sent_us, so whoever logs
+// it can tell how long it travelled.
+long long monotonic_us();
+void stamp_sent(Message& message);
+
 // Everything a party says goes through one of these. A party receives the messages
 // addressed to its name and those to "all", each once, in the order they were sent.
 class Transport {

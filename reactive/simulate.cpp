@@ -125,7 +125,9 @@ class Control {
  private:
   void send(MessageKind kind, const std::string& to, nlohmann::json body,
             const std::string& from = kControlName) {
-    transport_.send({kind, tick_, from, to, std::move(body), {}});
+    Message m{kind, tick_, from, to, std::move(body), {}};
+    stamp_sent(m);
+    transport_.send(std::move(m));
   }
 
   // Waits for the end of the tick (or of the start): the party whose turn it is says so.
