@@ -58,12 +58,14 @@ std::string clear_old_session(const BrokerUrl& url, const std::string& client_id
   for (;;) {
     const int rc = mosquitto_connect(m, url.host.c_str(), url.port, keepalive);
     if (rc == MOSQ_ERR_SUCCESS) break;
+    // MOSQ_ERR_ERRNO: the TCP connect failed (refused: perhaps a broker starting up), tried
+    // again until the deadline; anything else (a host that does not resolve) is final.
     failure = rc == MOSQ_ERR_ERRNO ? std::string(std::strerror(errno)) : mosquitto_strerror(rc);
     if (rc != MOSQ_ERR_ERRNO || Clock::now() >= deadline) {
       mosquitto_destroy(m);
-      return failure;
+      return rc == MOSQ_ERR_ERRNO ? failure + ", until the connect timeout" : failure;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // a broker starting up
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   while (connack < 0 && Clock::now() < deadline)
     if (mosquitto_loop(m, 50, 1) != MOSQ_ERR_SUCCESS) break;
@@ -142,8 +144,8 @@ MqttTransport::Client::Client(MqttOptions options)
   const int keepalive = static_cast<int>(options_.keepalive.count());
   const auto deadline = Clock::now() + options_.connect_timeout;
   if (const std::string why = clear_old_session(url_, client_id, keepalive, deadline); !why.empty())
-    throw UnavailableError(fmt::format("no MQTT broker at {} ({}, within {} ms)", url_.text, why,
-                                       options_.connect_timeout.count()));
+    throw UnavailableError(fmt::format("cannot reach the MQTT broker at {}: {} ({} ms)", url_.text,
+                                       why, options_.connect_timeout.count()));
 
   mosq_ = mosquitto_new(client_id.c_str(), /*clean_session=*/false, this);
   if (!mosq_) throw std::bad_alloc();

@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <csignal>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -394,6 +395,17 @@ TEST_CASE("receive gives up after its timeout", "[net]") {
   const auto waited = Clock::now() - start;
   CHECK(waited >= 290ms);
   CHECK(waited < 1s);
+}
+
+TEST_CASE("leaving while the broker is away takes a bounded time", "[net]") {
+  SKIP_WITHOUT_BROKER();
+  TestBroker broker;
+  auto a = std::make_unique<MqttTransport>(options_for(broker, "a"));
+  broker.stop();
+  a->send(message(MessageKind::Tick, "a", "all", 1));  // will never be confirmed
+  const auto start = Clock::now();
+  a.reset();
+  CHECK(Clock::now() - start < 4s);
 }
 
 TEST_CASE("a new run does not receive what was queued for the party in an earlier one", "[net]") {
