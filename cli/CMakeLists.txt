@@ -15,7 +15,9 @@ set_target_properties(mars PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
 option(MARS_STATIC_BINARY "Link the mars executable statically" ON)
 if(MARS_STATIC_BINARY AND TARGET mars_net)
   # Debian ships no static libmosquitto: with MQTT, glibc and libmosquitto stay shared and
-  # only the C++ and GCC runtimes are linked in (they are most of the loading time).
+  # only the C++ and GCC runtimes are linked in. `mars --version`, mean of 200 runs: 6.2 ms
+  # with -static, 5.9 ms this way while no code calls libmosquitto (--as-needed leaves it
+  # out), 11.2 ms once it is loaded (it brings libssl and libcrypto).
   target_link_options(mars PRIVATE -static-libstdc++ -static-libgcc)
 elseif(MARS_STATIC_BINARY)
   target_link_options(mars PRIVATE -static)
