@@ -42,8 +42,9 @@ void read_plan_input(const std::string& path, sas::PddlText& pddl,
   const planner::PlanFile file = planner::read_plan_file(path);
   pddl = sas::pddl_text_from_source(file.source);
   if (!pddl.present())
-    throw InputError::in_file(path, "carries no PDDL (domain_text, problem_text): plan it with "
-                                    "`mars plan DOMAIN PROBLEM --agents ...`");
+    throw InputError::in_file(path,
+                              "carries no PDDL (domain_text, problem_text): plan it with "
+                              "`mars plan DOMAIN PROBLEM --agents ...`");
   if (!file.team.is_null() && options.team.empty())
     options.team = reactive::team_of_plan(file.team, path).agents;
   for (int op : file.plan.operators)
@@ -105,8 +106,8 @@ ExitCode run_agent(const AgentCommand& cmd) {
 
 void setup_agent(CLI::App& app, ExitCode& result) {
   auto cmd = std::make_shared<AgentCommand>();
-  auto* sub = app.add_subcommand(
-      "agent", "Run one agent of a team as its own process, over an MQTT broker");
+  auto* sub = app.add_subcommand("agent",
+                                 "Run one agent of a team as its own process, over an MQTT broker");
   sub->add_option("inputs", cmd->inputs, "DOMAIN PROBLEM, or the PLAN.json of `mars plan --agents`")
       ->required();
   sub->add_option("--broker", cmd->broker.url, "mqtt://HOST:PORT")->required();

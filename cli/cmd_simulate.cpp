@@ -71,11 +71,11 @@ std::vector<std::string> agent_command(const SimulateCommand& cmd,
                                        const reactive::Party& party) {
   std::vector<std::string> args;
   if (verbosity() == Verbosity::Quiet) args.push_back("-q");
-  args.insert(args.end(), {"agent", "--broker", cmd.broker.url, "--team", cmd.broker.team,
-                           "--name", party.name, "--role", reactive::role_name(party.role),
-                           "--composition", cmd.parties.composition, "--strategy",
-                           cmd.parties.strategy, "--policy", cmd.parties.policy,
-                           "--help-timeout", fmt::format("{}", cmd.parties.help_timeout_s)});
+  args.insert(args.end(),
+              {"agent", "--broker", cmd.broker.url, "--team", cmd.broker.team, "--name", party.name,
+               "--role", reactive::role_name(party.role), "--composition", cmd.parties.composition,
+               "--strategy", cmd.parties.strategy, "--policy", cmd.parties.policy, "--help-timeout",
+               fmt::format("{}", cmd.parties.help_timeout_s)});
   if (!options.team.empty())  // one word: a list option would take the files that follow
     args.push_back(fmt::format("--agents={}", fmt::join(options.team, ",")));
   args.insert(args.end(), {cmd.domain, cmd.problem});
@@ -106,7 +106,8 @@ reactive::SimulateResult run_over_broker(const SimulateCommand& cmd, const sas::
   while (!all_there && std::chrono::steady_clock::now() < deadline) {
     all_there = transport.wait_for_presence(names, std::chrono::milliseconds(200));
     if (const auto gone = children.exited())
-      throw UnavailableError(fmt::format("agent {} exited before the run (its error is above)", *gone));
+      throw UnavailableError(
+          fmt::format("agent {} exited before the run (its error is above)", *gone));
   }
   if (!all_there) {
     std::vector<std::string> missing;

@@ -229,6 +229,7 @@ void AgentNode::on_start(const Message& m) {
 bool AgentNode::take_plan(AgentPlan plan, bool build_now) {
   const bool first = !plan_;
   plan_ = std::move(plan);
+  no_effect_count_.clear();
   load_queue({}, 0);
   if (build_now) build_context(first);
   return true;
@@ -316,9 +317,11 @@ void AgentNode::on_sensed(const std::vector<std::string>& atoms) {
          {{"action", item.action}, {"effect", no_effect ? "none" : "as-expected"}});
   if (!queue_.empty()) queue_.pop_front();
   if (!no_effect) return finish_tick(std::nullopt);
-  finish_tick(handle_failure(
-      "no effect: " + item.action,
-      item.plan_index >= 0 ? std::optional<int>(item.plan_index + 1) : std::nullopt));
+  // An executor tries an action that did nothing once more before it goes around it.
+  std::optional<int> failed_step;
+  if (item.plan_index >= 0 && ++no_effect_count_[item.plan_index] >= 2)
+    failed_step = item.plan_index + 1;
+  finish_tick(handle_failure("no effect: " + item.action, failed_step));
 }
 
 void AgentNode::finish_tick(const std::optional<Failure>& failure) {
@@ -327,7 +330,8 @@ void AgentNode::finish_tick(const std::optional<Failure>& failure) {
     body["failure"] = {{"what", failure->what},
                        {"fixed_by", fixed_by_name(failure->fixed_by)},
                        {"reason", failure->reason}};
-    body["time"] = {{"deliberation_s", failure->deliberation_s}};
+    body["time"] = {{"deliberation_s", failure->deliberation_s},
+                    {"deliberation_cpu_s", failure->deliberation_cpu_s}};
   }
   send(MessageKind::TickDone, kControlName, body);
   // After a replan its own T' is built while the new plan runs, not inside the failure's
@@ -341,12 +345,14 @@ AgentNode::Failure AgentNode::handle_failure(const std::string& what,
   failure.what = what;
   send(MessageKind::Discrepancy, party_.name, {{"what", what}});
   Timer timer;
+  const double cpu_start = thread_cpu_seconds();
   bool fixed = false;
   // The replanning baseline never asks its reactive planner (and builds no T').
   if (options_.strategy == Strategy::Paper && !plan_->sense(world_).outside())
     fixed = try_reactive(failure, failed_step);
   if (!fixed) replan(failure);
   failure.deliberation_s = timer.seconds();
+  failure.deliberation_cpu_s = thread_cpu_seconds() - cpu_start;
   return failure;
 }
 

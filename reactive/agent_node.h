@@ -10,6 +10,7 @@
 #include <chrono>
 #include <deque>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -86,7 +87,8 @@ class AgentNode {
   struct Failure {
     std::string what;
     FixedBy fixed_by = FixedBy::NotFixed;
-    double deliberation_s = 0;
+    double deliberation_s = 0;      // wall clock, the helpers' answers included
+    double deliberation_cpu_s = 0;  // this thread's CPU (in process: the helpers' too)
     std::string reason;
   };
 
@@ -131,6 +133,9 @@ class AgentNode {
   std::deque<Message> backlog_;     // came in while waiting for help answers
   int tick_ = 0;
   int help_requests_ = 0;
+  // Per plan step, how often it had no effect on this plan: the first time it is tried
+  // again (the state is still on the plan), from the second time it is gone around.
+  std::map<int, int> no_effect_count_;
   bool stopped_ = false;
   // What it reports when the run stops.
   double prepare_s_ = 0;    // its T' on the first plan

@@ -25,8 +25,9 @@ nlohmann::json SimulateResult::summary() const {
     fixed[fixed_by_name(by)] = 0;
     seconds[fixed_by_name(by)] = 0.0;
   }
-  double total = 0;
+  double total = 0, total_cpu = 0;
   for (const FailureRecord& f : failures) {
+    total_cpu += f.deliberation_cpu_s;
     fixed[fixed_by_name(f.fixed_by)] = fixed[fixed_by_name(f.fixed_by)].get<int>() + 1;
     seconds[fixed_by_name(f.fixed_by)] =
         seconds[fixed_by_name(f.fixed_by)].get<double>() + f.deliberation_s;
@@ -41,6 +42,7 @@ nlohmann::json SimulateResult::summary() const {
                         {"fixed_by", fixed},
                         {"deliberation_s", seconds},
                         {"deliberation_total_s", total},
+                        {"deliberation_cpu_total_s", total_cpu},
                         {"rebuild_total_s", rebuild},
                         {"executed_cost", executed_cost},
                         {"plan_cost", plan_cost},
@@ -179,8 +181,9 @@ class Control {
     record.tick = tick_;
     record.agent = done.from;
     record.what = f.value("what", "");
-    record.deliberation_s =
-        done.body.value("time", nlohmann::json::object()).value("deliberation_s", 0.0);
+    const nlohmann::json time = done.body.value("time", nlohmann::json::object());
+    record.deliberation_s = time.value("deliberation_s", 0.0);
+    record.deliberation_cpu_s = time.value("deliberation_cpu_s", 0.0);
     const std::string by = f.value("fixed_by", "not-fixed");
     for (FixedBy b : {FixedBy::TPrime, FixedBy::Online, FixedBy::OtherAgent, FixedBy::Replan,
                       FixedBy::NotFixed})

@@ -38,7 +38,8 @@ struct FailureRecord {
   std::string agent;
   std::string what;  // "no effect: ...", "a monitor parameter does not hold before ..."
   FixedBy fixed_by = FixedBy::NotFixed;
-  double deliberation_s = 0;  // the reactive planner's, the helpers' and the planner's time
+  double deliberation_s = 0;      // the reactive planner's, the helpers' and the planner's time
+  double deliberation_cpu_s = 0;  // the failing agent's CPU (in process: the helpers' too)
 };
 
 struct SimulateResult {

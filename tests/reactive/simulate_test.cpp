@@ -51,14 +51,13 @@ TEST_CASE("the team scenario: T', online search, another agent and replanning, i
   CHECK(result.goal_reached);
   std::vector<std::pair<std::string, FixedBy>> seen;
   for (const FailureRecord& f : result.failures) seen.emplace_back(f.agent, f.fixed_by);
-  // Rover A's message that did not go out: the detour T' holds (send from w3); rover B's
-  // full store and its own lost message: online; the lander moved away: the lander helps;
-  // a rock where the task has none: the world left the task, the planner replans.
+  // Rover A's first move does nothing: it tries again (on the plan, from T'); rover B is
+  // blown to w3 with a full store: online; the lander moved away: the lander helps; a soil
+  // sample where the task has none: the world left the task, the planner replans.
   const std::vector<std::pair<std::string, FixedBy>> expected = {{"rover-a", FixedBy::TPrime},
                                                                  {"rover-b", FixedBy::Online},
-                                                                 {"rover-b", FixedBy::Online},
                                                                  {"rover-b", FixedBy::OtherAgent},
-                                                                 {"lander-l", FixedBy::Replan}};
+                                                                 {"rover-b", FixedBy::Replan}};
   CHECK(seen == expected);
   CHECK(result.plans_made == 2);
   // The lander's help went through the transport as a request and answers.
@@ -88,6 +87,11 @@ TEST_CASE("the Mars scenarios: each kind of failure meets its recovery", "[react
   const std::vector<Case> cases = {
       // An action that did nothing once: rover A's reactive planner, from T' (try again).
       {"team.pddl", "failed-once.json", team, {{"rover-a", FixedBy::TPrime}}},
+      // The same move does nothing twice: tried again once, then gone around (via w3).
+      {"paper.pddl",
+       "failed-twice.json",
+       {"rover-a"},
+       {{"rover-a", FixedBy::TPrime}, {"rover-a", FixedBy::TPrime}}},
       // The storm closes the road w2-w1: the detour through w3, from T'.
       {"paper.pddl", "blocked-path.json", {"rover-a"}, {{"rover-a", FixedBy::TPrime}}},
       // Rover A's store breaks: it cannot sample; rover B fetches the rock and sends it.
@@ -112,6 +116,15 @@ TEST_CASE("the Mars scenarios: each kind of failure meets its recovery", "[react
     CHECK(seen == c.expected);
     const auto recovery = std::find_if(
         log.begin(), log.end(), [](const Message& m) { return m.kind == MessageKind::Recovery; });
+    if (c.scenario == "failed-twice.json") {
+      std::vector<nlohmann::json> recoveries;
+      for (const Message& m : log)
+        if (m.kind == MessageKind::Recovery) recoveries.push_back(m.body);
+      REQUIRE(recoveries.size() == 2);
+      CHECK(recoveries[0]["actions"].empty());  // the plan again, from where it failed
+      CHECK(recoveries[0]["resume_step"] == 0);
+      CHECK(recoveries[1]["actions"].front() == "(navigate rover-a w2 w3)");
+    }
     if (c.scenario == "blocked-path.json") {
       REQUIRE(recovery != log.end());
       CHECK(recovery->body["actions"].front() == "(navigate rover-a w2 w3)");
