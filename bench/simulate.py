@@ -81,28 +81,35 @@ def main():
                 rows.append({"instance": f"{name}/{prob}", "seed": seed, "strategy": strategy,
                              "reached": s["status"] == "goal-reached", "failures": s["failures"],
                              "fixed_by": s["fixed_by"], "deliberation_s": s["deliberation_total_s"],
+                             "deliberation_cpu_s": s["deliberation_cpu_total_s"],
+                             "failure_list": s["failure_list"],
                              "executed_cost": s["executed_cost"], "plan_cost": s["plan_cost"]})
         print(f"{name}/{prob}: {args.seeds} seeds done", file=sys.stderr)
     print(f"# python3 bench/simulate.py --domains {args.domains} --problems {args.problems} --seeds {args.seeds} "
           f"--no-effect {args.no_effect} --event-rate {args.event_rate}; load average {os.getloadavg()[0]:.1f}")
-    totals = {}
+    totals, totals_cpu = {}, {}
     for strategy in ("paper", "replan"):
         rs = [r for r in rows if r["strategy"] == strategy]
         if not rs:
             continue
-        per_failure = [r["deliberation_s"] / r["failures"] for r in rs if r["failures"]]
-        fixed = {}
-        for r in rs:
-            for k, v in r["fixed_by"].items():
-                fixed[k] = fixed.get(k, 0) + v
-        totals[strategy] = sum(r["deliberation_s"] for r in rs)
+        failures = [f for r in rs for f in r["failure_list"]]
+        per_failure = [f["deliberation_s"] for f in failures]
+        per_failure_cpu = [f["deliberation_cpu_s"] for f in failures]
+        fixed, seconds = {}, {}
+        for f in failures:
+            fixed[f["fixed_by"]] = fixed.get(f["fixed_by"], 0) + 1
+            seconds[f["fixed_by"]] = seconds.get(f["fixed_by"], 0) + f["deliberation_cpu_s"]
+        totals[strategy] = sum(per_failure)
+        totals_cpu[strategy] = sum(per_failure_cpu)
         print(f"{strategy:7s} runs {len(rs):4d}  reached {sum(r['reached'] for r in rs):4d} "
-              f"({100 * sum(r['reached'] for r in rs) / len(rs):.0f}%)  failures {sum(r['failures'] for r in rs):5d}  "
+              f"({100 * sum(r['reached'] for r in rs) / len(rs):.0f}%)  failures {len(failures):5d}  "
               f"deliberation per failure: median {1e3 * statistics.median(per_failure) if per_failure else float('nan'):.2f} ms, "
-              f"p95 {1e3 * pct(per_failure, 0.95):.2f} ms;  fixed by " +
-              ", ".join(f"{k} {v}" for k, v in sorted(fixed.items())))
+              f"p95 {1e3 * pct(per_failure, 0.95):.2f} ms (CPU median {1e3 * statistics.median(per_failure_cpu) if per_failure_cpu else float('nan'):.2f} ms)")
+        print(f"        fixed by (count, CPU ms in all): " +
+              ", ".join(f"{k} {v} {1e3 * seconds[k]:.1f}" for k, v in sorted(fixed.items())))
     if totals.get("replan"):
-        print(f"total deliberation, paper / replan: {totals['paper'] / totals['replan']:.3f} (goal <= 0.1)")
+        print(f"total deliberation, paper / replan: wall {totals['paper'] / totals['replan']:.3f}, "
+              f"CPU {totals_cpu['paper'] / totals_cpu['replan']:.3f} (goal <= 0.1)")
     if args.json:
         Path(args.json).write_text(json.dumps(rows, indent=1))
 

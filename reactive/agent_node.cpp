@@ -376,11 +376,20 @@ bool AgentNode::try_reactive(Failure& failure, std::optional<int> failed_step) {
   RepairQuery query;
   query.observation = ctx.observations().read(atoms_as_observed(world_), "the simulated world");
   query.failed_step = failed_step;
+  if (failed_step) {
+    // Going around an action that failed twice: T', or an online search no larger than
+    // the one each of T''s seeds had; failing that it is tried again (below) rather than
+    // asking anyone.
+    query.online_budget = options_.extend.seed_budget;
+    query.find_help = false;
+  }
   RepairAnswer answer = repair(ctx, query);
   if (failed_step && !back_on_plan(answer)) {
     // No way around the action that did nothing: try it again (the plan from s_{N-1},
     // which T' holds), as an executor would before anyone replans.
     query.failed_step.reset();
+    query.online_budget = RepairQuery{}.online_budget;
+    query.find_help = true;
     answer = repair(ctx, query);
   }
   if (back_on_plan(answer)) {

@@ -86,7 +86,10 @@ int AgentPlan::agent_of(int op) const {
 }
 
 Observation AgentPlan::sense(const std::vector<std::string>& true_atoms) {
-  if (!reader_) reader_ = std::make_unique<ObservationReader>(*task_, pddl_);
+  if (!reader_) {
+    reader_ = std::make_unique<ObservationReader>(*task_, pddl_);
+    reader_->prepare();
+  }
   return reader_->read(atoms_as_observed(true_atoms), "the simulated world");
 }
 
@@ -101,6 +104,7 @@ RepairContext& AgentPlan::context(const std::string& agent, const ExtendOptions&
     }
     ts_ = std::make_unique<TransitionSystem>(extend(*task_, plan_, o, pddl_));
     context_ = std::make_unique<RepairContext>(*ts_);
+    context_->observations().prepare();
     if (built_s) *built_s = timer.seconds();
   }
   return *context_;

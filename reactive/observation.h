@@ -54,6 +54,9 @@ class ObservationReader {
   ~ObservationReader();
   // Throws InputError naming `file` and the key, line or atom.
   Observation read(const ObservedAtoms& atoms, const std::string& file) const;
+  // Reads the PDDL's names now rather than at the first atom no table has (a simulation
+  // prepares before it runs, so a failure's deliberation does not parse the domain).
+  void prepare() const { vocabulary(); }
 
  private:
   struct StaticAtom {

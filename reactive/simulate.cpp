@@ -26,7 +26,14 @@ nlohmann::json SimulateResult::summary() const {
     seconds[fixed_by_name(by)] = 0.0;
   }
   double total = 0, total_cpu = 0;
+  nlohmann::json list = nlohmann::json::array();
   for (const FailureRecord& f : failures) {
+    list.push_back({{"tick", f.tick},
+                    {"agent", f.agent},
+                    {"what", f.what},
+                    {"fixed_by", fixed_by_name(f.fixed_by)},
+                    {"deliberation_s", f.deliberation_s},
+                    {"deliberation_cpu_s", f.deliberation_cpu_s}});
     total_cpu += f.deliberation_cpu_s;
     fixed[fixed_by_name(f.fixed_by)] = fixed[fixed_by_name(f.fixed_by)].get<int>() + 1;
     seconds[fixed_by_name(f.fixed_by)] =
@@ -39,6 +46,7 @@ nlohmann::json SimulateResult::summary() const {
   nlohmann::json out = {{"status", goal_reached ? "goal-reached" : "failed"},
                         {"ticks", ticks},
                         {"failures", failures.size()},
+                        {"failure_list", list},
                         {"fixed_by", fixed},
                         {"deliberation_s", seconds},
                         {"deliberation_total_s", total},
