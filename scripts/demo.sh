@@ -59,8 +59,8 @@ echo "(exit code $code)"
 [ "$code" -eq 12 ]
 
 echo "== the team at work: mars simulate on the team problem with a scripted scenario"
-echo "   (a message that did not go out, a full store, a lost message, the lander moved away,"
-echo "    a rock where the task has none: T', online search, another agent, replanning)"
+echo "   (a move that did nothing, rover B blown away with a full store, the lander moved away,"
+echo "    soil where the task has none: T', online search, another agent, replanning)"
 $mars simulate domains/mars/domain.pddl problems/mars/team.pddl \
   --agents rover-a,rover-b,lander-l --scenario problems/mars/team-scenario.json \
   --events "$out/team-events.jsonl"
