@@ -8,10 +8,12 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "parser/atom_text.h"
 #include "parser/parser.h"
 #include "reactive/bus.h"
 #include "reactive/team.h"
 #include "tests/support/test_support.h"
+#include "validate/execution.h"
 
 using namespace mars;
 using namespace mars::reactive;
@@ -34,6 +36,31 @@ SimulateResult run(const sas::PddlText& pddl, SimulateOptions options,
   return simulate(pddl, options, transport, limits);
 }
 
+// The world a run's log says it made, replayed apart from Control: the problem's initial
+// state, every event, and every action that ran and had its effect (an "observation" of
+// effect "none" after it says it did not). True when the goal holds in it.
+bool goal_holds_in_replay(const sas::PddlText& pddl, const std::vector<Message>& log) {
+  const pddl::ParsedTask parsed =
+      pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file);
+  validate::Execution world(parsed.domain, parsed.problem);
+  for (std::size_t k = 0; k < log.size(); ++k) {
+    const Message& m = log[k];
+    if (m.kind == MessageKind::Event && m.body.contains("atom"))
+      world.set_atom(m.body["atom"], m.body["value"]);
+    if (m.kind != MessageKind::Act) continue;
+    bool no_effect = false;
+    for (std::size_t j = k + 1; j < log.size() && log[j].kind != MessageKind::TickDone; ++j)
+      if (log[j].kind == MessageKind::Observation && log[j].body.value("effect", "") == "none")
+        no_effect = true;
+    if (no_effect) continue;
+    std::size_t pos = 0;
+    const std::string text = m.body["action"];
+    const pddl::AtomText atom = pddl::read_atom(text, pos, "action");
+    if (world.apply({atom.name, atom.args, 0, 0}, static_cast<int>(k))) return false;
+  }
+  return world.goal_holds();
+}
+
 }  // namespace
 
 TEST_CASE("the team scenario: T', online search, another agent and replanning, in order",
@@ -49,6 +76,7 @@ TEST_CASE("the team scenario: T', online search, another agent and replanning, i
   std::vector<Message> log;
   const SimulateResult result = run(pddl, options, &log);
   CHECK(result.goal_reached);
+  CHECK(goal_holds_in_replay(pddl, log));
   std::vector<std::pair<std::string, FixedBy>> seen;
   for (const FailureRecord& f : result.failures) seen.emplace_back(f.agent, f.fixed_by);
   // Rover A's first move does nothing: it tries again (on the plan, from T'); rover B is
@@ -111,6 +139,7 @@ TEST_CASE("the Mars scenarios: each kind of failure meets its recovery", "[react
     std::vector<Message> log;
     const SimulateResult result = run(pddl, options, &log);
     CHECK(result.goal_reached);
+    CHECK(goal_holds_in_replay(pddl, log));
     std::vector<std::pair<std::string, FixedBy>> seen;
     for (const FailureRecord& f : result.failures) seen.emplace_back(f.agent, f.fixed_by);
     CHECK(seen == c.expected);
