@@ -97,6 +97,7 @@ ExitCode run_agent(const AgentCommand& cmd) {
   progress("{}: {} on {} team {}", cmd.name, cmd.role, cmd.broker.url, cmd.broker.team);
   reactive::AgentNode node({cmd.name, role}, pddl, options, transport, limits);
   node.serve([] { return !stop_requested.load(); }, std::chrono::milliseconds(200));
+  if (node.control_lost()) return ExitCode::Unavailable;
   progress("{}: {}", cmd.name, node.stopped() ? "the run is over" : "stopped by a signal");
   return ExitCode::Success;
 #endif
@@ -124,7 +125,8 @@ void setup_agent(CLI::App& app, ExitCode& result) {
       "then: mars simulate ... --broker mqtt://localhost:1883 --team demo (same team flags).\n"
       "Stops when Control ends the run, or on SIGTERM / SIGINT. Messages and topics:\n"
       "docs/messages.md. Exit codes: 0 stopped; 31 bad input; 34 built without MQTT; 35 the\n"
-      "broker could not be reached; 36 bad usage.");
+      "broker could not be reached, or Control went away without stopping the run; 36 bad\n"
+      "usage.");
   sub->callback([cmd, &result] { result = run_agent(*cmd); });
 }
 

@@ -147,8 +147,17 @@ void AgentNode::handle(const Message& message) {
 }
 
 void AgentNode::serve(const std::function<bool()>& keep_going, std::chrono::milliseconds poll) {
+  bool control_seen = false;
   while (!stopped_ && keep_going()) {
     if (auto m = transport_.receive(party_.name, poll)) handle(*m);
+    // Control gone without a stop (its process died): nobody will end the run.
+    if (transport_.present(kControlName)) {
+      control_seen = true;
+    } else if (control_seen) {
+      progress("{}: Control is gone; the run is over", party_.name);
+      control_lost_ = true;
+      return;
+    }
   }
 }
 

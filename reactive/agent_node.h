@@ -74,6 +74,7 @@ class AgentNode {
   // waited for a help answer.
   void handle(const Message& message);
   bool stopped() const { return stopped_; }
+  bool control_lost() const { return control_lost_; }  // serve() ended: Control went away
 
   // `mars agent`: receives and handles until Control stops the run or `keep_going` says no
   // (checked at least every `poll`).
@@ -137,6 +138,7 @@ class AgentNode {
   // again (the state is still on the plan), from the second time it is gone around.
   std::map<int, int> no_effect_count_;
   bool stopped_ = false;
+  bool control_lost_ = false;
   // What it reports when the run stops.
   double prepare_s_ = 0;    // its T' on the first plan
   double rebuild_s_ = 0;    // its T's on later plans (built while the plan runs)
