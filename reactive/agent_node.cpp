@@ -86,14 +86,6 @@ std::vector<Party> parties_of(const AgentOptions& options) {
 
 namespace {
 
-std::vector<std::string> strings_of(const nlohmann::json& json) {
-  std::vector<std::string> out;
-  if (json.is_array())
-    for (const nlohmann::json& s : json)
-      if (s.is_string()) out.push_back(s.get<std::string>());
-  return out;
-}
-
 std::optional<int> operator_in(const sas::Task& task, const std::string& action) {
   for (int op = 0; op < task.num_operators(); ++op)
     if (planner::pddl_action(task.operators[op].name) == action) return op;
@@ -176,7 +168,7 @@ void AgentNode::handle_one(const Message& m) {
       if (!executor) on_recovery(m);
       return;
     case MessageKind::Tick:
-      world_ = strings_of(m.body.value("atoms", nlohmann::json()));
+      world_ = string_list(m.body.value("atoms", nlohmann::json()));
       if (heads_queue()) on_tick(m);
       return;
     case MessageKind::Sensed:
@@ -185,12 +177,12 @@ void AgentNode::handle_one(const Message& m) {
              {{"action", m.body.value("action", "")},
               {"atoms", m.body.value("atoms", nlohmann::json())}});
       } else if (party_.role == Role::Agent && running_) {
-        on_sensed(strings_of(m.body.value("atoms", nlohmann::json())));
+        on_sensed(string_list(m.body.value("atoms", nlohmann::json())));
       }
       return;
     case MessageKind::Observation:
       if (party_.role == Role::Monitor && running_) {
-        on_sensed(strings_of(m.body.value("atoms", nlohmann::json())));
+        on_sensed(string_list(m.body.value("atoms", nlohmann::json())));
       } else if (party_.role == Role::Agent && !queue_.empty() &&
                  queue_.front().action == m.body.value("action", "")) {
         queue_.pop_front();  // another agent's step ran
@@ -262,13 +254,13 @@ void AgentNode::on_new_plan(const Message& m) {
   Timer timer;
   sas::PddlText now = pddl_;
   if (m.body.contains("state")) {
-    now.problem = problem_from_state(pddl_, strings_of(m.body["state"]));
+    now.problem = problem_from_state(pddl_, string_list(m.body["state"]));
     now.problem_file = "the simulated world";
   }
   std::string why_not;
   auto plan = AgentPlan::translate(now, options_.team, limits_, why_not,
-                                   strings_of(m.body.value("without", nlohmann::json())));
-  if (plan && !plan->adopt_plan(strings_of(m.body.value("plan", nlohmann::json())),
+                                   string_list(m.body.value("without", nlohmann::json())));
+  if (plan && !plan->adopt_plan(string_list(m.body.value("plan", nlohmann::json())),
                                 m.body.value("cost", 0LL), why_not))
     plan.reset();
   translate_s_ += timer.seconds();
@@ -281,7 +273,7 @@ void AgentNode::on_new_plan(const Message& m) {
 
 void AgentNode::on_recovery(const Message& m) {
   if (!plan_) return;
-  load_queue(strings_of(m.body.value("actions", nlohmann::json())),
+  load_queue(string_list(m.body.value("actions", nlohmann::json())),
              m.body.value("resume_step", plan_->steps()));
 }
 
@@ -462,7 +454,7 @@ bool AgentNode::ask_for_help(const RepairAnswer& answer, Failure& failure) {
   const nlohmann::json& chosen = answers[k];
   // After the helper's path the asker goes on with its own recovery (the fluents it
   // needed now hold); failing that, the helper's own way back onto the plan.
-  std::vector<std::string> actions = strings_of(chosen.value("path", nlohmann::json()));
+  std::vector<std::string> actions = string_list(chosen.value("path", nlohmann::json()));
   RepairContext& ctx = plan_->context(own_agent(), options_.extend);
   RepairQuery after;
   after.observation = ctx.observations().read(atoms_as_observed(world_), "the simulated world");
@@ -477,7 +469,7 @@ bool AgentNode::ask_for_help(const RepairAnswer& answer, Failure& failure) {
     for (const std::string& a : actions_of(ctx.ts().task, own.recovery)) actions.push_back(a);
     resume = rejoin_step(own);
   } else if (offers[k].rejoins) {
-    for (const std::string& a : strings_of(chosen.value("back", nlohmann::json())))
+    for (const std::string& a : string_list(chosen.value("back", nlohmann::json())))
       actions.push_back(a);
     resume = chosen.value("resume_step", plan_->steps());
   }
@@ -494,10 +486,10 @@ void AgentNode::on_help_request(const Message& m) {
     RepairContext& ctx = plan_->context(own_agent(), options_.extend);
     HelperInput input{&ctx,
                       ctx.observations().read(
-                          atoms_as_observed(strings_of(m.body.value("state", nlohmann::json()))),
+                          atoms_as_observed(string_list(m.body.value("state", nlohmann::json()))),
                           "the help request of " + m.from),
                       party_.name};
-    AssistRequest request{m.from, strings_of(m.body.value("fluents", nlohmann::json())),
+    AssistRequest request{m.from, string_list(m.body.value("fluents", nlohmann::json())),
                           "the help request of " + m.from};
     AssistOptions assist_options;
     assist_options.policy = options_.policy;

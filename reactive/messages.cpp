@@ -46,6 +46,14 @@ long long monotonic_us() {
       .count();
 }
 
+std::vector<std::string> string_list(const nlohmann::json& json) {
+  std::vector<std::string> out;
+  if (json.is_array())
+    for (const nlohmann::json& s : json)
+      if (s.is_string()) out.push_back(s.get<std::string>());
+  return out;
+}
+
 void stamp_sent(Message& message) {
   if (!message.body.contains("time")) message.body["time"] = nlohmann::json::object();
   message.body["time"]["sent_us"] = monotonic_us();

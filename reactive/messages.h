@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace mars::reactive {
 
@@ -52,6 +53,8 @@ struct Message {
 // process of one machine). A message's sender puts it in body.time.sent_us, so whoever logs
 // it can tell how long it travelled.
 long long monotonic_us();
+// The strings of a JSON array in a body (atoms, actions); what is not a string is left out.
+std::vector<std::string> string_list(const nlohmann::json& json);
 void stamp_sent(Message& message);
 
 // Everything a party says goes through one of these. A party receives the messages

@@ -63,14 +63,6 @@ nlohmann::json SimulateResult::summary() const {
 
 namespace {
 
-std::vector<std::string> strings_of(const nlohmann::json& json) {
-  std::vector<std::string> out;
-  if (json.is_array())
-    for (const nlohmann::json& s : json)
-      if (s.is_string()) out.push_back(s.get<std::string>());
-  return out;
-}
-
 class Control {
  public:
   Control(const sas::PddlText& pddl, const SimulateOptions& options, Transport& transport,
@@ -164,7 +156,7 @@ class Control {
           break;
         case MessageKind::Recovery:
           upcoming_.clear();
-          for (const std::string& a : strings_of(m->body.value("actions", nlohmann::json())))
+          for (const std::string& a : string_list(m->body.value("actions", nlohmann::json())))
             upcoming_.push_back(a);
           for (int i = std::max(0, m->body.value("resume_step", 0));
                i < static_cast<int>(plan_.size()); ++i)
@@ -225,7 +217,7 @@ class Control {
   }
 
   void take_plan(const Message& m) {
-    plan_ = strings_of(m.body.value("plan", nlohmann::json()));
+    plan_ = string_list(m.body.value("plan", nlohmann::json()));
     upcoming_.assign(plan_.begin(), plan_.end());
     view_.reset();
     if (options_.random.event_rate <= 0) return;
@@ -233,7 +225,7 @@ class Control {
     // plan's task as well.
     sas::PddlText now = pddl_;
     if (m.body.contains("state")) {
-      now.problem = problem_from_state(pddl_, strings_of(m.body["state"]));
+      now.problem = problem_from_state(pddl_, string_list(m.body["state"]));
       now.problem_file = "the simulated world";
     }
     std::string why_not;
