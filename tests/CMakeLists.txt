@@ -55,6 +55,8 @@ if(TARGET mars_net)
   add_library(mars_test_broker OBJECT support/broker.cpp)
   target_link_libraries(mars_test_broker PUBLIC mars_test_main)
   mars_test_suite(net mars_net mars_test_broker)
+  # Real runs of `mars simulate` and `mars agent` processes over a broker (tests/fleet).
+  mars_test_suite(fleet mars_net mars_test_broker)
 endif()
 
 # The README's examples, run as printed (tests/readme/run_examples.sh).

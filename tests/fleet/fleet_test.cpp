@@ -1,0 +1,394 @@
+// The team as separate processes: real runs of the built `mars` (simulate, and `mars agent`
+// processes) against a mosquitto broker of the test's own. What must hold over the broker is
+// what holds in process: the same messages in the same order (timings aside), the same
+// outcome; and a helper that dies, a broker that restarts or a peer that sends garbage must
+// not hang or derail the run. Skips when the mosquitto binary is not installed.
+#include <fcntl.h>
+#include <mosquitto.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "net/mosquitto_library.h"
+#include "tests/support/broker.h"
+#include "tests/support/test_support.h"
+
+namespace mars::test {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+
+#define SKIP_WITHOUT_BROKER()                                                \
+  if (!TestBroker::binary()) {                                               \
+    WARN("skipped: no mosquitto broker binary (apt-get install mosquitto)"); \
+    return;                                                                  \
+  }
+
+const std::string kDomain = (source_dir() / "domains/mars/domain.pddl").string();
+const std::string kTeam = (source_dir() / "problems/mars/team.pddl").string();
+const std::string kTeamScenario = (source_dir() / "problems/mars/team-scenario.json").string();
+const std::string kTeamAgents = "--agents=rover-a,rover-b,lander-l";
+
+// Two agents of the same name and team on one broker steal each other's session: every run
+// gets a team name of its own.
+std::string unique_team() {
+  static int counter = 0;
+  return "fleet-" + std::to_string(getpid()) + "-" + std::to_string(counter++) + "-" +
+         std::to_string(std::random_device{}() % 100000);
+}
+
+// The built mars as a child of the test, stdout and stderr to files, in a process group of
+// its own: when the object dies the whole group is SIGKILLed and reaped, so neither it nor
+// the agents it spawned (`simulate --spawn`) outlive a test that failed half-way.
+class Child {
+ public:
+  Child(const std::vector<std::string>& args, const fs::path& out, const fs::path& err) {
+    pid_ = fork();
+    if (pid_ < 0) throw std::runtime_error("fork failed");
+    if (pid_ == 0) {
+      setpgid(0, 0);
+      const int o = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      dup2(o, STDOUT_FILENO);
+      dup2(e, STDERR_FILENO);
+      std::string binary = MARS_BINARY;
+      std::vector<std::string> copy = args;
+      std::vector<char*> argv{binary.data()};
+      for (auto& a : copy) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(binary.c_str(), argv.data());
+      _exit(127);
+    }
+    setpgid(pid_, pid_);  // also from here: the group exists before we might kill it
+  }
+  ~Child() {
+    if (exit_code_) return;
+    ::kill(-pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+
+  void kill(int signal) { ::kill(pid_, signal); }
+  bool running() { return !wait_for(0ms); }
+
+  // The exit code (128 + signal when killed) once it has ended, at most `timeout` from now.
+  std::optional<int> wait_for(std::chrono::milliseconds timeout) {
+    const auto deadline = Clock::now() + timeout;
+    while (!exit_code_) {
+      int status = 0;
+      if (waitpid(pid_, &status, WNOHANG) == pid_) {
+        exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        // What it started is its business, but must not survive it.
+        ::kill(-pid_, SIGKILL);
+        break;
+      }
+      if (Clock::now() >= deadline) break;
+      std::this_thread::sleep_for(10ms);
+    }
+    return exit_code_;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  std::optional<int> exit_code_;
+};
+
+// The highest tick of Control's progress lines ("[mars] tick N: ...") in its stderr so far.
+int last_tick_logged(const fs::path& err) {
+  static const std::regex line(R"(\[mars\] tick (\d+):)");
+  const std::string text = read_text(err);
+  int last = -1;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), line); it != std::sregex_iterator();
+       ++it)
+    last = std::max(last, std::stoi((*it)[1]));
+  return last;
+}
+
+// Waits until the run has logged tick `tick` (true), or ended, or `timeout` passed (false).
+bool wait_for_tick(Child& run, const fs::path& err, int tick, std::chrono::milliseconds timeout) {
+  const auto deadline = Clock::now() + timeout;
+  while (Clock::now() < deadline) {
+    if (last_tick_logged(err) >= tick) return true;
+    if (!run.running()) return false;
+    std::this_thread::sleep_for(10ms);
+  }
+  return false;
+}
+
+std::vector<json> events_of(const fs::path& path) {
+  std::vector<json> out;
+  std::istringstream in(read_text(path));
+  for (std::string line; std::getline(in, line);) out.push_back(json::parse(line));
+  return out;
+}
+
+struct Run {
+  int exit_code = -1;
+  json summary;
+  std::string events;  // without timings
+  std::string err;
+};
+
+// `mars simulate DOMAIN PROBLEM args...`, in process, or over `broker` with --spawn.
+Run simulate(const std::string& problem, std::vector<std::string> args,
+             const TestBroker* broker = nullptr) {
+  TempDir dir;
+  args.insert(args.begin(), {"simulate", kDomain, problem, "--events", (dir / "e.jsonl").string()});
+  if (broker)
+    args.insert(args.end(), {"--broker", broker->url(), "--team", unique_team(), "--spawn"});
+  const CommandOutput out = run_mars(args);
+  Run run{out.exit_code, json::parse(out.out, nullptr, false), "", out.err};
+  INFO(out.err);
+  REQUIRE(!run.summary.is_discarded());
+  run.events = events_without_timings(dir / "e.jsonl");
+  return run;
+}
+
+// The run over the broker and in process agree: exit code, status, how each failure was
+// fixed, ticks, and every message in order.
+void check_same_over_broker(const std::string& problem, const std::vector<std::string>& args,
+                            int expected_exit) {
+  TestBroker broker;
+  const Run local = simulate(problem, args);
+  const Run remote = simulate(problem, args, &broker);
+  INFO("over the broker, stderr:\n" << remote.err);
+  CHECK(local.exit_code == expected_exit);
+  CHECK(remote.exit_code == local.exit_code);
+  CHECK(remote.summary["transport"] == broker.url());
+  CHECK(remote.summary["status"] == local.summary["status"]);
+  CHECK(remote.summary["fixed_by"] == local.summary["fixed_by"]);
+  CHECK(remote.summary["ticks"] == local.summary["ticks"]);
+  CHECK(remote.summary["failures"] == local.summary["failures"]);
+  CHECK(!local.events.empty());
+  CHECK(remote.events == local.events);
+}
+
+TEST_CASE("fleet: the team scenario over the broker gives the in-process run's messages",
+          "[fleet]") {
+  SKIP_WITHOUT_BROKER();
+  check_same_over_broker(kTeam, {kTeamAgents, "--scenario", kTeamScenario}, 0);
+}
+
+TEST_CASE("fleet: one monitor and three executors over the broker as in process", "[fleet]") {
+  SKIP_WITHOUT_BROKER();
+  check_same_over_broker(
+      kTeam, {kTeamAgents, "--composition", "one-monitor", "--scenario", kTeamScenario}, 0);
+}
+
+TEST_CASE("fleet: a seeded random run over the broker as in process", "[fleet]") {
+  SKIP_WITHOUT_BROKER();
+  check_same_over_broker(
+      (source_dir() / "problems/mars/p03.pddl").string(),
+      {"--agent-type", "rover", "--seed", "5", "--no-effect", "0.2", "--event-rate", "0.1"}, 0);
+}
+
+// In the team scenario the lander moves out of sight at tick 9; at tick 10 rover-b cannot
+// send its soil data and asks rover-a (who cannot help) and then lander-l (who can: move
+// back). Killed at tick 6, lander-l leaves a `down` presence at once (its socket closes,
+// the broker publishes its will), four paced ticks before anyone would ask it: rover-b asks
+// rover-a only, then replans without lander-l, and without the lander nobody can bring it
+// back into sight: no plan, exit 12. The ticks are 0.5 s, so the kill has 2 s to land
+// before tick 10, far more than the broker needs to tell everyone.
+TEST_CASE("fleet: a helper killed mid-run leads to replanning without it, not a hang", "[fleet]") {
+  SKIP_WITHOUT_BROKER();
+  TestBroker broker;
+  TempDir dir;
+  const std::string team = unique_team();
+  std::map<std::string, std::unique_ptr<Child>> agents;
+  for (const std::string name : {"rover-a", "rover-b", "lander-l"})
+    agents[name] = std::make_unique<Child>(
+        std::vector<std::string>{"agent", "--broker", broker.url(), "--team", team, "--name", name,
+                                 kTeamAgents, kDomain, kTeam},
+        dir / (name + ".out"), dir / (name + ".err"));
+
+  const auto start = Clock::now();
+  Child run({"simulate", kDomain, kTeam, kTeamAgents, "--scenario", kTeamScenario, "--broker",
+             broker.url(), "--team", team, "--tick-seconds", "0.5", "--events",
+             (dir / "e.jsonl").string()},
+            dir / "out", dir / "err");
+  REQUIRE(wait_for_tick(run, dir / "err", 6, 30s));
+  agents["lander-l"]->kill(SIGKILL);
+  const int killed_at = last_tick_logged(dir / "err");
+  INFO("lander-l killed at tick " << killed_at);
+  REQUIRE(killed_at < 10);  // else the test says nothing: the help request would come first
+
+  const std::optional<int> exit_code = run.wait_for(30s);
+  INFO("simulate's stderr:\n" << read_text(dir / "err"));
+  REQUIRE(exit_code);
+  CHECK(Clock::now() - start < 30s);
+  CHECK(*exit_code == 12);
+  // The others are told the run is over and stop by themselves.
+  for (const std::string name : {"rover-a", "rover-b"}) {
+    INFO(name << "'s stderr:\n" << read_text(dir / (name + ".err")));
+    CHECK(agents[name]->wait_for(5s) == std::optional<int>(0));
+  }
+
+  const json summary = json::parse(read_text(dir / "out"));
+  CHECK(summary["status"] == "failed");
+  CHECK(summary["fixed_by"]["not-fixed"] == 1);
+  CHECK(summary["fixed_by"]["replan"] == 0);  // the team scenario's replan (tick 11) never came
+  CHECK(summary["reason"].get<std::string>().find("without lander-l") != std::string::npos);
+
+  bool asked_rover_a = false, replan_asked = false;
+  for (const json& m : events_of(dir / "e.jsonl")) {
+    const int tick = m["tick"];
+    if (tick < killed_at) continue;
+    INFO(m.dump());
+    CHECK_FALSE((m["kind"] == "help-request" && m["to"] == "lander-l"));
+    CHECK(m["from"] != "lander-l");
+    if (m["kind"] == "help-request" && m["from"] == "rover-b" && m["to"] == "rover-a")
+      asked_rover_a = true;
+    if (m["kind"] == "replan-request" && m["from"] == "rover-b") replan_asked = true;
+  }
+  CHECK(asked_rover_a);
+  CHECK(replan_asked);
+}
+
+TEST_CASE("fleet: a broker restarted during a run is survived", "[fleet]") {
+  SKIP_WITHOUT_BROKER();
+  const Run local = simulate(kTeam, {kTeamAgents, "--scenario", kTeamScenario});
+  REQUIRE(local.exit_code == 0);
+
+  TestBroker broker;
+  TempDir dir;
+  Child run({"simulate", kDomain, kTeam, kTeamAgents, "--scenario", kTeamScenario, "--broker",
+             broker.url(), "--team", unique_team(), "--spawn", "--tick-seconds", "0.3", "--events",
+             (dir / "e.jsonl").string()},
+            dir / "out", dir / "err");
+  // Tick 5 is mid-run (14 ticks): messages are in flight both ways around the restart.
+  REQUIRE(wait_for_tick(run, dir / "err", 5, 30s));
+  broker.restart();  // persistent: sessions and queued messages kept
+  const int restarted_at = last_tick_logged(dir / "err");
+  INFO("broker restarted at tick " << restarted_at);
+  const std::optional<int> exit_code = run.wait_for(30s);
+  const std::string err = read_text(dir / "err");
+  INFO("stderr:\n" << err << "\nbroker log:\n" << broker.log());
+  REQUIRE(exit_code);
+  CHECK(restarted_at < 14);  // the restart was during the run, not after it
+  CHECK(err.find("lost the MQTT broker") != std::string::npos);  // it was noticed
+  CHECK(*exit_code == 0);
+  CHECK(json::parse(read_text(dir / "out"))["fixed_by"] == local.summary["fixed_by"]);
+  CHECK(events_without_timings(dir / "e.jsonl") == local.events);
+}
+
+// A plain libmosquitto client on the team's topics, as a buggy peer or another program.
+class RawClient {
+ public:
+  explicit RawClient(const TestBroker& broker) {
+    net::use_mosquitto_library();
+    m_ = mosquitto_new(nullptr, true, this);
+    REQUIRE(m_);
+    mosquitto_message_callback_set(m_, [](mosquitto*, void* self, const mosquitto_message* msg) {
+      static_cast<RawClient*>(self)->received_.emplace_back(
+          msg->topic, std::string(static_cast<const char*>(msg->payload),
+                                  static_cast<std::size_t>(msg->payloadlen)));
+    });
+    mosquitto_publish_callback_set(
+        m_, [](mosquitto*, void* self, int) { ++static_cast<RawClient*>(self)->published_; });
+    REQUIRE(mosquitto_connect(m_, "127.0.0.1", broker.port(), 5) == MOSQ_ERR_SUCCESS);
+  }
+  ~RawClient() {
+    mosquitto_disconnect(m_);
+    mosquitto_loop(m_, 0, 1);
+    mosquitto_destroy(m_);
+  }
+  void subscribe(const std::string& topic) {
+    REQUIRE(mosquitto_subscribe(m_, nullptr, topic.c_str(), 1) == MOSQ_ERR_SUCCESS);
+  }
+  // QoS 1, and waits until the broker has it.
+  void publish(const std::string& topic, const std::string& payload) {
+    const int before = published_;
+    REQUIRE(mosquitto_publish(m_, nullptr, topic.c_str(), static_cast<int>(payload.size()),
+                              payload.data(), 1, false) == MOSQ_ERR_SUCCESS);
+    const auto deadline = Clock::now() + 3s;
+    while (published_ == before && Clock::now() < deadline) mosquitto_loop(m_, 50, 1);
+    REQUIRE(published_ > before);
+  }
+  // Runs the client until `condition(received)` holds or `timeout` passes.
+  template <class Condition>
+  bool loop_until(Condition condition, std::chrono::milliseconds timeout) {
+    const auto deadline = Clock::now() + timeout;
+    while (!condition(received_)) {
+      if (Clock::now() >= deadline) return false;
+      mosquitto_loop(m_, 50, 1);
+    }
+    return true;
+  }
+
+ private:
+  mosquitto* m_ = nullptr;
+  std::vector<std::pair<std::string, std::string>> received_;  // topic, payload
+  int published_ = 0;
+};
+
+TEST_CASE("fleet: malformed and duplicate messages are ignored, the run goes on", "[fleet]") {
+  SKIP_WITHOUT_BROKER();
+  const Run local = simulate(kTeam, {kTeamAgents, "--scenario", kTeamScenario});
+  REQUIRE(local.exit_code == 0);
+
+  TestBroker broker;
+  TempDir dir;
+  const std::string team = unique_team();
+  const std::string to_all = "mars/" + team + "/to/all",
+                    to_rover_a = "mars/" + team + "/to/rover-a";
+  RawClient peer(broker);
+  peer.subscribe(to_all);
+  Child run({"simulate", kDomain, kTeam, kTeamAgents, "--scenario", kTeamScenario, "--broker",
+             broker.url(), "--team", team, "--spawn", "--tick-seconds", "0.3", "--events",
+             (dir / "e.jsonl").string()},
+            dir / "out", dir / "err");
+
+  // Control's tick 3 to all: a real message, mid-run, to send a second copy of.
+  std::string tick3;
+  REQUIRE(peer.loop_until(
+      [&](const auto& received) {
+        for (const auto& [topic, payload] : received) {
+          const json m = json::parse(payload, nullptr, false);
+          if (!m.is_discarded() && m.value("kind", "") == "tick" && m.value("tick", -1) == 3)
+            tick3 = payload;
+        }
+        return !tick3.empty();
+      },
+      30s));
+  const std::string unknown_kind =
+      R"({"tick":3,"kind":"gossip","from":"rover-b","to":"rover-a","id":"rover-b#9999","body":{}})";
+  const std::string unknown_kind_to_all =
+      R"({"tick":3,"kind":"gossip","from":"rover-b","to":"all","id":"rover-b#9998","body":{}})";
+  peer.publish(to_rover_a, "not json {");
+  peer.publish(to_all, "\x01\x02 garbage");
+  peer.publish(to_rover_a, unknown_kind);
+  peer.publish(to_all, unknown_kind_to_all);
+  peer.publish(to_all, tick3);
+
+  const std::optional<int> exit_code = run.wait_for(30s);
+  const std::string err = read_text(dir / "err");
+  INFO("stderr:\n" << err);
+  REQUIRE(exit_code);
+  CHECK(*exit_code == 0);
+  CHECK(events_without_timings(dir / "e.jsonl") == local.events);
+  // The addressee and Control (who reads every topic) each said what they ignored.
+  for (const std::string& who : {"rover-a", "control"})
+    CHECK(err.find("mars: " + who + ": ignored a malformed message on " + to_rover_a) !=
+          std::string::npos);
+  for (const std::string& who : {"rover-a", "rover-b", "lander-l", "control"})
+    CHECK(err.find("mars: " + who + ": ignored a malformed message on " + to_all) !=
+          std::string::npos);
+  CHECK(err.find("unknown message kind 'gossip'") != std::string::npos);
+  const std::string id = json::parse(tick3)["id"];
+  CHECK(err.find("mars: rover-a: dropped a second copy of " + id) != std::string::npos);
+}
+
+}  // namespace
+}  // namespace mars::test
