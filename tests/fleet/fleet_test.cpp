@@ -239,7 +239,7 @@ TEST_CASE("fleet: a helper killed mid-run leads to replanning without it, not a 
   CHECK(summary["status"] == "failed");
   CHECK(summary["fixed_by"]["not-fixed"] == 1);
   CHECK(summary["fixed_by"]["replan"] == 0);  // the team scenario's replan (tick 11) never came
-  CHECK(summary["reason"].get<std::string>().find("without lander-l") != std::string::npos);
+  CHECK(summary.value("reason", "").find("without lander-l") != std::string::npos);
 
   bool asked_rover_a = false, replan_asked = false;
   for (const json& m : events_of(dir / "e.jsonl")) {
@@ -379,10 +379,10 @@ TEST_CASE("fleet: malformed and duplicate messages are ignored, the run goes on"
   CHECK(*exit_code == 0);
   CHECK(events_without_timings(dir / "e.jsonl") == local.events);
   // The addressee and Control (who reads every topic) each said what they ignored.
-  for (const std::string& who : {"rover-a", "control"})
+  for (const std::string who : {"rover-a", "control"})
     CHECK(err.find("mars: " + who + ": ignored a malformed message on " + to_rover_a) !=
           std::string::npos);
-  for (const std::string& who : {"rover-a", "rover-b", "lander-l", "control"})
+  for (const std::string who : {"rover-a", "rover-b", "lander-l", "control"})
     CHECK(err.find("mars: " + who + ": ignored a malformed message on " + to_all) !=
           std::string::npos);
   CHECK(err.find("unknown message kind 'gossip'") != std::string::npos);
