@@ -3,7 +3,8 @@
 
 For N = 2, 4, 8, 16 rovers (and one lander) a Mars problem is generated (seeded; about
 2N+2 waypoints and N goals, written to a temporary directory) with a scenario that makes
-agents ask each other for help: the stores of about a quarter of the rovers break at tick 0
+agents ask each other for help: the stores of about a quarter of the rovers that sample in
+the team's plan (`mars plan`, the planner the lead agent runs) break at tick 0
 (`{"tick": 0, "remove": "(store-of R-store R)"}`), on top of seeded random `--no-effect`
 failures. Each problem runs with `--agents` = every rover and the lander, twice: in process,
 and over a broker of our own (`mosquitto -c CFG` on a free loopback port) with `--spawn`
@@ -75,9 +76,20 @@ def problem(n, seed):
     lines.append("  (:goal (and")
     lines += [f"    (communicated-{kind}-data {p})" for kind, p in wanted]
     lines.append("  )))")
-    broken = sorted(rng.sample(r, max(1, n // 4)))
-    scenario = {"events": [{"tick": 0, "remove": f"(store-of {x}-store {x})"} for x in broken]}
-    return "\n".join(lines) + "\n", scenario
+    return "\n".join(lines) + "\n"
+
+
+def scenario(mars, problem_path, n, seed, folder):
+    """Breaks the stores of max(1, n/4) rovers that sample in the team's plan: each finds it
+    cannot sample when it gets there and asks the others (a rover the plan does not use for
+    sampling would never notice)."""
+    plan_file = folder / "plan.json"
+    subprocess.run([mars, "-q", "plan", str(DOMAIN), str(problem_path), "-o", str(plan_file)],
+                   check=True, capture_output=True)
+    steps = json.loads(plan_file.read_text())["plan"]
+    samplers = sorted({s["action"].split()[1] for s in steps if s["action"].startswith("(sample-")})
+    broken = sorted(random.Random(seed * 1000 + n).sample(samplers, min(len(samplers), max(1, n // 4))))
+    return {"events": [{"tick": 0, "remove": f"(store-of {x}-store {x})"} for x in broken]}
 
 
 def free_port():
@@ -175,7 +187,9 @@ def run_one(args, folder, name, problem_path, scenario_path, agents, broker):
     return {"exit": proc.returncode, "reached": summary["status"] == "goal-reached",
             "ticks": summary["ticks"], "failures": summary["failures"],
             "fixed_by": summary["fixed_by"], "messages": len(ev), "latency_ms": latency,
-            "help_ms": help_times_ms(ev), "wall_s": wall, "events": without_timings(ev)}
+            "help_ms": help_times_ms(ev), "asked": sum(m["kind"] == "help-request" for m in ev),
+            "prepare_s": summary.get("preparation_s", 0), "deliberation_s": summary.get("deliberation_total_s", 0),
+            "wall_s": wall, "events": without_timings(ev)}
 
 
 def fmt_ms(values, q):
@@ -201,10 +215,9 @@ def main():
         broker = Broker(args.mosquitto, folder)
         try:
             for n in [int(x) for x in args.sizes.split(",")]:
-                text, scenario = problem(n, args.seed)
                 problem_path, scenario_path = folder / f"fleet-{n}.pddl", folder / f"fleet-{n}.json"
-                problem_path.write_text(text)
-                scenario_path.write_text(json.dumps(scenario))
+                problem_path.write_text(problem(n, args.seed))
+                scenario_path.write_text(json.dumps(scenario(args.mars, problem_path, n, args.seed, folder)))
                 agents = ",".join(rover_names(n) + ["lander-l"])
                 local = run_one(args, folder, f"n{n}-local", problem_path, scenario_path, agents, None)
                 remote = run_one(args, folder, f"n{n}-broker", problem_path, scenario_path, agents, broker)
@@ -226,8 +239,9 @@ def main():
            "message; help = first help-request to the other-agent recovery",
            "",
            "| N | transport | goal | ticks | failures | fixed by (t'/online/other/replan/not) | messages "
-           "| latency median ms | p95 ms | help median ms | p95 ms | helps | wall s | wall broker/in-process |",
-           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+           "| latency median ms | p95 ms | help requests | helped | help median ms | p95 ms | prepare s | deliberation s "
+           "| wall s | wall broker/in-process |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         f = r["fixed_by"]
         ratio = ""
@@ -236,8 +250,8 @@ def main():
         out.append(f"| {r['n']} | {r['transport']} | {'yes' if r['reached'] else 'no'} | {r['ticks']} "
                    f"| {r['failures']} | {f['t-prime']}/{f['online']}/{f['other-agent']}/{f['replan']}/{f['not-fixed']} "
                    f"| {r['messages']} | {fmt_ms(r['latency_ms'], 0.5)} | {fmt_ms(r['latency_ms'], 0.95)} "
-                   f"| {fmt_ms(r['help_ms'], 0.5)} | {fmt_ms(r['help_ms'], 0.95)} | {len(r['help_ms'])} "
-                   f"| {r['wall_s']:.2f} | {ratio} |")
+                   f"| {r['asked']} | {len(r['help_ms'])} | {fmt_ms(r['help_ms'], 0.5)} | {fmt_ms(r['help_ms'], 0.95)} "
+                   f"| {r['prepare_s']:.2f} | {r['deliberation_s']:.2f} | {r['wall_s']:.2f} | {ratio} |")
     out.append("")
     for n, same in equal.items():
         out.append(f"N={n}: events without body.time equal between in process and broker: {'yes' if same else 'NO'}")
