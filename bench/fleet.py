@@ -185,6 +185,7 @@ def run_one(args, folder, name, problem_path, scenario_path, agents, broker):
     latency = [(m["body"]["time"]["logged_us"] - m["body"]["time"]["sent_us"]) / 1e3
                for m in ev if "sent_us" in m.get("body", {}).get("time", {})]
     return {"exit": proc.returncode, "reached": summary["status"] == "goal-reached",
+            "reason": summary.get("reason", ""),
             "ticks": summary["ticks"], "failures": summary["failures"],
             "fixed_by": summary["fixed_by"], "messages": len(ev), "latency_ms": latency,
             "help_ms": help_times_ms(ev), "asked": sum(m["kind"] == "help-request" for m in ev),
@@ -253,6 +254,9 @@ def main():
                    f"| {r['asked']} | {len(r['help_ms'])} | {fmt_ms(r['help_ms'], 0.5)} | {fmt_ms(r['help_ms'], 0.95)} "
                    f"| {r['prepare_s']:.2f} | {r['deliberation_s']:.2f} | {r['wall_s']:.2f} | {ratio} |")
     out.append("")
+    for r in rows:
+        if not r["reached"]:
+            out.append(f"N={r['n']} {r['transport']}: exit {r['exit']}: {r['reason']}")
     for n, same in equal.items():
         out.append(f"N={n}: events without body.time equal between in process and broker: {'yes' if same else 'NO'}")
     text = "\n".join(out) + "\n"
