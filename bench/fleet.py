@@ -233,7 +233,7 @@ def main():
 
     wall = {(r["n"], r["transport"]): r["wall_s"] for r in rows}
     out = [f"# python3 bench/fleet.py {' '.join(sys.argv[1:])}".rstrip(),
-           f"# {time.strftime('%Y-%m-%d %H:%M')}, {os.cpu_count()} CPUs, load average (1, 5, 15 min) "
+           f"# finished {time.strftime('%Y-%m-%d %H:%M')}, {os.cpu_count()} CPUs, load average (1, 5, 15 min) "
            f"at start {load_start[0]:.1f} {load_start[1]:.1f} {load_start[2]:.1f}, "
            f"at end {load_end[0]:.1f} {load_end[1]:.1f} {load_end[2]:.1f}",
            f"# seed {args.seed}, --no-effect {args.no_effect}; latency = logged_us - sent_us per "
