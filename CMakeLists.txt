@@ -49,7 +49,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # Agents as separate processes talk through an MQTT broker (net/). libmosquitto is optional:
-# without it mars builds and runs as before, with the in-process bus only.
+# without it mars builds and runs as before, with the in-process bus only. Its header is
+# used at build time (libmosquitto-dev); the library is loaded at run time, by the first
+# MQTT client (net/mosquitto_api.h), so the commands that use no broker start without it.
 option(MARS_MQTT "Talk MQTT through libmosquitto when it is found" ON)
 set(MARS_HAVE_MQTT OFF)
 if(MARS_MQTT)
@@ -62,7 +64,7 @@ if(MARS_MQTT)
   endif()
 endif()
 if(MARS_HAVE_MQTT)
-  message(STATUS "MQTT: on (libmosquitto ${MOSQUITTO_VERSION})")
+  message(STATUS "MQTT: on (libmosquitto ${MOSQUITTO_VERSION}, loaded at run time)")
 elseif(MARS_MQTT)
   message(STATUS "MQTT: off (libmosquitto not found; apt-get install libmosquitto-dev)")
 else()

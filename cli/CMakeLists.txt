@@ -14,10 +14,13 @@ set_target_properties(mars PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
 # into mars_core (core/fmt_library.cpp) because Debian ships no static libfmt.
 option(MARS_STATIC_BINARY "Link the mars executable statically" ON)
 if(MARS_STATIC_BINARY AND TARGET mars_net)
-  # Debian ships no static libmosquitto: with MQTT, glibc and libmosquitto stay shared and
-  # only the C++ and GCC runtimes are linked in. `mars --version`, mean of 200 runs: 6.2 ms
-  # with -static, 5.9 ms this way while no code calls libmosquitto (--as-needed leaves it
-  # out), 11.2 ms once it is loaded (it brings libssl and libcrypto).
+  # With MQTT, libmosquitto is dlopen()ed by the first MQTT client (net/mosquitto_api.h),
+  # which a -static binary cannot do safely (the library would bring a second, shared
+  # glibc): glibc stays shared and only the C++ and GCC runtimes are linked in. mars does
+  # not link libmosquitto, so a command without --broker does not load it nor the libssl
+  # and libcrypto it brings. `mars --version`, perf stat -r 100 on a loaded machine: 8.3 to
+  # 9.6 ms (6.7 to 7.0 ms of CPU) this way, 13.2 to 14.5 ms (11.7 to 12.1 ms of CPU) when
+  # mars linked libmosquitto.
   target_link_options(mars PRIVATE -static-libstdc++ -static-libgcc)
 elseif(MARS_STATIC_BINARY)
   target_link_options(mars PRIVATE -static)

@@ -16,7 +16,7 @@
 
 #include "core/error.h"
 #include "net/broker_url.h"
-#include "net/mosquitto_library.h"
+#include "net/mosquitto_api.h"
 #include "net/topics.h"
 
 namespace mars::net {
@@ -46,36 +46,37 @@ bool says_up(const std::string& payload) {
 // Connects once with a clean session and leaves: whatever the broker kept for this client
 // id from an earlier run (messages queued for a party that is gone) must not reach this
 // one. Also where a broker that is not there is noticed. Returns why it failed, or "".
-std::string clear_old_session(const BrokerUrl& url, const std::string& client_id, int keepalive,
+std::string clear_old_session(const MosquittoApi& mq, const BrokerUrl& url,
+                              const std::string& client_id, int keepalive,
                               Clock::time_point deadline) {
-  mosquitto* m = mosquitto_new(client_id.c_str(), true, nullptr);
+  mosquitto* m = mq.mosquitto_new(client_id.c_str(), true, nullptr);
   if (!m) return "out of memory";
   int connack = -1;
-  mosquitto_user_data_set(m, &connack);
-  mosquitto_connect_callback_set(
+  mq.mosquitto_user_data_set(m, &connack);
+  mq.mosquitto_connect_callback_set(
       m, [](mosquitto*, void* data, int rc) { *static_cast<int*>(data) = rc; });
   std::string failure;
   for (;;) {
-    const int rc = mosquitto_connect(m, url.host.c_str(), url.port, keepalive);
+    const int rc = mq.mosquitto_connect(m, url.host.c_str(), url.port, keepalive);
     if (rc == MOSQ_ERR_SUCCESS) break;
     // MOSQ_ERR_ERRNO: the TCP connect failed (refused: perhaps a broker starting up), tried
     // again until the deadline; anything else (a host that does not resolve) is final.
-    failure = rc == MOSQ_ERR_ERRNO ? std::string(std::strerror(errno)) : mosquitto_strerror(rc);
+    failure = rc == MOSQ_ERR_ERRNO ? std::string(std::strerror(errno)) : mq.mosquitto_strerror(rc);
     if (rc != MOSQ_ERR_ERRNO || Clock::now() >= deadline) {
-      mosquitto_destroy(m);
+      mq.mosquitto_destroy(m);
       return rc == MOSQ_ERR_ERRNO ? failure + ", until the connect timeout" : failure;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   while (connack < 0 && Clock::now() < deadline)
-    if (mosquitto_loop(m, 50, 1) != MOSQ_ERR_SUCCESS) break;
+    if (mq.mosquitto_loop(m, 50, 1) != MOSQ_ERR_SUCCESS) break;
   if (connack < 0)
     failure = "no answer to CONNECT";
   else if (connack > 0)
-    failure = mosquitto_connack_string(connack);
-  mosquitto_disconnect(m);
-  mosquitto_loop(m, 0, 1);  // sends the DISCONNECT
-  mosquitto_destroy(m);
+    failure = mq.mosquitto_connack_string(connack);
+  mq.mosquitto_disconnect(m);
+  mq.mosquitto_loop(m, 0, 1);  // sends the DISCONNECT
+  mq.mosquitto_destroy(m);
   return failure;
 }
 
@@ -112,6 +113,7 @@ class MqttTransport::Client {
   MqttOptions options_;
   BrokerUrl url_;
   TeamTopics topics_;
+  const MosquittoApi* mq_ = nullptr;  // libmosquitto (net/mosquitto_api.h)
   mosquitto* mosq_ = nullptr;
 
   mutable std::mutex mutex_;
@@ -139,61 +141,65 @@ MqttTransport::Client::Client(MqttOptions options)
     throw UsageError(
         fmt::format("an MQTT keepalive of {} s is too short (libmosquitto: 5 s or more)",
                     options_.keepalive.count()));
-  use_mosquitto_library();
+  mq_ = &mosquitto_api();  // after the checks: a usage error is told first
   const std::string client_id = "mars-" + options_.team + "-" + options_.me;
   const int keepalive = static_cast<int>(options_.keepalive.count());
   const auto deadline = Clock::now() + options_.connect_timeout;
-  if (const std::string why = clear_old_session(url_, client_id, keepalive, deadline); !why.empty())
+  if (const std::string why = clear_old_session(*mq_, url_, client_id, keepalive, deadline);
+      !why.empty())
     throw UnavailableError(fmt::format("cannot reach the MQTT broker at {}: {} ({} ms)", url_.text,
                                        why, options_.connect_timeout.count()));
 
-  mosq_ = mosquitto_new(client_id.c_str(), /*clean_session=*/false, this);
+  mosq_ = mq_->mosquitto_new(client_id.c_str(), /*clean_session=*/false, this);
   if (!mosq_) throw std::bad_alloc();
-  mosquitto_connect_callback_set(
+  mq_->mosquitto_connect_callback_set(
       mosq_, [](mosquitto*, void* self, int rc) { static_cast<Client*>(self)->on_connect(rc); });
-  mosquitto_disconnect_callback_set(
+  mq_->mosquitto_disconnect_callback_set(
       mosq_, [](mosquitto*, void* self, int rc) { static_cast<Client*>(self)->on_disconnect(rc); });
-  mosquitto_subscribe_callback_set(mosq_, [](mosquitto*, void* self, int mid, int, const int*) {
-    static_cast<Client*>(self)->on_subscribe(mid);
-  });
-  mosquitto_publish_callback_set(
+  mq_->mosquitto_subscribe_callback_set(mosq_,
+                                        [](mosquitto*, void* self, int mid, int, const int*) {
+                                          static_cast<Client*>(self)->on_subscribe(mid);
+                                        });
+  mq_->mosquitto_publish_callback_set(
       mosq_, [](mosquitto*, void* self, int mid) { static_cast<Client*>(self)->on_publish(mid); });
-  mosquitto_message_callback_set(mosq_, [](mosquitto*, void* self, const mosquitto_message* m) {
-    static_cast<Client*>(self)->on_message(*m);
-  });
+  mq_->mosquitto_message_callback_set(mosq_,
+                                      [](mosquitto*, void* self, const mosquitto_message* m) {
+                                        static_cast<Client*>(self)->on_message(*m);
+                                      });
   const std::string down = presence_payload(options_.me, false);
-  mosquitto_will_set(mosq_, topics_.presence(options_.me).c_str(), static_cast<int>(down.size()),
-                     down.data(), kQos, true);
-  mosquitto_reconnect_delay_set(mosq_, kReconnectDelay, kReconnectDelayMax, false);
+  mq_->mosquitto_will_set(mosq_, topics_.presence(options_.me).c_str(),
+                          static_cast<int>(down.size()), down.data(), kQos, true);
+  mq_->mosquitto_reconnect_delay_set(mosq_, kReconnectDelay, kReconnectDelayMax, false);
 
   // A refused TCP connect is retried by the network thread; anything else is final.
-  const int rc = mosquitto_connect_async(mosq_, url_.host.c_str(), url_.port, keepalive);
+  const int rc = mq_->mosquitto_connect_async(mosq_, url_.host.c_str(), url_.port, keepalive);
   if (rc != MOSQ_ERR_SUCCESS && rc != MOSQ_ERR_ERRNO) {
-    mosquitto_destroy(mosq_);
+    mq_->mosquitto_destroy(mosq_);
     throw UnavailableError(fmt::format("cannot connect to the MQTT broker at {}: {}", url_.text,
-                                       mosquitto_strerror(rc)));
+                                       mq_->mosquitto_strerror(rc)));
   }
-  mosquitto_loop_start(mosq_);
+  mq_->mosquitto_loop_start(mosq_);
   std::unique_lock lock(mutex_);
   const bool ready = changed_.wait_until(lock, deadline, [&] { return subscribed_ || refused_; });
   const int refused = refused_;
   lock.unlock();
   if (!ready || refused) {
-    mosquitto_disconnect(mosq_);
-    mosquitto_loop_stop(mosq_, false);
-    mosquitto_destroy(mosq_);
-    throw UnavailableError(refused ? fmt::format("the MQTT broker at {} refused {}: {}", url_.text,
-                                                 options_.me, mosquitto_connack_string(refused))
-                                   : fmt::format("no MQTT broker at {} answered within {} ms",
-                                                 url_.text, options_.connect_timeout.count()));
+    mq_->mosquitto_disconnect(mosq_);
+    mq_->mosquitto_loop_stop(mosq_, false);
+    mq_->mosquitto_destroy(mosq_);
+    throw UnavailableError(refused
+                               ? fmt::format("the MQTT broker at {} refused {}: {}", url_.text,
+                                             options_.me, mq_->mosquitto_connack_string(refused))
+                               : fmt::format("no MQTT broker at {} answered within {} ms",
+                                             url_.text, options_.connect_timeout.count()));
   }
 }
 
 MqttTransport::Client::~Client() {
   leave();
-  mosquitto_disconnect(mosq_);
-  mosquitto_loop_stop(mosq_, false);
-  mosquitto_destroy(mosq_);
+  mq_->mosquitto_disconnect(mosq_);
+  mq_->mosquitto_loop_stop(mosq_, false);
+  mq_->mosquitto_destroy(mosq_);
 }
 
 void MqttTransport::Client::leave() {
@@ -212,14 +218,14 @@ void MqttTransport::Client::leave() {
 void MqttTransport::Client::publish(const std::string& topic, const std::string& payload,
                                     bool retain) {
   int mid = 0;
-  const int rc = mosquitto_publish(mosq_, &mid, topic.c_str(), static_cast<int>(payload.size()),
-                                   payload.data(), kQos, retain);
+  const int rc = mq_->mosquitto_publish(
+      mosq_, &mid, topic.c_str(), static_cast<int>(payload.size()), payload.data(), kQos, retain);
   // While the connection is down, libmosquitto 2.0 keeps a QoS 1 message in its queue (and
   // sends it once connected again) but says MOSQ_ERR_NO_CONN: that is not a failure here.
   // tests/net checks that such a message arrives.
   if (rc != MOSQ_ERR_SUCCESS && rc != MOSQ_ERR_NO_CONN)
-    throw UnavailableError(
-        fmt::format("cannot publish on {} at {}: {}", topic, url_.text, mosquitto_strerror(rc)));
+    throw UnavailableError(fmt::format("cannot publish on {} at {}: {}", topic, url_.text,
+                                       mq_->mosquitto_strerror(rc)));
   std::lock_guard lock(mutex_);
   if (!acked_early_.erase(mid)) unacked_.insert(mid);
 }
@@ -276,8 +282,8 @@ void MqttTransport::Client::on_connect(int rc) {
   std::vector<char*> subs;
   for (std::string& t : topics) subs.push_back(t.data());
   int mid = 0;
-  mosquitto_subscribe_multiple(mosq_, &mid, static_cast<int>(subs.size()), subs.data(), kQos, 0,
-                               nullptr);
+  mq_->mosquitto_subscribe_multiple(mosq_, &mid, static_cast<int>(subs.size()), subs.data(), kQos,
+                                    0, nullptr);
   {
     std::lock_guard lock(mutex_);
     subscribe_mid_ = mid;

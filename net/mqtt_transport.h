@@ -1,6 +1,7 @@
 // The Transport between processes: each party (Control, an agent, a planning agent) is a
 // client of one MQTT broker, and the team's messages travel on its topics (net/topics.h,
-// docs/messages.md "Over MQTT"), QoS 1, through libmosquitto.
+// docs/messages.md "Over MQTT"), QoS 1, through libmosquitto (loaded when the first
+// transport is made: net/mosquitto_api.h).
 //
 // The broker may restart: the client id is stable and the session persistent, so the
 // broker keeps the subscriptions and the messages queued for a party that is away, and the

@@ -12,13 +12,14 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <memory>
 #include <mutex>
 #include <thread>
 
 #include "core/error.h"
 #include "net/broker_url.h"
-#include "net/mosquitto_library.h"
+#include "net/mosquitto_api.h"
 #include "tests/support/broker.h"
 
 namespace mars::net {
@@ -72,21 +73,21 @@ bool eventually(Condition condition, std::chrono::milliseconds timeout) {
 // Publishes `payload` as it is (QoS 1) with a plain libmosquitto client, as a peer with a
 // bug or another program would; returns when the broker has it.
 void publish_raw(const TestBroker& broker, const std::string& topic, const std::string& payload) {
-  use_mosquitto_library();
-  mosquitto* m = mosquitto_new(nullptr, true, nullptr);
+  const MosquittoApi& mq = mosquitto_api();
+  mosquitto* m = mq.mosquitto_new(nullptr, true, nullptr);
   REQUIRE(m);
   std::atomic<bool> published = false;
-  mosquitto_user_data_set(m, &published);
-  mosquitto_publish_callback_set(
+  mq.mosquitto_user_data_set(m, &published);
+  mq.mosquitto_publish_callback_set(
       m, [](mosquitto*, void* flag, int) { *static_cast<std::atomic<bool>*>(flag) = true; });
-  REQUIRE(mosquitto_connect(m, "127.0.0.1", broker.port(), 5) == MOSQ_ERR_SUCCESS);
-  REQUIRE(mosquitto_publish(m, nullptr, topic.c_str(), static_cast<int>(payload.size()),
-                            payload.data(), 1, false) == MOSQ_ERR_SUCCESS);
+  REQUIRE(mq.mosquitto_connect(m, "127.0.0.1", broker.port(), 5) == MOSQ_ERR_SUCCESS);
+  REQUIRE(mq.mosquitto_publish(m, nullptr, topic.c_str(), static_cast<int>(payload.size()),
+                               payload.data(), 1, false) == MOSQ_ERR_SUCCESS);
   const auto deadline = Clock::now() + 3s;
-  while (!published && Clock::now() < deadline) mosquitto_loop(m, 50, 1);
-  mosquitto_disconnect(m);
-  mosquitto_loop(m, 0, 1);
-  mosquitto_destroy(m);
+  while (!published && Clock::now() < deadline) mq.mosquitto_loop(m, 50, 1);
+  mq.mosquitto_disconnect(m);
+  mq.mosquitto_loop(m, 0, 1);
+  mq.mosquitto_destroy(m);
   REQUIRE(published);
 }
 
@@ -137,6 +138,34 @@ TEST_CASE("broker URLs: mqtt://HOST[:PORT]", "[net]") {
   CHECK_THROWS_WITH(parse_broker_url("mqtt://h:99999"),
                     Catch::Contains("mqtt://h:99999") && Catch::Contains("1..65535"));
   CHECK_THROWS_WITH(parse_broker_url("http://h"), Catch::Contains("scheme"));
+}
+
+TEST_CASE("libmosquitto is loaded at run time; a missing one says what to install", "[net]") {
+  if (!std::getenv("MARS_LIBMOSQUITTO")) CHECK(mosquitto_library_name() == "libmosquitto.so.1");
+  const auto unavailable = [](const std::string& library) {
+    try {
+      load_mosquitto_api(library);
+    } catch (const UnavailableError& e) {
+      CHECK(e.code() == ExitCode::Unavailable);
+      return std::string(e.what());
+    }
+    FAIL("loaded " << library);
+    return std::string();
+  };
+  // No such file: dlerror() says so.
+  std::string why = unavailable("libmosquitto-not-installed.so.1");
+  CHECK_THAT(why, Catch::Contains("libmosquitto-not-installed.so.1") &&
+                      Catch::Contains("cannot open shared object file") &&
+                      Catch::Contains("apt-get install libmosquitto1"));
+  // A library that is not libmosquitto: the first function it lacks is named.
+  why = unavailable("libm.so.6");
+  CHECK_THAT(why, Catch::Contains("libm.so.6") && Catch::Contains("mosquitto_lib_init") &&
+                      Catch::Contains("apt-get install libmosquitto1"));
+  // The real one resolves every function.
+  const MosquittoApi api = load_mosquitto_api("libmosquitto.so.1");
+  CHECK(api.mosquitto_connack_string != nullptr);
+  CHECK(std::string(api.mosquitto_strerror(MOSQ_ERR_NO_CONN)) ==
+        mosquitto_api().mosquitto_strerror(MOSQ_ERR_NO_CONN));
 }
 
 TEST_CASE("team and party names that cannot be a topic level are refused", "[net]") {
