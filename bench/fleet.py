@@ -104,7 +104,7 @@ class Broker:
     def __init__(self, binary, folder):
         self.port = free_port()
         cfg = folder / "mosquitto.conf"
-        text = f"listener {self.port} 127.0.0.1\nallow_anonymous true\n"
+        text = f"listener {self.port} 127.0.0.1\nallow_anonymous true\nset_tcp_nodelay true\n"
         if os.geteuid() == 0:  # else it switches to the user `mosquitto`
             text += "user root\n"
         cfg.write_text(text)

@@ -75,7 +75,8 @@ std::vector<std::string> agent_command(const SimulateCommand& cmd,
               {"agent", "--broker", cmd.broker.url, "--team", cmd.broker.team, "--name", party.name,
                "--role", reactive::role_name(party.role), "--composition", cmd.parties.composition,
                "--strategy", cmd.parties.strategy, "--policy", cmd.parties.policy, "--help-timeout",
-               fmt::format("{}", cmd.parties.help_timeout_s)});
+               fmt::format("{}", cmd.parties.help_timeout_s), "--reactive-time-limit",
+               fmt::format("{}", cmd.parties.reactive_time_limit_s)});
   if (!options.team.empty())  // one word: a list option would take the files that follow
     args.push_back(fmt::format("--agents={}", fmt::join(options.team, ",")));
   args.insert(args.end(), {cmd.domain, cmd.problem});

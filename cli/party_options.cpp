@@ -13,6 +13,10 @@ void add_party_options(CLI::App& sub, PartyFlags& flags) {
   sub.add_option("--help-timeout", flags.help_timeout_s,
                  "Seconds an agent waits for each help answer (default 10)")
       ->check(CLI::PositiveNumber);
+  sub.add_option("--reactive-time-limit", flags.reactive_time_limit_s,
+                 "Seconds a reactive planner may search for one failure (its online search, a "
+                 "helper's search) before the next in the paper's order (default 1)")
+      ->check(CLI::PositiveNumber);
 }
 
 reactive::AgentOptions party_options(const PartyFlags& flags, const sas::PddlText& pddl) {
@@ -22,6 +26,7 @@ reactive::AgentOptions party_options(const PartyFlags& flags, const sas::PddlTex
   options.composition = reactive::parse_composition(flags.composition);
   options.help_timeout =
       std::chrono::milliseconds(static_cast<long long>(flags.help_timeout_s * 1000));
+  options.reactive_time_limit_s = flags.reactive_time_limit_s;
   if (!flags.agents.empty()) {
     sas::Task no_task;  // checked against the PDDL's objects and types
     options.team = reactive::resolve_agents(flags.agents, pddl, no_task);

@@ -21,6 +21,7 @@ namespace mars::net {
   X(mosquitto_user_data_set)           \
   X(mosquitto_will_set)                \
   X(mosquitto_reconnect_delay_set)     \
+  X(mosquitto_int_option)              \
   X(mosquitto_connect)                 \
   X(mosquitto_connect_async)           \
   X(mosquitto_disconnect)              \

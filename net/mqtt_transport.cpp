@@ -170,6 +170,9 @@ MqttTransport::Client::Client(MqttOptions options)
   mq_->mosquitto_will_set(mosq_, topics_.presence(options_.me).c_str(),
                           static_cast<int>(down.size()), down.data(), kQos, true);
   mq_->mosquitto_reconnect_delay_set(mosq_, kReconnectDelay, kReconnectDelayMax, false);
+  // Small messages at once: with Nagle's algorithm and the peer's delayed ACKs each one
+  // waited about 40 ms (bench/fleet.py measured 44 ms per message before this).
+  mq_->mosquitto_int_option(mosq_, MOSQ_OPT_TCP_NODELAY, 1);
 
   // A refused TCP connect is retried by the network thread; anything else is final.
   const int rc = mq_->mosquitto_connect_async(mosq_, url_.host.c_str(), url_.port, keepalive);

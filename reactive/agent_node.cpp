@@ -377,6 +377,7 @@ bool AgentNode::try_reactive(Failure& failure, std::optional<int> failed_step) {
   RepairQuery query;
   query.observation = ctx.observations().read(atoms_as_observed(world_), "the simulated world");
   query.failed_step = failed_step;
+  query.time_limit_s = options_.reactive_time_limit_s;
   if (failed_step) {
     // Going around an action that failed twice: T', or an online search no larger than
     // the one each of T''s seeds had; failing that it is tried again (below) rather than
@@ -457,6 +458,7 @@ bool AgentNode::ask_for_help(const RepairAnswer& answer, Failure& failure) {
   std::vector<std::string> actions = string_list(chosen.value("path", nlohmann::json()));
   RepairContext& ctx = plan_->context(own_agent(), options_.extend);
   RepairQuery after;
+  after.time_limit_s = options_.reactive_time_limit_s;
   after.observation = ctx.observations().read(atoms_as_observed(world_), "the simulated world");
   for (const std::string& a : actions) {
     const auto op = operator_in(ctx.ts().task, a);
@@ -493,7 +495,9 @@ void AgentNode::on_help_request(const Message& m) {
                           "the help request of " + m.from};
     AssistOptions assist_options;
     assist_options.policy = options_.policy;
-    const HelperAnswer h = answer_request(request, input, assist_options, limits_);
+    assist_options.time_limit_s = options_.reactive_time_limit_s;
+    ResourceLimits search_limits(options_.reactive_time_limit_s, std::nullopt);
+    const HelperAnswer h = answer_request(request, input, assist_options, search_limits);
     const bool rejoins = h.back && back_on_plan(*h.back);
     body["answer"] = verdict_name(h.verdict);
     body["path"] = actions_of(ctx.ts().task, h.path);

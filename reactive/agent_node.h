@@ -52,6 +52,11 @@ struct AgentOptions {
   ExtendOptions extend;                           // agent and team are set per agent
   double plan_time_limit_s = 60;                  // each call of the planning agent
   std::chrono::milliseconds help_timeout{10000};  // for each helper's answer
+  // What a reactive planner may spend on one search (its online search, a helper's search
+  // for the fluents): past it, the failure goes on to the next in the paper's order. Large
+  // tasks make each state's heuristic costly, and a repair slower than replanning defeats
+  // its purpose.
+  double reactive_time_limit_s = 1.0;
   // The lead's first plan as given (`mars agent PLAN.json`); empty: its planning agent plans.
   std::vector<std::string> first_plan;
   long long first_plan_cost = 0;

@@ -182,7 +182,7 @@ PathFound search_for_fluents(const RepairContext& ctx, const std::vector<int>& s
       out.why_not = fmt::format("no path within {} expansions", budget);
       return out;
     }
-    if ((out.expanded & 255) == 0 && limits.check() != LimitHit::None) {
+    if ((out.expanded & 15) == 0 && limits.check_now() != LimitHit::None) {  // as in repair
       out.why_not = "the time or memory limit was reached";
       return out;
     }

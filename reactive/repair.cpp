@@ -238,7 +238,9 @@ Found search_to_plan(const RepairContext& ctx, const std::vector<int>& start, co
       result.budget_hit = true;
       continue;  // completions already queued may still be popped
     }
-    if (limits != nullptr && (result.expanded & 255) == 0 && limits->check() != LimitHit::None) {
+    // The clock itself every 16 expansions: on a large team's task one expansion evaluates
+    // hundreds of successors (check()'s own amortising would look every 2^18 expansions).
+    if (limits != nullptr && (result.expanded & 15) == 0 && limits->check_now() != LimitHit::None) {
       result.time_hit = true;
       continue;
     }

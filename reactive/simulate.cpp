@@ -208,7 +208,9 @@ class Control {
         if (!m) break;
         if (m->kind == MessageKind::TickDone && m->body.contains("report") &&
             m->from == party.name) {
-          result_.agents[m->from] = m->body.value("time", nlohmann::json::object());
+          nlohmann::json report = m->body.value("time", nlohmann::json::object());
+          report.erase("sent_us");  // when it was sent, not what it reports
+          result_.agents[m->from] = report;
           break;
         }
       }

@@ -85,8 +85,9 @@ TestBroker::TestBroker() {
   binary_ = *found;
   port_ = free_port();
   std::string config = "listener " + std::to_string(port_) + " 127.0.0.1\n" +
-                       "allow_anonymous true\n" + "persistence true\n" + "persistence_location " +
-                       dir_.path().string() + "/\n" + "log_dest stderr\n" + "log_type all\n";
+                       "allow_anonymous true\n" + "set_tcp_nodelay true\n" + "persistence true\n" +
+                       "persistence_location " + dir_.path().string() + "/\n" +
+                       "log_dest stderr\n" + "log_type all\n";
   // As root, mosquitto would switch to the user `mosquitto`, who cannot write in our
   // temporary directory (mode 0700, root's): stay root instead.
   if (geteuid() == 0) config += "user root\n";
