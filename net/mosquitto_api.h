@@ -26,6 +26,7 @@ namespace mars::net {
   X(mosquitto_connect_async)           \
   X(mosquitto_disconnect)              \
   X(mosquitto_publish)                 \
+  X(mosquitto_subscribe)               \
   X(mosquitto_subscribe_multiple)      \
   X(mosquitto_loop)                    \
   X(mosquitto_loop_start)              \

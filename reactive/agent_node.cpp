@@ -139,16 +139,27 @@ void AgentNode::handle(const Message& message) {
 }
 
 void AgentNode::serve(const std::function<bool()>& keep_going, std::chrono::milliseconds poll) {
+  // Control gone without a stop (its process died): nobody will end the run. Gone for a
+  // while, not for a moment: when the broker restarts, its last will says "down" until
+  // Control has reconnected.
+  constexpr auto kControlGrace = std::chrono::seconds(10);
   bool control_seen = false;
+  bool control_absent = false;
+  auto control_absent_since = std::chrono::steady_clock::now();
   while (!stopped_ && keep_going()) {
     if (auto m = transport_.receive(party_.name, poll)) handle(*m);
-    // Control gone without a stop (its process died): nobody will end the run.
     if (transport_.present(kControlName)) {
       control_seen = true;
+      control_absent = false;
     } else if (control_seen) {
-      progress("{}: Control is gone; the run is over", party_.name);
-      control_lost_ = true;
-      return;
+      const auto now = std::chrono::steady_clock::now();
+      if (!control_absent) control_absent_since = now;
+      control_absent = true;
+      if (now - control_absent_since >= kControlGrace) {
+        progress("{}: Control is gone; the run is over", party_.name);
+        control_lost_ = true;
+        return;
+      }
     }
   }
 }

@@ -17,7 +17,7 @@
 #include <sstream>
 #include <thread>
 
-#include "net/mosquitto_library.h"
+#include "net/mosquitto_api.h"
 #include "tests/support/broker.h"
 #include "tests/support/test_support.h"
 
@@ -287,33 +287,33 @@ TEST_CASE("fleet: a broker restarted during a run is survived", "[fleet]") {
 class RawClient {
  public:
   explicit RawClient(const TestBroker& broker) {
-    net::use_mosquitto_library();
-    m_ = mosquitto_new(nullptr, true, this);
+    m_ = mq_.mosquitto_new(nullptr, true, this);
     REQUIRE(m_);
-    mosquitto_message_callback_set(m_, [](mosquitto*, void* self, const mosquitto_message* msg) {
-      static_cast<RawClient*>(self)->received_.emplace_back(
-          msg->topic, std::string(static_cast<const char*>(msg->payload),
-                                  static_cast<std::size_t>(msg->payloadlen)));
-    });
-    mosquitto_publish_callback_set(
+    mq_.mosquitto_message_callback_set(
+        m_, [](mosquitto*, void* self, const mosquitto_message* msg) {
+          static_cast<RawClient*>(self)->received_.emplace_back(
+              msg->topic, std::string(static_cast<const char*>(msg->payload),
+                                      static_cast<std::size_t>(msg->payloadlen)));
+        });
+    mq_.mosquitto_publish_callback_set(
         m_, [](mosquitto*, void* self, int) { ++static_cast<RawClient*>(self)->published_; });
-    REQUIRE(mosquitto_connect(m_, "127.0.0.1", broker.port(), 5) == MOSQ_ERR_SUCCESS);
+    REQUIRE(mq_.mosquitto_connect(m_, "127.0.0.1", broker.port(), 5) == MOSQ_ERR_SUCCESS);
   }
   ~RawClient() {
-    mosquitto_disconnect(m_);
-    mosquitto_loop(m_, 0, 1);
-    mosquitto_destroy(m_);
+    mq_.mosquitto_disconnect(m_);
+    mq_.mosquitto_loop(m_, 0, 1);
+    mq_.mosquitto_destroy(m_);
   }
   void subscribe(const std::string& topic) {
-    REQUIRE(mosquitto_subscribe(m_, nullptr, topic.c_str(), 1) == MOSQ_ERR_SUCCESS);
+    REQUIRE(mq_.mosquitto_subscribe(m_, nullptr, topic.c_str(), 1) == MOSQ_ERR_SUCCESS);
   }
   // QoS 1, and waits until the broker has it.
   void publish(const std::string& topic, const std::string& payload) {
     const int before = published_;
-    REQUIRE(mosquitto_publish(m_, nullptr, topic.c_str(), static_cast<int>(payload.size()),
-                              payload.data(), 1, false) == MOSQ_ERR_SUCCESS);
+    REQUIRE(mq_.mosquitto_publish(m_, nullptr, topic.c_str(), static_cast<int>(payload.size()),
+                                  payload.data(), 1, false) == MOSQ_ERR_SUCCESS);
     const auto deadline = Clock::now() + 3s;
-    while (published_ == before && Clock::now() < deadline) mosquitto_loop(m_, 50, 1);
+    while (published_ == before && Clock::now() < deadline) mq_.mosquitto_loop(m_, 50, 1);
     REQUIRE(published_ > before);
   }
   // Runs the client until `condition(received)` holds or `timeout` passes.
@@ -322,12 +322,13 @@ class RawClient {
     const auto deadline = Clock::now() + timeout;
     while (!condition(received_)) {
       if (Clock::now() >= deadline) return false;
-      mosquitto_loop(m_, 50, 1);
+      mq_.mosquitto_loop(m_, 50, 1);
     }
     return true;
   }
 
  private:
+  const net::MosquittoApi& mq_ = net::mosquitto_api();
   mosquitto* m_ = nullptr;
   std::vector<std::pair<std::string, std::string>> received_;  // topic, payload
   int published_ = 0;
