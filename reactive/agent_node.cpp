@@ -130,11 +130,23 @@ bool AgentNode::heads_queue() const {
 }
 
 void AgentNode::handle(const Message& message) {
-  handle_one(message);
+  handle_checked(message);
   while (!backlog_.empty()) {
     const Message next = std::move(backlog_.front());
     backlog_.pop_front();
-    handle_one(next);
+    handle_checked(next);
+  }
+}
+
+void AgentNode::handle_checked(const Message& message) {
+  // The transport checked the envelope; a body whose members have the wrong types (a peer
+  // with a bug, another program on the team's topics) is logged and ignored, as a
+  // malformed envelope is.
+  try {
+    handle_one(message);
+  } catch (const nlohmann::json::exception& e) {
+    progress("{}: ignored {} {} from {}: {}", party_.name, message_kind_name(message.kind),
+             message.id, message.from, e.what());
   }
 }
 

@@ -98,6 +98,7 @@ class AgentNode {
     std::string reason;
   };
 
+  void handle_checked(const Message& message);
   void handle_one(const Message& message);
   void send(MessageKind kind, const std::string& to, nlohmann::json body);
   bool is_lead() const;

@@ -143,28 +143,37 @@ class Control {
                                      options_.reply_timeout.count() / 1000.0, tick_);
         return std::nullopt;
       }
-      switch (m->kind) {
-        case MessageKind::TickDone:
-          if (!m->body.contains("report")) return m;
-          break;  // a late report
-        case MessageKind::Act:
-          execute(*m);
-          break;
-        case MessageKind::NewPlan:
-          if (result_.plans_made++ == 0) result_.plan_cost = m->body.value("cost", 0LL);
-          take_plan(*m);
-          break;
-        case MessageKind::Recovery:
-          upcoming_.clear();
-          for (const std::string& a : string_list(m->body.value("actions", nlohmann::json())))
-            upcoming_.push_back(a);
-          for (int i = std::max(0, m->body.value("resume_step", 0));
-               i < static_cast<int>(plan_.size()); ++i)
-            upcoming_.push_back(plan_[i]);
-          break;
-        default:
-          break;
+      try {
+        if (take(*m)) return m;
+      } catch (const nlohmann::json::exception& e) {
+        progress("control: ignored {} {} from {}: {}", message_kind_name(m->kind), m->id, m->from,
+                 e.what());
       }
+    }
+  }
+
+  // One message while Control waits for the end of a tick: true when it is that end.
+  bool take(const Message& m) {
+    switch (m.kind) {
+      case MessageKind::TickDone:
+        return !m.body.contains("report");  // a report comes late, after a stop
+      case MessageKind::Act:
+        execute(m);
+        return false;
+      case MessageKind::NewPlan:
+        if (result_.plans_made++ == 0) result_.plan_cost = m.body.value("cost", 0LL);
+        take_plan(m);
+        return false;
+      case MessageKind::Recovery:
+        upcoming_.clear();
+        for (const std::string& a : string_list(m.body.value("actions", nlohmann::json())))
+          upcoming_.push_back(a);
+        for (int i = std::max(0, m.body.value("resume_step", 0));
+             i < static_cast<int>(plan_.size()); ++i)
+          upcoming_.push_back(plan_[i]);
+        return false;
+      default:
+        return false;
     }
   }
 
@@ -177,6 +186,7 @@ class Control {
 
   bool record_failure(const Message& done) {
     const nlohmann::json& f = done.body["failure"];
+    if (!f.is_object()) return true;  // not a failure Control can read: nothing to record
     FailureRecord record;
     record.tick = tick_;
     record.agent = done.from;

@@ -311,3 +311,22 @@ TEST_CASE("simulate stops cleanly at its time limit", "[reactive][simulate]") {
   CHECK(summary["status"] == "failed");
   CHECK_THAT(summary["reason"].get<std::string>(), Catch::Contains("limit"));
 }
+
+TEST_CASE("an agent ignores a message whose body it cannot read", "[reactive][simulate]") {
+  const auto pddl =
+      pddl_of(mars_file("domains/mars/domain.pddl"), mars_file("problems/mars/team.pddl"));
+  InProcessBus bus;
+  ResourceLimits limits(std::nullopt, std::nullopt);
+  AgentOptions options;
+  options.team = {"rover-a", "rover-b", "lander-l"};
+  AgentNode node({"rover-b", Role::Agent}, pddl, options, bus, limits);
+  // Well-formed envelopes (the transport checks those), bodies of the wrong types.
+  for (const nlohmann::json& body :
+       {nlohmann::json{{"plan", 5}, {"cost", "x"}}, nlohmann::json{{"atoms", {{"a", 1}}}},
+        nlohmann::json{{"request", 3}, {"fluents", "(at rover-a w1)"}}}) {
+    for (MessageKind kind : {MessageKind::NewPlan, MessageKind::Tick, MessageKind::HelpRequest,
+                             MessageKind::Recovery, MessageKind::Observation})
+      CHECK_NOTHROW(node.handle({kind, 0, "rover-a", "rover-b", body, "rover-a#1"}));
+  }
+  CHECK_FALSE(node.stopped());
+}
