@@ -86,7 +86,9 @@ class Control {
     const auto start = await_tick_done();
     if (!start) return stop();
     if (start->body.contains("failure")) {
-      result_.reason = start->body["failure"].value("reason", "no first plan");
+      const nlohmann::json& failure = start->body["failure"];
+      result_.reason =
+          failure.is_object() ? failure.value("reason", "no first plan") : "no first plan";
       return stop();
     }
     transport_.settle();  // every agent's T' on the first plan
