@@ -135,6 +135,10 @@ class Reader {
     pos_ = end + 1;
     ++line_no_;
     line_ = line;
+    // One '\r' ends a line written on Windows; another one would be part of a name that
+    // could not be written back as it was read (the fuzzer found "var0\r\r...").
+    if (line.find('\r') != std::string_view::npos)
+      fail(fmt::format("a carriage return inside a line, reading {}", what));
     return line;
   }
 

@@ -157,6 +157,14 @@ TEST_CASE("malformed output.sas gives located errors", "[sas][output]") {
   SECTION("effect line of the wrong length") {
     CHECK_THAT(error_of(replace_line(42, "0 0 0")), Catch::Contains("bad.sas:42:"));
   }
+  SECTION("a carriage return inside a name (it could not be written back as read)") {
+    const int name_line = 9;  // the first variable's name, after version, metric and count
+    const std::string e = error_of(replace_line(name_line, "var0\r\r"));
+    CHECK_THAT(e, Catch::Contains("bad.sas:9:"));
+    CHECK_THAT(e, Catch::Contains("carriage return"));
+    // One '\r' is a Windows line end, and is read.
+    CHECK_NOTHROW(sas::read_output_sas(replace_line(name_line, "var0\r"), "crlf.sas"));
+  }
 }
 
 TEST_CASE("load_task_inputs reads .sas and PDDL, and refuses other input counts", "[sas][load]") {
