@@ -99,6 +99,7 @@ AgentNode::AgentNode(Party party, sas::PddlText pddl, AgentOptions options, Tran
     : party_(std::move(party)),
       pddl_(std::move(pddl)),
       options_(std::move(options)),
+      lead_(parties_of(options_).front().name),
       transport_(transport),
       limits_(limits) {}
 
@@ -108,7 +109,7 @@ void AgentNode::send(MessageKind kind, const std::string& to, nlohmann::json bod
   transport_.send(std::move(m));
 }
 
-bool AgentNode::is_lead() const { return parties_of(options_).front().name == party_.name; }
+bool AgentNode::is_lead() const { return lead_ == party_.name; }
 
 std::string AgentNode::own_agent() const {
   return party_.role == Role::Agent && !options_.team.empty() ? party_.name : std::string();

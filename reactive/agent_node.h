@@ -130,6 +130,7 @@ class AgentNode {
   Party party_;
   sas::PddlText pddl_;  // the problem as first given
   AgentOptions options_;
+  std::string lead_;  // the party that makes the first plan (parties_of's first)
   Transport& transport_;
   ResourceLimits& limits_;
   std::optional<AgentPlan> plan_;

@@ -36,6 +36,21 @@ SimulateResult run(const sas::PddlText& pddl, SimulateOptions options,
   return simulate(pddl, options, transport, limits);
 }
 
+std::vector<ScenarioEvent> scenario_of(const sas::PddlText& pddl, const std::string& name,
+                                       int max_ticks) {
+  const pddl::ParsedTask parsed =
+      pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file);
+  return read_scenario(mars_file("problems/mars/" + name).string(), parsed.domain, parsed.problem,
+                       max_ticks);
+}
+
+// Who fixed each failure, in order.
+std::vector<std::pair<std::string, FixedBy>> fixes_of(const SimulateResult& result) {
+  std::vector<std::pair<std::string, FixedBy>> out;
+  for (const FailureRecord& f : result.failures) out.emplace_back(f.agent, f.fixed_by);
+  return out;
+}
+
 // The world a run's log says it made, replayed apart from Control: the problem's initial
 // state, every event, and every action that ran and had its effect (an "observation" of
 // effect "none" after it says it did not). True when the goal holds in it.
@@ -67,18 +82,14 @@ TEST_CASE("the team scenario: T', online search, another agent and replanning, i
           "[reactive][simulate]") {
   const auto pddl =
       pddl_of(mars_file("domains/mars/domain.pddl"), mars_file("problems/mars/team.pddl"));
-  const pddl::ParsedTask parsed =
-      pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file);
   SimulateOptions options;
   options.parties.team = {"rover-a", "rover-b", "lander-l"};
-  options.scenario = read_scenario(mars_file("problems/mars/team-scenario.json").string(),
-                                   parsed.domain, parsed.problem, options.max_ticks);
+  options.scenario = scenario_of(pddl, "team-scenario.json", options.max_ticks);
   std::vector<Message> log;
   const SimulateResult result = run(pddl, options, &log);
   CHECK(result.goal_reached);
   CHECK(goal_holds_in_replay(pddl, log));
-  std::vector<std::pair<std::string, FixedBy>> seen;
-  for (const FailureRecord& f : result.failures) seen.emplace_back(f.agent, f.fixed_by);
+  const auto seen = fixes_of(result);
   // Rover A's first move does nothing: it tries again (on the plan, from T'); rover B is
   // blown to w3 with a full store: online; the lander moved away: the lander helps; a soil
   // sample where the task has none: the world left the task, the planner replans.
@@ -130,19 +141,14 @@ TEST_CASE("the Mars scenarios: each kind of failure meets its recovery", "[react
   for (const Case& c : cases) {
     INFO(c.scenario);
     const auto pddl = pddl_of(domain, mars_file("problems/mars/" + c.problem));
-    const pddl::ParsedTask parsed =
-        pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file);
     SimulateOptions options;
     options.parties.team = c.team;
-    options.scenario = read_scenario(mars_file("problems/mars/scenarios/" + c.scenario).string(),
-                                     parsed.domain, parsed.problem, options.max_ticks);
+    options.scenario = scenario_of(pddl, "scenarios/" + c.scenario, options.max_ticks);
     std::vector<Message> log;
     const SimulateResult result = run(pddl, options, &log);
     CHECK(result.goal_reached);
     CHECK(goal_holds_in_replay(pddl, log));
-    std::vector<std::pair<std::string, FixedBy>> seen;
-    for (const FailureRecord& f : result.failures) seen.emplace_back(f.agent, f.fixed_by);
-    CHECK(seen == c.expected);
+    CHECK(fixes_of(result) == c.expected);
     const auto recovery = std::find_if(
         log.begin(), log.end(), [](const Message& m) { return m.kind == MessageKind::Recovery; });
     if (c.scenario == "failed-twice.json") {
@@ -173,13 +179,10 @@ TEST_CASE("the Mars scenarios: each kind of failure meets its recovery", "[react
 TEST_CASE("one monitor for several executors runs the team scenario", "[reactive][simulate]") {
   const auto pddl =
       pddl_of(mars_file("domains/mars/domain.pddl"), mars_file("problems/mars/team.pddl"));
-  const pddl::ParsedTask parsed =
-      pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file);
   SimulateOptions options;
   options.parties.team = {"rover-a", "rover-b", "lander-l"};
   options.parties.composition = Composition::OneMonitor;
-  options.scenario = read_scenario(mars_file("problems/mars/team-scenario.json").string(),
-                                   parsed.domain, parsed.problem, options.max_ticks);
+  options.scenario = scenario_of(pddl, "team-scenario.json", options.max_ticks);
   std::vector<Message> log;
   const SimulateResult result = run(pddl, options, &log);
   CHECK(result.goal_reached);
