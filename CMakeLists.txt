@@ -79,7 +79,8 @@ set(MARS_BENCHMARKS_DIR "${CMAKE_SOURCE_DIR}/../shared/benchmarks" CACHE PATH
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(MarsLibrary)
 
-# Dependencies run one way: cli -> net -> reactive -> planner -> sas -> parser -> core.
+# Dependencies run one way: cli -> net -> reactive (its rooms, reactive/CMakeLists.txt) ->
+# validate, planner -> sas -> parser -> core. scripts/check_layers.py checks the includes.
 add_subdirectory(core)
 add_subdirectory(parser)
 add_subdirectory(sas)

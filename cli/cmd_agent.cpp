@@ -9,12 +9,13 @@
 
 #include "cli/commands.h"
 #include "cli/message_text.h"
+#include "cli/party_options.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/progress.h"
 #include "planner/plan.h"
-#include "reactive/agent_node.h"
-#include "reactive/team_json.h"
+#include "reactive/execution/agent_node.h"
+#include "reactive/team/team_json.h"
 #ifdef MARS_HAVE_MQTT
 #include "net/mqtt_transport.h"
 #endif

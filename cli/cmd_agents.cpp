@@ -6,8 +6,8 @@
 #include "cli/commands.h"
 #include "core/limits.h"
 #include "core/progress.h"
-#include "reactive/team.h"
-#include "reactive/team_json.h"
+#include "reactive/agents/team.h"
+#include "reactive/team/team_json.h"
 #include "sas/load.h"
 
 namespace mars::cli {

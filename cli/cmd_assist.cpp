@@ -17,11 +17,11 @@
 #include "core/output_set.h"
 #include "core/progress.h"
 #include "planner/plan.h"
-#include "reactive/assist.h"
-#include "reactive/observed_state.h"
-#include "reactive/reground.h"
-#include "reactive/team.h"
-#include "reactive/ts_file.h"
+#include "reactive/agents/team.h"
+#include "reactive/observation/observed_state.h"
+#include "reactive/repair/reground.h"
+#include "reactive/team/assist.h"
+#include "reactive/tprime/ts_file.h"
 
 namespace mars::cli {
 namespace {

@@ -11,10 +11,10 @@
 #include "core/output_set.h"
 #include "core/progress.h"
 #include "planner/plan.h"
-#include "reactive/team_json.h"
-#include "reactive/transition_system.h"
-#include "reactive/ts_binary.h"
-#include "reactive/ts_file.h"
+#include "reactive/team/team_json.h"
+#include "reactive/tprime/transition_system.h"
+#include "reactive/tprime/ts_binary.h"
+#include "reactive/tprime/ts_file.h"
 #include "sas/load.h"
 
 namespace mars::cli {

@@ -13,9 +13,9 @@
 #include "core/progress.h"
 #include "planner/plan.h"
 #include "planner/search.h"
-#include "reactive/schedule.h"
-#include "reactive/team.h"
-#include "reactive/team_json.h"
+#include "reactive/agents/team.h"
+#include "reactive/team/schedule.h"
+#include "reactive/team/team_json.h"
 #include "sas/load.h"
 
 namespace mars::cli {

@@ -14,11 +14,11 @@
 #include "core/limits.h"
 #include "core/output_set.h"
 #include "core/progress.h"
-#include "reactive/answer_json.h"
-#include "reactive/observed_state.h"
-#include "reactive/reground.h"
-#include "reactive/repair.h"
-#include "reactive/ts_file.h"
+#include "reactive/observation/observed_state.h"
+#include "reactive/repair/answer_json.h"
+#include "reactive/repair/reground.h"
+#include "reactive/repair/repair.h"
+#include "reactive/tprime/ts_file.h"
 #include "sas/output_sas.h"
 
 namespace mars::cli {

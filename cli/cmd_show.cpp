@@ -4,8 +4,8 @@
 
 #include "cli/commands.h"
 #include "core/file_io.h"
-#include "reactive/render.h"
-#include "reactive/ts_file.h"
+#include "reactive/tprime/render.h"
+#include "reactive/tprime/ts_file.h"
 
 namespace mars::cli {
 namespace {

@@ -9,9 +9,10 @@
 
 #include "core/exit_code.h"
 #include "core/limits.h"
-#include "reactive/agent_node.h"
-#include "reactive/team.h"
-#include "sas/load.h"
+
+namespace mars::reactive {
+struct AgentSpec;
+}
 
 namespace mars::cli {
 
@@ -27,29 +28,8 @@ void setup_assist(CLI::App& app, ExitCode& result);
 void setup_simulate(CLI::App& app, ExitCode& result);
 void setup_agent(CLI::App& app, ExitCode& result);
 
-// --agents and --agent-type, shared by `mars agents` and `mars plan`.
+// --agents and --agent-type, shared by `mars agents`, `mars plan` and the parties.
 void add_agent_options(CLI::App& sub, reactive::AgentSpec& spec);
-
-// The parties of `mars simulate` and `mars agent` (which must agree on them): the team,
-// its composition, the strategy, the helpers' policy, the wait for each help answer.
-struct PartyFlags {
-  reactive::AgentSpec agents;
-  std::string composition = "parties";
-  std::string strategy = "paper";
-  std::string policy = "keep-goals";
-  double help_timeout_s = 10;
-  double reactive_time_limit_s = 1;
-};
-void add_party_options(CLI::App& sub, PartyFlags& flags);
-// The team resolved against the PDDL (a name that is no object: exit 36).
-reactive::AgentOptions party_options(const PartyFlags& flags, const sas::PddlText& pddl);
-
-// Where `mars simulate --broker` and `mars agent` meet: mqtt://HOST:PORT and the team's
-// topic name.
-struct BrokerFlags {
-  std::string url;
-  std::string team = "mars";
-};
 
 // The error for a command line without a known command word (`mars`, `mars frob`), listing
 // the commands; nullopt when the first word is a command or --help/--version is asked.

@@ -2,46 +2,64 @@
 
 #include <fmt/format.h>
 
-#include "reactive/agent_node.h"
+#include "core/error.h"
+#include "reactive/execution/agent_options.h"
+#include "reactive/transport/protocol.h"
 
 namespace mars::cli {
 
-std::string readable_message(const reactive::Message& m) {
-  using reactive::MessageKind;
-  const auto& b = m.body;
-  const auto text = [&](const char* key) { return b.value(key, std::string()); };
+namespace {
+
+std::string readable_body(const reactive::Message& m) {
+  using namespace reactive;
   switch (m.kind) {
     case MessageKind::Act:
-      return fmt::format("{} executes {}", m.from, text("action"));
-    case MessageKind::Event:
-      if (b.contains("refused")) return fmt::format("the world refuses {}", text("refused"));
-      return fmt::format("event: {} becomes {}", text("atom"),
-                         b.value("value", false) ? "true" : "false");
-    case MessageKind::Observation:
-      return text("effect") == "none" ? fmt::format("{}: {} had no effect", m.from, text("action"))
-                                      : std::string();
+      return fmt::format("{} executes {}", m.from, read_act(m).action);
+    case MessageKind::Event: {
+      const EventBody e = read_event(m);
+      if (!e.refused.empty()) return fmt::format("the world refuses {}", e.refused);
+      return fmt::format("event: {} becomes {}", e.atom, e.value ? "true" : "false");
+    }
+    case MessageKind::Observation: {
+      const ObservationBody o = read_observation(m);
+      return o.effect == "none" ? fmt::format("{}: {} had no effect", m.from, o.action)
+                                : std::string();
+    }
     case MessageKind::Discrepancy:
-      return fmt::format("{} monitor: {}", m.from, text("what"));
-    case MessageKind::Recovery:
-      return fmt::format("{} repairs ({}): {} actions, back at step {}", m.from, text("by"),
-                         b.value("actions", nlohmann::json::array()).size(),
-                         b.value("resume_step", -1));
-    case MessageKind::HelpRequest:
+      return fmt::format("{} monitor: {}", m.from, read_discrepancy(m).what);
+    case MessageKind::Recovery: {
+      const RecoveryBody r = read_recovery(m);
+      return fmt::format("{} repairs ({}): {} actions, back at step {}", m.from, r.by,
+                         r.actions.size(), r.resume_step.value_or(-1));
+    }
+    case MessageKind::HelpRequest: {
       return fmt::format("{} asks {} for {}", m.from, m.to,
-                         b.value("fluents", nlohmann::json()).dump());
+                         nlohmann::json(read_help_request(m).fluents).dump());
+    }
     case MessageKind::HelpAnswer:
-      return fmt::format("{} answers {}", m.from, text("answer"));
+      return fmt::format("{} answers {}", m.from, read_help_answer(m).answer);
     case MessageKind::ReplanRequest:
-      return m.from == reactive::kControlName
-                 ? fmt::format("control asks {} for the first plan", m.to)
-                 : fmt::format("{} asks its planning agent to replan", m.from);
-    case MessageKind::NewPlan:
-      return fmt::format("{}: new plan, {} actions, cost {}", m.from,
-                         b.value("plan", nlohmann::json::array()).size(), b.value("cost", 0LL));
+      return m.from == kControlName ? fmt::format("control asks {} for the first plan", m.to)
+                                    : fmt::format("{} asks its planning agent to replan", m.from);
+    case MessageKind::NewPlan: {
+      const NewPlanBody p = read_new_plan(m);
+      return fmt::format("{}: new plan, {} actions, cost {}", m.from, p.plan.size(), p.cost);
+    }
     case MessageKind::Stop:
-      return fmt::format("the run stops: {}", text("status"));
+      return fmt::format("the run stops: {}", read_stop(m).status);
     default:
       return {};
+  }
+}
+
+}  // namespace
+
+std::string readable_message(const reactive::Message& m) {
+  try {
+    return readable_body(m);
+  } catch (const InputError&) {
+    return fmt::format("{} sent a {} it could not write properly", m.from,
+                       reactive::message_kind_name(m.kind));
   }
 }
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "reactive/messages.h"
+#include "reactive/transport/messages.h"
 
 namespace mars::cli {
 

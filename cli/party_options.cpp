@@ -1,4 +1,4 @@
-#include "cli/commands.h"
+#include "cli/party_options.h"
 
 namespace mars::cli {
 

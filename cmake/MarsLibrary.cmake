@@ -1,6 +1,6 @@
 # mars_library(NAME <target> [DEPS <targets>...])
 # One library per folder, built from the folder's .cpp files. Dependencies run one way
-# (cli -> net -> reactive -> planner -> sas -> parser -> core); DEPS names only folders below.
+# (scripts/check_layers.py has the order); DEPS names only folders below.
 function(mars_library)
   cmake_parse_arguments(ARG "" "NAME" "DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "reactive/messages.h"
+#include "reactive/transport/messages.h"
 
 namespace mars::net {
 

@@ -1,1 +1,13 @@
-mars_library(NAME mars_reactive DEPS mars_planner mars_validate nlohmann_json::nlohmann_json)
+# The reactive side is the paper's boxes, one library ("room") each. A room links only the
+# rooms below it, in this order from the bottom (scripts/check_layers.py checks the include
+# lines against it; README.md says what each room holds):
+#   agents -> tprime -> observation -> repair -> team -> transport -> execution -> control
+# net/ (MQTT) builds on transport alone; cli/ on control.
+add_subdirectory(agents)
+add_subdirectory(tprime)
+add_subdirectory(observation)
+add_subdirectory(repair)
+add_subdirectory(team)
+add_subdirectory(transport)
+add_subdirectory(execution)
+add_subdirectory(control)

@@ -48,7 +48,7 @@ mars_test_suite(parser mars_parser)
 mars_test_suite(sas mars_sas)
 mars_test_suite(planner mars_planner mars_validate)
 mars_test_suite(validate mars_validate)
-mars_test_suite(reactive mars_reactive mars_validate)
+mars_test_suite(reactive mars_control)
 mars_test_suite(cli mars_core)
 if(TARGET mars_net)
   # A broker of the test's own (tests/support/broker.h), for any suite that talks MQTT.
@@ -64,3 +64,10 @@ add_test(NAME readme_examples
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme/run_examples.sh $<TARGET_FILE:mars>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(readme_examples PROPERTIES SKIP_RETURN_CODE 77 LABELS unit TIMEOUT 300)
+
+# Dependencies between folders and between the rooms of reactive/ run one way: every
+# include and every link points down (scripts/check_layers.py).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
+                             ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers PROPERTIES LABELS unit)

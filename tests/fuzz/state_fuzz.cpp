@@ -10,8 +10,8 @@
 #include "core/file_io.h"
 #include "core/json_file.h"
 #include "parser/parser.h"
-#include "reactive/observation.h"
-#include "reactive/observed_state.h"
+#include "reactive/observation/observation.h"
+#include "reactive/observation/observed_state.h"
 #include "sas/load.h"
 #include "sas/translate.h"
 

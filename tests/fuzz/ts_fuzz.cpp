@@ -10,7 +10,7 @@
 #include <string>
 
 #include "core/error.h"
-#include "reactive/ts_file.h"
+#include "reactive/tprime/ts_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

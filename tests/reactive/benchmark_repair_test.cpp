@@ -6,8 +6,8 @@
 #include <random>
 
 #include "planner/plan.h"
-#include "reactive/repair.h"
-#include "reactive/transition_system.h"
+#include "reactive/repair/repair.h"
+#include "reactive/tprime/transition_system.h"
 #include "tests/support/test_support.h"
 
 using namespace mars;

@@ -4,7 +4,7 @@
 
 #include "core/error.h"
 #include "paper_task.h"
-#include "reactive/observation.h"
+#include "reactive/observation/observation.h"
 
 using namespace mars;
 using namespace mars::reactive;

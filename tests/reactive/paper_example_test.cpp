@@ -5,9 +5,9 @@
 
 #include "core/error.h"
 #include "paper_task.h"
-#include "reactive/repair.h"
-#include "reactive/transition_system.h"
-#include "reactive/ts_file.h"
+#include "reactive/repair/repair.h"
+#include "reactive/tprime/transition_system.h"
+#include "reactive/tprime/ts_file.h"
 
 using namespace mars;
 using namespace mars::reactive;

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/plan.h"
-#include "reactive/transition_system.h"
+#include "reactive/tprime/transition_system.h"
 #include "tests/support/test_support.h"
 
 using namespace mars;

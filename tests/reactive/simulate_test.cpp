@@ -1,7 +1,7 @@
 // The execution architecture end to end (`simulate`): scripted and seeded failures on the
 // team problem and on benchmark domains, recovered in the paper's order (T', online search,
 // another agent, replanning), and runs that end with the goal true in the simulated world.
-#include "reactive/simulate.h"
+#include "reactive/control/simulate.h"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -10,8 +10,8 @@
 #include "core/file_io.h"
 #include "parser/atom_text.h"
 #include "parser/parser.h"
-#include "reactive/bus.h"
-#include "reactive/team.h"
+#include "reactive/agents/team.h"
+#include "reactive/transport/bus.h"
 #include "tests/support/test_support.h"
 #include "validate/execution.h"
 

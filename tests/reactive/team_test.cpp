@@ -2,7 +2,7 @@
 // and on benchmark domains with several agents: the team a task implies, the schedule and
 // monitor parameters of a plan, help between agents (`assist`), and every answer executed
 // on the PDDL from the observed state.
-#include "reactive/team.h"
+#include "reactive/agents/team.h"
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -13,11 +13,11 @@
 #include "core/file_io.h"
 #include "parser/parser.h"
 #include "planner/plan.h"
-#include "reactive/assist.h"
-#include "reactive/observed_state.h"
-#include "reactive/reground.h"
-#include "reactive/schedule.h"
-#include "reactive/team_json.h"
+#include "reactive/observation/observed_state.h"
+#include "reactive/repair/reground.h"
+#include "reactive/team/assist.h"
+#include "reactive/team/schedule.h"
+#include "reactive/team/team_json.h"
 #include "tests/reactive/world.h"
 #include "tests/support/test_support.h"
 
@@ -128,7 +128,7 @@ TEST_CASE("the team problem: agents, shared variables, schedule and monitors", "
   // parameter <(path w2 w1), 0, 0> on a shared variable, produced by the initial state.
   bool road_monitor = false;
   for (const CausalLink& link : schedule.links) {
-    const Monitor m = monitor_of(schedule, link);
+    const MonitorParameter m = monitor_of(schedule, link);
     if (fact_atom(task, m.fact) != "(path w2 w1)") continue;
     road_monitor = true;
     CHECK(m.producer == kInitialState);

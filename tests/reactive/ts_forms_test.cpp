@@ -7,9 +7,9 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
-#include "reactive/answer_json.h"
-#include "reactive/ts_binary.h"
-#include "reactive/ts_file.h"
+#include "reactive/repair/answer_json.h"
+#include "reactive/tprime/ts_binary.h"
+#include "reactive/tprime/ts_file.h"
 #include "tests/reactive/world.h"
 #include "tests/support/test_support.h"
 

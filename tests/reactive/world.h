@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "reactive/repair.h"
+#include "reactive/repair/repair.h"
 #include "validate/validator.h"
 
 namespace mars::test {

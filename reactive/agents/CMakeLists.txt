@@ -1,0 +1,1 @@
+mars_library(NAME mars_agents DEPS mars_sas mars_parser)

@@ -1,0 +1,1 @@
+mars_library(NAME mars_control DEPS mars_execution mars_validate)

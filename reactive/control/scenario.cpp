@@ -1,0 +1,92 @@
+#include "reactive/control/scenario.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "core/error.h"
+#include "core/file_io.h"
+#include "core/json_reader.h"
+#include "parser/atom_text.h"
+#include "parser/types.h"
+
+namespace mars::reactive {
+namespace {
+
+// The atom's predicate and objects exist and fit in arity; `what` is "action" or "atom".
+void check_names(const JsonReader& in, const std::string& key, const std::string& text,
+                 bool is_action, const pddl::Domain& domain, const pddl::TypeTable& types) {
+  std::size_t pos = 0;
+  pddl::AtomText atom;
+  try {
+    atom = pddl::read_atom(text, pos, is_action ? "action" : "atom");
+  } catch (const Error& e) {
+    in.fail(key, e.what());
+  }
+  std::size_t arity = 0;
+  bool found = false;
+  if (is_action) {
+    for (const pddl::Action& a : domain.actions)
+      if (a.name == atom.name) {
+        found = true;
+        arity = pddl::all_parameters(a).size();
+      }
+  } else {
+    for (const pddl::PredicateDecl& p : domain.predicates)
+      if (p.name == atom.name) {
+        found = true;
+        arity = p.parameters.size();
+      }
+  }
+  if (!found)
+    in.fail(key, fmt::format("the domain has no {} '{}'", is_action ? "action" : "predicate",
+                             atom.name));
+  if (arity != atom.args.size())
+    in.fail(key,
+            fmt::format("'{}' takes {} arguments, {} given", atom.name, arity, atom.args.size()));
+  for (const std::string& arg : atom.args)
+    if (!types.has_object(arg)) in.fail(key, fmt::format("'{}' is no object of the problem", arg));
+}
+
+}  // namespace
+
+std::vector<ScenarioEvent> read_scenario(const std::string& path, const pddl::Domain& domain,
+                                         const pddl::Problem& problem, int max_ticks) {
+  const pddl::TypeTable types(domain, &problem);
+  return read_json_text(read_file(path), path, [&](const nlohmann::json& root) {
+    const JsonReader in(path);
+    std::vector<ScenarioEvent> out;
+    const nlohmann::json& events = in.array(in.member(root, "events", ""), "events");
+    for (std::size_t k = 0; k < events.size(); ++k) {
+      const std::string key = json_index("events", k);
+      const nlohmann::json& e = in.object(events[k], key);
+      ScenarioEvent event;
+      event.key = key;
+      event.tick = in.integer(in.member(e, "tick", key), json_key(key, "tick"));
+      if (event.tick < 0 || event.tick >= max_ticks)
+        in.fail(json_key(key, "tick"),
+                fmt::format("tick {} is outside the run (0 .. {})", event.tick, max_ticks - 1));
+      if (const auto* action = in.find(e, "no_effect", key)) {
+        event.kind = ScenarioEvent::Kind::NoEffect;
+        event.action = pddl::normalize_atom(in.string(*action, json_key(key, "no_effect")));
+        check_names(in, json_key(key, "no_effect"), event.action, true, domain, types);
+      } else if (const auto* atom = in.find(e, "set", key)) {
+        event.atom = pddl::normalize_atom(in.string(*atom, json_key(key, "set")));
+        event.value = in.boolean(in.member(e, "value", key), json_key(key, "value"));
+        check_names(in, json_key(key, "set"), event.atom, false, domain, types);
+      } else if (const auto* removed = in.find(e, "remove", key)) {
+        event.atom = pddl::normalize_atom(in.string(*removed, json_key(key, "remove")));
+        check_names(in, json_key(key, "remove"), event.atom, false, domain, types);
+      } else {
+        in.fail(key, "expected one of \"no_effect\", \"set\" or \"remove\"");
+      }
+      out.push_back(std::move(event));
+    }
+    std::stable_sort(out.begin(), out.end(), [](const ScenarioEvent& a, const ScenarioEvent& b) {
+      return a.tick < b.tick;
+    });
+    return out;
+  });
+}
+
+}  // namespace mars::reactive

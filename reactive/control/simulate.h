@@ -1,0 +1,71 @@
+// The execution architecture of the paper (section 2.1, Fig. 2) as a simulation. Control
+// keeps the clock and the Simulation, the true world (PDDL atoms with the validator's
+// semantics, so an event can change a static fact or put the world outside an agent's
+// task), and runs the protocol of docs/messages.md with the parties of
+// reactive/execution/agent_node.h: each tick it tells every party what the sensors read, the party
+// whose action is next checks its monitor parameters and acts (or repairs, asks the others,
+// replans), and the world applies the action or refuses it.
+#pragma once
+
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/limits.h"
+#include "reactive/control/scenario.h"
+#include "reactive/execution/agent_node.h"
+#include "reactive/transport/bus.h"
+#include "reactive/transport/messages.h"
+#include "sas/load.h"
+
+namespace mars::reactive {
+
+struct SimulateOptions {
+  AgentOptions parties;  // the team, the composition, the strategy and what the agents use
+  int max_ticks = 1000;
+  std::vector<ScenarioEvent> scenario;
+  RandomFailures random;
+  // Each tick lasts at least this long (0: as fast as the parties go): a run paced like
+  // the field, or slow enough to watch.
+  double tick_seconds = 0;
+  // How long Control waits for the party whose turn it is (its deliberation included).
+  std::chrono::milliseconds reply_timeout{180000};
+};
+
+struct FailureRecord {
+  int tick = 0;
+  std::string agent;
+  std::string what;  // "no effect: ...", "a monitor parameter does not hold before ..."
+  FixedBy fixed_by = FixedBy::NotFixed;
+  double deliberation_s = 0;      // the reactive planner's, the helpers' and the planner's time
+  double deliberation_cpu_s = 0;  // the failing agent's CPU (in process: the helpers' too)
+};
+
+struct SimulateResult {
+  bool goal_reached = false;
+  int ticks = 0;
+  long long executed_cost = 0;  // of the actions that ran (failed ones included)
+  long long plan_cost = 0;      // of the first plan
+  int plans_made = 0;           // the first one and every replan
+  double preparation_s = 0;     // before execution: the first plan and the lead's T'
+  nlohmann::json agents = nlohmann::json::object();  // what each party reported at the end
+  std::vector<FailureRecord> failures;
+  std::string reason;        // why it stopped without the goal
+  bool limit_hit = false;    // --time-limit / --memory-limit stopped it (exit 23 / 22)
+  bool memory_hit = false;   // it was the memory limit
+  bool unavailable = false;  // a party did not answer in time (exit 35)
+  nlohmann::json summary() const;
+};
+
+// Control and the Simulation over `transport`; the parties of options.parties take part
+// elsewhere (on the same bus, or as `mars agent` processes over a broker). Throws
+// InputError / UsageError for bad input before the run starts.
+SimulateResult run_control(const sas::PddlText& pddl, const SimulateOptions& options,
+                           Transport& transport, ResourceLimits& limits);
+
+// Everything in one process: every party joins `bus`, then Control runs.
+SimulateResult simulate(const sas::PddlText& pddl, const SimulateOptions& options,
+                        InProcessBus& bus, ResourceLimits& limits);
+
+}  // namespace mars::reactive

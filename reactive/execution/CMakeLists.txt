@@ -1,0 +1,1 @@
+mars_library(NAME mars_execution DEPS mars_team mars_transport)

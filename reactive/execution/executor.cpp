@@ -1,0 +1,18 @@
+#include "reactive/execution/executor.h"
+
+namespace mars::reactive {
+
+void Executor::act(const std::string& action, long long cost) {
+  party_.send(MessageKind::Act, kControlName, ActBody{action, cost});
+}
+
+void Executor::on_execute(const ActBody& order, const std::string& from) {
+  if (from == kMonitorName) act(order.action, order.cost);
+}
+
+void Executor::on_sensed(const SensedBody& sensed) {
+  party_.send(MessageKind::Observation, kMonitorName,
+              ObservationBody{sensed.action, std::nullopt, sensed.atoms});
+}
+
+}  // namespace mars::reactive

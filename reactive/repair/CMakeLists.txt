@@ -1,0 +1,1 @@
+mars_library(NAME mars_repair DEPS mars_tprime mars_observation mars_agents mars_planner)

@@ -1,0 +1,84 @@
+// Repair queries on T' (the paper's section 3.2, and past it): locate the observed state,
+// then take the cheapest answer T' holds under the caller's constraints (continuing the
+// plan, a stored recovery, or a path over T''s transitions), search online to the nearest
+// kernel, or replan — and say which of these answered and why the others did not.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/search.h"
+#include "planner/successor_generator.h"
+#include "reactive/observation/observation.h"
+#include "reactive/repair/help.h"
+#include "reactive/tprime/transition_system.h"
+
+namespace mars::reactive {
+
+class KernelDistance;
+
+enum class RepairStatus { OnPlan, Repaired, RepairedOnline, Replanned, NeedsHelp, NeedsReplan };
+const char* status_name(RepairStatus status);
+
+struct RepairQuery {
+  Observation observation;             // the observed state, read by ObservationReader
+  std::optional<int> failed_step;      // a_N had no effect: no a_N in the recovery, rejoin >= N
+  std::optional<int> at_step;          // the plan had executed this many steps (s_i expected)
+  Rejoin rejoin = Rejoin::Any;         // Next: back exactly at the kernel after the failure
+  long long online_budget = 20000;     // expansions of the online search
+  bool replan = false;                 // fall back to the planner from the state
+  std::optional<double> time_limit_s;  // for the online search and replanning together
+  // Under --agent with no recovery: search with every agent's actions for the fluents the
+  // others would have to change (answer.help). Off where nobody would ask (a helper's way
+  // back in `assist`).
+  bool find_help = true;
+};
+
+struct RepairAnswer {
+  RepairStatus status = RepairStatus::NeedsHelp;
+  int state_id = -1;          // the state in T', or -1
+  int on_plan_step = -1;      // the highest allowed step whose kernel (or state) the state has
+  std::vector<int> recovery;  // operators of ts.task
+  std::vector<std::string> replan_actions;  // a plan from a new grounding (status Replanned)
+  long long recovery_cost = 0;
+  long long continue_cost = -1;  // cost of simply continuing the plan, when that is allowed
+  int resume_step = -1;          // back on the plan at s_j: the plan goes on with step j+1
+  long long expanded = 0;        // states expanded by the graph or online search
+  bool budget_hit = false;
+  std::vector<std::string> disabled_actions;  // operators the observation rules out
+  std::vector<HelpNeeded> help;  // needs-help under --agent: what others would have to do
+  std::string reason;            // why no cheaper or nearer answer
+  std::optional<planner::SearchResult> replan_search;  // planner statistics when it replanned
+};
+
+// What a repair needs besides T' itself, built once after loading.
+class RepairContext {
+ public:
+  explicit RepairContext(const TransitionSystem& ts);
+  ~RepairContext();
+  const TransitionSystem& ts() const { return ts_; }
+  const std::vector<int>& agent_ops() const { return agent_ops_; }
+  const ObservationReader& observations() const { return observations_; }
+  // The online search's heuristic over the agent's operators (scratch state inside).
+  KernelDistance& distance() const { return *distance_; }
+  const planner::SuccessorGenerator& successors() const { return *successors_; }
+
+ private:
+  const TransitionSystem& ts_;
+  std::vector<int> agent_ops_;
+  ObservationReader observations_;
+  std::unique_ptr<KernelDistance> distance_;
+  std::unique_ptr<planner::SuccessorGenerator> successors_;
+};
+
+// Throws UsageError for a step outside the plan or `--rejoin next` without a step.
+RepairAnswer repair(const RepairContext& context, const RepairQuery& query);
+
+// The answer leads back onto the plan (on-plan, repaired, repaired online), and the plan
+// step it rejoins at (an on-plan answer may give only its on_plan_step).
+bool back_on_plan(const RepairAnswer& answer);
+int rejoin_step(const RepairAnswer& answer);
+
+}  // namespace mars::reactive

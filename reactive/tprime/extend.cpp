@@ -1,0 +1,544 @@
+// Building T': the plan states, then one bounded best-first search per seed (first
+// situation: s_i without a_{i+1}; second situation: s_i[v := d']), all over one shared
+// graph of packed states, then the backward pass and the pruning of states without
+// recovery.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <queue>
+#include <unordered_map>
+
+#include "core/error.h"
+#include "core/limits.h"
+#include "core/progress.h"
+#include "planner/bounded_search.h"
+#include "planner/successor_generator.h"
+#include "reactive/agents/agents.h"
+#include "reactive/tprime/kernel_distance.h"
+#include "reactive/tprime/static_events.h"
+#include "reactive/tprime/transition_system.h"
+
+namespace mars::reactive {
+
+const char* kind_name(StateKind kind) {
+  switch (kind) {
+    case StateKind::Plan:
+      return "plan";
+    case StateKind::NoEffect:
+      return "no-effect";
+    case StateKind::Exogenous:
+      return "exogenous";
+    case StateKind::Intermediate:
+      return "intermediate";
+  }
+  return "?";
+}
+
+const char* static_events_name(StaticEvents mode) {
+  switch (mode) {
+    case StaticEvents::Off:
+      return "off";
+    case StaticEvents::Relations:
+      return "relations";
+    case StaticEvents::All:
+      return "all";
+  }
+  return "?";
+}
+
+StaticEvents parse_static_events(const std::string& name) {
+  if (name == "off") return StaticEvents::Off;
+  if (name == "relations") return StaticEvents::Relations;
+  if (name == "all") return StaticEvents::All;
+  throw UsageError(fmt::format("static events '{}': expected off, relations or all", name));
+}
+
+int on_plan_step(const TransitionSystem& ts, std::span<const int> state) {
+  const int n = static_cast<int>(ts.kernels.size()) - 1;
+  if (ts.options.match == Match::Exact) {
+    const int id = ts.find(state);
+    if (id < 0) return -1;
+    // While T' is being built the plan's ids may not all be known yet.
+    for (int i = std::min(n, static_cast<int>(ts.plan_state_ids.size()) - 1); i >= 0; --i)
+      if (ts.plan_state_ids[i] == id) return i;
+    return -1;
+  }
+  for (int i = n; i >= 0; --i)
+    if (satisfies(state, ts.kernels[i])) return i;
+  return -1;
+}
+
+namespace {
+
+// How one seed search ended.
+enum class SeedOutcome { Connected, Unconnected, ExpansionBudget, Stopped };
+
+// One seed of the extension: s_i with a_{i+1} without effect, or s_i[var := value].
+struct Seed {
+  int step = 0;
+  bool exogenous = false;
+  int var = -1;
+  int value = -1;
+};
+
+std::vector<char> operator_mask(const sas::Task& task, const std::vector<int>& ops) {
+  std::vector<char> mask(task.num_operators(), 0);
+  for (int op : ops) mask[op] = 1;
+  return mask;
+}
+
+class Builder {
+ public:
+  Builder(TransitionSystem& ts, ResourceLimits& limits)
+      : ts_(ts),
+        limits_(limits),
+        agent_mask_(
+            operator_mask(ts.task, agent_operators(ts.task, ts.options.agent, ts.options.team))),
+        successors_(ts.task),
+        distance_(ts.task, agent_mask_, ts.kernels, ts.suffix_cost, planner::CostType::One),
+        packed_(ts.packer->num_words()) {}
+
+  // Adds a state (or finds it); returns its id, or -1 when the state budget is spent.
+  int add_state(const std::vector<int>& state, StateKind kind, int step, int changed_var) {
+    ts_.packer->pack(state, packed_.data());
+    const int existing = ts_.states->find(packed_.data());
+    if (existing >= 0) return existing;
+    if (ts_.num_states() >= ts_.options.max_states) {
+      ts_.figures.state_budget_hit = true;
+      return -1;
+    }
+    const int id = ts_.states->insert(packed_.data()).first;
+    ts_.kind.owned().push_back(static_cast<std::uint8_t>(kind));
+    ts_.step.owned().push_back(step);
+    ts_.changed_var.owned().push_back(changed_var);
+    ts_.on_plan_step.owned().push_back(on_plan_step(ts_, state));
+    out_edges_.emplace_back();
+    return id;
+  }
+
+  void add_transition(int from, int to, int op) {
+    for (int t : out_edges_[from])
+      if (transitions_[t].to == to && transitions_[t].op == op) return;  // found before
+    out_edges_[from].push_back(static_cast<int>(transitions_.size()));
+    transitions_.push_back({from, to, op});
+  }
+
+  bool stopped() const {
+    return ts_.figures.state_budget_hit || ts_.figures.time_limit_hit ||
+           ts_.figures.memory_limit_hit;
+  }
+
+  // Back on the plan at a step in [lo, hi].
+  bool is_target(const std::vector<int>& state, int lo, int hi) const {
+    const int on_plan = on_plan_step(ts_, state);
+    if (on_plan < 0) return false;
+    if (on_plan >= lo && on_plan <= hi) return true;
+    if (hi >= static_cast<int>(ts_.kernels.size()) - 1) return false;  // `Any`: max says it
+    // `Next`: the highest step may lie past hi while a step in [lo, hi] still holds.
+    for (int i = lo; i <= hi; ++i) {
+      if (ts_.options.match == Match::Exact ? ts_.find(state) == ts_.plan_state_ids[i]
+                                            : satisfies(state, ts_.kernels[i]))
+        return true;
+    }
+    return false;
+  }
+
+  // Best-first search from T' state `seed` to a state back on the plan at a step in
+  // [lo, hi], never using `excluded_op` (the paper's first situation: paths without
+  // a_{i+1}). It wants a connection first: f = g + 2 h in unit costs, h the kernel distance
+  // (reactive/kernel_distance.h) evaluated when a state is popped, not when generated (as
+  // lama-first steers); on the benchmarks this connects several times the seeds that g + h
+  // in real costs does within the same budget. T' then costs the recoveries found with the
+  // real costs. The search keeps its states to itself; only the recovery enters T' (the
+  // states it passes by would be pruned as states without recovery anyway, and would
+  // crowd the state budget out). States from which no kernel is relaxed-reachable are
+  // pruned.
+  SeedOutcome search(int seed, int lo, int hi, int excluded_op, StateKind new_kind, int step,
+                     KernelDistance& distance) {
+    SeedSpace space{*this, distance, lo, hi, excluded_op};
+    planner::BoundedSearchOptions options;
+    options.max_expansions = ts_.options.seed_budget;
+    options.limits = &limits_;
+    options.weight = 2;
+    options.lazy = true;
+    options.close_expanded = false;
+    options.tie = planner::BoundedSearchOptions::Tie::LowH;
+    planner::BoundedSearch<SeedSpace> search(*ts_.packer, space, options);
+    const planner::SearchEnd end = search.run(ts_.state(seed));
+    ts_.figures.expansions += search.expanded();
+    switch (end) {
+      case planner::SearchEnd::Found:
+        keep_searched(search, seed, new_kind, step);
+        return store_path(search, search.found_node(), seed, new_kind, step);
+      case planner::SearchEnd::Budget:
+        keep_searched(search, seed, new_kind, step);
+        return SeedOutcome::ExpansionBudget;
+      case planner::SearchEnd::Limit:
+        (search.limit_hit() == LimitHit::Time ? ts_.figures.time_limit_hit
+                                              : ts_.figures.memory_limit_hit) = true;
+        return SeedOutcome::Stopped;
+      case planner::SearchEnd::Exhausted:
+        break;
+    }
+    keep_searched(search, seed, new_kind, step);
+    return SeedOutcome::Unconnected;
+  }
+
+  // A seed search's space: the agent's operators but `excluded_op`, unit costs, h the
+  // kernel distance to a step in [lo, hi], done when back on the plan there.
+  struct SeedSpace {
+    Builder& builder;
+    KernelDistance& distance;
+    int lo, hi, excluded_op;
+
+    long long estimate(const std::vector<int>& state) { return distance.estimate(state, lo, hi); }
+    bool is_goal(const std::vector<int>& state, int) const {
+      return builder.is_target(state, lo, hi);
+    }
+    template <typename Push>
+    void completions(const std::vector<int>&, int, Push&&) {}
+    template <typename Emit>
+    void expand(const std::vector<int>& state, int, Emit&& emit) {
+      builder.applicable_.clear();
+      builder.successors_.applicable_operators(state, builder.applicable_);
+      for (int op : builder.applicable_) {
+        if (!builder.agent_mask_[op] || op == excluded_op) continue;
+        builder.next_ = planner::successor(builder.ts_.task, state, op);
+        if (builder.next_ == state) continue;
+        emit(builder.next_, op, 1, -1);
+      }
+    }
+    int tag_of_new(const planner::PackedWord*, int tag) const { return tag; }
+  };
+
+  // With --keep-unrecoverable, every state the search met enters T' too, with the edge
+  // that reached it (the states without recovery are then kept by the pruning as well).
+  template <typename Search>
+  void keep_searched(const Search& search, int seed, StateKind new_kind, int step) {
+    if (ts_.options.prune_unrecoverable || search.nodes().empty()) return;
+    const auto& nodes = search.nodes();
+    std::vector<int> id_of(nodes.size(), -1), values;
+    id_of[0] = seed;
+    for (std::size_t k = 1; k < nodes.size(); ++k) {  // a parent comes before its children
+      search.state(static_cast<int>(k), values);
+      id_of[k] = add_state(values, new_kind, step, -1);
+      if (id_of[k] < 0) return;  // the state budget is spent
+      if (id_of[nodes[k].parent] >= 0)
+        add_transition(id_of[nodes[k].parent], id_of[k], nodes[k].op);
+    }
+  }
+
+  // The recovery from the search's root (T' state `seed`) to `target`, into T'.
+  template <typename Search>
+  SeedOutcome store_path(const Search& search, int target, int seed, StateKind new_kind, int step) {
+    int from = seed;
+    std::vector<int> values;
+    for (int k : search.nodes_to(target)) {
+      search.state(k, values);
+      const int to = add_state(values, new_kind, step, -1);
+      if (to < 0) return SeedOutcome::Stopped;  // the state budget is spent
+      add_transition(from, to, search.nodes()[k].op);
+      from = to;
+    }
+    return SeedOutcome::Connected;
+  }
+
+  // The seeds of every step, step by step: a_{i+1} without effect, then each other value
+  // of each variable the second situation changes (restricted to the chosen predicates).
+  std::vector<Seed> seeds(const std::vector<std::vector<int>>& plan_states) const {
+    const int n = ts_.plan_length();
+    std::vector<Seed> out;
+    for (int i = 0; i < n; ++i) {
+      // In a team, an agent's T' covers the failures of its own steps.
+      if (!ts_.options.team.empty() && !agent_mask_[ts_.plan.operators[i]]) continue;
+      if (ts_.options.first_situation) out.push_back({i, false, -1, -1});
+      if (!ts_.options.exogenous) continue;
+      std::vector<int> vars;
+      if (ts_.options.events == Events::Kernel) {
+        for (const sas::Fact& f : ts_.kernels[i]) vars.push_back(f.var);
+      } else {
+        for (const sas::Fact& f : ts_.task.operators[ts_.plan.operators[i]].preconditions)
+          vars.push_back(f.var);
+      }
+      for (int var : vars) {
+        if (!variable_selected(var)) continue;
+        for (int d = 0; d < ts_.task.variables[var].domain_size(); ++d)
+          if (d != plan_states[i][var]) out.push_back({i, true, var, d});
+      }
+    }
+    return out;
+  }
+
+  bool variable_selected(int var) const {
+    const auto& wanted = ts_.options.exogenous_predicates;
+    if (wanted.empty()) return true;
+    for (const std::string& value : ts_.task.variables[var].values) {
+      const std::string atom = sas::value_name_to_pddl(value);
+      if (atom.rfind("(not ", 0) == 0 || atom.front() != '(') continue;
+      const std::string predicate = atom.substr(1, atom.find_first_of(" )") - 1);
+      if (std::find(wanted.begin(), wanted.end(), predicate) != wanted.end()) return true;
+    }
+    return false;
+  }
+
+  SeedOutcome run_seed(const Seed& seed, const std::vector<std::vector<int>>& plan_states) {
+    const int n = ts_.plan_length();
+    const int i = seed.step;
+    const bool next_only = ts_.options.rejoin == Rejoin::Next;
+    if (!seed.exogenous) {
+      // Without a_{i+1} in the relaxation too, so that "only a_{i+1} does it" is proven at
+      // once instead of searched for.
+      std::vector<char> without = agent_mask_;
+      without[ts_.plan.operators[i]] = 0;
+      KernelDistance distance(ts_.task, without, ts_.kernels, ts_.suffix_cost,
+                              planner::CostType::One);
+      return search(ts_.plan_state_ids[i], i + 1, next_only ? i + 1 : n, ts_.plan.operators[i],
+                    StateKind::NoEffect, i, distance);
+    }
+    std::vector<int> seed_state = plan_states[i];
+    seed_state[seed.var] = seed.value;
+    const int id = add_state(seed_state, StateKind::Exogenous, i, seed.var);
+    if (id < 0) return SeedOutcome::Stopped;
+    // The changed state may rejoin at s_i itself (the variable restored).
+    return search(id, i, next_only ? i + 1 : n, -1, StateKind::Intermediate, i, distance_);
+  }
+
+  void count(const Seed& seed, SeedOutcome outcome) {
+    SeedCounts& c = seed.exogenous ? ts_.figures.steps[seed.step].exogenous
+                                   : ts_.figures.steps[seed.step].no_effect;
+    ++c.tried;
+    switch (outcome) {
+      case SeedOutcome::Connected:
+        ++c.connected;
+        break;
+      case SeedOutcome::Unconnected:
+        ++c.unconnected;
+        break;
+      default:
+        ++c.cut;
+        break;
+    }
+  }
+
+  void run(const std::vector<std::vector<int>>& plan_states) {
+    const int n = ts_.plan_length();
+    for (int i = 0; i <= n; ++i) {
+      int id = add_state(plan_states[i], StateKind::Plan, i, -1);
+      if (id < 0) throw InternalError("the state budget cannot hold the plan's own states");
+      ts_.plan_state_ids.push_back(id);
+    }
+    // on_plan_step of plan states was computed before all plan ids were known (exact mode).
+    for (int i = 0; i <= n; ++i)
+      ts_.on_plan_step.owned()[ts_.plan_state_ids[i]] = on_plan_step(ts_, plan_states[i]);
+    for (int i = 0; i < n; ++i)
+      add_transition(ts_.plan_state_ids[i], ts_.plan_state_ids[i + 1], ts_.plan.operators[i]);
+
+    const std::vector<Seed> all = seeds(plan_states);
+    ts_.figures.steps.assign(n, StepFigures{});
+    for (const Seed& seed : all) {
+      ++(seed.exogenous ? ts_.figures.steps[seed.step].exogenous.seeds
+                        : ts_.figures.steps[seed.step].no_effect.seeds);
+      ++(seed.exogenous ? ts_.figures.seeds_exogenous : ts_.figures.seeds_no_effect);
+    }
+    // Step by step: every seed of every step gets its search, in plan order; each adds to
+    // T' only its recovery, so the state budget is spent on recoveries, not on the states
+    // a search passes by.
+    std::vector<SeedOutcome> outcome(all.size(), SeedOutcome::Stopped);
+    std::vector<char> attempted(all.size(), 0);
+    for (std::size_t k = 0; k < all.size() && !stopped(); ++k) {
+      outcome[k] = run_seed(all[k], plan_states);
+      attempted[k] = 1;
+      if (outcome[k] == SeedOutcome::ExpansionBudget && all[k].exogenous)
+        verbose("extend: step {}: seed {} := {} cut by the seed budget", all[k].step,
+                ts_.task.variables[all[k].var].name,
+                sas::value_name_to_pddl(ts_.task.variables[all[k].var].values[all[k].value]));
+      else if (outcome[k] == SeedOutcome::ExpansionBudget)
+        verbose("extend: step {}: no-effect seed cut by the seed budget", all[k].step);
+      if (clock_.seconds() >= next_progress_s_) {  // long extensions say where they are
+        progress("extend: seed {} of {}, step {} of {}, {} states, {:.0f}s", k + 1, all.size(),
+                 all[k].step, n, ts_.num_states(), clock_.seconds());
+        next_progress_s_ = clock_.seconds() + 2;
+      }
+    }
+    // Seeds never reached (the time or state budget ran out first) stay untried.
+    for (std::size_t k = 0; k < all.size(); ++k)
+      if (attempted[k]) count(all[k], outcome[k]);
+    for (const StepFigures& step : ts_.figures.steps)
+      for (const SeedCounts* c : {&step.no_effect, &step.exogenous}) {
+        ts_.figures.seeds_connected += c->connected;
+        ts_.figures.seeds_unconnected += c->unconnected;
+        ts_.figures.seeds_budget_hit += c->cut;
+        ts_.figures.seeds_untried += c->seeds - c->tried;
+      }
+    set_transitions(ts_, transitions_);
+  }
+
+ private:
+  TransitionSystem& ts_;
+  ResourceLimits& limits_;
+  std::vector<char> agent_mask_;
+  planner::SuccessorGenerator successors_;
+  KernelDistance distance_;
+  std::vector<planner::PackedWord> packed_;
+  std::vector<int> applicable_;
+  std::vector<int> next_;  // a successor, reused across expansions
+  std::vector<Transition> transitions_;
+  std::vector<std::vector<int>> out_edges_;
+  Timer clock_;
+  double next_progress_s_ = 2;
+};
+
+}  // namespace
+
+void compute_costs_to_go(TransitionSystem& ts) {
+  const int count = ts.num_states();
+  std::vector<long long> cost(count, kNoPath);
+  std::vector<int> next_op(count, -1), next_state(count, -1), rejoin(count, -1);
+  // Reverse adjacency in compressed form: incoming transitions per state.
+  const long long edges = ts.num_transitions();
+  std::vector<long long> start(count + 1, 0);
+  for (long long k = 0; k < edges; ++k) ++start[ts.edge_to[k] + 1];
+  for (int s = 0; s < count; ++s) start[s + 1] += start[s];
+  std::vector<int> from_of(edges), op_of(edges);
+  std::vector<long long> fill(start.begin(), start.end() - 1);
+  for (int s = 0; s < count; ++s)
+    for (long long k = ts.out_begin[s]; k < ts.out_begin[s + 1]; ++k) {
+      const long long slot = fill[ts.edge_to[k]]++;
+      from_of[slot] = s;
+      op_of[slot] = ts.edge_op[k];
+    }
+
+  using Entry = std::pair<long long, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  for (int s = 0; s < count; ++s) {
+    const int i = ts.on_plan_step[s];
+    if (i < 0) continue;
+    cost[s] = ts.suffix_cost[i];
+    rejoin[s] = i;
+    open.push({cost[s], s});
+  }
+  while (!open.empty()) {
+    const auto [c, s] = open.top();
+    open.pop();
+    if (c > cost[s]) continue;
+    for (long long k = start[s]; k < start[s + 1]; ++k) {
+      const int from = from_of[k];
+      const long long via = c + ts.task.operators[op_of[k]].cost;
+      if (cost[from] == kNoPath || via < cost[from]) {
+        cost[from] = via;
+        next_op[from] = op_of[k];
+        next_state[from] = s;
+        rejoin[from] = rejoin[s];
+        open.push({via, from});
+      }
+    }
+  }
+  ts.cost_to_go.assign(std::move(cost));
+  ts.next_op.assign(std::move(next_op));
+  ts.next_state.assign(std::move(next_state));
+  ts.rejoin_step.assign(std::move(rejoin));
+}
+
+namespace {
+
+// What the budgets cut, said on stderr (a cut budget is a warning, not silence).
+void report_budgets(const TransitionSystem& ts) {
+  const ExtendFigures& f = ts.figures;
+  int first_cut = -1, last_cut = -1;
+  for (int i = 0; i < static_cast<int>(f.steps.size()); ++i) {
+    const StepFigures& s = f.steps[i];
+    if (s.no_effect.cut + s.exogenous.cut + (s.no_effect.seeds - s.no_effect.tried) +
+            (s.exogenous.seeds - s.exogenous.tried) >
+        0) {
+      if (first_cut < 0) first_cut = i;
+      last_cut = i;
+    }
+  }
+  if (f.state_budget_hit)
+    warning("extend: the state budget (--max-states {}) was hit; T' keeps what it had",
+            ts.options.max_states);
+  if (f.time_limit_hit) warning("extend: the time limit was hit; T' keeps what it had");
+  if (f.memory_limit_hit) warning("extend: the memory limit was hit; T' keeps what it had");
+  if (first_cut >= 0)
+    warning(
+        "extend: {} seeds cut by a budget and {} never tried (steps {}..{}); repairs from "
+        "those states fall back to the online search. Raise --seed-budget or --max-states "
+        "to cover them",
+        f.seeds_budget_hit, f.seeds_untried, first_cut, last_cut);
+}
+
+// Keeps the plan and exogenous states and those with a recovery; renumbers the rest.
+void prune_unrecoverable(TransitionSystem& ts) {
+  const int count = ts.num_states();
+  std::vector<int> new_id(count, -1);
+  int kept = 0;
+  for (int id = 0; id < count; ++id) {
+    const auto kind = static_cast<StateKind>(ts.kind[id]);
+    if (kind == StateKind::Plan || kind == StateKind::Exogenous || ts.cost_to_go[id] != kNoPath)
+      new_id[id] = kept++;
+  }
+  if (kept == count) return;
+  auto registry = std::make_unique<planner::StateRegistry>(*ts.packer);
+  for (int id = 0; id < count; ++id)
+    if (new_id[id] >= 0) registry->insert(ts.states->get(id));
+  for_each_state_field(ts, [&](const char*, auto& column, long long, long long) {
+    auto& values = column.owned();
+    std::size_t out = 0;
+    for (int id = 0; id < count; ++id)
+      if (new_id[id] >= 0) values[out++] = values[id];
+    values.resize(out);
+  });
+  for (int& s : ts.next_state.owned())
+    if (s >= 0) s = new_id[s];
+  for (int& s : ts.plan_state_ids) s = new_id[s];
+  std::vector<Transition> transitions;
+  for (int s = 0; s < count; ++s)
+    for (long long k = ts.out_begin[s]; k < ts.out_begin[s + 1]; ++k)
+      if (new_id[s] >= 0 && new_id[ts.edge_to[k]] >= 0)
+        transitions.push_back({new_id[s], new_id[ts.edge_to[k]], ts.edge_op[k]});
+  ts.figures.states_pruned = count - kept;
+  ts.figures.transitions_pruned = ts.num_transitions() - static_cast<long long>(transitions.size());
+  ts.states = std::move(registry);
+  set_transitions(ts, transitions);
+}
+
+}  // namespace
+
+TransitionSystem extend(const sas::Task& plan_task, const planner::Plan& plan,
+                        const ExtendOptions& options, sas::PddlText pddl) {
+  Timer timer;
+  TransitionSystem ts;
+  ts.pddl = std::move(pddl);
+  ts.task = plan_task;
+  if (options.exogenous && options.static_events != StaticEvents::Off) {
+    const std::vector<int> atoms =
+        plan_static_atoms(plan_task, plan.operators, options.exogenous_predicates,
+                          options.static_events == StaticEvents::All);
+    ts.task = with_static_variables(plan_task, atoms);
+    ts.figures.static_variables = static_cast<int>(atoms.size());
+  }
+  const sas::Task& task = ts.task;
+  ts.plan = plan;
+  ts.options = options;
+  init_states(ts);
+  const std::vector<std::vector<int>> plan_states =
+      planner::execute(task, task.initial_state, plan.operators);
+  ts.kernels = compute_kernels(task, plan.operators, plan_states);
+  const int n = ts.plan_length();
+  ts.suffix_cost.assign(n + 1, 0);
+  for (int i = n - 1; i >= 0; --i)
+    ts.suffix_cost[i] = ts.suffix_cost[i + 1] + task.operators[plan.operators[i]].cost;
+
+  ResourceLimits limits(options.time_limit_s, options.memory_limit_bytes);
+  {
+    Builder builder(ts, limits);
+    builder.run(plan_states);
+  }
+  compute_costs_to_go(ts);
+  if (options.prune_unrecoverable) prune_unrecoverable(ts);
+  ts.figures.seconds = timer.seconds();
+  report_budgets(ts);
+  return ts;
+}
+
+}  // namespace mars::reactive

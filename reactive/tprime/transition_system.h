@@ -1,0 +1,204 @@
+// The extended state-transition system T' of the paper (section 3.1): the plan's states
+// s_0 .. s_n, the states added for the two failure situations, the transitions between
+// them, and, from one backward pass, every state's cost to the goal through a recovery.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/mapped_file.h"
+#include "planner/int_packer.h"
+#include "planner/plan.h"
+#include "planner/state_registry.h"
+#include "reactive/tprime/column.h"
+#include "reactive/tprime/kernels.h"
+#include "sas/load.h"
+#include "sas/task.h"
+
+namespace mars::reactive {
+
+// How a state entered T'. NoEffect: found by a search for the first situation (a_{i+1}
+// had no effect in s_i); Exogenous: s_i with one precondition variable of a_{i+1} changed;
+// Intermediate: found by a search from an exogenous state.
+enum class StateKind : std::uint8_t { Plan = 0, NoEffect = 1, Exogenous = 2, Intermediate = 3 };
+const char* kind_name(StateKind kind);
+
+enum class StaticEvents { Off, Relations, All };
+const char* static_events_name(StaticEvents mode);
+StaticEvents parse_static_events(const std::string& name);  // throws UsageError
+
+// Which variables the second situation changes at step i: those of a_{i+1}'s
+// preconditions (the paper), or every variable of the kernel K_i (a package that falls out
+// of a truck and is needed five steps later).
+enum class Events { Preconditions, Kernel };
+
+enum class Rejoin { Next, Any };  // recover to s_{i+1} only, or to any later plan state
+enum class Match { Kernel, Exact };
+
+struct ExtendOptions {
+  std::string agent;  // empty: all operators
+  // The team `agent` belongs to (plan.json "team" of `mars plan --agents`): its operators
+  // are those it owns, and only its own steps are seeded (the other agents' steps are
+  // what it sees happen). Empty: the operators with `agent` among their arguments.
+  std::vector<std::string> team;
+  Rejoin rejoin = Rejoin::Any;
+  Match match = Match::Kernel;
+  long long seed_budget = 2000;   // expansions per seed search
+  long long max_states = 500000;  // states in T' (stops cleanly, keeps what it had)
+  std::optional<double> time_limit_s;
+  std::optional<std::size_t> memory_limit_bytes;  // resident memory; stops like the time limit
+  bool first_situation = true;
+  bool exogenous = true;
+  Events events = Events::Preconditions;
+  // Second situation on static atoms too: the static preconditions of the plan's actions
+  // become state variables of T' (reactive/static_events.h) and are seeded false. Relations
+  // (static predicates of two or more arguments: roads, traverses, visibility) by default;
+  // unary ones are mostly types in untyped domains ("(truck t1)"), seeded only under All or
+  // when named in exogenous_predicates.
+  StaticEvents static_events = StaticEvents::Relations;
+  // Seed only changes of atoms of these predicates (fluent and static); empty: all.
+  std::vector<std::string> exogenous_predicates;
+  // T' keeps the plan's states, the seeds and the recoveries the searches found. False
+  // (--keep-unrecoverable): also every state the searches met, recoverable or not (a repair
+  // from those could only say "no path", which the online search says as well).
+  bool prune_unrecoverable = true;
+};
+
+// Seeds of one situation at one step: tried = connected + unconnected + cut.
+struct SeedCounts {
+  int seeds = 0;  // seeds of this situation at this step
+  int tried = 0;
+  int connected = 0;    // its search reached a plan state
+  int unconnected = 0;  // its search exhausted its space: no recovery within T'
+  int cut = 0;          // stopped by a budget (per-seed expansions, states, time)
+};
+
+struct StepFigures {
+  SeedCounts no_effect;  // first situation
+  SeedCounts exogenous;  // second situation
+};
+
+struct ExtendFigures {
+  long long seeds_no_effect = 0;
+  long long seeds_exogenous = 0;
+  long long seeds_connected = 0;    // seed search reached a plan state
+  long long seeds_unconnected = 0;  // exhausted its space: no recovery within T'
+  long long seeds_budget_hit = 0;   // cut: stopped by a budget (expansions, states, time)
+  long long seeds_untried = 0;      // never searched: the state or time budget ran out first
+  long long expansions = 0;
+  long long states_pruned = 0;
+  long long transitions_pruned = 0;
+  bool state_budget_hit = false;
+  bool time_limit_hit = false;
+  bool memory_limit_hit = false;
+  double seconds = 0;
+  std::vector<StepFigures> steps;  // per plan step i = 0 .. n-1 (seeds at s_i)
+  int static_variables = 0;        // static atoms made variables for the static events
+};
+
+struct Transition {
+  int from = 0;
+  int to = 0;
+  int op = 0;
+};
+
+inline constexpr long long kNoPath = -1;
+
+struct TransitionSystem {
+  // The task T' is built on: plan.json's, plus a variable per static atom when static
+  // events are on (the plan's operator indices are unchanged).
+  sas::Task task;
+  sas::PddlText pddl;  // the PDDL the task came from, for grounding again (may be empty)
+  planner::Plan plan;
+  ExtendOptions options;
+  ExtendFigures figures;
+
+  std::vector<int> plan_state_ids;     // s_0 .. s_n as state ids
+  std::vector<PartialState> kernels;   // K_0 .. K_n
+  std::vector<long long> suffix_cost;  // cost of a_{i+1} .. a_n, per step i
+
+  // The states, packed as the planner packs them, in a registry of ids.
+  std::unique_ptr<planner::IntPacker> packer;
+  std::unique_ptr<planner::StateRegistry> states;
+
+  // Per state (declared once, in for_each_state_field below):
+  Column<std::uint8_t> kind;  // StateKind
+  Column<int> step;           // the plan step the state belongs to (its seed's s_i)
+  Column<int> changed_var;    // exogenous states: the variable changed; else -1
+  // The highest step i the state is back on the plan at (satisfies K_i, or equals s_i in
+  // exact mode), or -1.
+  Column<int> on_plan_step;
+  // From the backward pass: cost to the goal (recovery + plan suffix from the step
+  // rejoined; kNoPath when no recovery is known), the next action and state on the best
+  // recovery, and the step the recovery rejoins the plan at.
+  Column<long long> cost_to_go;
+  Column<int> next_op;
+  Column<int> next_state;
+  Column<int> rejoin_step;
+
+  // Transitions in compressed sparse rows: those of state s are edge_to / edge_op at
+  // [out_begin[s], out_begin[s + 1]).
+  Column<long long> out_begin;
+  Column<int> edge_to;
+  Column<int> edge_op;
+
+  std::shared_ptr<const MappedFile> mapping;  // what the views point into, when mapped
+
+  int num_states() const { return states ? states->size() : 0; }
+  long long num_transitions() const { return static_cast<long long>(edge_to.size()); }
+  int plan_length() const { return static_cast<int>(plan.operators.size()); }
+  int num_variables() const { return task.num_variables(); }
+
+  StateKind kind_of(int id) const { return static_cast<StateKind>(kind[id]); }
+  // f(from, to, op) for every transition, by source state.
+  template <typename F>
+  void for_each_transition(F&& f) const {
+    for (int s = 0; s < num_states(); ++s)
+      for (long long k = out_begin[s]; k < out_begin[s + 1]; ++k) f(s, edge_to[k], edge_op[k]);
+  }
+  std::vector<int> state(int id) const;
+  void state(int id, std::vector<int>& values) const;
+  int find(std::span<const int> values) const;  // -1 when absent
+  // Bytes per state: the packed state plus the per-state fields.
+  std::size_t bytes_per_state() const;
+};
+
+// The per-state fields, each with its name (the ts.json key and the binary section) and the
+// range its values must lie in: writers, readers and pruning walk this one list, so a new
+// field is one line here. f(name, column, lo, hi).
+template <typename TS, typename F>
+void for_each_state_field(TS& ts, F&& f) {
+  const long long n = ts.plan_length();
+  const long long vars = ts.task.num_variables();
+  const long long ops = ts.task.num_operators();
+  const long long count = ts.num_states();
+  f("kind", ts.kind, 0, 3);
+  f("step", ts.step, 0, n);
+  f("changed_var", ts.changed_var, -1, vars - 1);
+  f("on_plan_step", ts.on_plan_step, -1, n);
+  f("cost_to_go", ts.cost_to_go, -1, 1LL << 60);
+  f("next_op", ts.next_op, -1, ops - 1);
+  f("next_state", ts.next_state, -1, count - 1);
+  f("rejoin_step", ts.rejoin_step, -1, n);
+}
+
+// An empty T' for `task`: the packer and an empty registry.
+void init_states(TransitionSystem& ts);
+// Builds out_begin / edge_to / edge_op from transitions (kept in their order per state).
+void set_transitions(TransitionSystem& ts, const std::vector<Transition>& transitions);
+
+// The highest step `state` is back on the plan at under `match`, or -1.
+int on_plan_step(const TransitionSystem& ts, std::span<const int> state);
+
+// Builds T' for `plan` on `task` (the plan must be executable; throws InputError if not).
+TransitionSystem extend(const sas::Task& task, const planner::Plan& plan,
+                        const ExtendOptions& options, sas::PddlText pddl = {});
+
+// The backward multi-source Dijkstra filling cost_to_go / next_op / next_state /
+// rejoin_step from on_plan_step and the transitions.
+void compute_costs_to_go(TransitionSystem& ts);
+
+}  // namespace mars::reactive

@@ -1,0 +1,143 @@
+// The body of each kind of message of docs/messages.md, as a struct. A message is read once,
+// where it enters a party (an agent, Control): read_body() checks the members and throws
+// InputError naming the key that does not fit; past that point the parties read fields,
+// not JSON. A member that is missing takes its default (a peer of an older version may
+// leave one out); a member of the wrong type is an error. to_body() writes the JSON a
+// message carries: a member that was not given stays out.
+#pragma once
+
+#include <map>
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reactive/transport/messages.h"
+
+namespace mars::reactive {
+
+// Seconds (and sent_us, microseconds) by name: body.time, the only part that differs
+// between runs.
+using Timings = std::map<std::string, double>;
+
+struct TickBody {  // tick: the world as the sensors read it
+  std::vector<std::string> atoms;
+};
+
+struct ActBody {  // act (executor -> control), execute (monitor -> executor)
+  std::string action;
+  long long cost = 0;
+};
+
+struct SensedBody {  // sensed (control -> the party that acted)
+  std::string action;
+  std::vector<std::string> atoms;
+};
+
+struct ObservationBody {  // an agent to all: effect; an executor to its monitor: atoms
+  std::string action;
+  std::optional<std::string> effect;  // "as-expected" or "none"
+  std::optional<std::vector<std::string>> atoms;
+};
+
+struct DiscrepancyBody {
+  std::string what;
+};
+
+struct RecoveryBody {
+  std::string by;  // "on-plan", "repaired", "repaired-online", "other-agent"
+  std::vector<std::string> actions;
+  std::optional<int> resume_step;  // missing: past the plan's end
+  std::string helper;              // other-agent only
+};
+
+struct HelpRequestBody {
+  std::string request;  // "<asker>/<n>"
+  std::vector<std::string> fluents;
+  std::vector<std::string> state;  // the asker's world
+};
+
+struct HelpAnswerBody {
+  std::string request;
+  std::string answer;  // "can-help", "cannot", "will-not"
+  // The helper's search; absent when it could not even look (no T', a bad request).
+  struct Offer {
+    std::vector<std::string> path;
+    long long path_cost = 0;
+    long long total_cost = -1;
+    bool rejoins = false;
+    std::vector<std::string> back;   // rejoins only: its way back onto the plan
+    std::optional<int> resume_step;  // rejoins only
+  };
+  std::optional<Offer> offer;
+  std::string reason;
+  Timings time;
+};
+
+struct ReplanRequestBody {  // from Control: reason "start"; from an agent to itself: what
+  std::string reason;
+  std::string what;
+};
+
+struct NewPlanBody {
+  std::vector<std::string> plan;
+  long long cost = 0;
+  std::optional<std::vector<std::string>> state;  // a replan: the world it was made from
+  std::vector<std::string> without;                // agents gone, with no part in it
+};
+
+struct EventBody {  // from "world": an atom set by an event, or an action refused
+  std::string atom;
+  bool value = false;
+  std::string cause;
+  std::string refused;  // the action the world refused; then `why`
+  std::string why;
+};
+
+struct FailureReport {
+  std::string what;
+  std::string fixed_by;  // "t-prime", "online", "other-agent", "replan", "not-fixed"
+  std::string reason;
+};
+
+struct TickDoneBody {
+  std::optional<FailureReport> failure;
+  bool report = false;  // an answer to stop: the party's report (its timings)
+  Timings time;
+};
+
+struct StopBody {
+  std::string status;
+};
+
+// Reading: throws InputError naming `where` and the key ("body.atoms[2]").
+TickBody read_tick(const Message& m);
+ActBody read_act(const Message& m);
+SensedBody read_sensed(const Message& m);
+ObservationBody read_observation(const Message& m);
+DiscrepancyBody read_discrepancy(const Message& m);
+RecoveryBody read_recovery(const Message& m);
+HelpRequestBody read_help_request(const Message& m);
+HelpAnswerBody read_help_answer(const Message& m);
+ReplanRequestBody read_replan_request(const Message& m);
+NewPlanBody read_new_plan(const Message& m);
+EventBody read_event(const Message& m);
+TickDoneBody read_tick_done(const Message& m);
+StopBody read_stop(const Message& m);
+
+// Writing: the message of each body (kind, body; the sender fills tick, from, to).
+nlohmann::json to_body(const TickBody& b);
+nlohmann::json to_body(const ActBody& b);
+nlohmann::json to_body(const SensedBody& b);
+nlohmann::json to_body(const ObservationBody& b);
+nlohmann::json to_body(const DiscrepancyBody& b);
+nlohmann::json to_body(const RecoveryBody& b);
+nlohmann::json to_body(const HelpRequestBody& b);
+nlohmann::json to_body(const HelpAnswerBody& b);
+nlohmann::json to_body(const ReplanRequestBody& b);
+nlohmann::json to_body(const NewPlanBody& b);
+nlohmann::json to_body(const EventBody& b);
+nlohmann::json to_body(const TickDoneBody& b);
+nlohmann::json to_body(const StopBody& b);
+
+}  // namespace mars::reactive
