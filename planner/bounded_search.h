@@ -129,8 +129,10 @@ class BoundedSearch {
       ++expanded_;
       const long long g = e.g;
       const long long parent_h = e.h;
-      space_.expand(state, node, [&](const std::vector<int>& next, int op, long long cost,
-                                     int tag) { add(next, node, op, g + cost, tag, parent_h); });
+      space_.expand(state, node,
+                    [&](const std::vector<int>& next, int op, long long cost, int tag) {
+                      add(next, node, op, g + cost, tag, parent_h);
+                    });
     }
     return stopped_ == SearchEnd::Exhausted ? SearchEnd::Exhausted : stopped_;
   }
@@ -200,8 +202,8 @@ class BoundedSearch {
       return;
     }
     if (options_.lazy) {
-      open_.push({g + options_.weight * parent_h, tie_key(g, parent_h), g, parent_h, id, false,
-                  kExpand});
+      open_.push(
+          {g + options_.weight * parent_h, tie_key(g, parent_h), g, parent_h, id, false, kExpand});
       return;
     }
     const long long h = space_.estimate(values);

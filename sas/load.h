@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/limits.h"
+#include "sas/pddl_text.h"
 #include "sas/task.h"
 #include "sas/translate.h"
 
@@ -24,17 +25,6 @@ struct LoadedTask {
   TranslationFigures figures;         // empty when read from a .sas file
   std::vector<std::string> warnings;  // parser warnings, already printed on stderr
 };
-
-// The PDDL a task was translated from, as plan.json and ts.json carry it (empty when the
-// task came from a .sas file).
-struct PddlText {
-  std::string domain_file, problem_file;  // paths, for messages
-  std::string domain, problem;            // the texts
-  bool present() const { return !domain.empty() && !problem.empty(); }
-};
-// From a LoadedTask::source (or plan.json "source"); empty when it holds no texts.
-PddlText pddl_text_from_source(const nlohmann::json& source);
-nlohmann::json pddl_text_to_source(const PddlText& text);
 
 // inputs = {TASK.sas} or {DOMAIN, PROBLEM}. Throws UsageError for any other number of
 // inputs, InputError (exit 31, file:line located) for bad files, UnsupportedError (34).

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sas/load.h"
+#include "sas/pddl_text.h"
 #include "sas/task.h"
 
 namespace mars::reactive {

@@ -5,14 +5,13 @@
 #include <deque>
 #include <memory>
 #include <optional>
-#include <random>
 #include <thread>
 
 #include "core/error.h"
 #include "core/progress.h"
 #include "parser/atom_text.h"
 #include "parser/parser.h"
-#include "reactive/repair/reground.h"
+#include "reactive/control/failure_injector.h"
 #include "reactive/transport/protocol.h"
 #include "sas/translate.h"
 #include "validate/execution.h"
@@ -76,9 +75,7 @@ class Control {
         parsed_(
             pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file)),
         world_(parsed_.domain, parsed_.problem),
-        rng_(options.random.seed) {
-    pending_no_effect_.assign(options.scenario.size(), 1);
-  }
+        failures_(pddl, options.parties.team, options.scenario, options.random, limits) {}
 
   SimulateResult run() {
     // The lead's planning agent makes the first plan; every agent builds its T' on it
@@ -248,24 +245,14 @@ class Control {
   void take_plan(const NewPlanBody& plan) {
     plan_ = plan.plan;
     upcoming_.assign(plan_.begin(), plan_.end());
-    view_.reset();
-    if (options_.random.event_rate <= 0) return;
-    // The random model changes variables the rest of the plan reads: Control grounds the
-    // plan's task as well.
-    sas::PddlText now = pddl_;
-    if (plan.state) {
-      now.problem = problem_from_state(pddl_, *plan.state);
-      now.problem_file = "the simulated world";
-    }
-    std::string why_not;
-    view_ = AgentPlan::translate(now, options_.parties.team, limits_, why_not);
+    failures_.new_plan(plan);
   }
 
   void execute(const ActBody& act, const std::string& from) {
     const std::string& text = act.action;
     result_.executed_cost += act.cost;
     if (!upcoming_.empty() && upcoming_.front() == text) upcoming_.pop_front();
-    if (!no_effect_injected(text)) {
+    if (!failures_.no_effect(tick_, text)) {
       std::size_t pos = 0;
       const pddl::AtomText atom = pddl::read_atom(text, pos, "action");
       if (const auto refused = world_.apply({atom.name, atom.args, 0, 0}, tick_ + 1)) {
@@ -284,48 +271,11 @@ class Control {
   }
 
   void inject_events() {
-    for (const ScenarioEvent& e : options_.scenario)
-      if (e.tick == tick_ && e.kind == ScenarioEvent::Kind::SetAtom)
-        set_world_atom(e.atom, e.value, e.key);
-    if (options_.random.event_rate > 0 && uniform() < options_.random.event_rate) random_event();
-  }
-
-  double uniform() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }
-
-  // A variable the rest of the plan reads takes another value.
-  void random_event() {
-    if (!view_) return;
-    const sas::Task& task = view_->task();
-    std::vector<int> vars;
-    for (const std::string& a : upcoming_)
-      if (const auto op = view_->operator_of(a))
-        for (const sas::Fact& f : task.operators[*op].preconditions) vars.push_back(f.var);
-    if (vars.empty()) return;
-    const int var = vars[rng_() % vars.size()];
-    const auto& values = task.variables[var].values;
-    if (values.size() < 2) return;
-    const Observation now = view_->sense(world_.true_atoms());
-    if (now.outside()) return;
-    int value = static_cast<int>(rng_() % (values.size() - 1));
-    if (value >= now.state[var]) ++value;
-    const std::string old_atom = sas::value_name_to_pddl(values[now.state[var]]);
-    const std::string new_atom = sas::value_name_to_pddl(values[value]);
-    if (old_atom.front() == '(' && old_atom.rfind("(not ", 0) != 0)
-      set_world_atom(old_atom, false, "random");
-    if (new_atom.front() == '(' && new_atom.rfind("(not ", 0) != 0)
-      set_world_atom(new_atom, true, "random");
-  }
-
-  bool no_effect_injected(const std::string& text) {
-    for (std::size_t k = 0; k < options_.scenario.size(); ++k) {
-      const ScenarioEvent& e = options_.scenario[k];
-      if (e.kind == ScenarioEvent::Kind::NoEffect && pending_no_effect_[k] && e.tick <= tick_ &&
-          e.action == text) {
-        pending_no_effect_[k] = 0;
-        return true;
-      }
-    }
-    return options_.random.no_effect > 0 && uniform() < options_.random.no_effect;
+    failures_.at_tick(
+        tick_, [&] { return world_.true_atoms(); }, upcoming_,
+        [&](const std::string& atom, bool value, const std::string& cause) {
+          set_world_atom(atom, value, cause);
+        });
   }
 
   const sas::PddlText& pddl_;
@@ -335,11 +285,9 @@ class Control {
   std::vector<Party> parties_;
   pddl::ParsedTask parsed_;
   validate::Execution world_;
-  std::mt19937_64 rng_;
-  std::vector<char> pending_no_effect_;
+  FailureInjector failures_;
   std::vector<std::string> plan_;     // the team's plan, as the last new plan said
   std::deque<std::string> upcoming_;  // the actions still to run, as Control sees them
-  std::optional<AgentPlan> view_;     // the plan's task, for the random model
   SimulateResult result_;
   std::string done_from_;  // the party whose tick-done ended the last wait
   Timer timer_;

@@ -17,7 +17,7 @@
 #include "reactive/execution/agent_node.h"
 #include "reactive/transport/bus.h"
 #include "reactive/transport/messages.h"
-#include "sas/load.h"
+#include "sas/pddl_text.h"
 
 namespace mars::reactive {
 

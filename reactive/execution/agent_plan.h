@@ -17,7 +17,7 @@
 #include "reactive/observation/observed_state.h"
 #include "reactive/repair/repair.h"
 #include "reactive/tprime/transition_system.h"
-#include "sas/load.h"
+#include "sas/pddl_text.h"
 
 namespace mars::reactive {
 

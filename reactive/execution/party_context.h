@@ -53,9 +53,9 @@ class PartyContext {
   Transport& transport;
   ResourceLimits& limits;
   std::optional<AgentPlan> plan;
-  std::deque<QueuedAction> queue;   // the actions still to run: a recovery, then the plan
-  std::vector<std::string> world;   // the atoms the sensors read last
-  std::deque<Message> backlog;      // came in while waiting for help answers
+  std::deque<QueuedAction> queue;  // the actions still to run: a recovery, then the plan
+  std::vector<std::string> world;  // the atoms the sensors read last
+  std::deque<Message> backlog;     // came in while waiting for help answers
   int tick = 0;
 
  private:

@@ -35,9 +35,10 @@ bool PlanningAgent::first_plan() {
               NewPlanBody{plan_actions(*plan), plan->plan().cost, std::nullopt, {}});
   const double planned_s = timer.seconds();
   take_plan(std::move(*plan), true);
-  party_.send(MessageKind::TickDone, kControlName,
-              TickDoneBody{std::nullopt, false,
-                           {{"planned_s", planned_s}, {"prepared_s", timer.seconds()}}});
+  party_.send(
+      MessageKind::TickDone, kControlName,
+      TickDoneBody{
+          std::nullopt, false, {{"planned_s", planned_s}, {"prepared_s", timer.seconds()}}});
   return true;
 }
 
@@ -49,8 +50,7 @@ bool PlanningAgent::take_new_plan(const NewPlanBody& body, const std::string& fr
     now.problem_file = "the simulated world";
   }
   std::string why_not;
-  auto plan =
-      AgentPlan::translate(now, party_.options.team, party_.limits, why_not, body.without);
+  auto plan = AgentPlan::translate(now, party_.options.team, party_.limits, why_not, body.without);
   if (plan && !plan->adopt_plan(body.plan, body.cost, why_not)) plan.reset();
   translate_s_ += timer.seconds();
   if (!plan) {

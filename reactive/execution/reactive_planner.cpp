@@ -150,10 +150,10 @@ void ReactivePlanner::answer_help(const HelpRequestBody& request, const std::str
     if (!party_.plan || party_.options.strategy != Strategy::Paper)
       throw UsageError("it has no T' (the replanning baseline)");
     RepairContext& ctx = party_.repair_context();
-    HelperInput input{&ctx,
-                      ctx.observations().read(atoms_as_observed(request.state),
-                                              "the help request of " + from),
-                      party_.name()};
+    HelperInput input{
+        &ctx,
+        ctx.observations().read(atoms_as_observed(request.state), "the help request of " + from),
+        party_.name()};
     AssistRequest asked{from, request.fluents, "the help request of " + from};
     AssistOptions assist_options;
     assist_options.policy = party_.options.policy;

@@ -20,7 +20,7 @@
 
 #include "reactive/observation/observed_state.h"
 #include "reactive/observation/vocabulary.h"
-#include "sas/load.h"
+#include "sas/pddl_text.h"
 #include "sas/task.h"
 
 namespace mars::reactive {

@@ -8,7 +8,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "sas/load.h"
+#include "sas/pddl_text.h"
 
 namespace mars::reactive {
 

@@ -11,7 +11,7 @@
 
 #include "core/limits.h"
 #include "planner/search.h"
-#include "sas/load.h"
+#include "sas/pddl_text.h"
 
 namespace mars::reactive {
 

@@ -15,7 +15,7 @@
 #include "planner/state_registry.h"
 #include "reactive/tprime/column.h"
 #include "reactive/tprime/kernels.h"
-#include "sas/load.h"
+#include "sas/pddl_text.h"
 #include "sas/task.h"
 
 namespace mars::reactive {

@@ -159,7 +159,8 @@ TickDoneBody read_tick_done(const Message& m) {
       const json* v = in.find(*f, name, key);
       return v ? in.string(*v, json_key(key, name)) : std::string(otherwise);
     };
-    out.failure = FailureReport{text("what", ""), text("fixed_by", "not-fixed"), text("reason", "")};
+    out.failure =
+        FailureReport{text("what", ""), text("fixed_by", "not-fixed"), text("reason", "")};
   }
   out.report = b.has("report");
   out.time = b.time();
@@ -231,8 +232,9 @@ json to_body(const EventBody& b) {
 json to_body(const TickDoneBody& b) {
   json out = json::object();
   if (b.failure)
-    out["failure"] = {
-        {"what", b.failure->what}, {"fixed_by", b.failure->fixed_by}, {"reason", b.failure->reason}};
+    out["failure"] = {{"what", b.failure->what},
+                      {"fixed_by", b.failure->fixed_by},
+                      {"reason", b.failure->reason}};
   if (b.report) out["report"] = json::object();
   put_time(out, b.time);
   return out;

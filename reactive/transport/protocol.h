@@ -83,7 +83,7 @@ struct NewPlanBody {
   std::vector<std::string> plan;
   long long cost = 0;
   std::optional<std::vector<std::string>> state;  // a replan: the world it was made from
-  std::vector<std::string> without;                // agents gone, with no part in it
+  std::vector<std::string> without;               // agents gone, with no part in it
 };
 
 struct EventBody {  // from "world": an atom set by an event, or an action refused
