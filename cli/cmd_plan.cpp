@@ -66,7 +66,8 @@ std::string team_file(const std::string& dir, const std::string& agent) {
 // --team-dir one file per agent (the same task and plan, "team.agent" naming its owner).
 void stage_team_files(const PlanOptions& options, const reactive::Team& team,
                       planner::PlanFile& file, OutputSet& outputs, nlohmann::json& summary) {
-  const reactive::Schedule schedule = reactive::schedule_plan(file.task, file.plan.operators);
+  const reactive::Schedule schedule =
+      reactive::schedule_plan(file.task, file.plan.operators, team.owner);
   file.team = reactive::team_plan_json(file.task, team, file.plan.operators, schedule);
   summary["agents"] = team.agents;
   summary["makespan"] = schedule.makespan;

@@ -38,9 +38,13 @@ std::string readable_body(const reactive::Message& m) {
     }
     case MessageKind::HelpAnswer:
       return fmt::format("{} answers {}", m.from, read_help_answer(m).answer);
-    case MessageKind::ReplanRequest:
-      return m.from == kControlName ? fmt::format("control asks {} for the first plan", m.to)
-                                    : fmt::format("{} asks its planning agent to replan", m.from);
+    case MessageKind::ReplanRequest: {
+      const ReplanRequestBody r = read_replan_request(m);
+      if (m.from != kControlName)
+        return fmt::format("{} asks its planning agent to replan", m.from);
+      if (r.reason == "start") return fmt::format("control asks {} for the first plan", m.to);
+      return fmt::format("control asks {} to plan without {}", m.to, fmt::join(r.without, ", "));
+    }
     case MessageKind::NewPlan: {
       const NewPlanBody p = read_new_plan(m);
       return fmt::format("{}: new plan, {} actions, cost {}", m.from, p.plan.size(), p.cost);

@@ -12,6 +12,7 @@
 #include "parser/atom_text.h"
 #include "parser/parser.h"
 #include "reactive/control/failure_injector.h"
+#include "reactive/repair/reground.h"
 #include "reactive/transport/protocol.h"
 #include "sas/translate.h"
 #include "validate/execution.h"
@@ -56,7 +57,20 @@ nlohmann::json SimulateResult::summary() const {
                         {"plan_cost", plan_cost},
                         {"plans_made", plans_made},
                         {"preparation_s", preparation_s},
+                        {"makespan", makespan},
                         {"agents", agents}};
+  // Per agent its ticks busy (acting, or handling a failure) and idle, and the line of what
+  // it did each tick: the executed schedule.
+  nlohmann::json per_agent = nlohmann::json::object();
+  for (const auto& [name, line] : timeline) {
+    const auto busy = std::count_if(line.begin(), line.end(),
+                                    [](char c) { return c == 'a' || c == 'n' || c == 'f'; });
+    per_agent[name] = {{"busy_ticks", busy},
+                       {"idle_ticks", static_cast<long long>(line.size()) - busy},
+                       {"timeline", line}};
+  }
+  out["per_agent"] = per_agent;
+  if (!lost.empty()) out["lost"] = lost;
   if (!reason.empty()) out["reason"] = reason;
   return out;
 }
@@ -75,13 +89,16 @@ class Control {
         parsed_(
             pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file)),
         world_(parsed_.domain, parsed_.problem),
-        failures_(pddl, options.parties.team, options.scenario, options.random, limits) {}
+        failures_(pddl, options.parties.team, options.scenario, options.random, limits) {
+    for (const Party& p : parties_)
+      if (p.role != Role::Monitor) result_.timeline[p.name] = "";
+  }
 
   SimulateResult run() {
     // The lead's planning agent makes the first plan; every agent builds its T' on it
     // before execution, as in the paper.
-    send(MessageKind::ReplanRequest, parties_.front().name, ReplanRequestBody{"start", {}});
-    const auto start = await_tick_done();
+    send(MessageKind::ReplanRequest, parties_.front().name, ReplanRequestBody{"start", {}, {}});
+    const auto start = await_tick_done(parties_.front().name);
     if (!start) return stop();
     if (start->failure) {
       result_.reason = start->failure->reason.empty() ? "no first plan" : start->failure->reason;
@@ -105,10 +122,7 @@ class Control {
       }
       if (options_.tick_seconds > 0) pace();
       transport_.settle();  // the others take in the last tick's news before this one
-      send(MessageKind::Tick, "all", TickBody{world_.true_atoms()});
-      const auto done = await_tick_done();
-      if (!done) return stop();
-      if (done->failure && !record_failure(*done, done_from_)) return stop();
+      if (!run_tick()) return stop();
       if (timer_.seconds() >= next_progress_s_) {
         progress("simulate: tick {}, {} failures, {} actions to go", tick_, result_.failures.size(),
                  upcoming_.size());
@@ -123,6 +137,11 @@ class Control {
   }
 
  private:
+  struct Acted {
+    std::string party;
+    ActBody act;
+  };
+
   template <typename Body>
   void send(MessageKind kind, const std::string& to, const Body& body,
             const std::string& from = kControlName) {
@@ -131,22 +150,119 @@ class Control {
     transport_.send(std::move(m));
   }
 
-  // Waits for the end of the tick (or of the start): the party whose turn it is says so.
-  // Meanwhile executes the action it sends and keeps Control's view of the plan.
-  std::optional<TickDoneBody> await_tick_done() {
+  // One tick: every party in the team's order checks its monitor parameters (and handles
+  // a failure), then every party acts when its next step is free; the world applies the
+  // acts of the tick in the team's order, and each party that acted senses the outcome.
+  bool run_tick() {
+    send(MessageKind::Tick, "all", TickBody{world_.true_atoms()});
+    std::map<std::string, char> did;
+    for (const Party& party : active_parties()) {
+      send(MessageKind::Turn, party.name, TurnBody{"monitor"});
+      const auto done = await_tick_done(party.name);
+      if (!done) return lose(party.name);
+      if (done->failure) {
+        did[party.name] = 'f';
+        if (!record_failure(*done, party.name)) return false;
+      }
+    }
+    std::vector<Acted> acts;
+    std::vector<std::string> executors;  // one monitor: those it gave an action
+    for (const Party& party : active_parties()) {
+      if (party.role == Role::Executor) continue;
+      if (!take_turn(party.name, acts, did, executors)) return lose(party.name);
+    }
+    for (const std::string& executor : executors)
+      if (!take_turn(executor, acts, did, executors)) return lose(executor);
+    apply(acts);
+    const bool one_monitor = options_.parties.composition == Composition::OneMonitor;
+    for (const Acted& a : acts) {
+      send(MessageKind::Sensed, a.party, SensedBody{a.act.action, world_.true_atoms()});
+      // With one monitor, the executor's observation goes to the monitor, which answers.
+      const auto done = await_tick_done(one_monitor ? kMonitorName : a.party);
+      if (!done) return lose(a.party);
+      if (done->state == "pending") {
+        if (did[a.party] == 'a') did[a.party] = 'n';
+      } else if (const auto it = std::find(upcoming_.begin(), upcoming_.end(), a.act.action);
+                 it != upcoming_.end()) {
+        upcoming_.erase(it);  // it ran as it should
+      }
+    }
+    for (auto& [name, line] : result_.timeline) {
+      const auto it = did.find(name);
+      line += it == did.end() ? '.' : it->second;
+    }
+    return true;
+  }
+
+  // The act turn of `name`: its act, or what it says instead.
+  bool take_turn(const std::string& name, std::vector<Acted>& acts,
+                 std::map<std::string, char>& did, std::vector<std::string>& executors) {
+    send(MessageKind::Turn, name, TurnBody{"act"});
+    auto m = await_reply(name);
+    if (!m) return false;
+    if (m->kind == MessageKind::Act) {
+      acts.push_back({m->from, read_act(*m)});
+      if (!did.count(m->from)) did[m->from] = 'a';
+      return true;
+    }
+    const TickDoneBody done = read_tick_done(*m);
+    for (const std::string& e : done.orders) executors.push_back(e);
+    if (done.state == "waits" || done.state == "pending") did.emplace(name, 'w');
+    return true;
+  }
+
+  std::vector<Party> active_parties() const {
+    std::vector<Party> out;
+    for (const Party& p : parties_)
+      if (std::find(result_.lost.begin(), result_.lost.end(), p.name) == result_.lost.end())
+        out.push_back(p);
+    return out;
+  }
+
+  // A party that does not answer, or whose presence is gone: the others plan again without
+  // it (the first agent still there plans). Without anyone left to plan, the run ends.
+  bool lose(const std::string& name) {
+    if (name == kMonitorName || options_.parties.team.empty()) return false;
+    result_.lost.push_back(name);
+    progress("control: {} is gone at tick {}; the others plan again without it", name, tick_);
+    result_.unavailable = false;
+    result_.reason.clear();
+    for (const Party& p : active_parties()) {
+      if (p.role == Role::Executor || !transport_.present(p.name)) continue;
+      send(MessageKind::ReplanRequest, p.name,
+           ReplanRequestBody{"lost", name + " is gone", result_.lost});
+      const auto done = await_tick_done(p.name);
+      if (!done) return false;
+      if (done->failure) return record_failure(*done, p.name);
+      return true;
+    }
+    result_.reason = "every party is gone";
+    return false;
+  }
+
+  // The next message for Control from `party` ("" for anyone) that answers a turn (an act
+  // or a tick-done), meanwhile keeping Control's view of the plan. nullopt when none came
+  // in time, or the party's presence is gone.
+  std::optional<Message> await_reply(const std::string& party) {
+    const auto deadline = std::chrono::steady_clock::now() + options_.reply_timeout;
     for (;;) {
-      auto m = transport_.receive(kControlName, options_.reply_timeout);
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+          deadline - std::chrono::steady_clock::now());
+      auto m = left.count() > 0 ? transport_.receive(
+                                      kControlName, std::min(left, std::chrono::milliseconds(1000)))
+                                : std::nullopt;
       if (!m) {
+        const bool gone = !party.empty() && !transport_.present(party);
+        if (left.count() > 0 && !gone) continue;
         result_.unavailable = true;
-        result_.reason = fmt::format("no party answered within {} s at tick {}",
-                                     options_.reply_timeout.count() / 1000.0, tick_);
+        result_.reason =
+            gone ? fmt::format("{} is gone (its presence was lost) at tick {}", party, tick_)
+                 : fmt::format("no party answered within {} s at tick {}",
+                               options_.reply_timeout.count() / 1000.0, tick_);
         return std::nullopt;
       }
       try {
-        if (auto done = take(*m)) {
-          done_from_ = m->from;
-          return done;
-        }
+        if (take(*m)) return m;
       } catch (const InputError& e) {
         progress("control: ignored {} {} from {}: {}", message_kind_name(m->kind), m->id, m->from,
                  e.what());
@@ -154,34 +270,41 @@ class Control {
     }
   }
 
-  // One message while Control waits for the end of a tick: its body when it is that end.
-  std::optional<TickDoneBody> take(const Message& m) {
+  std::optional<TickDoneBody> await_tick_done(const std::string& party) {
+    for (;;) {
+      auto m = await_reply(party);
+      if (!m) return std::nullopt;
+      if (m->kind == MessageKind::TickDone) return read_tick_done(*m);
+      progress("control: ignored an act of {} out of its turn", m->from);
+    }
+  }
+
+  // One message while Control waits: true when it answers a turn.
+  bool take(const Message& m) {
     switch (m.kind) {
-      case MessageKind::TickDone: {
-        TickDoneBody done = read_tick_done(m);
-        if (done.report) return std::nullopt;  // a report comes late, after a stop
-        return done;
-      }
+      case MessageKind::TickDone:
+        return !read_tick_done(m).report;  // a report comes late, after a stop
       case MessageKind::Act:
-        execute(read_act(m), m.from);
-        return std::nullopt;
+        read_act(m);
+        return true;
       case MessageKind::NewPlan: {
         const NewPlanBody plan = read_new_plan(m);
-        if (result_.plans_made++ == 0) result_.plan_cost = plan.cost;
         take_plan(plan);
-        return std::nullopt;
+        if (result_.plans_made++ == 0) {
+          result_.plan_cost = plan.cost;
+          std::string why_not;
+          if (view_ && view_->adopt_plan(plan.plan, plan.cost, why_not))
+            result_.makespan = view_->progress().schedule().makespan;
+        }
+        return false;
       }
       case MessageKind::Recovery: {
         const RecoveryBody recovery = read_recovery(m);
-        upcoming_.clear();
-        for (const std::string& a : recovery.actions) upcoming_.push_back(a);
-        for (int i = std::max(0, recovery.resume_step.value_or(0));
-             i < static_cast<int>(plan_.size()); ++i)
-          upcoming_.push_back(plan_[i]);
-        return std::nullopt;
+        upcoming_.assign(recovery.plan.begin(), recovery.plan.end());
+        return false;
       }
       default:
-        return std::nullopt;
+        return false;
     }
   }
 
@@ -219,7 +342,7 @@ class Control {
   SimulateResult stop() {
     transport_.settle();
     const std::string status = result_.goal_reached ? "goal-reached" : "failed";
-    for (const Party& party : parties_) {
+    for (const Party& party : active_parties()) {
       if (!transport_.present(party.name)) continue;  // gone: nobody to tell
       send(MessageKind::Stop, party.name, StopBody{status});
       for (;;) {
@@ -243,26 +366,68 @@ class Control {
   }
 
   void take_plan(const NewPlanBody& plan) {
-    plan_ = plan.plan;
-    upcoming_.assign(plan_.begin(), plan_.end());
+    upcoming_.assign(plan.plan.begin(), plan.plan.end());
     failures_.new_plan(plan);
+    // Control grounds the plan's task too: to check that the acts of one tick do not
+    // interfere.
+    sas::PddlText now = pddl_;
+    if (plan.state) {
+      now.problem = problem_from_state(pddl_, *plan.state);
+      now.problem_file = "the simulated world";
+    }
+    std::string why_not;
+    view_ = AgentPlan::translate(now, options_.parties.team, limits_, why_not);
   }
 
-  void execute(const ActBody& act, const std::string& from) {
-    const std::string& text = act.action;
-    result_.executed_cost += act.cost;
-    if (!upcoming_.empty() && upcoming_.front() == text) upcoming_.pop_front();
-    if (!failures_.no_effect(tick_, text)) {
+  // Two acts of one tick must not touch a variable one of them writes: else the order
+  // they are applied in would matter, and the schedule was wrong.
+  void check_interference(const std::vector<Acted>& acts) const {
+    if (!view_ || acts.size() < 2) return;
+    const sas::Task& task = view_->task();
+    std::vector<std::pair<std::vector<int>, std::vector<int>>> touched;  // reads, writes
+    for (const Acted& a : acts) {
+      const auto op = view_->operator_of(a.act.action);
+      if (!op) return;
+      std::vector<int> reads, writes;
+      for (const sas::Fact& f : task.operators[*op].preconditions) reads.push_back(f.var);
+      for (const sas::Effect& e : task.operators[*op].effects) {
+        writes.push_back(e.var);
+        for (const sas::Fact& c : e.conditions) reads.push_back(c.var);
+      }
+      touched.push_back({reads, writes});
+    }
+    const auto meets = [](const std::vector<int>& a, const std::vector<int>& b) {
+      for (int x : a)
+        if (std::find(b.begin(), b.end(), x) != b.end()) return true;
+      return false;
+    };
+    for (std::size_t i = 0; i < acts.size(); ++i)
+      for (std::size_t j = i + 1; j < acts.size(); ++j)
+        if (meets(touched[i].second, touched[j].first) ||
+            meets(touched[i].second, touched[j].second) ||
+            meets(touched[j].second, touched[i].first))
+          throw InternalError(
+              fmt::format("tick {}: {} and {} interfere, yet the schedule has them "
+                          "at one time",
+                          tick_, acts[i].act.action, acts[j].act.action));
+  }
+
+  // The world applies the acts of one tick, in the team's order.
+  void apply(const std::vector<Acted>& acts) {
+    check_interference(acts);
+    for (const Acted& a : acts) {
+      const std::string& text = a.act.action;
+      result_.executed_cost += a.act.cost;
+      if (failures_.no_effect(tick_, text)) continue;
       std::size_t pos = 0;
       const pddl::AtomText atom = pddl::read_atom(text, pos, "action");
       if (const auto refused = world_.apply({atom.name, atom.args, 0, 0}, tick_ + 1)) {
         EventBody event;
         event.refused = text;
         event.why = refused->message;
-        send(MessageKind::Event, from, event, "world");
+        send(MessageKind::Event, a.party, event, "world");
       }
     }
-    send(MessageKind::Sensed, from, SensedBody{text, world_.true_atoms()});
   }
 
   void set_world_atom(const std::string& atom, bool value, const std::string& cause) {
@@ -286,10 +451,9 @@ class Control {
   pddl::ParsedTask parsed_;
   validate::Execution world_;
   FailureInjector failures_;
-  std::vector<std::string> plan_;     // the team's plan, as the last new plan said
   std::deque<std::string> upcoming_;  // the actions still to run, as Control sees them
+  std::optional<AgentPlan> view_;     // the plan's task, to check the acts of a tick
   SimulateResult result_;
-  std::string done_from_;  // the party whose tick-done ended the last wait
   Timer timer_;
   int tick_ = 0;
   double next_progress_s_ = 2;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <chrono>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -55,6 +56,11 @@ struct SimulateResult {
   bool limit_hit = false;    // --time-limit / --memory-limit stopped it (exit 23 / 22)
   bool memory_hit = false;   // it was the memory limit
   bool unavailable = false;  // a party did not answer in time (exit 35)
+  int makespan = 0;          // of the first plan's schedule
+  // Per agent, per tick: what it did ('a' an action of its plan, 'n' one without effect,
+  // 'f' a failure handled, 'w' waiting for others, '.' nothing left to do).
+  std::map<std::string, std::string> timeline;
+  std::vector<std::string> lost;  // parties that went away during the run
   nlohmann::json summary() const;
 };
 

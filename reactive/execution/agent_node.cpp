@@ -63,43 +63,63 @@ void AgentNode::serve(const std::function<bool()>& keep_going, std::chrono::mill
 void AgentNode::handle_one(const Message& m) {
   if (m.from == name()) return;  // what it noted to itself (a discrepancy, a replan)
   party_.tick = std::max(party_.tick, m.tick);
-  const Role role = party_.party.role;
   switch (m.kind) {
-    case MessageKind::ReplanRequest:
-      read_replan_request(m);
-      if (m.from == kControlName && !executor_only() && planning_.first_plan()) monitor_.new_plan();
-      return;
-    case MessageKind::NewPlan:
-      if (!executor_only()) {
-        const NewPlanBody plan = read_new_plan(m);
-        if (planning_.take_new_plan(plan, m.from)) monitor_.new_plan();
+    case MessageKind::ReplanRequest: {
+      const ReplanRequestBody request = read_replan_request(m);
+      if (m.from != kControlName || executor_only()) return;
+      if (request.reason == "start") {
+        if (planning_.first_plan()) on_new_plan();
+        return;
       }
+      // Control lost a party: the team plans again without it.
+      Failure failure;
+      failure.what = request.what;
+      Timer timer;
+      const double cpu_start = thread_cpu_seconds();
+      if (planning_.replan(failure, request.without)) on_new_plan();
+      failure.deliberation_s = timer.seconds();
+      failure.deliberation_cpu_s = thread_cpu_seconds() - cpu_start;
+      TickDoneBody body;
+      body.failure = FailureReport{failure.what, fixed_by_name(failure.fixed_by), failure.reason};
+      body.time = {{"deliberation_s", failure.deliberation_s},
+                   {"deliberation_cpu_s", failure.deliberation_cpu_s}};
+      reply(body);
+      return;
+    }
+    case MessageKind::NewPlan:
+      if (!executor_only() && planning_.take_new_plan(read_new_plan(m), m.from)) on_new_plan();
       return;
     case MessageKind::Recovery:
-      if (!executor_only() && party_.plan) {
-        const RecoveryBody recovery = read_recovery(m);
-        party_.load_queue(recovery.actions, recovery.resume_step.value_or(party_.plan->steps()));
-      }
+      if (!executor_only() && planning_.take_recovery(read_recovery(m), m.from)) on_new_plan();
       return;
     case MessageKind::Tick:
-      party_.world = read_tick(m).atoms;
-      if (party_.heads_queue()) on_tick();
+      on_tick(read_tick(m));
       return;
+    case MessageKind::Turn: {
+      const TurnBody turn = read_turn(m);
+      if (m.from != kControlName) return;
+      if (turn.phase == "monitor") on_monitor_turn();
+      if (turn.phase == "act") on_act_turn();
+      return;
+    }
     case MessageKind::Sensed: {
       const SensedBody sensed = read_sensed(m);
       if (executor_only()) {
         executor_.on_sensed(sensed);
-      } else if (role == Role::Agent && monitor_.waiting()) {
-        party_.world = sensed.atoms;
-        on_sensed();
+        return;
+      }
+      party_.world = sensed.atoms;
+      if (party_.party.role == Role::Agent && party_.plan) {
+        const int own = party_.plan->agent_index(name());
+        if (monitor_.waiting(own)) on_sensed(own);
       }
       return;
     }
     case MessageKind::Observation:
-      on_observation(read_observation(m));
+      on_observation(read_observation(m), m.from);
       return;
     case MessageKind::Execute:
-      if (executor_only()) executor_.on_execute(read_act(m), m.from);
+      if (executor_only() && m.from == kMonitorName) order_ = read_act(m);
       return;
     case MessageKind::HelpRequest:
       if (!executor_only()) reactive_.answer_help(read_help_request(m), m.from);
@@ -112,71 +132,190 @@ void AgentNode::handle_one(const Message& m) {
   }
 }
 
-void AgentNode::on_observation(const ObservationBody& observation) {
-  const Role role = party_.party.role;
-  if (role == Role::Monitor && monitor_.waiting()) {
-    party_.world = observation.atoms.value_or(std::vector<std::string>{});
-    on_sensed();
-  } else if (role == Role::Agent && !party_.queue.empty() &&
-             party_.queue.front().action == observation.action) {
-    party_.queue.pop_front();  // another agent's step ran
-  }
+void AgentNode::on_new_plan() {
+  monitor_.new_plan();
+  pending_.clear();
 }
 
-void AgentNode::on_tick() {
-  if (party_.queue.empty()) return finish_tick(handle_failure("plan ended without the goal", {}));
-  const QueuedAction item = party_.queue.front();
-  long long cost = 0;
-  if (const auto failure = monitor_.before(item, cost))
-    return finish_tick(handle_failure(*failure, {}));
-  if (party_.party.role == Role::Monitor)
-    party_.send(MessageKind::Execute, party_.owner_of(item.action), ActBody{item.action, cost});
-  else
-    executor_.act(item.action, cost);
-}
-
-void AgentNode::on_sensed() {
-  const Monitor::After after = monitor_.after();
-  if (party_.party.role == Role::Agent)
-    party_.send(
-        MessageKind::Observation, "all",
-        ObservationBody{after.item.action, std::string(after.no_effect ? "none" : "as-expected"),
-                        std::nullopt});
-  if (!party_.queue.empty()) party_.queue.pop_front();
-  if (!after.no_effect) return finish_tick(std::nullopt);
-  finish_tick(handle_failure("no effect: " + after.item.action, after.failed_step));
-}
-
-void AgentNode::finish_tick(const std::optional<Failure>& failure) {
-  TickDoneBody body;
-  if (failure) {
-    body.failure = FailureReport{failure->what, fixed_by_name(failure->fixed_by), failure->reason};
-    body.time = {{"deliberation_s", failure->deliberation_s},
-                 {"deliberation_cpu_s", failure->deliberation_cpu_s}};
-  }
+void AgentNode::reply(TickDoneBody body) {
   party_.send(MessageKind::TickDone, kControlName, body);
+  // A new plan's T' is built while the plan runs, not inside a failure's deliberation.
   planning_.build_pending();
 }
 
-Failure AgentNode::handle_failure(const std::string& what, std::optional<int> failed_step) {
+void AgentNode::on_tick(const TickBody& tick) {
+  party_.world = tick.atoms;
+  if (executor_only() || !party_.plan) return;
+  // An agent was held while others went on: the plan in the order it ran, and its T'.
+  const int version = party_.plan_version;
+  planning_.keep_order();
+  if (party_.plan_version != version) {
+    monitor_.new_plan();
+    planning_.build_pending();
+  }
+}
+
+void AgentNode::on_monitor_turn() {
+  if (executor_only() || !party_.plan) return reply({});
+  for (int agent : party_.monitored_agents()) {
+    std::optional<Discrepancy> d;
+    if (const auto it = pending_.find(agent); it != pending_.end()) {
+      d = it->second;
+      pending_.erase(it);
+      // The step may have moved (the plan was put in the order it runs): find it again.
+      d->step = -1;
+      for (int step : party_.plan->progress().remaining())
+        if (party_.plan->progress().agent_of_step(step) == agent &&
+            party_.plan->step_action(step) == d->key.substr(d->key.find(' ') + 1)) {
+          d->step = step;
+          break;
+        }
+      if (d->step < 0) d.reset();  // a new plan left the step out
+    }
+    if (!d) d = monitor_.check(agent);
+    if (!d) continue;
+    const Failure failure = handle_failure(*d);
+    TickDoneBody body;
+    body.failure = FailureReport{failure.what, fixed_by_name(failure.fixed_by), failure.reason};
+    body.time = {{"deliberation_s", failure.deliberation_s},
+                 {"deliberation_cpu_s", failure.deliberation_cpu_s}};
+    return reply(body);
+  }
+  reply({});
+}
+
+void AgentNode::on_act_turn() {
+  if (executor_only()) {
+    if (!order_) return reply({});
+    const ActBody order = *order_;
+    order_.reset();
+    executor_.act(order.action, order.cost);
+    return;
+  }
+  if (!party_.plan) return reply({});
+  const PlanProgress& progress = party_.plan->progress();
+  TickDoneBody body;
+  for (int agent : party_.monitored_agents()) {
+    const int step = progress.next_step(agent);
+    std::string state;
+    if (pending_.count(agent))
+      state = "pending";
+    else if (step < 0)
+      state = "idle";
+    else if (!progress.free(step))
+      state = "waits";
+    if (!state.empty()) {
+      if (party_.party.role == Role::Agent) body.state = state;
+      continue;
+    }
+    monitor_.started(agent, step);
+    const int op = party_.plan->plan().operators[step];
+    const ActBody act{party_.plan->step_action(step), party_.plan->task().operators[op].cost};
+    if (party_.party.role == Role::Agent) {
+      executor_.act(act.action, act.cost);
+      return;
+    }
+    const std::string executor = party_.plan->team().agents[agent];
+    party_.send(MessageKind::Execute, executor, act);
+    body.orders.push_back(executor);
+  }
+  reply(body);
+}
+
+void AgentNode::note_step(int agent, int step, const std::string& action, bool effect) {
+  PlanProgress& progress = party_.plan->progress();
+  if (effect) {
+    progress.mark_done(step);
+    party_.no_effect_in_a_row[action] = 0;
+    escalation_.progress(agent);
+  } else {
+    progress.mark_stalled(step);
+    ++party_.no_effect_in_a_row[action];
+  }
+}
+
+void AgentNode::on_sensed(int agent) {
+  const Monitor::After after = monitor_.after(agent);
+  note_step(agent, after.step, after.action, !after.no_effect);
+  // The other agents keep the same progress (one monitor holds the only plan).
+  if (party_.party.role == Role::Agent)
+    party_.send(MessageKind::Observation, "all",
+                ObservationBody{after.action, std::string(after.no_effect ? "none" : "as-expected"),
+                                std::nullopt, after.step});
+  TickDoneBody body;
+  if (after.no_effect) {
+    pending_[agent] = Discrepancy{Discrepancy::Kind::NoEffect, "no effect: " + after.action,
+                                  "no-effect " + after.action, agent, after.step};
+    body.state = "pending";
+  }
+  reply(body);
+}
+
+void AgentNode::on_observation(const ObservationBody& observation, const std::string& from) {
+  if (executor_only() || !party_.plan) return;
+  if (party_.party.role == Role::Monitor && observation.atoms) {
+    // One monitor: an executor's report of what it sensed after its action.
+    const int agent = party_.plan->agent_index(from);
+    party_.world = *observation.atoms;
+    if (agent >= 0 && monitor_.waiting(agent)) on_sensed(agent);
+    return;
+  }
+  // Another party's step ran: the same progress on every party.
+  if (!observation.effect || !observation.step) return;
+  const int step = *observation.step;
+  AgentPlan& plan = *party_.plan;
+  if (step < 0 || step >= plan.steps() || plan.progress().done(step) ||
+      plan.step_action(step) != observation.action)
+    return;
+  note_step(plan.progress().agent_of_step(step), step, observation.action,
+            *observation.effect != "none");
+}
+
+Failure AgentNode::handle_failure(const Discrepancy& d) {
   Failure failure;
-  failure.what = what;
-  party_.send(MessageKind::Discrepancy, name(), DiscrepancyBody{what});
+  failure.what = d.what;
+  party_.send(MessageKind::Discrepancy, name(), DiscrepancyBody{d.what});
   Timer timer;
   const double cpu_start = thread_cpu_seconds();
+  const std::vector<Means> means = party_.options.strategy == Strategy::Replan
+                                       ? std::vector<Means>{Means::Replan}
+                                       : escalation_.next(d);
+  const int version = party_.plan_version;
   bool fixed = false;
-  // The replanning baseline never asks its reactive planner (and builds no T').
-  if (party_.options.strategy == Strategy::Paper && !party_.plan->sense(party_.world).outside())
-    fixed = reactive_.repair(failure, failed_step);
-  if (!fixed && planning_.replan(failure)) monitor_.new_plan();
+  for (Means m : means) {
+    switch (m) {
+      case Means::Retry:
+        // The step did nothing, and the state is still the plan's: run it again.
+        failure.fixed_by = FixedBy::TPrime;
+        failure.reason = "tried again";
+        fixed = true;
+        break;
+      case Means::GoAround:
+        fixed = reactive_.go_around(failure, d);
+        break;
+      case Means::AskOthers:
+        fixed = reactive_.ask_for_help(failure, d);
+        break;
+      case Means::Replan:
+        fixed = planning_.replan(failure);
+        break;
+    }
+    if (fixed) break;
+  }
+  if (means.empty())
+    failure.reason = "the same failure came back after every means, replanning included";
+  if (!fixed) failure.fixed_by = FixedBy::NotFixed;
+  if (party_.plan_version != version) on_new_plan();
   failure.deliberation_s = timer.seconds();
   failure.deliberation_cpu_s = thread_cpu_seconds() - cpu_start;
   return failure;
 }
 
 void AgentNode::on_stop() {
+  Timings report = planning_.report();
+  report["expanded"] = static_cast<double>(reactive_.expanded());
   party_.send(MessageKind::TickDone, kControlName,
-              TickDoneBody{std::nullopt, true, planning_.report()});
+              TickDoneBody{std::nullopt, true, report, {}, {}});
   stopped_ = true;
 }
 

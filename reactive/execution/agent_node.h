@@ -3,16 +3,21 @@
 // execution agent (executor, monitor and reactive planner) with its planning agent, a
 // monitor (with the reactive and planning agent) for several executors, or an executor
 // alone. It reads each message once, where it comes in (reactive/transport/protocol.h),
-// and passes the fields to its parts. In process it is a handler on the bus; as `mars
-// agent` it serves messages from a broker until Control stops the run.
+// and passes the fields to its parts. Each tick Control gives every party two turns, in the
+// team's order: at the first its monitor checks the monitor parameters and a failure is
+// handled (in the paper's order, made to progress by reactive/execution/escalation.h); at
+// the second its agent acts when the next step is free. In process it is a handler on the
+// bus; as `mars agent` it serves messages from a broker until Control stops the run.
 #pragma once
 
 #include <chrono>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 
 #include "core/limits.h"
+#include "reactive/execution/escalation.h"
 #include "reactive/execution/executor.h"
 #include "reactive/execution/monitor.h"
 #include "reactive/execution/party_context.h"
@@ -42,20 +47,30 @@ class AgentNode {
   void handle_one(const Message& message);
   bool executor_only() const { return party_.party.role == Role::Executor; }
 
-  void on_tick();
-  void on_sensed();
-  void on_observation(const ObservationBody& observation);
+  void on_tick(const TickBody& tick);
+  void on_monitor_turn();
+  void on_act_turn();
+  // What the sensors read after `agent`'s action: its effect, told to everyone.
+  void on_sensed(int agent);
+  void on_observation(const ObservationBody& observation, const std::string& from);
+  void on_new_plan();
   void on_stop();
-  void finish_tick(const std::optional<Failure>& failure);
-  // The paper's order for a failure the monitor found: the reactive planner, then the
-  // planning agent (the replanning baseline goes to the planning agent at once).
-  Failure handle_failure(const std::string& what, std::optional<int> failed_step);
+  void reply(TickDoneBody body);
+  // The paper's order for a failure the monitor found; the replanning baseline goes to its
+  // planning agent at once.
+  Failure handle_failure(const Discrepancy& d);
+  // A step `agent` ran (`effect` as expected, or none): the plan's progress and the trust
+  // in the action.
+  void note_step(int agent, int step, const std::string& action, bool effect);
 
   PartyContext party_;
   Executor executor_;
   Monitor monitor_;
   ReactivePlanner reactive_;
   PlanningAgent planning_;
+  Escalation escalation_;
+  std::map<int, Discrepancy> pending_;  // per agent: the failure to handle at its next turn
+  std::optional<ActBody> order_;        // an executor's action from its monitor
   bool stopped_ = false;
   bool control_lost_ = false;
 };

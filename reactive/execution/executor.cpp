@@ -12,7 +12,7 @@ void Executor::on_execute(const ActBody& order, const std::string& from) {
 
 void Executor::on_sensed(const SensedBody& sensed) {
   party_.send(MessageKind::Observation, kMonitorName,
-              ObservationBody{sensed.action, std::nullopt, sensed.atoms});
+              ObservationBody{sensed.action, std::nullopt, sensed.atoms, std::nullopt});
 }
 
 }  // namespace mars::reactive

@@ -1,9 +1,9 @@
-// The monitor MO of a party: before the next action it checks the monitor parameters that
-// end there (the paper's <v, d, t_s, t_e> at t_e: the causal links the action consumes, its
-// preconditions, static ones included: a road the storm closed, a store that broke); after
-// it, it compares what the sensors read with what the action should have done. It counts
-// the plan steps that had no effect: the first time a step is tried again, from the second
-// it is gone around.
+// The monitor MO of a party. Each turn it watches the monitor parameters of its agents
+// (the paper's <v, d, t_s, t_e>): every open causal link a step of theirs still consumes
+// (produced by the initial state or by a step done; one whose producer has not run yet is a
+// wait), the static facts their remaining steps rely on (a road the storm closed, a store
+// that broke), and at the end the goal. A change that touches none of these is no failure.
+// After an action it compares what the sensors read with what the action should have done.
 #pragma once
 
 #include <map>
@@ -15,31 +15,47 @@
 
 namespace mars::reactive {
 
+// What the monitor found wrong.
+struct Discrepancy {
+  enum class Kind { NoEffect, Link, Static, Ended, Outside } kind = Kind::Link;
+  std::string what;  // for the log: "no effect: (navigate ...)"
+  std::string key;   // the same failure again has the same key (the action, the atom)
+  int agent = 0;     // whose step it stops
+  int step = -1;     // the plan step: the one without effect, or the link's consumer
+};
+
 class Monitor {
  public:
   explicit Monitor(PartyContext& party) : party_(party) {}
 
-  // The failure the world shows before `item` runs, or nullopt when it may run; then
-  // `cost` is its cost and the monitor waits for what the sensors read after it.
-  std::optional<std::string> before(const QueuedAction& item, long long& cost);
-  bool waiting() const { return running_.has_value(); }
+  // The first monitor parameter of `agent` that does not hold in the world as last sensed.
+  std::optional<Discrepancy> check(int agent);
+  // `step` of `agent` runs now, from the world as last sensed.
+  void started(int agent, int step);
+  bool waiting(int agent) const { return running_.count(agent) != 0; }
+  bool waiting_any() const { return !running_.empty(); }
 
   struct After {
-    QueuedAction item;
+    int agent = 0;
+    int step = -1;
+    std::string action;
     bool no_effect = false;
-    std::optional<int> failed_step;  // no effect for the second time: go around the step
   };
-  // The world after the action it waits for (party.world is already what was sensed).
-  After after();
-  // A new plan: its steps have not failed yet.
-  void new_plan() { no_effect_count_.clear(); }
+  // `agent`'s action is over (party.world is what was sensed after it).
+  After after(int agent);
+  void new_plan() { running_.clear(); }
 
  private:
+  // Atoms outside the task that the rest of the plan does not need are set aside (true
+  // when all of them are); else the world left the task.
+  bool set_aside_outside(const Observation& observation);
+
   PartyContext& party_;
-  std::optional<QueuedAction> running_;  // sent to the executor, not yet sensed
-  std::vector<int> before_;              // the state it ran from
-  // Per plan step, how often it had no effect on this plan.
-  std::map<int, int> no_effect_count_;
+  struct Running {
+    int step;
+    std::vector<int> before;
+  };
+  std::map<int, Running> running_;  // per agent: its step sent to the executor, not yet sensed
 };
 
 }  // namespace mars::reactive

@@ -1,5 +1,6 @@
 #include "reactive/execution/party_context.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "planner/plan.h"
@@ -25,32 +26,66 @@ std::string PartyContext::own_agent() const {
   return party.role == Role::Agent && !options.team.empty() ? party.name : std::string();
 }
 
-std::string PartyContext::owner_of(const std::string& action) const {
-  if (options.team.empty()) return party.name;
-  const auto op = plan ? plan->operator_of(action) : std::nullopt;
-  if (!op) return {};
-  return plan->team().agents[plan->agent_of(*op)];
-}
-
-bool PartyContext::heads_queue() const {
-  if (!plan || party.role == Role::Executor) return false;
-  if (party.role == Role::Monitor) return true;
-  if (queue.empty()) return is_lead();
-  const std::string owner = owner_of(queue.front().action);
-  return owner.empty() ? is_lead() : owner == party.name;
-}
-
-void PartyContext::load_queue(const std::vector<std::string>& recovery, int resume_step) {
-  queue.clear();
-  for (const std::string& a : recovery) queue.push_back({a, -1});
-  for (int i = std::max(0, resume_step); i < plan->steps(); ++i)
-    queue.push_back({plan->action(plan->plan().operators[i]), i});
+std::vector<int> PartyContext::monitored_agents() const {
+  if (!plan) return {};
+  if (party.role == Role::Monitor) {
+    std::vector<int> all(plan->team().agents.size());
+    for (std::size_t a = 0; a < all.size(); ++a) all[a] = static_cast<int>(a);
+    return all;
+  }
+  if (options.team.empty()) return {0};
+  const int own = plan->agent_index(party.name);
+  return own >= 0 ? std::vector<int>{own} : std::vector<int>{};
 }
 
 std::vector<std::string> PartyContext::actions_of(const sas::Task& task,
                                                   const std::vector<int>& ops) {
   std::vector<std::string> out;
   for (int op : ops) out.push_back(planner::pddl_action(task.operators[op].name));
+  return out;
+}
+
+void PartyContext::take_plan(AgentPlan next, bool by_schedule) {
+  if (by_schedule) {
+    // The plan in the schedule's order: by time, then as planned. Any order of the steps
+    // of one time gives the same outcome, so this order runs as the plan did.
+    const Schedule& schedule = next.progress().schedule();
+    std::vector<int> order(next.steps());
+    for (int i = 0; i < next.steps(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return schedule.time[a] < schedule.time[b]; });
+    if (!std::is_sorted(order.begin(), order.end())) {
+      std::vector<std::string> actions;
+      for (int i : order) actions.push_back(next.step_action(i));
+      std::string why_not;
+      if (auto reordered = next.rebased(next.task().initial_state, actions, why_not))
+        next = std::move(*reordered);
+    }
+  }
+  plan = std::move(next);
+  ++plan_version;
+}
+
+std::vector<std::string> PartyContext::relevant_world() const {
+  if (ignored_atoms.empty()) return world;
+  std::vector<std::string> out;
+  for (const std::string& a : world)
+    if (!ignored_atoms.count(a)) out.push_back(a);
+  return out;
+}
+
+long long PartyContext::search_budget() const {
+  // A search that may not cost more than the planner did: its expansions, with a floor so
+  // that a plan found at once still leaves a few steps of search.
+  constexpr long long kFloor = 64;
+  const long long planned = last_planning.expanded > 0 ? last_planning.expanded : 20000;
+  return std::max(kFloor, std::min<long long>(20000, planned));
+}
+
+std::set<std::string> PartyContext::distrusted() const {
+  std::set<std::string> out;
+  for (const auto& [action, times] : no_effect_in_a_row)
+    if (times >= 2) out.insert(action);
   return out;
 }
 

@@ -1,12 +1,15 @@
 // What the parts of one party (executor, monitor, reactive planner, planning agent) share:
-// who the party is, the team's plan and the queue of actions still to run (the same on
-// every agent: each learns of every change from the broadcasts), the world as the sensors
-// read it last, and the transport it speaks through.
+// who the party is, the team's plan and its progress (the same on every party: each learns
+// of every step done and every new plan from the broadcasts), the world as the sensors read
+// it last, what the last planning call cost, the actions it no longer trusts, and the
+// transport it speaks through.
 #pragma once
 
 #include <deque>
+#include <map>
 #include <nlohmann/json_fwd.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -18,12 +21,6 @@
 
 namespace mars::reactive {
 
-// An action still to run.
-struct QueuedAction {
-  std::string action;
-  int plan_index;  // the plan step it is (0-based), or -1 for a recovery action
-};
-
 class PartyContext {
  public:
   PartyContext(Party party, sas::PddlText pddl, AgentOptions options, Transport& transport,
@@ -32,19 +29,26 @@ class PartyContext {
   const std::string& name() const { return party.name; }
   bool is_lead() const { return lead == party.name; }
   std::string own_agent() const;  // the agent whose lane the T' keeps; "" for all
-  bool heads_queue() const;       // the next action is this party's to monitor
-  std::string owner_of(const std::string& action) const;
+  // The agents (indices into the plan's team) whose steps this party monitors: its own, or
+  // every agent's for one monitor.
+  std::vector<int> monitored_agents() const;
 
   template <typename Body>
   void send(MessageKind kind, const std::string& to, const Body& body) {
     send_json(kind, to, to_body(body));
   }
-  // The queue: a recovery, then the plan from `resume_step` on.
-  void load_queue(const std::vector<std::string>& recovery, int resume_step);
   // The PDDL actions of `ops` in `task`.
   static std::vector<std::string> actions_of(const sas::Task& task, const std::vector<int>& ops);
   // The T' of this party on the current plan (built at the first call).
   RepairContext& repair_context() { return plan->context(own_agent(), options.extend); }
+  // Takes `next` as the team's plan (a new plan, a recovery, a plan rebased after a delay):
+  // with `by_schedule`, its steps in the schedule's order, so that the steps done are the
+  // first ones as long as every agent keeps to the schedule.
+  void take_plan(AgentPlan next, bool by_schedule = true);
+  // The world as this party reads it: without the atoms it found irrelevant.
+  std::vector<std::string> relevant_world() const;
+  // The expansions a reactive search may spend: no more than replanning cost.
+  long long search_budget() const;
 
   Party party;
   sas::PddlText pddl;  // the problem as first given
@@ -53,10 +57,15 @@ class PartyContext {
   Transport& transport;
   ResourceLimits& limits;
   std::optional<AgentPlan> plan;
-  std::deque<QueuedAction> queue;  // the actions still to run: a recovery, then the plan
-  std::vector<std::string> world;  // the atoms the sensors read last
-  std::deque<Message> backlog;     // came in while waiting for help answers
+  int plan_version = 0;                 // plans taken so far
+  std::vector<std::string> world;       // the atoms the sensors read last
+  std::set<std::string> ignored_atoms;  // atoms outside the task that no step or goal needs
+  std::deque<Message> backlog;          // came in while waiting for help answers
   int tick = 0;
+  PlanningCost last_planning;  // of the plan's last planning call (any party's)
+  // Per action: how often in a row it had no effect; from two on it is not trusted.
+  std::map<std::string, int> no_effect_in_a_row;
+  std::set<std::string> distrusted() const;
 
  private:
   void send_json(MessageKind kind, const std::string& to, nlohmann::json body);

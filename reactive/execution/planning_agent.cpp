@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/progress.h"
+#include "planner/plan.h"
 #include "reactive/repair/reground.h"
 
 namespace mars::reactive {
@@ -15,6 +16,17 @@ std::vector<std::string> plan_actions(const AgentPlan& plan) {
   return out;
 }
 
+// Whether `actions` run in `plan`'s task from its initial state and reach the goal.
+bool reaches_goal(const AgentPlan& plan, const std::vector<std::string>& actions) {
+  std::vector<int> state = plan.task().initial_state;
+  for (const std::string& a : actions) {
+    const auto op = plan.operator_of(a);
+    if (!op || !planner::is_applicable(plan.task(), state, *op)) return false;
+    state = planner::successor(plan.task(), state, *op);
+  }
+  return planner::satisfies_goal(plan.task(), state);
+}
+
 }  // namespace
 
 bool PlanningAgent::first_plan() {
@@ -22,23 +34,29 @@ bool PlanningAgent::first_plan() {
   const AgentOptions& options = party_.options;
   std::string why_not;
   auto plan = AgentPlan::translate(party_.pddl, options.team, party_.limits, why_not);
+  PlanningCost cost;
   const bool planned =
       plan && (options.first_plan.empty()
-                   ? plan->make_plan(options.plan_time_limit_s, why_not)
+                   ? plan->make_plan(options.plan_time_limit_s, why_not, {}, &cost)
                    : plan->adopt_plan(options.first_plan, options.first_plan_cost, why_not));
   if (!planned) {
-    party_.send(MessageKind::TickDone, kControlName,
-                TickDoneBody{FailureReport{"no first plan", "not-fixed", why_not}, false, {}});
+    party_.send(
+        MessageKind::TickDone, kControlName,
+        TickDoneBody{FailureReport{"no first plan", "not-fixed", why_not}, false, {}, {}, {}});
     return false;
   }
+  party_.last_planning = cost;
   party_.send(MessageKind::NewPlan, "all",
-              NewPlanBody{plan_actions(*plan), plan->plan().cost, std::nullopt, {}});
+              NewPlanBody{plan_actions(*plan), plan->plan().cost, std::nullopt, {}, cost.expanded});
   const double planned_s = timer.seconds();
-  take_plan(std::move(*plan), true);
-  party_.send(
-      MessageKind::TickDone, kControlName,
-      TickDoneBody{
-          std::nullopt, false, {{"planned_s", planned_s}, {"prepared_s", timer.seconds()}}});
+  party_.take_plan(std::move(*plan));
+  build_context(true);
+  party_.send(MessageKind::TickDone, kControlName,
+              TickDoneBody{std::nullopt,
+                           false,
+                           {{"planned_s", planned_s}, {"prepared_s", timer.seconds()}},
+                           {},
+                           {}});
   return true;
 }
 
@@ -57,45 +75,88 @@ bool PlanningAgent::take_new_plan(const NewPlanBody& body, const std::string& fr
     progress("{}: cannot take the new plan of {}: {}", party_.name(), from, why_not);
     return false;
   }
-  take_plan(std::move(*plan), true);
+  if (body.expanded >= 0) party_.last_planning.expanded = body.expanded;
+  party_.take_plan(std::move(*plan));
+  build_context(!first_built_);
   return true;
 }
 
-bool PlanningAgent::replan(Failure& failure) {
-  party_.send(MessageKind::ReplanRequest, party_.name(), ReplanRequestBody{{}, failure.what});
+bool PlanningAgent::take_recovery(const RecoveryBody& recovery, const std::string& from) {
+  if (!party_.plan || !recovery.state) return false;
+  const Observation seen = party_.plan->sense(*recovery.state);
+  std::string why_not = seen.outside() ? "its world is outside the task" : "";
+  std::optional<AgentPlan> next;
+  if (!seen.outside()) next = party_.plan->rebased(seen.state, recovery.plan, why_not);
+  if (!next) {
+    progress("{}: cannot take the recovery of {}: {}", party_.name(), from, why_not);
+    return false;
+  }
+  party_.take_plan(std::move(*next));
+  return true;
+}
+
+void PlanningAgent::keep_order() {
+  if (!party_.plan || party_.plan->progress().in_running_order()) return;
+  const AgentPlan& plan = *party_.plan;
+  std::vector<std::string> actions;
+  for (int i : plan.progress().running_order()) actions.push_back(plan.step_action(i));
+  std::string why_not;
+  if (auto next = plan.rebased(plan.expected_state(), actions, why_not))
+    party_.take_plan(std::move(*next), false);
+  else
+    progress("{}: cannot keep the plan in the order it runs: {}", party_.name(), why_not);
+}
+
+bool PlanningAgent::replan(Failure& failure, const std::vector<std::string>& without_given) {
+  party_.send(MessageKind::ReplanRequest, party_.name(), ReplanRequestBody{{}, failure.what, {}});
+  const std::vector<std::string> world = party_.relevant_world();
   sas::PddlText now = party_.pddl;
-  now.problem = problem_from_state(party_.pddl, party_.world);
+  now.problem = problem_from_state(party_.pddl, world);
   now.problem_file = "the simulated world";
   // The agents that are gone (their presence lost) get no part in the new plan.
-  std::vector<std::string> without;
+  std::vector<std::string> without = without_given;
   for (const std::string& a : party_.options.team)
-    if (a != party_.name() && !party_.transport.present(a)) without.push_back(a);
+    if (a != party_.name() && !party_.transport.present(a) &&
+        std::find(without.begin(), without.end(), a) == without.end())
+      without.push_back(a);
   std::string why_not;
   auto plan = AgentPlan::translate(now, party_.options.team, party_.limits, why_not, without);
-  if (!plan || !plan->make_plan(party_.options.plan_time_limit_s, why_not)) {
+  bool planned = false;
+  PlanningCost cost;
+  if (plan && party_.plan && without.empty()) {
+    // The old plan first: the steps still to run, when they still reach the goal.
+    const std::vector<std::string> rest = party_.plan->remaining_actions();
+    if (!rest.empty() && reaches_goal(*plan, rest)) {
+      long long c = 0;
+      for (const std::string& a : rest) c += plan->task().operators[*plan->operator_of(a)].cost;
+      planned = plan->adopt_plan(rest, c, why_not);
+    }
+  }
+  if (plan && !planned) {
+    const std::set<std::string> distrusted = party_.distrusted();
+    planned = plan->make_plan(party_.options.plan_time_limit_s, why_not, distrusted, &cost);
+    if (!planned && !distrusted.empty())  // without them there is none: trust them again
+      planned = plan->make_plan(party_.options.plan_time_limit_s, why_not, {}, &cost);
+    if (planned) party_.last_planning = cost;
+  }
+  if (!planned) {
     if (!without.empty()) why_not += fmt::format(" (without {})", fmt::join(without, ", "));
     failure.fixed_by = FixedBy::NotFixed;
     failure.reason = why_not;
     return false;
   }
   party_.send(MessageKind::NewPlan, "all",
-              NewPlanBody{plan_actions(*plan), plan->plan().cost, party_.world, without});
-  take_plan(std::move(*plan), false);  // its T' after the tick (build_pending)
+              NewPlanBody{plan_actions(*plan), plan->plan().cost, world, without,
+                          cost.expanded > 0 ? cost.expanded : -1});
+  party_.take_plan(std::move(*plan));  // its T' after the tick (build_pending)
   failure.fixed_by = FixedBy::Replan;
   return true;
 }
 
-void PlanningAgent::take_plan(AgentPlan plan, bool build_now) {
-  const bool first = !party_.plan;
-  party_.plan = std::move(plan);
-  party_.load_queue({}, 0);
-  if (build_now) build_context(first);
-}
-
 void PlanningAgent::build_pending() {
-  // After a replan its own T' is built while the new plan runs, not inside the failure's
-  // deliberation (the other agents build theirs when the new plan reaches them).
-  if (party_.plan && !party_.plan->has_context()) build_context(false);
+  // After a new plan a T' is built while the plan runs, not inside a failure's
+  // deliberation.
+  if (party_.plan && !party_.plan->has_context()) build_context(!first_built_);
 }
 
 void PlanningAgent::build_context(bool first) {
@@ -103,6 +164,7 @@ void PlanningAgent::build_context(bool first) {
   double seconds = 0;
   party_.plan->context(party_.own_agent(), party_.options.extend, &seconds);
   (first ? prepare_s_ : rebuild_s_) += seconds;
+  first_built_ = true;
 }
 
 Timings PlanningAgent::report() const {

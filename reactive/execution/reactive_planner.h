@@ -1,12 +1,17 @@
-// The reactive planner RP of a party, in the paper's order: its own T' (a lookup, or a
-// bounded online search), then the other agents (help requests, one helper at a time in
-// the team's order, so the chain of messages is the same whatever carries them). It also
-// answers the other agents' help requests from its own T'.
+// The reactive planner RP of a party, in the paper's order: its own T' (a lookup, or an
+// online search no costlier than replanning was), then the other agents: the fluents it
+// needs from them, asked only of agents that could make them true (relaxed reachability
+// over their actions proves "nobody can help" before anyone searches), one helper at a time
+// in the team's order, so the chain of messages is the same whatever carries them. A way
+// back becomes the team's new plan: the recovery (or the helpers' paths), then the steps
+// still to run, checked from the world as sensed before anyone takes it. It also answers
+// the other agents' help requests.
 #pragma once
 
 #include <optional>
 #include <string>
 
+#include "reactive/execution/monitor.h"
 #include "reactive/execution/party_context.h"
 
 namespace mars::reactive {
@@ -15,19 +20,36 @@ class ReactivePlanner {
  public:
   explicit ReactivePlanner(PartyContext& party) : party_(party) {}
 
-  // A recovery from its T' or with a helper, broadcast and queued; false when neither.
-  bool repair(Failure& failure, std::optional<int> failed_step);
+  // Back onto the plan from T' or online (going around the step `d` names when it had no
+  // effect); false with failure.reason when there is no way within the bounds.
+  bool go_around(Failure& failure, const Discrepancy& d);
+  // The other agents' help; false with failure.reason when nobody can or does.
+  bool ask_for_help(Failure& failure, const Discrepancy& d);
   void answer_help(const HelpRequestBody& request, const std::string& from);
+  // Every expansion of this party's searches, for its report.
+  long long expanded() const { return expanded_; }
 
  private:
-  bool ask_for_help(const RepairAnswer& answer, Failure& failure);
+  // A helper's answer without a search, when its own next steps make the fluents true.
+  bool answer_from_plan(const HelpRequestBody& request, HelpAnswerBody& body);
   // One helper's answer to `fluents`, or a "cannot" when it is gone or silent.
-  HelpAnswerBody ask(const std::string& helper, const std::vector<std::string>& fluents);
-  void announce_recovery(const std::string& by, const std::vector<std::string>& actions,
-                         int resume_step, const std::string& helper = {});
+  // `state`: the world (atoms) the helper starts from.
+  HelpAnswerBody ask(const std::string& helper, const std::vector<std::string>& fluents,
+                     const std::vector<std::string>& state);
+  // The fluents to ask the others for: the broken link's, else what the agent's remaining
+  // steps were to give the goal and the other agents.
+  std::vector<sas::Fact> fluents_needed(const Discrepancy& d, const std::vector<int>& state) const;
+  // Takes `actions` from the world as sensed as the team's plan, when they reach the goal
+  // there, and tells everyone.
+  bool announce(const std::string& by, const std::vector<std::string>& recovery,
+                const std::vector<std::string>& plan, int resume_step,
+                const std::vector<SkippedStep>& skipped, const std::string& helper,
+                Failure& failure);
+  RepairQuery query_now(const RepairContext& ctx) const;
 
   PartyContext& party_;
   int help_requests_ = 0;
+  long long expanded_ = 0;
 };
 
 }  // namespace mars::reactive

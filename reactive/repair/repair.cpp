@@ -86,6 +86,12 @@ Constraints make_constraints(const RepairContext& ctx, const RepairQuery& query,
   for (int op : ctx.agent_ops()) c.allowed[op] = !disabled[op];
   c.lo = 0;
   c.hi = n;
+  for (int op : query.excluded_ops) c.allowed[op] = 0;
+  if (query.min_rejoin > 0) {
+    c.lo = std::min(n, query.min_rejoin);
+    c.named.push_back(fmt::format("the plan's first {} steps are done: rejoin at step {} or later",
+                                  query.min_rejoin, c.lo));
+  }
   for (int step : {query.failed_step.value_or(1), query.at_step.value_or(0)})
     if (step < 0 || step > n)
       throw UsageError(fmt::format("step {} is not a step of the plan (0 .. {})", step, n));
@@ -95,7 +101,7 @@ Constraints make_constraints(const RepairContext& ctx, const RepairQuery& query,
       throw UsageError(
           fmt::format("--failed-step {} is not a step of the plan (1 .. {})", failed, n));
     c.allowed[ts.plan.operators[failed - 1]] = 0;
-    c.lo = failed;
+    c.lo = std::max(c.lo, failed);
     c.named.push_back(fmt::format(
         "--failed-step {} (no {} in the recovery, rejoin at step {} "
         "or later)",
@@ -332,9 +338,12 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
   // In T': the stored answer, or a Dijkstra over T''s transitions under the constraints.
   if (answer.state_id >= 0) {
     const int id = answer.state_id;
-    if (c.unconstrained && ts.cost_to_go[id] != kNoPath) {
-      Found stored;
-      stored.found = stored_recovery(ts, id, c, &stored.ops, &stored.cost);
+    // The stored answer holds when every action on it is allowed (it may pass through
+    // other agents' plan steps, which are not this agent's to run); else the search below.
+    Found stored;
+    if (c.unconstrained && ts.cost_to_go[id] != kNoPath &&
+        stored_recovery(ts, id, c, &stored.ops, &stored.cost)) {
+      stored.found = true;
       stored.resume_step = ts.rejoin_step[id];
       take(answer, RepairStatus::Repaired, std::move(stored));
       return answer;

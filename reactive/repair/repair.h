@@ -34,6 +34,10 @@ struct RepairQuery {
   // others would have to change (answer.help). Off where nobody would ask (a helper's way
   // back in `assist`).
   bool find_help = true;
+  // The plan's first steps are done: the recovery rejoins at this step or later.
+  int min_rejoin = 0;
+  // Operators the recovery must not use (actions that did nothing time and again).
+  std::vector<int> excluded_ops;
 };
 
 struct RepairAnswer {

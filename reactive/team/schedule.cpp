@@ -19,11 +19,15 @@ void touched(const sas::Operator& op, std::vector<int>& reads, std::vector<int>&
 
 }  // namespace
 
-Schedule schedule_plan(const sas::Task& task, const std::vector<int>& plan) {
+Schedule schedule_plan(const sas::Task& task, const std::vector<int>& plan,
+                       const std::vector<int>& owner) {
   const int n = static_cast<int>(plan.size());
   Schedule s;
   s.time.assign(n, 0);
   s.after.assign(n, {});
+  s.waits.assign(n, {});
+  const auto owner_of = [&](int step) { return owner.empty() ? -1 : owner[plan[step]]; };
+  std::vector<int> last_of_agent;  // per agent: its last step so far, or -1
   // Per variable: the last step that wrote it, and the steps that read it since.
   std::vector<int> last_writer(task.num_variables(), kInitialState);
   std::vector<std::vector<int>> readers_since(task.num_variables());
@@ -39,8 +43,16 @@ Schedule schedule_plan(const sas::Task& task, const std::vector<int>& plan) {
       for (int reader : readers_since[var])
         if (reader != i) after.push_back(reader);
     }
+    const int agent = owner_of(i);
+    if (agent >= 0) {
+      if (agent >= static_cast<int>(last_of_agent.size())) last_of_agent.resize(agent + 1, -1);
+      if (last_of_agent[agent] >= 0) after.push_back(last_of_agent[agent]);
+      last_of_agent[agent] = i;
+    }
     std::sort(after.begin(), after.end());
     after.erase(std::unique(after.begin(), after.end()), after.end());
+    for (int j : after)
+      if (agent < 0 || owner_of(j) != agent) s.waits[i].push_back(j);
     for (int j : after) s.time[i] = std::max(s.time[i], s.time[j] + 1);
     // Causal links: the producer of each precondition's value is the variable's last writer.
     for (const sas::Fact& f : op.preconditions) s.links.push_back({last_writer[f.var], i, f});

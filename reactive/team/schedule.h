@@ -23,15 +23,22 @@ struct CausalLink {
 struct Schedule {
   // Step i runs over [time[i], time[i] + 1). Two steps that touch a common variable, one
   // of them writing it, never share a time, and keep their plan order: so any order of the
-  // steps of one time, and steps of one time run together, give the plan's outcome.
+  // steps of one time, and steps of one time run together, give the plan's outcome. An
+  // agent does one thing at a time: its steps keep their plan order on distinct times.
   std::vector<int> time;
   int makespan = 0;                     // last time + 1 (0 for the empty plan)
   std::vector<std::vector<int>> after;  // per step: the earlier steps it must follow
+  // Per step: the steps of other agents (or of no agent) it must wait for; its own
+  // agent's earlier steps come before it anyway.
+  std::vector<std::vector<int>> waits;
   std::vector<CausalLink> links;
 };
 
 // `plan` must be executable from the task's initial state (planner::execute checks that).
-Schedule schedule_plan(const sas::Task& task, const std::vector<int>& plan);
+// `owner` (per operator: its agent, or -1; empty: no agents) makes each agent a unary
+// resource.
+Schedule schedule_plan(const sas::Task& task, const std::vector<int>& plan,
+                       const std::vector<int>& owner = {});
 
 // A monitor parameter: the fact must hold over [from, to] (clock times, inclusive), from
 // the end of its producer (0 for the initial state) to the start of its consumer (the

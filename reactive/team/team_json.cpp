@@ -72,8 +72,18 @@ json team_plan_json(const sas::Task& task, const Team& team, const std::vector<i
   json per_agent = json::object();
   for (int a = 0; a < static_cast<int>(team.agents.size()); ++a) {
     json own_steps = json::array(), goals = json::array(), monitors = json::array();
-    for (std::size_t i = 0; i < plan.size(); ++i)
-      if (team.owner[plan[i]] == a) own_steps.push_back(i + 1);
+    json timeline = json::array();  // its steps in order, each with what it waits for
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+      if (team.owner[plan[i]] != a) continue;
+      own_steps.push_back(i + 1);
+      json waits = json::array();
+      for (int j : schedule.waits[i])
+        waits.push_back({{"step", j + 1}, {"agent", agent_name(team, team.owner[plan[j]])}});
+      timeline.push_back({{"step", i + 1},
+                          {"action", planner::pddl_action(task.operators[plan[i]].name)},
+                          {"time", schedule.time[i]},
+                          {"waits", waits}});
+    }
     for (const CausalLink& link : schedule.links) {
       const int producer_agent =
           link.producer == kInitialState ? -1 : team.owner[plan[link.producer]];
@@ -93,7 +103,8 @@ json team_plan_json(const sas::Task& task, const Team& team, const std::vector<i
                           {"consumer", m.consumer + 1},
                           {"shared", team.is_shared(m.fact.var)}});
     }
-    per_agent[team.agents[a]] = {{"steps", own_steps}, {"goals", goals}, {"monitors", monitors}};
+    per_agent[team.agents[a]] = {
+        {"steps", own_steps}, {"schedule", timeline}, {"goals", goals}, {"monitors", monitors}};
   }
   json out = {{"agents", team.agents},
               {"makespan", schedule.makespan},

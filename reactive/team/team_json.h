@@ -17,7 +17,8 @@ namespace mars::reactive {
 nlohmann::json team_summary_json(const sas::Task& task, const Team& team);
 
 // plan.json "team": {"agents", "makespan", "steps": [{"step", "action", "agent", "time"}],
-// "per_agent": {name: {"steps", "goals", "monitors"}}}; with `agent` set, also
+// "per_agent": {name: {"steps", "schedule": [{"step", "action", "time", "waits": [{"step",
+// "agent"}]}], "goals", "monitors"}}}; with `agent` set, also
 // "agent": name (the file is that agent's: `mars extend` builds its T').
 nlohmann::json team_plan_json(const sas::Task& task, const Team& team, const std::vector<int>& plan,
                               const Schedule& schedule, const std::string& agent = "");

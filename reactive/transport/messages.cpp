@@ -9,7 +9,7 @@ namespace mars::reactive {
 
 namespace {
 
-constexpr std::array<std::pair<MessageKind, const char*>, 14> kKindNames = {{
+constexpr std::array<std::pair<MessageKind, const char*>, 15> kKindNames = {{
     {MessageKind::Tick, "tick"},
     {MessageKind::Execute, "execute"},
     {MessageKind::Act, "act"},
@@ -24,6 +24,7 @@ constexpr std::array<std::pair<MessageKind, const char*>, 14> kKindNames = {{
     {MessageKind::Event, "event"},
     {MessageKind::TickDone, "tick-done"},
     {MessageKind::Stop, "stop"},
+    {MessageKind::Turn, "turn"},
 }};
 
 }  // namespace

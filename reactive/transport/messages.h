@@ -29,6 +29,7 @@ enum class MessageKind {
   Event,          // the world changed by itself (an exogenous event; not sent by an agent)
   TickDone,       // the agent whose turn it was -> control: done, and any failure it handled
   Stop,           // control -> all: the run is over
+  Turn,           // control -> one party: check your monitor parameters, or act
 };
 const char* message_kind_name(MessageKind kind);
 // The kind named `name`, or nullopt.

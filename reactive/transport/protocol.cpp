@@ -60,6 +60,11 @@ class BodyReader {
       out[name] = in_.number(value, json_key("body.time", name));
     return out;
   }
+  // A member that must be an array, or null when it is missing.
+  const json* member_array(const char* name) const {
+    const json* v = in_.find(body_, name, "body");
+    return v ? &in_.array(*v, key(name)) : nullptr;
+  }
   // A member that must be an object, or null when it is missing.
   const json* object(const char* name) const {
     const json* v = in_.find(body_, name, "body");
@@ -84,6 +89,8 @@ void put_time(json& body, const Timings& time) {
 
 TickBody read_tick(const Message& m) { return {BodyReader(m).strings("atoms")}; }
 
+TurnBody read_turn(const Message& m) { return {BodyReader(m).string("phase")}; }
+
 ActBody read_act(const Message& m) {
   const BodyReader b(m);
   return {b.string("action"), b.integer64("cost", 0)};
@@ -96,7 +103,7 @@ SensedBody read_sensed(const Message& m) {
 
 ObservationBody read_observation(const Message& m) {
   const BodyReader b(m);
-  ObservationBody out{b.string("action"), std::nullopt, b.strings_if("atoms")};
+  ObservationBody out{b.string("action"), std::nullopt, b.strings_if("atoms"), b.integer("step")};
   if (b.has("effect")) out.effect = b.string("effect");
   return out;
 }
@@ -105,7 +112,24 @@ DiscrepancyBody read_discrepancy(const Message& m) { return {BodyReader(m).strin
 
 RecoveryBody read_recovery(const Message& m) {
   const BodyReader b(m);
-  return {b.string("by"), b.strings("actions"), b.integer("resume_step"), b.string("helper")};
+  RecoveryBody out{b.string("by"),
+                   b.strings("actions"),
+                   b.integer("resume_step"),
+                   b.string("helper"),
+                   b.strings("plan"),
+                   b.strings_if("state"),
+                   {}};
+  if (const json* skipped = b.member_array("skipped")) {
+    const JsonReader& in = b.in();
+    for (std::size_t i = 0; i < skipped->size(); ++i) {
+      const std::string key = json_index("body.skipped", i);
+      const json& s = in.object((*skipped)[i], key);
+      out.skipped.push_back({in.integer(in.member(s, "step", key), json_key(key, "step")),
+                             in.string(in.member(s, "action", key), json_key(key, "action")),
+                             in.string(in.member(s, "why", key), json_key(key, "why"))});
+    }
+  }
+  return out;
 }
 
 HelpRequestBody read_help_request(const Message& m) {
@@ -135,12 +159,13 @@ HelpAnswerBody read_help_answer(const Message& m) {
 
 ReplanRequestBody read_replan_request(const Message& m) {
   const BodyReader b(m);
-  return {b.string("reason"), b.string("what")};
+  return {b.string("reason"), b.string("what"), b.strings("without")};
 }
 
 NewPlanBody read_new_plan(const Message& m) {
   const BodyReader b(m);
-  return {b.strings("plan"), b.integer64("cost", 0), b.strings_if("state"), b.strings("without")};
+  return {b.strings("plan"), b.integer64("cost", 0), b.strings_if("state"), b.strings("without"),
+          b.integer64("expanded", -1)};
 }
 
 EventBody read_event(const Message& m) {
@@ -164,12 +189,16 @@ TickDoneBody read_tick_done(const Message& m) {
   }
   out.report = b.has("report");
   out.time = b.time();
+  out.state = b.string("state");
+  out.orders = b.strings("orders");
   return out;
 }
 
 StopBody read_stop(const Message& m) { return {BodyReader(m).string("status")}; }
 
 json to_body(const TickBody& b) { return {{"atoms", b.atoms}}; }
+
+json to_body(const TurnBody& b) { return {{"phase", b.phase}}; }
 
 json to_body(const ActBody& b) { return {{"action", b.action}, {"cost", b.cost}}; }
 
@@ -179,6 +208,7 @@ json to_body(const ObservationBody& b) {
   json out = {{"action", b.action}};
   if (b.effect) out["effect"] = *b.effect;
   if (b.atoms) out["atoms"] = *b.atoms;
+  if (b.step) out["step"] = *b.step;
   return out;
 }
 
@@ -188,6 +218,14 @@ json to_body(const RecoveryBody& b) {
   json out = {{"by", b.by}, {"actions", b.actions}};
   if (b.resume_step) out["resume_step"] = *b.resume_step;
   if (!b.helper.empty()) out["helper"] = b.helper;
+  if (!b.plan.empty() || b.state) out["plan"] = b.plan;
+  if (b.state) out["state"] = *b.state;
+  if (!b.skipped.empty()) {
+    json skipped = json::array();
+    for (const SkippedStep& s : b.skipped)
+      skipped.push_back({{"step", s.step}, {"action", s.action}, {"why", s.why}});
+    out["skipped"] = std::move(skipped);
+  }
   return out;
 }
 
@@ -214,6 +252,7 @@ json to_body(const ReplanRequestBody& b) {
   json out = json::object();
   if (!b.reason.empty()) out["reason"] = b.reason;
   if (!b.what.empty()) out["what"] = b.what;
+  if (!b.without.empty()) out["without"] = b.without;
   return out;
 }
 
@@ -221,6 +260,7 @@ json to_body(const NewPlanBody& b) {
   json out = {{"plan", b.plan}, {"cost", b.cost}};
   if (b.state) out["state"] = *b.state;
   if (!b.without.empty()) out["without"] = b.without;
+  if (b.expanded >= 0) out["expanded"] = b.expanded;
   return out;
 }
 
@@ -236,6 +276,8 @@ json to_body(const TickDoneBody& b) {
                       {"fixed_by", b.failure->fixed_by},
                       {"reason", b.failure->reason}};
   if (b.report) out["report"] = json::object();
+  if (!b.state.empty()) out["state"] = b.state;
+  if (!b.orders.empty()) out["orders"] = b.orders;
   put_time(out, b.time);
   return out;
 }

@@ -24,6 +24,12 @@ struct TickBody {  // tick: the world as the sensors read it
   std::vector<std::string> atoms;
 };
 
+// turn (control -> one party, in the team's order): "monitor" (check the monitor
+// parameters, handle a failure) or "act" (act when the next step is free).
+struct TurnBody {
+  std::string phase;
+};
+
 struct ActBody {  // act (executor -> control), execute (monitor -> executor)
   std::string action;
   long long cost = 0;
@@ -38,10 +44,18 @@ struct ObservationBody {  // an agent to all: effect; an executor to its monitor
   std::string action;
   std::optional<std::string> effect;  // "as-expected" or "none"
   std::optional<std::vector<std::string>> atoms;
+  std::optional<int> step;  // the plan step it was (0-based), with effect
 };
 
 struct DiscrepancyBody {
   std::string what;
+};
+
+// A plan step the new plan leaves out, and why.
+struct SkippedStep {
+  int step = 0;  // in the plan it replaces (0-based)
+  std::string action;
+  std::string why;
 };
 
 struct RecoveryBody {
@@ -49,6 +63,11 @@ struct RecoveryBody {
   std::vector<std::string> actions;
   std::optional<int> resume_step;  // missing: past the plan's end
   std::string helper;              // other-agent only
+  // The team's plan from now on (the recovery, then the steps still to run) and the world
+  // it starts from: every party takes it as its new plan.
+  std::vector<std::string> plan;
+  std::optional<std::vector<std::string>> state;
+  std::vector<SkippedStep> skipped;
 };
 
 struct HelpRequestBody {
@@ -74,9 +93,12 @@ struct HelpAnswerBody {
   Timings time;
 };
 
-struct ReplanRequestBody {  // from Control: reason "start"; from an agent to itself: what
+// From Control: reason "start" (the first plan) or "lost" (a party is gone: plan again
+// without those in `without`); from an agent to itself: what failed.
+struct ReplanRequestBody {
   std::string reason;
   std::string what;
+  std::vector<std::string> without;
 };
 
 struct NewPlanBody {
@@ -84,6 +106,7 @@ struct NewPlanBody {
   long long cost = 0;
   std::optional<std::vector<std::string>> state;  // a replan: the world it was made from
   std::vector<std::string> without;               // agents gone, with no part in it
+  long long expanded = -1;  // what the planning call cost: the bound of reactive searches
 };
 
 struct EventBody {  // from "world": an atom set by an event, or an action refused
@@ -104,6 +127,10 @@ struct TickDoneBody {
   std::optional<FailureReport> failure;
   bool report = false;  // an answer to stop: the party's report (its timings)
   Timings time;
+  // An answer to turn: "waits" (its next step waits for others), "idle" (nothing left),
+  // "pending" (a failure it will handle at its next monitor turn), or empty.
+  std::string state;
+  std::vector<std::string> orders;  // one monitor: the executors it sent an action to
 };
 
 struct StopBody {
@@ -112,6 +139,7 @@ struct StopBody {
 
 // Reading: throws InputError naming `where` and the key ("body.atoms[2]").
 TickBody read_tick(const Message& m);
+TurnBody read_turn(const Message& m);
 ActBody read_act(const Message& m);
 SensedBody read_sensed(const Message& m);
 ObservationBody read_observation(const Message& m);
@@ -127,6 +155,7 @@ StopBody read_stop(const Message& m);
 
 // Writing: the message of each body (kind, body; the sender fills tick, from, to).
 nlohmann::json to_body(const TickBody& b);
+nlohmann::json to_body(const TurnBody& b);
 nlohmann::json to_body(const ActBody& b);
 nlohmann::json to_body(const SensedBody& b);
 nlohmann::json to_body(const ObservationBody& b);

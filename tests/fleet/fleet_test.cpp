@@ -218,11 +218,11 @@ TEST_CASE("fleet: a helper killed mid-run leads to replanning without it, not a 
              broker.url(), "--team", team, "--tick-seconds", "0.5", "--events",
              (dir / "e.jsonl").string()},
             dir / "out", dir / "err");
-  REQUIRE(wait_for_tick(run, dir / "err", 6, 30s));
+  REQUIRE(wait_for_tick(run, dir / "err", 1, 30s));
   agents["lander-l"]->kill(SIGKILL);
   const int killed_at = last_tick_logged(dir / "err");
   INFO("lander-l killed at tick " << killed_at);
-  REQUIRE(killed_at < 10);  // else the test says nothing: the help request would come first
+  REQUIRE(killed_at < 2);  // else the test says nothing: the lander's help comes at tick 2
 
   const std::optional<int> exit_code = run.wait_for(30s);
   INFO("simulate's stderr:\n" << read_text(dir / "err"));
@@ -238,21 +238,27 @@ TEST_CASE("fleet: a helper killed mid-run leads to replanning without it, not a 
   const json summary = json::parse(read_text(dir / "out"));
   CHECK(summary["status"] == "failed");
   CHECK(summary["fixed_by"]["not-fixed"] == 1);
-  CHECK(summary["fixed_by"]["replan"] == 0);  // the team scenario's replan (tick 11) never came
+  // The team plans again without the lander when it is found gone (the lander is still at
+  // w5: the rovers need not move it); when the storm then moves it, nobody is left to.
+  CHECK(summary["fixed_by"]["replan"] == 1);
   CHECK(summary.value("reason", "").find("without lander-l") != std::string::npos);
+  CHECK(summary["lost"] == json::array({"lander-l"}));
 
-  bool asked_rover_a = false, replan_asked = false;
+  bool lost_told = false, replan_asked = false;
   for (const json& m : events_of(dir / "e.jsonl")) {
     const int tick = m["tick"];
     if (tick < killed_at) continue;
     INFO(m.dump());
     CHECK_FALSE((m["kind"] == "help-request" && m["to"] == "lander-l"));
     CHECK(m["from"] != "lander-l");
-    if (m["kind"] == "help-request" && m["from"] == "rover-b" && m["to"] == "rover-a")
-      asked_rover_a = true;
-    if (m["kind"] == "replan-request" && m["from"] == "rover-b") replan_asked = true;
+    // Control finds the lander gone and asks the first agent there to plan without it.
+    if (m["kind"] == "replan-request" && m["from"] == "control" && m["to"] == "rover-a" &&
+        m["body"]["without"] == json::array({"lander-l"}))
+      lost_told = true;
+    if (m["kind"] == "replan-request" && m["from"] == "rover-a" && m["to"] == "rover-a")
+      replan_asked = true;
   }
-  CHECK(asked_rover_a);
+  CHECK(lost_told);
   CHECK(replan_asked);
 }
 

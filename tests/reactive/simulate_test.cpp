@@ -52,8 +52,9 @@ std::vector<std::pair<std::string, FixedBy>> fixes_of(const SimulateResult& resu
 }
 
 // The world a run's log says it made, replayed apart from Control: the problem's initial
-// state, every event, and every action that ran and had its effect (an "observation" of
-// effect "none" after it says it did not). True when the goal holds in it.
+// state, every event, and every action that ran and had its effect (the first
+// "observation" of the same action after it says whether it had). True when the goal holds
+// in it.
 bool goal_holds_in_replay(const sas::PddlText& pddl, const std::vector<Message>& log) {
   const pddl::ParsedTask parsed =
       pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file);
@@ -63,10 +64,14 @@ bool goal_holds_in_replay(const sas::PddlText& pddl, const std::vector<Message>&
     if (m.kind == MessageKind::Event && m.body.contains("atom"))
       world.set_atom(m.body["atom"], m.body["value"]);
     if (m.kind != MessageKind::Act) continue;
+    // What became of the act: the first observation of the same action after it.
     bool no_effect = false;
-    for (std::size_t j = k + 1; j < log.size() && log[j].kind != MessageKind::TickDone; ++j)
-      if (log[j].kind == MessageKind::Observation && log[j].body.value("effect", "") == "none")
-        no_effect = true;
+    for (std::size_t j = k + 1; j < log.size(); ++j)
+      if (log[j].kind == MessageKind::Observation && log[j].body.contains("effect") &&
+          log[j].body["action"] == m.body["action"]) {
+        no_effect = log[j].body["effect"] == "none";
+        break;
+      }
     if (no_effect) continue;
     std::size_t pos = 0;
     const std::string text = m.body["action"];
@@ -91,22 +96,29 @@ TEST_CASE("the team scenario: T', online search, another agent and replanning, i
   CHECK(goal_holds_in_replay(pddl, log));
   const auto seen = fixes_of(result);
   // Rover A's first move does nothing: it tries again (on the plan, from T'); rover B is
-  // blown to w3 with a full store: online; the lander moved away: the lander helps; a soil
-  // sample where the task has none: the world left the task, the planner replans.
+  // blown to w3: online, back to w4 (rover A moves on meanwhile); the lander moves away:
+  // rover A, whose message needs it, asks the lander, who moves back; then the lander goes
+  // where only w2 sees it, w5 is no landing site any more and a road w1-w2 opens that the
+  // task has not: the world left the task, and rover A's planning agent replans.
   const std::vector<std::pair<std::string, FixedBy>> expected = {{"rover-a", FixedBy::TPrime},
                                                                  {"rover-b", FixedBy::Online},
-                                                                 {"rover-b", FixedBy::OtherAgent},
-                                                                 {"rover-b", FixedBy::Replan}};
+                                                                 {"rover-a", FixedBy::OtherAgent},
+                                                                 {"rover-a", FixedBy::Replan}};
   CHECK(seen == expected);
   CHECK(result.plans_made == 2);
-  // The lander's help went through the transport as a request and answers.
+  // The lander's help went through the transport as a request and an answer.
   const auto count = [&](MessageKind kind) {
     return std::count_if(log.begin(), log.end(), [&](const Message& m) { return m.kind == kind; });
   };
-  // One request to each of the two other agents, one answer from each.
-  CHECK(count(MessageKind::HelpRequest) == 2);
-  CHECK(count(MessageKind::HelpAnswer) == 2);
+  // Only the lander's actions can move the lander (relaxed reachability): rover B is not
+  // asked.
+  CHECK(count(MessageKind::HelpRequest) == 1);
+  CHECK(count(MessageKind::HelpAnswer) == 1);
+  for (const Message& m : log)
+    if (m.kind == MessageKind::HelpRequest) CHECK(m.to == "lander-l");
   CHECK(count(MessageKind::NewPlan) == 2);
+  // Parallel ticks: rover B moves while rover A is held.
+  CHECK(result.ticks < 12);
 
   // The baseline replans at every failure and gets there too.
   options.parties.strategy = Strategy::Replan;
@@ -155,10 +167,16 @@ TEST_CASE("the Mars scenarios: each kind of failure meets its recovery", "[react
       std::vector<nlohmann::json> recoveries;
       for (const Message& m : log)
         if (m.kind == MessageKind::Recovery) recoveries.push_back(m.body);
-      REQUIRE(recoveries.size() == 2);
-      CHECK(recoveries[0]["actions"].empty());  // the plan again, from where it failed
-      CHECK(recoveries[0]["resume_step"] == 0);
-      CHECK(recoveries[1]["actions"].front() == "(navigate rover-a w2 w3)");
+      // The first time the plan is tried again as it is (no new plan: no recovery
+      // message); the second time the move is gone around.
+      REQUIRE(recoveries.size() == 1);
+      CHECK(recoveries[0]["actions"].front() == "(navigate rover-a w2 w3)");
+      std::vector<std::string> reasons;
+      for (const Message& m : log)
+        if (m.kind == MessageKind::TickDone && m.body.contains("failure"))
+          reasons.push_back(m.body["failure"]["reason"]);
+      REQUIRE(reasons.size() == 2);
+      CHECK(reasons[0] == "tried again");
     }
     if (c.scenario == "blocked-path.json") {
       REQUIRE(recovery != log.end());

@@ -1,0 +1,30 @@
+// The paper's order, made to progress: the same failure again, with no step of the agent
+// done since, moves up from retrying to going around (T', then a bounded online search), to
+// asking the other agents, to replanning; past that the agent gives up, so no state of the
+// loop repeats forever.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "reactive/execution/monitor.h"
+
+namespace mars::reactive {
+
+enum class Means { Retry, GoAround, AskOthers, Replan };
+const char* means_name(Means means);
+
+class Escalation {
+ public:
+  // The means to try for `d`, cheapest first: for a failure seen before (same key, no
+  // progress since), the cheaper ones that did not hold are left out. Empty: give up.
+  std::vector<Means> next(const Discrepancy& d);
+  // A step of `agent` ran as expected: its failures start from the bottom again.
+  void progress(int agent);
+
+ private:
+  std::map<int, std::map<std::string, int>> strikes_;  // per agent, per failure key
+};
+
+}  // namespace mars::reactive

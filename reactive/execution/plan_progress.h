@@ -1,0 +1,54 @@
+// The team's plan as it runs: its schedule (each agent one action at a time, a step waits
+// for the other agents' steps it depends on), which steps are done, and what each agent's
+// monitor must watch. Every party holds the same progress: each learns of every step done
+// from the broadcasts.
+#pragma once
+
+#include <vector>
+
+#include "reactive/team/schedule.h"
+#include "sas/task.h"
+
+namespace mars::reactive {
+
+class PlanProgress {
+ public:
+  PlanProgress() = default;
+  // `owner` per operator: its agent (0 .. agents-1); the schedule makes each a unary resource.
+  PlanProgress(const sas::Task& task, const std::vector<int>& plan, const std::vector<int>& owner);
+
+  int steps() const { return static_cast<int>(plan_.size()); }
+  int agent_of_step(int step) const { return owner_[plan_[step]]; }
+  const Schedule& schedule() const { return schedule_; }
+  bool done(int step) const { return done_[step] != 0; }
+  void mark_done(int step) { done_[step] = 1; }
+  // The step ran without effect this tick: it goes first when the plan is put in the order
+  // it runs (it was free, so nothing it needs is still to run).
+  void mark_stalled(int step) { stalled_[step] = 1; }
+  bool stalled(int step) const { return stalled_[step] != 0; }
+  // The steps done are the first ones, and the stalled ones come right after them.
+  bool in_running_order() const;
+  // The steps not done in the order they will run: the stalled first, then the others.
+  std::vector<int> running_order() const;
+  int done_count() const;
+  bool all_done() const { return done_count() == steps(); }
+  // The first step of `agent` not done, or -1.
+  int next_step(int agent) const;
+  // Every step it waits for (other agents' steps it depends on) is done.
+  bool free(int step) const;
+  // The steps not done, in plan order.
+  std::vector<int> remaining() const;
+  // The causal links the monitor of `agent` watches now: consumed by a step of its not
+  // yet done, produced by the initial state or by a step done (a link whose producer has
+  // not run yet is a wait, not a failure). With `goals`, the goal links it produced too.
+  std::vector<CausalLink> open_links(int agent, bool goals) const;
+
+ private:
+  std::vector<int> plan_;
+  std::vector<int> owner_;
+  Schedule schedule_;
+  std::vector<char> done_;
+  std::vector<char> stalled_;
+};
+
+}  // namespace mars::reactive
