@@ -27,7 +27,9 @@ reactive::AgentOptions party_options(const PartyFlags& flags, const sas::PddlTex
   options.help_timeout =
       std::chrono::milliseconds(static_cast<long long>(flags.help_timeout_s * 1000));
   options.reactive_time_limit_s = flags.reactive_time_limit_s;
-  if (!flags.agents.empty()) {
+  // Named agents, or else the domain's MA-PDDL :agent types; without either one agent
+  // runs every action.
+  if (!flags.agents.empty() || reactive::domain_names_agents(pddl)) {
     sas::Task no_task;  // checked against the PDDL's objects and types
     options.team = reactive::resolve_agents(flags.agents, pddl, no_task);
   }

@@ -48,6 +48,14 @@ std::optional<std::vector<std::string>> type_predicate_objects(const pddl::Parse
 
 }  // namespace
 
+bool domain_names_agents(const sas::PddlText& pddl) {
+  if (!pddl.present()) return false;
+  const pddl::ParsedTask parsed =
+      pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file);
+  return std::any_of(parsed.domain.actions.begin(), parsed.domain.actions.end(),
+                     [](const pddl::Action& action) { return action.agent.has_value(); });
+}
+
 std::vector<std::string> resolve_agents(const AgentSpec& spec, const sas::PddlText& pddl,
                                         const sas::Task& task) {
   std::vector<std::string> out;

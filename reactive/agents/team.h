@@ -26,6 +26,10 @@ struct AgentSpec {
 std::vector<std::string> resolve_agents(const AgentSpec& spec, const sas::PddlText& pddl,
                                         const sas::Task& task);
 
+// Whether the domain of `pddl` names its agents (MA-PDDL `:agent` parameters): then an
+// empty AgentSpec means those agents, not one agent that does everything.
+bool domain_names_agents(const sas::PddlText& pddl);
+
 // The agent an operator belongs to: the first of its arguments that is an agent (MA-PDDL
 // puts the acting agent first: "communicate-rock-data rover-a lander-l ..." is rover-a's);
 // -1 when no argument is.
