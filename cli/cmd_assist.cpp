@@ -53,9 +53,15 @@ reactive::AssistRequest read_request(const AssistCommand& cmd) {
           const nlohmann::json& root = in.object(answer, "");
           if (const auto* agent = in.find(root, "agent", "")) r.from = in.string(*agent, "agent");
           const nlohmann::json* help = in.find(root, "help", "");
+          const nlohmann::json* status = in.find(root, "status", "");
+          // no-helper: nobody's actions reach what the agent needs; the team replans.
+          if (help == nullptr && status && in.string(*status, "status") == "no-helper") {
+            r.nobody_can_help = true;
+            return r;
+          }
           if (help == nullptr)
             in.fail("help",
-                    "the answer asks for no help (is it a needs-help "
+                    "the answer asks for no help (is it a needs-help or no-helper "
                     "answer of `mars repair`?)");
           const nlohmann::json& list = in.array(*help, "help");
           for (std::size_t k = 0; k < list.size(); ++k) {
@@ -71,7 +77,8 @@ reactive::AssistRequest read_request(const AssistCommand& cmd) {
   if (!cmd.fluents.empty()) request.fluents = cmd.fluents;
   if (request.from.empty())
     throw UsageError("name the agent asking: --from AGENT (or a --request answer with \"agent\")");
-  if (request.fluents.empty()) throw UsageError("name the fluents: --fluent ATOM or --request");
+  if (request.fluents.empty() && !request.nobody_can_help)
+    throw UsageError("name the fluents: --fluent ATOM or --request");
   return request;
 }
 

@@ -58,7 +58,8 @@ reactive::RepairQuery query_defaults(const RepairCommand& cmd) {
 ExitCode exit_code_of(const reactive::RepairAnswer& answer, const reactive::RepairQuery& query,
                       double seconds) {
   if (answer.status != reactive::RepairStatus::NeedsHelp &&
-      answer.status != reactive::RepairStatus::NeedsReplan)
+      answer.status != reactive::RepairStatus::NeedsReplan &&
+      answer.status != reactive::RepairStatus::NoHelper)
     return ExitCode::Success;
   const bool replan_timed_out =
       answer.replan_search && answer.replan_search->status == planner::SearchStatus::OutOfTime;

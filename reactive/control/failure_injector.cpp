@@ -13,7 +13,9 @@ FailureInjector::FailureInjector(const sas::PddlText& pddl, const std::vector<st
       random_(random),
       limits_(limits),
       rng_(random.seed),
-      pending_no_effect_(scenario.size(), 1) {}
+      pending_no_effect_(scenario.size(), 0) {
+  for (std::size_t k = 0; k < scenario.size(); ++k) pending_no_effect_[k] = scenario[k].times;
+}
 
 void FailureInjector::new_plan(const NewPlanBody& plan) {
   view_.reset();
@@ -63,9 +65,9 @@ void FailureInjector::random_event(const std::vector<std::string>& world,
 bool FailureInjector::no_effect(int tick, const std::string& action) {
   for (std::size_t k = 0; k < scenario_.size(); ++k) {
     const ScenarioEvent& e = scenario_[k];
-    if (e.kind == ScenarioEvent::Kind::NoEffect && pending_no_effect_[k] && e.tick <= tick &&
+    if (e.kind == ScenarioEvent::Kind::NoEffect && pending_no_effect_[k] > 0 && e.tick <= tick &&
         e.action == action) {
-      pending_no_effect_[k] = 0;
+      --pending_no_effect_[k];
       return true;
     }
   }

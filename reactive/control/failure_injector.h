@@ -49,7 +49,7 @@ class FailureInjector {
   RandomFailures random_;
   ResourceLimits& limits_;
   std::mt19937_64 rng_;
-  std::vector<char> pending_no_effect_;  // per scenario event: not yet used
+  std::vector<int> pending_no_effect_;  // per scenario event: the executions it still spoils
   std::optional<AgentPlan> view_;        // the plan's task, for the random model
 };
 

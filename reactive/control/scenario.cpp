@@ -70,6 +70,12 @@ std::vector<ScenarioEvent> read_scenario(const std::string& path, const pddl::Do
         event.kind = ScenarioEvent::Kind::NoEffect;
         event.action = pddl::normalize_atom(in.string(*action, json_key(key, "no_effect")));
         check_names(in, json_key(key, "no_effect"), event.action, true, domain, types);
+        // "times": how many of its executions from the tick on do nothing (a broken
+        // actuator: a large number).
+        if (const auto* times = in.find(e, "times", key)) {
+          event.times = in.integer(*times, json_key(key, "times"));
+          if (event.times < 1) in.fail(json_key(key, "times"), "times is 1 or more");
+        }
       } else if (const auto* atom = in.find(e, "set", key)) {
         event.atom = pddl::normalize_atom(in.string(*atom, json_key(key, "set")));
         event.value = in.boolean(in.member(e, "value", key), json_key(key, "value"));

@@ -3,7 +3,8 @@
 //   {"events": [{"tick": 0, "no_effect": "(navigate rover-a w2 w1)"},
 //               {"tick": 3, "set": "(path w3 w1)", "value": false},
 //               {"tick": 5, "remove": "(rock-at w1)"}]}
-// no_effect: the first execution of that action at or after the tick does nothing; set:
+// no_effect: the first execution of that action at or after the tick does nothing (the
+// first "times" executions, with {"times": N}: a broken actuator); set:
 // the atom takes the value at the start of the tick (a static one too); remove: set false.
 #pragma once
 
@@ -20,6 +21,7 @@ struct ScenarioEvent {
   int tick = 0;
   enum class Kind { NoEffect, SetAtom } kind = Kind::SetAtom;
   std::string action;  // NoEffect: "(navigate rover-a w2 w1)"
+  int times = 1;       // NoEffect: how many executions do nothing
   std::string atom;    // SetAtom
   bool value = false;
   std::string key;  // "events[2]", for messages

@@ -75,10 +75,12 @@ std::vector<std::string> PartyContext::relevant_world() const {
 }
 
 long long PartyContext::search_budget() const {
-  // A search that may not cost more than the planner did: its expansions, with a floor so
-  // that a plan found at once still leaves a few steps of search.
-  constexpr long long kFloor = 64;
-  const long long planned = last_planning.expanded > 0 ? last_planning.expanded : 20000;
+  // A search that may not cost much more than the planner did: twice its expansions (the
+  // reactive searches steer by a weaker estimate), with a floor so that a plan found at
+  // once still leaves a helper's errand of a few steps. Expansions, not seconds: the same
+  // seed gives the same run.
+  constexpr long long kFloor = 500;
+  const long long planned = last_planning.expanded > 0 ? 2 * last_planning.expanded : 20000;
   return std::max(kFloor, std::min<long long>(20000, planned));
 }
 

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "core/progress.h"
 #include "planner/plan.h"
 #include "reactive/repair/reground.h"
@@ -123,17 +125,21 @@ bool PlanningAgent::replan(Failure& failure, const std::vector<std::string>& wit
   auto plan = AgentPlan::translate(now, party_.options.team, party_.limits, why_not, without);
   bool planned = false;
   PlanningCost cost;
+  const std::set<std::string> distrusted = party_.distrusted();
   if (plan && party_.plan && without.empty()) {
-    // The old plan first: the steps still to run, when they still reach the goal.
+    // The old plan first: the steps still to run, when they still reach the goal and none
+    // of them is an action that keeps doing nothing.
     const std::vector<std::string> rest = party_.plan->remaining_actions();
-    if (!rest.empty() && reaches_goal(*plan, rest)) {
+    const bool trusted = std::none_of(rest.begin(), rest.end(), [&](const std::string& a) {
+      return distrusted.count(a) != 0;
+    });
+    if (!rest.empty() && trusted && reaches_goal(*plan, rest)) {
       long long c = 0;
       for (const std::string& a : rest) c += plan->task().operators[*plan->operator_of(a)].cost;
       planned = plan->adopt_plan(rest, c, why_not);
     }
   }
   if (plan && !planned) {
-    const std::set<std::string> distrusted = party_.distrusted();
     planned = plan->make_plan(party_.options.plan_time_limit_s, why_not, distrusted, &cost);
     if (!planned && !distrusted.empty())  // without them there is none: trust them again
       planned = plan->make_plan(party_.options.plan_time_limit_s, why_not, {}, &cost);

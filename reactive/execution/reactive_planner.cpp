@@ -7,7 +7,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "planner/plan.h"
-#include "reactive/team/relaxed_reach.h"
+#include "reactive/agents/relaxed_reach.h"
 #include "reactive/team/team_json.h"
 
 namespace mars::reactive {
@@ -148,8 +148,11 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
   AgentPlan& plan = *party_.plan;
   const sas::Task& task = plan.task();
   const Observation now = plan.sense(party_.relevant_world());
-  const std::vector<char> disabled = disabled_operators(task, now);
-  // Whether `op` can run in `state`: applicable, and no static fact it relies on is false.
+  std::vector<char> disabled = disabled_operators(task, now);
+  for (const std::string& a : party_.distrusted())
+    if (const auto op = plan.operator_of(a)) disabled[*op] = 1;
+  // Whether `op` can run in `state`: applicable, no static fact it relies on is false, and
+  // it is not an action that keeps doing nothing.
   const auto runs = [&](const std::vector<int>& state, int op) {
     return !disabled[op] && planner::is_applicable(task, state, op);
   };

@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include "planner/plan.h"
+#include "reactive/agents/relaxed_reach.h"
+#include "reactive/agents/team.h"
 
 namespace mars::reactive {
 
@@ -52,6 +54,55 @@ std::vector<HelpNeeded> help_needed(const TransitionSystem& ts, const std::vecto
     }
   }
   std::reverse(out.begin(), out.end());
+  return out;
+}
+
+std::vector<HelpNeeded> obligations_for_help(const TransitionSystem& ts,
+                                             const std::vector<char>& own,
+                                             const std::vector<char>& others,
+                                             const std::vector<int>& state, int from_step) {
+  const sas::Task& task = ts.task;
+  const int n = ts.plan_length();
+  std::vector<sas::Fact> wanted;
+  const auto want = [&](const sas::Fact& f) {
+    if (state[f.var] == f.value) return;
+    for (const sas::Fact& g : wanted)
+      if (g == f) return;
+    wanted.push_back(f);
+  };
+  // The last writer of each variable among the remaining steps, as the plan goes.
+  std::vector<int> writer(task.num_variables(), -1);
+  for (int i = std::max(0, from_step); i < n; ++i) {
+    const sas::Operator& o = task.operators[ts.plan.operators[i]];
+    if (!own[ts.plan.operators[i]])
+      for (const sas::Fact& p : o.preconditions)
+        if (writer[p.var] >= 0 && own[ts.plan.operators[writer[p.var]]]) want(p);
+    for (const sas::Effect& e : o.effects) writer[e.var] = i;
+  }
+  for (const sas::Fact& g : task.goal)
+    if (writer[g.var] >= 0 && own[ts.plan.operators[writer[g.var]]]) want(g);
+  std::vector<HelpNeeded> out;
+  if (wanted.empty()) return out;
+  const std::vector<char> reached = relaxed_reachable(task, others, state, wanted);
+  for (std::size_t k = 0; k < wanted.size(); ++k) {
+    if (!reached[k]) continue;
+    // Who: the agents among the others whose own actions reach it.
+    std::string who;
+    for (const std::string& agent : ts.options.team) {
+      std::vector<char> theirs(task.num_operators(), 0);
+      bool any = false;
+      for (int op = 0; op < task.num_operators(); ++op)
+        if (others[op] && operator_owner(task.operators[op].name, ts.options.team) >= 0 &&
+            ts.options.team[operator_owner(task.operators[op].name, ts.options.team)] == agent) {
+          theirs[op] = 1;
+          any = true;
+        }
+      if (any && relaxed_reachable(task, theirs, state, {wanted[k]})[0])
+        who += (who.empty() ? "" : ", ") + agent;
+    }
+    out.push_back({sas::value_name_to_pddl(task.variables[wanted[k].var].values[wanted[k].value]),
+                   who.empty() ? "the other agents together" : "an action of " + who});
+  }
   return out;
 }
 

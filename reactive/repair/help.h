@@ -23,4 +23,13 @@ std::vector<HelpNeeded> help_needed(const TransitionSystem& ts, const std::vecto
                                     const std::vector<int>& state,
                                     const std::vector<int>& joint_recovery, int resume_step);
 
+// What the asking agent's remaining steps (from `from_step` on) were to give that does
+// not hold in `state`: the goals they achieve last, and what other agents' later steps
+// consume from them; each with the other agents whose actions reach it (relaxed, with
+// `others` allowed), those no one reaches left out.
+std::vector<HelpNeeded> obligations_for_help(const TransitionSystem& ts,
+                                             const std::vector<char>& own,
+                                             const std::vector<char>& others,
+                                             const std::vector<int>& state, int from_step);
+
 }  // namespace mars::reactive

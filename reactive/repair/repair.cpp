@@ -30,6 +30,8 @@ const char* status_name(RepairStatus status) {
       return "needs-help";
     case RepairStatus::NeedsReplan:
       return "needs-replan";
+    case RepairStatus::NoHelper:
+      return "no-helper";
   }
   return "?";
 }
@@ -414,7 +416,12 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     answer.reason += fmt::format("; {} actions are ruled out by static atoms observed false ({})",
                                  answer.disabled_actions.size(), observation.false_static[0]);
 
-  // Under --agent: would other agents' actions fix it? Then say what they would change.
+  // Under --agent: would other agents' actions fix it? Then say what they would change:
+  // from a joint recovery when the team's actions reach the plan at all (relaxed, which
+  // proves it cheaply when they do not) and a search within the budget finds one; else
+  // what the agent's remaining steps were to give (the goals, the other agents' needs)
+  // that some other agent's actions reach.
+  bool nobody = false;
   if (!ts.options.agent.empty() && query.find_help) {
     Constraints everyone = c;
     // Within a team, "everyone" is the team's agents: an action of no agent (a storm's)
@@ -426,14 +433,30 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
           (ts.options.team.empty() ||
            operator_owner(ts.task.operators[op].name, ts.options.team) >= 0);
     KernelDistance joint_distance(ts.task, everyone.allowed, ts.kernels, ts.suffix_cost);
-    Found joint =
-        search_to_plan(ctx, state, everyone, &joint_distance, query.online_budget, &limits);
-    if (joint.found)
-      answer.help = help_needed(ts, ctx.agent_ops(), state, joint.ops, joint.resume_step);
+    if (joint_distance.estimate(state, everyone.lo, everyone.hi) != KernelDistance::kDeadEnd) {
+      // A tenth of the agent's own online budget: asking is worth it only when it is cheap.
+      Found joint = search_to_plan(ctx, state, everyone, &joint_distance,
+                                   std::max<long long>(1, query.online_budget / 10), &limits);
+      answer.expanded += joint.expanded;
+      if (joint.found)
+        answer.help = help_needed(ts, ctx.agent_ops(), state, joint.ops, joint.resume_step);
+    }
+    if (answer.help.empty()) {
+      std::vector<char> others(ts.task.num_operators(), 0);
+      std::vector<char> own(ts.task.num_operators(), 0);
+      for (int op : ctx.agent_ops()) own[op] = 1;
+      for (int op = 0; op < ts.task.num_operators(); ++op)
+        others[op] = everyone.allowed[op] && !own[op];
+      answer.help = obligations_for_help(ts, own, others, state, c.lo);
+      nobody = answer.help.empty();
+      if (nobody)
+        answer.reason += "; nobody can help: no other agent's actions reach what its remaining "
+                         "steps were to give (relaxed)";
+    }
   }
   if (query.replan && replan_in_task(ts, state, c, limits, answer)) return answer;
   if (query.replan) answer.reason += "; replanning with the allowed actions found no plan either";
-  answer.status = RepairStatus::NeedsHelp;
+  answer.status = nobody ? RepairStatus::NoHelper : RepairStatus::NeedsHelp;
   return answer;
 }
 

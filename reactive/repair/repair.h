@@ -19,7 +19,17 @@ namespace mars::reactive {
 
 class KernelDistance;
 
-enum class RepairStatus { OnPlan, Repaired, RepairedOnline, Replanned, NeedsHelp, NeedsReplan };
+// NoHelper: the agent cannot recover alone and no other agent's actions reach what it
+// needs (proved relaxed): only replanning is left, with the team or without.
+enum class RepairStatus {
+  OnPlan,
+  Repaired,
+  RepairedOnline,
+  Replanned,
+  NeedsHelp,
+  NeedsReplan,
+  NoHelper
+};
 const char* status_name(RepairStatus status);
 
 struct RepairQuery {

@@ -347,11 +347,12 @@ AssistAnswer assist(const AssistRequest& request, const std::vector<HelperInput>
       throw UsageError(
           fmt::format("'{}' cannot help itself: give the other agents' T's", request.from));
   }
-  const std::vector<sas::Fact> target = request_facts(first.task, team, asker, request);
-
   AssistAnswer out;
-  for (const HelperInput& h : helpers)
-    out.helpers.push_back(answer_of(h, team, target, options, limits));
+  if (!request.nobody_can_help) {
+    const std::vector<sas::Fact> target = request_facts(first.task, team, asker, request);
+    for (const HelperInput& h : helpers)
+      out.helpers.push_back(answer_of(h, team, target, options, limits));
+  }
   std::vector<HelpOffer> offers;
   for (const HelperAnswer& h : out.helpers) offers.push_back(offer_of(h));
   out.chosen = choose_helper(offers);
@@ -363,7 +364,9 @@ AssistAnswer assist(const AssistRequest& request, const std::vector<HelperInput>
     return out;
   }
   out.status = AssistStatus::NeedsReplan;
-  out.reason = "no agent can or will achieve the fluents";
+  out.reason = request.nobody_can_help
+                   ? "the asking agent's repair proved that no other agent can help (relaxed)"
+                   : "no agent can or will achieve the fluents";
   if (!options.replan) return out;
   if (!first.pddl.present()) {
     out.reason += "; replanning needs the PDDL, and these T's came from a .sas task";

@@ -23,6 +23,9 @@ struct AssistRequest {
   std::string from;                  // the agent asking
   std::vector<std::string> fluents;  // atoms "(pred a b)" it needs true
   std::string source = "--fluent";   // where it came from, for messages (a file, or --fluent)
+  // The asker's repair proved that no other agent can help (status no-helper): nobody is
+  // asked, the team replans.
+  bool nobody_can_help = false;
 };
 
 // One helper: its T' (built on its team plan file) and what it observes now.

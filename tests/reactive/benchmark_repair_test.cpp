@@ -75,6 +75,7 @@ TEST_CASE("recoveries on benchmark plans reach the goal", "[reactive][benchmarks
       INFO("step " << i << ", status " << status_name(a.status));
       switch (a.status) {
         case RepairStatus::NeedsHelp:
+        case RepairStatus::NoHelper:
           ++help;
           continue;
         case RepairStatus::NeedsReplan:

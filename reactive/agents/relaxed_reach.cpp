@@ -1,4 +1,4 @@
-#include "reactive/team/relaxed_reach.h"
+#include "reactive/agents/relaxed_reach.h"
 
 namespace mars::reactive {
 
