@@ -2,114 +2,180 @@
 """The execution loop under random failures: the paper's strategy against replanning.
 
 For each problem and seed, `mars simulate` runs twice with the same seeded random failures
-(`--no-effect P --event-rate R`): `--strategy paper` (reactive planner, other agents, then
-replanning) and `--strategy replan` (replanning at every failure, the PELEA-style
-baseline). Reported per strategy: success rate, failures, how they were fixed, deliberation
-time per failure (median, 95th percentile), and the ratio of total deliberation time of
-the paper's strategy to the baseline's (goal: at most 0.1 at equal or better success).
-Deliberation per failure is the time between the monitor's discrepancy and the new actions
-(the summary's deliberation_s / failures, per run).
+(`--no-effect P --event-rate R`): `--strategy paper` (retry, the reactive planner on T' and
+its bounded online search, the other agents, then replanning) and `--strategy replan`
+(replanning at every failure, the PELEA-style baseline). Every run that says it reached the
+goal is replayed from its events log apart from mars's simulator (`mars validate --events`).
 
-  python3 bench/simulate.py
-  python3 bench/simulate.py --domains rovers --seeds 10 --no-effect 0.1 --event-rate 0.05
+Printed per domain and in total, per strategy: runs reaching the goal, failures by how they
+were fixed, total deliberation CPU (the failing agent's thread: its reactive searches, the
+helpers' answers and the help-finding, and the planner; in one process the helpers' CPU is
+the asker's), the ratio paper / replan (goal: at most 0.1), the T's rebuilt and the tasks
+grounded while plans run (not deliberation, shown beside it), executed cost (median, and
+the median of paper / replan per run), and ticks against the first plan's makespan and
+length.
 
-Standard library only; timings mean little on a loaded machine.
+  python3 bench/simulate.py                                   # the issue's set, 10 seeds
+  python3 bench/simulate.py --sets rovers --problems p04,p05 --seeds 3
+
+Standard library only; CPU seconds are what a loaded machine inflates least.
 """
 import argparse
+import concurrent.futures
 import json
 import os
 import statistics
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 AGENTS = {"rovers": ["--agent-type", "rover"], "satellite": ["--agent-type", "satellite"],
-          "logistics00": ["--agent-type", "truck,airplane"], "depot": ["--agent-type", "truck,hoist"]}
+          "logistics00": ["--agent-type", "truck,airplane"]}
+CODMAP = ["rovers", "satellites", "logistics00", "depot"]
 
 
-def instances(bench, domains, per_domain):
+def instances(bench, sets, problems):
     out = []
-    for name in domains:
+    for name in sets:
         if name == "mars":
             for p in ["p02", "p03", "team"]:
-                out.append(("mars", p, ROOT / "domains/mars/domain.pddl", ROOT / f"problems/mars/{p}.pddl",
-                            ["--agent-type", "rover,lander"]))
-            continue
-        folder = bench / name
-        if not folder.is_dir():
-            print(f"warning: {folder} not found, skipping {name}", file=sys.stderr)
-            continue
-        for p in sorted(folder.glob("p*.pddl"))[:per_domain]:
-            d = folder / f"domain-{p.stem}.pddl"
-            out.append((name, p.stem, d if d.exists() else folder / "domain.pddl", p, AGENTS.get(name, [])))
+                out.append(("mars", p, ROOT / "domains/mars/domain.pddl",
+                            ROOT / f"problems/mars/{p}.pddl", ["--agent-type", "rover,lander"]))
+        elif name == "codmap":
+            ma = bench.parent / "benchmarks-ma"
+            if not ma.is_dir():
+                print(f"warning: {ma} not found, skipping the CoDMAP teams", file=sys.stderr)
+                continue
+            for d in CODMAP:
+                for p in ["p01", "p02", "p03"]:
+                    out.append((f"codmap-{d}", p, ma / d / "domain.pddl", ma / d / f"{p}.pddl", []))
+        else:
+            folder = bench / name
+            if not folder.is_dir():
+                print(f"warning: {folder} not found, skipping {name}", file=sys.stderr)
+                continue
+            for p in problems:
+                if (folder / f"{p}.pddl").exists():
+                    out.append((name, p, folder / "domain.pddl", folder / f"{p}.pddl", AGENTS.get(name, [])))
     return out
 
 
-def pct(values, q):
-    if not values:
-        return float("nan")
-    values = sorted(values)
-    return values[min(len(values) - 1, int(q * (len(values) - 1) + 0.5))]
+def one_run(args, name, prob, domain, problem, agent_args, seed, strategy, workdir):
+    events = Path(workdir) / f"{name}-{prob}-{seed}-{strategy}.jsonl"
+    proc = subprocess.run([args.mars, "-q", "simulate", str(domain), str(problem), *agent_args,
+                           "--seed", str(seed), "--no-effect", args.no_effect,
+                           "--event-rate", args.event_rate, "--strategy", strategy,
+                           "--max-ticks", str(args.max_ticks), "--time-limit", str(args.time_limit),
+                           "--events", str(events)], capture_output=True, text=True)
+    try:
+        s = json.loads(proc.stdout)
+    except json.JSONDecodeError:
+        return {"instance": f"{name}/{prob}", "domain": name, "seed": seed, "strategy": strategy,
+                "error": f"exit {proc.returncode}: {proc.stderr.strip()[-300:]}"}
+    reached = s["status"] == "goal-reached"
+    replayed = None
+    if reached:
+        check = subprocess.run([args.mars, "-q", "validate", str(domain), str(problem), "--events",
+                                str(events)], capture_output=True, text=True)
+        replayed = check.returncode == 0
+    events.unlink(missing_ok=True)
+    rebuild_cpu = sum(a.get("rebuild_s", 0) + a.get("translate_s", 0) for a in s["agents"].values())
+    return {"instance": f"{name}/{prob}", "domain": name, "seed": seed, "strategy": strategy,
+            "reached": reached, "replayed": replayed, "failures": s["failures"],
+            "fixed_by": s["fixed_by"], "failure_list": s["failure_list"],
+            "deliberation_cpu_s": s["deliberation_cpu_total_s"],
+            "deliberation_s": s["deliberation_total_s"], "rebuild_s": rebuild_cpu,
+            "executed_cost": s["executed_cost"], "plan_cost": s["plan_cost"], "ticks": s["ticks"],
+            "makespan": s.get("makespan", 0), "reason": s.get("reason", "")}
+
+
+def median(values):
+    return statistics.median(values) if values else float("nan")
+
+
+def report(rows, label):
+    by = {st: [r for r in rows if r["strategy"] == st and "error" not in r] for st in ("paper", "replan")}
+    out = []
+    for st in ("paper", "replan"):
+        rs = by[st]
+        if not rs:
+            continue
+        failures = [f for r in rs for f in r["failure_list"]]
+        fixed = {}
+        for f in failures:
+            fixed[f["fixed_by"]] = fixed.get(f["fixed_by"], 0) + 1
+        reached = [r for r in rs if r["reached"]]
+        out.append(f"  {st:6s} reached {len(reached):3d}/{len(rs):3d}  failures {len(failures):4d} ("
+                   + ", ".join(f"{k} {v}" for k, v in sorted(fixed.items()))
+                   + f")  deliberation CPU {sum(r['deliberation_cpu_s'] for r in rs):8.3f} s"
+                   f"  rebuild {sum(r['rebuild_s'] for r in rs):7.3f} s"
+                   f"  executed cost median {median([r['executed_cost'] for r in reached]):.0f}"
+                   f"  ticks/makespan median {median([r['ticks'] / r['makespan'] for r in reached if r['makespan']]):.2f}")
+    paper, replan = by["paper"], by["replan"]
+    if paper and replan:
+        dp = sum(r["deliberation_cpu_s"] for r in paper)
+        dr = sum(r["deliberation_cpu_s"] for r in replan)
+        pairs = {(r["instance"], r["seed"]): r for r in replan if r["reached"]}
+        ratios = [r["executed_cost"] / pairs[(r["instance"], r["seed"])]["executed_cost"]
+                  for r in paper if r["reached"] and (r["instance"], r["seed"]) in pairs
+                  and pairs[(r["instance"], r["seed"])]["executed_cost"] > 0]
+        out.append(f"  deliberation CPU paper / replan: {dp / dr if dr else float('nan'):.3f} (goal <= 0.1)"
+                   f"   executed cost paper / replan, median per run: {median(ratios):.3f} (goal <= 1.05)")
+    return [f"{label}:"] + out
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--mars", default=str(ROOT / "build" / "cli" / "mars"))
     ap.add_argument("--benchmarks", default=os.environ.get("MARS_BENCHMARKS_DIR", str(ROOT.parent / "shared" / "benchmarks")))
-    ap.add_argument("--domains", default="mars,rovers,satellite,logistics00")
-    ap.add_argument("--problems", type=int, default=3)
-    ap.add_argument("--seeds", type=int, default=5)
+    ap.add_argument("--sets", default="mars,rovers,satellite,logistics00,codmap")
+    ap.add_argument("--problems", default="p04,p05,p06,p07,p08,p09,p10")
+    ap.add_argument("--seeds", type=int, default=10)
+    ap.add_argument("--first-seed", type=int, default=1)
     ap.add_argument("--no-effect", default="0.1")
     ap.add_argument("--event-rate", default="0.05")
+    ap.add_argument("--max-ticks", type=int, default=500)
+    ap.add_argument("--time-limit", type=int, default=120)
+    ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--json", help="write all rows here")
+    ap.add_argument("--output", default=str(ROOT / "bench" / "results" / "simulate.txt"))
     args = ap.parse_args()
+    bench = Path(args.benchmarks)
+    if not bench.is_dir():
+        sys.exit(f"the benchmark folder {bench} is absent (set --benchmarks or MARS_BENCHMARKS_DIR)")
+    todo = [(i, seed, st) for i in instances(bench, args.sets.split(","), args.problems.split(","))
+            for seed in range(args.first_seed, args.first_seed + args.seeds) for st in ("paper", "replan")]
+    load_start = os.getloadavg()[0]
     rows = []
-    for name, prob, domain, problem, agent_args in instances(Path(args.benchmarks), args.domains.split(","), args.problems):
-        for seed in range(1, args.seeds + 1):
-            for strategy in ("paper", "replan"):
-                proc = subprocess.run([args.mars, "-q", "simulate", str(domain), str(problem), *agent_args,
-                                       "--seed", str(seed), "--no-effect", args.no_effect,
-                                       "--event-rate", args.event_rate, "--strategy", strategy,
-                                       "--max-ticks", "500", "--time-limit", "120"],
-                                      capture_output=True, text=True)
-                try:
-                    s = json.loads(proc.stdout)
-                except json.JSONDecodeError:
-                    print(f"{name}/{prob} seed {seed} {strategy}: exit {proc.returncode}: {proc.stderr.strip()[:200]}", file=sys.stderr)
-                    continue
-                rows.append({"instance": f"{name}/{prob}", "seed": seed, "strategy": strategy,
-                             "reached": s["status"] == "goal-reached", "failures": s["failures"],
-                             "fixed_by": s["fixed_by"], "deliberation_s": s["deliberation_total_s"],
-                             "deliberation_cpu_s": s["deliberation_cpu_total_s"],
-                             "failure_list": s["failure_list"],
-                             "executed_cost": s["executed_cost"], "plan_cost": s["plan_cost"]})
-        print(f"{name}/{prob}: {args.seeds} seeds done", file=sys.stderr)
-    print(f"# python3 bench/simulate.py --domains {args.domains} --problems {args.problems} --seeds {args.seeds} "
-          f"--no-effect {args.no_effect} --event-rate {args.event_rate}; load average {os.getloadavg()[0]:.1f}")
-    totals, totals_cpu = {}, {}
-    for strategy in ("paper", "replan"):
-        rs = [r for r in rows if r["strategy"] == strategy]
-        if not rs:
-            continue
-        failures = [f for r in rs for f in r["failure_list"]]
-        per_failure = [f["deliberation_s"] for f in failures]
-        per_failure_cpu = [f["deliberation_cpu_s"] for f in failures]
-        fixed, seconds = {}, {}
-        for f in failures:
-            fixed[f["fixed_by"]] = fixed.get(f["fixed_by"], 0) + 1
-            seconds[f["fixed_by"]] = seconds.get(f["fixed_by"], 0) + f["deliberation_cpu_s"]
-        totals[strategy] = sum(per_failure)
-        totals_cpu[strategy] = sum(per_failure_cpu)
-        print(f"{strategy:7s} runs {len(rs):4d}  reached {sum(r['reached'] for r in rs):4d} "
-              f"({100 * sum(r['reached'] for r in rs) / len(rs):.0f}%)  failures {len(failures):5d}  "
-              f"deliberation per failure: median {1e3 * statistics.median(per_failure) if per_failure else float('nan'):.2f} ms, "
-              f"p95 {1e3 * pct(per_failure, 0.95):.2f} ms (CPU median {1e3 * statistics.median(per_failure_cpu) if per_failure_cpu else float('nan'):.2f} ms)")
-        print(f"        fixed by (count, CPU ms in all): " +
-              ", ".join(f"{k} {v} {1e3 * seconds[k]:.1f}" for k, v in sorted(fixed.items())))
-    if totals.get("replan"):
-        print(f"total deliberation, paper / replan: wall {totals['paper'] / totals['replan']:.3f}, "
-              f"CPU {totals_cpu['paper'] / totals_cpu['replan']:.3f} (goal <= 0.1)")
+    with tempfile.TemporaryDirectory() as workdir, \
+            concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        futures = [pool.submit(one_run, args, *inst, seed, st, workdir) for inst, seed, st in todo]
+        for k, f in enumerate(concurrent.futures.as_completed(futures)):
+            rows.append(f.result())
+            if (k + 1) % 20 == 0:
+                print(f"{k + 1}/{len(todo)} runs", file=sys.stderr)
+    rows.sort(key=lambda r: (r["instance"], r["seed"], r["strategy"]))
+    lines = [f"# python3 bench/simulate.py --sets {args.sets} --problems {args.problems} --seeds {args.seeds}"
+             f" --first-seed {args.first_seed} --no-effect {args.no_effect} --event-rate {args.event_rate};"
+             f" load average {load_start:.1f} -> {os.getloadavg()[0]:.1f}"]
+    for r in rows:
+        if "error" in r:
+            lines.append(f"error: {r['instance']} seed {r['seed']} {r['strategy']}: {r['error']}")
+    for domain in sorted({r["domain"] for r in rows}):
+        lines += report([r for r in rows if r["domain"] == domain], domain)
+    lines += report(rows, "total")
+    bad = [r for r in rows if r.get("replayed") is False]
+    lines.append(f"replayed apart from the simulator: {sum(1 for r in rows if r.get('replayed'))} runs reach the goal, "
+                 f"{len(bad)} do not" + "".join(f"\n  {r['instance']} seed {r['seed']} {r['strategy']}" for r in bad))
+    unreached = [r for r in rows if "error" not in r and not r["reached"]]
+    for r in unreached:
+        lines.append(f"not reached: {r['instance']} seed {r['seed']} {r['strategy']}: {r['reason'][:160]}")
+    text = "\n".join(lines)
+    print(text)
+    if args.output:
+        Path(args.output).write_text(text + "\n")
     if args.json:
         Path(args.json).write_text(json.dumps(rows, indent=1))
 

@@ -4,8 +4,10 @@
 
 #include <iostream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/run_log_check.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/progress.h"
@@ -18,12 +20,20 @@ namespace {
 
 struct ValidateOptions {
   std::string domain, problem, plan;
+  std::string events;  // a run's events log instead of a plan
   bool json = false;
 };
 
 ExitCode run_validate(const ValidateOptions& options) {
   pddl::ParsedTask task = pddl::load_task(options.domain, options.problem);
   pddl::report_warnings(task);
+  if (!options.events.empty()) {
+    if (!options.plan.empty()) throw UsageError("give a PLAN or --events, not both");
+    const nlohmann::json report = check_run_log(task.domain, task.problem, options.events);
+    fmt::print("{}\n", report.dump(2));
+    return report["goal_holds"].get<bool>() ? ExitCode::Success : ExitCode::PlanInvalid;
+  }
+  if (options.plan.empty()) throw UsageError("give the PLAN to check (or --events RUN.jsonl)");
   std::string text;
   if (options.plan == "-") {
     text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
@@ -53,8 +63,11 @@ void setup_validate(CLI::App& app, ExitCode& result) {
   sub->add_option("PROBLEM", options->problem, "PDDL problem file")->required();
   sub->add_option("PLAN", options->plan,
                   "IPC plan file ('(action arg ...)' per line, '; cost = N' trailer) or a\n"
-                  "plan.json written by `mars plan`; '-' reads standard input")
-      ->required();
+                  "plan.json written by `mars plan`; '-' reads standard input");
+  sub->add_option("--events", options->events,
+                  "Instead of a plan, the events log of `mars simulate --events`: its world\n"
+                  "events and the actions that had their effect, replayed from the problem's\n"
+                  "init apart from mars's simulator; exit 0 when the goal holds at the end");
   sub->add_flag("--json", options->json,
                 "Print the report as JSON (\"format\": \"mars-validation\", \"version\": 1)");
   sub->footer(

@@ -17,6 +17,10 @@ void add_party_options(CLI::App& sub, PartyFlags& flags) {
                  "Seconds a reactive planner may search for one failure (its online search, a "
                  "helper's search) before the next in the paper's order (default 1)")
       ->check(CLI::PositiveNumber);
+  sub.add_option("--plan-time-limit", flags.plan_time_limit_s,
+                 "Seconds each call of a planning agent may take (the first plan, a replan; "
+                 "default 30)")
+      ->check(CLI::PositiveNumber);
 }
 
 reactive::AgentOptions party_options(const PartyFlags& flags, const sas::PddlText& pddl) {
@@ -27,6 +31,7 @@ reactive::AgentOptions party_options(const PartyFlags& flags, const sas::PddlTex
   options.help_timeout =
       std::chrono::milliseconds(static_cast<long long>(flags.help_timeout_s * 1000));
   options.reactive_time_limit_s = flags.reactive_time_limit_s;
+  options.plan_time_limit_s = flags.plan_time_limit_s;
   // Named agents, or else the domain's MA-PDDL :agent types; without either one agent
   // runs every action.
   if (!flags.agents.empty() || reactive::domain_names_agents(pddl)) {

@@ -20,6 +20,7 @@ struct PartyFlags {
   std::string policy = "keep-goals";
   double help_timeout_s = 10;
   double reactive_time_limit_s = 1;
+  double plan_time_limit_s = 30;
 };
 void add_party_options(CLI::App& sub, PartyFlags& flags);
 // The team resolved against the PDDL (a name that is no object: exit 36).

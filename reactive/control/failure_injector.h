@@ -50,7 +50,7 @@ class FailureInjector {
   ResourceLimits& limits_;
   std::mt19937_64 rng_;
   std::vector<int> pending_no_effect_;  // per scenario event: the executions it still spoils
-  std::optional<AgentPlan> view_;        // the plan's task, for the random model
+  std::optional<AgentPlan> view_;       // the plan's task, for the random model
 };
 
 }  // namespace mars::reactive

@@ -293,6 +293,14 @@ Failure AgentNode::handle_failure(const Discrepancy& d) {
       case Means::GoAround:
         fixed = reactive_.go_around(failure, d);
         break;
+      case Means::AroundOrRetry:
+        fixed = reactive_.go_around(failure, d);
+        if (!fixed) {
+          failure.fixed_by = FixedBy::TPrime;
+          failure.reason = "tried again: nothing goes around it";
+          fixed = true;
+        }
+        break;
       case Means::AskOthers:
         fixed = reactive_.ask_for_help(failure, d);
         break;

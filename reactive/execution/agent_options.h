@@ -38,8 +38,10 @@ struct AgentOptions {
   Composition composition = Composition::Parties;
   Strategy strategy = Strategy::Paper;
   Policy policy = Policy::KeepGoals;
-  ExtendOptions extend;                           // agent and team are set per agent
-  double plan_time_limit_s = 60;                  // each call of the planning agent
+  ExtendOptions extend;  // agent and team are set per agent
+  // Each call of the planning agent: a replan that cannot find a plan in this time gives up
+  // (the run ends without the goal) rather than holding the team for minutes.
+  double plan_time_limit_s = 30;
   std::chrono::milliseconds help_timeout{10000};  // for each helper's answer
   // What a reactive planner may spend on one search (its online search, a helper's search
   // for the fluents): past it, the failure goes on to the next in the paper's order. Large

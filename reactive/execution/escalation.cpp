@@ -10,6 +10,8 @@ const char* means_name(Means means) {
       return "retry";
     case Means::GoAround:
       return "go around";
+    case Means::AroundOrRetry:
+      return "go around, or retry";
     case Means::AskOthers:
       return "ask the others";
     case Means::Replan:
@@ -22,7 +24,8 @@ std::vector<Means> Escalation::next(const Discrepancy& d) {
   std::vector<Means> ladder;
   switch (d.kind) {
     case Discrepancy::Kind::NoEffect:
-      ladder = {Means::Retry, Means::GoAround, Means::AskOthers, Means::Replan};
+      ladder = {Means::Retry,    Means::AroundOrRetry, Means::AroundOrRetry,
+                Means::GoAround, Means::AskOthers,     Means::Replan};
       break;
     case Discrepancy::Kind::Outside:
       ladder = {Means::Replan};

@@ -1,7 +1,8 @@
 // The paper's order, made to progress: the same failure again, with no step of the agent
 // done since, moves up from retrying to going around (T', then a bounded online search), to
 // asking the other agents, to replanning; past that the agent gives up, so no state of the
-// loop repeats forever.
+// loop repeats forever. An action without effect is tried again, then gone around (or, when
+// nothing goes around it, tried again) twice, before anyone else is asked.
 #pragma once
 
 #include <map>
@@ -12,7 +13,9 @@
 
 namespace mars::reactive {
 
-enum class Means { Retry, GoAround, AskOthers, Replan };
+// AroundOrRetry: go around an action that did nothing; when nothing goes around it within
+// the bounds, run it again: an action that fails at random rarely fails three times.
+enum class Means { Retry, GoAround, AroundOrRetry, AskOthers, Replan };
 const char* means_name(Means means);
 
 class Escalation {

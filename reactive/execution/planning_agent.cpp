@@ -125,25 +125,29 @@ bool PlanningAgent::replan(Failure& failure, const std::vector<std::string>& wit
   auto plan = AgentPlan::translate(now, party_.options.team, party_.limits, why_not, without);
   bool planned = false;
   PlanningCost cost;
+  // The old plan first: the steps still to run, when they still reach the goal from the
+  // world as it is. When one of them is an action that keeps doing nothing, a plan without
+  // it is looked for first, and the old steps taken only when there is none.
   const std::set<std::string> distrusted = party_.distrusted();
-  if (plan && party_.plan && without.empty()) {
-    // The old plan first: the steps still to run, when they still reach the goal and none
-    // of them is an action that keeps doing nothing.
-    const std::vector<std::string> rest = party_.plan->remaining_actions();
-    const bool trusted = std::none_of(rest.begin(), rest.end(), [&](const std::string& a) {
-      return distrusted.count(a) != 0;
-    });
-    if (!rest.empty() && trusted && reaches_goal(*plan, rest)) {
-      long long c = 0;
-      for (const std::string& a : rest) c += plan->task().operators[*plan->operator_of(a)].cost;
-      planned = plan->adopt_plan(rest, c, why_not);
-    }
-  }
+  std::vector<std::string> rest;
+  if (plan && party_.plan && without.empty()) rest = party_.plan->remaining_actions();
+  const bool rest_trusted = std::none_of(
+      rest.begin(), rest.end(), [&](const std::string& a) { return distrusted.count(a) != 0; });
+  const auto take_rest = [&] {
+    if (rest.empty() || !reaches_goal(*plan, rest)) return false;
+    long long c = 0;
+    for (const std::string& a : rest) c += plan->task().operators[*plan->operator_of(a)].cost;
+    return plan->adopt_plan(rest, c, why_not);
+  };
+  if (plan && rest_trusted) planned = take_rest();
   if (plan && !planned) {
     planned = plan->make_plan(party_.options.plan_time_limit_s, why_not, distrusted, &cost);
-    if (!planned && !distrusted.empty())  // without them there is none: trust them again
-      planned = plan->make_plan(party_.options.plan_time_limit_s, why_not, {}, &cost);
     if (planned) party_.last_planning = cost;
+    if (!planned && !rest_trusted) planned = take_rest();
+    if (!planned && !distrusted.empty()) {  // without them there is none: trust them again
+      planned = plan->make_plan(party_.options.plan_time_limit_s, why_not, {}, &cost);
+      if (planned) party_.last_planning = cost;
+    }
   }
   if (!planned) {
     if (!without.empty()) why_not += fmt::format(" (without {})", fmt::join(without, ", "));

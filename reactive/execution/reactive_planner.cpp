@@ -187,8 +187,23 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
   }
   const std::vector<std::string> start_atoms =
       needed_now ? party_.relevant_world() : plan.atoms_of_state(start, party_.relevant_world());
-  // Who could make which fluent true (relaxed, with its own actions from where help starts).
+  // Who could make which fluent true (relaxed, with its own actions from where help starts);
+  // first all the others together, which proves at once when nobody can.
   const Team& team = plan.team();
+  {
+    std::vector<char> others(task.num_operators(), 0);
+    for (int op = 0; op < task.num_operators(); ++op)
+      others[op] = team.owner[op] >= 0 && team.agents[team.owner[op]] != party_.name() &&
+                   party_.transport.present(team.agents[team.owner[op]]);
+    const std::vector<char> jointly = relaxed_reachable(task, others, start, needed);
+    if (std::none_of(jointly.begin(), jointly.end(), [](char c) { return c != 0; })) {
+      std::vector<std::string> atoms;
+      for (const sas::Fact& f : needed) atoms.push_back(fact_atom(task, f));
+      failure.reason = fmt::format("nobody can help: no other agent's actions reach {} (relaxed)",
+                                   fmt::join(atoms, ", "));
+      return false;
+    }
+  }
   struct Candidate {
     std::string agent;
     std::vector<char> reaches;

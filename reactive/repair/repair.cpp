@@ -450,8 +450,9 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
       answer.help = obligations_for_help(ts, own, others, state, c.lo);
       nobody = answer.help.empty();
       if (nobody)
-        answer.reason += "; nobody can help: no other agent's actions reach what its remaining "
-                         "steps were to give (relaxed)";
+        answer.reason +=
+            "; nobody can help: no other agent's actions reach what its remaining "
+            "steps were to give (relaxed)";
     }
   }
   if (query.replan && replan_in_task(ts, state, c, limits, answer)) return answer;

@@ -262,6 +262,56 @@ TEST_CASE("fleet: a helper killed mid-run leads to replanning without it, not a 
   CHECK(replan_asked);
 }
 
+TEST_CASE("fleet: the acting agent killed mid-run: the others plan without it and go on",
+          "[fleet]") {
+  SKIP_WITHOUT_BROKER();
+  TestBroker broker;
+  TempDir dir;
+  const std::string team = unique_team();
+  std::map<std::string, std::unique_ptr<Child>> agents;
+  for (const std::string name : {"rover-a", "rover-b", "lander-l"})
+    agents[name] = std::make_unique<Child>(
+        std::vector<std::string>{"agent", "--broker", broker.url(), "--team", team, "--name", name,
+                                 kTeamAgents, kDomain, kTeam},
+        dir / (name + ".out"), dir / (name + ".err"));
+  // No failures: rover B samples the soil at tick 0 and sends it at tick 1.
+  const auto start = Clock::now();
+  Child run(
+      {"simulate", kDomain, kTeam, kTeamAgents, "--broker", broker.url(), "--team", team,
+       "--tick-seconds", "0.5", "--reply-timeout", "20", "--events", (dir / "e.jsonl").string()},
+      dir / "out", dir / "err");
+  REQUIRE(wait_for_tick(run, dir / "err", 0, 30s));
+  agents["rover-b"]->kill(SIGKILL);
+  const int killed_at = last_tick_logged(dir / "err");
+  INFO("rover-b killed at tick " << killed_at);
+  REQUIRE(killed_at < 1);  // before it sent the soil data
+
+  const std::optional<int> exit_code = run.wait_for(40s);
+  INFO("simulate's stderr:\n" << read_text(dir / "err"));
+  REQUIRE(exit_code);
+  CHECK(Clock::now() - start < 40s);  // within the reply timeout, not after it
+  CHECK(*exit_code == 0);
+  const json summary = json::parse(read_text(dir / "out"));
+  CHECK(summary["status"] == "goal-reached");
+  CHECK(summary["lost"] == json::array({"rover-b"}));
+  CHECK(summary["fixed_by"]["replan"] == 1);
+  // The new plan is the others': rover A fetches and sends the soil too.
+  bool new_plan_without = false;
+  for (const json& m : events_of(dir / "e.jsonl")) {
+    if (m["tick"] < killed_at) continue;
+    INFO(m.dump());
+    CHECK(m["from"] != "rover-b");
+    if (m["kind"] == "new-plan" && m["body"]["without"] == json::array({"rover-b"})) {
+      new_plan_without = true;
+      for (const json& a : m["body"]["plan"])
+        CHECK(a.get<std::string>().find("rover-b") == std::string::npos);
+    }
+  }
+  CHECK(new_plan_without);
+  for (const std::string name : {"rover-a", "lander-l"})
+    CHECK(agents[name]->wait_for(5s) == std::optional<int>(0));
+}
+
 TEST_CASE("fleet: a broker restarted during a run is survived", "[fleet]") {
   SKIP_WITHOUT_BROKER();
   const Run local = simulate(kTeam, {kTeamAgents, "--scenario", kTeamScenario});

@@ -169,8 +169,10 @@ TEST_CASE("a state outside T' (two variables changed) is repaired online", "[rea
       task, task.initial_state, {"(not (path w2 w1))", "(not (path w3 w1))", "(at rover-a w3)"}));
   REQUIRE(ts.find(query.observation.state) < 0);
   RepairAnswer a = repair(ctx, query);
-  // w1 cannot be reached: w2->w1 and w3->w1 are blocked.
-  CHECK(a.status == RepairStatus::NeedsHelp);
+  // w1 cannot be reached: w2->w1 and w3->w1 are blocked, and the rock at w1 is sampled only there:
+  // no other agent's actions (the lander's) reach it either, so nobody is asked.
+  CHECK(a.status == RepairStatus::NoHelper);
+  CHECK_THAT(a.reason, Catch::Contains("nobody can help"));
   query.observation = observation_of_state(test::with_atoms(
       task, task.initial_state, {"(not (path w2 w1))", "(at-lander lander-l w3)"}));
   REQUIRE(ts.find(query.observation.state) < 0);

@@ -62,10 +62,10 @@ std::vector<TeamProblem> team_problems() {
   if (std::filesystem::is_directory(ma))
     for (const char* domain : {"rovers", "satellites", "logistics00", "depot"})
       for (const char* problem : {"p01", "p02", "p03"})
-        out.push_back({std::string("codmap ") + domain + "/" + problem,
-                       pddl_of(ma / domain / "domain.pddl",
-                               ma / domain / (std::string(problem) + ".pddl")),
-                       AgentSpec{}});
+        out.push_back(
+            {std::string("codmap ") + domain + "/" + problem,
+             pddl_of(ma / domain / "domain.pddl", ma / domain / (std::string(problem) + ".pddl")),
+             AgentSpec{}});
   return out;
 }
 
@@ -178,9 +178,10 @@ TEST_CASE("every benchmark team plan runs as parallel ticks, the acts of a tick 
     const Schedule schedule = schedule_plan(planned->task, plan, team.owner);
     std::vector<std::vector<std::string>> ticks(schedule.makespan);
     for (std::size_t i = 0; i < plan.size(); ++i)
-      ticks[schedule.time[i]].push_back(planner::pddl_action(planned->task.operators[plan[i]].name));
-    pddl::ParsedTask world = pddl::load_task_text(p.pddl.domain, p.pddl.domain_file,
-                                                  p.pddl.problem, p.pddl.problem_file);
+      ticks[schedule.time[i]].push_back(
+          planner::pddl_action(planned->task.operators[plan[i]].name));
+    pddl::ParsedTask world = pddl::load_task_text(p.pddl.domain, p.pddl.domain_file, p.pddl.problem,
+                                                  p.pddl.problem_file);
     for (int t = 0; t < schedule.makespan; ++t) {
       INFO("tick " << t);
       REQUIRE_FALSE(ticks[t].empty());

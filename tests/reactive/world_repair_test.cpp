@@ -297,7 +297,7 @@ TEST_CASE("failed step: the recovery never contains a_N and rejoins at N or late
       const RepairAnswer a = repair(ctx, query);
       ++checked;
       INFO(p << " step " << step << ": " << status_name(a.status) << " " << a.reason);
-      if (a.status == RepairStatus::NeedsHelp) {
+      if (a.status == RepairStatus::NeedsHelp || a.status == RepairStatus::NoHelper) {
         CHECK_THAT(a.reason, Catch::Contains("--failed-step"));
         continue;
       }
