@@ -171,6 +171,19 @@ void AgentNode::on_monitor_turn() {
           break;
         }
       if (d->step < 0) d.reset();  // a new plan left the step out
+      if (d) switch (monitor_.recheck(d->step)) {
+          case Monitor::Stalled::Still:
+            break;
+          case Monitor::Stalled::DoneByWorld:
+            progress("{}: {} had no effect, but the world now has what it was to do: done", name(),
+                     party_.plan->step_action(d->step));
+            note_step(agent, d->step, party_.plan->step_action(d->step), true);
+            d.reset();
+            break;
+          case Monitor::Stalled::NotApplicable:
+            d.reset();  // not to be tried again from here: the check below finds what broke
+            break;
+        }
     }
     if (!d) d = monitor_.check(agent);
     if (!d) continue;

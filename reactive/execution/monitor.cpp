@@ -88,4 +88,21 @@ Monitor::After Monitor::after(int agent) {
   return out;
 }
 
+Monitor::Stalled Monitor::recheck(int step) {
+  AgentPlan& plan = *party_.plan;
+  const Observation now = plan.sense(party_.relevant_world());
+  if (now.outside()) return Stalled::Still;  // the monitor's check says the world left the task
+  const sas::Operator& op = plan.task().operators[plan.plan().operators[step]];
+  bool all_hold = false;
+  for (const sas::Effect& e : op.effects) {
+    if (!e.conditions.empty()) continue;
+    all_hold = now.state[e.var] == e.value;
+    if (!all_hold) break;
+  }
+  if (all_hold) return Stalled::DoneByWorld;
+  if (!planner::is_applicable(plan.task(), now.state, plan.plan().operators[step]))
+    return Stalled::NotApplicable;
+  return Stalled::Still;
+}
+
 }  // namespace mars::reactive

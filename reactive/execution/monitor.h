@@ -43,6 +43,12 @@ class Monitor {
   };
   // `agent`'s action is over (party.world is what was sensed after it).
   After after(int agent);
+
+  // A step that had no effect, seen again from the world as it is now: still to be tried,
+  // done by the world in the meantime (an event set what it was to set), or no longer
+  // applicable (then trying it again would be refused: the monitor's check finds why).
+  enum class Stalled { Still, DoneByWorld, NotApplicable };
+  Stalled recheck(int step);
   void new_plan() { running_.clear(); }
 
  private:

@@ -234,3 +234,30 @@ TEST_CASE("rovers p08, rover 1's camera lost: help is found, rover 3's, and aske
   CHECK(assist["status"] == "helped");
   CHECK(assist["chosen"] == "rover3");
 }
+
+TEST_CASE("an action without effect is not tried again once the world has changed under it",
+          "[reactive][escalation]") {
+  const auto pddl = pddl_of(test::source_dir() / "domains/mars/domain.pddl",
+                            test::source_dir() / "problems/mars/team.pddl");
+  SimulateOptions options;
+  options.parties.team = {"rover-a", "rover-b", "lander-l"};
+  const std::string move = "(navigate rover-a w2 w1)";
+  std::string where;
+  SECTION("an event did what it was to do: the step is done, no failure") { where = "w1"; }
+  SECTION("an event broke its precondition: repaired from there, never refused by the world") {
+    where = "w3";
+  }
+  options.scenario = {no_effect(0, move, 1), set_atom(1, "(at rover-a w2)", false),
+                      set_atom(1, "(at rover-a " + where + ")", true)};
+  std::vector<Message> log;
+  const SimulateResult result = run(pddl, options, &log);
+  CHECK(result.goal_reached);
+  int tries = 0;
+  for (const Message& m : log) {
+    if (m.kind == MessageKind::Act && m.body["action"] == move) ++tries;
+    INFO(m.to_json().dump());
+    CHECK_FALSE((m.kind == MessageKind::Event && m.body.contains("refused")));
+  }
+  for (const auto& f : result.failures) CHECK(f.what != "no effect: " + move);
+  if (where == "w1") CHECK(tries == 1);
+}
