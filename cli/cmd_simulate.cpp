@@ -1,15 +1,13 @@
 // `mars simulate DOMAIN PROBLEM [--agents ...] [--scenario S.json] [--seed N ...]`: the
 // paper's execution architecture run against a simulated world with injected failures.
 // stdout: the summary (JSON); --events FILE: every message and event, one JSON line each;
-// stderr: a readable log and progress.
+// --report FILE: the run as a picture (HTML); stderr: a readable log and progress.
 #include <fmt/format.h>
-
-#include <mutex>
 
 #include "cli/agent_processes.h"
 #include "cli/commands.h"
-#include "cli/message_text.h"
 #include "cli/party_options.h"
+#include "cli/run_log.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/limits.h"
@@ -36,33 +34,13 @@ struct SimulateCommand {
   double tick_seconds = 0;
   std::string scenario;
   std::string events;
+  std::string report;
   int max_ticks = 1000;
   double no_effect = 0;
   double event_rate = 0;
   std::uint64_t seed = 1;
   std::string time_limit;
   std::string memory_limit;
-};
-
-// The events file and the readable log, from whichever thread sees the messages.
-class EventLog {
- public:
-  void add(const reactive::Message& m) {
-    const std::string line = readable_message(m);
-    nlohmann::json json = m.to_json();
-    json["body"]["time"]["logged_us"] = reactive::monotonic_us();  // when Control saw it
-    std::lock_guard<std::mutex> lock(mutex_);
-    text_ += json.dump() + "\n";
-    if (!line.empty()) progress("tick {}: {}", m.tick, line);
-  }
-  std::string text() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return text_;
-  }
-
- private:
-  mutable std::mutex mutex_;
-  std::string text_;
 };
 
 #ifdef MARS_HAVE_MQTT
@@ -138,6 +116,7 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
 #endif
   OutputSet outputs;  // decided before the work
   if (!cmd.events.empty()) outputs.add(cmd.events);
+  if (!cmd.report.empty()) outputs.add(cmd.report);
 
   sas::PddlText pddl{cmd.domain, cmd.problem, read_file(cmd.domain), read_file(cmd.problem)};
   const pddl::ParsedTask parsed =
@@ -164,12 +143,15 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
     result = run_over_broker(cmd, pddl, options, limits, log);
 #endif
   }
-  if (!cmd.events.empty()) outputs.stage(cmd.events, log.text());
-  outputs.commit();
   nlohmann::json summary = result.summary();
   summary["strategy"] = cmd.parties.strategy;
   summary["composition"] = cmd.parties.composition;
   summary["transport"] = cmd.broker.url.empty() ? "in-process" : cmd.broker.url;
+  if (!cmd.events.empty()) outputs.stage(cmd.events, log.text());
+  if (!cmd.report.empty())
+    outputs.stage(cmd.report, run_report("mars simulate", cmd.domain, cmd.problem, summary,
+                                         options.parties, result, log));
+  outputs.commit();
   fmt::print("{}\n", summary.dump(2));
   if (result.goal_reached) return ExitCode::Success;
   if (result.limit_hit) return result.memory_hit ? ExitCode::OutOfMemory : ExitCode::OutOfTime;
@@ -194,6 +176,8 @@ void setup_simulate(CLI::App& app, ExitCode& result) {
   sub->add_option("--max-ticks", cmd->max_ticks, "Stop after this many ticks (default 1000)")
       ->check(at_least(1));
   sub->add_option("--events", cmd->events, "Write every message and event here (JSON lines)");
+  sub->add_option("--report", cmd->report,
+                  "Write the run as a picture here: one self-contained HTML file");
   sub->add_option("--broker", cmd->broker.url,
                   "mqtt://HOST:PORT: the agents are `mars agent` processes on this broker");
   sub->add_option("--team", cmd->broker.team, "The team's topic name on the broker (default mars)");

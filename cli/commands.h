@@ -26,6 +26,7 @@ void setup_show(CLI::App& app, ExitCode& result);
 void setup_agents(CLI::App& app, ExitCode& result);
 void setup_assist(CLI::App& app, ExitCode& result);
 void setup_simulate(CLI::App& app, ExitCode& result);
+void setup_run(CLI::App& app, ExitCode& result);
 void setup_agent(CLI::App& app, ExitCode& result);
 
 // --agents and --agent-type, shared by `mars agents`, `mars plan` and the parties.

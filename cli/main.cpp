@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   cli::setup_agents(app, result);
   cli::setup_assist(app, result);
   cli::setup_simulate(app, result);
+  cli::setup_run(app, result);
   cli::setup_agent(app, result);
 
   // For the build: the man page and the bash completion from the options defined above.

@@ -17,6 +17,9 @@ std::string readable_body(const reactive::Message& m) {
       return fmt::format("{} executes {}", m.from, read_act(m).action);
     case MessageKind::Event: {
       const EventBody e = read_event(m);
+      if (!e.executor.empty())
+        return fmt::format("{}'s executor: {} {}: {}", e.executor,
+                           e.action.empty() ? std::string("sensing") : e.action, e.outcome, e.why);
       if (!e.refused.empty()) return fmt::format("the world refuses {}", e.refused);
       return fmt::format("event: {} becomes {}", e.atom, e.value ? "true" : "false");
     }

@@ -30,4 +30,16 @@ TeamTopics::Parsed TeamTopics::parse(const std::string& topic) const {
   return {};
 }
 
+std::optional<TeamTopics::ExecutorTopic> TeamTopics::parse_executor(
+    const std::string& topic) const {
+  const std::string head = prefix_ + "executor/";
+  if (topic.compare(0, head.size(), head) != 0) return std::nullopt;
+  const std::string rest = topic.substr(head.size());
+  const std::size_t slash = rest.find('/');
+  if (slash == std::string::npos || slash == 0) return std::nullopt;
+  ExecutorTopic out{rest.substr(0, slash), rest.substr(slash + 1)};
+  if (out.leaf.empty() || out.leaf.find('/') != std::string::npos) return std::nullopt;
+  return out;
+}
+
 }  // namespace mars::net

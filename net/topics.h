@@ -2,8 +2,13 @@
 //   mars/<team>/to/<name>        messages to one party
 //   mars/<team>/to/all           messages to every party but the sender
 //   mars/<team>/presence/<name>  retained: {"name": .., "status": "up" | "down"}
+// and those of the executors outside mars (net/mqtt_executors.h):
+//   mars/<team>/executor/<agent>/in        mars -> the agent's executor
+//   mars/<team>/executor/<agent>/out       the executor -> mars
+//   mars/<team>/executor/<agent>/presence  retained: {"status": "up" | "down"}
 #pragma once
 
+#include <optional>
 #include <string>
 
 namespace mars::net {
@@ -29,6 +34,17 @@ class TeamTopics {
     std::string name;  // the addressee ("all" too) or the party whose presence it is
   };
   Parsed parse(const std::string& topic) const;
+
+  // An agent's executor: `leaf` is "in", "out" or "presence"; agent "+" for every agent.
+  std::string executor(const std::string& agent, const std::string& leaf) const {
+    return prefix_ + "executor/" + agent + "/" + leaf;
+  }
+  struct ExecutorTopic {
+    std::string agent;
+    std::string leaf;
+  };
+  // "mars/<team>/executor/<agent>/<leaf>", or nullopt.
+  std::optional<ExecutorTopic> parse_executor(const std::string& topic) const;
 
  private:
   std::string team_;

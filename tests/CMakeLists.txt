@@ -50,6 +50,8 @@ mars_test_suite(planner mars_planner mars_validate)
 mars_test_suite(validate mars_validate)
 mars_test_suite(reactive mars_control)
 mars_test_suite(cli mars_core)
+# `mars run` with the reference executor of examples/executor/ as processes (tests/run).
+mars_test_suite(run mars_validate)
 if(TARGET mars_net)
   # A broker of the test's own (tests/support/broker.h), for any suite that talks MQTT.
   add_library(mars_test_broker OBJECT support/broker.cpp)

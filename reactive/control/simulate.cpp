@@ -9,13 +9,10 @@
 
 #include "core/error.h"
 #include "core/progress.h"
-#include "parser/atom_text.h"
-#include "parser/parser.h"
-#include "reactive/control/failure_injector.h"
+#include "reactive/control/simulation.h"
 #include "reactive/repair/reground.h"
 #include "reactive/transport/protocol.h"
 #include "sas/translate.h"
-#include "validate/execution.h"
 
 namespace mars::reactive {
 
@@ -80,16 +77,13 @@ namespace {
 class Control {
  public:
   Control(const sas::PddlText& pddl, const SimulateOptions& options, Transport& transport,
-          ResourceLimits& limits)
+          ResourceLimits& limits, World& world)
       : pddl_(pddl),
         options_(options),
         transport_(transport),
         limits_(limits),
         parties_(parties_of(options.parties)),
-        parsed_(
-            pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file)),
-        world_(parsed_.domain, parsed_.problem),
-        failures_(pddl, options.parties.team, options.scenario, options.random, limits) {
+        world_(world) {
     for (const Party& p : parties_)
       if (p.role != Role::Monitor) result_.timeline[p.name] = "";
   }
@@ -109,6 +103,7 @@ class Control {
     for (tick_ = 0; tick_ < options_.max_ticks; ++tick_) {
       result_.ticks = tick_;
       inject_events();
+      if (!take_lost()) return stop();
       if (world_.goal_holds()) {
         result_.goal_reached = true;
         return stop();
@@ -154,7 +149,7 @@ class Control {
   // a failure), then every party acts when its next step is free; the world applies the
   // acts of the tick in the team's order, and each party that acted senses the outcome.
   bool run_tick() {
-    send(MessageKind::Tick, "all", TickBody{world_.true_atoms()});
+    send(MessageKind::Tick, "all", TickBody{world_.atoms()});
     std::map<std::string, char> did;
     for (const Party& party : active_parties()) {
       send(MessageKind::Turn, party.name, TurnBody{"monitor"});
@@ -175,8 +170,9 @@ class Control {
       if (!take_turn(executor, acts, did, executors)) return lose(executor);
     apply(acts);
     const bool one_monitor = options_.parties.composition == Composition::OneMonitor;
+    const std::vector<std::string> sensed = world_.atoms();
     for (const Acted& a : acts) {
-      send(MessageKind::Sensed, a.party, SensedBody{a.act.action, world_.true_atoms()});
+      send(MessageKind::Sensed, a.party, SensedBody{a.act.action, sensed});
       // With one monitor, the executor's observation goes to the monitor, which answers.
       const auto done = await_tick_done(one_monitor ? kMonitorName : a.party);
       if (!done) return lose(a.party);
@@ -191,7 +187,36 @@ class Control {
       const auto it = did.find(name);
       line += it == did.end() ? '.' : it->second;
     }
-    return true;
+    return take_lost();
+  }
+
+  // The agents whose executors the world lost: lost parties, for whom the others plan again
+  // (once for all of them). False when the run cannot go on.
+  bool take_lost() {
+    std::vector<World::Lost> gone;
+    for (const World::Lost& g : world_.take_lost())
+      if (std::find(result_.lost.begin(), result_.lost.end(), g.agent) == result_.lost.end())
+        gone.push_back(g);
+    if (gone.empty()) return true;
+    std::vector<std::string> names;
+    for (const World::Lost& g : gone) {
+      progress("control: the executor of {} is gone at tick {}: {}", g.agent, tick_, g.why);
+      names.push_back(g.agent);
+    }
+    result_.reason = fmt::format("the executor of {} is gone at tick {}: {}",
+                                 fmt::join(names, ", "), tick_, gone.front().why);
+    result_.unavailable = true;
+    const auto left = std::count_if(parties_.begin(), parties_.end(), [&](const Party& p) {
+      return p.role != Role::Monitor &&
+             std::find(result_.lost.begin(), result_.lost.end(), p.name) == result_.lost.end() &&
+             std::find(names.begin(), names.end(), p.name) == names.end();
+    });
+    if (left == 0) {  // nobody is left to act
+      result_.lost.insert(result_.lost.end(), names.begin(), names.end());
+      return false;
+    }
+    result_.lost.insert(result_.lost.end(), names.begin(), names.end() - 1);
+    return lose(names.back());
   }
 
   // The act turn of `name`: its act, or what it says instead.
@@ -293,8 +318,10 @@ class Control {
         if (result_.plans_made++ == 0) {
           result_.plan_cost = plan.cost;
           std::string why_not;
-          if (view_ && view_->adopt_plan(plan.plan, plan.cost, why_not))
+          if (view_ && view_->adopt_plan(plan.plan, plan.cost, why_not)) {
             result_.makespan = view_->progress().schedule().makespan;
+            keep_planned(*view_);
+          }
         }
         return false;
       }
@@ -336,12 +363,25 @@ class Control {
     return false;
   }
 
+  // The first plan's schedule, for the report.
+  void keep_planned(const AgentPlan& plan) {
+    const Schedule& schedule = plan.progress().schedule();
+    for (int step = 0; step < plan.steps(); ++step) {
+      const int agent = plan.progress().agent_of_step(step);
+      const auto& agents = plan.team().agents;
+      result_.planned.push_back(
+          {agent >= 0 && agent < static_cast<int>(agents.size()) ? agents[agent] : "agent",
+           plan.step_action(step), schedule.time[step]});
+    }
+  }
+
   // Tells each party in turn that the run is over and takes its report: one at a time, so
   // the events come in the same order whatever carries them; one that is gone does not
   // hold the end up.
   SimulateResult stop() {
     transport_.settle();
     const std::string status = result_.goal_reached ? "goal-reached" : "failed";
+    world_.finish(status);
     for (const Party& party : active_parties()) {
       if (!transport_.present(party.name)) continue;  // gone: nobody to tell
       send(MessageKind::Stop, party.name, StopBody{status});
@@ -367,7 +407,7 @@ class Control {
 
   void take_plan(const NewPlanBody& plan) {
     upcoming_.assign(plan.plan.begin(), plan.plan.end());
-    failures_.new_plan(plan);
+    world_.new_plan(plan);
     // Control grounds the plan's task too: to check that the acts of one tick do not
     // interfere.
     sas::PddlText now = pddl_;
@@ -412,45 +452,32 @@ class Control {
                           tick_, acts[i].act.action, acts[j].act.action));
   }
 
-  // The world applies the acts of one tick, in the team's order.
+  // What the world says, from "world".
+  World::Emit emit() {
+    return [this](const std::string& to, const EventBody& event) {
+      send(MessageKind::Event, to, event, "world");
+    };
+  }
+
+  // The world runs the acts of one tick, in the team's order.
   void apply(const std::vector<Acted>& acts) {
     check_interference(acts);
+    std::vector<WorldAct> run;
     for (const Acted& a : acts) {
-      const std::string& text = a.act.action;
       result_.executed_cost += a.act.cost;
-      if (failures_.no_effect(tick_, text)) continue;
-      std::size_t pos = 0;
-      const pddl::AtomText atom = pddl::read_atom(text, pos, "action");
-      if (const auto refused = world_.apply({atom.name, atom.args, 0, 0}, tick_ + 1)) {
-        EventBody event;
-        event.refused = text;
-        event.why = refused->message;
-        send(MessageKind::Event, a.party, event, "world");
-      }
+      run.push_back({a.party, a.act.action});
     }
+    world_.apply(tick_, run, emit());
   }
 
-  void set_world_atom(const std::string& atom, bool value, const std::string& cause) {
-    world_.set_atom(atom, value);
-    send(MessageKind::Event, "all", EventBody{atom, value, cause, {}, {}}, "world");
-  }
-
-  void inject_events() {
-    failures_.at_tick(
-        tick_, [&] { return world_.true_atoms(); }, upcoming_,
-        [&](const std::string& atom, bool value, const std::string& cause) {
-          set_world_atom(atom, value, cause);
-        });
-  }
+  void inject_events() { world_.begin_tick(tick_, upcoming_, emit()); }
 
   const sas::PddlText& pddl_;
   const SimulateOptions& options_;
   Transport& transport_;
   ResourceLimits& limits_;
   std::vector<Party> parties_;
-  pddl::ParsedTask parsed_;
-  validate::Execution world_;
-  FailureInjector failures_;
+  World& world_;
   std::deque<std::string> upcoming_;  // the actions still to run, as Control sees them
   std::optional<AgentPlan> view_;     // the plan's task, to check the acts of a tick
   SimulateResult result_;
@@ -462,13 +489,25 @@ class Control {
 }  // namespace
 
 SimulateResult run_control(const sas::PddlText& pddl, const SimulateOptions& options,
-                           Transport& transport, ResourceLimits& limits) {
-  Control control(pddl, options, transport, limits);
+                           Transport& transport, ResourceLimits& limits, World& world) {
+  Control control(pddl, options, transport, limits, world);
   return control.run();
+}
+
+SimulateResult run_control(const sas::PddlText& pddl, const SimulateOptions& options,
+                           Transport& transport, ResourceLimits& limits) {
+  Simulation world(pddl, options.parties.team, options.scenario, options.random, limits);
+  return run_control(pddl, options, transport, limits, world);
 }
 
 SimulateResult simulate(const sas::PddlText& pddl, const SimulateOptions& options,
                         InProcessBus& bus, ResourceLimits& limits) {
+  Simulation world(pddl, options.parties.team, options.scenario, options.random, limits);
+  return run_in_process(pddl, options, bus, limits, world);
+}
+
+SimulateResult run_in_process(const sas::PddlText& pddl, const SimulateOptions& options,
+                              InProcessBus& bus, ResourceLimits& limits, World& world) {
   bus.join(kControlName);
   std::vector<std::unique_ptr<AgentNode>> nodes;
   for (const Party& party : parties_of(options.parties)) {
@@ -476,7 +515,7 @@ SimulateResult simulate(const sas::PddlText& pddl, const SimulateOptions& option
     AgentNode* node = nodes.back().get();
     bus.join(party.name, [node](const Message& m) { node->handle(m); });
   }
-  return run_control(pddl, options, bus, limits);
+  return run_control(pddl, options, bus, limits, world);
 }
 
 }  // namespace mars::reactive

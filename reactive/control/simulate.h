@@ -1,10 +1,10 @@
-// The execution architecture of the paper (section 2.1, Fig. 2) as a simulation. Control
-// keeps the clock and the Simulation, the true world (PDDL atoms with the validator's
-// semantics, so an event can change a static fact or put the world outside an agent's
-// task), and runs the protocol of docs/messages.md with the parties of
-// reactive/execution/agent_node.h: each tick it tells every party what the sensors read, the party
-// whose action is next checks its monitor parameters and acts (or repairs, asks the others,
-// replans), and the world applies the action or refuses it.
+// The execution architecture of the paper (section 2.1, Fig. 2). Control keeps the clock
+// and runs the protocol of docs/messages.md with the parties of
+// reactive/execution/agent_node.h in a world (control/world.h): the Simulation's true world
+// (control/simulation.h), or what external executors report (control/external_world.h).
+// Each tick it tells every party what the sensors read, the party whose action is next
+// checks its monitor parameters and acts (or repairs, asks the others, replans), and the
+// world runs the action.
 #pragma once
 
 #include <chrono>
@@ -15,6 +15,7 @@
 
 #include "core/limits.h"
 #include "reactive/control/scenario.h"
+#include "reactive/control/world.h"
 #include "reactive/execution/agent_node.h"
 #include "reactive/transport/bus.h"
 #include "reactive/transport/messages.h"
@@ -61,16 +62,30 @@ struct SimulateResult {
   // 'f' a failure handled, 'w' waiting for others, '.' nothing left to do).
   std::map<std::string, std::string> timeline;
   std::vector<std::string> lost;  // parties that went away during the run
+  // The first plan as scheduled, step by step: what the run is drawn against
+  // (control/run_report.h).
+  struct PlannedStep {
+    std::string agent;
+    std::string action;
+    int start = 0;  // its tick on the schedule's clock
+  };
+  std::vector<PlannedStep> planned;
   nlohmann::json summary() const;
 };
 
-// Control and the Simulation over `transport`; the parties of options.parties take part
-// elsewhere (on the same bus, or as `mars agent` processes over a broker). Throws
-// InputError / UsageError for bad input before the run starts.
+// Control in `world` over `transport`; the parties of options.parties take part elsewhere
+// (on the same bus, or as `mars agent` processes over a broker). Throws InputError /
+// UsageError for bad input before the run starts.
+SimulateResult run_control(const sas::PddlText& pddl, const SimulateOptions& options,
+                           Transport& transport, ResourceLimits& limits, World& world);
+// The same in the Simulation of options.scenario and options.random.
 SimulateResult run_control(const sas::PddlText& pddl, const SimulateOptions& options,
                            Transport& transport, ResourceLimits& limits);
 
-// Everything in one process: every party joins `bus`, then Control runs.
+// Everything in one process: every party joins `bus`, then Control runs in `world`.
+SimulateResult run_in_process(const sas::PddlText& pddl, const SimulateOptions& options,
+                              InProcessBus& bus, ResourceLimits& limits, World& world);
+// The same in the Simulation.
 SimulateResult simulate(const sas::PddlText& pddl, const SimulateOptions& options,
                         InProcessBus& bus, ResourceLimits& limits);
 

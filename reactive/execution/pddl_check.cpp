@@ -19,8 +19,7 @@ bool plan_reaches_goal(const sas::PddlText& pddl, const std::vector<std::string>
     for (std::size_t i = 0; i < actions.size(); ++i) {
       std::size_t pos = 0;
       const pddl::AtomText atom = pddl::read_atom(actions[i], pos, "action");
-      if (const auto issue =
-              run.apply({atom.name, atom.args, 0, 0}, static_cast<int>(i) + 1)) {
+      if (const auto issue = run.apply({atom.name, atom.args, 0, 0}, static_cast<int>(i) + 1)) {
         why_not = fmt::format("step {} ({}) cannot run: {}", i + 1, actions[i], issue->message);
         return false;
       }

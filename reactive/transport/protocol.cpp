@@ -170,8 +170,8 @@ NewPlanBody read_new_plan(const Message& m) {
 
 EventBody read_event(const Message& m) {
   const BodyReader b(m);
-  return {b.string("atom"), b.boolean("value", false), b.string("cause"), b.string("refused"),
-          b.string("why")};
+  return {b.string("atom"), b.boolean("value", false), b.string("cause"),  b.string("refused"),
+          b.string("why"),  b.string("executor"),      b.string("action"), b.string("outcome")};
 }
 
 TickDoneBody read_tick_done(const Message& m) {
@@ -265,6 +265,8 @@ json to_body(const NewPlanBody& b) {
 }
 
 json to_body(const EventBody& b) {
+  if (!b.executor.empty())
+    return {{"executor", b.executor}, {"action", b.action}, {"outcome", b.outcome}, {"why", b.why}};
   if (!b.refused.empty()) return {{"refused", b.refused}, {"why", b.why}};
   return {{"atom", b.atom}, {"value", b.value}, {"cause", b.cause}};
 }

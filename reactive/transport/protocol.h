@@ -115,6 +115,12 @@ struct EventBody {  // from "world": an atom set by an event, or an action refus
   std::string cause;
   std::string refused;  // the action the world refused; then `why`
   std::string why;
+  // An external executor's outcome that is not a plain "done" (`mars run`): the agent whose
+  // executor it is, the action ("" for a sense request), "failed", "no-effect", "late",
+  // "malformed", "gone" or "done" (done, where mars believed it could not run); then `why`.
+  std::string executor;
+  std::string action;
+  std::string outcome;
 };
 
 struct FailureReport {

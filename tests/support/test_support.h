@@ -2,6 +2,7 @@
 // way to run `mars` as a user would (exit code, stdout and stderr apart).
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -29,11 +30,16 @@ struct CommandOutput {
   int exit_code = -1;
   std::string out;
   std::string err;
+  bool timed_out = false;  // run_mars_within: killed at its limit
+  double seconds = 0;      // run_mars_within: how long it ran
 };
 // Runs the built mars binary with `args` (no shell; arguments passed as they are).
 // `stdin_text` is fed to its standard input when given.
 CommandOutput run_mars(const std::vector<std::string>& args,
                        const std::optional<std::string>& stdin_text = std::nullopt);
+// The same, in a process group of its own that is killed (with whatever it started) when it
+// runs longer than `limit`: for runs that must not hang.
+CommandOutput run_mars_within(const std::vector<std::string>& args, std::chrono::seconds limit);
 
 // A fresh empty directory under the system temp dir, removed when the object dies.
 class TempDir {
