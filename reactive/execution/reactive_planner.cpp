@@ -7,7 +7,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "planner/plan.h"
-#include "reactive/team/relaxed_reach.h"
+#include "reactive/agents/relaxed_reach.h"
 #include "reactive/team/team_json.h"
 
 namespace mars::reactive {
@@ -148,8 +148,11 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
   AgentPlan& plan = *party_.plan;
   const sas::Task& task = plan.task();
   const Observation now = plan.sense(party_.relevant_world());
-  const std::vector<char> disabled = disabled_operators(task, now);
-  // Whether `op` can run in `state`: applicable, and no static fact it relies on is false.
+  std::vector<char> disabled = disabled_operators(task, now);
+  for (const std::string& a : party_.distrusted())
+    if (const auto op = plan.operator_of(a)) disabled[*op] = 1;
+  // Whether `op` can run in `state`: applicable, no static fact it relies on is false, and
+  // it is not an action that keeps doing nothing.
   const auto runs = [&](const std::vector<int>& state, int op) {
     return !disabled[op] && planner::is_applicable(task, state, op);
   };
@@ -184,8 +187,23 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
   }
   const std::vector<std::string> start_atoms =
       needed_now ? party_.relevant_world() : plan.atoms_of_state(start, party_.relevant_world());
-  // Who could make which fluent true (relaxed, with its own actions from where help starts).
+  // Who could make which fluent true (relaxed, with its own actions from where help starts);
+  // first all the others together, which proves at once when nobody can.
   const Team& team = plan.team();
+  {
+    std::vector<char> others(task.num_operators(), 0);
+    for (int op = 0; op < task.num_operators(); ++op)
+      others[op] = team.owner[op] >= 0 && team.agents[team.owner[op]] != party_.name() &&
+                   party_.transport.present(team.agents[team.owner[op]]);
+    const std::vector<char> jointly = relaxed_reachable(task, others, start, needed);
+    if (std::none_of(jointly.begin(), jointly.end(), [](char c) { return c != 0; })) {
+      std::vector<std::string> atoms;
+      for (const sas::Fact& f : needed) atoms.push_back(fact_atom(task, f));
+      failure.reason = fmt::format("nobody can help: no other agent's actions reach {} (relaxed)",
+                                   fmt::join(atoms, ", "));
+      return false;
+    }
+  }
   struct Candidate {
     std::string agent;
     std::vector<char> reaches;
