@@ -18,8 +18,9 @@ its actions and its scenario changed, and as false what mars believes of its age
 is not so. The rest of the world it takes from what mars believes ("believed" in each
 sense request): a robot knows itself, not the others.
 
-Failures on command (each the first time it applies):
+Failures on command (each the first time it applies, or the first "times" times):
   --scenario FILE        mars's scenario format ({"events": [{"tick": 0, "no_effect": A},
+                         {"tick": 0, "no_effect": A, "times": 3},
                          {"tick": 1, "set": ATOM, "value": false}, {"tick": 2, "remove": ATOM}]})
                          plus {"tick": T, "fail": A}, {"tick": T, "late": true},
                          {"tick": T, "malformed": true} and {"tick": T, "die": true}
@@ -89,7 +90,9 @@ class Failures:
             if e.get("used") or kind not in e or e["tick"] > tick:
                 continue
             if e[kind] is True or parse_atom(e[kind]) == parse_atom(action):
-                e["used"] = True
+                # {"times": N}: the first N runs from the tick on (a broken actuator).
+                e["times"] = e.get("times", 1) - 1
+                e["used"] = e["times"] <= 0
                 return e
         return None
 

@@ -11,6 +11,7 @@
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
 #include <thread>
 
@@ -29,9 +30,19 @@ const std::string kTeam = (source_dir() / "problems/mars/team.pddl").string();
 const std::string kScenario = (source_dir() / "problems/mars/team-scenario.json").string();
 const std::vector<std::string> kAgents = {"rover-a", "rover-b", "lander-l"};
 
-bool paho_missing() {
-  return std::system("python3 -c 'import paho.mqtt.client' >/dev/null 2>&1") != 0;
+// The Python that has paho: `python3` on the PATH, else Debian's own (a python3 of pyenv or
+// a virtualenv first on the PATH does not see Debian's python3-paho-mqtt).
+const std::optional<std::string>& python_with_paho() {
+  static const std::optional<std::string> found = []() -> std::optional<std::string> {
+    for (const char* python : {"python3", "/usr/bin/python3"})
+      if (std::system(
+              (std::string(python) + " -c 'import paho.mqtt.client' >/dev/null 2>&1").c_str()) == 0)
+        return std::string(python);
+    return std::nullopt;
+  }();
+  return found;
 }
+bool paho_missing() { return !python_with_paho(); }
 
 #define SKIP_WITHOUT_BROKER_OR_PAHO()                                                        \
   if (!TestBroker::binary()) {                                                               \
@@ -81,8 +92,9 @@ class Process {
 
 std::string executor(const std::string& url, const std::string& team, const std::string& agent,
                      const std::string& flags) {
-  return "python3 '" + (source_dir() / "examples/executor/mars_executor.py").string() +
-         "' --broker " + url + " --team " + team + " --agent " + agent + " " + flags;
+  return *python_with_paho() + " '" +
+         (source_dir() / "examples/executor/mars_executor.py").string() + "' --broker " + url +
+         " --team " + team + " --agent " + agent + " " + flags;
 }
 
 bool wait_for_text(const fs::path& file, const std::string& text, std::chrono::seconds limit) {
