@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
 #include "parser/parser.h"
 #include "tests/support/test_support.h"
@@ -118,6 +119,20 @@ TEST_CASE("run: the Mars team with one executor for the team, through the scenar
         std::set<std::string>(own.begin(), own.end()));
   // The rover's move that did nothing came back from the executor as its outcome.
   CHECK(executor_events(dir / "events.jsonl", "no-effect").size() == 1);
+  // The run's events replay on the PDDL apart from mars's belief (`mars validate --events`):
+  // every action that had its effect could run, and the goal holds at the end.
+  const auto replay = test::run_mars(
+      {"-q", "validate", kDomain, kTeam, "--events", (dir / "events.jsonl").string()});
+  INFO(replay.out << replay.err);
+  CHECK(replay.exit_code == 0);
+  const json check = json::parse(replay.out);
+  CHECK(check["valid"] == true);
+  CHECK(check["goal_holds"] == true);
+  // Every act of the run but the one without effect.
+  int acts = 0;
+  std::istringstream in(test::read_text(dir / "events.jsonl"));
+  for (std::string line; std::getline(in, line);) acts += json::parse(line)["kind"] == "act";
+  CHECK(check["actions"] == acts - 1);
 }
 
 TEST_CASE("run: the Mars team with one executor process per robot", "[run]") {
