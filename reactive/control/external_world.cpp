@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "parser/atom_text.h"
+#include "sas/task.h"
 
 namespace mars::reactive {
 
@@ -40,6 +41,17 @@ ExternalWorld::ExternalWorld(const sas::PddlText& pddl, std::vector<std::string>
       belief_(parsed_.domain, parsed_.problem) {
   std::string why_not;
   task_ = AgentPlan::translate(pddl_, {}, limits, why_not);
+  if (task_)
+    for (const sas::Variable& var : task_->task().variables) {
+      std::vector<std::string> atoms;
+      for (const std::string& value : var.values)
+        if (value.rfind("Atom ", 0) == 0)
+          atoms.push_back(pddl::normalize_atom(sas::value_name_to_pddl(value)));
+      if (atoms.size() < 2) continue;
+      for (const std::string& atom : atoms)
+        for (const std::string& other : atoms)
+          if (other != atom) rivals_[atom].push_back(other);
+    }
   for (ExecutorEndpoint& x : executors) {
     Endpoint e;
     e.agents = std::move(x.agents);
@@ -263,6 +275,7 @@ void ExternalWorld::check_senses(const Senses& senses, const std::string& where,
   } else {
     const std::vector<std::string> before = after_action(done_action);
     after.insert(before.begin(), before.end());
+    for (const std::string& atom : excluded_by(senses)) after.erase(atom);
     for (const std::string& atom : senses.true_atoms) after.insert(pddl::normalize_atom(atom));
     for (const std::string& atom : senses.false_atoms) after.erase(pddl::normalize_atom(atom));
   }
@@ -284,6 +297,7 @@ void ExternalWorld::take_senses(const Senses& senses, const Endpoint& e, const E
       if (!seen.count(atom)) belief_.set_atom(atom, false);
     for (const std::string& atom : listed) belief_.set_atom(atom, true);
   } else {
+    for (const std::string& atom : excluded_by(senses)) belief_.set_atom(atom, false);
     for (const std::string& atom : senses.true_atoms)
       belief_.set_atom(pddl::normalize_atom(atom), true);
     for (const std::string& atom : senses.false_atoms)
@@ -304,6 +318,18 @@ void ExternalWorld::take_senses(const Senses& senses, const Endpoint& e, const E
     if (!is.count(atom)) change(atom, false);
   for (const std::string& atom : after)
     if (!was.count(atom)) change(atom, true);
+}
+
+std::vector<std::string> ExternalWorld::excluded_by(const Senses& senses) const {
+  if (senses.world) return {};
+  std::unordered_set<std::string> sensed;
+  for (const std::string& atom : senses.true_atoms) sensed.insert(pddl::normalize_atom(atom));
+  std::vector<std::string> out;
+  for (const std::string& atom : sensed)
+    if (const auto it = rivals_.find(atom); it != rivals_.end())
+      for (const std::string& other : it->second)
+        if (!sensed.count(other)) out.push_back(other);  // two sensed true: check_senses says so
+  return out;
 }
 
 void ExternalWorld::take_done(const WorldAct& act, const Endpoint& e, const Emit& emit) {

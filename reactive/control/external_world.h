@@ -5,7 +5,8 @@
 // dispatched to its agent's executor, all at once (robots act together), each answer
 // taken in the team's order. An outcome "done" applies the action to the belief with the
 // validator's semantics (as a knowledge base does when an action succeeds); then what the
-// executor senses overrides the belief. The parties monitor and repair on the belief as in
+// executor senses overrides the belief (an atom sensed true also makes false the others of
+// its variable in the task). The parties monitor and repair on the belief as in
 // a simulation.
 //
 // What can go wrong with an executor, and what mars does (never waiting past a deadline):
@@ -26,6 +27,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "core/limits.h"
@@ -100,6 +102,9 @@ class ExternalWorld : public World {
   std::vector<std::string> after_action(const std::string& action);
   // Takes `senses` into the belief; each change is an event "sensed by ...".
   void take_senses(const Senses& senses, const Endpoint& e, const Emit& emit);
+  // The atoms a partial sense makes false without listing them: those the task holds in
+  // the same variable as an atom sensed true (a rover sensed at w1 is not at w2).
+  std::vector<std::string> excluded_by(const Senses& senses) const;
   // An outcome "done": the action's effects on the belief.
   void take_done(const WorldAct& act, const Endpoint& e, const Emit& emit);
 
@@ -110,6 +115,8 @@ class ExternalWorld : public World {
   validate::Execution belief_;
   // The problem's task: what a world can be (one value per variable: a rover in one place).
   std::optional<AgentPlan> task_;
+  // Per atom of a variable with several atoms: the others of its variable.
+  std::unordered_map<std::string, std::vector<std::string>> rivals_;
   std::vector<Endpoint> endpoints_;
   std::vector<Lost> lost_;
   long long next_id_ = 1;

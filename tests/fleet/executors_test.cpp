@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
+#include <sstream>
 #include <thread>
 
 #include "tests/support/broker.h"
@@ -181,6 +182,48 @@ TEST_CASE("executors over MQTT: a robot killed mid-run is lost by its last will,
   CHECK(summary["lost"] == json::array({"rover-b"}));
   CHECK(summary["status"] == "goal-reached");
   CHECK(read_text(dir / "events.jsonl").find("last will") != std::string::npos);
+}
+
+TEST_CASE("executors over MQTT: a malformed and a late answer are no outcome, the run goes on",
+          "[fleet][run]") {
+  SKIP_WITHOUT_BROKER_OR_PAHO();
+  TestBroker broker;
+  TempDir dir;
+  const std::string team = unique_team();
+  // Rover A's first answer is not JSON; rover B's first comes 1.5 s after its deadline of 1 s
+  // (and is dropped when it comes). Each counts as an action without effect, handled as
+  // any other; neither robot is lost.
+  Process a(executor(broker.url(), team, "rover-a", "--malformed-at-tick 0"), dir / "a.err");
+  Process b(executor(broker.url(), team, "rover-b", "--late-at-tick 0 --late-by 1.5"),
+            dir / "b.err");
+  Process l(executor(broker.url(), team, "lander-l", ""), dir / "l.err");
+  const auto r = run_mars_within({"-q", "run", kDomain, kTeam, "--agents=rover-a,rover-b,lander-l",
+                                  "--executor-broker", broker.url(), "--team", team, "--deadline",
+                                  "1", "--events", (dir / "events.jsonl").string()},
+                                 std::chrono::seconds(240));
+  INFO(r.err);
+  REQUIRE_FALSE(r.timed_out);
+  CHECK(r.exit_code == 0);
+  const json summary = json::parse(r.out);
+  CHECK(summary["status"] == "goal-reached");
+  CHECK_FALSE(summary.contains("lost"));
+  // outcome -> (executor, action)
+  std::map<std::string, std::vector<std::pair<std::string, std::string>>> troubles;
+  std::istringstream in(read_text(dir / "events.jsonl"));
+  for (std::string line; std::getline(in, line);) {
+    const json m = json::parse(line);
+    if (m["kind"] == "event" && m["body"].contains("executor"))
+      troubles[m["body"]["outcome"]].emplace_back(m["body"]["executor"], m["body"]["action"]);
+  }
+  using Trouble = std::pair<std::string, std::string>;
+  CHECK(troubles["malformed"] == std::vector<Trouble>{{"rover-a", "(navigate rover-a w2 w1)"}});
+  // Rover B's executor does one thing at a time: while it sleeps past the deadline of its
+  // first action, the sense request of the next tick ("" action) is late as well; its next
+  // answer (the action it already did, which fails in its world) puts mars's belief right.
+  REQUIRE(troubles["late"].size() == 2);
+  CHECK(troubles["late"][0] == Trouble{"rover-b", "(sample-soil rover-b rover-b-store w4)"});
+  CHECK(troubles["late"][1] == Trouble{"rover-b", ""});
+  CHECK(summary["failures"].get<int>() >= 2);  // both moves seemed to do nothing: handled
 }
 
 TEST_CASE("executors over MQTT: a robot that is not there stops the run before it starts",
