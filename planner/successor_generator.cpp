@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace mars::planner {
 
@@ -60,6 +62,52 @@ int SuccessorGenerator::build(std::vector<int>& ops, std::vector<int>& cursor) {
     nodes_[node_index].dont_care = child;
   }
   return node_index;
+}
+
+SuccessorGenerator::Arrays SuccessorGenerator::arrays() const {
+  Arrays out;
+  for (const Node& n : nodes_)
+    out.nodes.insert(out.nodes.end(),
+                     {n.var, n.ops_begin, n.ops_end, n.children_begin, n.dont_care});
+  out.children = children_;
+  out.operators = operators_;
+  return out;
+}
+
+SuccessorGenerator::SuccessorGenerator(const sas::Task& task, std::span<const int> nodes,
+                                       std::span<const int> children,
+                                       std::span<const int> operators)
+    : task_(task), children_(children.begin(), children.end()) {
+  auto bad = [](const std::string& what) {
+    throw std::invalid_argument("successor generator: " + what);
+  };
+  if (nodes.empty() || nodes.size() % kNodeInts != 0) bad("no nodes");
+  const long long count = static_cast<long long>(nodes.size() / kNodeInts);
+  for (int op : operators)
+    if (op < 0 || op >= task.num_operators()) bad("an operator out of range");
+  operators_.assign(operators.begin(), operators.end());
+  auto after = [&](long long node, int child) {
+    return child == -1 || (child > node && child < count);
+  };
+  for (long long i = 0; i < count; ++i) {
+    const int* v = nodes.data() + i * kNodeInts;
+    const Node n{v[0], v[1], v[2], v[3], v[4]};
+    if (n.var < -1 || n.var >= task.num_variables()) bad("a variable out of range");
+    if (n.ops_begin < 0 || n.ops_begin > n.ops_end ||
+        n.ops_end > static_cast<long long>(operators.size()))
+      bad("operators out of range");
+    if (n.var >= 0) {
+      const long long end =
+          static_cast<long long>(n.children_begin) + task.variables[n.var].domain_size();
+      if (n.children_begin < 0 || end > static_cast<long long>(children.size()))
+        bad("children out of range");
+      for (long long c = n.children_begin; c < end; ++c)
+        if (!after(i, children[c])) bad("a child out of range or before its parent");
+      if (!after(i, n.dont_care)) bad("a child out of range or before its parent");
+    }
+    nodes_.push_back(n);
+  }
+  root_ = 0;
 }
 
 void SuccessorGenerator::collect(int node_index, const std::vector<int>& state,

@@ -3,6 +3,7 @@
 // that matter instead of every operator.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "sas/task.h"
@@ -12,6 +13,20 @@ namespace mars::planner {
 class SuccessorGenerator {
  public:
   explicit SuccessorGenerator(const sas::Task& task);
+
+  // The tree as flat arrays, so that it can be stored beside its task and read back without
+  // building it again (the binary T'): five ints per node (var, first and end of its
+  // operators, first child, don't-care child), the children (one per value of the node's
+  // variable, -1: none) and the operators.
+  struct Arrays {
+    std::vector<int> nodes, children, operators;
+  };
+  static constexpr int kNodeInts = 5;
+  Arrays arrays() const;
+  // The tree arrays() gave for `task`. Throws std::invalid_argument when they cannot be a
+  // tree over `task` (an index out of range, a child not after its parent, which would loop).
+  SuccessorGenerator(const sas::Task& task, std::span<const int> nodes,
+                     std::span<const int> children, std::span<const int> operators);
 
   // Appends the operators applicable in `state` (one value per variable) to `out`.
   void applicable_operators(const std::vector<int>& state, std::vector<int>& out) const;

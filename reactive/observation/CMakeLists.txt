@@ -1,1 +1,1 @@
-mars_library(NAME mars_observation DEPS mars_sas nlohmann_json::nlohmann_json)
+mars_library(NAME mars_observation DEPS mars_tprime nlohmann_json::nlohmann_json)

@@ -20,11 +20,6 @@ namespace {
   throw InputError::in_file(file, text);
 }
 
-std::string predicate_of(const std::string& normalized) {
-  const auto end = normalized.find_first_of(" )");
-  return normalized.substr(1, end - 1);
-}
-
 std::string normalized_or_fail(const std::string& file, const GivenAtom& atom) {
   const std::string normalized = normalize_atom(atom.text);
   if (normalized.empty())
@@ -39,41 +34,11 @@ std::string normalized_or_fail(const std::string& file, const GivenAtom& atom) {
 
 }  // namespace
 
-ObservationReader::ObservationReader(const sas::Task& task, sas::PddlText pddl)
-    : task_(task), pddl_(std::move(pddl)) {
-  for (std::size_t p = 0; p < task.static_predicates.size(); ++p)
-    static_predicate_.emplace(task.static_predicates[p], static_cast<int>(p));
-  static_predicate_names_ = task.static_predicates;
-  auto static_predicate_index = [&](const std::string& atom) {
-    auto it = static_predicate_.find(predicate_of(atom));
-    return it == static_predicate_.end() ? -1 : it->second;
-  };
-  default_value_.assign(task.num_variables(), -1);
-  static_var_predicate_.assign(task.num_variables(), -1);
-  for (int var = 0; var < task.num_variables(); ++var) {
-    const auto& values = task.variables[var].values;
-    for (int value = 0; value < static_cast<int>(values.size()); ++value) {
-      const std::string& name = values[value];
-      if (name.rfind("Atom ", 0) == 0) {
-        const std::string atom = normalize_atom(sas::value_name_to_pddl(name));
-        values_.emplace(atom, sas::Fact{var, value});
-        // A static atom made a variable (T' with static events): the static rule applies.
-        if (values.size() == 2) static_var_predicate_[var] = static_predicate_index(atom);
-      } else if (default_value_[var] < 0) {
-        default_value_[var] = value;  // "<none of those>" or "NegatedAtom ..."
-      }
-    }
-  }
-  for (std::size_t i = 0; i < task.static_atoms.size(); ++i) {
-    const std::string atom = normalize_atom(task.static_atoms[i]);
-    if (!values_.count(atom))
-      static_atoms_.emplace(atom, StaticAtom{static_cast<int>(i), static_predicate_index(atom)});
-  }
-  for (std::size_t i = 0; i < task.static_false_atoms.size(); ++i)
-    static_false_.emplace(normalize_atom(task.static_false_atoms[i]), static_cast<int>(i));
-  for (std::size_t i = 0; i < task.irrelevant_atoms.size(); ++i)
-    irrelevant_.emplace(normalize_atom(task.irrelevant_atoms[i]), static_cast<int>(i));
-}
+ObservationReader::ObservationReader(const sas::Task& task, sas::PddlText pddl,
+                                     std::shared_ptr<const AtomIndex> index)
+    : task_(task),
+      pddl_(std::move(pddl)),
+      index_(index ? std::move(index) : build_atom_index(task)) {}
 
 ObservationReader::~ObservationReader() = default;
 
@@ -87,7 +52,9 @@ Observation ObservationReader::read(const ObservedAtoms& atoms, const std::strin
   Observation out;
   out.state.assign(task.num_variables(), -1);
   std::vector<int> given_by(task.num_variables(), -1);
-  std::vector<char> listed(static_predicate_names_.size(), 0);
+  const AtomIndex& index = *index_;
+  using Kind = AtomIndex::Kind;
+  std::vector<char> listed(task.static_predicates.size(), 0);
   std::unordered_set<int> static_seen;
   std::unordered_set<std::string> seen_false;
 
@@ -107,16 +74,16 @@ Observation ObservationReader::read(const ObservedAtoms& atoms, const std::strin
 
   for (const GivenAtom& atom : atoms.false_atoms) {
     const std::string normalized = normalized_or_fail(file, atom);
-    if (!values_.count(normalized) && !static_atoms_.count(normalized) &&
-        !static_false_.count(normalized) && !irrelevant_.count(normalized) &&
-        !static_predicate_.count(predicate_of(normalized)))
+    if (!index.find(Kind::Value, normalized) && !index.find(Kind::StaticAtom, normalized) &&
+        !index.find(Kind::StaticFalse, normalized) && !index.find(Kind::Irrelevant, normalized) &&
+        !index.find(Kind::StaticPredicate, predicate_of_atom(normalized)))
       unknown(atom, normalized);  // known names but never reached: false anyway
     seen_false.insert(normalized);
   }
   std::vector<const GivenAtom*> given_false_of(task.num_variables(), nullptr);
   for (const GivenAtom& atom : atoms.false_atoms) {
-    auto it = values_.find(normalize_atom(atom.text));
-    if (it != values_.end()) given_false_of[it->second.var] = &atom;
+    if (const auto* value = index.find(Kind::Value, normalize_atom(atom.text)))
+      given_false_of[value->a] = &atom;
   }
 
   std::unordered_set<std::string> seen_true;
@@ -125,11 +92,10 @@ Observation ObservationReader::read(const ObservedAtoms& atoms, const std::strin
     if (seen_false.count(normalized))
       fail_at(file, atom, fmt::format("'{}' is listed both true and false", normalized));
     if (!seen_true.insert(normalized).second) continue;
-    const std::string predicate = predicate_of(normalized);
-    auto sp = static_predicate_.find(predicate);
-    if (sp != static_predicate_.end()) listed[sp->second] = 1;
-    if (auto v = values_.find(normalized); v != values_.end()) {
-      const sas::Fact fact = v->second;
+    const auto* sp = index.find(Kind::StaticPredicate, predicate_of_atom(normalized));
+    if (sp != nullptr) listed[sp->a] = 1;
+    if (const auto* v = index.find(Kind::Value, normalized)) {
+      const sas::Fact fact{v->a, v->b};
       if (given_by[fact.var] >= 0 && out.state[fact.var] != fact.value)
         fail_at(file, atom,
                 fmt::format("two values for one variable ({}): '{}' and '{}' exclude each other",
@@ -138,16 +104,16 @@ Observation ObservationReader::read(const ObservedAtoms& atoms, const std::strin
       out.state[fact.var] = fact.value;
       given_by[fact.var] = static_cast<int>(&atom - atoms.true_atoms.data());
       out.true_atoms.push_back(normalized);
-    } else if (auto s = static_atoms_.find(normalized); s != static_atoms_.end()) {
-      static_seen.insert(s->second.index);
-    } else if (auto f = static_false_.find(normalized); f != static_false_.end()) {
-      out.broken_static_false.push_back(f->second);
+    } else if (const auto* s = index.find(Kind::StaticAtom, normalized)) {
+      static_seen.insert(s->a);
+    } else if (const auto* f = index.find(Kind::StaticFalse, normalized)) {
+      out.broken_static_false.push_back(f->a);
       out.new_static.push_back(normalized);
       out.true_atoms.push_back(normalized);
-    } else if (irrelevant_.count(normalized)) {
+    } else if (index.find(Kind::Irrelevant, normalized)) {
       out.ignored.push_back(normalized);
       out.true_atoms.push_back(normalized);
-    } else if (sp != static_predicate_.end()) {
+    } else if (sp != nullptr) {
       out.new_static.push_back(normalized);
       out.true_atoms.push_back(normalized);
     } else {
@@ -163,26 +129,25 @@ Observation ObservationReader::read(const ObservedAtoms& atoms, const std::strin
   // Static atoms the task compiled away: held as in the problem unless the observation
   // listed atoms of their predicate (then only those) or named them false.
   for (std::size_t i = 0; i < task.static_atoms.size(); ++i) {
-    const std::string atom = normalize_atom(task.static_atoms[i]);
-    auto it = static_atoms_.find(atom);
-    if (it == static_atoms_.end()) continue;  // held by a variable
-    const StaticAtom& sa = it->second;
-    const bool held = static_seen.count(sa.index) > 0 ||
-                      (sa.predicate >= 0 && !listed[sa.predicate] && !seen_false.count(atom));
+    const int first = index.static_atom_index[i];  // the table's entry for its text
+    if (first < 0) continue;                       // held by a variable
+    const std::string atom(index.strings[index.static_atom_text[i]]);
+    const int predicate = index.static_atom_predicate[i];
+    const bool held = static_seen.count(first) > 0 ||
+                      (predicate >= 0 && !listed[predicate] && !seen_false.count(atom));
     if (held) {
       out.true_atoms.push_back(atom);
     } else {
-      out.broken_static_true.push_back(sa.index);
+      out.broken_static_true.push_back(first);
       out.false_static.push_back(atom);
     }
   }
 
   for (int var = 0; var < task.num_variables(); ++var) {
-    const int predicate = static_var_predicate_[var];
+    const int predicate = index.static_var_predicate[var];
     if (predicate >= 0 && out.state[var] < 0) {
       // A static atom kept as a variable (T' with static events): the same rule.
-      const std::string atom =
-          normalize_atom(sas::value_name_to_pddl(task.variables[var].values[0]));
+      const std::string atom(index.strings[index.static_var_atom[var]]);
       const bool held = !listed[predicate] && !seen_false.count(atom);
       out.state[var] = held ? 0 : 1;
       if (held)
@@ -192,7 +157,7 @@ Observation ObservationReader::read(const ObservedAtoms& atoms, const std::strin
       continue;
     }
     if (out.state[var] >= 0) continue;
-    out.state[var] = default_value_[var];
+    out.state[var] = index.default_value[var];
     if (out.state[var] >= 0) continue;
     std::string options;
     for (const std::string& v : task.variables[var].values)
@@ -205,13 +170,9 @@ Observation ObservationReader::read(const ObservedAtoms& atoms, const std::strin
         task.variables[var].name));
   }
 
-  std::vector<char> has_atoms(static_predicate_names_.size(), 0);
-  for (const auto& [atom, sa] : static_atoms_)
-    if (sa.predicate >= 0) has_atoms[sa.predicate] = 1;
-  for (int p : static_var_predicate_)
-    if (p >= 0) has_atoms[p] = 1;
-  for (std::size_t p = 0; p < static_predicate_names_.size(); ++p)
-    if (has_atoms[p] && !listed[p]) out.assumed_predicates.push_back(static_predicate_names_[p]);
+  for (std::size_t p = 0; p < task.static_predicates.size(); ++p)
+    if (index.predicate_has_atoms[p] && !listed[p])
+      out.assumed_predicates.push_back(task.static_predicates[p]);
   return out;
 }
 

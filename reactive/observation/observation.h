@@ -15,11 +15,11 @@
 
 #include <memory>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "reactive/observation/observed_state.h"
 #include "reactive/observation/vocabulary.h"
+#include "reactive/tprime/atom_index.h"
 #include "sas/pddl_text.h"
 #include "sas/task.h"
 
@@ -46,11 +46,15 @@ struct Observation {
   bool outside() const { return !inexpressible.empty(); }
 };
 
-// Built once per task (a repair context or a stream), then reads any number of states.
+// Built once per task (a repair context or a stream), then reads any number of states. Its
+// tables are the task's AtomIndex (reactive/tprime/atom_index.h): the one a binary T' stores,
+// or one built from the task.
 class ObservationReader {
  public:
-  // `pddl` may be empty (a task read from .sas): unknown atoms are then bad input.
-  ObservationReader(const sas::Task& task, sas::PddlText pddl);
+  // `pddl` may be empty (a task read from .sas): unknown atoms are then bad input. `index`:
+  // the task's atoms as a binary T' stores them; null: built from the task now.
+  ObservationReader(const sas::Task& task, sas::PddlText pddl,
+                    std::shared_ptr<const AtomIndex> index = nullptr);
   ~ObservationReader();
   // Throws InputError naming `file` and the key, line or atom.
   Observation read(const ObservedAtoms& atoms, const std::string& file) const;
@@ -59,23 +63,12 @@ class ObservationReader {
   void prepare() const { vocabulary(); }
 
  private:
-  struct StaticAtom {
-    int index;      // into task.static_atoms
-    int predicate;  // index into static_predicate_names_, -1 for a constant fluent atom
-  };
   const Vocabulary* vocabulary() const;
 
   const sas::Task& task_;
   sas::PddlText pddl_;
   mutable std::unique_ptr<Vocabulary> vocabulary_;
-  std::unordered_map<std::string, sas::Fact> values_;         // "(at r w)" -> fact
-  std::unordered_map<std::string, StaticAtom> static_atoms_;  // not held by a variable
-  std::unordered_map<std::string, int> static_false_;         // -> task.static_false_atoms
-  std::unordered_map<std::string, int> static_predicate_;     // name -> index
-  std::vector<std::string> static_predicate_names_;
-  std::unordered_map<std::string, int> irrelevant_;
-  std::vector<int> default_value_;         // value when none of the atoms is given, or -1
-  std::vector<int> static_var_predicate_;  // variables holding a static atom (in T'): its predicate
+  std::shared_ptr<const AtomIndex> index_;
 };
 
 // A state already given as one value per variable (a simulator's, a test's): inside the

@@ -38,12 +38,25 @@ RepairContext::~RepairContext() = default;
 
 RepairContext::RepairContext(const TransitionSystem& ts)
     : ts_(ts),
-      agent_ops_(agent_operators(ts.task, ts.options.agent, ts.options.team)),
-      observations_(ts.task, ts.pddl),
-      successors_(std::make_unique<planner::SuccessorGenerator>(ts.task)) {
-  std::vector<char> own(ts.task.num_operators(), 0);
-  for (int op : agent_ops_) own[op] = 1;
-  distance_ = std::make_unique<KernelDistance>(ts.task, own, ts.kernels, ts.suffix_cost);
+      agent_ops_(ts.agent_ops ? *ts.agent_ops
+                              : agent_operators(ts.task, ts.options.agent, ts.options.team)),
+      observations_(ts.task, ts.pddl, ts.atom_index) {}
+
+KernelDistance& RepairContext::distance() const {
+  std::call_once(distance_made_, [&] {
+    std::vector<char> own(ts_.task.num_operators(), 0);
+    for (int op : agent_ops_) own[op] = 1;
+    distance_ = std::make_unique<KernelDistance>(ts_.task, own, ts_.kernels, ts_.suffix_cost);
+  });
+  return *distance_;
+}
+
+const planner::SuccessorGenerator& RepairContext::successors() const {
+  std::call_once(successors_made_, [&] {
+    if (ts_.stored) successors_ = ts_.stored->successors(ts_.task);
+    if (!successors_) successors_ = std::make_unique<planner::SuccessorGenerator>(ts_.task);
+  });
+  return *successors_;
 }
 
 namespace {
@@ -206,7 +219,7 @@ struct ToPlanSpace {
   }
   // A state met online may be one of T''s: its stored recovery then serves.
   int tag_of_new(const planner::PackedWord* packed_state, int tag) const {
-    return tag >= 0 ? tag : ts().states->find(packed_state);
+    return tag >= 0 ? tag : ts().find_packed(packed_state);
   }
 };
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,7 +54,10 @@ struct RepairAnswer {
   std::optional<planner::SearchResult> replan_search;  // planner statistics when it replanned
 };
 
-// What a repair needs besides T' itself, built once after loading.
+// What a repair needs besides T' itself. What a binary T' stores (the agent's operators, the
+// observation reader's tables, the successor generator) is read from it, not rebuilt; what
+// only an online search needs is made when one first runs, so an answer T' holds costs no
+// preparation.
 class RepairContext {
  public:
   explicit RepairContext(const TransitionSystem& ts);
@@ -62,15 +66,16 @@ class RepairContext {
   const std::vector<int>& agent_ops() const { return agent_ops_; }
   const ObservationReader& observations() const { return observations_; }
   // The online search's heuristic over the agent's operators (scratch state inside).
-  KernelDistance& distance() const { return *distance_; }
-  const planner::SuccessorGenerator& successors() const { return *successors_; }
+  KernelDistance& distance() const;
+  const planner::SuccessorGenerator& successors() const;
 
  private:
   const TransitionSystem& ts_;
   std::vector<int> agent_ops_;
   ObservationReader observations_;
-  std::unique_ptr<KernelDistance> distance_;
-  std::unique_ptr<planner::SuccessorGenerator> successors_;
+  mutable std::once_flag distance_made_, successors_made_;
+  mutable std::unique_ptr<KernelDistance> distance_;
+  mutable std::unique_ptr<planner::SuccessorGenerator> successors_;
 };
 
 // Throws UsageError for a step outside the plan or `--rejoin next` without a step.

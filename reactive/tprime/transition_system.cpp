@@ -1,5 +1,9 @@
 #include "reactive/tprime/transition_system.h"
 
+#include <algorithm>
+
+#include "core/hash.h"
+
 namespace mars::reactive {
 
 void init_states(TransitionSystem& ts) {
@@ -16,6 +20,7 @@ std::vector<int> TransitionSystem::state(int id) const {
 }
 
 void TransitionSystem::state(int id, std::vector<int>& values) const {
+  if (state_check != nullptr) state_check->touch(static_cast<std::size_t>(id));
   values.resize(task.num_variables());
   packer->unpack(states->get(id), values);
 }
@@ -26,7 +31,40 @@ int TransitionSystem::find(std::span<const int> values) const {
   buffer.assign(packer->num_words(), 0);
   copy.assign(values.begin(), values.end());
   packer->pack(copy, buffer.data());
-  return states->find(buffer.data());
+  return find_packed(buffer.data());
+}
+
+int TransitionSystem::find_packed(const planner::PackedWord* packed) const {
+  if (table_check == nullptr) return states->find(packed);
+  // The registry's own lookup (planner/state_registry.cpp: the hash of core/hash.h over the
+  // packed words, linear probing; the binary T' stores its table as is), over the mapped
+  // arrays, each block checked before it is read.
+  const std::span<const planner::StateId> table = states->table();
+  const std::size_t words = static_cast<std::size_t>(packer->num_words());
+  const std::size_t mask = table.size() - 1;
+  Hasher h;
+  h.add_all(std::span<const planner::PackedWord>(packed, words));
+  std::size_t slot = h.finish() & mask;
+  for (std::size_t probes = 0; probes <= mask; ++probes) {
+    table_check->touch(slot);
+    const planner::StateId id = table[slot];
+    if (id < 0) return -1;
+    state_check->touch(static_cast<std::size_t>(id));
+    const planner::PackedWord* stored_state = states->get(id);
+    if (std::equal(stored_state, stored_state + words, packed)) return id;
+    slot = (slot + 1) & mask;
+  }
+  return -1;
+}
+
+void TransitionSystem::check_all() const {
+  if (state_check != nullptr) state_check->touch_all();
+  if (table_check != nullptr) table_check->touch_all();
+  for_each_state_field(
+      *this, [](const char*, const auto& column, long long, long long) { column.span(); });
+  out_begin.span();
+  edge_to.span();
+  edge_op.span();
 }
 
 std::size_t TransitionSystem::bytes_per_state() const {

@@ -9,10 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "core/mapped_file.h"
 #include "planner/int_packer.h"
 #include "planner/plan.h"
 #include "planner/state_registry.h"
+#include "planner/successor_generator.h"
+#include "reactive/tprime/atom_index.h"
 #include "reactive/tprime/column.h"
 #include "reactive/tprime/kernels.h"
 #include "sas/pddl_text.h"
@@ -107,6 +108,16 @@ struct Transition {
 
 inline constexpr long long kNoPath = -1;
 
+// What a binary T' stores for queries besides T' itself, read only when a query needs it
+// (reactive/ts_binary.cpp); it also owns the mapping every view of that T' points into.
+class StoredParts {
+ public:
+  virtual ~StoredParts() = default;
+  // The successor generator of the task, as extend built it, checked now (InputError when
+  // it does not fit the task); null when the file stores none.
+  virtual std::unique_ptr<planner::SuccessorGenerator> successors(const sas::Task& task) const = 0;
+};
+
 struct TransitionSystem {
   // The task T' is built on: plan.json's, plus a variable per static atom when static
   // events are on (the plan's operator indices are unchanged).
@@ -145,7 +156,18 @@ struct TransitionSystem {
   Column<int> edge_to;
   Column<int> edge_op;
 
-  std::shared_ptr<const MappedFile> mapping;  // what the views point into, when mapped
+  // The operators of options.agent in options.team (reactive/agents/agents.h), when known
+  // (stored in a binary T'; else found from the operators' names when needed).
+  std::optional<std::vector<int>> agent_ops;
+  // The task's atoms as the observation reader looks them up (stored in a binary T'; null:
+  // built from the task when needed).
+  std::shared_ptr<const AtomIndex> atom_index;
+
+  // Set for a mapped binary T': what it stores (and the mapping), and the checks its packed
+  // states and their hash table run block by block on first use.
+  std::shared_ptr<const StoredParts> stored;
+  const BlockCheck* state_check = nullptr;
+  const BlockCheck* table_check = nullptr;
 
   int num_states() const { return states ? states->size() : 0; }
   long long num_transitions() const { return static_cast<long long>(edge_to.size()); }
@@ -162,6 +184,9 @@ struct TransitionSystem {
   std::vector<int> state(int id) const;
   void state(int id, std::vector<int>& values) const;
   int find(std::span<const int> values) const;  // -1 when absent
+  int find_packed(const planner::PackedWord* packed) const;
+  // Checks every block of a mapped T' now (before its arrays are read whole, by a writer).
+  void check_all() const;
   // Bytes per state: the packed state plus the per-state fields.
   std::size_t bytes_per_state() const;
 };

@@ -1,8 +1,13 @@
-// The binary T' (`mars extend -o ts.mars`): the arrays of T' as they are used in memory
+// The binary T' (`mars extend -o ts.mars`): everything a query needs, in the form the query
+// uses it: the task (variables, values, operators) as flat arrays with its names in one
+// string table, the plan, kernels and suffix costs, the agent's operators, the tables the
+// observation reader looks atoms up in, the successor generator, and the arrays of T' itself
 // (the packed states and their hash table, the per-state fields, the transitions in
-// compressed rows) behind a header with the format, the version, the sizes and checksums,
-// so that `mars repair` maps the file and reads it in place. Layout in docs/ts-format.md.
-// A truncated, damaged or foreign file is bad input (exit 31), never a crash.
+// compressed rows), behind a header with the format, the version, the sizes and checksums.
+// `mars repair` maps the file and reads it in place: nothing is parsed or built, and the
+// large arrays are checked block by block on first use, so what a query does not touch is
+// never read. Layout in docs/ts-format.md. A truncated, damaged, foreign or older file is
+// bad input (exit 31) with the file and what is wrong, never a crash.
 #pragma once
 
 #include <string>
@@ -11,7 +16,7 @@
 
 namespace mars::reactive {
 
-inline constexpr int kTsBinaryVersion = 1;
+inline constexpr int kTsBinaryVersion = 2;
 
 // The whole file's bytes.
 std::string ts_to_binary(const TransitionSystem& ts);
@@ -19,9 +24,11 @@ std::string ts_to_binary(const TransitionSystem& ts);
 // True when the file starts with the binary T''s magic bytes.
 bool is_ts_binary_file(const std::string& path);
 
-// Maps `path` and checks it: the header, every section's place, size and checksum, and
-// every value's range (so that no later index can leave an array). Throws InputError
-// naming the file and the section.
+// Maps `path` and checks the header, the section table and everything read now (the task,
+// the plan, the kernels, the atom tables: their checksums and every index they hold). The
+// packed states, their hash table, the per-state fields and the transitions are checked a
+// block at a time when first read, the successor generator when first asked for. Throws
+// InputError naming the file and the section, now or at that first read.
 TransitionSystem read_ts_binary(const std::string& path);
 
 }  // namespace mars::reactive

@@ -34,16 +34,7 @@ SeedCounts counts_from_json(const json& j) {
 
 }  // namespace
 
-json ts_meta_to_json(const TransitionSystem& ts) {
-  json kernels = json::array();
-  for (const PartialState& kernel : ts.kernels) {
-    json flat = json::array();
-    for (const sas::Fact& f : kernel) {
-      flat.push_back(f.var);
-      flat.push_back(f.value);
-    }
-    kernels.push_back(std::move(flat));
-  }
+json ts_summary_to_json(const TransitionSystem& ts) {
   const ExtendFigures& f = ts.figures;
   json steps = json::array();
   for (const StepFigures& s : f.steps)
@@ -83,11 +74,25 @@ json ts_meta_to_json(const TransitionSystem& ts) {
             {"seconds", f.seconds}}},
           {"plan", {{"operators", ts.plan.operators}, {"cost", ts.plan.cost}}},
           {"num_variables", ts.task.num_variables()},
-          {"num_states", ts.num_states()},
-          {"plan_states", ts.plan_state_ids},
-          {"kernels", std::move(kernels)},
-          {"task", sas::task_to_json(ts.task)},
-          {"source", sas::pddl_text_to_source(ts.pddl)}};
+          {"num_states", ts.num_states()}};
+}
+
+json ts_meta_to_json(const TransitionSystem& ts) {
+  json kernels = json::array();
+  for (const PartialState& kernel : ts.kernels) {
+    json flat = json::array();
+    for (const sas::Fact& f : kernel) {
+      flat.push_back(f.var);
+      flat.push_back(f.value);
+    }
+    kernels.push_back(std::move(flat));
+  }
+  json out = ts_summary_to_json(ts);
+  out["plan_states"] = ts.plan_state_ids;
+  out["kernels"] = std::move(kernels);
+  out["task"] = sas::task_to_json(ts.task);
+  out["source"] = sas::pddl_text_to_source(ts.pddl);
+  return out;
 }
 
 void ts_meta_from_json(const json& j, const JsonReader& in, TransitionSystem& ts) {
