@@ -3,9 +3,13 @@
 // its team; each answers from its own T' (can help, with its path and its way back onto
 // the team's plan; cannot; will not), the cheapest helper is chosen, and the team's
 // continuation is printed. With no helper: needs-replan (exit 12), or with --replan the
-// team's new plan from the observed state, projected on each agent.
+// team's new plan from the observed state, projected on each agent. With `--stream` the
+// helpers' T's are loaded once, and each line of stdin (an observed state with its request)
+// gets its answer on one line of stdout: how a team's monitor calls mars.
 #include <fmt/format.h>
 
+#include <cstdio>
+#include <iostream>
 #include <memory>
 
 #include "cli/commands.h"
@@ -30,6 +34,7 @@ struct AssistCommand {
   std::vector<std::string> helpers;
   std::string state_json;
   std::string state_pddl;
+  bool stream = false;
   std::string request_file;
   std::string from;
   std::vector<std::string> fluents;
@@ -41,38 +46,46 @@ struct AssistCommand {
   std::string write_problem;
 };
 
-// The request: a `mars repair` answer (its "agent" and the fluents of its "help"), or the
-// command line's --from and --fluent (which win over the file's).
+// The request of a needs-help answer of `mars repair`: its "agent" and the fluents of its
+// "help" (`prefix`: where the answer lies, for messages). Throws JsonKeyError.
+reactive::AssistRequest request_of_answer(const nlohmann::json& answer, const JsonReader& in,
+                                          const std::string& prefix) {
+  reactive::AssistRequest r;
+  const nlohmann::json& root = in.object(answer, prefix);
+  if (const auto* agent = in.find(root, "agent", prefix))
+    r.from = in.string(*agent, json_key(prefix, "agent"));
+  const std::string help_key = json_key(prefix, "help");
+  const nlohmann::json* help = in.find(root, "help", prefix);
+  if (help == nullptr)
+    in.fail(help_key, "the answer asks for no help (is it a needs-help answer of `mars repair`?)");
+  const nlohmann::json& list = in.array(*help, help_key);
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const std::string key = json_index(help_key, k);
+    r.fluents.push_back(in.string(in.member(list[k], "fluent", key), json_key(key, "fluent")));
+  }
+  return r;
+}
+
+// The request: a `mars repair` answer (--request), with the command line's --from and
+// --fluent winning over it. Under --stream these are the lines' defaults.
 reactive::AssistRequest read_request(const AssistCommand& cmd) {
   reactive::AssistRequest request;
   if (!cmd.request_file.empty()) {
-    request = read_json_text(
-        read_file(cmd.request_file), cmd.request_file, [&](const nlohmann::json& answer) {
-          reactive::AssistRequest r;
-          const JsonReader in(cmd.request_file);
-          const nlohmann::json& root = in.object(answer, "");
-          if (const auto* agent = in.find(root, "agent", "")) r.from = in.string(*agent, "agent");
-          const nlohmann::json* help = in.find(root, "help", "");
-          if (help == nullptr)
-            in.fail("help",
-                    "the answer asks for no help (is it a needs-help "
-                    "answer of `mars repair`?)");
-          const nlohmann::json& list = in.array(*help, "help");
-          for (std::size_t k = 0; k < list.size(); ++k) {
-            const std::string key = json_index("help", k);
-            r.fluents.push_back(
-                in.string(in.member(list[k], "fluent", key), json_key(key, "fluent")));
-          }
-          return r;
-        });
+    request = read_json_text(read_file(cmd.request_file), cmd.request_file,
+                             [&](const nlohmann::json& answer) {
+                               return request_of_answer(answer, JsonReader(cmd.request_file), "");
+                             });
+    request.source = cmd.request_file;
   }
-  if (!cmd.request_file.empty()) request.source = cmd.request_file;
   if (!cmd.from.empty()) request.from = cmd.from;
   if (!cmd.fluents.empty()) request.fluents = cmd.fluents;
+  return request;
+}
+
+void require_complete(const reactive::AssistRequest& request) {
   if (request.from.empty())
     throw UsageError("name the agent asking: --from AGENT (or a --request answer with \"agent\")");
   if (request.fluents.empty()) throw UsageError("name the fluents: --fluent ATOM or --request");
-  return request;
 }
 
 nlohmann::json helper_json(const reactive::TransitionSystem& ts, const reactive::HelperAnswer& h) {
@@ -102,52 +115,54 @@ nlohmann::json helper_json(const reactive::TransitionSystem& ts, const reactive:
   return out;
 }
 
-ExitCode run_assist(const AssistCommand& cmd) {
-  if (cmd.state_json.empty() == cmd.state_pddl.empty())
-    throw UsageError("give the observed state with exactly one of --state or --state-pddl");
-  reactive::AssistOptions options;
-  options.policy = reactive::parse_policy(cmd.policy);
-  options.online_budget = cmd.online_budget;
-  options.replan = cmd.replan;
-  if (!cmd.time_limit.empty()) options.time_limit_s = parse_duration_seconds(cmd.time_limit);
-  const reactive::AssistRequest request = read_request(cmd);  // usage errors first
-  OutputSet outputs;
-  if (!cmd.write_problem.empty()) outputs.add(cmd.write_problem);
-  ResourceLimits limits = limits_from_options(cmd.time_limit, cmd.memory_limit);
-
-  Timer timer;
+// The helpers' T's, each loaded once with its repair context.
+struct Helpers {
   std::vector<std::unique_ptr<reactive::TransitionSystem>> systems;
   std::vector<std::unique_ptr<reactive::RepairContext>> contexts;
-  for (const std::string& path : cmd.helpers) {
-    systems.push_back(std::make_unique<reactive::TransitionSystem>(reactive::read_ts_file(path)));
-    contexts.push_back(std::make_unique<reactive::RepairContext>(*systems.back()));
-  }
-  const double load_s = timer.seconds();
-  timer.reset();
-  const std::string state_file = cmd.state_json.empty() ? cmd.state_pddl : cmd.state_json;
-  const reactive::ObservedAtoms atoms = cmd.state_json.empty()
-                                            ? reactive::read_state_pddl_file(cmd.state_pddl)
-                                            : reactive::read_state_json_file(cmd.state_json);
-  std::vector<reactive::HelperInput> helpers;
-  for (std::size_t k = 0; k < contexts.size(); ++k)
-    helpers.push_back(
-        {contexts[k].get(), contexts[k]->observations().read(atoms, state_file), cmd.helpers[k]});
-  const reactive::AssistAnswer answer = reactive::assist(request, helpers, options, limits);
-  const double query_s = timer.seconds();
+  std::vector<std::string> files;
+};
 
-  nlohmann::json out = {{"status", reactive::assist_status_name(answer.status)},
-                        {"request", {{"from", request.from}, {"fluents", request.fluents}}},
-                        {"policy", reactive::policy_name(options.policy)}};
+Helpers load_helpers(const std::vector<std::string>& files) {
+  Helpers h;
+  h.files = files;
+  for (const std::string& path : files) {
+    h.systems.push_back(std::make_unique<reactive::TransitionSystem>(reactive::read_ts_file(path)));
+    h.contexts.push_back(std::make_unique<reactive::RepairContext>(*h.systems.back()));
+  }
+  return h;
+}
+
+struct Answered {
+  nlohmann::json out;
+  reactive::AssistAnswer answer;
+  std::vector<reactive::HelperInput> helpers;
+};
+
+// One request answered from the helpers' observations of `atoms`.
+Answered answer_request(const Helpers& h, const reactive::AssistRequest& request,
+                        const reactive::AssistOptions& options,
+                        const reactive::ObservedAtoms& atoms, const std::string& state_file,
+                        ResourceLimits& limits) {
+  Answered a;
+  for (std::size_t k = 0; k < h.contexts.size(); ++k)
+    a.helpers.push_back(
+        {h.contexts[k].get(), h.contexts[k]->observations().read(atoms, state_file), h.files[k]});
+  a.answer = reactive::assist(request, a.helpers, options, limits);
+  const reactive::AssistAnswer& answer = a.answer;
+  nlohmann::json& out = a.out;
+  out = {{"status", reactive::assist_status_name(answer.status)},
+         {"request", {{"from", request.from}, {"fluents", request.fluents}}},
+         {"policy", reactive::policy_name(options.policy)}};
   nlohmann::json list = nlohmann::json::array();
   for (std::size_t k = 0; k < answer.helpers.size(); ++k)
-    list.push_back(helper_json(*systems[k], answer.helpers[k]));
+    list.push_back(helper_json(*h.systems[k], answer.helpers[k]));
   out["helpers"] = list;
   out["chosen"] =
       answer.chosen >= 0 ? nlohmann::json(answer.helpers[answer.chosen].agent) : nlohmann::json();
   out["continuation"] = answer.continuation;
   out["continuation_complete"] = answer.complete;
   if (answer.status == reactive::AssistStatus::Replanned) {
-    const std::vector<std::string>& team = systems[0]->options.team;
+    const std::vector<std::string>& team = h.systems[0]->options.team;
     nlohmann::json per_agent = nlohmann::json::object();
     for (const std::string& agent : team) per_agent[agent] = nlohmann::json::array();
     for (const std::string& action : answer.replan_actions) {
@@ -157,17 +172,140 @@ ExitCode run_assist(const AssistCommand& cmd) {
     out["replan"] = {{"plan", answer.replan_actions}, {"per_agent", per_agent}};
   }
   if (!answer.reason.empty()) out["reason"] = answer.reason;
+  return a;
+}
+
+reactive::AssistOptions assist_options(const AssistCommand& cmd) {
+  reactive::AssistOptions options;
+  options.policy = reactive::parse_policy(cmd.policy);
+  options.online_budget = cmd.online_budget;
+  options.replan = cmd.replan;
+  if (!cmd.time_limit.empty()) options.time_limit_s = parse_duration_seconds(cmd.time_limit);
+  return options;
+}
+
+// One line of the stream: the JSON of --state, with the request ("request": a needs-help
+// answer of `mars repair`, and/or "from" and "fluents") and optionally "policy"; what a line
+// leaves out is the command line's.
+nlohmann::json answer_line(const Helpers& h, const AssistCommand& cmd,
+                           const reactive::AssistRequest& defaults, const std::string& line,
+                           const std::string& where) {
+  nlohmann::json state = parse_json_text(line, where);
+  reactive::AssistRequest request = defaults;
+  request.source = where;
+  reactive::AssistOptions options = assist_options(cmd);
+  if (state.is_object()) {
+    try {
+      const JsonReader in(where);
+      if (auto it = state.find("request"); it != state.end()) {
+        const reactive::AssistRequest asked = request_of_answer(*it, in, "request");
+        if (!asked.from.empty()) request.from = asked.from;
+        request.fluents = asked.fluents;
+        state.erase(it);
+      }
+      if (auto it = state.find("from"); it != state.end()) {
+        request.from = in.string(*it, "from");
+        state.erase(it);
+      }
+      if (auto it = state.find("fluents"); it != state.end()) {
+        const nlohmann::json& list = in.array(*it, "fluents");
+        request.fluents.clear();
+        for (std::size_t k = 0; k < list.size(); ++k)
+          request.fluents.push_back(in.string(list[k], json_index("fluents", k)));
+        state.erase(it);
+      }
+      if (auto it = state.find("policy"); it != state.end()) {
+        options.policy = reactive::parse_policy(in.string(*it, "policy"));
+        state.erase(it);
+      }
+    } catch (const JsonKeyError& e) {
+      throw locate_json_error(e, line);
+    } catch (const UsageError& e) {
+      throw InputError::in_file(where, std::string("key 'policy': ") + e.what());
+    }
+  }
+  if (request.from.empty() || request.fluents.empty())
+    throw InputError::in_file(where,
+                              "no request: give \"request\" (a needs-help answer of `mars "
+                              "repair`) or \"from\" and \"fluents\" (or --request, --from, "
+                              "--fluent)");
+  Timer timer;
+  ResourceLimits limits(options.time_limit_s, std::nullopt);
+  Answered a = answer_request(h, request, options, reactive::atoms_from_state_json(state, where),
+                              where, limits);
+  a.out["timings"] = {{"query_s", timer.seconds()}};
+  return a.out;
+}
+
+// Until end of input: each line answered on its own line, flushed; a bad line gets an error
+// answer and the stream goes on. Exit 0 once the input ends.
+ExitCode run_stream(const Helpers& h, const AssistCommand& cmd) {
+  const reactive::AssistRequest defaults = read_request(cmd);
+  std::string line;
+  long long number = 0, answered = 0, failed = 0;
+  while (std::getline(std::cin, line)) {
+    ++number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string where = fmt::format("stdin line {}", number);
+    nlohmann::json out;
+    try {
+      out = answer_line(h, cmd, defaults, line, where);
+      ++answered;
+    } catch (const Error& e) {
+      out = {{"status", "error"},
+             {"line", number},
+             {"exit_code", static_cast<int>(e.code())},
+             {"error", e.what()}};
+      ++failed;
+    }
+    fmt::print("{}\n", out.dump());
+    std::fflush(stdout);
+  }
+  progress("assist --stream: {} requests answered, {} lines refused", answered, failed);
+  return ExitCode::Success;
+}
+
+ExitCode run_assist(const AssistCommand& cmd) {
+  const int inputs =
+      (cmd.state_json.empty() ? 0 : 1) + (cmd.state_pddl.empty() ? 0 : 1) + (cmd.stream ? 1 : 0);
+  if (inputs != 1)
+    throw UsageError(
+        "give the observed state with exactly one of --state, --state-pddl or --stream");
+  if (cmd.stream && !cmd.write_problem.empty())
+    throw UsageError("--write-problem takes one state, not a --stream");
+  const reactive::AssistOptions options = assist_options(cmd);
+  const reactive::AssistRequest request = read_request(cmd);  // usage errors first
+  if (!cmd.stream) require_complete(request);
+  OutputSet outputs;
+  if (!cmd.write_problem.empty()) outputs.add(cmd.write_problem);
+  ResourceLimits limits = limits_from_options(cmd.time_limit, cmd.memory_limit);
+
+  Timer timer;
+  const Helpers h = load_helpers(cmd.helpers);
+  const double load_s = timer.seconds();
+  if (cmd.stream) {
+    progress("assist --stream: {} helpers loaded in {:.1f} ms; one request a line on stdin",
+             h.systems.size(), load_s * 1e3);
+    return run_stream(h, cmd);
+  }
+  timer.reset();
+  const std::string state_file = cmd.state_json.empty() ? cmd.state_pddl : cmd.state_json;
+  const reactive::ObservedAtoms atoms = cmd.state_json.empty()
+                                            ? reactive::read_state_pddl_file(cmd.state_pddl)
+                                            : reactive::read_state_json_file(cmd.state_json);
+  Answered a = answer_request(h, request, options, atoms, state_file, limits);
+  const double query_s = timer.seconds();
   if (!cmd.write_problem.empty()) {
-    const reactive::TransitionSystem& ts = *systems[0];
+    const reactive::TransitionSystem& ts = *h.systems[0];
     if (!ts.pddl.present())
       throw UsageError("--write-problem needs the PDDL text, and this T' came from a .sas task");
     outputs.stage(cmd.write_problem,
-                  reactive::problem_from_state(ts.pddl, helpers[0].observation.true_atoms));
+                  reactive::problem_from_state(ts.pddl, a.helpers[0].observation.true_atoms));
   }
   outputs.commit();
-  out["timings"] = {{"load_s", load_s}, {"query_s", query_s}};
-  fmt::print("{}\n", out.dump(2));
-  if (answer.status != reactive::AssistStatus::NeedsReplan) return ExitCode::Success;
+  a.out["timings"] = {{"load_s", load_s}, {"query_s", query_s}};
+  fmt::print("{}\n", a.out.dump(2));
+  if (a.answer.status != reactive::AssistStatus::NeedsReplan) return ExitCode::Success;
   // Nobody helped because a limit stopped the searches: say which (as mars repair does).
   switch (limits.check_now()) {
     case LimitHit::Time:
@@ -190,6 +328,10 @@ void setup_assist(CLI::App& app, ExitCode& result) {
       ->required();
   sub->add_option("--state", cmd->state_json, "The observed state (JSON, as for mars repair)");
   sub->add_option("--state-pddl", cmd->state_pddl, "The observed state as a PDDL problem's :init");
+  sub->add_flag("--stream", cmd->stream,
+                "Read one request a line on stdin (the JSON of --state with \"request\": a "
+                "needs-help answer, or \"from\" and \"fluents\"; optionally \"policy\"), "
+                "answer each on one line of stdout");
   sub->add_option("--request", cmd->request_file,
                   "A needs-help answer of `mars repair` (its \"agent\" and \"help\" fluents)");
   sub->add_option("--from", cmd->from, "The agent asking");
@@ -211,7 +353,9 @@ void setup_assist(CLI::App& app, ExitCode& result) {
       "Example: mars assist --helper team/rover-b.mars --state s.json --request need.json\n"
       "Exit codes: 0 helped or replanned; 12 nobody helps (needs-replan); 22 / 23 the memory /\n"
       "time limit stopped the searches; 31 bad input (a\n"
-      "fluent the team does not share, T's of different tasks); 36 an agent outside the team.");
+      "fluent the team does not share, T's of different tasks); 36 an agent outside the team.\n"
+      "--stream exits 0 at the end of input; a bad line gets\n"
+      "{\"status\": \"error\", \"line\": N, \"exit_code\": 31, ...}.");
   sub->callback([cmd, &result] { result = run_assist(*cmd); });
 }
 

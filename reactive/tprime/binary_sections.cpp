@@ -219,6 +219,13 @@ SectionReader::SectionReader(const std::string& path, std::uint32_t version)
   header_ = {h.version, h.words_per_state, h.num_states, h.num_transitions};
 }
 
+std::vector<SectionReader::Place> SectionReader::places() const {
+  std::vector<Place> out;
+  for (const Section& s : state_->sections)
+    out.push_back({s.name, s.offset, std::uint64_t{s.element_bytes} * s.count, s.block_shift != kWhole});
+  return out;
+}
+
 SectionReader::Placed SectionReader::place(const char* name, std::size_t element_bytes,
                                            std::uint64_t count,
                                            std::uint64_t record_elements) const {

@@ -70,6 +70,14 @@ class SectionReader {
   ~SectionReader();
 
   const SectionFileHeader& header() const { return header_; }
+  // Where each section lies (for tools and tests that damage one on purpose).
+  struct Place {
+    std::string name;
+    std::uint64_t offset = 0;
+    std::uint64_t bytes = 0;
+    bool by_blocks = false;
+  };
+  std::vector<Place> places() const;
   const std::string& path() const;
   [[noreturn]] void fail(const std::string& what) const;
 
