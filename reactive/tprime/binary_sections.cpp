@@ -36,8 +36,8 @@ struct Section {
   std::uint32_t element_bytes;
   std::uint32_t record_elements;  // elements per record (a packed state: its words)
   std::uint64_t offset;
-  std::uint64_t count;     // elements
-  std::uint64_t checksum;  // of the bytes; by blocks: of the block checksums
+  std::uint64_t count;        // elements
+  std::uint64_t checksum;     // of the bytes; by blocks: of the block checksums
   std::uint32_t block_shift;  // blocks of 2^shift records; kWhole: checked whole
   std::uint32_t reserved;
   std::uint64_t sums_offset;  // by blocks: one u64 checksum per block
@@ -103,8 +103,8 @@ void SectionWriter::add(const char* name, const void* data, std::size_t element_
   part.section.count = count;
   part.section.block_shift = kWhole;
   if (count > 0) part.bytes.assign(static_cast<const char*>(data), element_bytes * count);
-  part.section.checksum = section_checksum(reinterpret_cast<const std::byte*>(part.bytes.data()),
-                                           part.bytes.size());
+  part.section.checksum =
+      section_checksum(reinterpret_cast<const std::byte*>(part.bytes.data()), part.bytes.size());
   parts_.push_back(std::move(part));
 }
 
@@ -113,12 +113,14 @@ void SectionWriter::add_blocks(const char* name, const void* data, std::size_t e
   add(name, data, element_bytes, count);
   Part& part = parts_.back();
   const std::size_t record_bytes = element_bytes * std::max<std::size_t>(1, record_elements);
-  part.section.record_elements = static_cast<std::uint32_t>(std::max<std::size_t>(1, record_elements));
+  part.section.record_elements =
+      static_cast<std::uint32_t>(std::max<std::size_t>(1, record_elements));
   part.section.block_shift = block_shift_for(record_bytes);
   const std::size_t block_bytes = record_bytes << part.section.block_shift;
   const auto* bytes = reinterpret_cast<const std::byte*>(part.bytes.data());
   for (std::size_t at = 0; at < part.bytes.size(); at += block_bytes)
-    part.sums.push_back(section_checksum(bytes + at, std::min(block_bytes, part.bytes.size() - at)));
+    part.sums.push_back(
+        section_checksum(bytes + at, std::min(block_bytes, part.bytes.size() - at)));
   part.section.checksum = section_checksum(reinterpret_cast<const std::byte*>(part.sums.data()),
                                            part.sums.size() * sizeof(std::uint64_t));
 }
@@ -154,7 +156,8 @@ std::string SectionWriter::finish(std::uint32_t version, std::uint32_t words_per
   std::memcpy(out.data(), &header, kHeaderBytes);
   std::memcpy(out.data() + kHeaderBytes, table.data(), table.size());
   for (const Part& p : parts_) {
-    if (!p.bytes.empty()) std::memcpy(out.data() + p.section.offset, p.bytes.data(), p.bytes.size());
+    if (!p.bytes.empty())
+      std::memcpy(out.data() + p.section.offset, p.bytes.data(), p.bytes.size());
     if (!p.sums.empty())
       std::memcpy(out.data() + p.section.sums_offset, p.sums.data(),
                   p.sums.size() * sizeof(std::uint64_t));
@@ -222,7 +225,8 @@ SectionReader::SectionReader(const std::string& path, std::uint32_t version)
 std::vector<SectionReader::Place> SectionReader::places() const {
   std::vector<Place> out;
   for (const Section& s : state_->sections)
-    out.push_back({s.name, s.offset, std::uint64_t{s.element_bytes} * s.count, s.block_shift != kWhole});
+    out.push_back(
+        {s.name, s.offset, std::uint64_t{s.element_bytes} * s.count, s.block_shift != kWhole});
   return out;
 }
 

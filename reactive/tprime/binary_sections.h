@@ -32,8 +32,8 @@ class SectionWriter {
   // A section checked whole when read.
   void add(const char* name, const void* data, std::size_t element_bytes, std::size_t count);
   // A section checked by blocks of records of `record_elements` elements (a packed state).
-  void add_blocks(const char* name, const void* data, std::size_t element_bytes,
-                  std::size_t count, std::size_t record_elements = 1);
+  void add_blocks(const char* name, const void* data, std::size_t element_bytes, std::size_t count,
+                  std::size_t record_elements = 1);
   template <typename T>
   void add(const char* name, std::span<const T> values) {
     add(name, values.data(), sizeof(T), values.size());
@@ -105,10 +105,8 @@ class SectionReader {
                                                           Values values) {
     const Placed p = place(name, sizeof(T), records * record_elements, record_elements);
     const std::span<const T> all = as<T>(p);
-    const BlockCheck* check =
-        make_block_check(p, [all, values](std::size_t first, std::size_t end) mutable {
-          values(all, first, end);
-        });
+    const BlockCheck* check = make_block_check(
+        p, [all, values](std::size_t first, std::size_t end) mutable { values(all, first, end); });
     return {all, check};
   }
 

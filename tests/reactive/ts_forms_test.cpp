@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "reactive/repair/answer_json.h"
+#include "reactive/tprime/binary_sections.h"
 #include "reactive/tprime/ts_binary.h"
 #include "reactive/tprime/ts_file.h"
 #include "tests/reactive/world.h"
@@ -135,6 +136,103 @@ TEST_CASE("a damaged binary T' is refused with a message, never read wrong",
     write_bytes(path, "");
     CHECK(test::run_mars({"repair", path.string(), "--stream"}, "").exit_code == 31);
   }
+}
+
+TEST_CASE("a binary T' of another format version is refused, naming both versions",
+          "[reactive][ts-forms]") {
+  const TransitionSystem ts = mars_ts("paper");
+  test::TempDir dir;
+  const auto path = dir / "ts.mars";
+  // The header as another mars would write it: its version, its checksum (bytes 56-63 over
+  // bytes 0-55, docs/ts-format.md).
+  auto with_version = [&](std::uint32_t version) {
+    std::string bytes = ts_to_binary(ts);
+    std::memcpy(bytes.data() + 8, &version, sizeof version);
+    const std::uint64_t sum =
+        section_checksum(reinterpret_cast<const std::byte*>(bytes.data()), 56);
+    std::memcpy(bytes.data() + 56, &sum, sizeof sum);
+    return bytes;
+  };
+  for (std::uint32_t version : {1u, 3u}) {
+    write_bytes(path, with_version(version));
+    try {
+      read_ts_file(path.string());
+      FAIL("version " << version << " was read");
+    } catch (const InputError& e) {
+      CHECK_THAT(e.what(), Catch::Contains(fmt::format("format version {}", version)) &&
+                               Catch::Contains(fmt::format("reads version {}", kTsBinaryVersion)) &&
+                               Catch::Contains("extend the plan again"));
+    }
+  }
+  write_bytes(path, with_version(1));
+  const auto out = test::run_mars({"repair", path.string(), "--state", "/dev/null"});
+  CHECK(out.exit_code == 31);
+  CHECK_THAT(out.err, Catch::Contains("older mars"));
+}
+
+TEST_CASE("a flipped bit in any section mars reads is refused before it is used",
+          "[reactive][ts-forms]") {
+  const TransitionSystem ts = mars_ts("p03");
+  const std::string bytes = ts_to_binary(ts);
+  test::TempDir dir;
+  const auto path = dir / "ts.mars";
+  write_bytes(path, bytes);
+  const std::vector<SectionReader::Place> places =
+      SectionReader(path.string(), kTsBinaryVersion).places();
+  CHECK(places.size() > 40);
+  int damaged = 0;
+  for (const SectionReader::Place& place : places) {
+    // "meta" is for people and tools (options, figures): mars never reads it.
+    if (place.name == "meta" || place.bytes == 0) continue;
+    INFO("section " << place.name);
+    std::string copy = bytes;
+    copy[place.offset + place.bytes / 2] ^= 0x10;
+    write_bytes(path, copy);
+    bool refused = false;
+    try {
+      const TransitionSystem back = read_ts_file(path.string());
+      const RepairContext ctx(back);
+      for (int id = 0; id < back.num_states(); ++id) answer(ctx, back.state(id));
+      back.check_all();  // every block of T''s own arrays
+      ctx.successors();  // the stored successor generator
+    } catch (const InputError& e) {
+      refused = true;
+      CHECK_THAT(e.what(), Catch::Contains("ts.mars"));
+    }
+    CHECK(refused);
+    ++damaged;
+  }
+  CHECK(damaged > 30);
+}
+
+TEST_CASE("a damaged block of T' is refused when a query first reads it, exit 31",
+          "[reactive][ts-forms]") {
+  const TransitionSystem ts = mars_ts("paper");
+  const std::string bytes = ts_to_binary(ts);
+  test::TempDir dir;
+  const auto path = dir / "ts.mars";
+  write_bytes(path, bytes);
+  SectionReader::Place cost{};
+  for (const auto& p : SectionReader(path.string(), kTsBinaryVersion).places())
+    if (p.name == "cost_to_go") cost = p;
+  REQUIRE(cost.by_blocks);
+  std::string damaged = bytes;
+  damaged[cost.offset + 3] ^= 0x01;
+  write_bytes(path, damaged);
+  const TransitionSystem back = read_ts_file(path.string());  // not read at load
+  const RepairContext ctx(back);
+  try {
+    answer(ctx, back.state(back.plan_state_ids[0]));
+    FAIL("a damaged cost_to_go was used");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("section 'cost_to_go'") && Catch::Contains("checksum"));
+  }
+  const json state{{"facts", test::fluent_atoms(ts.task, ts.state(ts.plan_state_ids[0]))}};
+  write_bytes(dir / "s.json", state.dump());
+  const auto out = test::run_mars({"repair", path.string(), "--state", (dir / "s.json").string()});
+  CHECK(out.exit_code == 31);
+  CHECK_THAT(out.err, Catch::Contains("section 'cost_to_go'"));
+  CHECK(out.out.empty());
 }
 
 TEST_CASE("mars repair --stream answers every line and survives a bad one",
