@@ -13,10 +13,19 @@ With --kernel-events, T' is extended again with `--events kernel` and the share 
 one-variable perturbations answered from T' (no online search) is given for both.
 With --load-sweep, T's of 10^3 .. 10^6 states (`--keep-unrecoverable --max-states N`) are
 loaded by `mars repair` in both forms: load time against size.
+With --cpu-survey (instead of the above), the T' of every shared benchmark plan: the
+whole-process CPU (user + sys of the child) of `mars repair ts.mars --state s.json` from a
+plan state, from a state with one precondition variable of the next action changed (the
+paper's exogenous events, seeded in T') and with two variables changed (mostly outside T':
+the online search), against `mars --version`, the four run in turn in each round so that the
+machine's load falls on all alike; medians per T', their ratios, the median over the T's,
+the largest T', and the log-log slope of load time against file size; then each T' through
+one `--stream` process (per-request time). `--work DIR` keeps plans and T's for the next run.
 
   python3 bench/repair.py                                   # rovers, logistics00, depot, satellite, mars
   python3 bench/repair.py --domains rovers --problems 2 --perturbations 10 --seed 7
   python3 bench/repair.py --kernel-events --load-sweep
+  python3 bench/repair.py --cpu-survey --work /tmp/mars-survey        # every benchmark plan
 
 Standard library only. One process at a time; timings mean little on a loaded machine.
 """
@@ -128,6 +137,29 @@ def perturb(rng, task, plan_ops, states, changes):
     return i, state, changed
 
 
+def cpu_of(cmd, stdin=None):
+    """User + sys CPU seconds of the child running `cmd` (its output discarded), and its
+    exit code."""
+    proc = subprocess.Popen(cmd, stdin=subprocess.PIPE if stdin else subprocess.DEVNULL,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    if stdin:
+        proc.stdin.write(stdin.encode())
+        proc.stdin.close()
+    _, status, usage = os.wait4(proc.pid, 0)
+    return usage.ru_utime + usage.ru_stime, os.waitstatus_to_exitcode(status)
+
+
+def loglog_slope(points):
+    import math
+    points = [(math.log(x), math.log(y)) for x, y in points if x > 0 and y > 0]
+    if len(points) < 3:
+        return float("nan")
+    mx = statistics.mean(p[0] for p in points)
+    my = statistics.mean(p[1] for p in points)
+    sxx = sum((p[0] - mx) ** 2 for p in points)
+    return sum((p[0] - mx) * (p[1] - my) for p in points) / sxx if sxx else float("nan")
+
+
 def median_wall(cmd, runs=15):
     return statistics.median(run(cmd)[1] for _ in range(runs))
 
@@ -154,7 +186,16 @@ def main():
     ap.add_argument("--kernel-events", action="store_true", help="also extend with --events kernel")
     ap.add_argument("--load-sweep", action="store_true", help="load time of T's of 10^3 .. 10^6 states")
     ap.add_argument("--json", help="write all rows here")
+    ap.add_argument("--cpu-survey", action="store_true",
+                    help="whole-process CPU of repair against --version on every benchmark T'")
+    ap.add_argument("--rounds", type=int, default=15, help="--cpu-survey: runs of each command")
+    ap.add_argument("--extend-time-limit", default="60s", help="--cpu-survey: per T'")
+    ap.add_argument("--work", help="--cpu-survey: keep plans and T's here (reused when present)")
+    ap.add_argument("--survey-domains", default="", help="--cpu-survey: comma-separated; default all")
     args = ap.parse_args()
+    if args.cpu_survey:
+        cpu_survey(args)
+        return
     mars = args.mars
     rng = random.Random(args.seed)
     rows_extend, rows_repair, rows_stream, rows_load = [], [], [], []
@@ -182,7 +223,7 @@ def main():
                  "--no-first-situation"] + args.extend_args.split())
             ts_json = json.loads(ts_json_file.read_text())  # the same task and plan states
             meta = read_meta(ts_file)
-            task, fig = meta["task"], meta["figures"]
+            task, fig = ts_json["task"], meta["figures"]
             plan_ops = meta["plan"]["operators"]
             states = plan_states(ts_json)
             rows_extend.append({"instance": tag, "plan_length": len(plan_ops), "states": fig["states"],
@@ -287,6 +328,122 @@ def load_sweep(mars, bench, tmp):
             print(f"load sweep: {fmt} {states} states, {ts.stat().st_size / 1e6:.1f} MB, "
                   f"load {rows[-1]['load_s'] * 1e3:.1f} ms", file=sys.stderr)
     return rows
+
+
+def survey_instances(bench):
+    out = []
+    for folder in sorted(p for p in bench.iterdir() if p.is_dir()):
+        for problem in sorted(folder.glob("p*.pddl")):
+            d = folder / f"domain-{problem.stem}.pddl"
+            out.append((folder.name, problem.stem, d if d.exists() else folder / "domain.pddl", problem))
+    return out
+
+
+def cpu_survey(args):
+    """The T' of every benchmark plan: `mars repair` as a command against `mars --version`,
+    in whole-process CPU, and `mars repair --stream` per request."""
+    mars, rng = args.mars, random.Random(args.seed)
+    load_start = os.getloadavg()[0]
+    rows = []
+    work_dir = Path(args.work) if args.work else Path(tempfile.mkdtemp(prefix="mars-cpu-survey-"))
+    work_dir.mkdir(parents=True, exist_ok=True)
+    wanted = set(filter(None, args.survey_domains.split(",")))
+    for domain_name, problem_name, domain, problem in survey_instances(Path(args.benchmarks)):
+        if wanted and domain_name not in wanted:
+            continue
+        tag = f"{domain_name}/{problem_name}"
+        base = work_dir / f"{domain_name}-{problem_name}"
+        plan_json, ts_file, ts_json_file = (Path(f"{base}.plan.json"), Path(f"{base}.mars"),
+                                            Path(f"{base}.states.json"))
+        if not plan_json.exists():
+            proc, _ = run([mars, "-q", "plan", str(domain), str(problem), "-o", str(plan_json),
+                           "--time-limit", args.plan_time_limit])
+            if proc.returncode != 0:
+                print(f"{tag}: mars plan exit {proc.returncode}, skipped", file=sys.stderr)
+                plan_json.unlink(missing_ok=True)
+                continue
+        if not ts_file.exists():
+            proc, _ = run([mars, "-q", "extend", str(plan_json), "-o", str(ts_file), "--time-limit",
+                           args.extend_time_limit] + args.extend_args.split())
+            if proc.returncode != 0:
+                print(f"{tag}: mars extend exit {proc.returncode}: {proc.stderr.strip()[:200]}", file=sys.stderr)
+                continue
+        if not ts_json_file.exists():  # the plan's states and the task's names, without searching
+            run([mars, "-q", "extend", str(plan_json), "-o", str(ts_json_file), "--seed-budget", "0",
+                 "--no-first-situation"] + args.extend_args.split())
+        ts_json = json.loads(ts_json_file.read_text())
+        task, states = ts_json["task"], plan_states(ts_json)
+        plan_ops = ts_json["plan"]["operators"]
+        if not plan_ops:
+            continue
+        n = len(plan_ops)
+        files = {}
+        files["plan"] = state_facts(task, states[n // 2])
+        files["one"] = state_facts(task, perturb(rng, task, plan_ops, states, 1)[1])
+        files["two"] = state_facts(task, perturb(rng, task, plan_ops, states, 2)[1])
+        for kind, facts in files.items():
+            Path(f"{base}.{kind}.json").write_text(json.dumps(facts))
+        cmds = {"version": [mars, "--version"]}
+        for kind in files:
+            cmds[kind] = [mars, "-q", "repair", str(ts_file), "--state", f"{base}.{kind}.json"]
+        cpu = {k: [] for k in cmds}
+        for _ in range(args.rounds):
+            for k, cmd in cmds.items():
+                seconds, code = cpu_of(cmd)
+                if k != "version" and code not in (0, 12):
+                    print(f"{tag}: repair {k} exit {code}", file=sys.stderr)
+                cpu[k].append(seconds)
+        answers = {k: json.loads(run(cmds[k])[0].stdout) for k in files}
+        lines = [files["plan"], files["one"], files["two"]] + [state_facts(task, s) for s in states]
+        streamed, _ = stream(mars, ts_file, lines, max(1, 600 // len(lines)))
+        meta = read_meta(ts_file)
+        row = {"instance": tag, "plan_length": n, "states": meta["figures"]["states"],
+               "file_bytes": ts_file.stat().st_size,
+               "load_s": statistics.median(a["timings"]["load_s"] for a in answers.values()),
+               "status": {k: a["status"] for k, a in answers.items()},
+               "stream_query_s": statistics.median(a["timings"]["query_s"] for a in streamed if "timings" in a),
+               "stream_lines": len(streamed)}
+        for k, values in cpu.items():
+            row[f"{k}_cpu_s"] = statistics.median(values)
+        rows.append(row)
+        v = row["version_cpu_s"]
+        print(f"{tag}: {n} steps, {row['states']} states, {row['file_bytes'] / 1024:.0f} KiB; CPU ms "
+              f"version {v * 1e3:.2f}, plan {row['plan_cpu_s'] * 1e3:.2f} ({row['plan_cpu_s'] / v:.2f}x), "
+              f"one {row['one_cpu_s'] * 1e3:.2f} ({row['one_cpu_s'] / v:.2f}x), two {row['two_cpu_s'] * 1e3:.2f} "
+              f"({row['two_cpu_s'] / v:.2f}x); stream {row['stream_query_s'] * 1e6:.1f} us", file=sys.stderr)
+    summarize_cpu(rows, load_start, args)
+    if args.json:
+        Path(args.json).write_text(json.dumps(rows, indent=1))
+
+
+def summarize_cpu(rows, load_start, args):
+    if not rows:
+        print("no T' measured")
+        return
+    print(f"\n(load average {load_start:.2f} at start, {os.getloadavg()[0]:.2f} at end; {args.rounds} runs "
+          f"of each command per T', medians; CPU = user + sys of the process)")
+    print(f"{'instance':24} {'len':>5} {'states':>8} {'KiB':>7} {'version':>8} {'plan':>7} {'x':>5} "
+          f"{'one':>7} {'x':>5} {'two':>7} {'x':>5} {'load_ms':>8} {'stream_us':>9}")
+    for r in rows:
+        v = r["version_cpu_s"]
+        print(f"{r['instance']:24} {r['plan_length']:>5} {r['states']:>8} {r['file_bytes'] / 1024:>7.0f} "
+              f"{v * 1e3:>8.2f} {r['plan_cpu_s'] * 1e3:>7.2f} {r['plan_cpu_s'] / v:>5.2f} "
+              f"{r['one_cpu_s'] * 1e3:>7.2f} {r['one_cpu_s'] / v:>5.2f} {r['two_cpu_s'] * 1e3:>7.2f} "
+              f"{r['two_cpu_s'] / v:>5.2f} {r['load_s'] * 1e3:>8.3f} {r['stream_query_s'] * 1e6:>9.1f}")
+    largest = max(rows, key=lambda r: r["file_bytes"])
+    for kind, name in (("plan", "from a plan state"), ("one", "one variable changed (in T')"),
+                       ("two", "two variables changed (online search)")):
+        ratios = [r[f"{kind}_cpu_s"] / r["version_cpu_s"] for r in rows]
+        print(f"repair {name}: median {statistics.median(ratios):.2f}x `mars --version` (goal <= 1.3), "
+              f"max {max(ratios):.2f}x; on the largest T' ({largest['instance']}, "
+              f"{largest['file_bytes'] / 1e6:.1f} MB) {largest[f'{kind}_cpu_s'] / largest['version_cpu_s']:.2f}x (goal <= 2)")
+    print(f"load time against file size, log-log slope: {loglog_slope([(r['file_bytes'], r['load_s']) for r in rows]):.2f} "
+          f"(in-process timings.load_s; 0 = not growing)")
+    excess = [(r["file_bytes"], max(1e-6, r["plan_cpu_s"] - r["version_cpu_s"])) for r in rows]
+    print(f"CPU above `mars --version` from a plan state against file size, log-log slope: {loglog_slope(excess):.2f}")
+    q = [r["stream_query_s"] for r in rows]
+    print(f"--stream per request: median over the T's {statistics.median(q) * 1e6:.1f} us, max "
+          f"{max(q) * 1e6:.1f} us ({largest['instance']}: {largest['stream_query_s'] * 1e6:.1f} us; goal <= 50 us)")
 
 
 def med(values):

@@ -3,7 +3,10 @@
 // as the binary T' that `mars repair` maps in place.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
+#include <optional>
+#include <thread>
 
 #include "cli/commands.h"
 #include "core/error.h"
@@ -35,6 +38,7 @@ struct ExtendCommand {
   bool keep_unrecoverable = false;
   std::string static_events = "relations";
   std::vector<std::string> exogenous_predicates;
+  std::optional<int> threads;
 };
 
 bool ends_with(const std::string& text, const std::string& tail) {
@@ -61,6 +65,8 @@ void run_extend(const ExtendCommand& cmd) {
     for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     options.exogenous_predicates.push_back(lower);
   }
+  options.threads =
+      cmd.threads.value_or(std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8));
   if (!cmd.time_limit.empty()) options.time_limit_s = parse_duration_seconds(cmd.time_limit);
   if (!cmd.memory_limit.empty()) options.memory_limit_bytes = parse_memory_bytes(cmd.memory_limit);
   const planner::PlanFile plan = planner::read_plan_file(cmd.plan_path);
@@ -130,6 +136,10 @@ void setup_extend(CLI::App& app, ExitCode& /*result*/) {
       ->check(at_least(0));
   sub->add_option("--max-states", cmd->options.max_states,
                   "States in T' at most (default 500000); stops cleanly, keeps what it had")
+      ->check(at_least(1));
+  sub->add_option("--threads", cmd->threads,
+                  "Threads searching seeds (default: the machine's cores, at most 8); T' is the "
+                  "same for any number")
       ->check(at_least(1));
   sub->add_option("--time-limit", cmd->time_limit,
                   "Stop extending after this long (300s, 5m): T' keeps what it had, is written "

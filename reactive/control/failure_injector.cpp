@@ -33,7 +33,8 @@ void FailureInjector::at_tick(int tick, const std::function<std::vector<std::str
                               const std::deque<std::string>& upcoming, const SetAtom& set) {
   for (const ScenarioEvent& e : scenario_)
     if (e.tick == tick && e.kind == ScenarioEvent::Kind::SetAtom) set(e.atom, e.value, e.key);
-  if (random_.event_rate > 0 && uniform() < random_.event_rate) random_event(world(), upcoming, set);
+  if (random_.event_rate > 0 && uniform() < random_.event_rate)
+    random_event(world(), upcoming, set);
 }
 
 // A variable the rest of the plan reads takes another value.

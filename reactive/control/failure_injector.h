@@ -22,7 +22,8 @@ namespace mars::reactive {
 
 class FailureInjector {
  public:
-  using SetAtom = std::function<void(const std::string& atom, bool value, const std::string& cause)>;
+  using SetAtom =
+      std::function<void(const std::string& atom, bool value, const std::string& cause)>;
 
   FailureInjector(const sas::PddlText& pddl, const std::vector<std::string>& team,
                   const std::vector<ScenarioEvent>& scenario, const RandomFailures& random,

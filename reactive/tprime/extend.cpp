@@ -9,12 +9,14 @@
 #include <unordered_map>
 
 #include "core/error.h"
+#include "core/hash.h"
 #include "core/limits.h"
 #include "core/progress.h"
 #include "planner/bounded_search.h"
 #include "planner/successor_generator.h"
 #include "reactive/agents/agents.h"
 #include "reactive/tprime/kernel_distance.h"
+#include "reactive/tprime/ordered_pool.h"
 #include "reactive/tprime/static_events.h"
 #include "reactive/tprime/transition_system.h"
 
@@ -87,6 +89,21 @@ std::vector<char> operator_mask(const sas::Task& task, const std::vector<int>& o
   return mask;
 }
 
+// What one seed search found, kept until the seed's turn to enter T' (seeds enter T' in
+// seed order, whichever thread searched them).
+struct SeedResult {
+  planner::SearchEnd end = planner::SearchEnd::Exhausted;
+  LimitHit limit = LimitHit::None;
+  long long expansions = 0;
+  std::vector<int> start;  // the seed's state
+  // Found: the recovery's states after the seed, and the operators reaching them.
+  std::vector<std::vector<int>> path_states;
+  std::vector<int> path_ops;
+  // With --keep-unrecoverable: every node the search met but its root, in node order.
+  std::vector<std::vector<int>> met_states;
+  std::vector<int> met_parent, met_op;
+};
+
 class Builder {
  public:
   Builder(TransitionSystem& ts, ResourceLimits& limits)
@@ -95,8 +112,11 @@ class Builder {
         agent_mask_(
             operator_mask(ts.task, agent_operators(ts.task, ts.options.agent, ts.options.team))),
         successors_(ts.task),
-        distance_(ts.task, agent_mask_, ts.kernels, ts.suffix_cost, planner::CostType::One),
-        packed_(ts.packer->num_words()) {}
+        packed_(ts.packer->num_words()) {
+    // Exact matching looks states up in T' while it grows: one thread then.
+    const int threads = ts.options.match == Match::Exact ? 1 : std::max(1, ts.options.threads);
+    for (int w = 0; w < threads; ++w) searchers_.push_back(std::make_unique<Searcher>(*this));
+  }
 
   // Adds a state (or finds it); returns its id, or -1 when the state budget is spent.
   int add_state(const std::vector<int>& state, StateKind kind, int step, int changed_var) {
@@ -143,55 +163,91 @@ class Builder {
     return false;
   }
 
-  // Best-first search from T' state `seed` to a state back on the plan at a step in
+  // The scratch of one thread searching seeds: its own kernel distance (the relaxation keeps
+  // state between calls), buffers, estimates, and a copy of the limits (the same deadline).
+  struct Searcher {
+    explicit Searcher(const Builder& b)
+        : distance(b.ts_.task, b.agent_mask_, b.ts_.kernels, b.ts_.suffix_cost,
+                   planner::CostType::One),
+          limits(b.limits_),
+          packed(b.ts_.packer->num_words()) {}
+    KernelDistance distance;  // all of the agent's operators: the second situation's seeds
+    ResourceLimits limits;
+    std::vector<int> applicable;
+    std::vector<int> next;  // a successor, reused across expansions
+    std::vector<planner::PackedWord> packed;
+    std::unordered_map<std::vector<planner::PackedWord>, long long, SpanHash> estimates;
+    std::pair<int, bool> estimates_of{-1, false};  // the step and situation they are for
+
+    // The kernel distance of `state`, computed once per run of seeds that share the
+    // distance and the steps [lo, hi] (the second situation's seeds of one step): they
+    // search around the same plan state and meet the same states, and a search reopens
+    // states too.
+    long long estimate(const planner::IntPacker& packer, KernelDistance& d,
+                       const std::vector<int>& state, int lo, int hi) {
+      packer.pack(state, packed.data());
+      auto [it, fresh] = estimates.try_emplace(packed, 0);
+      if (fresh) it->second = d.estimate(state, lo, hi);
+      return it->second;
+    }
+  };
+
+  // Best-first search from `start` (a seed) to a state back on the plan at a step in
   // [lo, hi], never using `excluded_op` (the paper's first situation: paths without
   // a_{i+1}). It wants a connection first: f = g + 2 h in unit costs, h the kernel distance
   // (reactive/kernel_distance.h) evaluated when a state is popped, not when generated (as
   // lama-first steers); on the benchmarks this connects several times the seeds that g + h
   // in real costs does within the same budget. T' then costs the recoveries found with the
-  // real costs. The search keeps its states to itself; only the recovery enters T' (the
-  // states it passes by would be pruned as states without recovery anyway, and would
-  // crowd the state budget out). States from which no kernel is relaxed-reachable are
-  // pruned.
-  SeedOutcome search(int seed, int lo, int hi, int excluded_op, StateKind new_kind, int step,
-                     KernelDistance& distance) {
-    SeedSpace space{*this, distance, lo, hi, excluded_op};
+  // real costs. The search keeps its states to itself (it reads the task and the kernels,
+  // never T'); only the recovery enters T', when the seed's turn comes (the states it passes
+  // by would be pruned as states without recovery anyway, and would crowd the state budget
+  // out). States from which no kernel is relaxed-reachable are pruned.
+  SeedResult search(const std::vector<int>& start, int lo, int hi, int excluded_op,
+                    KernelDistance& distance, Searcher& searcher) const {
+    SeedSpace space{*this, searcher, distance, lo, hi, excluded_op};
     planner::BoundedSearchOptions options;
     options.max_expansions = ts_.options.seed_budget;
-    options.limits = &limits_;
+    options.limits = &searcher.limits;
     options.weight = 2;
     options.lazy = true;
     options.close_expanded = false;
     options.tie = planner::BoundedSearchOptions::Tie::LowH;
     planner::BoundedSearch<SeedSpace> search(*ts_.packer, space, options);
-    const planner::SearchEnd end = search.run(ts_.state(seed));
-    ts_.figures.expansions += search.expanded();
-    switch (end) {
-      case planner::SearchEnd::Found:
-        keep_searched(search, seed, new_kind, step);
-        return store_path(search, search.found_node(), seed, new_kind, step);
-      case planner::SearchEnd::Budget:
-        keep_searched(search, seed, new_kind, step);
-        return SeedOutcome::ExpansionBudget;
-      case planner::SearchEnd::Limit:
-        (search.limit_hit() == LimitHit::Time ? ts_.figures.time_limit_hit
-                                              : ts_.figures.memory_limit_hit) = true;
-        return SeedOutcome::Stopped;
-      case planner::SearchEnd::Exhausted:
-        break;
+    SeedResult out;
+    out.start = start;
+    out.end = search.run(start);
+    out.expansions = search.expanded();
+    out.limit = search.limit_hit();
+    if (out.end == planner::SearchEnd::Limit) return out;
+    if (!ts_.options.prune_unrecoverable) {
+      const auto& nodes = search.nodes();
+      for (std::size_t k = 1; k < nodes.size(); ++k) {
+        out.met_states.emplace_back();
+        search.state(static_cast<int>(k), out.met_states.back());
+        out.met_parent.push_back(nodes[k].parent);
+        out.met_op.push_back(nodes[k].op);
+      }
     }
-    keep_searched(search, seed, new_kind, step);
-    return SeedOutcome::Unconnected;
+    if (out.end == planner::SearchEnd::Found)
+      for (int k : search.nodes_to(search.found_node())) {
+        out.path_states.emplace_back();
+        search.state(k, out.path_states.back());
+        out.path_ops.push_back(search.nodes()[k].op);
+      }
+    return out;
   }
 
   // A seed search's space: the agent's operators but `excluded_op`, unit costs, h the
   // kernel distance to a step in [lo, hi], done when back on the plan there.
   struct SeedSpace {
-    Builder& builder;
+    const Builder& builder;
+    Searcher& searcher;
     KernelDistance& distance;
     int lo, hi, excluded_op;
 
-    long long estimate(const std::vector<int>& state) { return distance.estimate(state, lo, hi); }
+    long long estimate(const std::vector<int>& state) {
+      return searcher.estimate(*builder.ts_.packer, distance, state, lo, hi);
+    }
     bool is_goal(const std::vector<int>& state, int) const {
       return builder.is_target(state, lo, hi);
     }
@@ -199,13 +255,13 @@ class Builder {
     void completions(const std::vector<int>&, int, Push&&) {}
     template <typename Emit>
     void expand(const std::vector<int>& state, int, Emit&& emit) {
-      builder.applicable_.clear();
-      builder.successors_.applicable_operators(state, builder.applicable_);
-      for (int op : builder.applicable_) {
+      searcher.applicable.clear();
+      builder.successors_.applicable_operators(state, searcher.applicable);
+      for (int op : searcher.applicable) {
         if (!builder.agent_mask_[op] || op == excluded_op) continue;
-        builder.next_ = planner::successor(builder.ts_.task, state, op);
-        if (builder.next_ == state) continue;
-        emit(builder.next_, op, 1, -1);
+        searcher.next = planner::successor(builder.ts_.task, state, op);
+        if (searcher.next == state) continue;
+        emit(searcher.next, op, 1, -1);
       }
     }
     int tag_of_new(const planner::PackedWord*, int tag) const { return tag; }
@@ -213,31 +269,25 @@ class Builder {
 
   // With --keep-unrecoverable, every state the search met enters T' too, with the edge
   // that reached it (the states without recovery are then kept by the pruning as well).
-  template <typename Search>
-  void keep_searched(const Search& search, int seed, StateKind new_kind, int step) {
-    if (ts_.options.prune_unrecoverable || search.nodes().empty()) return;
-    const auto& nodes = search.nodes();
-    std::vector<int> id_of(nodes.size(), -1), values;
+  void keep_searched(const SeedResult& found, int seed, StateKind new_kind, int step) {
+    if (ts_.options.prune_unrecoverable || found.met_states.empty()) return;
+    std::vector<int> id_of(found.met_states.size() + 1, -1);
     id_of[0] = seed;
-    for (std::size_t k = 1; k < nodes.size(); ++k) {  // a parent comes before its children
-      search.state(static_cast<int>(k), values);
-      id_of[k] = add_state(values, new_kind, step, -1);
+    for (std::size_t k = 1; k <= found.met_states.size(); ++k) {  // a parent comes first
+      id_of[k] = add_state(found.met_states[k - 1], new_kind, step, -1);
       if (id_of[k] < 0) return;  // the state budget is spent
-      if (id_of[nodes[k].parent] >= 0)
-        add_transition(id_of[nodes[k].parent], id_of[k], nodes[k].op);
+      const int parent = found.met_parent[k - 1];
+      if (id_of[parent] >= 0) add_transition(id_of[parent], id_of[k], found.met_op[k - 1]);
     }
   }
 
-  // The recovery from the search's root (T' state `seed`) to `target`, into T'.
-  template <typename Search>
-  SeedOutcome store_path(const Search& search, int target, int seed, StateKind new_kind, int step) {
+  // The recovery from the search's root (T' state `seed`) to its end, into T'.
+  SeedOutcome store_path(const SeedResult& found, int seed, StateKind new_kind, int step) {
     int from = seed;
-    std::vector<int> values;
-    for (int k : search.nodes_to(target)) {
-      search.state(k, values);
-      const int to = add_state(values, new_kind, step, -1);
+    for (std::size_t k = 0; k < found.path_states.size(); ++k) {
+      const int to = add_state(found.path_states[k], new_kind, step, -1);
       if (to < 0) return SeedOutcome::Stopped;  // the state budget is spent
-      add_transition(from, to, search.nodes()[k].op);
+      add_transition(from, to, found.path_ops[k]);
       from = to;
     }
     return SeedOutcome::Connected;
@@ -281,10 +331,17 @@ class Builder {
     return false;
   }
 
-  SeedOutcome run_seed(const Seed& seed, const std::vector<std::vector<int>>& plan_states) {
+  // The search of one seed (on any thread: it reads only the task, the kernels and its
+  // searcher).
+  SeedResult search_seed(const Seed& seed, const std::vector<std::vector<int>>& plan_states,
+                         Searcher& searcher) const {
     const int n = ts_.plan_length();
     const int i = seed.step;
     const bool next_only = ts_.options.rejoin == Rejoin::Next;
+    // Seeds of one step and situation share their estimates (each no-effect seed has a
+    // distance of its own: a_{i+1} left out).
+    if (searcher.estimates_of != std::pair{i, seed.exogenous}) searcher.estimates.clear();
+    searcher.estimates_of = {i, seed.exogenous};
     if (!seed.exogenous) {
       // Without a_{i+1} in the relaxation too, so that "only a_{i+1} does it" is proven at
       // once instead of searched for.
@@ -292,15 +349,42 @@ class Builder {
       without[ts_.plan.operators[i]] = 0;
       KernelDistance distance(ts_.task, without, ts_.kernels, ts_.suffix_cost,
                               planner::CostType::One);
-      return search(ts_.plan_state_ids[i], i + 1, next_only ? i + 1 : n, ts_.plan.operators[i],
-                    StateKind::NoEffect, i, distance);
+      return search(plan_states[i], i + 1, next_only ? i + 1 : n, ts_.plan.operators[i], distance,
+                    searcher);
     }
     std::vector<int> seed_state = plan_states[i];
     seed_state[seed.var] = seed.value;
-    const int id = add_state(seed_state, StateKind::Exogenous, i, seed.var);
-    if (id < 0) return SeedOutcome::Stopped;
     // The changed state may rejoin at s_i itself (the variable restored).
-    return search(id, i, next_only ? i + 1 : n, -1, StateKind::Intermediate, i, distance_);
+    return search(seed_state, i, next_only ? i + 1 : n, -1, searcher.distance, searcher);
+  }
+
+  // A seed's turn: the seed state (the second situation's) and what its search found enter
+  // T'.
+  SeedOutcome commit_seed(const Seed& seed, const SeedResult& found) {
+    const int i = seed.step;
+    int id = ts_.plan_state_ids[i];
+    if (seed.exogenous) {
+      id = add_state(found.start, StateKind::Exogenous, i, seed.var);
+      if (id < 0) return SeedOutcome::Stopped;
+    }
+    const StateKind new_kind = seed.exogenous ? StateKind::Intermediate : StateKind::NoEffect;
+    ts_.figures.expansions += found.expansions;
+    switch (found.end) {
+      case planner::SearchEnd::Found:
+        keep_searched(found, id, new_kind, i);
+        return store_path(found, id, new_kind, i);
+      case planner::SearchEnd::Budget:
+        keep_searched(found, id, new_kind, i);
+        return SeedOutcome::ExpansionBudget;
+      case planner::SearchEnd::Limit:
+        (found.limit == LimitHit::Time ? ts_.figures.time_limit_hit
+                                       : ts_.figures.memory_limit_hit) = true;
+        return SeedOutcome::Stopped;
+      case planner::SearchEnd::Exhausted:
+        break;
+    }
+    keep_searched(found, id, new_kind, i);
+    return SeedOutcome::Unconnected;
   }
 
   void count(const Seed& seed, SeedOutcome outcome) {
@@ -342,11 +426,16 @@ class Builder {
     }
     // Step by step: every seed of every step gets its search, in plan order; each adds to
     // T' only its recovery, so the state budget is spent on recoveries, not on the states
-    // a search passes by.
+    // a search passes by. The searches may run ahead on other threads; they enter T' here,
+    // in this order.
+    OrderedPool<SeedResult> searches(static_cast<int>(searchers_.size()), all.size(),
+                                     [&](std::size_t k, int worker) {
+                                       return search_seed(all[k], plan_states, *searchers_[worker]);
+                                     });
     std::vector<SeedOutcome> outcome(all.size(), SeedOutcome::Stopped);
     std::vector<char> attempted(all.size(), 0);
     for (std::size_t k = 0; k < all.size() && !stopped(); ++k) {
-      outcome[k] = run_seed(all[k], plan_states);
+      outcome[k] = commit_seed(all[k], searches.take(k));
       attempted[k] = 1;
       if (outcome[k] == SeedOutcome::ExpansionBudget && all[k].exogenous)
         verbose("extend: step {}: seed {} := {} cut by the seed budget", all[k].step,
@@ -378,10 +467,8 @@ class Builder {
   ResourceLimits& limits_;
   std::vector<char> agent_mask_;
   planner::SuccessorGenerator successors_;
-  KernelDistance distance_;
   std::vector<planner::PackedWord> packed_;
-  std::vector<int> applicable_;
-  std::vector<int> next_;  // a successor, reused across expansions
+  std::vector<std::unique_ptr<Searcher>> searchers_;  // one per searching thread
   std::vector<Transition> transitions_;
   std::vector<std::vector<int>> out_edges_;
   Timer clock_;

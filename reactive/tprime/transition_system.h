@@ -49,6 +49,8 @@ struct ExtendOptions {
   Match match = Match::Kernel;
   long long seed_budget = 2000;   // expansions per seed search
   long long max_states = 500000;  // states in T' (stops cleanly, keeps what it had)
+  // Threads searching seeds ahead of their turn; T' is the same for any number (not stored).
+  int threads = 1;
   std::optional<double> time_limit_s;
   std::optional<std::size_t> memory_limit_bytes;  // resident memory; stops like the time limit
   bool first_situation = true;

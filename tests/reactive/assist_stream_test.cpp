@@ -29,15 +29,15 @@ TEST_CASE("mars assist --stream answers each request as mars assist does", "[rea
   const auto src = test::source_dir();
   test::TempDir dir;
   const std::string team = (dir / "team").string();
-  const auto planned = test::run_mars(
-      {"plan", (src / "domains/mars/domain.pddl").string(),
-       (src / "problems/mars/team.pddl").string(), "--agents", "rover-a,rover-b,lander-l",
-       "--team-dir", team, "-o", team + "/plan.json"});
+  const auto planned =
+      test::run_mars({"plan", (src / "domains/mars/domain.pddl").string(),
+                      (src / "problems/mars/team.pddl").string(), "--agents",
+                      "rover-a,rover-b,lander-l", "--team-dir", team, "-o", team + "/plan.json"});
   REQUIRE(planned.exit_code == 0);
   for (const char* agent : {"rover-a", "rover-b", "lander-l"})
-    REQUIRE(test::run_mars({"extend", team + "/" + agent + ".json", "-o",
-                            team + "/" + agent + ".mars"})
-                .exit_code == 0);
+    REQUIRE(
+        test::run_mars({"extend", team + "/" + agent + ".json", "-o", team + "/" + agent + ".mars"})
+            .exit_code == 0);
   const std::string blocked = (src / "problems/mars/team-blocked.json").string();
   const auto need = test::run_mars({"repair", team + "/rover-a.mars", "--state", blocked});
   REQUIRE(need.exit_code == 12);

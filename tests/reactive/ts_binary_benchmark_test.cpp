@@ -1,6 +1,7 @@
 // The binary T' against ts.json and the T' in memory, on the benchmark plans: the same
 // answers to the same observed states (given as values and as atoms, on the plan and off
 // it, with and without a failed step), and a query that reads only the blocks it needs.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <random>
@@ -159,4 +160,37 @@ TEST_CASE("a query on a large binary T' reads only the blocks it needs",
   CHECK(ts.table_check->blocks_checked() * 4 <= ts.table_check->blocks());
   ts.check_all();  // and every block is sound
   CHECK(ts.state_check->blocks_checked() == ts.state_check->blocks());
+}
+
+// extend's seed searches may run ahead on other threads but enter T' in seed order: T' must
+// not depend on the number of threads (only its own timing may differ).
+TEST_CASE("T' is the same for one thread and several on the benchmark plans",
+          "[reactive][extend][benchmarks]") {
+  if (!test::benchmarks_dir()) {
+    WARN("benchmark folder absent (MARS_BENCHMARKS_DIR): skipped");
+    return;
+  }
+  // A few domains with their threads' seeds interleaving (the rest take minutes).
+  const std::vector<std::string> domains = {"rovers", "logistics00", "depot", "satellite"};
+  int compared = 0;
+  for (const test::BenchmarkInstance& inst : test::benchmark_instances()) {
+    if (std::find(domains.begin(), domains.end(), inst.domain_name) == domains.end()) continue;
+    if (inst.problem_name != "p03") continue;
+    test::TempDir dir;
+    const auto plan = plan_of(inst, dir);
+    INFO(inst.domain_name << "/" << inst.problem_name);
+    if (!plan || plan->plan.operators.empty()) continue;
+    json forms[2];
+    for (int k = 0; k < 2; ++k) {
+      ExtendOptions options;
+      options.seed_budget = 200;
+      options.threads = k == 0 ? 1 : 3;
+      forms[k] = ts_to_json(
+          extend(plan->task, plan->plan, options, sas::pddl_text_from_source(plan->source)));
+      forms[k]["figures"].erase("seconds");
+    }
+    CHECK(forms[0] == forms[1]);
+    ++compared;
+  }
+  CHECK(compared == 4);
 }
