@@ -56,8 +56,16 @@ reactive::AssistRequest request_of_answer(const nlohmann::json& answer, const Js
     r.from = in.string(*agent, json_key(prefix, "agent"));
   const std::string help_key = json_key(prefix, "help");
   const nlohmann::json* help = in.find(root, "help", prefix);
+  const nlohmann::json* status = in.find(root, "status", prefix);
+  // no-helper: nobody's actions reach what the agent needs; the team replans.
+  if (help == nullptr && status && in.string(*status, json_key(prefix, "status")) == "no-helper") {
+    r.nobody_can_help = true;
+    return r;
+  }
   if (help == nullptr)
-    in.fail(help_key, "the answer asks for no help (is it a needs-help answer of `mars repair`?)");
+    in.fail(help_key,
+            "the answer asks for no help (is it a needs-help or no-helper answer of `mars "
+            "repair`?)");
   const nlohmann::json& list = in.array(*help, help_key);
   for (std::size_t k = 0; k < list.size(); ++k) {
     const std::string key = json_index(help_key, k);
@@ -85,7 +93,8 @@ reactive::AssistRequest read_request(const AssistCommand& cmd) {
 void require_complete(const reactive::AssistRequest& request) {
   if (request.from.empty())
     throw UsageError("name the agent asking: --from AGENT (or a --request answer with \"agent\")");
-  if (request.fluents.empty()) throw UsageError("name the fluents: --fluent ATOM or --request");
+  if (request.fluents.empty() && !request.nobody_can_help)
+    throw UsageError("name the fluents: --fluent ATOM or --request");
 }
 
 nlohmann::json helper_json(const reactive::TransitionSystem& ts, const reactive::HelperAnswer& h) {
@@ -201,6 +210,7 @@ nlohmann::json answer_line(const Helpers& h, const AssistCommand& cmd,
         const reactive::AssistRequest asked = request_of_answer(*it, in, "request");
         if (!asked.from.empty()) request.from = asked.from;
         request.fluents = asked.fluents;
+        request.nobody_can_help = asked.nobody_can_help;
         state.erase(it);
       }
       if (auto it = state.find("from"); it != state.end()) {

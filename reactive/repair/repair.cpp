@@ -30,6 +30,8 @@ const char* status_name(RepairStatus status) {
       return "needs-help";
     case RepairStatus::NeedsReplan:
       return "needs-replan";
+    case RepairStatus::NoHelper:
+      return "no-helper";
   }
   return "?";
 }
@@ -99,6 +101,12 @@ Constraints make_constraints(const RepairContext& ctx, const RepairQuery& query,
   for (int op : ctx.agent_ops()) c.allowed[op] = !disabled[op];
   c.lo = 0;
   c.hi = n;
+  for (int op : query.excluded_ops) c.allowed[op] = 0;
+  if (query.min_rejoin > 0) {
+    c.lo = std::min(n, query.min_rejoin);
+    c.named.push_back(fmt::format("the plan's first {} steps are done: rejoin at step {} or later",
+                                  query.min_rejoin, c.lo));
+  }
   for (int step : {query.failed_step.value_or(1), query.at_step.value_or(0)})
     if (step < 0 || step > n)
       throw UsageError(fmt::format("step {} is not a step of the plan (0 .. {})", step, n));
@@ -108,7 +116,7 @@ Constraints make_constraints(const RepairContext& ctx, const RepairQuery& query,
       throw UsageError(
           fmt::format("--failed-step {} is not a step of the plan (1 .. {})", failed, n));
     c.allowed[ts.plan.operators[failed - 1]] = 0;
-    c.lo = failed;
+    c.lo = std::max(c.lo, failed);
     c.named.push_back(fmt::format(
         "--failed-step {} (no {} in the recovery, rejoin at step {} "
         "or later)",
@@ -345,9 +353,12 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
   // In T': the stored answer, or a Dijkstra over T''s transitions under the constraints.
   if (answer.state_id >= 0) {
     const int id = answer.state_id;
-    if (c.unconstrained && ts.cost_to_go[id] != kNoPath) {
-      Found stored;
-      stored.found = stored_recovery(ts, id, c, &stored.ops, &stored.cost);
+    // The stored answer holds when every action on it is allowed (it may pass through
+    // other agents' plan steps, which are not this agent's to run); else the search below.
+    Found stored;
+    if (c.unconstrained && ts.cost_to_go[id] != kNoPath &&
+        stored_recovery(ts, id, c, &stored.ops, &stored.cost)) {
+      stored.found = true;
       stored.resume_step = ts.rejoin_step[id];
       take(answer, RepairStatus::Repaired, std::move(stored));
       return answer;
@@ -418,7 +429,12 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     answer.reason += fmt::format("; {} actions are ruled out by static atoms observed false ({})",
                                  answer.disabled_actions.size(), observation.false_static[0]);
 
-  // Under --agent: would other agents' actions fix it? Then say what they would change.
+  // Under --agent: would other agents' actions fix it? Then say what they would change:
+  // from a joint recovery when the team's actions reach the plan at all (relaxed, which
+  // proves it cheaply when they do not) and a search within the budget finds one; else
+  // what the agent's remaining steps were to give (the goals, the other agents' needs)
+  // that some other agent's actions reach.
+  bool nobody = false;
   if (!ts.options.agent.empty() && query.find_help) {
     Constraints everyone = c;
     // Within a team, "everyone" is the team's agents: an action of no agent (a storm's)
@@ -430,14 +446,31 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
           (ts.options.team.empty() ||
            operator_owner(ts.task.operators[op].name, ts.options.team) >= 0);
     KernelDistance joint_distance(ts.task, everyone.allowed, ts.kernels, ts.suffix_cost);
-    Found joint =
-        search_to_plan(ctx, state, everyone, &joint_distance, query.online_budget, &limits);
-    if (joint.found)
-      answer.help = help_needed(ts, ctx.agent_ops(), state, joint.ops, joint.resume_step);
+    if (joint_distance.estimate(state, everyone.lo, everyone.hi) != KernelDistance::kDeadEnd) {
+      // A tenth of the agent's own online budget: asking is worth it only when it is cheap.
+      Found joint = search_to_plan(ctx, state, everyone, &joint_distance,
+                                   std::max<long long>(1, query.online_budget / 10), &limits);
+      answer.expanded += joint.expanded;
+      if (joint.found)
+        answer.help = help_needed(ts, ctx.agent_ops(), state, joint.ops, joint.resume_step);
+    }
+    if (answer.help.empty()) {
+      std::vector<char> others(ts.task.num_operators(), 0);
+      std::vector<char> own(ts.task.num_operators(), 0);
+      for (int op : ctx.agent_ops()) own[op] = 1;
+      for (int op = 0; op < ts.task.num_operators(); ++op)
+        others[op] = everyone.allowed[op] && !own[op];
+      answer.help = obligations_for_help(ts, own, others, state, c.lo);
+      nobody = answer.help.empty();
+      if (nobody)
+        answer.reason +=
+            "; nobody can help: no other agent's actions reach what its remaining "
+            "steps were to give (relaxed)";
+    }
   }
   if (query.replan && replan_in_task(ts, state, c, limits, answer)) return answer;
   if (query.replan) answer.reason += "; replanning with the allowed actions found no plan either";
-  answer.status = RepairStatus::NeedsHelp;
+  answer.status = nobody ? RepairStatus::NoHelper : RepairStatus::NeedsHelp;
   return answer;
 }
 

@@ -64,7 +64,8 @@ class OrderedPool {
       std::size_t k;
       {
         std::unique_lock lock(mutex_);
-        wanted_.wait(lock, [&] { return stop_ || (next_ < items_ && next_ < next_taken_ + ahead_); });
+        wanted_.wait(lock,
+                     [&] { return stop_ || (next_ < items_ && next_ < next_taken_ + ahead_); });
         if (stop_) return;
         k = next_++;
       }

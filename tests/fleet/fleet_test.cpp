@@ -218,11 +218,11 @@ TEST_CASE("fleet: a helper killed mid-run leads to replanning without it, not a 
              broker.url(), "--team", team, "--tick-seconds", "0.5", "--events",
              (dir / "e.jsonl").string()},
             dir / "out", dir / "err");
-  REQUIRE(wait_for_tick(run, dir / "err", 6, 30s));
+  REQUIRE(wait_for_tick(run, dir / "err", 1, 30s));
   agents["lander-l"]->kill(SIGKILL);
   const int killed_at = last_tick_logged(dir / "err");
   INFO("lander-l killed at tick " << killed_at);
-  REQUIRE(killed_at < 10);  // else the test says nothing: the help request would come first
+  REQUIRE(killed_at < 2);  // else the test says nothing: the lander's help comes at tick 2
 
   const std::optional<int> exit_code = run.wait_for(30s);
   INFO("simulate's stderr:\n" << read_text(dir / "err"));
@@ -238,22 +238,78 @@ TEST_CASE("fleet: a helper killed mid-run leads to replanning without it, not a 
   const json summary = json::parse(read_text(dir / "out"));
   CHECK(summary["status"] == "failed");
   CHECK(summary["fixed_by"]["not-fixed"] == 1);
-  CHECK(summary["fixed_by"]["replan"] == 0);  // the team scenario's replan (tick 11) never came
+  // The team plans again without the lander when it is found gone (the lander is still at
+  // w5: the rovers need not move it); when the storm then moves it, nobody is left to.
+  CHECK(summary["fixed_by"]["replan"] == 1);
   CHECK(summary.value("reason", "").find("without lander-l") != std::string::npos);
+  CHECK(summary["lost"] == json::array({"lander-l"}));
 
-  bool asked_rover_a = false, replan_asked = false;
+  bool lost_told = false, replan_asked = false;
   for (const json& m : events_of(dir / "e.jsonl")) {
     const int tick = m["tick"];
     if (tick < killed_at) continue;
     INFO(m.dump());
     CHECK_FALSE((m["kind"] == "help-request" && m["to"] == "lander-l"));
     CHECK(m["from"] != "lander-l");
-    if (m["kind"] == "help-request" && m["from"] == "rover-b" && m["to"] == "rover-a")
-      asked_rover_a = true;
-    if (m["kind"] == "replan-request" && m["from"] == "rover-b") replan_asked = true;
+    // Control finds the lander gone and asks the first agent there to plan without it.
+    if (m["kind"] == "replan-request" && m["from"] == "control" && m["to"] == "rover-a" &&
+        m["body"]["without"] == json::array({"lander-l"}))
+      lost_told = true;
+    if (m["kind"] == "replan-request" && m["from"] == "rover-a" && m["to"] == "rover-a")
+      replan_asked = true;
   }
-  CHECK(asked_rover_a);
+  CHECK(lost_told);
   CHECK(replan_asked);
+}
+
+TEST_CASE("fleet: the acting agent killed mid-run: the others plan without it and go on",
+          "[fleet]") {
+  SKIP_WITHOUT_BROKER();
+  TestBroker broker;
+  TempDir dir;
+  const std::string team = unique_team();
+  std::map<std::string, std::unique_ptr<Child>> agents;
+  for (const std::string name : {"rover-a", "rover-b", "lander-l"})
+    agents[name] = std::make_unique<Child>(
+        std::vector<std::string>{"agent", "--broker", broker.url(), "--team", team, "--name", name,
+                                 kTeamAgents, kDomain, kTeam},
+        dir / (name + ".out"), dir / (name + ".err"));
+  // No failures: rover B samples the soil at tick 0 and sends it at tick 1.
+  const auto start = Clock::now();
+  Child run(
+      {"simulate", kDomain, kTeam, kTeamAgents, "--broker", broker.url(), "--team", team,
+       "--tick-seconds", "0.5", "--reply-timeout", "20", "--events", (dir / "e.jsonl").string()},
+      dir / "out", dir / "err");
+  REQUIRE(wait_for_tick(run, dir / "err", 0, 30s));
+  agents["rover-b"]->kill(SIGKILL);
+  const int killed_at = last_tick_logged(dir / "err");
+  INFO("rover-b killed at tick " << killed_at);
+  REQUIRE(killed_at < 1);  // before it sent the soil data
+
+  const std::optional<int> exit_code = run.wait_for(40s);
+  INFO("simulate's stderr:\n" << read_text(dir / "err"));
+  REQUIRE(exit_code);
+  CHECK(Clock::now() - start < 40s);  // within the reply timeout, not after it
+  CHECK(*exit_code == 0);
+  const json summary = json::parse(read_text(dir / "out"));
+  CHECK(summary["status"] == "goal-reached");
+  CHECK(summary["lost"] == json::array({"rover-b"}));
+  CHECK(summary["fixed_by"]["replan"] == 1);
+  // The new plan is the others': rover A fetches and sends the soil too.
+  bool new_plan_without = false;
+  for (const json& m : events_of(dir / "e.jsonl")) {
+    if (m["tick"] < killed_at) continue;
+    INFO(m.dump());
+    CHECK(m["from"] != "rover-b");
+    if (m["kind"] == "new-plan" && m["body"]["without"] == json::array({"rover-b"})) {
+      new_plan_without = true;
+      for (const json& a : m["body"]["plan"])
+        CHECK(a.get<std::string>().find("rover-b") == std::string::npos);
+    }
+  }
+  CHECK(new_plan_without);
+  for (const std::string name : {"rover-a", "lander-l"})
+    CHECK(agents[name]->wait_for(5s) == std::optional<int>(0));
 }
 
 TEST_CASE("fleet: a broker restarted during a run is survived", "[fleet]") {
