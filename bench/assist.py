@@ -14,6 +14,13 @@ in-process time per helper (the answers' `time_us`), and checked / wrong counts.
 
   python3 bench/assist.py                        # mars team, rovers, satellite, logistics00
   python3 bench/assist.py --domains rovers --problems 3 --perturbations 5
+  python3 bench/assist.py --cpu --problems 10 --perturbations 1 --extend-time-limit 20s
+
+With --cpu, per problem also: `mars assist` as a command (up to three of its needs-help
+requests, without --replan) in whole-process CPU (user + sys of the child) against
+`mars --version`, run in turn so the machine's load falls on both alike; and all its requests
+through one `mars assist --stream` process, the per-request CPU being the difference between
+a stream of R copies of the requests and one of a single copy, over (R - 1) x requests.
 
 Standard library only; timings mean little on a loaded machine.
 """
@@ -27,7 +34,7 @@ import tempfile
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from repair import plan_states, run, state_facts  # noqa: E402
+from repair import cpu_of, loglog_slope, plan_states, run, state_facts  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 AGENT_TYPES = {"rovers": "rover", "satellite": "satellite", "logistics00": "truck,airplane",
@@ -68,11 +75,15 @@ def main():
     ap.add_argument("--perturbations", type=int, default=3, help="exogenous changes per step")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--json", help="write all rows here")
+    ap.add_argument("--extend-time-limit", default="", help="per agent's T' (default: none)")
+    ap.add_argument("--cpu", action="store_true", help="also assist's whole-process CPU against --version")
+    ap.add_argument("--rounds", type=int, default=11, help="--cpu: runs of each command")
+    ap.add_argument("--stream-repeats", type=int, default=20, help="--cpu: copies of the requests in the long stream")
     args = ap.parse_args()
     mars, rng = args.mars, random.Random(args.seed)
     if not Path(args.benchmarks).is_dir():
         print(f"benchmark folder {args.benchmarks} absent: only the bundled team problem", file=sys.stderr)
-    rows = []
+    rows, cpu_rows = [], []
     with tempfile.TemporaryDirectory(prefix="mars-assist-bench-") as tmp:
         tmp = Path(tmp)
         for name, prob, domain, problem, agent_args in instances(Path(args.benchmarks), args.domains.split(","), args.problems):
@@ -90,7 +101,8 @@ def main():
                 print(f"{tag}: one agent only, nobody to ask: skipped", file=sys.stderr)
                 continue
             for agent in agents:
-                proc, _ = run([mars, "-q", "extend", str(team_dir / f"{agent}.json"), "-o", str(team_dir / f"{agent}.mars")])
+                limit = ["--time-limit", args.extend_time_limit] if args.extend_time_limit else []
+                proc, _ = run([mars, "-q", "extend", str(team_dir / f"{agent}.json"), "-o", str(team_dir / f"{agent}.mars"), *limit])
                 if proc.returncode != 0:
                     print(f"{tag}: extend {agent} exit {proc.returncode}", file=sys.stderr)
             ts_json = team_dir / "joint.json"
@@ -110,6 +122,7 @@ def main():
                     v = rng.choice(pre_vars)
                     state[v] = rng.choice([d for d in range(len(task["variables"][v]["values"])) if d != state[v]])
                     failures.append((agent, state, [], "exogenous", i + 1))
+            asked = []  # (helpers, state file, request file) of each needs-help answer
             for agent, state, extra, kind, step in failures:
                 state_file = team_dir / "state.json"
                 state_file.write_text(json.dumps(state_facts(joint["task"], state)))
@@ -127,6 +140,11 @@ def main():
                     for other in agents:
                         if other != agent:
                             helpers += ["--helper", str(team_dir / f"{other}.mars")]
+                    if args.cpu:
+                        k = len(asked)
+                        (team_dir / f"state-{k}.json").write_text(state_file.read_text())
+                        (team_dir / f"need-{k}.json").write_text(proc.stdout)
+                        asked.append((helpers, team_dir / f"state-{k}.json", team_dir / f"need-{k}.json"))
                     observed = team_dir / "observed.pddl"
                     proc, wall = run([mars, "-q", "assist", *helpers, "--state", str(state_file), "--request", str(need),
                                       "--replan", "--write-problem", str(observed)])
@@ -150,9 +168,69 @@ def main():
                 rows.append(row)
             print(f"{tag}: {len(agents)} agents, makespan {plan['team']['makespan']} for {len(ops)} steps, "
                   f"{len(failures)} failures", file=sys.stderr)
+            if args.cpu and asked:
+                cpu_rows.append(assist_cpu(mars, tag, team_dir, asked, args))
     summarize(rows)
+    if args.cpu:
+        summarize_cpu(cpu_rows, args)
     if args.json:
-        Path(args.json).write_text(json.dumps(rows, indent=1))
+        Path(args.json).write_text(json.dumps({"failures": rows, "cpu": cpu_rows}, indent=1))
+
+
+def assist_cpu(mars, tag, team_dir, asked, args):
+    """`mars assist` of one problem as a command against `mars --version`, and per request
+    through `--stream`."""
+    picks = sorted({0, len(asked) // 2, len(asked) - 1})
+    cmds = {"version": [mars, "--version"]}
+    for k in picks:
+        helpers, state, need = asked[k]
+        cmds[k] = [mars, "-q", "assist", *helpers, "--state", str(state), "--request", str(need)]
+    cpu = {k: [] for k in cmds}
+    for _ in range(args.rounds):
+        for k, cmd in cmds.items():
+            seconds, code = cpu_of(cmd)
+            if k != "version" and code not in (0, 12):
+                print(f"{tag}: assist exit {code}", file=sys.stderr)
+            cpu[k].append(seconds)
+    version = statistics.median(cpu["version"])
+    assist = statistics.median(statistics.median(cpu[k]) for k in picks)
+    # The stream: requests with the same helpers (the first request's), as lines.
+    helpers = asked[0][0]
+    lines = [dict(json.loads(s.read_text()), request=json.loads(n.read_text()))
+             for h, s, n in asked if h == helpers]
+    text = "".join(json.dumps(line) + "\n" for line in lines)
+    cmd = [mars, "-q", "assist", *helpers, "--stream"]
+    short = statistics.median(cpu_of(cmd, stdin=text)[0] for _ in range(3))
+    long = statistics.median(cpu_of(cmd, stdin=text * args.stream_repeats)[0] for _ in range(3))
+    per_request = max(0.0, long - short) / ((args.stream_repeats - 1) * len(lines))
+    size = sum(Path(h).stat().st_size for h in helpers[1::2])
+    print(f"{tag}: assist CPU {assist * 1e3:.2f} ms against --version {version * 1e3:.2f} ms "
+          f"({assist / version:.2f}x); --stream {per_request * 1e6:.0f} us per request ({len(lines)} requests)",
+          file=sys.stderr)
+    return {"instance": tag, "requests": len(asked), "helpers": len(helpers) // 2, "helper_bytes": size,
+            "version_cpu_s": version, "assist_cpu_s": assist, "stream_request_cpu_s": per_request,
+            "stream_lines": len(lines)}
+
+
+def summarize_cpu(rows, args):
+    if not rows:
+        print("assist CPU: no needs-help request to measure")
+        return
+    print(f"\nmars assist as a command ({args.rounds} runs of each, medians; CPU = user + sys of the process)")
+    print(f"{'instance':22} {'helpers':>7} {'KiB':>7} {'version':>8} {'assist':>7} {'x':>5} {'stream_us':>9}")
+    for r in rows:
+        print(f"{r['instance']:22} {r['helpers']:>7} {r['helper_bytes'] / 1024:>7.0f} {r['version_cpu_s'] * 1e3:>8.2f} "
+              f"{r['assist_cpu_s'] * 1e3:>7.2f} {r['assist_cpu_s'] / r['version_cpu_s']:>5.2f} "
+              f"{r['stream_request_cpu_s'] * 1e6:>9.0f}")
+    ratios = [r["assist_cpu_s"] / r["version_cpu_s"] for r in rows]
+    largest = max(rows, key=lambda r: r["helper_bytes"])
+    print(f"assist: median {statistics.median(ratios):.2f}x `mars --version` (goal <= 1.3), max {max(ratios):.2f}x; "
+          f"largest helpers ({largest['instance']}, {largest['helper_bytes'] / 1e6:.1f} MB) "
+          f"{largest['assist_cpu_s'] / largest['version_cpu_s']:.2f}x (goal <= 2)")
+    excess = [(r["helper_bytes"], max(1e-6, r["assist_cpu_s"] - r["version_cpu_s"])) for r in rows]
+    print(f"CPU above --version against the helpers' size, log-log slope: {loglog_slope(excess):.2f}")
+    q = [r["stream_request_cpu_s"] for r in rows]
+    print(f"--stream per request: median {statistics.median(q) * 1e6:.0f} us, max {max(q) * 1e6:.0f} us (goal <= 200 us)")
 
 
 def summarize(rows):
