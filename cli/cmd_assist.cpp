@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/kept_until_exit.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/json_file.h"
@@ -291,7 +292,7 @@ ExitCode run_assist(const AssistCommand& cmd) {
   ResourceLimits limits = limits_from_options(cmd.time_limit, cmd.memory_limit);
 
   Timer timer;
-  const Helpers h = load_helpers(cmd.helpers);
+  const Helpers& h = make_kept_until_exit<Helpers>(load_helpers(cmd.helpers));
   const double load_s = timer.seconds();
   if (cmd.stream) {
     progress("assist --stream: {} helpers loaded in {:.1f} ms; one request a line on stdin",

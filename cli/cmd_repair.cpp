@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/kept_until_exit.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/json_file.h"
@@ -150,10 +151,11 @@ ExitCode run_repair(const RepairCommand& cmd) {
 
   Timer total;
   Timer timer;
-  const reactive::TransitionSystem ts = reactive::read_ts_file(cmd.ts_path);
+  const auto& ts =
+      make_kept_until_exit<reactive::TransitionSystem>(reactive::read_ts_file(cmd.ts_path));
   const double load_s = timer.seconds();
   timer.reset();
-  const reactive::RepairContext context(ts);
+  const auto& context = make_kept_until_exit<reactive::RepairContext>(ts);
   const double prepare_s = timer.seconds();
   if (cmd.stream) {
     progress("repair --stream: T' of {} states loaded in {:.1f} ms; one state a line on stdin",
