@@ -13,7 +13,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/progress.h"
-#include "planner/plan.h"
+#include "planner/plan_file.h"
 #include "reactive/execution/agent_node.h"
 #include "reactive/team/team_json.h"
 #ifdef MARS_HAVE_MQTT

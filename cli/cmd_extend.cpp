@@ -10,7 +10,7 @@
 #include "core/limits.h"
 #include "core/output_set.h"
 #include "core/progress.h"
-#include "planner/plan.h"
+#include "planner/plan_file.h"
 #include "reactive/team/team_json.h"
 #include "reactive/tprime/transition_system.h"
 #include "reactive/tprime/ts_binary.h"

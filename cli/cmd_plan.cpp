@@ -11,7 +11,7 @@
 #include "core/limits.h"
 #include "core/output_set.h"
 #include "core/progress.h"
-#include "planner/plan.h"
+#include "planner/plan_file.h"
 #include "planner/search.h"
 #include "reactive/agents/team.h"
 #include "reactive/team/schedule.h"

@@ -25,7 +25,8 @@ nlohmann::json check_run_log(const pddl::Domain& domain, const pddl::Problem& pr
     json m = parse_json_text(line, fmt::format("{}:{}", log_path, n));
     if (!m.is_object() || !m.contains("kind") || !m["kind"].is_string() || !m.contains("body") ||
         !m["body"].is_object())
-      throw InputError::in_file(fmt::format("{}:{}", log_path, n), "not a message of mars simulate");
+      throw InputError::in_file(fmt::format("{}:{}", log_path, n),
+                                "not a message of mars simulate");
     log.push_back(std::move(m));
   }
   validate::Execution world(domain, problem);

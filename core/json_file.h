@@ -2,7 +2,7 @@
 // error for malformed JSON: file:line:column, the line and a caret, exit 31.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
 namespace mars {

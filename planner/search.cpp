@@ -2,6 +2,7 @@
 #include "planner/search.h"
 
 #include <new>
+#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/progress.h"

@@ -7,7 +7,7 @@
 //    "static_atoms": ["(pred a b)", ..]}
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
 #include "sas/task.h"

@@ -1,6 +1,7 @@
 #include "validate/report_json.h"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 
 namespace mars::validate {
 namespace {

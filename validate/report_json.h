@@ -2,7 +2,7 @@
 // `mars validate --json` prints; kept apart so that only writers see nlohmann-json.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "validate/validator.h"
 

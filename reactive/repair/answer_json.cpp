@@ -1,5 +1,7 @@
 #include "reactive/repair/answer_json.h"
 
+#include <nlohmann/json.hpp>
+
 namespace mars::reactive {
 namespace {
 

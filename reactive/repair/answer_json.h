@@ -3,7 +3,7 @@
 // the rest of the plan as PDDL actions, costs, and why nothing cheaper or nearer exists.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "reactive/repair/repair.h"
 

@@ -3,7 +3,7 @@
 // and in an agent's own plan file which agent it is.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 

@@ -4,7 +4,7 @@
 // section (exit 31) when anything does not fit.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
 #include "reactive/tprime/transition_system.h"

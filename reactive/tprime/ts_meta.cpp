@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
+
+#include "core/json_reader.h"
 #include "sas/task_json.h"
 
 namespace mars::reactive {

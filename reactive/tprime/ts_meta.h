@@ -3,11 +3,14 @@
 // as the same JSON object: ts.json at its top level, the binary T' in its "meta" section.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
-#include "core/json_reader.h"
 #include "reactive/tprime/transition_system.h"
+
+namespace mars {
+class JsonReader;
+}
 
 namespace mars::reactive {
 

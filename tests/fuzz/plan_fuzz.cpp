@@ -7,7 +7,7 @@
 
 #include "core/error.h"
 #include "core/json_reader.h"
-#include "planner/plan.h"
+#include "planner/plan_file.h"
 #include "validate/plan_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -7,7 +7,7 @@
 
 #include "core/limits.h"
 #include "parser/parser.h"
-#include "planner/plan.h"
+#include "planner/plan_file.h"
 #include "sas/output_sas.h"
 #include "tests/support/test_support.h"
 #include "toy_tasks.h"

@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "planner/plan.h"
+#include "planner/plan_file.h"
 #include "reactive/repair/repair.h"
 #include "reactive/tprime/transition_system.h"
 #include "tests/support/test_support.h"

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "paper_task.h"
+#include "planner/plan_file.h"
 #include "reactive/repair/repair.h"
 #include "reactive/tprime/transition_system.h"
 #include "reactive/tprime/ts_file.h"

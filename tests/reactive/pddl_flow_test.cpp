@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include "planner/plan.h"
+#include "planner/plan_file.h"
 #include "reactive/tprime/transition_system.h"
 #include "tests/support/test_support.h"
 
