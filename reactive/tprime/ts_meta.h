@@ -3,11 +3,14 @@
 // ts.json. (The binary T' holds them as arrays, reactive/ts_binary.h.)
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
-#include "core/json_reader.h"
 #include "reactive/tprime/transition_system.h"
+
+namespace mars {
+class JsonReader;
+}
 
 namespace mars::reactive {
 
