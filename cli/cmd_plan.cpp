@@ -79,11 +79,29 @@ void stage_team_files(const PlanOptions& options, const reactive::Team& team,
   summary["team_dir"] = options.team_dir;
 }
 
-ExitCode run_plan(const PlanOptions& options) {
-  if (!options.team_dir.empty()) {
+// The --team-dir folder: made before its files are checked, and removed again when the
+// command ends without having written into it (bad input, no plan): an output is whole or
+// absent, the folder included.
+class TeamFolder {
+ public:
+  explicit TeamFolder(const std::string& path) : path_(path) {
     std::error_code ignored;  // a folder that cannot be made is named by the checks below
-    std::filesystem::create_directories(options.team_dir, ignored);
+    if (!path.empty()) made_ = std::filesystem::create_directories(path, ignored);
   }
+  ~TeamFolder() {
+    std::error_code ignored;  // remove() takes only an empty folder
+    if (made_) std::filesystem::remove(path_, ignored);
+  }
+  TeamFolder(const TeamFolder&) = delete;
+  TeamFolder& operator=(const TeamFolder&) = delete;
+
+ private:
+  std::string path_;
+  bool made_ = false;
+};
+
+ExitCode run_plan(const PlanOptions& options) {
+  const TeamFolder team_folder(options.team_dir);
   OutputSet outputs;  // checked before the search, written together after it
   outputs.add(options.output);
   if (!options.ipc.empty()) outputs.add(options.ipc);

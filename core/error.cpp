@@ -2,7 +2,16 @@
 
 #include <fmt/format.h>
 
+#include "core/utf8.h"
+
 namespace mars {
+
+std::string as_text(const std::string& text) {
+  return invalid_utf8_at(text) == std::string_view::npos ? text : with_invalid_utf8_replaced(text);
+}
+
+Error::Error(ExitCode code, const std::string& message)
+    : std::runtime_error(as_text(message)), code_(code) {}
 
 InputError InputError::in_file(const std::string& file, const std::string& message) {
   SourceLocation where{file, 0, 0};

@@ -9,9 +9,14 @@
 
 namespace mars {
 
+// `text` with each byte that is not UTF-8 replaced by '?' (core/utf8.h).
+std::string as_text(const std::string& text);
+
 class Error : public std::runtime_error {
  public:
-  Error(ExitCode code, std::string message) : std::runtime_error(std::move(message)), code_(code) {}
+  // The message is made text: a byte that is not UTF-8 (quoted from bad input) becomes '?',
+  // so a message can go into JSON (an answer's "error", a help answer's "reason").
+  Error(ExitCode code, const std::string& message);
   ExitCode code() const { return code_; }
 
  private:
@@ -31,9 +36,7 @@ struct SourceLocation {
 class InputError : public Error {
  public:
   InputError(SourceLocation where, std::string message, std::string rendered)
-      : Error(ExitCode::BadInput, std::move(rendered)),
-        where_(std::move(where)),
-        message_(std::move(message)) {}
+      : Error(ExitCode::BadInput, rendered), where_(std::move(where)), message_(as_text(message)) {}
   // A JSON or state error: `key` names the offending key or atom.
   static InputError in_file(const std::string& file, const std::string& message);
 
@@ -58,6 +61,13 @@ class UnavailableError : public Error {
  public:
   explicit UnavailableError(std::string message)
       : Error(ExitCode::Unavailable, std::move(message)) {}
+};
+
+// The broker did not accept this party's credentials, or another party of the same name is
+// alive in the team (exit 37): trying again will not help until someone changes something.
+class RefusedError : public Error {
+ public:
+  explicit RefusedError(std::string message) : Error(ExitCode::Refused, std::move(message)) {}
 };
 
 class UsageError : public Error {

@@ -18,6 +18,7 @@ enum class ExitCode : int {
   Unsupported = 34,  // a feature mars does not support
   Unavailable = 35,  // a broker or a peer that could not be reached
   BadUsage = 36,     // bad command-line use
+  Refused = 37,      // the broker or the team refused this party: credentials, name taken
 };
 
 constexpr int to_int(ExitCode code) { return static_cast<int>(code); }

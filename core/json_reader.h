@@ -87,6 +87,10 @@ auto read_json_text(const std::string& text, const std::string& file, Read&& rea
     return read(json);
   } catch (const JsonKeyError& e) {
     throw locate_json_error(e, text);
+  } catch (const nlohmann::json::exception& e) {
+    // A value a reader took without checking its type: still bad input, in this file (the
+    // readers check each key; this is the net under one that does not).
+    throw InputError::in_file(file, std::string("a value of the wrong type: ") + e.what());
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "core/utf8.h"
 #include "parser/parser.h"
 
 namespace mars::pddl {
@@ -78,6 +79,10 @@ Lexer::Lexer(const SourceFile& source, Leniencies* notes)
       if (text_[k] == '\n') ++line, start = k + 1;
     fail_control(source, {line, static_cast<int>(nul - start) + 1}, 0);
   }
+  // Names, comments and all: the PDDL text goes into plan.json (JSON: UTF-8) and its names
+  // into every output, so a byte that is not UTF-8 is refused here, at its place.
+  if (const auto bad = find_invalid_utf8(text_))
+    source.fail({bad->line, bad->column}, bad->message);
   pos_ = line_start_ = skip_bom(text_);
 }
 

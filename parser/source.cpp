@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "core/utf8.h"
+
 namespace mars::pddl {
 
 std::string SourceFile::line_text(int line) const {
@@ -16,10 +18,11 @@ std::string SourceFile::line_text(int line) const {
   if (end == std::string_view::npos) end = text_.size();
   std::string out(text_.substr(begin, end - begin));
   if (!out.empty() && out.back() == '\r') out.pop_back();
-  // Control bytes would garble the terminal (binary input): show them as '?'.
+  // Control bytes would garble the terminal (binary input), bytes that are not UTF-8 would
+  // make the message no text: show them as '?'.
   for (char& c : out)
     if (static_cast<unsigned char>(c) < 0x20 && c != '\t') c = '?';
-  return out;
+  return with_invalid_utf8_replaced(out);
 }
 
 std::string SourceFile::locate(Location where, const std::string& message) const {

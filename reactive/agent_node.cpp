@@ -148,6 +148,12 @@ void AgentNode::handle_checked(const Message& message) {
   } catch (const nlohmann::json::exception& e) {
     progress("{}: ignored {} {} from {}: {}", party_.name, message_kind_name(message.kind),
              message.id, message.from, e.what());
+  } catch (const Error& e) {
+    // A body mars cannot read (a plan's state that is no problem, an atom that is an action:
+    // the whole-command fuzzing sent such), as a malformed one; not a limit that was hit.
+    if (e.code() != ExitCode::BadInput && e.code() != ExitCode::Unsupported) throw;
+    progress("{}: ignored {} {} from {}: {}", party_.name, message_kind_name(message.kind),
+             message.id, message.from, e.what());
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/error.h"
 #include "parser/parser.h"
 #include "planner/search.h"
 #include "sas/translate.h"
@@ -90,7 +91,15 @@ Observation AgentPlan::sense(const std::vector<std::string>& true_atoms) {
     reader_ = std::make_unique<ObservationReader>(*task_, pddl_);
     reader_->prepare();
   }
-  return reader_->read(atoms_as_observed(true_atoms), "the simulated world");
+  try {
+    return reader_->read(atoms_as_observed(true_atoms), "the simulated world");
+  } catch (const InputError& e) {
+    // Two values of one variable (an event set one atom and left the other): a world the
+    // task cannot express, as an atom it never reached is, answered by replanning.
+    Observation outside;
+    outside.inexpressible.push_back(e.message());
+    return outside;
+  }
 }
 
 RepairContext& AgentPlan::context(const std::string& agent, const ExtendOptions& options,

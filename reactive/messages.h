@@ -76,6 +76,12 @@ class Transport {
     (void)name;
     return true;
   }
+  // Which life of the party `name` this is: another one after it restarted (over MQTT the
+  // session of its transport), "" when the transport cannot tell (in process: never).
+  virtual std::string life_of(const std::string& name) const {
+    (void)name;
+    return {};
+  }
 };
 
 }  // namespace mars::reactive

@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/json_file.h"
+#include "core/utf8.h"
 
 namespace mars::reactive {
 std::string normalize_atom(const std::string& text) {
@@ -70,6 +71,11 @@ ObservedAtoms atoms_from_state_json(const nlohmann::json& json, const std::strin
 }
 
 ObservedAtoms atoms_from_pddl(const std::string& text, const std::string& file) {
+  // The atoms go into the answer (JSON: UTF-8), as the PDDL lexer refuses too.
+  if (const auto bad = find_invalid_utf8(text)) {
+    const SourceLocation where{file, bad->line, bad->column};
+    throw InputError(where, bad->message, render_diagnostic(where, bad->message, bad->line_text));
+  }
   // A flat scan: either a bare list of atoms, or the atoms inside (:init ...) when the
   // text has one (a whole problem file works too).
   std::vector<std::string> lines{""};

@@ -68,7 +68,11 @@ RegroundResult replan_from_pddl(const sas::PddlText& pddl,
   problem.init.clear();
   for (const std::string& atom : true_atoms) problem.init.push_back(parse_atom(atom));
   check_domain(domain);
-  check_problem(domain, problem);
+  try {
+    check_problem(domain, problem);
+  } catch (const InputError& e) {  // an atom of the observation names no object
+    throw InputError::in_file("the observed state", e.message());
+  }
   sas::TranslationResult translated = sas::translate(domain, problem, {}, limits);
   if (translated.proven_unsolvable) {
     out.reason =

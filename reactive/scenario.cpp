@@ -13,16 +13,20 @@
 namespace mars::reactive {
 namespace {
 
-// The atom's predicate and objects exist and fit in arity; `what` is "action" or "atom".
-void check_names(const JsonReader& in, const std::string& key, const std::string& text,
-                 bool is_action, const pddl::Domain& domain, const pddl::TypeTable& types) {
+// The canonical text of the atom (or action) `text`, once its predicate and objects are
+// known to exist and fit in arity.
+std::string checked_atom(const JsonReader& in, const std::string& key, const std::string& text,
+                         bool is_action, const pddl::Domain& domain, const pddl::TypeTable& types) {
   std::size_t pos = 0;
   pddl::AtomText atom;
+  const char* what = is_action ? "action" : "atom";
   try {
-    atom = pddl::read_atom(text, pos, is_action ? "action" : "atom");
-  } catch (const Error& e) {
-    in.fail(key, e.what());
+    atom = pddl::read_atom(text, pos, what);
+  } catch (const pddl::AtomSyntaxError& e) {
+    in.fail(key, fmt::format("\"{}\", column {}: {}", text, e.column(), e.what()));
   }
+  if (text.find_first_not_of(" \t\r\n\f\v", pos) != std::string::npos)
+    in.fail(key, fmt::format("\"{}\": text after the {} (one {} a key)", text, what, what));
   std::size_t arity = 0;
   bool found = false;
   if (is_action) {
@@ -46,6 +50,7 @@ void check_names(const JsonReader& in, const std::string& key, const std::string
             fmt::format("'{}' takes {} arguments, {} given", atom.name, arity, atom.args.size()));
   for (const std::string& arg : atom.args)
     if (!types.has_object(arg)) in.fail(key, fmt::format("'{}' is no object of the problem", arg));
+  return pddl::atom_text(atom);
 }
 
 }  // namespace
@@ -68,15 +73,17 @@ std::vector<ScenarioEvent> read_scenario(const std::string& path, const pddl::Do
                 fmt::format("tick {} is outside the run (0 .. {})", event.tick, max_ticks - 1));
       if (const auto* action = in.find(e, "no_effect", key)) {
         event.kind = ScenarioEvent::Kind::NoEffect;
-        event.action = pddl::normalize_atom(in.string(*action, json_key(key, "no_effect")));
-        check_names(in, json_key(key, "no_effect"), event.action, true, domain, types);
+        event.action =
+            checked_atom(in, json_key(key, "no_effect"),
+                         in.string(*action, json_key(key, "no_effect")), true, domain, types);
       } else if (const auto* atom = in.find(e, "set", key)) {
-        event.atom = pddl::normalize_atom(in.string(*atom, json_key(key, "set")));
+        event.atom = checked_atom(in, json_key(key, "set"), in.string(*atom, json_key(key, "set")),
+                                  false, domain, types);
         event.value = in.boolean(in.member(e, "value", key), json_key(key, "value"));
-        check_names(in, json_key(key, "set"), event.atom, false, domain, types);
       } else if (const auto* removed = in.find(e, "remove", key)) {
-        event.atom = pddl::normalize_atom(in.string(*removed, json_key(key, "remove")));
-        check_names(in, json_key(key, "remove"), event.atom, false, domain, types);
+        event.atom =
+            checked_atom(in, json_key(key, "remove"), in.string(*removed, json_key(key, "remove")),
+                         false, domain, types);
       } else {
         in.fail(key, "expected one of \"no_effect\", \"set\" or \"remove\"");
       }

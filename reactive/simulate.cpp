@@ -150,6 +150,9 @@ class Control {
       } catch (const nlohmann::json::exception& e) {
         progress("control: ignored {} {} from {}: {}", message_kind_name(m->kind), m->id, m->from,
                  e.what());
+      } catch (const pddl::AtomSyntaxError& e) {  // an act whose action is no atom
+        progress("control: ignored {} {} from {}: {}", message_kind_name(m->kind), m->id, m->from,
+                 e.what());
       }
     }
   }

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <type_traits>
+
 #include "sas/task_json.h"
 
 namespace mars::reactive {
@@ -21,14 +23,29 @@ json counts_to_json(const SeedCounts& c) {
           {"cut", c.cut}};
 }
 
+// A figure read back leniently: the member when it has the type of `fallback`, else
+// `fallback` (figures are reports, not what repair relies on).
+template <class T>
+T figure(const json& j, const char* name, T fallback) {
+  const auto it = j.find(name);
+  if (it == j.end()) return fallback;
+  if constexpr (std::is_same_v<T, bool>) {
+    return it->is_boolean() ? it->get<bool>() : fallback;
+  } else if constexpr (std::is_integral_v<T>) {
+    return it->is_number_integer() ? it->get<T>() : fallback;
+  } else {
+    return it->is_number() ? it->get<T>() : fallback;
+  }
+}
+
 SeedCounts counts_from_json(const json& j) {
   SeedCounts c;
   if (!j.is_object()) return c;
-  c.seeds = j.value("seeds", 0);
-  c.tried = j.value("tried", 0);
-  c.connected = j.value("connected", 0);
-  c.unconnected = j.value("unconnected", 0);
-  c.cut = j.value("cut", 0);
+  c.seeds = figure(j, "seeds", 0);
+  c.tried = figure(j, "tried", 0);
+  c.connected = figure(j, "connected", 0);
+  c.unconnected = figure(j, "unconnected", 0);
+  c.cut = figure(j, "cut", 0);
   return c;
 }
 
@@ -109,8 +126,10 @@ void ts_meta_from_json(const json& j, const JsonReader& in, TransitionSystem& ts
   if (match != "kernel" && match != "exact") in.fail("options.match", "expected kernel or exact");
   ts.options.rejoin = rejoin == "next" ? Rejoin::Next : Rejoin::Any;
   ts.options.match = match == "exact" ? Match::Exact : Match::Kernel;
-  ts.options.seed_budget = options.value("seed_budget", ts.options.seed_budget);
-  ts.options.max_states = options.value("max_states", ts.options.max_states);
+  if (const json* budget = in.find(options, "seed_budget", "options"))
+    ts.options.seed_budget = in.integer64(*budget, "options.seed_budget");
+  if (const json* states = in.find(options, "max_states", "options"))
+    ts.options.max_states = in.integer64(*states, "options.max_states");
   if (const json* events = in.find(options, "events", "options")) {
     const std::string e = in.string(*events, "options.events");
     if (e != "preconditions" && e != "kernel")
@@ -131,20 +150,20 @@ void ts_meta_from_json(const json& j, const JsonReader& in, TransitionSystem& ts
   }
   if (const json* figures = in.find(j, "figures", ""); figures && figures->is_object()) {
     const json& f = *figures;  // figures only: read back leniently
-    ts.figures.seeds_no_effect = f.value("seeds_no_effect", 0LL);
-    ts.figures.seeds_exogenous = f.value("seeds_exogenous", 0LL);
-    ts.figures.seeds_connected = f.value("seeds_connected", 0LL);
-    ts.figures.seeds_unconnected = f.value("seeds_unconnected", 0LL);
-    ts.figures.seeds_budget_hit = f.value("seeds_budget_hit", 0LL);
-    ts.figures.seeds_untried = f.value("seeds_untried", 0LL);
-    ts.figures.static_variables = f.value("static_variables", 0);
-    ts.figures.expansions = f.value("expansions", 0LL);
-    ts.figures.states_pruned = f.value("states_pruned", 0LL);
-    ts.figures.transitions_pruned = f.value("transitions_pruned", 0LL);
-    ts.figures.state_budget_hit = f.value("state_budget_hit", false);
-    ts.figures.time_limit_hit = f.value("time_limit_hit", false);
-    ts.figures.memory_limit_hit = f.value("memory_limit_hit", false);
-    ts.figures.seconds = f.value("seconds", 0.0);
+    ts.figures.seeds_no_effect = figure(f, "seeds_no_effect", 0LL);
+    ts.figures.seeds_exogenous = figure(f, "seeds_exogenous", 0LL);
+    ts.figures.seeds_connected = figure(f, "seeds_connected", 0LL);
+    ts.figures.seeds_unconnected = figure(f, "seeds_unconnected", 0LL);
+    ts.figures.seeds_budget_hit = figure(f, "seeds_budget_hit", 0LL);
+    ts.figures.seeds_untried = figure(f, "seeds_untried", 0LL);
+    ts.figures.static_variables = figure(f, "static_variables", 0);
+    ts.figures.expansions = figure(f, "expansions", 0LL);
+    ts.figures.states_pruned = figure(f, "states_pruned", 0LL);
+    ts.figures.transitions_pruned = figure(f, "transitions_pruned", 0LL);
+    ts.figures.state_budget_hit = figure(f, "state_budget_hit", false);
+    ts.figures.time_limit_hit = figure(f, "time_limit_hit", false);
+    ts.figures.memory_limit_hit = figure(f, "memory_limit_hit", false);
+    ts.figures.seconds = figure(f, "seconds", 0.0);
     if (f.contains("steps") && f["steps"].is_array())
       for (const json& s : f["steps"])
         if (s.is_object())

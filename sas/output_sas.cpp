@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "core/error.h"
+#include "core/utf8.h"
 
 namespace mars::sas {
 
@@ -240,6 +241,11 @@ bool fact_var_less(const Fact& a, const Fact& b) { return a.var < b.var; }
 }  // namespace
 
 Task read_output_sas(const std::string& text, const std::string& file) {
+  // The names go into plan.json (JSON: UTF-8).
+  if (const auto bad = find_invalid_utf8(text)) {
+    const SourceLocation where{file, bad->line, bad->column};
+    throw InputError(where, bad->message, render_diagnostic(where, bad->message, bad->line_text));
+  }
   Reader in(text, file);
   Task task;
   in.expect("begin_version");
@@ -267,7 +273,10 @@ Task read_output_sas(const std::string& text, const std::string& file) {
     const int size = in.count("the domain size");
     if (size < 1) in.fail("a variable needs at least one value");
     var.values.reserve(size);
-    for (int i = 0; i < size; ++i) var.values.emplace_back(in.next_line("a value name"));
+    for (int i = 0; i < size; ++i) {
+      var.values.emplace_back(in.next_line("a value name"));
+      if (const std::string bad = bad_value_name(var.values.back()); !bad.empty()) in.fail(bad);
+    }
     in.expect("end_variable");
   }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "parser/atom_text.h"
 
 namespace mars::sas {
 namespace {
@@ -59,7 +60,7 @@ std::string value_name_to_pddl(const std::string& value_name) {
   auto convert = [](const std::string& body) {
     // "at(rover0, waypoint1)" -> "(at rover0 waypoint1)"
     const auto open = body.find('(');
-    if (open == std::string::npos || body.back() != ')') return body;
+    if (open == std::string::npos || body.empty() || body.back() != ')') return body;
     std::string out = "(" + body.substr(0, open);
     std::string args = body.substr(open + 1, body.size() - open - 2);
     std::size_t start = 0;
@@ -77,6 +78,29 @@ std::string value_name_to_pddl(const std::string& value_name) {
   if (value_name.rfind("NegatedAtom ", 0) == 0)
     return "(not " + convert(value_name.substr(12)) + ")";
   return value_name;
+}
+
+std::string bad_atom_text(const std::string& atom) {
+  if (pddl::normalize_atom(atom) == atom) return {};
+  return fmt::format(
+      "'{}' is not an atom like \"(at rover-a w3)\" (lower case, one space between "
+      "names)",
+      atom);
+}
+
+std::string bad_value_name(const std::string& value_name) {
+  if (value_name == "<none of those>") return {};
+  const bool positive = value_name.rfind("Atom ", 0) == 0;
+  if (!positive && value_name.rfind("NegatedAtom ", 0) != 0)
+    return fmt::format(
+        "'{}' is no value name: expected \"Atom p(a, b)\", \"NegatedAtom p(a, b)\" "
+        "or \"<none of those>\"",
+        value_name);
+  const std::string body = value_name.substr(positive ? 5 : 12);
+  if (body.empty() || body.back() != ')' || body.find('(') == std::string::npos ||
+      pddl::normalize_atom(value_name_to_pddl("Atom " + body)).empty())
+    return fmt::format("'{}': the atom is not of the form p(a, b)", value_name);
+  return {};
 }
 
 }  // namespace mars::sas

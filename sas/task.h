@@ -86,6 +86,13 @@ struct Task {
 // mars::InternalError naming the first violation.
 void validate(const Task& task);
 
+// Why `value_name` cannot be the name of a value (a reader's check: later stages turn
+// "Atom p(a, b)" into the atom "(p a b)"), or "" when it can: "Atom NAME(ARGS)",
+// "NegatedAtom NAME(ARGS)" whose atom reads as one, or "<none of those>".
+std::string bad_value_name(const std::string& value_name);
+// Why `atom` is not an atom in the canonical form "(p a b)", or "".
+std::string bad_atom_text(const std::string& atom);
+
 // "Atom at(rover0, waypoint1)" -> "(at rover0 waypoint1)"; "NegatedAtom p()" -> "(not (p))";
 // "<none of those>" and other names are returned unchanged.
 std::string value_name_to_pddl(const std::string& value_name);

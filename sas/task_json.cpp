@@ -90,8 +90,12 @@ Task task_from_json(const json& root, const std::string& file, const std::string
     var.axiom_layer = in.integer(in.member(vars[i], "axiom_layer", key), key + ".axiom_layer");
     const json& values = in.array(in.member(vars[i], "values", key), key + ".values");
     if (values.empty()) in.fail(key + ".values", "a variable needs at least one value");
-    for (std::size_t j = 0; j < values.size(); ++j)
-      var.values.push_back(in.string(values[j], fmt::format("{}.values[{}]", key, j)));
+    for (std::size_t j = 0; j < values.size(); ++j) {
+      const std::string vkey = fmt::format("{}.values[{}]", key, j);
+      var.values.push_back(in.string(values[j], vkey));
+      if (const std::string bad = bad_value_name(var.values.back()); !bad.empty())
+        in.fail(vkey, bad);
+    }
     task.variables.push_back(std::move(var));
   }
 
@@ -137,17 +141,25 @@ Task task_from_json(const json& root, const std::string& file, const std::string
     }
     task.operators.push_back(std::move(op));
   }
-  auto strings = [&](const char* name, std::vector<std::string>& out) {
+  // Lists of atoms (or of predicate names) in their canonical text, as mars writes them.
+  auto strings = [&](const char* name, std::vector<std::string>& out, bool atoms) {
     if (!root.contains(name)) return;
     const std::string key = prefix + "." + name;
     const json& list = in.array(root[name], key);
-    for (std::size_t i = 0; i < list.size(); ++i)
-      out.push_back(in.string(list[i], fmt::format("{}[{}]", key, i)));
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string ikey = fmt::format("{}[{}]", key, i);
+      out.push_back(in.string(list[i], ikey));
+      const std::string bad = atoms ? bad_atom_text(out.back())
+                              : bad_atom_text("(" + out.back() + ")").empty()
+                                  ? std::string()
+                                  : fmt::format("'{}' is not a predicate name", out.back());
+      if (!bad.empty()) in.fail(ikey, bad);
+    }
   };
-  strings("static_atoms", task.static_atoms);
-  strings("static_false_atoms", task.static_false_atoms);
-  strings("static_predicates", task.static_predicates);
-  strings("irrelevant_atoms", task.irrelevant_atoms);
+  strings("static_atoms", task.static_atoms, true);
+  strings("static_false_atoms", task.static_false_atoms, true);
+  strings("static_predicates", task.static_predicates, false);
+  strings("irrelevant_atoms", task.irrelevant_atoms, true);
   for (std::size_t i = 0; i < ops.size(); ++i) {
     const std::string key = fmt::format("{}[{}]", ops_key, i);
     auto indices = [&](const char* name, std::size_t limit, std::vector<int>& out) {

@@ -10,7 +10,7 @@ prefix=${PREFIX:-/usr/local}
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"
 packages=(g++ cmake make libcli11-dev libfmt-dev nlohmann-json3-dev catch2 python3 graphviz
-  libmosquitto-dev mosquitto)
+  libmosquitto-dev mosquitto openssl)
 missing=()
 for p in "${packages[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if ((${#missing[@]})); then

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/json_reader.h"
+#include "core/utf8.h"
 #include "parser/atom_text.h"
 
 namespace mars::validate {
@@ -132,6 +133,9 @@ std::optional<double> read_cost_comment(std::string_view comment, const std::str
 }
 
 ParsedPlan parse_ipc(const std::string& text, const std::string& file) {
+  // The steps' names go into the answer (JSON: UTF-8).
+  if (const auto bad = find_invalid_utf8(text))
+    fail_at(file, bad->line, bad->column, bad->message, bad->line_text);
   ParsedPlan plan;
   plan.file = file;
   plan.format = PlanFormat::Ipc;

@@ -1,0 +1,119 @@
+"""Just enough MQTT 3.1.1 (standard library only) for the harness to play a hostile peer:
+connect, publish any bytes on any topic, subscribe and read what comes. Not a client for
+anything else: no reconnects, no QoS 2, one packet at a time.
+"""
+import socket
+import struct
+import time
+
+
+def _length(n):
+    out = bytearray()
+    while True:
+        byte, n = n % 128, n // 128
+        out.append(byte | (0x80 if n else 0))
+        if not n:
+            return bytes(out)
+
+
+def _string(b):
+    return struct.pack("!H", len(b)) + b
+
+
+class Client:
+    def __init__(self, port, client_id, host="127.0.0.1", timeout=5.0, username=None, password=None):
+        self.sock = socket.create_connection((host, port), timeout=timeout)
+        self.next_id = 1
+        flags = 0x02
+        payload = _string(client_id.encode())
+        if username is not None:
+            flags |= 0x80
+            payload += _string(username.encode())
+            if password is not None:
+                flags |= 0x40
+                payload += _string(password.encode())
+        variable = _string(b"MQTT") + bytes([4, flags]) + struct.pack("!H", 30)
+        self._send(0x10, variable + payload)
+        kind, body = self.read()
+        if kind != 0x20 or len(body) != 2 or body[1] != 0:
+            raise ConnectionError(f"broker refused the connection: {body!r}")
+
+    def _send(self, first, body):
+        self.sock.sendall(bytes([first]) + _length(len(body)) + body)
+
+    def _exact(self, n):
+        data = b""
+        while len(data) < n:
+            chunk = self.sock.recv(n - len(data))
+            if not chunk:
+                raise ConnectionError("the broker closed the connection")
+            data += chunk
+        return data
+
+    def read(self):
+        """The next packet: (type with flags, body)."""
+        first = self._exact(1)[0]
+        n, shift = 0, 0
+        while True:
+            byte = self._exact(1)[0]
+            n |= (byte & 0x7F) << shift
+            shift += 7
+            if not byte & 0x80:
+                break
+        return first & 0xF0, self._exact(n)
+
+    def publish(self, topic, payload, retain=False):
+        """QoS 1: returns once the broker has acknowledged it."""
+        pid = self.next_id
+        self.next_id = self.next_id % 65535 + 1
+        self._send(0x32 | (1 if retain else 0),
+                   _string(topic.encode("utf-8", "surrogateescape")) + struct.pack("!H", pid) + payload)
+        while True:
+            kind, body = self.read()
+            if kind == 0x40 and struct.unpack("!H", body[:2])[0] == pid:
+                return
+            if kind == 0x30:  # a message of a subscription: not what we wait for
+                continue
+
+    def subscribe(self, topic):
+        pid = self.next_id
+        self.next_id = self.next_id % 65535 + 1
+        self._send(0x82, struct.pack("!H", pid) + _string(topic.encode()) + b"\x01")
+        while True:
+            kind, body = self.read()
+            if kind == 0x90:
+                return body[2:]
+
+    def messages(self, seconds):
+        """(topic, payload) of PUBLISH packets received within `seconds`."""
+        deadline = time.monotonic() + seconds
+        while time.monotonic() < deadline:
+            self.sock.settimeout(max(0.01, deadline - time.monotonic()))
+            try:
+                first = self._exact(1)[0]
+            except (socket.timeout, TimeoutError):
+                return
+            n, shift = 0, 0
+            while True:
+                byte = self._exact(1)[0]
+                n |= (byte & 0x7F) << shift
+                shift += 7
+                if not byte & 0x80:
+                    break
+            body = self._exact(n)
+            if first & 0xF0 != 0x30:
+                continue
+            tlen = struct.unpack("!H", body[:2])[0]
+            topic = body[2:2 + tlen].decode("utf-8", "replace")
+            rest = body[2 + tlen:]
+            if first & 0x06:  # QoS 1: a packet id, then our acknowledgement
+                pid, rest = rest[:2], rest[2:]
+                self._send(0x40, pid)
+            yield topic, rest
+
+    def close(self):
+        try:
+            self._send(0xE0, b"")
+            self.sock.close()
+        except OSError:
+            pass
