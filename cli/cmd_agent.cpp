@@ -16,6 +16,7 @@
 #include "reactive/agent_node.h"
 #include "reactive/team_json.h"
 #ifdef MARS_HAVE_MQTT
+#include "cli/broker_options.h"
 #include "net/mqtt_transport.h"
 #endif
 
@@ -89,14 +90,19 @@ ExitCode run_agent(const AgentCommand& cmd) {
 
   std::signal(SIGTERM, request_stop);
   std::signal(SIGINT, request_stop);
-  net::MqttOptions mqtt;
-  mqtt.broker_url = cmd.broker.url;
-  mqtt.team = cmd.broker.team;
-  mqtt.me = cmd.name;
-  net::MqttTransport transport(mqtt);
-  progress("{}: {} on {} team {}", cmd.name, cmd.role, cmd.broker.url, cmd.broker.team);
+  net::MqttTransport transport(mqtt_options(cmd.broker, cmd.name, talking_parties(options)));
+  progress("{}: {} on {} team {} (session {})", cmd.name, cmd.role, cmd.broker.url, cmd.broker.team,
+           transport.session());
   reactive::AgentNode node({cmd.name, role}, pddl, options, transport, limits);
-  node.serve([] { return !stop_requested.load(); }, std::chrono::milliseconds(200));
+  node.serve([&] { return !stop_requested.load() && !transport.displaced(); },
+             std::chrono::milliseconds(200));
+  // One line a supervisor (or bench/fleet_day.py) can read: what went through this party.
+  progress("{}: messages: {}", cmd.name, counts_text(transport.counts()));
+  if (transport.displaced())
+    throw RefusedError(
+        fmt::format("{}: another party named {} joined team {} after this one; "
+                    "this one stops",
+                    cmd.name, cmd.name, cmd.broker.team));
   if (node.control_lost()) return ExitCode::Unavailable;
   progress("{}: {}", cmd.name, node.stopped() ? "the run is over" : "stopped by a signal");
   return ExitCode::Success;
@@ -111,8 +117,8 @@ void setup_agent(CLI::App& app, ExitCode& result) {
                                  "Run one agent of a team as its own process, over an MQTT broker");
   sub->add_option("inputs", cmd->inputs, "DOMAIN PROBLEM, or the PLAN.json of `mars plan --agents`")
       ->required();
-  sub->add_option("--broker", cmd->broker.url, "mqtt://HOST:PORT")->required();
-  sub->add_option("--team", cmd->broker.team, "The team's topic name on the broker (default mars)");
+  sub->add_option("--broker", cmd->broker.url, "mqtt://HOST:PORT or mqtts://HOST:PORT")->required();
+  add_broker_options(*sub, cmd->broker);
   sub->add_option("--name", cmd->name, "This party's name: an agent, or monitor")->required();
   sub->add_option("--role", cmd->role,
                   "agent (default), monitor or executor (with --composition one-monitor)");
@@ -126,7 +132,8 @@ void setup_agent(CLI::App& app, ExitCode& result) {
       "Stops when Control ends the run, or on SIGTERM / SIGINT. Messages and topics:\n"
       "docs/messages.md. Exit codes: 0 stopped; 31 bad input; 34 built without MQTT; 35 the\n"
       "broker could not be reached, or Control went away without stopping the run; 36 bad\n"
-      "usage.");
+      "usage; 37 the broker refused the credentials, or another party of this name and team\n"
+      "is alive (or joined later).");
   sub->callback([cmd, &result] { result = run_agent(*cmd); });
 }
 

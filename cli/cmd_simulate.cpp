@@ -19,6 +19,7 @@
 #include "reactive/simulate.h"
 #include "reactive/team.h"
 #ifdef MARS_HAVE_MQTT
+#include "cli/broker_options.h"
 #include "net/mqtt_transport.h"
 #endif
 
@@ -71,12 +72,13 @@ std::vector<std::string> agent_command(const SimulateCommand& cmd,
                                        const reactive::Party& party) {
   std::vector<std::string> args;
   if (verbosity() == Verbosity::Quiet) args.push_back("-q");
+  args.push_back("agent");
+  for (const std::string& a : broker_arguments(cmd.broker)) args.push_back(a);
   args.insert(args.end(),
-              {"agent", "--broker", cmd.broker.url, "--team", cmd.broker.team, "--name", party.name,
-               "--role", reactive::role_name(party.role), "--composition", cmd.parties.composition,
-               "--strategy", cmd.parties.strategy, "--policy", cmd.parties.policy, "--help-timeout",
-               fmt::format("{}", cmd.parties.help_timeout_s), "--reactive-time-limit",
-               fmt::format("{}", cmd.parties.reactive_time_limit_s)});
+              {"--name", party.name, "--role", reactive::role_name(party.role), "--composition",
+               cmd.parties.composition, "--strategy", cmd.parties.strategy, "--policy",
+               cmd.parties.policy, "--help-timeout", fmt::format("{}", cmd.parties.help_timeout_s),
+               "--reactive-time-limit", fmt::format("{}", cmd.parties.reactive_time_limit_s)});
   if (!options.team.empty())  // one word: a list option would take the files that follow
     args.push_back(fmt::format("--agents={}", fmt::join(options.team, ",")));
   args.insert(args.end(), {cmd.domain, cmd.problem});
@@ -85,11 +87,10 @@ std::vector<std::string> agent_command(const SimulateCommand& cmd,
 
 reactive::SimulateResult run_over_broker(const SimulateCommand& cmd, const sas::PddlText& pddl,
                                          const reactive::SimulateOptions& options,
-                                         ResourceLimits& limits, EventLog& log) {
-  net::MqttOptions mqtt;
-  mqtt.broker_url = cmd.broker.url;
-  mqtt.team = cmd.broker.team;
-  mqtt.me = reactive::kControlName;
+                                         ResourceLimits& limits, EventLog& log,
+                                         nlohmann::json& messages) {
+  net::MqttOptions mqtt =
+      mqtt_options(cmd.broker, reactive::kControlName, talking_parties(options.parties));
   mqtt.observe_all = true;  // the events file is every message of the team
   mqtt.log = [&log](const reactive::Message& m) { log.add(m); };
   net::MqttTransport transport(mqtt);
@@ -121,6 +122,7 @@ reactive::SimulateResult run_over_broker(const SimulateCommand& cmd, const sas::
   reactive::SimulateResult result = reactive::run_control(pddl, options, transport, limits);
   for (const std::string& name : children.stop(std::chrono::milliseconds(5000)))
     warning("agent {} did not stop cleanly", name);
+  messages = counts_json(transport.counts());
   return result;
 }
 #endif
@@ -155,12 +157,13 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
 
   EventLog log;
   reactive::SimulateResult result;
+  nlohmann::json messages;  // over a broker: what went through Control's transport
   if (cmd.broker.url.empty()) {
     reactive::InProcessBus bus([&log](const reactive::Message& m) { log.add(m); });
     result = reactive::simulate(pddl, options, bus, limits);
   } else {
 #ifdef MARS_HAVE_MQTT
-    result = run_over_broker(cmd, pddl, options, limits, log);
+    result = run_over_broker(cmd, pddl, options, limits, log, messages);
 #endif
   }
   if (!cmd.events.empty()) outputs.stage(cmd.events, log.text());
@@ -169,6 +172,7 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
   summary["strategy"] = cmd.parties.strategy;
   summary["composition"] = cmd.parties.composition;
   summary["transport"] = cmd.broker.url.empty() ? "in-process" : cmd.broker.url;
+  if (!messages.is_null()) summary["broker_messages"] = messages;
   fmt::print("{}\n", summary.dump(2));
   if (result.goal_reached) return ExitCode::Success;
   if (result.limit_hit) return result.memory_hit ? ExitCode::OutOfMemory : ExitCode::OutOfTime;
@@ -194,8 +198,8 @@ void setup_simulate(CLI::App& app, ExitCode& result) {
       ->check(at_least(1));
   sub->add_option("--events", cmd->events, "Write every message and event here (JSON lines)");
   sub->add_option("--broker", cmd->broker.url,
-                  "mqtt://HOST:PORT: the agents are `mars agent` processes on this broker");
-  sub->add_option("--team", cmd->broker.team, "The team's topic name on the broker (default mars)");
+                  "mqtt://HOST:PORT or mqtts://: the agents are `mars agent` processes on it");
+  add_broker_options(*sub, cmd->broker);
   sub->add_flag("--spawn", cmd->spawn, "Start the agents as child processes (with --broker)");
   sub->add_option("--wait-agents", cmd->wait_agents_s,
                   "Seconds to wait for every agent to be present (default 30)")
@@ -218,7 +222,8 @@ void setup_simulate(CLI::App& app, ExitCode& result) {
       "Messages, topics and the protocol: docs/messages.md.\n"
       "Exit codes: 0 the goal holds; 12 it does not (no way left, or --max-ticks); 22 / 23 the\n"
       "memory / time limit stopped it; 31 bad input (a scenario's key named); 34 --broker in a\n"
-      "mars built without MQTT; 35 the broker or an agent could not be reached; 36 bad usage.");
+      "mars built without MQTT; 35 the broker or an agent could not be reached; 36 bad usage;\n"
+      "37 the broker refused Control's credentials, or a Control of this team is alive.");
   sub->callback([cmd, &result] { result = run_simulate(*cmd); });
 }
 

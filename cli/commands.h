@@ -44,12 +44,20 @@ void add_party_options(CLI::App& sub, PartyFlags& flags);
 // The team resolved against the PDDL (a name that is no object: exit 36).
 reactive::AgentOptions party_options(const PartyFlags& flags, const sas::PddlText& pddl);
 
-// Where `mars simulate --broker` and `mars agent` meet: mqtt://HOST:PORT and the team's
-// topic name.
+// Where `mars simulate --broker` and `mars agent` meet: mqtt://HOST:PORT (or mqtts://), the
+// team's topic name, and who this party is to the broker: file names only, never a secret
+// (docs/messages.md, "Who may talk"); `{name}` in them is the party's name.
 struct BrokerFlags {
   std::string url;
   std::string team = "mars";
+  std::string ca_file;
+  std::string cert_file;
+  std::string key_file;
+  std::string password_file;
 };
+void add_broker_options(CLI::App& sub, BrokerFlags& flags);
+// The same options for a spawned `mars agent` (with the environment's values filled in).
+std::vector<std::string> broker_arguments(const BrokerFlags& flags);
 
 // The error for a command line without a known command word (`mars`, `mars frob`), listing
 // the commands; nullopt when the first word is a command or --help/--version is asked.

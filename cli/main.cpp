@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
       "Exit codes: 0 success; 1 plan not valid (validate); 10/11 unsolvable (translation/\n"
       "search); 12 no answer within the budget; 22/23/24 out of memory/time/both; 31 bad input;\n"
       "32 internal error; 34 unsupported feature; 35 a broker or an agent could not be\n"
-      "reached; 36 bad command-line use.\n"
+      "reached; 36 bad command-line use; 37 refused by the broker or the team (credentials,\n"
+      "a party name that is taken).\n"
       "Run `mars <subcommand> --help` for its options and an example.");
   app.parse_complete_callback([&] {
     set_verbosity(quiet ? Verbosity::Quiet : verbose_flag ? Verbosity::Verbose : Verbosity::Normal);

@@ -50,7 +50,8 @@ std::size_t invalid_utf8_at(std::string_view text) {
     while (at + 8 <= text.size()) {
       unsigned long long word = 0;
       for (int k = 0; k < 8; ++k)
-        word |= static_cast<unsigned long long>(static_cast<unsigned char>(text[at + k])) << (8 * k);
+        word |= static_cast<unsigned long long>(static_cast<unsigned char>(text[at + k]))
+                << (8 * k);
       if (word & 0x8080808080808080ULL) break;
       at += 8;
     }

@@ -8,10 +8,9 @@ namespace mars::net {
 
 namespace {
 
-constexpr const char* kScheme = "mqtt://";
-
 [[noreturn]] void refuse(const std::string& url, const std::string& what) {
-  throw UsageError("broker URL '" + url + "': " + what + " (expected mqtt://HOST:PORT)");
+  throw UsageError("broker URL '" + url + "': " + what +
+                   " (expected mqtt://HOST:PORT or mqtts://HOST:PORT)");
 }
 
 bool is_host_char(char c) {
@@ -21,20 +20,25 @@ bool is_host_char(char c) {
 }  // namespace
 
 BrokerUrl parse_broker_url(const std::string& url) {
-  const std::string scheme(kScheme);
-  if (url.compare(0, scheme.size(), scheme) != 0) {
-    const std::size_t colon = url.find("://");
-    refuse(url, colon == std::string::npos ? "no scheme"
-                                           : "the scheme is '" + url.substr(0, colon) +
-                                                 "', not mqtt (TLS is not supported)");
-  }
-  const std::string rest = url.substr(scheme.size());
-  if (rest.find('/') != std::string::npos) refuse(url, "a broker URL has no path");
-  if (rest.find('@') != std::string::npos) refuse(url, "user names are not supported");
-  if (rest.find('[') != std::string::npos) refuse(url, "IPv6 addresses are not supported");
-
   BrokerUrl parsed;
   parsed.text = url;
+  const std::size_t colon_slashes = url.find("://");
+  if (colon_slashes == std::string::npos) refuse(url, "no scheme");
+  const std::string scheme = url.substr(0, colon_slashes);
+  if (scheme == "mqtts") {
+    parsed.tls = true;
+    parsed.port = 8883;
+  } else if (scheme != "mqtt") {
+    refuse(url, "the scheme is '" + scheme + "', not mqtt or mqtts");
+  }
+  const std::string rest = url.substr(colon_slashes + 3);
+  if (rest.find('/') != std::string::npos) refuse(url, "a broker URL has no path");
+  if (rest.find('@') != std::string::npos)
+    refuse(url,
+           "no user name in the URL: the user name is the party's name, its password comes "
+           "from --broker-password-file or MARS_BROKER_PASSWORD");
+  if (rest.find('[') != std::string::npos) refuse(url, "IPv6 addresses are not supported");
+
   const std::size_t colon = rest.find(':');
   parsed.host = rest.substr(0, colon);
   if (parsed.host.empty()) refuse(url, "the host is empty");

@@ -20,6 +20,8 @@ namespace mars::net {
   X(mosquitto_destroy)                 \
   X(mosquitto_user_data_set)           \
   X(mosquitto_will_set)                \
+  X(mosquitto_tls_set)                 \
+  X(mosquitto_username_pw_set)         \
   X(mosquitto_reconnect_delay_set)     \
   X(mosquitto_int_option)              \
   X(mosquitto_connect)                 \

@@ -3,19 +3,21 @@
 #include <fmt/format.h>
 #include <mosquitto.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <condition_variable>
 #include <cstdio>
 #include <cstring>
 #include <deque>
-#include <map>
 #include <mutex>
 #include <set>
 #include <thread>
-#include <unordered_set>
 
 #include "core/error.h"
 #include "net/broker_url.h"
+#include "net/join.h"
+#include "net/liveness.h"
+#include "net/message_ids.h"
 #include "net/mosquitto_api.h"
 #include "net/topics.h"
 
@@ -32,58 +34,15 @@ constexpr unsigned kReconnectDelay = 1, kReconnectDelayMax = 2;
 // How long a clean leave waits for the broker to acknowledge what was sent.
 constexpr std::chrono::milliseconds kFlushTimeout{2000};
 
-std::string presence_payload(const std::string& name, bool up) {
-  return nlohmann::json{{"name", name}, {"status", up ? "up" : "down"}}.dump();
-}
-
-bool says_up(const std::string& payload) {
-  const nlohmann::json j = nlohmann::json::parse(payload, nullptr, false);
-  if (!j.is_object()) return false;  // also discarded (not JSON) and empty (cleared)
-  const auto status = j.find("status");
-  return status != j.end() && *status == "up";
-}
-
-// Connects once with a clean session and leaves: whatever the broker kept for this client
-// id from an earlier run (messages queued for a party that is gone) must not reach this
-// one. Also where a broker that is not there is noticed. Returns why it failed, or "".
-std::string clear_old_session(const MosquittoApi& mq, const BrokerUrl& url,
-                              const std::string& client_id, int keepalive,
-                              Clock::time_point deadline) {
-  mosquitto* m = mq.mosquitto_new(client_id.c_str(), true, nullptr);
-  if (!m) return "out of memory";
-  int connack = -1;
-  mq.mosquitto_user_data_set(m, &connack);
-  mq.mosquitto_connect_callback_set(
-      m, [](mosquitto*, void* data, int rc) { *static_cast<int*>(data) = rc; });
-  std::string failure;
-  for (;;) {
-    const int rc = mq.mosquitto_connect(m, url.host.c_str(), url.port, keepalive);
-    if (rc == MOSQ_ERR_SUCCESS) break;
-    // MOSQ_ERR_ERRNO: the TCP connect failed (refused: perhaps a broker starting up), tried
-    // again until the deadline; anything else (a host that does not resolve) is final.
-    failure = rc == MOSQ_ERR_ERRNO ? std::string(std::strerror(errno)) : mq.mosquitto_strerror(rc);
-    if (rc != MOSQ_ERR_ERRNO || Clock::now() >= deadline) {
-      mq.mosquitto_destroy(m);
-      return rc == MOSQ_ERR_ERRNO ? failure + ", until the connect timeout" : failure;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  while (connack < 0 && Clock::now() < deadline)
-    if (mq.mosquitto_loop(m, 50, 1) != MOSQ_ERR_SUCCESS) break;
-  if (connack < 0)
-    failure = "no answer to CONNECT";
-  else if (connack > 0)
-    failure = mq.mosquitto_connack_string(connack);
-  mq.mosquitto_disconnect(m);
-  mq.mosquitto_loop(m, 0, 1);  // sends the DISCONNECT
-  mq.mosquitto_destroy(m);
-  return failure;
+bool is_team_party(const std::vector<std::string>& parties, const std::string& name) {
+  return parties.empty() || std::find(parties.begin(), parties.end(), name) != parties.end();
 }
 
 }  // namespace
 
 // Everything the network thread and the caller's thread share is under `mutex_`. The
-// network thread runs the on_* callbacks; libmosquitto itself is thread-safe.
+// network thread runs the on_* callbacks, the heartbeat thread says "alive" every second;
+// libmosquitto itself is thread-safe.
 class MqttTransport::Client {
  public:
   explicit Client(MqttOptions options);
@@ -92,49 +51,67 @@ class MqttTransport::Client {
   void send(Message message);
   std::optional<Message> receive(std::chrono::milliseconds timeout);
   bool present(const std::string& name) const;
+  std::string life_of(const std::string& name) const;
   bool wait_for_presence(const std::vector<std::string>& names,
                          std::chrono::milliseconds timeout) const;
+  bool displaced() const;
   const std::string& me() const { return options_.me; }
+  const std::string& session() const { return life_.session; }
+  TransportCounts counts() const;
 
  private:
-  // QoS 1; while the broker is away libmosquitto keeps it and sends it on reconnecting.
-  void publish(const std::string& topic, const std::string& payload, bool retain);
+  // QoS 1 (0 for heartbeats); while the broker is away libmosquitto keeps a QoS 1 message
+  // and sends it on reconnecting.
+  void publish(const std::string& topic, const std::string& payload, bool retain, int qos = kQos);
+  void publish_presence(bool up);
   void leave();
+  void heartbeats();
 
   void on_connect(int rc);
   void on_disconnect(int rc);
   void on_subscribe(int mid);
   void on_publish(int mid);
   void on_message(const mosquitto_message& raw);
-  void on_presence(const std::string& name, const std::string& payload);
-  std::optional<Message> decode(const std::string& topic, const std::string& payload,
-                                const std::string& addressee) const;
+  void on_presence(const std::string& sender, const std::string& payload, bool retained);
+  void on_alive(const std::string& sender, const std::string& payload);
+  // The message, or nullopt (said on stderr, counted) when it is not one to take.
+  std::optional<Message> decode(const std::string& topic, const TeamTopics::Parsed& about,
+                                const std::string& payload);
 
   MqttOptions options_;
   BrokerUrl url_;
   TeamTopics topics_;
+  Life life_;
   const MosquittoApi* mq_ = nullptr;  // libmosquitto (net/mosquitto_api.h)
   mosquitto* mosq_ = nullptr;
 
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
   bool connected_ = false;
+  bool ever_connected_ = false;
   bool subscribed_ = false;  // the broker acknowledged the subscriptions
   int subscribe_mid_ = -1;
   int refused_ = 0;  // the broker's CONNACK code when it refused us
+  bool displaced_ = false;
+  bool leaving_ = false;
+  bool cut_off_said_ = false;
   std::deque<Message> inbox_;
-  std::unordered_set<std::string> seen_ids_;
-  std::map<std::string, bool> up_;
+  DuplicateFilter duplicates_;
+  Liveness liveness_;
   std::map<std::string, long long> sent_by_;
+  TransportCounts counts_;
   // QoS 1 publishes not yet acknowledged. The acknowledgement may come (on the network
   // thread) before mosquitto_publish returns its mid: then it waits in acked_early_.
   std::set<int> unacked_, acked_early_;
+  std::thread heartbeat_thread_;
 };
 
 MqttTransport::Client::Client(MqttOptions options)
     : options_(std::move(options)),
       url_(parse_broker_url(options_.broker_url)),
-      topics_(options_.team) {
+      topics_(options_.team),
+      life_(new_life()),
+      liveness_(options_.me) {
   check_topic_level("party name", options_.me);
   if (options_.me == "all") throw UsageError("a party cannot be named 'all' (it means everyone)");
   if (options_.keepalive < std::chrono::seconds(5))
@@ -142,16 +119,21 @@ MqttTransport::Client::Client(MqttOptions options)
         fmt::format("an MQTT keepalive of {} s is too short (libmosquitto: 5 s or more)",
                     options_.keepalive.count()));
   mq_ = &mosquitto_api();  // after the checks: a usage error is told first
-  const std::string client_id = "mars-" + options_.team + "-" + options_.me;
   const int keepalive = static_cast<int>(options_.keepalive.count());
   const auto deadline = Clock::now() + options_.connect_timeout;
-  if (const std::string why = clear_old_session(*mq_, url_, client_id, keepalive, deadline);
-      !why.empty())
-    throw UnavailableError(fmt::format("cannot reach the MQTT broker at {}: {} ({} ms)", url_.text,
-                                       why, options_.connect_timeout.count()));
+  // Before joining: nobody else alive under this name, and the broker forgets what it
+  // kept for this name's earlier life (net/join.h).
+  check_name_and_clear(
+      *mq_, {url_, topics_, options_.me, options_.credentials, life_, keepalive, deadline});
 
-  mosq_ = mq_->mosquitto_new(client_id.c_str(), /*clean_session=*/false, this);
+  mosq_ = mq_->mosquitto_new(client_id(options_.team, options_.me, life_.session).c_str(),
+                             /*clean_session=*/false, this);
   if (!mosq_) throw std::bad_alloc();
+  if (const std::string why = apply_credentials(*mq_, mosq_, url_, options_.credentials);
+      !why.empty()) {
+    mq_->mosquitto_destroy(mosq_);
+    throw UsageError(fmt::format("the broker credentials for {}: {}", url_.text, why));
+  }
   mq_->mosquitto_connect_callback_set(
       mosq_, [](mosquitto*, void* self, int rc) { static_cast<Client*>(self)->on_connect(rc); });
   mq_->mosquitto_disconnect_callback_set(
@@ -166,7 +148,7 @@ MqttTransport::Client::Client(MqttOptions options)
                                       [](mosquitto*, void* self, const mosquitto_message* m) {
                                         static_cast<Client*>(self)->on_message(*m);
                                       });
-  const std::string down = presence_payload(options_.me, false);
+  const std::string down = presence_payload(options_.me, false, life_);
   mq_->mosquitto_will_set(mosq_, topics_.presence(options_.me).c_str(),
                           static_cast<int>(down.size()), down.data(), kQos, true);
   mq_->mosquitto_reconnect_delay_set(mosq_, kReconnectDelay, kReconnectDelayMax, false);
@@ -177,9 +159,10 @@ MqttTransport::Client::Client(MqttOptions options)
   // A refused TCP connect is retried by the network thread; anything else is final.
   const int rc = mq_->mosquitto_connect_async(mosq_, url_.host.c_str(), url_.port, keepalive);
   if (rc != MOSQ_ERR_SUCCESS && rc != MOSQ_ERR_ERRNO) {
+    const std::string why = mq_->mosquitto_strerror(rc);
     mq_->mosquitto_destroy(mosq_);
-    throw UnavailableError(fmt::format("cannot connect to the MQTT broker at {}: {}", url_.text,
-                                       mq_->mosquitto_strerror(rc)));
+    throw UnavailableError(
+        fmt::format("cannot connect to the MQTT broker at {}: {}", url_.text, why));
   }
   mq_->mosquitto_loop_start(mosq_);
   std::unique_lock lock(mutex_);
@@ -190,12 +173,11 @@ MqttTransport::Client::Client(MqttOptions options)
     mq_->mosquitto_disconnect(mosq_);
     mq_->mosquitto_loop_stop(mosq_, false);
     mq_->mosquitto_destroy(mosq_);
-    throw UnavailableError(refused
-                               ? fmt::format("the MQTT broker at {} refused {}: {}", url_.text,
-                                             options_.me, mq_->mosquitto_connack_string(refused))
-                               : fmt::format("no MQTT broker at {} answered within {} ms",
-                                             url_.text, options_.connect_timeout.count()));
+    if (refused) throw refused_error(url_, options_.me, mq_->mosquitto_connack_string(refused));
+    throw UnavailableError(fmt::format("no MQTT broker at {} answered within {} ms", url_.text,
+                                       options_.connect_timeout.count()));
   }
+  heartbeat_thread_ = std::thread([this] { heartbeats(); });
 }
 
 MqttTransport::Client::~Client() {
@@ -203,13 +185,26 @@ MqttTransport::Client::~Client() {
   mq_->mosquitto_disconnect(mosq_);
   mq_->mosquitto_loop_stop(mosq_, false);
   mq_->mosquitto_destroy(mosq_);
+  // A clean session under this life's client id: the broker drops what it kept for it.
+  forget_session(*mq_, url_, options_.credentials,
+                 client_id(options_.team, options_.me, life_.session),
+                 Clock::now() + kFlushTimeout);
 }
 
 void MqttTransport::Client::leave() {
-  try {
-    publish(topics_.presence(options_.me), presence_payload(options_.me, false), true);
-  } catch (const Error& e) {
-    std::fprintf(stderr, "mars: %s: %s\n", options_.me.c_str(), e.what());
+  {
+    std::lock_guard lock(mutex_);
+    leaving_ = true;
+    changed_.notify_all();
+  }
+  if (heartbeat_thread_.joinable()) heartbeat_thread_.join();
+  // A displaced party says nothing: the presence under its name is the other one's now.
+  if (!displaced()) {
+    try {
+      publish_presence(false);
+    } catch (const Error& e) {
+      std::fprintf(stderr, "mars: %s: %s\n", options_.me.c_str(), e.what());
+    }
   }
   std::unique_lock lock(mutex_);
   changed_.wait_for(lock, kFlushTimeout, [&] { return unacked_.empty(); });
@@ -219,18 +214,23 @@ void MqttTransport::Client::leave() {
 }
 
 void MqttTransport::Client::publish(const std::string& topic, const std::string& payload,
-                                    bool retain) {
+                                    bool retain, int qos) {
   int mid = 0;
   const int rc = mq_->mosquitto_publish(
-      mosq_, &mid, topic.c_str(), static_cast<int>(payload.size()), payload.data(), kQos, retain);
+      mosq_, &mid, topic.c_str(), static_cast<int>(payload.size()), payload.data(), qos, retain);
   // While the connection is down, libmosquitto 2.0 keeps a QoS 1 message in its queue (and
   // sends it once connected again) but says MOSQ_ERR_NO_CONN: that is not a failure here.
   // tests/net checks that such a message arrives.
   if (rc != MOSQ_ERR_SUCCESS && rc != MOSQ_ERR_NO_CONN)
     throw UnavailableError(fmt::format("cannot publish on {} at {}: {}", topic, url_.text,
                                        mq_->mosquitto_strerror(rc)));
+  if (qos == 0) return;
   std::lock_guard lock(mutex_);
   if (!acked_early_.erase(mid)) unacked_.insert(mid);
+}
+
+void MqttTransport::Client::publish_presence(bool up) {
+  publish(topics_.presence(options_.me), presence_payload(options_.me, up, life_), true);
 }
 
 void MqttTransport::Client::send(Message message) {
@@ -238,8 +238,11 @@ void MqttTransport::Client::send(Message message) {
   {
     std::lock_guard lock(mutex_);
     message.id = message.from + "#" + std::to_string(++sent_by_[message.from]);
+    ++counts_.sent;
   }
-  publish(topics_.to(message.to), message.to_json().dump(), false);
+  nlohmann::json wire = message.to_json();
+  wire["session"] = life_.session;
+  publish(topics_.to(options_.me, message.to), wire.dump(), false);
 }
 
 std::optional<Message> MqttTransport::Client::receive(std::chrono::milliseconds timeout) {
@@ -252,18 +255,68 @@ std::optional<Message> MqttTransport::Client::receive(std::chrono::milliseconds 
 
 bool MqttTransport::Client::present(const std::string& name) const {
   std::lock_guard lock(mutex_);
-  const auto it = up_.find(name);
-  return it != up_.end() && it->second;
+  return liveness_.present(name, Clock::now());
+}
+
+std::string MqttTransport::Client::life_of(const std::string& name) const {
+  std::lock_guard lock(mutex_);
+  return liveness_.session_of(name);
 }
 
 bool MqttTransport::Client::wait_for_presence(const std::vector<std::string>& names,
                                               std::chrono::milliseconds timeout) const {
+  const auto deadline = Clock::now() + timeout;
   std::unique_lock lock(mutex_);
-  return changed_.wait_for(lock, timeout, [&] {
-    for (const std::string& name : names)
-      if (const auto it = up_.find(name); it == up_.end() || !it->second) return false;
-    return true;
-  });
+  for (;;) {
+    const bool all = std::all_of(names.begin(), names.end(), [&](const std::string& n) {
+      return liveness_.present(n, Clock::now());
+    });
+    if (all) return true;
+    // Woken by each presence; heartbeats do not notify, so look again now and then.
+    if (changed_.wait_until(lock, std::min(deadline, Clock::now() + Liveness::kHeartbeat)) ==
+            std::cv_status::timeout &&
+        Clock::now() >= deadline)
+      return false;
+  }
+}
+
+bool MqttTransport::Client::displaced() const {
+  std::lock_guard lock(mutex_);
+  return displaced_;
+}
+
+TransportCounts MqttTransport::Client::counts() const {
+  std::lock_guard lock(mutex_);
+  return counts_;
+}
+
+// --- the heartbeat thread ---
+
+void MqttTransport::Client::heartbeats() {
+  const std::string payload = nlohmann::json{{"session", life_.session}}.dump();
+  std::unique_lock lock(mutex_);
+  while (!leaving_) {
+    if (connected_) {
+      lock.unlock();
+      try {
+        publish(topics_.alive(options_.me), payload, false, 0);
+      } catch (const Error&) {
+        // the connection went away meanwhile: the network thread reconnects
+      }
+      lock.lock();
+    }
+    // Cut off: its own heartbeats do not come back. Said once, and again when it is over.
+    const bool up = liveness_.link_up(Clock::now());
+    if (ever_connected_ && !up && !cut_off_said_)
+      std::fprintf(stderr, "mars: %s: no word from the broker at %s for %lld ms (cut off?)\n",
+                   options_.me.c_str(), url_.text.c_str(),
+                   static_cast<long long>(Liveness::kSilence.count()));
+    else if (up && cut_off_said_)
+      std::fprintf(stderr, "mars: %s: in touch with the broker at %s again\n", options_.me.c_str(),
+                   url_.text.c_str());
+    if (ever_connected_) cut_off_said_ = !up;
+    changed_.wait_for(lock, Liveness::kHeartbeat, [&] { return leaving_; });
+  }
 }
 
 // --- the network thread ---
@@ -280,7 +333,8 @@ void MqttTransport::Client::on_connect(int rc) {
   if (options_.observe_all) {
     topics = {topics_.everything()};
   } else {
-    topics = {topics_.to(options_.me), topics_.to("all"), topics_.all_presence()};
+    topics = {topics_.to_anyone_from_all(options_.me), topics_.to_anyone_from_all("all"),
+              topics_.all_presence(), topics_.all_alive()};
   }
   std::vector<char*> subs;
   for (std::string& t : topics) subs.push_back(t.data());
@@ -290,11 +344,13 @@ void MqttTransport::Client::on_connect(int rc) {
   {
     std::lock_guard lock(mutex_);
     subscribe_mid_ = mid;
-    connected_ = true;
+    if (ever_connected_) ++counts_.reconnects;
+    connected_ = ever_connected_ = true;
+    liveness_.reconnected(Clock::now());
   }
   // After the SUBSCRIBE: whoever sees this party up can count on its subscriptions.
   try {
-    publish(topics_.presence(options_.me), presence_payload(options_.me, true), true);
+    if (!displaced()) publish_presence(true);
   } catch (const Error& e) {
     std::fprintf(stderr, "mars: %s: %s\n", options_.me.c_str(), e.what());
   }
@@ -304,6 +360,7 @@ void MqttTransport::Client::on_disconnect(int rc) {
   std::lock_guard lock(mutex_);
   connected_ = false;
   subscribed_ = false;
+  liveness_.disconnected(Clock::now());
   if (rc != 0)  // not our own disconnect: the network thread reconnects
     std::fprintf(stderr, "mars: %s: lost the MQTT broker at %s; reconnecting\n",
                  options_.me.c_str(), url_.text.c_str());
@@ -322,21 +379,86 @@ void MqttTransport::Client::on_publish(int mid) {
   changed_.notify_all();
 }
 
-void MqttTransport::Client::on_presence(const std::string& name, const std::string& payload) {
-  const bool up = says_up(payload);
+void MqttTransport::Client::on_presence(const std::string& sender, const std::string& payload,
+                                        bool retained) {
+  const std::optional<Presence> p = read_presence(payload);
+  if (!p || p->name != sender || !is_team_party(options_.parties, sender)) return;
+  bool reassert = false;
+  {
+    std::lock_guard lock(mutex_);
+    if (sender == options_.me && p->session != life_.session) {
+      // Another life under this name. The name is the one's that joined last: this one
+      // leaves when the other joined after it; else it says again that it is up (the
+      // other's presence, or its last will, took the retained place).
+      if (p->up && p->since_us > life_.since_us) {
+        if (!displaced_)
+          std::fprintf(stderr,
+                       "mars: %s: another party named %s joined team %s (session %s) after "
+                       "this one (session %s): the name is its now; leaving\n",
+                       options_.me.c_str(), options_.me.c_str(), options_.team.c_str(),
+                       p->session.c_str(), life_.session.c_str());
+        displaced_ = true;
+      } else {
+        reassert = !displaced_ && connected_;
+      }
+    } else {
+      liveness_.presence(sender, p->up, p->session, p->since_us, Clock::now(), retained);
+    }
+    changed_.notify_all();
+  }
+  if (reassert) {
+    try {
+      publish_presence(true);
+    } catch (const Error&) {
+    }
+  }
+}
+
+void MqttTransport::Client::on_alive(const std::string& sender, const std::string& payload) {
+  const nlohmann::json j = nlohmann::json::parse(payload, nullptr, false);
+  if (!j.is_object() || !j.contains("session") || !j["session"].is_string()) return;
   std::lock_guard lock(mutex_);
-  up_[name] = up;
-  changed_.notify_all();
+  liveness_.heartbeat(sender, j["session"].get<std::string>(), Clock::now());
 }
 
 std::optional<Message> MqttTransport::Client::decode(const std::string& topic,
-                                                     const std::string& payload,
-                                                     const std::string& addressee) const {
+                                                     const TeamTopics::Parsed& about,
+                                                     const std::string& payload) {
   std::string reason;
+  long long TransportCounts::*count = &TransportCounts::malformed;
   try {
-    Message m = Message::from_json(nlohmann::json::parse(payload), topic);
-    if (m.to == addressee) return m;
-    reason = "it is to '" + m.to + "', on the topic of '" + addressee + "'";
+    nlohmann::json wire = nlohmann::json::parse(payload);
+    std::string session;
+    if (wire.is_object()) {
+      if (const auto s = wire.find("session"); s != wire.end() && s->is_string())
+        session = s->get<std::string>();
+      wire.erase("session");
+    }
+    Message m = Message::from_json(wire, topic);
+    if (!is_team_party(options_.parties, about.sender)) {
+      reason = fmt::format("'{}' is not of team {}", about.sender, options_.team);
+      count = &TransportCounts::outsiders;
+    } else if (m.from != about.sender && !(about.sender == "control" && m.from == "world")) {
+      reason = fmt::format("it says it is from '{}', on the topic of '{}'", m.from, about.sender);
+      count = &TransportCounts::forged;
+    } else if (m.to != about.addressee) {
+      reason = fmt::format("it is to '{}', on the topic of '{}'", m.to, about.addressee);
+    } else if (session.empty()) {
+      reason = "no session";
+    } else if (const auto n = message_number(m.id, m.from); !n) {
+      reason = fmt::format("its id '{}' is not {}#<n>", m.id, m.from);
+    } else {
+      long long gap = 0;
+      std::lock_guard lock(mutex_);
+      if (duplicates_.take(m.from, session, *n, &gap) == DuplicateFilter::Verdict::Copy) {
+        ++counts_.duplicates;
+        std::fprintf(stderr, "mars: %s: dropped a second copy of %s (session %s) on %s\n",
+                     options_.me.c_str(), m.id.c_str(), session.c_str(), topic.c_str());
+        return std::nullopt;
+      }
+      if (options_.observe_all) counts_.gaps += gap;
+      return m;
+    }
   } catch (const nlohmann::json::parse_error& e) {
     reason = std::string("not JSON: ") + e.what();
   } catch (const InputError& e) {
@@ -344,8 +466,15 @@ std::optional<Message> MqttTransport::Client::decode(const std::string& topic,
   } catch (const std::exception& e) {
     reason = e.what();
   }
-  std::fprintf(stderr, "mars: %s: ignored a malformed message on %s: %s\n", options_.me.c_str(),
-               topic.c_str(), reason.c_str());
+  {
+    std::lock_guard lock(mutex_);
+    ++(counts_.*count);
+  }
+  std::fprintf(stderr, "mars: %s: ignored a %s message on %s: %s\n", options_.me.c_str(),
+               count == &TransportCounts::forged      ? "forged"
+               : count == &TransportCounts::outsiders ? "stranger's"
+                                                      : "malformed",
+               topic.c_str(), as_text(reason).c_str());
   return std::nullopt;
 }
 
@@ -354,21 +483,16 @@ void MqttTransport::Client::on_message(const mosquitto_message& raw) {
   const std::string payload(static_cast<const char*>(raw.payload),
                             static_cast<std::size_t>(raw.payloadlen));
   const TeamTopics::Parsed about = topics_.parse(topic);
-  if (about.kind == TeamTopics::Kind::Presence) return on_presence(about.name, payload);
+  if (about.kind == TeamTopics::Kind::Presence)
+    return on_presence(about.sender, payload, raw.retain);
+  if (about.kind == TeamTopics::Kind::Alive) return on_alive(about.sender, payload);
   if (about.kind != TeamTopics::Kind::To) return;  // not ours to read
 
-  std::optional<Message> m = decode(topic, payload, about.name);
+  std::optional<Message> m = decode(topic, about, payload);
   if (!m) return;
-  const bool own_broadcast = about.name == "all" && m->from == options_.me;
-  const bool for_me = about.name == options_.me || (about.name == "all" && !own_broadcast);
-  {
-    std::lock_guard lock(mutex_);
-    if (!m->id.empty() && !seen_ids_.insert(m->id).second) {
-      std::fprintf(stderr, "mars: %s: dropped a second copy of %s on %s\n", options_.me.c_str(),
-                   m->id.c_str(), topic.c_str());
-      return;
-    }
-  }
+  const bool own_broadcast = about.addressee == "all" && about.sender == options_.me;
+  const bool for_me =
+      about.addressee == options_.me || (about.addressee == "all" && !own_broadcast);
   if (options_.log && (options_.observe_all || !own_broadcast)) {
     try {
       options_.log(*m);
@@ -376,8 +500,9 @@ void MqttTransport::Client::on_message(const mosquitto_message& raw) {
       std::fprintf(stderr, "mars: %s: the message log failed: %s\n", options_.me.c_str(), e.what());
     }
   }
-  if (!for_me) return;
   std::lock_guard lock(mutex_);
+  if (for_me || options_.observe_all) ++counts_.received;
+  if (!for_me) return;
   inbox_.push_back(std::move(*m));
   changed_.notify_all();
 }
@@ -401,11 +526,19 @@ std::optional<Message> MqttTransport::receive(const std::string& me,
 
 bool MqttTransport::present(const std::string& name) const { return client_->present(name); }
 
+std::string MqttTransport::life_of(const std::string& name) const { return client_->life_of(name); }
+
 bool MqttTransport::wait_for_presence(const std::vector<std::string>& names,
                                       std::chrono::milliseconds timeout) const {
   return client_->wait_for_presence(names, timeout);
 }
 
+bool MqttTransport::displaced() const { return client_->displaced(); }
+
 const std::string& MqttTransport::me() const { return client_->me(); }
+
+const std::string& MqttTransport::session() const { return client_->session(); }
+
+TransportCounts MqttTransport::counts() const { return client_->counts(); }
 
 }  // namespace mars::net

@@ -1,5 +1,7 @@
 #include "net/topics.h"
 
+#include <vector>
+
 #include "core/error.h"
 
 namespace mars::net {
@@ -19,15 +21,29 @@ TeamTopics::TeamTopics(std::string team) : team_(std::move(team)) {
 
 TeamTopics::Parsed TeamTopics::parse(const std::string& topic) const {
   if (topic.compare(0, prefix_.size(), prefix_) != 0) return {};
-  const std::string rest = topic.substr(prefix_.size());
-  const std::size_t slash = rest.find('/');
-  if (slash == std::string::npos) return {};
-  const std::string head = rest.substr(0, slash);
-  std::string name = rest.substr(slash + 1);
-  if (name.empty() || name.find('/') != std::string::npos) return {};
-  if (head == "to") return {Kind::To, std::move(name)};
-  if (head == "presence") return {Kind::Presence, std::move(name)};
-  return {};
+  std::vector<std::string> levels;
+  for (std::size_t start = prefix_.size();;) {
+    const std::size_t slash = topic.find('/', start);
+    levels.push_back(topic.substr(start, slash - start));
+    if (slash == std::string::npos) break;
+    start = slash + 1;
+  }
+  for (const std::string& level : levels)
+    if (level.empty()) return {};
+  if (levels.size() < 3 || levels[0] != "from") return {};
+  Parsed p;
+  p.sender = levels[1];
+  if (levels.size() == 4 && levels[2] == "to") {
+    p.kind = Kind::To;
+    p.addressee = levels[3];
+  } else if (levels.size() == 3 && levels[2] == "presence") {
+    p.kind = Kind::Presence;
+  } else if (levels.size() == 3 && levels[2] == "alive") {
+    p.kind = Kind::Alive;
+  } else {
+    return {};
+  }
+  return p;
 }
 
 }  // namespace mars::net

@@ -1,7 +1,9 @@
-// The MQTT topics of a team (docs/messages.md, "Over MQTT"):
-//   mars/<team>/to/<name>        messages to one party
-//   mars/<team>/to/all           messages to every party but the sender
-//   mars/<team>/presence/<name>  retained: {"name": .., "status": "up" | "down"}
+// The MQTT topics of a team (docs/messages.md, "Over MQTT"). Everything a party publishes
+// is under its own name, so that the broker's ACL can bind a client to the topics of its
+// user name (`pattern write mars/<team>/from/%u/#`) and nobody can publish as another:
+//   mars/<team>/from/<sender>/to/<name>   a message to one party, or to `all`
+//   mars/<team>/from/<sender>/presence    retained: {"name", "status": "up" | "down", "session"}
+//   mars/<team>/from/<sender>/alive       its heartbeat, every second: {"session"}
 #pragma once
 
 #include <string>
@@ -17,20 +19,31 @@ class TeamTopics {
   explicit TeamTopics(std::string team);  // checks the team name
   const std::string& team() const { return team_; }
 
-  std::string to(const std::string& name) const { return prefix_ + "to/" + name; }
-  std::string presence(const std::string& name) const { return prefix_ + "presence/" + name; }
-  std::string all_presence() const { return prefix_ + "presence/+"; }
+  std::string to(const std::string& sender, const std::string& name) const {
+    return from(sender) + "to/" + name;
+  }
+  std::string presence(const std::string& sender) const { return from(sender) + "presence"; }
+  std::string alive(const std::string& sender) const { return from(sender) + "alive"; }
+  // What a party subscribes to: what is for it, for all, and everyone's presence and
+  // heartbeats; Control (which logs the team) subscribes to everything.
+  std::string to_anyone_from_all(const std::string& name) const {
+    return prefix_ + "from/+/to/" + name;
+  }
+  std::string all_presence() const { return prefix_ + "from/+/presence"; }
+  std::string all_alive() const { return prefix_ + "from/+/alive"; }
   std::string everything() const { return prefix_ + "#"; }
 
   // What a topic under the team's prefix is about; Other for anything else.
-  enum class Kind { To, Presence, Other };
+  enum class Kind { To, Presence, Alive, Other };
   struct Parsed {
     Kind kind = Kind::Other;
-    std::string name;  // the addressee ("all" too) or the party whose presence it is
+    std::string sender;     // the party the topic is of (its user name, under an ACL)
+    std::string addressee;  // To: the party it is for, or "all"
   };
   Parsed parse(const std::string& topic) const;
 
  private:
+  std::string from(const std::string& sender) const { return prefix_ + "from/" + sender + "/"; }
   std::string team_;
   std::string prefix_;  // "mars/<team>/"
 };

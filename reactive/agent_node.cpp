@@ -189,7 +189,9 @@ void AgentNode::handle_one(const Message& m) {
   const bool executor = party_.role == Role::Executor;
   switch (m.kind) {
     case MessageKind::ReplanRequest:
-      if (m.from == kControlName && !executor) on_start(m);
+      // The first plan, or (over a broker) a new one because the team changed.
+      if (m.from == kControlName && !executor)
+        m.body.contains("atoms") ? on_team_changed(m) : on_start(m);
       return;
     case MessageKind::NewPlan:
       if (!executor) on_new_plan(m);
@@ -255,6 +257,18 @@ void AgentNode::on_start(const Message& m) {
   }
   send(MessageKind::TickDone, kControlName,
        {{"failure", {{"what", "no first plan"}, {"fixed_by", "not-fixed"}, {"reason", why_not}}}});
+}
+
+void AgentNode::on_team_changed(const Message& m) {
+  world_ = string_list(m.body.value("atoms", nlohmann::json()));
+  Failure failure;
+  failure.what = m.body.value("reason", "the team changed");
+  Timer timer;
+  const double cpu_start = thread_cpu_seconds();
+  replan(failure);
+  failure.deliberation_s = timer.seconds();
+  failure.deliberation_cpu_s = thread_cpu_seconds() - cpu_start;
+  finish_tick(failure);
 }
 
 bool AgentNode::take_plan(AgentPlan plan, bool build_now) {

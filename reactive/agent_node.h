@@ -107,6 +107,9 @@ class AgentNode {
   std::string owner_of(const std::string& action) const;
 
   void on_start(const Message& message);
+  // Control's request for a plan from the world as it is: a party of the team went, came
+  // back or restarted (over a broker).
+  void on_team_changed(const Message& message);
   void on_tick(const Message& message);
   void on_sensed(const std::vector<std::string>& atoms);
   void on_new_plan(const Message& message);

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <deque>
+#include <map>
 #include <memory>
 #include <optional>
 #include <random>
@@ -109,8 +111,21 @@ class Control {
       }
       if (options_.tick_seconds > 0) pace();
       transport_.settle();  // the others take in the last tick's news before this one
+      // Over a broker a party can go, come back or restart (never in process): this tick
+      // is a new plan from the world as it is, made by a party that is there.
+      if (const auto why = team_change()) {
+        const auto done = replan_for(*why);
+        if (!done && !turn_lost_) return stop();
+        if (done && !record_failure(*done)) return stop();
+        turn_lost_ = false;
+        continue;
+      }
       send(MessageKind::Tick, "all", {{"atoms", world_.true_atoms()}});
       const auto done = await_tick_done();
+      if (!done && turn_lost_) {  // this tick is given up; the next one replans
+        turn_lost_ = false;
+        continue;
+      }
       if (!done) return stop();
       if (done->body.contains("failure") && !record_failure(*done)) return stop();
       if (timer_.seconds() >= next_progress_s_) {
@@ -136,15 +151,36 @@ class Control {
 
   // Waits for the end of the tick (or of the start): the party whose turn it is says so.
   // Meanwhile executes the action it sends and keeps Control's view of the plan.
-  std::optional<Message> await_tick_done() {
+  // `from`: only that party's tick-done ends it (a replan's). While waiting, the party whose
+  // turn it is may go (over a broker): then the tick is given up (turn_lost_).
+  std::optional<Message> await_tick_done(const std::string& from = {}) {
+    const auto deadline = std::chrono::steady_clock::now() + options_.reply_timeout;
+    const std::string turn = from.empty() ? party_at_turn() : from;
+    const std::string life = transport_.life_of(turn);
+    const bool watch = !life.empty();  // a transport that tells lives apart: a broker's
     for (;;) {
-      auto m = transport_.receive(kControlName, options_.reply_timeout);
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+          deadline - std::chrono::steady_clock::now());
+      auto m = left.count() > 0
+                   ? transport_.receive(kControlName, watch ? std::min(left, kGoneCheck) : left)
+                   : std::nullopt;
+      if (!m && watch && left > kGoneCheck) {
+        if (!transport_.present(turn) || transport_.life_of(turn) != life) {
+          progress("control: {} went while it was its turn (tick {}); the team replans", turn,
+                   tick_);
+          turn_lost_ = true;
+          return std::nullopt;
+        }
+        continue;
+      }
       if (!m) {
         result_.unavailable = true;
         result_.reason = fmt::format("no party answered within {} s at tick {}",
                                      options_.reply_timeout.count() / 1000.0, tick_);
         return std::nullopt;
       }
+      if (is_late(*m)) continue;
+      if (!from.empty() && m->kind == MessageKind::TickDone && m->from != from) continue;
       try {
         if (take(*m)) return m;
       } catch (const nlohmann::json::exception& e) {
@@ -180,6 +216,89 @@ class Control {
       default:
         return false;
     }
+  }
+
+  // A message of an earlier tick than Control's (from a party that was cut off, or gone and
+  // back): the world and the plan have moved on, it is not acted upon.
+  bool is_late(const Message& m) const {
+    const bool acts = m.kind == MessageKind::Act || m.kind == MessageKind::TickDone ||
+                      m.kind == MessageKind::NewPlan || m.kind == MessageKind::Recovery;
+    if (!acts || m.tick >= tick_) return false;
+    progress("control: ignored a late {} {} from {} (tick {}, now {})", message_kind_name(m.kind),
+             m.id, m.from, m.tick, tick_);
+    return true;
+  }
+
+  // The party that deliberates for `action`: its agent (the first of the team among its
+  // arguments), the lead for an action of nobody's, the monitor with one monitor.
+  std::string deliberates(const std::string& action) const {
+    if (options_.parties.composition == Composition::OneMonitor) return kMonitorName;
+    if (!options_.parties.team.empty()) {
+      std::size_t pos = 0;
+      try {
+        for (const std::string& arg : pddl::read_atom(action, pos, "action").args)
+          if (std::find(options_.parties.team.begin(), options_.parties.team.end(), arg) !=
+              options_.parties.team.end())
+            return arg;
+      } catch (const pddl::AtomSyntaxError&) {
+      }
+    }
+    return parties_.front().name;
+  }
+  std::string party_at_turn() const {
+    return upcoming_.empty() ? parties_.front().name : deliberates(upcoming_.front());
+  }
+
+  // Why the rest of the plan cannot go on as it is: a party that has a part in it (or the
+  // monitor, who holds it) is gone or restarted since the plan was made. In process, never.
+  std::optional<std::string> team_change() const {
+    std::vector<std::string> involved;
+    if (options_.parties.composition == Composition::OneMonitor) involved.push_back(kMonitorName);
+    for (const std::string& action : upcoming_) {
+      involved.push_back(deliberates(action));
+      if (options_.parties.composition == Composition::OneMonitor) {
+        std::size_t pos = 0;  // and the executor that runs it
+        try {
+          for (const std::string& arg : pddl::read_atom(action, pos, "action").args)
+            if (std::find(options_.parties.team.begin(), options_.parties.team.end(), arg) !=
+                options_.parties.team.end()) {
+              involved.push_back(arg);
+              break;
+            }
+        } catch (const pddl::AtomSyntaxError&) {
+        }
+      }
+    }
+    for (const std::string& p : involved) {
+      if (!transport_.present(p)) return p + " is gone";
+      const auto life = lives_.find(p);
+      const bool executor = options_.parties.composition == Composition::OneMonitor &&
+                            p != kMonitorName;  // holds no plan: a restart changes nothing
+      if (!executor && life != lives_.end() && transport_.life_of(p) != life->second)
+        return p + " restarted";
+    }
+    return std::nullopt;
+  }
+
+  // Asks the first party there that can plan for a new plan from the world as it is;
+  // its tick-done (with the failure `why`, fixed by replanning or not), or nullopt when
+  // nobody can plan within the reply timeout (or the one asked went meanwhile: turn_lost_).
+  std::optional<Message> replan_for(const std::string& why) {
+    const auto deadline = std::chrono::steady_clock::now() + options_.reply_timeout;
+    for (;;) {
+      for (const Party& p : parties_)
+        if (p.role != Role::Executor && transport_.present(p.name)) {
+          progress("control: {}; {} replans from the world as it is", why, p.name);
+          send(MessageKind::ReplanRequest, p.name,
+               {{"reason", why}, {"atoms", world_.true_atoms()}});
+          return await_tick_done(p.name);
+        }
+      if (std::chrono::steady_clock::now() >= deadline) break;
+      std::this_thread::sleep_for(kGoneCheck);
+    }
+    result_.unavailable = true;
+    result_.reason = fmt::format("{}, and no party that can plan is there", why);
+    return std::nullopt;
   }
 
   // Sleeps until this tick's start on the clock of --tick-seconds.
@@ -234,6 +353,7 @@ class Control {
   }
 
   void take_plan(const Message& m) {
+    for (const Party& p : parties_) lives_[p.name] = transport_.life_of(p.name);
     plan_ = string_list(m.body.value("plan", nlohmann::json()));
     upcoming_.assign(plan_.begin(), plan_.end());
     view_.reset();
@@ -327,6 +447,10 @@ class Control {
   SimulateResult result_;
   Timer timer_;
   int tick_ = 0;
+  // How often a wait looks whether the party it waits for is still there (over a broker).
+  static constexpr std::chrono::milliseconds kGoneCheck{250};
+  std::map<std::string, std::string> lives_;  // each party's life when the plan was made
+  bool turn_lost_ = false;                    // the party waited for went: the tick was given up
   double next_progress_s_ = 2;
 };
 

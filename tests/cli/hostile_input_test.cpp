@@ -38,9 +38,9 @@ TEST_CASE("mars plan: a name with a byte that is not UTF-8 is exit 31 at its pla
           "[cli][hostile]") {
   test::TempDir dir;
   test::write_text(dir / "problem.pddl", paper_with_w1_as("w\xBF"));
-  const auto r = test::run_mars({"plan", kDomain, (dir / "problem.pddl").string(), "-o",
-                                 (dir / "plan.json").string(), "--ipc",
-                                 (dir / "plan.ipc").string()});
+  const auto r =
+      test::run_mars({"plan", kDomain, (dir / "problem.pddl").string(), "-o",
+                      (dir / "plan.json").string(), "--ipc", (dir / "plan.ipc").string()});
   INFO(r.err);
   CHECK(r.exit_code == 31);  // was 32: nlohmann's type_error 316 when plan.json was written
   CHECK_THAT(r.err, Contains("problem.pddl:12:6: error: not UTF-8: byte 0xbf"));
@@ -53,8 +53,8 @@ TEST_CASE("A name in UTF-8 beyond ASCII goes through plan, extend, repair and sh
   test::TempDir dir;
   const std::string w = "w\xC3\xA9\xE6\x97\xA5";  // "wé日"
   test::write_text(dir / "problem.pddl", paper_with_w1_as(w));
-  const auto plan = test::run_mars({"plan", kDomain, (dir / "problem.pddl").string(), "-o",
-                                    (dir / "plan.json").string()});
+  const auto plan = test::run_mars(
+      {"plan", kDomain, (dir / "problem.pddl").string(), "-o", (dir / "plan.json").string()});
   INFO(plan.err);
   REQUIRE(plan.exit_code == 0);
   const std::string plan_text = test::read_text(dir / "plan.json");
@@ -65,8 +65,8 @@ TEST_CASE("A name in UTF-8 beyond ASCII goes through plan, extend, repair and sh
               .exit_code == 0);
   test::write_text(dir / "blocked.json", "{\"facts\": [\"(at rover-a w2)\", \"(path " + w +
                                              " w3)\", \"(path w3 " + w + ")\"]}");
-  const auto repair =
-      test::run_mars({"repair", (dir / "ts.mars").string(), "--state", (dir / "blocked.json").string()});
+  const auto repair = test::run_mars(
+      {"repair", (dir / "ts.mars").string(), "--state", (dir / "blocked.json").string()});
   INFO(repair.err);
   CHECK((repair.exit_code == 0 || repair.exit_code == 12));
   CHECK(is_utf8_json(repair.out));
@@ -78,8 +78,9 @@ TEST_CASE("A name in UTF-8 beyond ASCII goes through plan, extend, repair and sh
 TEST_CASE("mars plan TASK.sas: a value name that is not UTF-8, or not an atom, is exit 31",
           "[cli][hostile]") {
   test::TempDir dir;
-  REQUIRE(test::run_mars({"translate", kDomain, kPaper, "-o", (dir / "good.sas").string()})
-              .exit_code == 0);
+  REQUIRE(
+      test::run_mars({"translate", kDomain, kPaper, "-o", (dir / "good.sas").string()}).exit_code ==
+      0);
   const std::string good = test::read_text(dir / "good.sas");
   const std::size_t at = good.find("Atom at(rover-a, w1)");
   REQUIRE(at != std::string::npos);
@@ -108,7 +109,8 @@ TEST_CASE("mars validate: an IPC plan with a byte that is not UTF-8 is exit 31 a
           "[cli][hostile]") {
   test::TempDir dir;
   test::write_text(dir / "plan.ipc", "(navigate rover-a w2 w1)\n(sample-rock rover-a\xC3 x)\n");
-  const auto r = test::run_mars({"validate", kDomain, kPaper, (dir / "plan.ipc").string(), "--json"});
+  const auto r =
+      test::run_mars({"validate", kDomain, kPaper, (dir / "plan.ipc").string(), "--json"});
   INFO(r.err);
   CHECK(r.exit_code == 31);
   CHECK_THAT(r.err, Contains("plan.ipc:2:21: error: not UTF-8: byte 0xc3"));
@@ -118,8 +120,9 @@ TEST_CASE("mars simulate: a scenario's action that is no atom is exit 31 naming 
           "[cli][hostile]") {
   test::TempDir dir;
   // Text after the action (was exit 32: the atom reader's error escaped the scenario reader).
-  test::write_text(dir / "s.json", "{\"events\": [{\"tick\": 0, \"no_effect\": "
-                                   "\"(navigate rover-a w2 w1) x\"}]}");
+  test::write_text(dir / "s.json",
+                   "{\"events\": [{\"tick\": 0, \"no_effect\": "
+                   "\"(navigate rover-a w2 w1) x\"}]}");
   auto r = test::run_mars({"simulate", kDomain, kTeam, "--agents", "rover-a,rover-b,lander-l",
                            "--scenario", (dir / "s.json").string()});
   INFO(r.err);
@@ -127,8 +130,9 @@ TEST_CASE("mars simulate: a scenario's action that is no atom is exit 31 naming 
   CHECK_THAT(r.err, Contains("events[0].no_effect"));
   CHECK_THAT(r.err, Contains("text after the action"));
 
-  test::write_text(dir / "s.json", "{\"events\": [{\"tick\": 0, \"set\": \"at rover-a w1\", "
-                                   "\"value\": true}]}");
+  test::write_text(dir / "s.json",
+                   "{\"events\": [{\"tick\": 0, \"set\": \"at rover-a w1\", "
+                   "\"value\": true}]}");
   r = test::run_mars({"simulate", kDomain, kTeam, "--agents", "rover-a,rover-b,lander-l",
                       "--scenario", (dir / "s.json").string()});
   INFO(r.err);
@@ -140,9 +144,9 @@ TEST_CASE("mars simulate: a scenario's action that is no atom is exit 31 naming 
 TEST_CASE("mars plan --team-dir: bad input leaves no folder behind", "[cli][hostile]") {
   test::TempDir dir;
   test::write_text(dir / "team.pddl", "(define (problem p) (:domain mars) (:objects rover-a - ");
-  const auto r = test::run_mars({"plan", kDomain, (dir / "team.pddl").string(), "--agents",
-                                 "rover-a", "--team-dir", (dir / "team").string(), "-o",
-                                 (dir / "plan.json").string()});
+  const auto r =
+      test::run_mars({"plan", kDomain, (dir / "team.pddl").string(), "--agents", "rover-a",
+                      "--team-dir", (dir / "team").string(), "-o", (dir / "plan.json").string()});
   CHECK(r.exit_code == 31);
   CHECK(!fs::exists(dir / "team"));
   CHECK(!fs::exists(dir / "plan.json"));
@@ -151,8 +155,8 @@ TEST_CASE("mars plan --team-dir: bad input leaves no folder behind", "[cli][host
 TEST_CASE("A T' whose task lists a static atom that is no atom is exit 31 naming the key",
           "[cli][hostile]") {
   test::TempDir dir;
-  REQUIRE(test::run_mars({"plan", kDomain, kPaper, "-o", (dir / "plan.json").string()})
-              .exit_code == 0);
+  REQUIRE(test::run_mars({"plan", kDomain, kPaper, "-o", (dir / "plan.json").string()}).exit_code ==
+          0);
   REQUIRE(test::run_mars({"extend", (dir / "plan.json").string(), "-o", (dir / "ts.json").string()})
               .exit_code == 0);
   nlohmann::json ts = nlohmann::json::parse(test::read_text(dir / "ts.json"));
@@ -170,8 +174,8 @@ TEST_CASE("A T' whose task lists a static atom that is no atom is exit 31 naming
 TEST_CASE("mars repair --stream: a line that is not UTF-8 gets an error answer that is JSON",
           "[cli][hostile]") {
   test::TempDir dir;
-  REQUIRE(test::run_mars({"plan", kDomain, kPaper, "-o", (dir / "plan.json").string()})
-              .exit_code == 0);
+  REQUIRE(test::run_mars({"plan", kDomain, kPaper, "-o", (dir / "plan.json").string()}).exit_code ==
+          0);
   REQUIRE(test::run_mars({"extend", (dir / "plan.json").string(), "-o", (dir / "ts.mars").string()})
               .exit_code == 0);
   const std::string good = test::read_text(kSource / "problems/mars/blocked.json");
@@ -199,8 +203,8 @@ TEST_CASE("mars repair --stream: a line that is not UTF-8 gets an error answer t
 TEST_CASE("A T' with figures of the wrong type reads them leniently; its options strictly",
           "[cli][hostile]") {
   test::TempDir dir;
-  REQUIRE(test::run_mars({"plan", kDomain, kPaper, "-o", (dir / "plan.json").string()})
-              .exit_code == 0);
+  REQUIRE(test::run_mars({"plan", kDomain, kPaper, "-o", (dir / "plan.json").string()}).exit_code ==
+          0);
   REQUIRE(test::run_mars({"extend", (dir / "plan.json").string(), "-o", (dir / "ts.json").string()})
               .exit_code == 0);
   nlohmann::json ts = nlohmann::json::parse(test::read_text(dir / "ts.json"));
@@ -224,8 +228,8 @@ TEST_CASE("A T' with figures of the wrong type reads them leniently; its options
 TEST_CASE("mars repair --state-pddl: a byte that is not UTF-8 is exit 31 at its place",
           "[cli][hostile]") {
   test::TempDir dir;
-  REQUIRE(test::run_mars({"plan", kDomain, kPaper, "-o", (dir / "plan.json").string()})
-              .exit_code == 0);
+  REQUIRE(test::run_mars({"plan", kDomain, kPaper, "-o", (dir / "plan.json").string()}).exit_code ==
+          0);
   REQUIRE(test::run_mars({"extend", (dir / "plan.json").string(), "-o", (dir / "ts.mars").string()})
               .exit_code == 0);
   test::write_text(dir / "state.pddl", "(:init (at rover-a w2)\n  (visible w1\xE2\x82 w4))\n");
@@ -236,18 +240,20 @@ TEST_CASE("mars repair --state-pddl: a byte that is not UTF-8 is exit 31 at its 
   CHECK_THAT(r.err, Contains("state.pddl:2:14: error: not UTF-8: bytes 0xe2 0x82"));
 }
 
-TEST_CASE("mars simulate: an event that leaves two values of one variable is a failure to fix, "
-          "not bad input",
-          "[cli][hostile]") {
+TEST_CASE(
+    "mars simulate: an event that leaves two values of one variable is a failure to fix, "
+    "not bad input",
+    "[cli][hostile]") {
   test::TempDir dir;
   // The lander is set at w6 and never taken from w5: a world the agents' T' cannot read.
-  test::write_text(dir / "s.json", "{\"events\": [{\"tick\": 2, \"set\": "
-                                   "\"(at-lander lander-l w6)\", \"value\": true}]}");
+  test::write_text(dir / "s.json",
+                   "{\"events\": [{\"tick\": 2, \"set\": "
+                   "\"(at-lander lander-l w6)\", \"value\": true}]}");
   for (const char* composition : {"parties", "one-monitor"}) {
     INFO(composition);
-    const auto r = test::run_mars({"simulate", kDomain, kTeam, "--agents",
-                                   "rover-a,rover-b,lander-l", "--composition", composition,
-                                   "--scenario", (dir / "s.json").string()});
+    const auto r =
+        test::run_mars({"simulate", kDomain, kTeam, "--agents", "rover-a,rover-b,lander-l",
+                        "--composition", composition, "--scenario", (dir / "s.json").string()});
     INFO(r.err);
     CHECK((r.exit_code == 0 || r.exit_code == 12));  // was 31, from inside the run
     const nlohmann::json summary = nlohmann::json::parse(r.out, nullptr, false);

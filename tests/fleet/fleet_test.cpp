@@ -40,7 +40,7 @@ const std::string kTeam = (source_dir() / "problems/mars/team.pddl").string();
 const std::string kTeamScenario = (source_dir() / "problems/mars/team-scenario.json").string();
 const std::string kTeamAgents = "--agents=rover-a,rover-b,lander-l";
 
-// Two agents of the same name and team on one broker steal each other's session: every run
+// A name is one party's in a team (a second one is refused, exit 37): every run
 // gets a team name of its own.
 std::string unique_team() {
   static int counter = 0;
@@ -342,10 +342,11 @@ TEST_CASE("fleet: malformed and duplicate messages are ignored, the run goes on"
   TestBroker broker;
   TempDir dir;
   const std::string team = unique_team();
-  const std::string to_all = "mars/" + team + "/to/all",
-                    to_rover_a = "mars/" + team + "/to/rover-a";
+  // On rover-b's topics (this broker takes anyone: no ACL keeps the peer off them).
+  const std::string to_all = "mars/" + team + "/from/rover-b/to/all",
+                    to_rover_a = "mars/" + team + "/from/rover-b/to/rover-a";
   RawClient peer(broker);
-  peer.subscribe(to_all);
+  peer.subscribe("mars/" + team + "/from/control/to/all");
   Child run({"simulate", kDomain, kTeam, kTeamAgents, "--scenario", kTeamScenario, "--broker",
              broker.url(), "--team", team, "--spawn", "--tick-seconds", "0.3", "--events",
              (dir / "e.jsonl").string()},
@@ -364,14 +365,16 @@ TEST_CASE("fleet: malformed and duplicate messages are ignored, the run goes on"
       },
       30s));
   const std::string unknown_kind =
-      R"({"tick":3,"kind":"gossip","from":"rover-b","to":"rover-a","id":"rover-b#9999","body":{}})";
+      R"({"tick":3,"kind":"gossip","from":"rover-b","to":"rover-a","id":"rover-b#9999","body":{},)"
+      R"("session":"0123456789abcdef"})";
   const std::string unknown_kind_to_all =
-      R"({"tick":3,"kind":"gossip","from":"rover-b","to":"all","id":"rover-b#9998","body":{}})";
+      R"({"tick":3,"kind":"gossip","from":"rover-b","to":"all","id":"rover-b#9998","body":{},)"
+      R"("session":"0123456789abcdef"})";
   peer.publish(to_rover_a, "not json {");
   peer.publish(to_all, "\x01\x02 garbage");
   peer.publish(to_rover_a, unknown_kind);
   peer.publish(to_all, unknown_kind_to_all);
-  peer.publish(to_all, tick3);
+  peer.publish("mars/" + team + "/from/control/to/all", tick3);  // a second copy
 
   const std::optional<int> exit_code = run.wait_for(30s);
   const std::string err = read_text(dir / "err");
@@ -389,6 +392,94 @@ TEST_CASE("fleet: malformed and duplicate messages are ignored, the run goes on"
   CHECK(err.find("unknown message kind 'gossip'") != std::string::npos);
   const std::string id = json::parse(tick3)["id"];
   CHECK(err.find("mars: rover-a: dropped a second copy of " + id) != std::string::npos);
+}
+
+}  // namespace
+}  // namespace mars::test
+
+namespace mars::test {
+namespace {
+
+// Waits until `path` (a child's stderr) holds `text`.
+bool wait_for_text(const fs::path& path, const std::string& text,
+                   std::chrono::milliseconds timeout) {
+  const auto deadline = Clock::now() + timeout;
+  while (Clock::now() < deadline) {
+    if (fs::exists(path) && read_text(path).find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(20ms);
+  }
+  return false;
+}
+
+TEST_CASE("fleet: a second `mars agent` of a name that is alive is refused before it joins",
+          "[fleet]") {
+  SKIP_WITHOUT_BROKER();
+  TestBroker broker;
+  TempDir dir;
+  const std::string team = unique_team();
+  const std::vector<std::string> args = {"agent",  "--broker", broker.url(), "--team", team,
+                                         "--name", "rover-a",  kTeamAgents,  kDomain,  kTeam};
+  Child first(args, dir / "1.out", dir / "1.err");
+  REQUIRE(wait_for_text(dir / "1.err", "(session ", 10s));
+  Child second(args, dir / "2.out", dir / "2.err");
+  const std::optional<int> refused = second.wait_for(15s);
+  const std::string said = read_text(dir / "2.err");
+  INFO(said);
+  REQUIRE(refused);
+  CHECK(*refused == 37);
+  CHECK_THAT(said, Catch::Contains("the name 'rover-a' is taken in team '" + team + "'"));
+  CHECK(first.running());  // the first never noticed
+  first.kill(SIGTERM);
+  CHECK(first.wait_for(5s) == std::optional<int>(0));
+}
+
+// rover-b has steps in the rest of the team's plan when it is killed at tick 4; started
+// again at once, it is a new life with no plan. Control notes it gone (or restarted) and
+// has the team replan from the world as it is; the new rover-b takes its part.
+TEST_CASE("fleet: an agent killed and started again mid-run rejoins, and the goal is reached",
+          "[fleet]") {
+  SKIP_WITHOUT_BROKER();
+  TestBroker broker;
+  TempDir dir;
+  const std::string team = unique_team();
+  auto agent = [&](const std::string& name, const std::string& life) {
+    return std::make_unique<Child>(
+        std::vector<std::string>{"agent", "--broker", broker.url(), "--team", team, "--name", name,
+                                 kTeamAgents, kDomain, kTeam},
+        dir / (name + life + ".out"), dir / (name + life + ".err"));
+  };
+  std::map<std::string, std::unique_ptr<Child>> agents;
+  for (const std::string name : {"rover-a", "rover-b", "lander-l"}) agents[name] = agent(name, "");
+  Child run({"simulate", kDomain, kTeam, kTeamAgents, "--scenario", kTeamScenario, "--broker",
+             broker.url(), "--team", team, "--tick-seconds", "0.5", "--events",
+             (dir / "e.jsonl").string()},
+            dir / "out", dir / "err");
+  REQUIRE(wait_for_tick(run, dir / "err", 4, 30s));
+  agents["rover-b"]->kill(SIGKILL);
+  agents["rover-b"]->wait_for(5s);
+  auto again = agent("rover-b", "-2");
+  const std::optional<int> exit_code = run.wait_for(60s);
+  const std::string err = read_text(dir / "err");
+  INFO("simulate's stderr:\n"
+       << err << "\nrover-b's second life:\n"
+       << read_text(dir / "rover-b-2.err"));
+  REQUIRE(exit_code);
+  CHECK(*exit_code == 0);
+  const json summary = json::parse(read_text(dir / "out"));
+  CHECK(summary["status"] == "goal-reached");
+  bool team_replan = false, rejoined = false;
+  for (const json& m : events_of(dir / "e.jsonl")) {
+    if (m["kind"] == "replan-request" && m["from"] == "control" && m["body"].contains("atoms")) {
+      const std::string reason = m["body"]["reason"];
+      CHECK((reason == "rover-b is gone" || reason == "rover-b restarted"));
+      team_replan = true;
+    }
+    // Its new life counts from #1 again, and its messages are taken.
+    if (team_replan && m["from"] == "rover-b" && m["kind"] == "act") rejoined = true;
+  }
+  CHECK(team_replan);
+  CHECK(rejoined);
+  CHECK(again->wait_for(10s) == std::optional<int>(0));  // told the run is over
 }
 
 }  // namespace

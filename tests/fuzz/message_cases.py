@@ -71,6 +71,7 @@ class Session:
         self.log.close()
 
     def _payload(self, message, rng):
+        message = dict(message, session="f" * 16)  # one life of each sender: the replayed run's
         data = json.dumps(message).encode()
         if rng.random() < 0.35:
             data, _ = mutate.mutate("json", data, rng)
@@ -80,9 +81,15 @@ class Session:
         to = message.get("to", "all")
         if rng.random() < 0.05:
             to = rng.choice(["all", "rover-a", "rover-b", "lander-l", "control", "nobody"])
-        topic = f"mars/{team}/to/{to}"
+        # Under the sender's name (the broker's ACL would bind it; this one takes anyone),
+        # now and then under another's: a forgery the receiving transport must drop.
+        sender = message.get("from", "x")
+        sender = "control" if sender == "world" else sender
+        if rng.random() < 0.05:
+            sender = rng.choice(["control", "rover-a", "rover-b", "lander-l", "eve"])
+        topic = f"mars/{team}/from/{sender}/to/{to}"
         if rng.random() < 0.02:
-            topic = f"mars/{team}/presence/{to}"
+            topic = f"mars/{team}/from/{sender}/" + rng.choice(["presence", "alive"])
         client.publish(topic, self._payload(message, rng), retain=False)
 
     def _finish(self, proc, stderr_file, case, what, keep, timeout, deadline_s):
@@ -134,7 +141,7 @@ class Session:
             proc = subprocess.Popen([self.mars, "agent", "--broker", self.url, "--team", team, "--name",
                                      name, "--agents", TEAM, "--help-timeout", "1", *d],
                                     stdout=subprocess.DEVNULL, stderr=err)
-        client.subscribe(f"mars/{team}/presence/{name}")
+        client.subscribe(f"mars/{team}/from/{name}/presence")
         up = any(b'"up"' in payload for _, payload in client.messages(15))
         if up:
             for m in self.events:

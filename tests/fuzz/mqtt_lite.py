@@ -21,10 +21,11 @@ def _string(b):
 
 
 class Client:
-    def __init__(self, port, client_id, host="127.0.0.1", timeout=5.0, username=None, password=None):
+    def __init__(self, port, client_id, host="127.0.0.1", timeout=5.0, username=None, password=None,
+                 clean=True):
         self.sock = socket.create_connection((host, port), timeout=timeout)
         self.next_id = 1
-        flags = 0x02
+        flags = 0x02 if clean else 0x00
         payload = _string(client_id.encode())
         if username is not None:
             flags |= 0x80
@@ -84,15 +85,21 @@ class Client:
             if kind == 0x90:
                 return body[2:]
 
-    def messages(self, seconds):
-        """(topic, payload) of PUBLISH packets received within `seconds`."""
+    def messages(self, seconds, stop=None):
+        """(topic, payload) of PUBLISH packets received within `seconds` (or until `stop()`
+        says so; it is asked at least every half second). Keeps the connection alive."""
         deadline = time.monotonic() + seconds
-        while time.monotonic() < deadline:
-            self.sock.settimeout(max(0.01, deadline - time.monotonic()))
+        last_ping = time.monotonic()
+        while time.monotonic() < deadline and not (stop and stop()):
+            if time.monotonic() - last_ping > 10:
+                self._send(0xC0, b"")  # PINGREQ: the keepalive is 30 s
+                last_ping = time.monotonic()
+            self.sock.settimeout(max(0.01, min(0.5, deadline - time.monotonic())))
             try:
                 first = self._exact(1)[0]
             except (socket.timeout, TimeoutError):
-                return
+                continue
+            self.sock.settimeout(5)  # the rest of the packet follows
             n, shift = 0, 0
             while True:
                 byte = self._exact(1)[0]

@@ -20,6 +20,7 @@
 #include "core/error.h"
 #include "net/broker_url.h"
 #include "net/mosquitto_api.h"
+#include "tests/net/stderr_capture.h"
 #include "tests/support/broker.h"
 
 namespace mars::net {
@@ -91,35 +92,9 @@ void publish_raw(const TestBroker& broker, const std::string& topic, const std::
   REQUIRE(published);
 }
 
-// What the process writes on stderr (fd 2: the network thread writes there too) while
-// it lives.
-class StderrCapture {
- public:
-  StderrCapture() : saved_(dup(STDERR_FILENO)) {
-    std::fflush(stderr);
-    const int fd = ::open((dir_ / "stderr").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, STDERR_FILENO);
-    ::close(fd);
-  }
-  ~StderrCapture() { restore(); }
-  std::string text() {
-    restore();
-    return test::read_text(dir_ / "stderr");
-  }
+using test::StderrCapture;
 
- private:
-  void restore() {
-    if (saved_ < 0) return;
-    std::fflush(stderr);
-    dup2(saved_, STDERR_FILENO);
-    ::close(saved_);
-    saved_ = -1;
-  }
-  test::TempDir dir_;
-  int saved_;
-};
-
-TEST_CASE("broker URLs: mqtt://HOST[:PORT]", "[net]") {
+TEST_CASE("broker URLs: mqtt://HOST[:PORT] and mqtts://HOST[:PORT]", "[net]") {
   BrokerUrl u = parse_broker_url("mqtt://localhost:1884");
   CHECK(u.host == "localhost");
   CHECK(u.port == 1884);
@@ -127,17 +102,26 @@ TEST_CASE("broker URLs: mqtt://HOST[:PORT]", "[net]") {
   CHECK(u.host == "10.0.0.7");
   CHECK(u.port == 1883);
   CHECK(parse_broker_url("mqtt://broker.example.org:65535").port == 65535);
+  CHECK_FALSE(u.tls);
+  u = parse_broker_url("mqtts://broker.example.org");
+  CHECK(u.tls);
+  CHECK(u.port == 8883);
+  CHECK(parse_broker_url("mqtts://h:18883").port == 18883);
 
   for (const char* bad :
-       {"http://localhost:1883", "localhost:1883", "mqtts://h:8883", "mqtt://", "mqtt://:1883",
-        "mqtt://h:", "mqtt://h:0", "mqtt://h:65536", "mqtt://h:12a", "mqtt://h:1883/topic",
-        "mqtt://u@h", "mqtt://[::1]:1883", "mqtt://h h"}) {
+       {"http://localhost:1883", "localhost:1883", "ws://h:8883", "mqtt://", "mqtts://",
+        "mqtt://:1883", "mqtt://h:", "mqtt://h:0", "mqtt://h:65536", "mqtt://h:12a",
+        "mqtt://h:1883/topic", "mqtt://u@h", "mqtt://[::1]:1883", "mqtt://h h"}) {
     INFO(bad);
     CHECK_THROWS_AS(parse_broker_url(bad), UsageError);
   }
   CHECK_THROWS_WITH(parse_broker_url("mqtt://h:99999"),
                     Catch::Contains("mqtt://h:99999") && Catch::Contains("1..65535"));
   CHECK_THROWS_WITH(parse_broker_url("http://h"), Catch::Contains("scheme"));
+  // Credentials never go in the URL (a command line is readable by every user).
+  CHECK_THROWS_WITH(
+      parse_broker_url("mqtts://rover-a:secret@h"),
+      Catch::Contains("no user name in the URL") && Catch::Contains("--broker-password-file"));
 }
 
 TEST_CASE("libmosquitto is loaded at run time; a missing one says what to install", "[net]") {
@@ -230,13 +214,16 @@ TEST_CASE("messages to one party and to all arrive intact, in order, with ids", 
   }
   CHECK_FALSE(a.receive("a", 200ms));  // its own broadcast does not come back
 
-  // Ids count per sender name; direct and broadcast messages keep their order.
-  a.send(message(MessageKind::Event, "world", "b"));
-  for (int i = 0; i < 100; ++i)
-    a.send(message(MessageKind::Sensed, "a", i % 3 == 0 ? "all" : "b", i));
-  got = b.receive("b", 2s);
+  // Ids count per sender name (Control speaks for the world too); direct and broadcast
+  // messages keep their order.
+  MqttTransport control(options_for(broker, "control"));
+  REQUIRE(b.wait_for_presence({"control"}, 3s));
+  control.send(message(MessageKind::Event, "world", "b"));
+  got = b.receive("b", 2s);  // (two senders' messages have no order between them)
   REQUIRE(got);
   CHECK(got->id == "world#1");
+  for (int i = 0; i < 100; ++i)
+    a.send(message(MessageKind::Sensed, "a", i % 3 == 0 ? "all" : "b", i));
   for (int i = 0; i < 100; ++i) {
     got = b.receive("b", 2s);
     REQUIRE(got);
@@ -388,15 +375,20 @@ TEST_CASE("malformed payloads and second copies are not delivered", "[net]") {
   REQUIRE(a.wait_for_presence({"b"}, 3s));
 
   StderrCapture err;
-  publish_raw(broker, "mars/t/to/b", "not json {");
-  publish_raw(broker, "mars/t/to/b",
-              R"({"kind":"launch","tick":1,"from":"x","to":"b","id":"x#1","body":{}})");
-  publish_raw(broker, "mars/t/to/b",
-              R"({"kind":"tick","tick":1,"from":"x","to":"c","id":"x#2","body":{}})");
+  publish_raw(broker, "mars/t/from/x/to/b", "not json {");
+  publish_raw(
+      broker, "mars/t/from/x/to/b",
+      R"({"kind":"launch","tick":1,"from":"x","to":"b","id":"x#1","body":{},"session":"s"})");
+  publish_raw(broker, "mars/t/from/x/to/b",
+              R"({"kind":"tick","tick":1,"from":"x","to":"c","id":"x#2","body":{},"session":"s"})");
+  publish_raw(broker, "mars/t/from/x/to/b",
+              R"({"kind":"tick","tick":1,"from":"x","to":"b","id":"x-3","body":{},"session":"s"})");
+  publish_raw(broker, "mars/t/from/x/to/b",
+              R"({"kind":"tick","tick":1,"from":"x","to":"b","id":"x#4","body":{}})");
   const std::string copy =
-      R"({"kind":"event","tick":2,"from":"world","to":"b","id":"world#9","body":{}})";
-  publish_raw(broker, "mars/t/to/b", copy);
-  publish_raw(broker, "mars/t/to/b", copy);
+      R"({"kind":"event","tick":2,"from":"world","to":"b","id":"world#9","body":{},"session":"s"})";
+  publish_raw(broker, "mars/t/from/control/to/b", copy);
+  publish_raw(broker, "mars/t/from/control/to/b", copy);
   a.send(message(MessageKind::Tick, "a", "b", 3));
 
   auto got = b.receive("b", 2s);
@@ -408,10 +400,14 @@ TEST_CASE("malformed payloads and second copies are not delivered", "[net]") {
   CHECK_FALSE(b.receive("b", 200ms));
   const std::string said = err.text();
   INFO(said);
-  CHECK(said.find("mars: b: ignored a malformed message on mars/t/to/b: not JSON") !=
+  CHECK(said.find("mars: b: ignored a malformed message on mars/t/from/x/to/b: not JSON") !=
         std::string::npos);
   CHECK(said.find("unknown message kind 'launch'") != std::string::npos);
   CHECK(said.find("it is to 'c'") != std::string::npos);
+  CHECK(said.find("its id 'x-3' is not x#<n>") != std::string::npos);
+  CHECK(said.find("no session") != std::string::npos);
+  CHECK(b.counts().duplicates == 1);
+  CHECK(b.counts().malformed == 5);
   CHECK(said.find("world#9") != std::string::npos);
 }
 
@@ -437,13 +433,38 @@ TEST_CASE("leaving while the broker is away takes a bounded time", "[net]") {
   CHECK(Clock::now() - start < 4s);
 }
 
-TEST_CASE("a new run does not receive what was queued for the party in an earlier one", "[net]") {
+TEST_CASE("a new life does not receive what was queued for the one before it", "[net]") {
   SKIP_WITHOUT_BROKER();
   TestBroker broker;
-  MqttTransport a(options_for(broker, "a"));
-  { MqttTransport b(options_for(broker, "b")); }  // b leaves; its session stays
-  // Queued for the b that left (publish_raw returns when the broker has it).
-  publish_raw(broker, "mars/t/to/b", message(MessageKind::Tick, "a", "b", 1).to_json().dump());
+  // b's earlier life dies without a word: the broker keeps its session (its subscriptions,
+  // what is queued for it) under that life's client id.
+  int ready[2];
+  REQUIRE(pipe(ready) == 0);
+  const pid_t child = fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    close(ready[0]);
+    try {
+      MqttTransport doomed(options_for(broker, "b"));
+      const char byte = 'u';
+      if (write(ready[1], &byte, 1) != 1) _exit(2);
+      for (;;) pause();
+    } catch (...) {
+      _exit(1);
+    }
+  }
+  close(ready[1]);
+  char byte = 0;
+  const bool child_up = read(ready[0], &byte, 1) == 1;
+  close(ready[0]);
+  kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
+  REQUIRE(child_up);
+  // Queued for the b that died (publish_raw returns when the broker has it).
+  nlohmann::json queued = message(MessageKind::Tick, "a", "b", 1).to_json();
+  queued["id"] = "a#1";
+  queued["session"] = "s";
+  publish_raw(broker, "mars/t/from/a/to/b", queued.dump());
   MqttTransport b(options_for(broker, "b"));
   CHECK_FALSE(b.receive("b", 300ms));
 }

@@ -1,10 +1,11 @@
 // Text that is not UTF-8 is refused where it is read (core/utf8.h): a PDDL name with such a
 // byte could be read, but never written back into plan.json (issue 24's exit 32).
+#include "core/utf8.h"
+
 #include <catch2/catch.hpp>
 #include <string>
 
 #include "core/error.h"
-#include "core/utf8.h"
 #include "parser/parser.h"
 
 using namespace mars;
@@ -15,15 +16,15 @@ TEST_CASE("UTF-8: well-formed sequences pass, the first ill-formed byte is found
   CHECK(invalid_utf8_at("(at rover-a w2) ; plain ASCII, longer than eight bytes") ==
         std::string::npos);
   CHECK(invalid_utf8_at("w\xC3\xA9 \xE6\x97\xA5 \xF0\x9F\x9A\x80 \xEF\xBB\xBF") ==
-        std::string::npos);  // é, 日, a rocket, a BOM
-  CHECK(invalid_utf8_at("abcdefgh\xFF") == 8);         // after a whole ASCII word
-  CHECK(invalid_utf8_at("w1\x80") == 2);               // a continuation byte alone
-  CHECK(invalid_utf8_at("w1\xC3") == 2);               // a lead byte at the end
-  CHECK(invalid_utf8_at("w1\xC3x") == 2);              // a lead byte without its continuation
-  CHECK(invalid_utf8_at("\xC0\xAF") == 0);             // an overlong '/'
-  CHECK(invalid_utf8_at("\xE0\x80\xAF") == 0);         // an overlong three-byte form
-  CHECK(invalid_utf8_at("ok \xED\xA0\x80") == 3);      // a surrogate (U+D800)
-  CHECK(invalid_utf8_at("\xF4\x90\x80\x80") == 0);     // past U+10FFFF
+        std::string::npos);                             // é, 日, a rocket, a BOM
+  CHECK(invalid_utf8_at("abcdefgh\xFF") == 8);          // after a whole ASCII word
+  CHECK(invalid_utf8_at("w1\x80") == 2);                // a continuation byte alone
+  CHECK(invalid_utf8_at("w1\xC3") == 2);                // a lead byte at the end
+  CHECK(invalid_utf8_at("w1\xC3x") == 2);               // a lead byte without its continuation
+  CHECK(invalid_utf8_at("\xC0\xAF") == 0);              // an overlong '/'
+  CHECK(invalid_utf8_at("\xE0\x80\xAF") == 0);          // an overlong three-byte form
+  CHECK(invalid_utf8_at("ok \xED\xA0\x80") == 3);       // a surrogate (U+D800)
+  CHECK(invalid_utf8_at("\xF4\x90\x80\x80") == 0);      // past U+10FFFF
   CHECK(invalid_utf8_at("\xF8\x88\x80\x80\x80") == 0);  // five bytes: never UTF-8
 }
 

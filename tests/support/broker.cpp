@@ -79,25 +79,91 @@ int TestBroker::free_port() {
   return ntohs(address.sin_port);
 }
 
+bool TestBroker::can_secure() {
+  return std::system("openssl version >/dev/null 2>&1") == 0 &&
+         std::system("command -v mosquitto_passwd >/dev/null 2>&1") == 0;
+}
+
 TestBroker::TestBroker() {
+  configure("allow_anonymous true\n");
+  start();
+}
+
+TestBroker::TestBroker(const BrokerSecurity& security) {
+  tls_ = true;
+  make_certificates(security);
+  const std::string d = dir_.path().string() + "/";
+  std::string acl = "pattern write mars/" + security.team + "/from/%u/#\n";
+  for (const char* read : {"from/+/to/%u", "from/+/to/all", "from/+/presence", "from/+/alive"})
+    acl += "pattern read mars/" + security.team + "/" + read + "\n";
+  acl += "user control\ntopic read mars/" + security.team + "/#\n";
+  write_text(dir_ / "acl", acl);
+  std::string extra = "allow_anonymous false\ncafile " + d + "ca.crt\ncertfile " + d +
+                      "broker.crt\nkeyfile " + d + "broker.key\nacl_file " + d + "acl\n";
+  if (security.client_certificates)
+    extra += "require_certificate true\nuse_identity_as_username true\n";
+  else
+    extra += "password_file " + d + "passwd\n";
+  configure(extra);
+  start();
+}
+
+namespace {
+
+void run_or_throw(const std::string& command, const std::filesystem::path& log) {
+  if (std::system((command + " >>'" + log.string() + "' 2>&1").c_str()) != 0)
+    throw std::runtime_error("failed: " + command + "\n" + read_text(log));
+}
+
+}  // namespace
+
+void TestBroker::make_certificates(const BrokerSecurity& security) {
+  const std::filesystem::path log = dir_ / "openssl.log";
+  const std::string d = "'" + dir_.path().string() + "/";
+  const std::string ec = " -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes";
+  run_or_throw("openssl req -x509" + ec + " -keyout " + d + "ca.key' -out " + d +
+                   "ca.crt' -days 1 -subj /CN=mars-test-ca",
+               log);
+  write_text(dir_ / "san.ext", "subjectAltName=IP:127.0.0.1,DNS:localhost\n");
+  std::vector<std::string> names = security.users;
+  names.push_back("broker");
+  for (const std::string& name : names) {
+    run_or_throw("openssl req" + ec + " -keyout " + d + name + ".key' -out " + d + name +
+                     ".csr' -subj /CN=" + name,
+                 log);
+    run_or_throw("openssl x509 -req -in " + d + name + ".csr' -CA " + d + "ca.crt' -CAkey " + d +
+                     "ca.key' -CAcreateserial -days 1 -out " + d + name + ".crt'" +
+                     (name == "broker" ? " -extfile " + d + "san.ext'" : std::string()),
+                 log);
+  }
+  for (std::size_t k = 0; k < security.users.size(); ++k) {
+    const std::string& user = security.users[k];
+    write_text(password_file(user), password_of(user) + "\n");
+    run_or_throw(std::string("mosquitto_passwd -b ") + (k == 0 ? "-c " : "") + d + "passwd' '" +
+                     user + "' '" + password_of(user) + "'",
+                 log);
+  }
+}
+
+void TestBroker::configure(const std::string& extra) {
   const auto found = binary();
   if (!found) throw std::runtime_error("no mosquitto binary (apt-get install mosquitto)");
   binary_ = *found;
   port_ = free_port();
-  std::string config = "listener " + std::to_string(port_) + " 127.0.0.1\n" +
-                       "allow_anonymous true\n" + "set_tcp_nodelay true\n" + "persistence true\n" +
-                       "persistence_location " + dir_.path().string() + "/\n" +
-                       "log_dest stderr\n" + "log_type all\n";
+  std::string config = "listener " + std::to_string(port_) + " 127.0.0.1\n" + extra +
+                       "set_tcp_nodelay true\n" + "persistence true\n" + "persistence_location " +
+                       dir_.path().string() + "/\n" + "log_dest stderr\n" + "log_type all\n";
   // As root, mosquitto would switch to the user `mosquitto`, who cannot write in our
   // temporary directory (mode 0700, root's): stay root instead.
   if (geteuid() == 0) config += "user root\n";
   write_text(dir_ / "mosquitto.conf", config);
-  start();
 }
 
 TestBroker::~TestBroker() { stop(); }
 
-std::string TestBroker::url() const { return "mqtt://127.0.0.1:" + std::to_string(port_); }
+std::string TestBroker::url() const {
+  return (tls_ ? "mqtts://127.0.0.1:" : "mqtt://127.0.0.1:") + std::to_string(port_);
+}
 
 std::string TestBroker::log() const {
   return std::filesystem::exists(dir_ / "mosquitto.log") ? read_text(dir_ / "mosquitto.log") : "";
