@@ -484,3 +484,41 @@ TEST_CASE("fleet: an agent killed and started again mid-run rejoins, and the goa
 
 }  // namespace
 }  // namespace mars::test
+
+namespace mars::test {
+namespace {
+
+// The whole team over TLS, each party with its own password (`{name}` in the file name),
+// on a broker whose ACL binds every user to its own topics: the run is the in-process one.
+TEST_CASE("fleet: the team over mqtts with a password each and the ACL, as in process",
+          "[fleet]") {
+  SKIP_WITHOUT_BROKER();
+  if (!TestBroker::can_secure()) {
+    WARN("skipped: needs openssl and mosquitto_passwd");
+    return;
+  }
+  const Run local = simulate(kTeam, {kTeamAgents, "--scenario", kTeamScenario});
+  REQUIRE(local.exit_code == 0);
+  TestBroker broker(BrokerSecurity{"t", {"control", "rover-a", "rover-b", "lander-l"}, false});
+  TempDir dir;
+  const std::string pattern = (broker.password_file("control").parent_path() / "{name}.pw").string();
+  const CommandOutput out = run_mars(
+      {"simulate", kDomain, kTeam, kTeamAgents, "--scenario", kTeamScenario, "--events",
+       (dir / "e.jsonl").string(), "--broker", broker.url(), "--team", "t", "--spawn",
+       "--broker-ca", broker.ca_file().string(), "--broker-password-file", pattern});
+  INFO(out.err);
+  REQUIRE(out.exit_code == 0);
+  CHECK(events_without_timings(dir / "e.jsonl") == local.events);
+  const json summary = json::parse(out.out);
+  CHECK(summary["broker_messages"]["forged"] == 0);
+  CHECK(summary["broker_messages"]["gaps"] == 0);
+  // Without its password file Control is refused: exit 37, not 35.
+  const CommandOutput refused =
+      run_mars({"simulate", kDomain, kTeam, kTeamAgents, "--broker", broker.url(), "--team", "t",
+                "--broker-ca", broker.ca_file().string()});
+  CHECK(refused.exit_code == 37);
+  CHECK_THAT(refused.err, Catch::Contains("refused control"));
+}
+
+}  // namespace
+}  // namespace mars::test
