@@ -44,25 +44,26 @@ struct SimulateCommand {
   std::string memory_limit;
 };
 
-// The events file and the readable log, from whichever thread sees the messages.
+// The events file and the readable log, from whichever thread sees the messages. Each
+// line goes to the staged events file at once (core/output_set.h): a run of a day does not
+// hold its log in memory.
 class EventLog {
  public:
+  EventLog(OutputSet& outputs, std::string events)
+      : outputs_(outputs), events_(std::move(events)) {}
   void add(const reactive::Message& m) {
     const std::string line = readable_message(m);
     nlohmann::json json = m.to_json();
     json["body"]["time"]["logged_us"] = reactive::monotonic_us();  // when Control saw it
     std::lock_guard<std::mutex> lock(mutex_);
-    text_ += json.dump() + "\n";
+    if (!events_.empty()) outputs_.append(events_, json.dump() + "\n");
     if (!line.empty()) progress("tick {}: {}", m.tick, line);
-  }
-  std::string text() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return text_;
   }
 
  private:
-  mutable std::mutex mutex_;
-  std::string text_;
+  std::mutex mutex_;
+  OutputSet& outputs_;
+  const std::string events_;  // "" without --events
 };
 
 #ifdef MARS_HAVE_MQTT
@@ -155,7 +156,8 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
         reactive::read_scenario(cmd.scenario, parsed.domain, parsed.problem, cmd.max_ticks);
   ResourceLimits limits = limits_from_options(cmd.time_limit, cmd.memory_limit);
 
-  EventLog log;
+  EventLog log(outputs, cmd.events);
+  if (!cmd.events.empty()) outputs.stage(cmd.events, "");  // a run without messages: empty
   reactive::SimulateResult result;
   nlohmann::json messages;  // over a broker: what went through Control's transport
   if (cmd.broker.url.empty()) {
@@ -166,7 +168,6 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
     result = run_over_broker(cmd, pddl, options, limits, log, messages);
 #endif
   }
-  if (!cmd.events.empty()) outputs.stage(cmd.events, log.text());
   outputs.commit();
   nlohmann::json summary = result.summary();
   summary["strategy"] = cmd.parties.strategy;

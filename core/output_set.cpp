@@ -228,6 +228,22 @@ void OutputSet::stage(const std::string& path, std::string_view content) {
   output.staged = true;
 }
 
+void OutputSet::append(const std::string& path, std::string_view content) {
+  Output& output = find(path);
+  if (!output.staged) stage(path, "");
+  if (output.in_place) {
+    output.content.append(content);
+    return;
+  }
+  const int fd = open(output.temp.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  const bool written = fd >= 0 && write_all(fd, content);
+  const int write_error = errno;
+  if (fd < 0 || close(fd) != 0 || !written)
+    throw Error(ExitCode::InternalError,
+                fmt::format("cannot write '{}': {}", path,
+                            reason(fd < 0 || !written ? write_error : errno)));
+}
+
 void OutputSet::commit() {
   // Each target about to be replaced keeps a hard link to its old content until all renames
   // are done, so a failure half-way can put the old files back.

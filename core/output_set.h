@@ -47,6 +47,11 @@ class OutputSet {
   // Throws mars::Error when the disk refuses (full, gone).
   void stage(const std::string& path, std::string_view content);
 
+  // Adds `content` at the end of what is staged for `path` (staged empty first when it was
+  // not yet): an output that grows while the command runs (an events log) need not be held
+  // in memory. The target is still replaced whole at commit(), or not at all.
+  void append(const std::string& path, std::string_view content);
+
   // Moves every staged file onto its target, then prints what goes to stdout. Throws
   // mars::Error, after restoring the targets already replaced, when a rename fails.
   void commit();

@@ -229,54 +229,44 @@ class Control {
     return true;
   }
 
-  // The party that deliberates for `action`: its agent (the first of the team among its
-  // arguments), the lead for an action of nobody's, the monitor with one monitor.
+  // The agent of `action`: the first of the team among its arguments ("" for none).
+  std::string agent_of(const std::string& action) const {
+    const std::vector<std::string>& team = options_.parties.team;
+    std::size_t pos = 0;
+    try {
+      for (const std::string& arg : pddl::read_atom(action, pos, "action").args)
+        if (std::find(team.begin(), team.end(), arg) != team.end()) return arg;
+    } catch (const pddl::AtomSyntaxError&) {
+    }
+    return {};
+  }
+  // The party that deliberates for `action`: its agent, the lead for an action of nobody's,
+  // the monitor with one monitor.
   std::string deliberates(const std::string& action) const {
     if (options_.parties.composition == Composition::OneMonitor) return kMonitorName;
-    if (!options_.parties.team.empty()) {
-      std::size_t pos = 0;
-      try {
-        for (const std::string& arg : pddl::read_atom(action, pos, "action").args)
-          if (std::find(options_.parties.team.begin(), options_.parties.team.end(), arg) !=
-              options_.parties.team.end())
-            return arg;
-      } catch (const pddl::AtomSyntaxError&) {
-      }
-    }
-    return parties_.front().name;
+    const std::string agent = agent_of(action);
+    return agent.empty() ? parties_.front().name : agent;
   }
   std::string party_at_turn() const {
     return upcoming_.empty() ? parties_.front().name : deliberates(upcoming_.front());
   }
 
-  // Why the rest of the plan cannot go on as it is: a party that has a part in it (or the
-  // monitor, who holds it) is gone or restarted since the plan was made. In process, never.
+  // Why the plan cannot go on as it is: the party whose turn it is (the agent of the next
+  // action, or the monitor, who holds the plan) is gone or has restarted since the plan was
+  // made (a new life holds no plan). Asked at its turn only: a party cut off for a while,
+  // or slow to be heard on a loaded machine, costs a replan only when it is needed. In
+  // process, never.
   std::optional<std::string> team_change() const {
-    std::vector<std::string> involved;
-    if (options_.parties.composition == Composition::OneMonitor) involved.push_back(kMonitorName);
-    for (const std::string& action : upcoming_) {
-      involved.push_back(deliberates(action));
-      if (options_.parties.composition == Composition::OneMonitor) {
-        std::size_t pos = 0;  // and the executor that runs it
-        try {
-          for (const std::string& arg : pddl::read_atom(action, pos, "action").args)
-            if (std::find(options_.parties.team.begin(), options_.parties.team.end(), arg) !=
-                options_.parties.team.end()) {
-              involved.push_back(arg);
-              break;
-            }
-        } catch (const pddl::AtomSyntaxError&) {
-        }
-      }
-    }
-    for (const std::string& p : involved) {
-      if (!transport_.present(p)) return p + " is gone";
-      const auto life = lives_.find(p);
-      const bool executor = options_.parties.composition == Composition::OneMonitor &&
-                            p != kMonitorName;  // holds no plan: a restart changes nothing
-      if (!executor && life != lives_.end() && transport_.life_of(p) != life->second)
-        return p + " restarted";
-    }
+    const std::string p = party_at_turn();
+    if (!transport_.present(p)) return p + " is gone";
+    // With one monitor, also the executor of the next action (it holds no plan: only its
+    // being there matters).
+    if (options_.parties.composition == Composition::OneMonitor && !upcoming_.empty())
+      if (const std::string executor = agent_of(upcoming_.front());
+          !executor.empty() && !transport_.present(executor))
+        return executor + " is gone";
+    const auto life = lives_.find(p);
+    if (life != lives_.end() && transport_.life_of(p) != life->second) return p + " restarted";
     return std::nullopt;
   }
 
