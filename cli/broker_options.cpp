@@ -23,13 +23,13 @@ void add_broker_options(CLI::App& sub, BrokerFlags& flags) {
 std::vector<std::string> broker_arguments(const BrokerFlags& given) {
   std::vector<std::string> args = {"--broker", given.url, "--team", given.team};
 #ifdef MARS_HAVE_MQTT
-  const net::CredentialFlags flags = net::with_environment(
-      {given.ca_file, given.cert_file, given.key_file, given.password_file});
-  const std::pair<const char*, std::string> options[] = {{"--broker-ca", flags.ca_file},
-                                                         {"--broker-cert", flags.cert_file},
-                                                         {"--broker-key", flags.key_file},
-                                                         {"--broker-password-file",
-                                                          flags.password_file}};
+  const net::CredentialFlags flags =
+      net::with_environment({given.ca_file, given.cert_file, given.key_file, given.password_file});
+  const std::pair<const char*, std::string> options[] = {
+      {"--broker-ca", flags.ca_file},
+      {"--broker-cert", flags.cert_file},
+      {"--broker-key", flags.key_file},
+      {"--broker-password-file", flags.password_file}};
   for (const auto& [option, value] : options)
     if (!value.empty()) args.insert(args.end(), {option, value});
 #endif
@@ -64,8 +64,8 @@ std::string counts_text(const net::TransportCounts& c) {
 }
 
 nlohmann::json counts_json(const net::TransportCounts& c) {
-  return {{"sent", c.sent},           {"received", c.received},   {"duplicates", c.duplicates},
-          {"gaps", c.gaps},           {"forged", c.forged},       {"outsiders", c.outsiders},
+  return {{"sent", c.sent},           {"received", c.received},    {"duplicates", c.duplicates},
+          {"gaps", c.gaps},           {"forged", c.forged},        {"outsiders", c.outsiders},
           {"malformed", c.malformed}, {"reconnects", c.reconnects}};
 }
 #endif

@@ -17,15 +17,13 @@ std::string from_environment(const char* variable) {
 }
 
 std::string for_party(std::string file, const std::string& party) {
-  for (std::size_t at; (at = file.find("{name}")) != std::string::npos;)
-    file.replace(at, 6, party);
+  for (std::size_t at; (at = file.find("{name}")) != std::string::npos;) file.replace(at, 6, party);
   return file;
 }
 
 void check_readable(const std::string& what, const std::string& file) {
   std::ifstream in(file);
-  if (!in)
-    throw UsageError(fmt::format("{} '{}' cannot be read", what, file));
+  if (!in) throw UsageError(fmt::format("{} '{}' cannot be read", what, file));
 }
 
 // The first line of the file, without its line end.
@@ -36,8 +34,8 @@ std::string read_password(const std::string& file) {
   std::getline(in, line);
   if (!line.empty() && line.back() == '\r') line.pop_back();
   if (line.empty())
-    throw UsageError(fmt::format("the broker password file '{}' has no password on its first line",
-                                 file));
+    throw UsageError(
+        fmt::format("the broker password file '{}' has no password on its first line", file));
   return line;
 }
 
@@ -66,7 +64,8 @@ BrokerCredentials resolve_credentials(const CredentialFlags& given, const std::s
         "--broker-ca, --broker-cert and --broker-key are for TLS: give the broker as "
         "mqtts://HOST:PORT");
   if (!out.ca_file.empty()) check_readable("the CA file (--broker-ca)", out.ca_file);
-  if (!out.cert_file.empty()) check_readable("the client certificate (--broker-cert)", out.cert_file);
+  if (!out.cert_file.empty())
+    check_readable("the client certificate (--broker-cert)", out.cert_file);
   if (!out.key_file.empty()) check_readable("the client key (--broker-key)", out.key_file);
   if (!flags.password_file.empty()) {
     out.password = read_password(for_party(flags.password_file, party));

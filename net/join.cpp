@@ -31,8 +31,8 @@ struct Probe {
 
 // Connects `m` (blocking), trying again while the TCP connection is refused (a broker
 // starting up) until the deadline; "" or why not.
-std::string connect_until(const MosquittoApi& mq, mosquitto* m, const BrokerUrl& url,
-                          int keepalive, Clock::time_point deadline) {
+std::string connect_until(const MosquittoApi& mq, mosquitto* m, const BrokerUrl& url, int keepalive,
+                          Clock::time_point deadline) {
   for (;;) {
     const int rc = mq.mosquitto_connect(m, url.host.c_str(), url.port, keepalive);
     if (rc == MOSQ_ERR_SUCCESS) return {};
@@ -72,10 +72,9 @@ std::string apply_credentials(const MosquittoApi& mq, mosquitto* m, const Broker
                               const BrokerCredentials& c) {
   if (url.tls) {
     const char* ca = c.ca_file.empty() ? nullptr : c.ca_file.c_str();
-    const int rc = mq.mosquitto_tls_set(m, ca, ca ? nullptr : "/etc/ssl/certs",
-                                        c.cert_file.empty() ? nullptr : c.cert_file.c_str(),
-                                        c.key_file.empty() ? nullptr : c.key_file.c_str(),
-                                        no_key_password);
+    const int rc = mq.mosquitto_tls_set(
+        m, ca, ca ? nullptr : "/etc/ssl/certs", c.cert_file.empty() ? nullptr : c.cert_file.c_str(),
+        c.key_file.empty() ? nullptr : c.key_file.c_str(), no_key_password);
     if (rc != MOSQ_ERR_SUCCESS) return fmt::format("TLS: {}", mq.mosquitto_strerror(rc));
   }
   if (!c.username.empty()) {
@@ -87,18 +86,17 @@ std::string apply_credentials(const MosquittoApi& mq, mosquitto* m, const Broker
 }
 
 RefusedError refused_error(const BrokerUrl& url, const std::string& name, const std::string& why) {
-  return RefusedError(fmt::format(
-      "the MQTT broker at {} refused {}: {} (its user name is its party name; see "
-      "--broker-password-file, --broker-cert and docs/messages.md, \"Who may talk\")",
-      url.text, name, why));
+  return RefusedError(
+      fmt::format("the MQTT broker at {} refused {}: {} (its user name is its party name; see "
+                  "--broker-password-file, --broker-cert and docs/messages.md, \"Who may talk\")",
+                  url.text, name, why));
 }
 
 void check_name_and_clear(const MosquittoApi& mq, const JoinCheck& join) {
   Probe probe;
   probe.presence_topic = join.topics.presence(join.name);
   probe.alive_topic = join.topics.alive(join.name);
-  const std::string id =
-      client_id(join.topics.team(), join.name, join.life.session) + "-probe";
+  const std::string id = client_id(join.topics.team(), join.name, join.life.session) + "-probe";
   mosquitto* m = mq.mosquitto_new(id.c_str(), true, &probe);
   if (!m) throw std::bad_alloc();
   if (const std::string why = apply_credentials(mq, m, join.url, join.credentials); !why.empty()) {
@@ -165,7 +163,8 @@ void check_name_and_clear(const MosquittoApi& mq, const JoinCheck& join) {
   close_client(mq, m);
   if (probe.presence && probe.presence->session != join.life.session)
     forget_session(mq, join.url, join.credentials,
-                   client_id(join.topics.team(), join.name, probe.presence->session), join.deadline);
+                   client_id(join.topics.team(), join.name, probe.presence->session),
+                   join.deadline);
 }
 
 void forget_session(const MosquittoApi& mq, const BrokerUrl& url,

@@ -33,7 +33,8 @@ std::optional<Presence> read_presence(const std::string& payload) {
                   since->get<long long>()};
 }
 
-std::string client_id(const std::string& team, const std::string& name, const std::string& session) {
+std::string client_id(const std::string& team, const std::string& name,
+                      const std::string& session) {
   return "mars-" + team + "-" + name + "-" + session;
 }
 

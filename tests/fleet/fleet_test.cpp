@@ -490,8 +490,7 @@ namespace {
 
 // The whole team over TLS, each party with its own password (`{name}` in the file name),
 // on a broker whose ACL binds every user to its own topics: the run is the in-process one.
-TEST_CASE("fleet: the team over mqtts with a password each and the ACL, as in process",
-          "[fleet]") {
+TEST_CASE("fleet: the team over mqtts with a password each and the ACL, as in process", "[fleet]") {
   SKIP_WITHOUT_BROKER();
   if (!TestBroker::can_secure()) {
     WARN("skipped: needs openssl and mosquitto_passwd");
@@ -501,11 +500,12 @@ TEST_CASE("fleet: the team over mqtts with a password each and the ACL, as in pr
   REQUIRE(local.exit_code == 0);
   TestBroker broker(BrokerSecurity{"t", {"control", "rover-a", "rover-b", "lander-l"}, false});
   TempDir dir;
-  const std::string pattern = (broker.password_file("control").parent_path() / "{name}.pw").string();
-  const CommandOutput out = run_mars(
-      {"simulate", kDomain, kTeam, kTeamAgents, "--scenario", kTeamScenario, "--events",
-       (dir / "e.jsonl").string(), "--broker", broker.url(), "--team", "t", "--spawn",
-       "--broker-ca", broker.ca_file().string(), "--broker-password-file", pattern});
+  const std::string pattern =
+      (broker.password_file("control").parent_path() / "{name}.pw").string();
+  const CommandOutput out =
+      run_mars({"simulate", kDomain, kTeam, kTeamAgents, "--scenario", kTeamScenario, "--events",
+                (dir / "e.jsonl").string(), "--broker", broker.url(), "--team", "t", "--spawn",
+                "--broker-ca", broker.ca_file().string(), "--broker-password-file", pattern});
   INFO(out.err);
   REQUIRE(out.exit_code == 0);
   CHECK(events_without_timings(dir / "e.jsonl") == local.events);

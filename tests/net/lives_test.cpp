@@ -15,8 +15,8 @@
 #include "net/liveness.h"
 #include "net/message_ids.h"
 #include "net/mosquitto_api.h"
-#include "net/presence.h"
 #include "net/mqtt_transport.h"
+#include "net/presence.h"
 #include "tests/net/stderr_capture.h"
 #include "tests/support/broker.h"
 
@@ -65,13 +65,15 @@ bool eventually(Condition condition, std::chrono::milliseconds timeout) {
 
 // Publishes `payload` retained (QoS 1) with a plain libmosquitto client; returns when the
 // broker has it.
-void publish_retained(const TestBroker& broker, const std::string& topic, const std::string& payload) {
+void publish_retained(const TestBroker& broker, const std::string& topic,
+                      const std::string& payload) {
   const MosquittoApi& mq = mosquitto_api();
   mosquitto* m = mq.mosquitto_new(nullptr, true, nullptr);
   REQUIRE(m);
   bool published = false;
   mq.mosquitto_user_data_set(m, &published);
-  mq.mosquitto_publish_callback_set(m, [](mosquitto*, void* flag, int) { *static_cast<bool*>(flag) = true; });
+  mq.mosquitto_publish_callback_set(
+      m, [](mosquitto*, void* flag, int) { *static_cast<bool*>(flag) = true; });
   REQUIRE(mq.mosquitto_connect(m, "127.0.0.1", broker.port(), 5) == MOSQ_ERR_SUCCESS);
   REQUIRE(mq.mosquitto_publish(m, nullptr, topic.c_str(), static_cast<int>(payload.size()),
                                payload.data(), 1, true) == MOSQ_ERR_SUCCESS);
@@ -233,7 +235,7 @@ TEST_CASE("a presence left up by a life nobody hears does not keep the name", "[
   publish_retained(broker, "mars/t/from/a/presence", presence_payload("a", true, dead));
   MqttTransport observer(options_for(broker, "observer"));
   std::this_thread::sleep_for(Liveness::kRejoinGrace + 500ms);  // it joined: all had a chance
-  CHECK_FALSE(observer.present("a"));  // up, but silent
+  CHECK_FALSE(observer.present("a"));                           // up, but silent
   const auto start = Clock::now();
   MqttTransport a(options_for(broker, "a"));  // listens a heartbeat bound, then joins
   CHECK(Clock::now() - start >= Liveness::kSilence);

@@ -28,11 +28,12 @@ using test::BrokerSecurity;
 using test::TestBroker;
 using Clock = std::chrono::steady_clock;
 
-#define SKIP_WITHOUT_SECURE_BROKER()                                                       \
-  if (!TestBroker::binary() || !TestBroker::can_secure()) {                                \
-    WARN("skipped: needs mosquitto, mosquitto_passwd and openssl (apt-get install "       \
-         "mosquitto openssl)");                                                            \
-    return;                                                                                \
+#define SKIP_WITHOUT_SECURE_BROKER()                                               \
+  if (!TestBroker::binary() || !TestBroker::can_secure()) {                        \
+    WARN(                                                                          \
+        "skipped: needs mosquitto, mosquitto_passwd and openssl (apt-get install " \
+        "mosquitto openssl)");                                                     \
+    return;                                                                        \
   }
 
 const std::vector<std::string> kUsers = {"control", "rover-a", "rover-b", "lander-l", "eve"};
@@ -71,9 +72,11 @@ class RawTlsClient {
     REQUIRE(mq_.mosquitto_tls_set(m_, broker.ca_file().c_str(), nullptr, nullptr, nullptr,
                                   nullptr) == MOSQ_ERR_SUCCESS);
     if (!user.empty())
-      mq_.mosquitto_username_pw_set(m_, user.c_str(), password.empty() ? nullptr : password.c_str());
-    mq_.mosquitto_connect_callback_set(
-        m_, [](mosquitto*, void* self, int rc) { static_cast<RawTlsClient*>(self)->connack_ = rc; });
+      mq_.mosquitto_username_pw_set(m_, user.c_str(),
+                                    password.empty() ? nullptr : password.c_str());
+    mq_.mosquitto_connect_callback_set(m_, [](mosquitto*, void* self, int rc) {
+      static_cast<RawTlsClient*>(self)->connack_ = rc;
+    });
     mq_.mosquitto_publish_callback_set(
         m_, [](mosquitto*, void* self, int) { ++static_cast<RawTlsClient*>(self)->acked_; });
     REQUIRE(mq_.mosquitto_connect(m_, "127.0.0.1", broker.port(), 5) == MOSQ_ERR_SUCCESS);
@@ -139,9 +142,10 @@ TEST_CASE("a TLS broker with an ACL: without credentials nobody joins the team",
   CHECK_THROWS_AS(MqttTransport(o), RefusedError);
 }
 
-TEST_CASE("a TLS broker with an ACL: a party cannot publish as another, forged and stranger's "
-          "messages are dropped",
-          "[net]") {
+TEST_CASE(
+    "a TLS broker with an ACL: a party cannot publish as another, forged and stranger's "
+    "messages are dropped",
+    "[net]") {
   SKIP_WITHOUT_SECURE_BROKER();
   TestBroker broker(BrokerSecurity{"t", kUsers, false});
   MqttTransport a(secure_options(broker, "rover-a"));
@@ -158,7 +162,8 @@ TEST_CASE("a TLS broker with an ACL: a party cannot publish as another, forged a
   RawTlsClient b(broker, "rover-b", TestBroker::password_of("rover-b"));
   REQUIRE(b.connack() == 0);
   // rover-b on rover-a's topic: the ACL drops it at the broker.
-  b.publish("mars/t/from/rover-a/to/lander-l", wire(MessageKind::NewPlan, "rover-a", "lander-l", 7));
+  b.publish("mars/t/from/rover-a/to/lander-l",
+            wire(MessageKind::NewPlan, "rover-a", "lander-l", 7));
   // rover-b on its own topic, saying it is Control: the broker lets it through, the
   // receiving transport drops it.
   b.publish("mars/t/from/rover-b/to/lander-l", wire(MessageKind::Stop, "control", "lander-l", 1));
@@ -213,8 +218,8 @@ TEST_CASE("a TLS broker with client certificates: the certificate is the party",
   MqttTransport impostor(stolen);  // the broker takes it as rover-b: its presence goes nowhere
   std::this_thread::sleep_for(Liveness::kHeartbeat + 500ms);
   CHECK_FALSE(a.present("lander-l"));
-  CHECK_THAT(broker.log(), Catch::Contains("Denied PUBLISH") &&
-                               Catch::Contains("mars/t/from/lander-l/presence"));
+  CHECK_THAT(broker.log(),
+             Catch::Contains("Denied PUBLISH") && Catch::Contains("mars/t/from/lander-l/presence"));
 }
 
 }  // namespace
