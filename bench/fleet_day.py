@@ -457,8 +457,12 @@ def main():
     events = []
     if (folder / "events.jsonl").exists():
         events = [json.loads(l) for l in (folder / "events.jsonl").read_text().splitlines() if l.strip()]
-    replans = [{"tick": m["tick"], "to": m["to"], "reason": m["body"].get("reason")} for m in events
-               if m["kind"] == "replan-request" and m["from"] == "control" and "atoms" in m["body"]]
+    # Control's requests for a plan because the team changed: a party lost ("lost"), back
+    # or restarted ("rejoin"); docs/messages.md, "Restarts".
+    replans = [{"tick": m["tick"], "to": m["to"],
+                "reason": f'{m["body"].get("reason")}: {m["body"].get("what", "")}'} for m in events
+               if m["kind"] == "replan-request" and m["from"] == "control"
+               and m["body"].get("reason") in ("lost", "rejoin")]
     per_party = {}
     for n, ls in sorted(parties.items()):
         per_party[n] = []
@@ -515,7 +519,7 @@ def main():
     for r in replans:
         out.append(f"- Control asked {r['to']} for a new plan at tick {r['tick']}: {r['reason']}")
     for line in result["control_log"]:
-        if "went while" in line or "late" in line:
+        if "is gone at tick" in line or "late" in line or "is back" in line or "restarted" in line:
             out.append(f"- {line.strip()}")
     if duplicate:
         out.append(f"- the second {doubled}: exit {duplicate.get('exit')} after {duplicate.get('after_s')} s: "

@@ -2,7 +2,7 @@
 // gets the same ones.
 #include "cli/broker_options.h"
 
-#include "cli/commands.h"
+#include "cli/party_options.h"
 
 namespace mars::cli {
 

@@ -12,7 +12,7 @@
 
 #include "net/broker_url.h"
 #include "net/mqtt_transport.h"
-#include "reactive/agent_node.h"
+#include "reactive/execution/agent_options.h"
 
 namespace mars::cli {
 

@@ -13,9 +13,9 @@
 #include "core/progress.h"
 #include "planner/plan.h"
 #include "planner/search.h"
-#include "reactive/schedule.h"
-#include "reactive/team.h"
-#include "reactive/team_json.h"
+#include "reactive/agents/team.h"
+#include "reactive/team/schedule.h"
+#include "reactive/team/team_json.h"
 #include "sas/load.h"
 
 namespace mars::cli {
@@ -66,7 +66,8 @@ std::string team_file(const std::string& dir, const std::string& agent) {
 // --team-dir one file per agent (the same task and plan, "team.agent" naming its owner).
 void stage_team_files(const PlanOptions& options, const reactive::Team& team,
                       planner::PlanFile& file, OutputSet& outputs, nlohmann::json& summary) {
-  const reactive::Schedule schedule = reactive::schedule_plan(file.task, file.plan.operators);
+  const reactive::Schedule schedule =
+      reactive::schedule_plan(file.task, file.plan.operators, team.owner);
   file.team = reactive::team_plan_json(file.task, team, file.plan.operators, schedule);
   summary["agents"] = team.agents;
   summary["makespan"] = schedule.makespan;

@@ -9,15 +9,16 @@
 #include "cli/agent_processes.h"
 #include "cli/commands.h"
 #include "cli/message_text.h"
+#include "cli/party_options.h"
 #include "core/error.h"
 #include "core/file_io.h"
 #include "core/limits.h"
 #include "core/output_set.h"
 #include "core/progress.h"
 #include "parser/parser.h"
-#include "reactive/bus.h"
-#include "reactive/simulate.h"
-#include "reactive/team.h"
+#include "reactive/agents/team.h"
+#include "reactive/control/simulate.h"
+#include "reactive/transport/bus.h"
 #ifdef MARS_HAVE_MQTT
 #include "cli/broker_options.h"
 #include "net/mqtt_transport.h"
@@ -79,7 +80,8 @@ std::vector<std::string> agent_command(const SimulateCommand& cmd,
               {"--name", party.name, "--role", reactive::role_name(party.role), "--composition",
                cmd.parties.composition, "--strategy", cmd.parties.strategy, "--policy",
                cmd.parties.policy, "--help-timeout", fmt::format("{}", cmd.parties.help_timeout_s),
-               "--reactive-time-limit", fmt::format("{}", cmd.parties.reactive_time_limit_s)});
+               "--reactive-time-limit", fmt::format("{}", cmd.parties.reactive_time_limit_s),
+               "--plan-time-limit", fmt::format("{}", cmd.parties.plan_time_limit_s)});
   if (!options.team.empty())  // one word: a list option would take the files that follow
     args.push_back(fmt::format("--agents={}", fmt::join(options.team, ",")));
   args.insert(args.end(), {cmd.domain, cmd.problem});

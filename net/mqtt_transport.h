@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "net/broker_credentials.h"
-#include "reactive/messages.h"
+#include "reactive/transport/messages.h"
 
 namespace mars::net {
 

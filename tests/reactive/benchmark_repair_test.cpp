@@ -6,8 +6,8 @@
 #include <random>
 
 #include "planner/plan.h"
-#include "reactive/repair.h"
-#include "reactive/transition_system.h"
+#include "reactive/repair/repair.h"
+#include "reactive/tprime/transition_system.h"
 #include "tests/support/test_support.h"
 
 using namespace mars;
@@ -75,6 +75,7 @@ TEST_CASE("recoveries on benchmark plans reach the goal", "[reactive][benchmarks
       INFO("step " << i << ", status " << status_name(a.status));
       switch (a.status) {
         case RepairStatus::NeedsHelp:
+        case RepairStatus::NoHelper:
           ++help;
           continue;
         case RepairStatus::NeedsReplan:
