@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Hostile input through every command: the real `mars` on mutated inputs of every kind it
 reads (PDDL, output.sas, plan.json, IPC plans, ts.mars and ts.json, observed states,
---stream lines, help requests, scenarios, and messages over a broker).
+--stream lines, help requests, scenarios, a run's events log for `mars validate --events`,
+and messages over a broker).
 
 The libFuzzer targets (tests/fuzz/*_fuzz.cpp) fuzz each reader; this drives whole commands,
 so what goes wrong after reading (a name the JSON writer refuses, an output half written,
@@ -101,6 +102,10 @@ def make_base(mars, base, benchmarks):
     need = run([mars, "-q", "repair", team / "rover-a.mars", "--state", out["team-blocked"]])
     (base / "need.json").write_bytes(need.stdout)
     out["need"] = base / "need.json"
+    # A run's events log (main's `mars validate --events`): the team scenario's.
+    run([mars, "-q", "simulate", d, out["team"], "--agents", TEAM, "--scenario",
+         out["team-scenario"], "--events", base / "run.jsonl"])
+    out["run"] = base / "run.jsonl"
     state = json.loads(out["blocked"].read_text())
     (base / "stream.jsonl").write_text("\n".join(json.dumps(state) for _ in range(3)) + "\n")
     out["stream"] = base / "stream.jsonl"
@@ -158,6 +163,11 @@ def r_validate(base, rng):
     d = "gripper.domain" if p == "gripper" else "mars.domain"
     plan = rng.choice([f"{{in:ipc:{p}.ipc}}", f"{{in:json:{p}.plan.json}}"])
     return ["validate", "{in:pddl:%s}" % d, "{in:pddl:%s}" % p, plan] + rng.choice([[], ["--json"]])
+
+
+def r_validate_run(base, rng):
+    return ["validate", "{in:pddl:mars.domain}", "{in:pddl:team}", "--events",
+            "{in:lines:run}"] + rng.choice([[], ["--json"]])
 
 
 def r_extend(base, rng):
@@ -229,6 +239,7 @@ def r_simulate(base, rng):
 RECIPES = [Recipe("check", 3, r_check), Recipe("translate", 3, r_translate),
            Recipe("plan", 4, r_plan), Recipe("plan-sas", 3, r_plan_sas),
            Recipe("plan-team", 2, r_plan_team), Recipe("validate", 3, r_validate),
+           Recipe("validate-run", 2, r_validate_run),
            Recipe("extend", 3, r_extend), Recipe("repair", 4, r_repair),
            Recipe("repair-stream", 2, r_repair_stream), Recipe("show", 2, r_show),
            Recipe("agents", 2, r_agents), Recipe("assist", 3, r_assist),
