@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """A long day of a fleet: 16 rovers and a lander as `mars agent` processes over a real
-mosquitto for 10 minutes of simulated time (--minutes; a tick is one action of the team and
-lasts --tick-seconds, 2 s by default, on Control's clock), with random failures
+mosquitto for 10 minutes of simulated time (--minutes; a tick is one step of the team's
+schedule, in which every agent whose next step is free acts, and lasts --tick-seconds, 5 s by
+default, on Control's clock: the 64-goal plan has a makespan of 103 ticks), with random failures
 (--no-effect, --event-rate), and faults at these simulated seconds of a 10-minute day:
 
    60 s  rover-03 killed (SIGKILL);                80 s  started again (a new life)
@@ -22,7 +23,7 @@ fault was handled (Control's log, the events file, the agents' stderr), and whet
 goal was reached. Figures go to bench/results/fleet_day.{txt,json} and fleet_day_rss.tsv.
 
   python3 bench/fleet_day.py                       # about 12 minutes
-  python3 bench/fleet_day.py --tick-seconds 1      # the same faults at the same ticks, faster
+  python3 bench/fleet_day.py --tick-seconds 2      # the same faults at the same ticks, faster
 
 A bench, not a test: it reports what it sees and says which goals are not met.
 Standard library only (tests/fuzz/mqtt_lite.py for the observer).
@@ -314,7 +315,7 @@ def main():
     ap.add_argument("--rovers", type=int, default=16)
     ap.add_argument("--goals", type=int, default=64, help="about 5 actions each")
     ap.add_argument("--minutes", type=float, default=10, help="simulated time of the day")
-    ap.add_argument("--tick-seconds", type=float, default=2.0, help="simulated (and wall) seconds a tick")
+    ap.add_argument("--tick-seconds", type=float, default=5.0, help="simulated (and wall) seconds a tick")
     ap.add_argument("--partition-seconds", type=float, default=25)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--no-effect", type=float, default=0.03)

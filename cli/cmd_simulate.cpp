@@ -34,6 +34,7 @@ struct SimulateCommand {
   bool spawn = false;
   double wait_agents_s = 30;
   double reply_timeout_s = 180;
+  double return_wait_s = 30;
   double tick_seconds = 0;
   std::string scenario;
   std::string events;
@@ -153,6 +154,7 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
   options.tick_seconds = cmd.tick_seconds;
   options.reply_timeout =
       std::chrono::milliseconds(static_cast<long long>(cmd.reply_timeout_s * 1000));
+  options.return_wait = std::chrono::milliseconds(static_cast<long long>(cmd.return_wait_s * 1000));
   if (!cmd.scenario.empty())
     options.scenario =
         reactive::read_scenario(cmd.scenario, parsed.domain, parsed.problem, cmd.max_ticks);
@@ -210,6 +212,10 @@ void setup_simulate(CLI::App& app, ExitCode& result) {
   sub->add_option("--reply-timeout", cmd->reply_timeout_s,
                   "Seconds Control waits for the agent whose turn it is (default 180)")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--return-wait", cmd->return_wait_s,
+                  "With --broker: seconds to wait for a gone agent to come back when there is no "
+                  "plan without it (default 30; a `mars agent` started again joins in about 5)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--tick-seconds", cmd->tick_seconds,
                   "Each tick lasts at least this long (default 0: as fast as it goes)")
       ->check(CLI::NonNegativeNumber);

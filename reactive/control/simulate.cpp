@@ -287,12 +287,12 @@ class Control {
     return true;
   }
 
-  // Whether the lost party `name` is present again within kReturnWait. Over a broker only:
+  // Whether the lost party `name` is present again within --return-wait. Over a broker only:
   // a transport that cannot tell lives apart cannot lose a party and get it back.
   bool await_return(const std::string& name) const {
     const auto known = lives_.find(name);
     if (known == lives_.end() || known->second.empty()) return false;
-    const auto deadline = std::chrono::steady_clock::now() + kReturnWait;
+    const auto deadline = std::chrono::steady_clock::now() + options_.return_wait;
     while (std::chrono::steady_clock::now() < deadline) {
       if (transport_.present(name)) return true;
       std::this_thread::sleep_for(std::chrono::milliseconds(250));
@@ -543,10 +543,6 @@ class Control {
   int tick_ = 0;
   double next_progress_s_ = 2;
   std::map<std::string, std::string> lives_;  // each party's life when the plan was made
-  // How long a run with no plan without a lost party waits for it to come back: a `mars
-  // agent` started again joins within about 5 s (a heartbeat bound of listening, then its
-  // presence); twice that.
-  static constexpr std::chrono::seconds kReturnWait{10};
 };
 
 }  // namespace

@@ -32,6 +32,9 @@ struct SimulateOptions {
   double tick_seconds = 0;
   // How long Control waits for the party whose turn it is (its deliberation included).
   std::chrono::milliseconds reply_timeout{180000};
+  // Over a broker, when the team has no plan without a party that is gone: how long Control
+  // waits for it to come back (a `mars agent` started again) before the run ends.
+  std::chrono::milliseconds return_wait{30000};
 };
 
 struct FailureRecord {
