@@ -5,14 +5,14 @@ schedule, in which every agent whose next step is free acts, and lasts --tick-se
 default, on Control's clock: the 64-goal plan has a makespan of 103 ticks), with random failures
 (--no-effect, --event-rate), and faults at these simulated seconds of a 10-minute day:
 
-   60 s  rover-03 killed (SIGKILL);                80 s  started again (a new life)
+   60 s  rover-03 killed (SIGKILL);   20 s later (wall) started again (a new life)
   150 s  the broker restarted (SIGTERM: it saves its state, persistence on)
   240 s  rover-07 cut off for --partition-seconds: a TCP proxy between it and the broker
          stops passing bytes both ways (a network that goes silent, sockets open)
-  330 s  rover-11 stopped (SIGTERM: a clean leave); 345 s started again
+  330 s  rover-11 stopped (SIGTERM: a clean leave); 15 s later started again
   420 s  a second rover-05 started while rover-05 runs (must be refused, exit 37)
   480 s  the broker killed (SIGKILL: what it did not save is lost) and started again
-  540 s  rover-01 (the first party, the lead of the first plan) killed; 555 s again
+  540 s  rover-01 (the first party, the lead of the first plan) killed; 15 s later again
 
 The problem is generated (seeded) like bench/fleet.py's, with --goals goals so that the
 team's plan lasts about the day. Reported: messages sent and received per party (each
@@ -376,18 +376,28 @@ def main():
     at = lambda second: int(second * args.minutes / 10 / args.tick_seconds)  # noqa: E731
     pick = lambda k: rovers[k % len(rovers)]  # noqa: E731
     killed, stopped, doubled, lead = pick(2), pick(10), pick(4), rovers[0]
+    # A restart comes a while after its kill on the wall clock, as a supervisor's would: not
+    # at a tick (Control, with no plan without the gone party, waits for it: no tick comes).
+    later = []  # (wall time, what, act)
+
+    def after(seconds, what, act):
+        return lambda: later.append((time.monotonic() + seconds * args.minutes / 10, what, act))
+
     timeline = [
-        (at(60), f"kill {killed} (SIGKILL)", lambda: parties[killed][-1].proc.kill()),
-        (at(80), f"start {killed} again", lambda: start_party(killed)),
+        (at(60), f"kill {killed} (SIGKILL)", lambda: (parties[killed][-1].proc.kill(),
+                                                      after(20, f"start {killed} again",
+                                                            lambda: start_party(killed))())),
         (at(150), "restart the broker (SIGTERM, then start)", lambda: (broker.stop(), broker.start())),
         (at(240), f"cut {partitioned} off for {args.partition_seconds:.0f} s (proxy)", lambda: proxy.cut.set()),
-        (at(330), f"stop {stopped} (SIGTERM: a clean leave)", lambda: parties[stopped][-1].proc.terminate()),
-        (at(345), f"start {stopped} again", lambda: start_party(stopped)),
+        (at(330), f"stop {stopped} (SIGTERM: a clean leave)",
+         lambda: (parties[stopped][-1].proc.terminate(),
+                  after(15, f"start {stopped} again", lambda: start_party(stopped))())),
         (at(420), f"start a second {doubled}", lambda: duplicate.update(
             party=Party(args.mars, doubled, broker.url, agents, problem, folder, "duplicate"))),
         (at(480), "kill the broker (SIGKILL), then start it", lambda: (broker.stop(signal.SIGKILL), broker.start())),
-        (at(540), f"kill {lead} (SIGKILL)", lambda: parties[lead][-1].proc.kill()),
-        (at(555), f"start {lead} again", lambda: start_party(lead)),
+        (at(540), f"kill {lead} (SIGKILL)", lambda: (parties[lead][-1].proc.kill(),
+                                                     after(15, f"start {lead} again",
+                                                           lambda: start_party(lead))())),
     ]
     next_fault, heal_at, last_tick, last_progress, hang = 0, None, -1, time.monotonic(), None
     next_sample = 0.0
@@ -408,6 +418,10 @@ def main():
             if what.startswith(f"cut {partitioned}"):
                 heal_at = time.monotonic() + args.partition_seconds
             next_fault += 1
+        for due in [d for d in later if time.monotonic() >= d[0]]:
+            later.remove(due)
+            fault(tick, due[1])
+            due[2]()
         if heal_at and time.monotonic() >= heal_at:
             proxy.cut.clear()
             heal_at = None

@@ -231,9 +231,9 @@ class Control {
     result_.reason.clear();
     for (const Party& p : active_parties()) {
       if (p.role == Role::Executor || !transport_.present(p.name)) continue;
-      send(MessageKind::ReplanRequest, p.name,
-           ReplanRequestBody{"lost", name + " is gone", result_.lost});
-      const auto done = await_tick_done(p.name);
+      const std::string what = name + " is gone";
+      send(MessageKind::ReplanRequest, p.name, ReplanRequestBody{"lost", what, result_.lost});
+      const auto done = await_tick_done(p.name, what);
       if (!done) return false;
       // No plan without it: a party that crashed may be started again (a supervisor, the
       // long-day bench); the run waits a while for one to come back before it gives up.
@@ -279,7 +279,7 @@ class Control {
     for (const Party& p : active_parties()) {
       if (p.role == Role::Executor || !transport_.present(p.name)) continue;
       send(MessageKind::ReplanRequest, p.name, ReplanRequestBody{"rejoin", what, result_.lost});
-      const auto done = await_tick_done(p.name);
+      const auto done = await_tick_done(p.name, what);
       if (!done) return lose(p.name);
       if (done->failure) return record_failure(*done, p.name);
       return true;
@@ -352,12 +352,22 @@ class Control {
     }
   }
 
-  std::optional<TickDoneBody> await_tick_done(const std::string& party) {
+  // `answering`: the `what` of a replan-request, which its answer's failure repeats; any
+  // other tick-done of the party is one it sent before (a party taken for gone while it was
+  // only slow answers the turn it had) and is not this answer.
+  std::optional<TickDoneBody> await_tick_done(const std::string& party,
+                                              const std::string& answering = {}) {
     for (;;) {
       auto m = await_reply(party);
       if (!m) return std::nullopt;
-      if (m->kind == MessageKind::TickDone) return read_tick_done(*m);
-      progress("control: ignored an act of {} out of its turn", m->from);
+      if (m->kind != MessageKind::TickDone) {
+        progress("control: ignored an act of {} out of its turn", m->from);
+        continue;
+      }
+      TickDoneBody done = read_tick_done(*m);
+      if (answering.empty() || (done.failure && done.failure->what == answering)) return done;
+      progress("control: ignored {} {} from {}: an earlier answer, not to \"{}\"",
+               message_kind_name(m->kind), m->id, m->from, answering);
     }
   }
 
