@@ -276,6 +276,10 @@ class Control {
     if (back.size() > 1) what = fmt::format("{} are back", fmt::join(back, ", "));
     progress("control: {} at tick {}; the team plans again with {}", what, tick_,
              back.size() > 1 ? "them" : "it");
+    // A new life that joined after this tick's broadcast holds no world yet: the tick again,
+    // to it (the long-day bench's restarted lead planned from nothing: "no relaxed solution").
+    for (const std::string& name : back)
+      send(MessageKind::Tick, name, TickBody{world_.true_atoms()});
     for (const Party& p : active_parties()) {
       if (p.role == Role::Executor || !transport_.present(p.name)) continue;
       send(MessageKind::ReplanRequest, p.name, ReplanRequestBody{"rejoin", what, result_.lost});
@@ -317,6 +321,9 @@ class Control {
   // in time, or the party's presence is gone.
   std::optional<Message> await_reply(const std::string& party) {
     const auto deadline = std::chrono::steady_clock::now() + options_.reply_timeout;
+    // The life asked: one that restarted meanwhile (present again, with another session)
+    // will not answer what the earlier one was asked, and is gone as that one.
+    const std::string life = party.empty() ? std::string() : transport_.life_of(party);
     for (;;) {
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
           deadline - std::chrono::steady_clock::now());
@@ -324,7 +331,8 @@ class Control {
                                       kControlName, std::min(left, std::chrono::milliseconds(1000)))
                                 : std::nullopt;
       if (!m) {
-        const bool gone = !party.empty() && !transport_.present(party);
+        const bool gone =
+            !party.empty() && (!transport_.present(party) || transport_.life_of(party) != life);
         if (left.count() > 0 && !gone) continue;
         result_.unavailable = true;
         result_.reason =
