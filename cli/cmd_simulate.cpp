@@ -18,6 +18,7 @@
 #include "reactive/control/simulate.h"
 #include "reactive/transport/bus.h"
 #ifdef MARS_HAVE_MQTT
+#include "cli/broker_options.h"
 #include "net/mqtt_transport.h"
 #endif
 
@@ -31,6 +32,7 @@ struct SimulateCommand {
   bool spawn = false;
   double wait_agents_s = 30;
   double reply_timeout_s = 180;
+  double return_wait_s = 30;
   double tick_seconds = 0;
   std::string scenario;
   std::string events;
@@ -50,12 +52,14 @@ std::vector<std::string> agent_command(const SimulateCommand& cmd,
                                        const reactive::Party& party) {
   std::vector<std::string> args;
   if (verbosity() == Verbosity::Quiet) args.push_back("-q");
+  args.push_back("agent");
+  for (const std::string& a : broker_arguments(cmd.broker)) args.push_back(a);
   args.insert(args.end(),
-              {"agent", "--broker", cmd.broker.url, "--team", cmd.broker.team, "--name", party.name,
-               "--role", reactive::role_name(party.role), "--composition", cmd.parties.composition,
-               "--strategy", cmd.parties.strategy, "--policy", cmd.parties.policy, "--help-timeout",
-               fmt::format("{}", cmd.parties.help_timeout_s), "--reactive-time-limit",
-               fmt::format("{}", cmd.parties.reactive_time_limit_s)});
+              {"--name", party.name, "--role", reactive::role_name(party.role), "--composition",
+               cmd.parties.composition, "--strategy", cmd.parties.strategy, "--policy",
+               cmd.parties.policy, "--help-timeout", fmt::format("{}", cmd.parties.help_timeout_s),
+               "--reactive-time-limit", fmt::format("{}", cmd.parties.reactive_time_limit_s),
+               "--plan-time-limit", fmt::format("{}", cmd.parties.plan_time_limit_s)});
   if (!options.team.empty())  // one word: a list option would take the files that follow
     args.push_back(fmt::format("--agents={}", fmt::join(options.team, ",")));
   args.insert(args.end(), {cmd.domain, cmd.problem});
@@ -64,11 +68,10 @@ std::vector<std::string> agent_command(const SimulateCommand& cmd,
 
 reactive::SimulateResult run_over_broker(const SimulateCommand& cmd, const sas::PddlText& pddl,
                                          const reactive::SimulateOptions& options,
-                                         ResourceLimits& limits, EventLog& log) {
-  net::MqttOptions mqtt;
-  mqtt.broker_url = cmd.broker.url;
-  mqtt.team = cmd.broker.team;
-  mqtt.me = reactive::kControlName;
+                                         ResourceLimits& limits, EventLog& log,
+                                         nlohmann::json& messages) {
+  net::MqttOptions mqtt =
+      mqtt_options(cmd.broker, reactive::kControlName, talking_parties(options.parties));
   mqtt.observe_all = true;  // the events file is every message of the team
   mqtt.log = [&log](const reactive::Message& m) { log.add(m); };
   net::MqttTransport transport(mqtt);
@@ -100,6 +103,7 @@ reactive::SimulateResult run_over_broker(const SimulateCommand& cmd, const sas::
   reactive::SimulateResult result = reactive::run_control(pddl, options, transport, limits);
   for (const std::string& name : children.stop(std::chrono::milliseconds(5000)))
     warning("agent {} did not stop cleanly", name);
+  messages = counts_json(transport.counts());
   return result;
 }
 #endif
@@ -128,26 +132,29 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
   options.tick_seconds = cmd.tick_seconds;
   options.reply_timeout =
       std::chrono::milliseconds(static_cast<long long>(cmd.reply_timeout_s * 1000));
+  options.return_wait = std::chrono::milliseconds(static_cast<long long>(cmd.return_wait_s * 1000));
   if (!cmd.scenario.empty())
     options.scenario =
         reactive::read_scenario(cmd.scenario, parsed.domain, parsed.problem, cmd.max_ticks);
   ResourceLimits limits = limits_from_options(cmd.time_limit, cmd.memory_limit);
 
-  EventLog log;
+  EventLog log(outputs, cmd.events, !cmd.report.empty());
+  if (!cmd.events.empty()) outputs.stage(cmd.events, "");  // a run without messages: empty
   reactive::SimulateResult result;
+  nlohmann::json messages;  // over a broker: what went through Control's transport
   if (cmd.broker.url.empty()) {
     reactive::InProcessBus bus([&log](const reactive::Message& m) { log.add(m); });
     result = reactive::simulate(pddl, options, bus, limits);
   } else {
 #ifdef MARS_HAVE_MQTT
-    result = run_over_broker(cmd, pddl, options, limits, log);
+    result = run_over_broker(cmd, pddl, options, limits, log, messages);
 #endif
   }
   nlohmann::json summary = result.summary();
   summary["strategy"] = cmd.parties.strategy;
   summary["composition"] = cmd.parties.composition;
   summary["transport"] = cmd.broker.url.empty() ? "in-process" : cmd.broker.url;
-  if (!cmd.events.empty()) outputs.stage(cmd.events, log.text());
+  if (!messages.is_null()) summary["broker_messages"] = messages;
   if (!cmd.report.empty())
     outputs.stage(cmd.report, run_report("mars simulate", cmd.domain, cmd.problem, summary,
                                          options.parties, result, log));
@@ -179,8 +186,8 @@ void setup_simulate(CLI::App& app, ExitCode& result) {
   sub->add_option("--report", cmd->report,
                   "Write the run as a picture here: one self-contained HTML file");
   sub->add_option("--broker", cmd->broker.url,
-                  "mqtt://HOST:PORT: the agents are `mars agent` processes on this broker");
-  sub->add_option("--team", cmd->broker.team, "The team's topic name on the broker (default mars)");
+                  "mqtt://HOST:PORT or mqtts://: the agents are `mars agent` processes on it");
+  add_broker_options(*sub, cmd->broker);
   sub->add_flag("--spawn", cmd->spawn, "Start the agents as child processes (with --broker)");
   sub->add_option("--wait-agents", cmd->wait_agents_s,
                   "Seconds to wait for every agent to be present (default 30)")
@@ -188,6 +195,10 @@ void setup_simulate(CLI::App& app, ExitCode& result) {
   sub->add_option("--reply-timeout", cmd->reply_timeout_s,
                   "Seconds Control waits for the agent whose turn it is (default 180)")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--return-wait", cmd->return_wait_s,
+                  "With --broker: seconds to wait for a gone agent to come back when there is no "
+                  "plan without it (default 30; a `mars agent` started again joins in about 5)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--tick-seconds", cmd->tick_seconds,
                   "Each tick lasts at least this long (default 0: as fast as it goes)")
       ->check(CLI::NonNegativeNumber);
@@ -203,7 +214,8 @@ void setup_simulate(CLI::App& app, ExitCode& result) {
       "Messages, topics and the protocol: docs/messages.md.\n"
       "Exit codes: 0 the goal holds; 12 it does not (no way left, or --max-ticks); 22 / 23 the\n"
       "memory / time limit stopped it; 31 bad input (a scenario's key named); 34 --broker in a\n"
-      "mars built without MQTT; 35 the broker or an agent could not be reached; 36 bad usage.");
+      "mars built without MQTT; 35 the broker or an agent could not be reached; 36 bad usage;\n"
+      "37 the broker refused Control's credentials, or a Control of this team is alive.");
   sub->callback([cmd, &result] { result = run_simulate(*cmd); });
 }
 

@@ -11,8 +11,12 @@ void EventLog::add(const reactive::Message& m) {
   nlohmann::json json = m.to_json();
   json["body"]["time"]["logged_us"] = reactive::monotonic_us();  // when Control saw it
   std::lock_guard<std::mutex> lock(mutex_);
-  text_ += json.dump() + "\n";
-  messages_.push_back(m);
+  if (outputs_) {
+    if (!events_.empty()) outputs_->append(events_, json.dump() + "\n");
+  } else {
+    text_ += json.dump() + "\n";
+  }
+  if (keep_messages_) messages_.push_back(m);
   if (!line.empty()) progress("tick {}: {}", m.tick, line);
 }
 

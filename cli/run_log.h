@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/output_set.h"
 #include "reactive/control/simulate.h"
 #include "reactive/transport/messages.h"
 
@@ -16,12 +17,21 @@ namespace mars::cli {
 
 class EventLog {
  public:
+  EventLog() = default;
+  // Streamed: each line goes to the staged events file `events` of `outputs` at once
+  // (core/output_set.h), so that a run of a day does not hold its log in memory; the
+  // messages are kept only when `keep_messages` (for the report).
+  EventLog(OutputSet& outputs, std::string events, bool keep_messages)
+      : outputs_(&outputs), events_(std::move(events)), keep_messages_(keep_messages) {}
   void add(const reactive::Message& m);
-  std::string text() const;  // the events file
+  std::string text() const;  // the events file (empty when streamed)
   std::vector<reactive::Message> messages() const;
 
  private:
   mutable std::mutex mutex_;
+  OutputSet* outputs_ = nullptr;
+  std::string events_;  // "" without --events
+  bool keep_messages_ = true;
   std::string text_;
   std::vector<reactive::Message> messages_;
 };

@@ -68,6 +68,7 @@ nlohmann::json SimulateResult::summary() const {
   }
   out["per_agent"] = per_agent;
   if (!lost.empty()) out["lost"] = lost;
+  if (!rejoined.empty()) out["rejoined"] = rejoined;
   if (!reason.empty()) out["reason"] = reason;
   return out;
 }
@@ -150,6 +151,7 @@ class Control {
   // acts of the tick in the team's order, and each party that acted senses the outcome.
   bool run_tick() {
     send(MessageKind::Tick, "all", TickBody{world_.atoms()});
+    if (!rejoin()) return false;
     std::map<std::string, char> did;
     for (const Party& party : active_parties()) {
       send(MessageKind::Turn, party.name, TurnBody{"monitor"});
@@ -254,10 +256,17 @@ class Control {
     result_.reason.clear();
     for (const Party& p : active_parties()) {
       if (p.role == Role::Executor || !transport_.present(p.name)) continue;
-      send(MessageKind::ReplanRequest, p.name,
-           ReplanRequestBody{"lost", name + " is gone", result_.lost});
-      const auto done = await_tick_done(p.name);
+      const std::string what = name + " is gone";
+      send(MessageKind::ReplanRequest, p.name, ReplanRequestBody{"lost", what, result_.lost});
+      const auto done = await_tick_done(p.name, what);
       if (!done) return false;
+      // No plan without it: a party that crashed may be started again (a supervisor, the
+      // long-day bench); the run waits a while for one to come back before it gives up.
+      if (done->failure && done->failure->fixed_by == fixed_by_name(FixedBy::NotFixed) &&
+          await_return(name)) {
+        progress("control: no plan without {}; it is back, the team plans with it", name);
+        return rejoin();
+      }
       if (done->failure) return record_failure(*done, p.name);
       return true;
     }
@@ -265,11 +274,81 @@ class Control {
     return false;
   }
 
+  // Over a broker a party that was lost can come back (cut off for a while, or started
+  // again), and a party can restart between two of its turns (a new life holds no plan):
+  // then the team plans again from the world as it is (the tick's, just sent), with it.
+  // Asked once a tick; in process, never (life_of() is "" there).
+  bool rejoin() {
+    std::vector<std::string> back;
+    std::string what;
+    for (const Party& p : parties_) {
+      const std::string life = transport_.life_of(p.name);
+      if (life.empty() || !transport_.present(p.name)) continue;
+      const auto lost = std::find(result_.lost.begin(), result_.lost.end(), p.name);
+      const auto known = lives_.find(p.name);
+      if (lost != result_.lost.end()) {
+        result_.lost.erase(lost);
+        what = p.name + " is back";
+      } else if (known == lives_.end() || known->second != life) {
+        what = p.name + " restarted";
+      } else {
+        continue;
+      }
+      back.push_back(p.name);
+      result_.rejoined.push_back(p.name);
+    }
+    if (back.empty()) return true;
+    if (back.size() > 1) what = fmt::format("{} are back", fmt::join(back, ", "));
+    progress("control: {} at tick {}; the team plans again with {}", what, tick_,
+             back.size() > 1 ? "them" : "it");
+    // A new life that joined after this tick's broadcast holds no world yet: the tick again,
+    // to it (the long-day bench's restarted lead planned from nothing: "no relaxed solution").
+    for (const std::string& name : back)
+      send(MessageKind::Tick, name, TickBody{world_.atoms()});
+    for (const Party& p : active_parties()) {
+      if (p.role == Role::Executor || !transport_.present(p.name)) continue;
+      send(MessageKind::ReplanRequest, p.name, ReplanRequestBody{"rejoin", what, result_.lost});
+      const auto done = await_tick_done(p.name, what);
+      if (!done) return lose(p.name);
+      if (done->failure) return record_failure(*done, p.name);
+      return true;
+    }
+    return true;
+  }
+
+  // Whether the lost party `name` is present again within --return-wait. Over a broker only:
+  // a transport that cannot tell lives apart cannot lose a party and get it back.
+  bool await_return(const std::string& name) const {
+    const auto known = lives_.find(name);
+    if (known == lives_.end() || known->second.empty()) return false;
+    const auto deadline = std::chrono::steady_clock::now() + options_.return_wait;
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (transport_.present(name)) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    }
+    return false;
+  }
+
+  // A message of an earlier tick than Control's that would act on the run (from a party
+  // that was cut off, or the last words of an earlier life): the world and the plan have
+  // moved on, it is not taken.
+  bool is_late(const Message& m) const {
+    const bool acts = m.kind == MessageKind::Act || m.kind == MessageKind::TickDone ||
+                      m.kind == MessageKind::NewPlan || m.kind == MessageKind::Recovery;
+    if (!acts || m.tick >= tick_) return false;
+    progress("control: ignored a late {} {} from {} (tick {}, now {})", message_kind_name(m.kind),
+             m.id, m.from, m.tick, tick_);
+    return true;
+  }
+
   // The next message for Control from `party` ("" for anyone) that answers a turn (an act
   // or a tick-done), meanwhile keeping Control's view of the plan. nullopt when none came
   // in time, or the party's presence is gone.
   std::optional<Message> await_reply(const std::string& party) {
     const auto deadline = std::chrono::steady_clock::now() + options_.reply_timeout;
+    // The life asked: one that restarted meanwhile (present again, with another session)
+    // will not answer what the earlier one was asked, and is gone as that one.
+    const std::string life = party.empty() ? std::string() : transport_.life_of(party);
     for (;;) {
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
           deadline - std::chrono::steady_clock::now());
@@ -277,7 +356,8 @@ class Control {
                                       kControlName, std::min(left, std::chrono::milliseconds(1000)))
                                 : std::nullopt;
       if (!m) {
-        const bool gone = !party.empty() && !transport_.present(party);
+        const bool gone =
+            !party.empty() && (!transport_.present(party) || transport_.life_of(party) != life);
         if (left.count() > 0 && !gone) continue;
         result_.unavailable = true;
         result_.reason =
@@ -286,21 +366,41 @@ class Control {
                                options_.reply_timeout.count() / 1000.0, tick_);
         return std::nullopt;
       }
+      if (is_late(*m)) continue;
       try {
-        if (take(*m)) return m;
+        if (take(*m)) {
+          // Only the party whose turn it is answers it (a copy, or a peer out of turn,
+          // would put another's act into the tick).
+          if (party.empty() || m->from == party) return m;
+          progress("control: ignored {} {} from {}: it is {}'s turn", message_kind_name(m->kind),
+                   m->id, m->from, party);
+        }
       } catch (const InputError& e) {
+        progress("control: ignored {} {} from {}: {}", message_kind_name(m->kind), m->id, m->from,
+                 e.what());
+      } catch (const pddl::AtomSyntaxError& e) {  // an act whose action is no atom
         progress("control: ignored {} {} from {}: {}", message_kind_name(m->kind), m->id, m->from,
                  e.what());
       }
     }
   }
 
-  std::optional<TickDoneBody> await_tick_done(const std::string& party) {
+  // `answering`: the `what` of a replan-request, which its answer's failure repeats; any
+  // other tick-done of the party is one it sent before (a party taken for gone while it was
+  // only slow answers the turn it had) and is not this answer.
+  std::optional<TickDoneBody> await_tick_done(const std::string& party,
+                                              const std::string& answering = {}) {
     for (;;) {
       auto m = await_reply(party);
       if (!m) return std::nullopt;
-      if (m->kind == MessageKind::TickDone) return read_tick_done(*m);
-      progress("control: ignored an act of {} out of its turn", m->from);
+      if (m->kind != MessageKind::TickDone) {
+        progress("control: ignored an act of {} out of its turn", m->from);
+        continue;
+      }
+      TickDoneBody done = read_tick_done(*m);
+      if (answering.empty() || (done.failure && done.failure->what == answering)) return done;
+      progress("control: ignored {} {} from {}: an earlier answer, not to \"{}\"",
+               message_kind_name(m->kind), m->id, m->from, answering);
     }
   }
 
@@ -309,9 +409,11 @@ class Control {
     switch (m.kind) {
       case MessageKind::TickDone:
         return !read_tick_done(m).report;  // a report comes late, after a stop
-      case MessageKind::Act:
-        read_act(m);
+      case MessageKind::Act: {
+        std::size_t pos = 0;  // the world applies it as an atom: one that is none is ignored
+        pddl::read_atom(read_act(m).action, pos, "action");
         return true;
+      }
       case MessageKind::NewPlan: {
         const NewPlanBody plan = read_new_plan(m);
         take_plan(plan);
@@ -406,6 +508,7 @@ class Control {
   }
 
   void take_plan(const NewPlanBody& plan) {
+    for (const Party& p : parties_) lives_[p.name] = transport_.life_of(p.name);
     upcoming_.assign(plan.plan.begin(), plan.plan.end());
     world_.new_plan(plan);
     // Control grounds the plan's task too: to check that the acts of one tick do not
@@ -484,6 +587,7 @@ class Control {
   Timer timer_;
   int tick_ = 0;
   double next_progress_s_ = 2;
+  std::map<std::string, std::string> lives_;  // each party's life when the plan was made
 };
 
 }  // namespace
