@@ -11,11 +11,13 @@ namespace mars::reactive {
 
 bool Monitor::set_aside_outside(const Observation& observation) {
   // Relevance: the remaining plan, run in the PDDL world as it is, still reaches the goal.
+  // Only atoms can be set aside; a variable with no value is the world outside the task.
+  if (observation.unknown_atoms.size() != observation.inexpressible.size()) return false;
   AgentPlan& plan = *party_.plan;
   std::string why_not;
   if (!plan_reaches_goal(party_.pddl, party_.world, plan.remaining_actions(), why_not))
     return false;
-  for (const std::string& atom : observation.inexpressible) {
+  for (const std::string& atom : observation.unknown_atoms) {
     party_.ignored_atoms.insert(atom);
     progress("{}: {} is outside the task, and the rest of the plan does not need it: ignored",
              party_.name(), atom);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "parser/atom_text.h"
 #include "planner/plan.h"
 
 namespace mars::reactive {
@@ -70,7 +71,7 @@ std::vector<std::string> PartyContext::relevant_world() const {
   if (ignored_atoms.empty()) return world;
   std::vector<std::string> out;
   for (const std::string& a : world)
-    if (!ignored_atoms.count(a)) out.push_back(a);
+    if (!ignored_atoms.count(pddl::normalize_atom(a))) out.push_back(a);
   return out;
 }
 

@@ -152,6 +152,7 @@ Observation ObservationReader::read(const ObservedAtoms& atoms, const std::strin
       out.true_atoms.push_back(normalized);
     } else {
       unknown(atom, normalized);
+      out.unknown_atoms.push_back(normalized);
       out.inexpressible.push_back(
           fmt::format("{} holds, and no variable of the task has it (the translator never "
                       "reached it from the problem's initial state)",

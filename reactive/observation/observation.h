@@ -40,6 +40,9 @@ struct Observation {
   std::vector<std::string> ignored;             // atoms of irrelevant variables
   // Why the state is outside the task (empty: inside).
   std::vector<std::string> inexpressible;
+  // Of those, the atoms that hold and that no variable of the task has (as normalized): an
+  // agent may set them aside when nothing it does needs them.
+  std::vector<std::string> unknown_atoms;
   // Every atom held true, fluent and static, for grounding the PDDL again from this state.
   std::vector<std::string> true_atoms;
 
