@@ -33,6 +33,9 @@ struct SimulateOptions {
   double tick_seconds = 0;
   // How long Control waits for the party whose turn it is (its deliberation included).
   std::chrono::milliseconds reply_timeout{180000};
+  // Over a broker, when the team has no plan without a party that is gone: how long Control
+  // waits for it to come back (a `mars agent` started again) before the run ends.
+  std::chrono::milliseconds return_wait{30000};
 };
 
 struct FailureRecord {
@@ -61,7 +64,9 @@ struct SimulateResult {
   // Per agent, per tick: what it did ('a' an action of its plan, 'n' one without effect,
   // 'f' a failure handled, 'w' waiting for others, '.' nothing left to do).
   std::map<std::string, std::string> timeline;
-  std::vector<std::string> lost;  // parties that went away during the run
+  std::vector<std::string> lost;  // parties that went away during the run (and are away)
+  // Parties that came back after they were lost, or restarted (over a broker): each time.
+  std::vector<std::string> rejoined;
   // The first plan as scheduled, step by step: what the run is drawn against
   // (control/run_report.h).
   struct PlannedStep {

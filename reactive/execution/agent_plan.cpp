@@ -197,7 +197,20 @@ Observation AgentPlan::sense(const std::vector<std::string>& true_atoms) {
     made->reader.prepare();
     *reader_ = std::move(made);
   }
-  return (*reader_)->reader.read(atoms_as_observed(true_atoms), "the simulated world");
+  try {
+    return (*reader_)->reader.read(atoms_as_observed(true_atoms), "the simulated world");
+  } catch (const InputError& e) {
+    // Two values of one variable (an event set one atom and left the other): a world the
+    // task cannot express, as an atom it never reached is (the monitor sets it aside when
+    // the rest of the plan still reaches the goal in the PDDL world, else it is a failure).
+    // Which of the two holds, the sensors cannot say: the state is the one the plan
+    // expects, so that every reader of `state` has one of the task's states.
+    Observation outside;
+    outside.inexpressible.push_back(e.message());
+    outside.state = expected_state();
+    outside.true_atoms = true_atoms;
+    return outside;
+  }
 }
 
 RepairContext& AgentPlan::context(const std::string& agent, const ExtendOptions& options,
