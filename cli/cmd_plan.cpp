@@ -30,6 +30,10 @@ struct PlanOptions {
   std::string cost_type = "default";
   bool no_fallback = false;
   bool landmark_preferred = false;
+  bool anytime = false;
+  bool improve = false;
+  bool no_improve = false;
+  std::optional<double> improve_time;
   std::string time_limit;
   std::string memory_limit;
   std::string output = "plan.json";
@@ -97,6 +101,13 @@ ExitCode run_plan(const PlanOptions& options) {
   config.fallback = !options.no_fallback;
   config.landmark_preferred = options.landmark_preferred;
   config.weight = options.weight.value_or(options.search == "wastar" ? 5 : 1);
+  config.anytime = options.anytime;
+  if (options.improve && options.no_improve)
+    throw UsageError("--improve and --no-improve contradict each other");
+  // On by default after a satisficing search; after A* the plan is optimal already.
+  const bool satisficing = !options.optimal && options.search != "astar";
+  config.improve = options.improve || (satisficing && !options.no_improve);
+  config.improve_options.time_s = options.improve_time.value_or(1.0);
   const planner::ResolvedConfig resolved = planner::resolve_config(config);  // usage errors first
 
   Timer total;
@@ -138,32 +149,53 @@ ExitCode run_plan(const PlanOptions& options) {
   }
 
   progress("search: {}", resolved.to_json().dump());
-  const planner::SearchResult result = planner::solve(task, config, limits);
+  // Everything mars writes for a plan, staged and renamed onto the targets together: the
+  // anytime search does this for every better plan, so the files always hold the best one
+  // whole.
+  auto write_outputs = [&](const planner::Plan& plan, nlohmann::json search) {
+    search["config"] = resolved.to_json();
+    search["translate_time_s"] = translate_time;
+    search["total_time_s"] = total.seconds();
+    planner::PlanFile file;
+    file.task = task;
+    file.plan = plan;
+    file.search = std::move(search);
+    file.source = loaded.source;
+    if (team) stage_team_files(options, *team, file, outputs, summary);
+    outputs.stage(options.output, planner::plan_to_json(file).dump(1) + "\n");
+    if (!options.ipc.empty()) outputs.stage(options.ipc, planner::plan_to_ipc(task, plan));
+    outputs.commit();
+  };
+  planner::PlanHistory::Listener on_better;
+  // Standard output takes the plan once, at the end.
+  if (options.anytime && options.output != "-" && options.ipc != "-")
+    on_better = [&](const planner::Plan& plan, const planner::PlanHistory& history) {
+      nlohmann::json search = {{"status", "in-progress"},
+                               {"plan_cost", plan.cost},
+                               {"plan_length", plan.operators.size()},
+                               {"found_by", history.found_by()},
+                               {"phases", history.phases()}};
+      write_outputs(plan, std::move(search));
+      progress("plan: {} steps, cost {} ({}), written to {}", plan.operators.size(), plan.cost,
+               history.found_by(), options.output);
+    };
+  const planner::SearchResult result = planner::solve(task, config, limits, on_better);
   nlohmann::json search = result.to_json();
-  search["config"] = resolved.to_json();
-  search["translate_time_s"] = translate_time;
-  search["total_time_s"] = total.seconds();
   summary["status"] = search["status"];
   summary["search_time_s"] = result.statistics.search_time_s;
   summary["expanded"] = result.statistics.expanded;
   summary["evaluated"] = result.statistics.evaluated;
   summary["peak_memory_kb"] = result.statistics.peak_memory_bytes / 1024;
   if (result.status == planner::SearchStatus::Solved) {
-    planner::PlanFile file;
-    file.task = task;
-    file.plan = *result.plan;
-    file.search = search;
-    file.source = loaded.source;
-    if (team) stage_team_files(options, *team, file, outputs, summary);
-    outputs.stage(options.output, planner::plan_to_json(file).dump(1) + "\n");
     summary["cost"] = result.plan->cost;
     summary["length"] = result.plan->operators.size();
-    summary["file"] = options.output;
-    if (!options.ipc.empty()) {
-      outputs.stage(options.ipc, planner::plan_to_ipc(task, *result.plan));
-      summary["ipc_file"] = options.ipc;
+    if (!result.found_by.empty()) {
+      summary["found_by"] = result.found_by;
+      summary["first_cost"] = result.phases.front()["cost"];
     }
-    outputs.commit();
+    summary["file"] = options.output;
+    if (!options.ipc.empty()) summary["ipc_file"] = options.ipc;
+    write_outputs(*result.plan, search);
     progress("plan: {} steps, cost {}, written to {}", result.plan->operators.size(),
              result.plan->cost, options.output);
   } else {
@@ -198,6 +230,17 @@ void setup_plan(CLI::App& app, ExitCode& result) {
                 "first stalls");
   sub->add_flag("--landmark-preferred", options->landmark_preferred,
                 "lama: operators reaching a future landmark are preferred too");
+  sub->add_flag("--anytime", options->anytime,
+                "After the first plan, LAMA's restarts (weighted A* with weights 5, 3, 2, 1, "
+                "each bounded by the best cost) until --time-limit; -o and --ipc hold the "
+                "best plan so far at every moment");
+  sub->add_flag("--improve", options->improve,
+                "Improve each plan found: action elimination, then plan-neighbourhood graph "
+                "search (default for satisficing searches)");
+  sub->add_flag("--no-improve", options->no_improve, "Return the search's plan as found");
+  sub->add_option("--improve-time", options->improve_time,
+                  "Seconds for each improvement (default: see README)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--time-limit", options->time_limit, "e.g. 300, 300s, 5m (default: none)");
   sub->add_option("--memory-limit", options->memory_limit, "e.g. 8G, 512M (default: none)");
   sub->add_option("-o,--output", options->output, "plan.json to write (default plan.json)");

@@ -17,6 +17,13 @@ LazySearch::LazySearch(const sas::Task& task, std::unique_ptr<Heuristic> heurist
   options_.use_preferred = options_.use_preferred && heuristic_->computes_preferred();
   if (landmarks_ && landmarks_->num_landmarks() == 0) landmarks_.reset();
   if (!landmarks_) options_.landmark_preferred = false;
+  bounded_ = options_.bound != std::numeric_limits<long long>::max();
+}
+
+long long& LazySearch::real_g(StateId id) {
+  if (real_g_.size() <= static_cast<std::size_t>(id))
+    real_g_.resize(static_cast<std::size_t>(registry_.size()) * 3 / 2 + 1, 0);
+  return real_g_[id];
 }
 
 std::uint64_t* LazySearch::landmark_data(StateId id) {
@@ -44,13 +51,18 @@ void LazySearch::expand(StateId id, int h, int h_landmarks) {
         marked_.push_back(op);
       }
   }
+  const int g = info(id).g;
+  const long long bound_left = bounded_ ? options_.bound - real_g(id) : 0;
+  const int w = options_.weight;
   for (int op : applicable_) {
+    if (bounded_ && task_.operators[op].cost >= bound_left) continue;
     const Entry entry{id, op};
-    queues_[0].push(h, entry);
-    if (is_preferred_[op]) queues_[1].push(h, entry);
+    const int child_g = g + cost(op);
+    queues_[0].push(w, child_g, h, entry);
+    if (is_preferred_[op]) queues_[1].push(w, child_g, h, entry);
     if (landmarks_) {
-      queues_[2].push(h_landmarks, entry);
-      if (is_preferred_[op]) queues_[3].push(h_landmarks, entry);
+      queues_[2].push(w, child_g, h_landmarks, entry);
+      if (is_preferred_[op]) queues_[3].push(w, child_g, h_landmarks, entry);
     }
   }
   for (int op : marked_) is_preferred_[op] = 0;
@@ -69,6 +81,7 @@ StepStatus LazySearch::step() {
     ++stats_.evaluated;
     if (h == Heuristic::kDeadEnd) return StepStatus::Failed;
     info(id) = StateInfo{0, h, -1, -1, Status::Closed};
+    if (bounded_) real_g(id) = 0;
     ++stats_.expanded;
     best_h_ = h;
     int h_landmarks = 0;
@@ -90,8 +103,17 @@ StepStatus LazySearch::step() {
   ++priority_[chosen];
   registry_.unpack(entry.parent, values_);
   const StateId child = successor_id(entry.parent, values_, entry.op);
-  if (info(child).status != Status::New) return StepStatus::InProgress;
   const int g = info(entry.parent).g + cost(entry.op);
+  // A closed state reached more cheaply is evaluated and expanded again (the landmarks
+  // are the new path's).
+  const bool reopen =
+      options_.reopen_closed && info(child).status == Status::Closed && g < info(child).g;
+  if (info(child).status != Status::New && !reopen) return StepStatus::InProgress;
+  if (bounded_) {
+    const long long child_real_g = real_g(entry.parent) + task_.operators[entry.op].cost;
+    if (child_real_g >= options_.bound) return StepStatus::InProgress;
+    real_g(child) = child_real_g;
+  }
   registry_.unpack(child, values_);
   info(child) = StateInfo{g, -1, entry.parent, entry.op, Status::Closed};
   if (is_goal(values_)) {

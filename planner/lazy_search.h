@@ -1,12 +1,16 @@
-// Lazy (deferred-evaluation) greedy best-first search with preferred operators, as in
-// LAMA: a queued entry is (parent, operator), keyed by the parent's h; a state is built
-// and evaluated only when its entry comes out. Two queues alternate (all successors,
+// Lazy (deferred-evaluation) best-first search with preferred operators, as in LAMA: a
+// queued entry is (parent, operator), keyed by the parent's h (greedy) or by the child's g
+// plus W times the parent's h (weighted A*, ties by h); a state is built and evaluated
+// only when its entry comes out. Two queues alternate (all successors,
 // preferred successors only); whenever h improves, the preferred queue gets a boost of
 // extra turns. With the landmark sum (lama-first's second heuristic) there are four
 // queues: by h and by the landmark sum, each with a preferred-only twin (preferred
-// operators come from h, as in lama-first). Ties: FIFO. Closed states are not reopened.
+// operators come from h, as in lama-first). Ties: FIFO. Closed states are reopened only
+// when asked (LAMA's weighted A* iterations), and a cost bound prunes every path that
+// costs as much as the best plan known (LAMA's restarts).
 #pragma once
 
+#include <limits>
 #include <memory>
 
 #include "planner/landmarks.h"
@@ -22,6 +26,11 @@ struct LazyOptions {
   // same search with other tie-breaking, for the fallback when a search stalls.
   bool reverse_successors = false;
   int boost = 1000;
+  // 0: greedy, by h; W >= 1: weighted A*, by g + W * h (g in the search's cost type).
+  int weight = 0;
+  bool reopen_closed = false;
+  // Paths whose real cost (the task's action costs) reaches this are pruned.
+  long long bound = std::numeric_limits<long long>::max();
 };
 
 class LazySearch final : public SearchEngine {
@@ -41,6 +50,23 @@ class LazySearch final : public SearchEngine {
     StateId parent = -1;
     int op = -1;
   };
+  // One queue of the alternation: greedy by h in buckets, or by (g + W * h, h) in a heap.
+  class Queue {
+   public:
+    bool empty() const { return by_h_.empty() && by_f_.empty(); }
+    void push(int weight, int g, int h, const Entry& entry) {
+      if (weight == 0)
+        by_h_.push(h, entry);
+      else
+        by_f_.push(static_cast<long long>(g) + static_cast<long long>(weight) * h, h, entry);
+    }
+    Entry pop() { return by_f_.empty() ? by_h_.pop() : by_f_.pop(); }
+
+   private:
+    BucketOpenList<Entry> by_h_;
+    HeapOpenList<Entry> by_f_;
+  };
+  long long& real_g(StateId id);
   // Expands `id` (already evaluated, unpacked in values_): queues its successors.
   void expand(StateId id, int h, int h_landmarks);
   // The landmark heuristic's past/future bitsets of `id` (grows the array as needed).
@@ -52,13 +78,15 @@ class LazySearch final : public SearchEngine {
   std::shared_ptr<const LandmarkCount> landmarks_;
   // 0: all by h, 1: preferred by h, 2: all by landmarks, 3: preferred by landmarks
   // (Fast Downward's order, which decides ties between queues with equal turns).
-  BucketOpenList<Entry> queues_[4];
+  Queue queues_[4];
   long long priority_[4] = {0, 0, 0, 0};
   std::vector<std::uint64_t> landmark_data_;  // landmark bitsets, 2 * words() per state
   std::vector<int> values_;
   std::vector<int> applicable_;
   std::vector<char> is_preferred_;
-  std::vector<int> marked_;  // operators marked in is_preferred_
+  std::vector<int> marked_;        // operators marked in is_preferred_
+  std::vector<long long> real_g_;  // per state, the task's costs; kept only under a bound
+  bool bounded_ = false;
   int best_h_ = -1;
   int best_landmarks_ = -1;
   long long evaluated_at_progress_ = 0;

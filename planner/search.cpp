@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "core/progress.h"
+#include "planner/anytime_search.h"
 #include "planner/eager_search.h"
 #include "planner/fallback_search.h"
 #include "planner/lazy_search.h"
@@ -56,6 +57,11 @@ nlohmann::json SearchResult::to_json() const {
     j["plan_length"] = plan->operators.size();
     j["plan_cost"] = plan->cost;
   }
+  if (phases.is_array() && !phases.empty()) {
+    j["found_by"] = found_by;
+    j["phases"] = phases;
+    j["proven_optimal"] = proven_optimal;
+  }
   return j;
 }
 
@@ -83,6 +89,12 @@ ResolvedConfig resolve_config(const SearchConfig& config) {
   r.weight = r.search == "wastar" ? config.weight : 1;
   r.fallback = config.fallback;
   r.landmark_preferred = config.landmark_preferred && r.search == "lama";
+  r.improve = config.improve;
+  r.anytime = config.anytime;
+  if (r.anytime && r.search != "lama")
+    throw UsageError(
+        "--anytime runs LAMA's restarts after the default search (lama); it does not combine "
+        "with --optimal or another --search");
   if (r.weight < 1) throw UsageError("--weight must be at least 1");
   // Greedy searches ignore action costs for guidance, as lama-first does (plans are still
   // costed by the real costs); A* and weighted A* use them.
@@ -104,17 +116,21 @@ nlohmann::json ResolvedConfig::to_json() const {
     j["fallback"] = fallback;
     if (landmark_preferred) j["landmark_preferred_operators"] = true;
   }
+  j["improve"] = improve;
+  if (anytime) j["anytime"] = true;
   return j;
 }
 
-SearchResult solve(const sas::Task& task, const SearchConfig& config, ResourceLimits& limits) {
+SearchResult solve(const sas::Task& task, const SearchConfig& config, ResourceLimits& limits,
+                   const PlanHistory::Listener& on_better) {
   const ResolvedConfig r = resolve_config(config);
   const CostType cost_type = parse_cost_type(r.cost_type);
   SearchResult result;
+  PlanHistory history(on_better);
+  std::shared_ptr<const LandmarkCount> landmarks;
   try {
     std::unique_ptr<Searcher> engine;
     if (r.search == "lazy-gbfs" || r.search == "lama") {
-      std::shared_ptr<const LandmarkCount> landmarks;
       if (r.search == "lama") landmarks = make_landmark_count(task, cost_type);
       LazyOptions options;
       options.landmark_preferred = config.landmark_preferred;
@@ -143,6 +159,22 @@ SearchResult solve(const sas::Task& task, const SearchConfig& config, ResourceLi
     result.status = SearchStatus::OutOfMemory;
     result.statistics.peak_memory_bytes = peak_rss_bytes();
   }
+  history.record("search", result.plan,
+                 {{"search", r.search}, {"expanded", result.statistics.expanded}});
+  if (result.status == SearchStatus::Solved) {
+    try {
+      if (r.anytime)
+        result.proven_optimal = search_anytime(
+            task, landmarks, r.improve ? &config.improve_options : nullptr, limits, history);
+      else if (r.improve)
+        result.proven_optimal = improve_plan(task, config.improve_options, limits, history).optimal;
+    } catch (const std::bad_alloc&) {
+      progress("out of memory after the first plan: the best plan so far is the answer");
+    }
+    result.plan = history.best();
+  }
+  result.phases = history.phases();
+  result.found_by = history.found_by();
   return result;
 }
 

@@ -9,6 +9,8 @@
 
 #include "core/limits.h"
 #include "planner/plan.h"
+#include "planner/plan_history.h"
+#include "planner/plan_improvement.h"
 #include "sas/task.h"
 
 namespace mars::planner {
@@ -28,6 +30,12 @@ struct SearchConfig {
   bool fallback = true;
   // lama: operators that reach a future landmark are preferred too (beside FF's).
   bool landmark_preferred = false;
+  // After each search: action elimination and plan-neighbourhood search.
+  bool improve = false;
+  ImproveOptions improve_options;
+  // lama: LAMA's restarts after the first plan, until the time limit or until the plan
+  // is proven optimal (planner/anytime_search.h).
+  bool anytime = false;
 };
 
 // A SearchConfig with every "default" replaced by what it means. Throws UsageError for an
@@ -39,6 +47,8 @@ struct ResolvedConfig {
   std::string cost_type;
   bool fallback = true;
   bool landmark_preferred = false;
+  bool improve = false;
+  bool anytime = false;
   nlohmann::json to_json() const;
 };
 ResolvedConfig resolve_config(const SearchConfig& config);
@@ -56,11 +66,20 @@ struct SearchStatistics {
 struct SearchResult {
   SearchStatus status = SearchStatus::Incomplete;
   std::optional<Plan> plan;
-  SearchStatistics statistics;
+  SearchStatistics statistics;  // of the first search
+  // With improvement or restarts (solve()): each phase, which one found the plan, and
+  // whether it is proven optimal (PlanHistory::phases()).
+  nlohmann::json phases;
+  std::string found_by;
+  bool proven_optimal = false;
   nlohmann::json to_json() const;  // status and statistics, for plan.json "search"
 };
 
-// Throws UsageError for an unknown search or heuristic name.
-SearchResult solve(const sas::Task& task, const SearchConfig& config, ResourceLimits& limits);
+// The configured search, then the improvement and restarts it asks for. The result's
+// plan is the best found; a limit that stops the work after a plan was found still
+// leaves the status Solved. `on_better` hears of every better plan as it is found
+// (before solve() returns). Throws UsageError for an unknown search or heuristic name.
+SearchResult solve(const sas::Task& task, const SearchConfig& config, ResourceLimits& limits,
+                   const PlanHistory::Listener& on_better = {});
 
 }  // namespace mars::planner

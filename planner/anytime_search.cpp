@@ -1,0 +1,80 @@
+#include "planner/anytime_search.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "planner/lazy_search.h"
+
+namespace mars::planner {
+
+namespace {
+
+struct Restart {
+  int weight = 0;  // 0: greedy
+  bool reopen_closed = false;
+};
+
+bool unit_cost(const sas::Task& task) {
+  return std::all_of(task.operators.begin(), task.operators.end(),
+                     [](const sas::Operator& op) { return op.cost == 1; });
+}
+
+}  // namespace
+
+bool search_anytime(const sas::Task& task, const std::shared_ptr<const LandmarkCount>& landmarks,
+                    const ImproveOptions* improve, ResourceLimits& limits, PlanHistory& history) {
+  if (!history.best()) throw InternalError("search_anytime: no first plan");
+  const bool unit = unit_cost(task);
+  // The heuristics see costs plus one on tasks with action costs (zero-cost actions would
+  // look free); g is always the real cost.
+  const CostType heuristic_costs = unit ? CostType::Normal : CostType::PlusOne;
+  std::shared_ptr<const LandmarkCount> counts = landmarks;
+  if (landmarks && !unit)
+    counts = std::make_shared<LandmarkCount>(task, landmarks->graph(), heuristic_costs);
+  std::vector<Restart> restarts;
+  if (!unit) restarts.push_back({0, false});
+  for (int w : {5, 3, 2, 1}) restarts.push_back({w, true});
+
+  bool proven = false;
+  for (std::size_t i = 0; history.best()->cost > 0; ++i) {
+    const Restart& restart = restarts[std::min(i, restarts.size() - 1)];
+    LazyOptions options;
+    options.weight = restart.weight;
+    options.reopen_closed = restart.reopen_closed;
+    options.bound = history.best()->cost;
+    const std::string phase = restart.weight == 0 ? "lazy-greedy" : "lazy-wastar";
+    progress("restart: {} (weight {}), plans cheaper than {}", phase, restart.weight,
+             options.bound);
+    SearchResult result;
+    {
+      LazySearch search(task, make_heuristic("ff", task, heuristic_costs), counts, CostType::Normal,
+                        options);
+      result = search.run(limits);
+    }
+    if (result.status == SearchStatus::OutOfTime || result.status == SearchStatus::OutOfMemory)
+      break;
+    history.record(phase, result.plan,
+                   {{"weight", restart.weight},
+                    {"bound", options.bound},
+                    {"expanded", result.statistics.expanded}});
+    if (result.status != SearchStatus::Solved) {
+      // Weighted A* reopens closed states: it met every state cheaper than the bound.
+      if (restart.reopen_closed) {
+        proven = true;
+        progress("no plan cheaper than {}: the plan is optimal", options.bound);
+        break;
+      }
+      continue;
+    }
+    if (improve && improve_plan(task, *improve, limits, history).optimal) {
+      proven = true;
+      break;
+    }
+    if (limits.check_now() != LimitHit::None) break;
+  }
+  return proven;
+}
+
+}  // namespace mars::planner

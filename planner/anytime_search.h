@@ -1,0 +1,27 @@
+// LAMA's restarts after the first plan (Richter & Westphal 2010, as Fast Downward's `lama`
+// alias runs them): lazy searches with FF and the landmark sum, each pruning every path
+// that costs as much as the best plan so far. On a task with action costs the heuristics
+// count each action at its cost plus one and a greedy search comes first; then weighted A*
+// with weights 5, 3, 2 and 1 (reopening closed states), the last repeated while it finds
+// cheaper plans. A weighted A* that exhausts its bounded space proves the best plan
+// optimal, and the restarts stop there; otherwise they run until the time limit.
+#pragma once
+
+#include <memory>
+
+#include "core/limits.h"
+#include "planner/landmarks.h"
+#include "planner/plan_history.h"
+#include "planner/plan_improvement.h"
+#include "sas/task.h"
+
+namespace mars::planner {
+
+// Starts from `history`'s best plan (there must be one) and records every restart in it.
+// `landmarks` are the first search's (unit costs; may be null); with `improve`, every
+// plan a restart finds is improved (planner/plan_improvement.h) before the next restart.
+// Returns whether the best plan is proven optimal.
+bool search_anytime(const sas::Task& task, const std::shared_ptr<const LandmarkCount>& landmarks,
+                    const ImproveOptions* improve, ResourceLimits& limits, PlanHistory& history);
+
+}  // namespace mars::planner

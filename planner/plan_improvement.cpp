@@ -1,0 +1,60 @@
+#include "planner/plan_improvement.h"
+
+#include <new>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "planner/action_elimination.h"
+#include "planner/plan_neighbourhood.h"
+#include "planner/sub_limits.h"
+
+namespace mars::planner {
+
+ImproveOutcome improve_plan(const sas::Task& task, const ImproveOptions& options,
+                            ResourceLimits& limits, PlanHistory& history) {
+  if (!history.best()) throw InternalError("improve_plan: no plan to improve");
+  ResourceLimits own = limits_within(limits, options.time_s);
+  ImproveOutcome outcome;
+  long long size = options.first_expansions;
+  bool eliminate = true;
+  try {
+    PlanNeighbourhoodSearch neighbourhood(task);
+    while (true) {
+      if (eliminate) {
+        history.record("action-elimination", eliminate_actions(task, *history.best(), own));
+        eliminate = false;
+      }
+      if (own.check_now() != LimitHit::None) {
+        outcome.stopped = true;
+        break;
+      }
+      if (options.max_expansions && size > *options.max_expansions) break;
+      const long long before = history.best()->cost;
+      neighbourhood.centre(*history.best(), size);
+      const SearchResult result = neighbourhood.run(own);
+      if (result.status != SearchStatus::Solved) {
+        outcome.stopped = true;
+        break;
+      }
+      history.record("plan-neighbourhood", result.plan,
+                     {{"neighbourhood", size},
+                      {"graph_states", neighbourhood.graph_states()},
+                      {"expanded", neighbourhood.expanded()}});
+      if (neighbourhood.exhausted()) {
+        outcome.optimal = true;
+        progress("plan neighbourhood: the whole state space, the plan (cost {}) is optimal",
+                 history.best()->cost);
+        break;
+      }
+      if (history.best()->cost < before)
+        eliminate = true;  // the same size again around the new plan, after elimination
+      else
+        size *= 2;
+    }
+  } catch (const std::bad_alloc&) {
+    outcome.stopped = true;  // the graph is gone with the exception; the best plan stays
+  }
+  return outcome;
+}
+
+}  // namespace mars::planner

@@ -1,0 +1,31 @@
+// Improving a plan once a search has found it: action elimination, then a plan
+// neighbourhood graph search around the result, repeated while either gains; whenever a
+// neighbourhood holds nothing cheaper, the next one is twice as large (Nakhost & Müller,
+// ICAPS 2010). It stops at its own time budget, at the caller's limits, or when a
+// neighbourhood held every reachable state (the plan is then optimal).
+#pragma once
+
+#include <optional>
+
+#include "core/limits.h"
+#include "planner/plan_history.h"
+#include "sas/task.h"
+
+namespace mars::planner {
+
+struct ImproveOptions {
+  std::optional<double> time_s;             // its own budget, within the caller's limits
+  long long first_expansions = 1000;        // states in the first neighbourhood
+  std::optional<long long> max_expansions;  // no neighbourhood of more states than this
+};
+
+struct ImproveOutcome {
+  bool optimal = false;  // a neighbourhood held the whole reachable state space
+  bool stopped = false;  // the budget or a limit ended it, not the neighbourhood size
+};
+
+// Improves `history`'s best plan (there must be one), recording each phase in it.
+ImproveOutcome improve_plan(const sas::Task& task, const ImproveOptions& options,
+                            ResourceLimits& limits, PlanHistory& history);
+
+}  // namespace mars::planner

@@ -1,0 +1,72 @@
+// Plan neighbourhood graph search (Nakhost & Müller, ICAPS 2010). The states nearest to
+// the states a plan passes through are explored breadth-first, all at once, up to a
+// number of states; the cheapest path through the explored graph from the initial state to
+// any goal state is the new plan. It never costs more than the old one (the old plan is a
+// path of the graph), and when the exploration runs out of states before the limit, the
+// graph is the whole reachable state space, so the plan found is optimal.
+//
+// One object serves every round of an improvement: the graph it has explored is kept, so
+// a round around the same plan with a larger neighbourhood, or around a better plan found
+// inside the graph, expands only the states it has not met before.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "planner/open_list.h"
+#include "planner/plan.h"
+#include "planner/search_engine.h"
+
+namespace mars::planner {
+
+class PlanNeighbourhoodSearch final : public SearchEngine {
+ public:
+  explicit PlanNeighbourhoodSearch(const sas::Task& task);
+  // Starts a round around `plan` (a plan of `task`): run() then explores the `size` states
+  // nearest to it (at least the plan's own) and finds the cheapest plan in the graph.
+  void centre(const Plan& plan, long long size);
+  StepStatus step() override;
+  std::string progress_line() const override;
+  // Whether the last round met every state reachable from the initial state.
+  bool exhausted() const { return exhausted_; }
+  // States of the graph, and of those the ones expanded (their edges are known).
+  int graph_states() const { return registry_.size(); }
+  long long expanded() const { return stats_.expanded; }
+
+ private:
+  struct Edge {
+    StateId to;
+    int op;
+  };
+  struct Entry {
+    StateId id;
+    int g;
+    int steps;
+  };
+  enum class Phase { Idle, Seed, Explore, ShortestPath };
+  void seed();
+  void visit(StateId id);
+  void expand(StateId id);
+  void start_shortest_path();
+  StepStatus shortest_path_step();
+  void grow_per_state();
+
+  Phase phase_ = Phase::Idle;
+  std::vector<int> plan_operators_;
+  long long size_ = 0;
+  long long visited_ = 0;
+  bool exhausted_ = false;
+  int round_ = 0;
+  std::vector<int> visited_in_round_;  // per state: the last round that queued it
+  std::vector<StateId> queue_;         // this round's breadth-first order
+  std::size_t queue_head_ = 0;
+  std::vector<int> first_edge_;  // per state: its edges in edges_, -1 while unexpanded
+  std::vector<int> num_edges_;
+  std::vector<Edge> edges_;
+  std::vector<int> steps_;  // per state: steps of the cheapest path found (ties: fewer)
+  HeapOpenList<Entry> open_;
+  std::vector<int> values_;
+  std::vector<int> applicable_;
+};
+
+}  // namespace mars::planner

@@ -1,0 +1,216 @@
+// Plan improvement and LAMA's restarts on the toy tasks: action elimination removes a
+// detour and leaves no redundant step, a neighbourhood that holds the whole state space
+// gives the optimal plan, a bounded weighted A* finds only cheaper plans and proves the
+// optimum when there is none, and the anytime search ends proven optimal on small tasks.
+#include <catch2/catch.hpp>
+
+#include "core/error.h"
+#include "core/limits.h"
+#include "planner/action_elimination.h"
+#include "planner/anytime_search.h"
+#include "planner/heuristic.h"
+#include "planner/lazy_search.h"
+#include "planner/plan.h"
+#include "planner/plan_history.h"
+#include "planner/plan_improvement.h"
+#include "planner/plan_neighbourhood.h"
+#include "planner/search.h"
+#include "toy_tasks.h"
+
+using namespace mars;
+using namespace mars::planner;
+
+namespace {
+
+ResourceLimits minute() { return ResourceLimits(60.0, std::nullopt); }
+
+void require_plan(const sas::Task& task, const Plan& plan) {
+  const auto states = execute(task, task.initial_state, plan.operators);
+  REQUIRE(satisfies_goal(task, states.back()));
+  long long cost = 0;
+  for (int op : plan.operators) cost += task.operators[op].cost;
+  REQUIRE(cost == plan.cost);
+}
+
+long long optimal_cost(const sas::Task& task) {
+  SearchConfig config;
+  config.optimal = true;
+  ResourceLimits limits = minute();
+  const SearchResult result = solve(task, config, limits);
+  REQUIRE(result.status == SearchStatus::Solved);
+  return result.plan->cost;
+}
+
+Plan first_plan(const sas::Task& task, const std::string& search = "gbfs") {
+  SearchConfig config;
+  config.search = search;
+  ResourceLimits limits = minute();
+  const SearchResult result = solve(task, config, limits);
+  REQUIRE(result.status == SearchStatus::Solved);
+  return *result.plan;
+}
+
+// An operator applicable in the initial state and one that undoes it: a detour of two
+// steps that leads back where it started.
+std::pair<int, int> there_and_back(const sas::Task& task) {
+  for (int a = 0; a < task.num_operators(); ++a) {
+    if (!is_applicable(task, task.initial_state, a)) continue;
+    const auto there = successor(task, task.initial_state, a);
+    for (int b = 0; b < task.num_operators(); ++b)
+      if (is_applicable(task, there, b) && successor(task, there, b) == task.initial_state)
+        return {a, b};
+  }
+  FAIL("no operator with an inverse in the initial state");
+  return {-1, -1};
+}
+
+Plan with_cost(const sas::Task& task, std::vector<int> ops) {
+  Plan plan{std::move(ops), 0};
+  for (int op : plan.operators) plan.cost += task.operators[op].cost;
+  return plan;
+}
+
+}  // namespace
+
+TEST_CASE("action elimination removes a detour and leaves no redundant step",
+          "[planner][improve]") {
+  for (const sas::Task& task : {test::grid_task(5), test::logistics_task(3, 2)}) {
+    const Plan optimal = first_plan(task, "astar");
+    const auto [there, back] = there_and_back(task);
+    std::vector<int> detour{there, back};
+    detour.insert(detour.end(), optimal.operators.begin(), optimal.operators.end());
+    const Plan long_way = with_cost(task, detour);
+    require_plan(task, long_way);
+    ResourceLimits limits = minute();
+    const Plan short_way = eliminate_actions(task, long_way, limits);
+    require_plan(task, short_way);
+    CHECK(short_way.cost == optimal.cost);
+    CHECK(short_way.operators.size() == optimal.operators.size());
+    // A fixpoint: what is left cannot lose another step.
+    const Plan again = eliminate_actions(task, short_way, limits);
+    CHECK(again.operators == short_way.operators);
+  }
+}
+
+TEST_CASE("a neighbourhood holding every reachable state gives the optimal plan",
+          "[planner][improve]") {
+  for (const sas::Task& task : {test::grid_task(6), test::logistics_task(2, 2)}) {
+    const Plan greedy = first_plan(task);
+    PlanNeighbourhoodSearch search(task);
+    search.centre(greedy, 1'000'000);
+    ResourceLimits limits = minute();
+    const SearchResult result = search.run(limits);
+    REQUIRE(result.status == SearchStatus::Solved);
+    require_plan(task, *result.plan);
+    CHECK(search.exhausted());
+    CHECK(result.plan->cost == optimal_cost(task));
+  }
+}
+
+TEST_CASE("a small neighbourhood never makes the plan worse", "[planner][improve]") {
+  const sas::Task task = test::logistics_task(4, 4);
+  const Plan greedy = first_plan(task);
+  PlanNeighbourhoodSearch search(task);
+  long long expanded = 0, previous_size = 0;
+  for (long long size : {1LL, 50LL, 400LL, 400LL}) {
+    search.centre(greedy, size);
+    ResourceLimits limits = minute();
+    const SearchResult result = search.run(limits);
+    REQUIRE(result.status == SearchStatus::Solved);
+    require_plan(task, *result.plan);
+    CHECK(result.plan->cost <= greedy.cost);
+    CHECK_FALSE(search.exhausted());
+    // Every state of the plan is expanded, whatever the size; a round of the size before
+    // expands nothing new (the graph is kept).
+    CHECK(search.expanded() >= static_cast<long long>(greedy.operators.size()));
+    if (size == previous_size) CHECK(search.expanded() == expanded);
+    expanded = search.expanded();
+    previous_size = size;
+  }
+}
+
+TEST_CASE("improvement records its phases and ends optimal on a small task", "[planner][improve]") {
+  const sas::Task task = test::logistics_task(3, 2);
+  std::vector<long long> heard;
+  PlanHistory history([&](const Plan& best, const PlanHistory&) { heard.push_back(best.cost); });
+  const Plan greedy = first_plan(task);
+  history.record("search", greedy);
+  ResourceLimits limits = minute();
+  const ImproveOutcome outcome = improve_plan(task, ImproveOptions{}, limits, history);
+  REQUIRE(history.best());
+  require_plan(task, *history.best());
+  CHECK(outcome.optimal);
+  CHECK(history.best()->cost == optimal_cost(task));
+  const nlohmann::json& phases = history.phases();
+  REQUIRE(phases.size() >= 3);
+  CHECK(phases[0]["phase"] == "search");
+  CHECK(phases[1]["phase"] == "action-elimination");
+  CHECK(phases.back()["phase"] == "plan-neighbourhood");
+  CHECK(phases.back()["best_cost"] == history.best()->cost);
+  // The listener heard every better plan, in order, and nothing else.
+  REQUIRE(!heard.empty());
+  CHECK(heard.front() == greedy.cost);
+  CHECK(heard.back() == history.best()->cost);
+  CHECK(std::is_sorted(heard.rbegin(), heard.rend()));
+  if (greedy.cost > history.best()->cost) CHECK(history.found_by() != "search");
+}
+
+TEST_CASE("a bounded weighted A* finds only cheaper plans and proves there is none",
+          "[planner][anytime]") {
+  for (const sas::Task& task : {test::logistics_task(3, 2), test::grid_task(5)}) {
+    const long long optimum = optimal_cost(task);
+    auto run = [&](long long bound) {
+      LazyOptions options;
+      options.weight = 1;
+      options.reopen_closed = true;
+      options.bound = bound;
+      LazySearch search(task, make_heuristic("ff", task, CostType::PlusOne), nullptr,
+                        CostType::Normal, options);
+      ResourceLimits limits = minute();
+      return search.run(limits);
+    };
+    const SearchResult at_optimum = run(optimum);
+    CHECK(at_optimum.status == SearchStatus::Unsolvable);
+    const SearchResult above = run(optimum + 1);
+    REQUIRE(above.status == SearchStatus::Solved);
+    require_plan(task, *above.plan);
+    CHECK(above.plan->cost == optimum);
+  }
+}
+
+TEST_CASE("the anytime search improves on the first plan until it is proven optimal",
+          "[planner][anytime]") {
+  for (const sas::Task& task : {test::logistics_task(3, 3), test::grid_task(6)}) {
+    SearchConfig config;
+    config.anytime = true;
+    long long last_heard = -1;
+    int heard = 0;
+    ResourceLimits limits = minute();
+    const SearchResult result = solve(task, config, limits, [&](const Plan& best, const auto&) {
+      if (last_heard >= 0) CHECK(best.cost <= last_heard);
+      last_heard = best.cost;
+      ++heard;
+    });
+    REQUIRE(result.status == SearchStatus::Solved);
+    require_plan(task, *result.plan);
+    CHECK(result.proven_optimal);
+    CHECK(result.plan->cost == optimal_cost(task));
+    CHECK(last_heard == result.plan->cost);
+    CHECK(heard >= 1);
+    REQUIRE(result.phases.size() >= 2);
+    CHECK(result.phases[0]["phase"] == "search");
+    CHECK(result.phases.back()["phase"] == "lazy-wastar");
+    CHECK(result.phases.back()["cost"].is_null());  // the last restart found nothing cheaper
+    CHECK(result.phases.back()["weight"].get<int>() >= 1);
+  }
+}
+
+TEST_CASE("--anytime is only for the default search", "[planner][anytime]") {
+  SearchConfig config;
+  config.anytime = true;
+  config.optimal = true;
+  CHECK_THROWS_AS(resolve_config(config), UsageError);
+  config.optimal = false;
+  config.search = "gbfs";
+  CHECK_THROWS_AS(resolve_config(config), UsageError);
+}
