@@ -34,6 +34,7 @@ struct PlanOptions {
   bool improve = false;
   bool no_improve = false;
   std::optional<double> improve_time;
+  std::optional<int> improve_patience;
   std::string time_limit;
   std::string memory_limit;
   std::string output = "plan.json";
@@ -102,12 +103,15 @@ ExitCode run_plan(const PlanOptions& options) {
   config.landmark_preferred = options.landmark_preferred;
   config.weight = options.weight.value_or(options.search == "wastar" ? 5 : 1);
   config.anytime = options.anytime;
+  if (options.anytime && options.time_limit.empty())
+    throw UsageError("--anytime searches until --time-limit: give one (e.g. --time-limit 5m)");
   if (options.improve && options.no_improve)
     throw UsageError("--improve and --no-improve contradict each other");
   // On by default after a satisficing search; after A* the plan is optimal already.
   const bool satisficing = !options.optimal && options.search != "astar";
   config.improve = options.improve || (satisficing && !options.no_improve);
-  config.improve_options.time_s = options.improve_time.value_or(1.0);
+  config.improve_options.time_s = options.improve_time;
+  config.improve_options.patience = options.improve_patience;
   const planner::ResolvedConfig resolved = planner::resolve_config(config);  // usage errors first
 
   Timer total;
@@ -239,8 +243,12 @@ void setup_plan(CLI::App& app, ExitCode& result) {
                 "search (default for satisficing searches)");
   sub->add_flag("--no-improve", options->no_improve, "Return the search's plan as found");
   sub->add_option("--improve-time", options->improve_time,
-                  "Seconds for each improvement (default: see README)")
+                  "Seconds for each improvement (default: 0.2 or a tenth of the time so far, "
+                  "whichever is more; with --anytime a quarter of the time left)")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--improve-patience", options->improve_patience,
+                  "Stop improving after N larger neighbourhoods in a row held nothing cheaper")
+      ->check(at_least(1));
   sub->add_option("--time-limit", options->time_limit, "e.g. 300, 300s, 5m (default: none)");
   sub->add_option("--memory-limit", options->memory_limit, "e.g. 8G, 512M (default: none)");
   sub->add_option("-o,--output", options->output, "plan.json to write (default plan.json)");

@@ -16,6 +16,17 @@ struct Restart {
   bool reopen_closed = false;
 };
 
+// Between restarts improvement gets a quarter of the time left (the restarts, the rest),
+// unless it was given a budget of its own.
+ImproveOptions between_restarts(const ImproveOptions& options, const ResourceLimits& limits) {
+  ImproveOptions out = options;
+  if (!out.time_s) {
+    if (const auto limit = limits.time_limit_seconds())
+      out.time_s = std::max(options.min_time_s, 0.25 * (*limit - limits.elapsed_seconds()));
+  }
+  return out;
+}
+
 bool unit_cost(const sas::Task& task) {
   return std::all_of(task.operators.begin(), task.operators.end(),
                      [](const sas::Operator& op) { return op.cost == 1; });
@@ -37,6 +48,9 @@ bool search_anytime(const sas::Task& task, const std::shared_ptr<const LandmarkC
   if (!unit) restarts.push_back({0, false});
   for (int w : {5, 3, 2, 1}) restarts.push_back({w, true});
 
+  // The first plan is improved too: a cheaper bound prunes more in every restart.
+  if (improve && improve_plan(task, between_restarts(*improve, limits), limits, history).optimal)
+    return true;
   bool proven = false;
   for (std::size_t i = 0; history.best()->cost > 0; ++i) {
     const Restart& restart = restarts[std::min(i, restarts.size() - 1)];
@@ -53,12 +67,15 @@ bool search_anytime(const sas::Task& task, const std::shared_ptr<const LandmarkC
                         options);
       result = search.run(limits);
     }
-    if (result.status == SearchStatus::OutOfTime || result.status == SearchStatus::OutOfMemory)
-      break;
-    history.record(phase, result.plan,
-                   {{"weight", restart.weight},
-                    {"bound", options.bound},
-                    {"expanded", result.statistics.expanded}});
+    const bool stopped =
+        result.status == SearchStatus::OutOfTime || result.status == SearchStatus::OutOfMemory;
+    nlohmann::json detail = {{"weight", restart.weight},
+                             {"bound", options.bound},
+                             {"expanded", result.statistics.expanded}};
+    if (stopped)
+      detail["stopped_by"] = result.status == SearchStatus::OutOfTime ? "time" : "memory";
+    history.record(phase, result.plan, std::move(detail));
+    if (stopped) break;
     if (result.status != SearchStatus::Solved) {
       // Weighted A* reopens closed states: it met every state cheaper than the bound.
       if (restart.reopen_closed) {
@@ -68,7 +85,8 @@ bool search_anytime(const sas::Task& task, const std::shared_ptr<const LandmarkC
       }
       continue;
     }
-    if (improve && improve_plan(task, *improve, limits, history).optimal) {
+    if (improve &&
+        improve_plan(task, between_restarts(*improve, limits), limits, history).optimal) {
       proven = true;
       break;
     }

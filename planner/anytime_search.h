@@ -18,8 +18,9 @@
 namespace mars::planner {
 
 // Starts from `history`'s best plan (there must be one) and records every restart in it.
-// `landmarks` are the first search's (unit costs; may be null); with `improve`, every
-// plan a restart finds is improved (planner/plan_improvement.h) before the next restart.
+// `landmarks` are the first search's (unit costs; may be null). With `improve`, the first
+// plan and every plan a restart finds are improved (planner/plan_improvement.h) before the
+// next restart, whose bound is then the improved cost.
 // Returns whether the best plan is proven optimal.
 bool search_anytime(const sas::Task& task, const std::shared_ptr<const LandmarkCount>& landmarks,
                     const ImproveOptions* improve, ResourceLimits& limits, PlanHistory& history);

@@ -1,5 +1,6 @@
 #include "planner/plan_improvement.h"
 
+#include <algorithm>
 #include <new>
 
 #include "core/error.h"
@@ -10,13 +11,19 @@
 
 namespace mars::planner {
 
+double ImproveOptions::budget_s(const ResourceLimits& limits) const {
+  if (time_s) return *time_s;
+  return std::max(min_time_s, time_fraction * limits.elapsed_seconds());
+}
+
 ImproveOutcome improve_plan(const sas::Task& task, const ImproveOptions& options,
                             ResourceLimits& limits, PlanHistory& history) {
   if (!history.best()) throw InternalError("improve_plan: no plan to improve");
-  ResourceLimits own = limits_within(limits, options.time_s);
+  ResourceLimits own = limits_within(limits, options.budget_s(limits));
   ImproveOutcome outcome;
   long long size = options.first_expansions;
   bool eliminate = true;
+  int fruitless = 0;
   try {
     PlanNeighbourhoodSearch neighbourhood(task);
     while (true) {
@@ -46,10 +53,13 @@ ImproveOutcome improve_plan(const sas::Task& task, const ImproveOptions& options
                  history.best()->cost);
         break;
       }
-      if (history.best()->cost < before)
+      if (history.best()->cost < before) {
         eliminate = true;  // the same size again around the new plan, after elimination
-      else
+        fruitless = 0;
+      } else {
+        if (options.patience && ++fruitless >= *options.patience) break;
         size *= 2;
+      }
     }
   } catch (const std::bad_alloc&) {
     outcome.stopped = true;  // the graph is gone with the exception; the best plan stays

@@ -14,9 +14,18 @@
 namespace mars::planner {
 
 struct ImproveOptions {
-  std::optional<double> time_s;             // its own budget, within the caller's limits
+  // Its own time budget, within the caller's limits: `time_s` when set, else the larger
+  // of `min_time_s` and `time_fraction` times the time the run has taken so far (the
+  // caller's limits count from the start of the run).
+  std::optional<double> time_s;
+  double min_time_s = 0.2;
+  double time_fraction = 0.1;
   long long first_expansions = 1000;        // states in the first neighbourhood
   std::optional<long long> max_expansions;  // no neighbourhood of more states than this
+  // Stop after this many larger neighbourhoods in a row have held nothing cheaper (none:
+  // only the budget, the limits and max_expansions stop it).
+  std::optional<int> patience;
+  double budget_s(const ResourceLimits& limits) const;
 };
 
 struct ImproveOutcome {

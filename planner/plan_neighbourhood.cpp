@@ -72,8 +72,8 @@ void PlanNeighbourhoodSearch::start_shortest_path() {
   const StateId start = initial_state_id();
   info(start).g = 0;
   steps_[start] = 0;
-  open_ = HeapOpenList<Entry>();
-  open_.push(0, 0, Entry{start, 0, 0});
+  open_ = BucketOpenList<Entry>();
+  open_.push(0, Entry{start, 0, 0});
 }
 
 StepStatus PlanNeighbourhoodSearch::shortest_path_step() {
@@ -103,7 +103,7 @@ StepStatus PlanNeighbourhoodSearch::shortest_path_step() {
       c.op = edge.op;
       c.status = Status::Open;
       steps_[edge.to] = steps;
-      open_.push(g, steps, Entry{edge.to, g, steps});
+      open_.push(g, Entry{edge.to, g, steps});
     }
   }
   return StepStatus::InProgress;

@@ -63,8 +63,8 @@ class PlanNeighbourhoodSearch final : public SearchEngine {
   std::vector<int> first_edge_;  // per state: its edges in edges_, -1 while unexpanded
   std::vector<int> num_edges_;
   std::vector<Edge> edges_;
-  std::vector<int> steps_;  // per state: steps of the cheapest path found (ties: fewer)
-  HeapOpenList<Entry> open_;
+  std::vector<int> steps_;      // per state: steps of the cheapest path found (ties: fewer)
+  BucketOpenList<Entry> open_;  // by g: Dial's buckets (action costs are small integers)
   std::vector<int> values_;
   std::vector<int> applicable_;
 };

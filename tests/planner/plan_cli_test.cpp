@@ -1,9 +1,13 @@
 // `mars plan` end to end: on .sas files written from the toy tasks, on small benchmark
 // problems and on the shipped Mars domain. Every plan is executed on its SAS+ task and
 // validated against the PDDL by the independent validator.
+#include <atomic>
 #include <catch2/catch.hpp>
+#include <chrono>
+#include <future>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "core/limits.h"
 #include "parser/parser.h"
@@ -59,10 +63,10 @@ Solved plan_and_validate(const test::BenchmarkInstance& instance,
                                 "-o",
                                 json.string(),
                                 "--ipc",
-                                ipc.string(),
-                                "--time-limit",
-                                "120"};
+                                ipc.string()};
   args.insert(args.end(), extra.begin(), extra.end());
+  if (std::find(extra.begin(), extra.end(), "--time-limit") == extra.end())
+    args.insert(args.end(), {"--time-limit", "120"});
   const auto out = test::run_mars(args);
   INFO(instance.domain_name << " " << instance.problem_name << "\n" << out.err);
   REQUIRE(out.exit_code == 0);
@@ -260,4 +264,134 @@ TEST_CASE("mars plan --time-limit 1s stops a hard benchmark problem with exit 23
   CHECK(summary_of(out)["status"] == "out-of-time");
   CHECK(timer.seconds() < 5);
   CHECK_FALSE(fs::exists(tmp / "p.json"));
+}
+
+TEST_CASE("mars plan improves the search's plan by default and says how in plan.json",
+          "[planner][cli][improve]") {
+  test::TempDir dir;
+  const sas::Task task = planner::test::logistics_task(4, 4);
+  test::write_text(dir / "task.sas", sas::write_output_sas(task));
+  const std::string sas = (dir / "task.sas").string();
+  const auto improved = test::run_mars({"-q", "plan", sas, "-o", (dir / "i.json").string()});
+  const auto as_found =
+      test::run_mars({"-q", "plan", sas, "--no-improve", "-o", (dir / "n.json").string()});
+  REQUIRE(improved.exit_code == 0);
+  REQUIRE(as_found.exit_code == 0);
+  const planner::PlanFile file = check_plan_file(dir / "i.json");
+  const planner::PlanFile first = check_plan_file(dir / "n.json");
+  CHECK(file.plan.cost <= first.plan.cost);
+  const nlohmann::json& phases = file.search["phases"];
+  REQUIRE(phases.size() >= 3);
+  CHECK(phases[0]["phase"] == "search");
+  CHECK(phases[0]["cost"] == first.plan.cost);  // the same search, before improvement
+  CHECK(phases[1]["phase"] == "action-elimination");
+  CHECK(phases.back()["best_cost"] == file.plan.cost);
+  CHECK(file.search["config"]["improve"] == true);
+  const nlohmann::json summary = summary_of(improved);
+  CHECK(summary["first_cost"] == first.plan.cost);
+  CHECK(summary["found_by"] == file.search["found_by"]);
+  // The phase named as the finder is one whose own plan has the final cost.
+  bool finder_seen = false;
+  for (const auto& phase : phases)
+    if (phase["phase"] == file.search["found_by"] && phase["cost"] == file.plan.cost)
+      finder_seen = true;
+  CHECK(finder_seen);
+  // Without improvement the only phase is the search.
+  REQUIRE(first.search["phases"].size() == 1);
+  CHECK(first.search["found_by"] == "search");
+  CHECK(first.search["config"]["improve"] == false);
+}
+
+TEST_CASE("mars plan refuses contradicting improvement options with exit 36",
+          "[planner][cli][improve]") {
+  test::TempDir dir;
+  test::write_text(dir / "task.sas", sas::write_output_sas(planner::test::grid_task(3)));
+  const std::string sas = (dir / "task.sas").string();
+  CHECK(test::run_mars({"plan", sas, "--improve", "--no-improve"}).exit_code == 36);
+  CHECK(test::run_mars({"plan", sas, "--improve-time", "0"}).exit_code == 36);
+  CHECK(test::run_mars({"plan", sas, "--anytime"}).exit_code == 36);  // needs --time-limit
+  CHECK(test::run_mars({"plan", sas, "--anytime", "--time-limit", "5", "--optimal"}).exit_code ==
+        36);
+  CHECK(test::run_mars({"plan", sas, "--anytime", "--time-limit", "5", "--search", "gbfs"})
+            .exit_code == 36);
+}
+
+TEST_CASE("improvement shortens lama-first's plans on benchmark problems, all valid",
+          "[planner][benchmarks][improve]") {
+  const auto dir = test::benchmarks_dir();
+  if (!dir) {
+    WARN("benchmark folder not found (set MARS_BENCHMARKS_DIR): skipped");
+    return;
+  }
+  // The search alone gives blocks p05 a plan of 42 steps (the optimum is 18) and depot p03
+  // one of 32 (optimum 27).
+  for (const std::string name : {"blocks/p05", "depot/p03", "elevators/p03"}) {
+    const std::string domain = name.substr(0, name.find('/'));
+    const test::BenchmarkInstance instance{domain, name.substr(name.find('/') + 1),
+                                           *dir / domain / "domain.pddl", *dir / (name + ".pddl")};
+    test::TempDir tmp;
+    const Solved as_found = plan_and_validate(instance, {"--no-improve"}, tmp);
+    const Solved improved = plan_and_validate(instance, {}, tmp);
+    INFO(name);
+    CHECK(improved.cost < as_found.cost);
+    CHECK(improved.summary["first_cost"] == as_found.cost);
+  }
+}
+
+TEST_CASE("mars plan --anytime keeps the best plan whole in its files at every moment",
+          "[planner][benchmarks][anytime]") {
+  const auto dir = test::benchmarks_dir();
+  if (!dir) {
+    WARN("benchmark folder not found (set MARS_BENCHMARKS_DIR): skipped");
+    return;
+  }
+  const test::BenchmarkInstance instance{"depot", "p04", *dir / "depot/domain.pddl",
+                                         *dir / "depot/p04.pddl"};
+  test::TempDir tmp;
+  const fs::path json = tmp / "plan.json", ipc = tmp / "plan.ipc";
+  std::atomic<bool> done{false};
+  auto run = std::async(std::launch::async, [&] {
+    auto out = test::run_mars({"-q", "plan", instance.domain.string(), instance.problem.string(),
+                               "--anytime", "--time-limit", "8", "-o", json.string(), "--ipc",
+                               ipc.string()});
+    done = true;
+    return out;
+  });
+  // Whenever the files are there they hold a whole plan, never a worse one than before.
+  std::vector<long long> seen;
+  while (!done) {
+    if (fs::exists(json)) {
+      const planner::PlanFile file = planner::read_plan_file(json.string());  // executes it
+      if (seen.empty() || file.plan.cost != seen.back()) seen.push_back(file.plan.cost);
+      const std::string text = test::read_text(ipc);
+      CHECK(text.find("; cost = ") != std::string::npos);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  const auto out = run.get();
+  INFO(out.err);
+  REQUIRE(out.exit_code == 0);  // the time limit ends an anytime search that has a plan
+  const nlohmann::json summary = summary_of(out);
+  REQUIRE(!seen.empty());
+  CHECK(std::is_sorted(seen.rbegin(), seen.rend()));
+  CHECK(seen.back() == summary["cost"]);
+  const planner::PlanFile file = check_plan_file(json);
+  validate_against_pddl(instance.domain, instance.problem, ipc, file.plan.cost);
+  CHECK(file.plan.cost < summary["first_cost"].get<long long>());
+  CHECK(file.search["config"]["anytime"] == true);
+  bool restarted = false;
+  for (const auto& phase : file.search["phases"])
+    if (phase["phase"] == "lazy-wastar") restarted = true;
+  CHECK(restarted);
+}
+
+TEST_CASE("mars plan --anytime on small benchmark problems: valid plans, no worse than the default",
+          "[planner][benchmarks][anytime]") {
+  for (const auto& instance : small_instances(1)) {
+    test::TempDir dir;
+    const Solved default_plan = plan_and_validate(instance, {}, dir);
+    const Solved anytime = plan_and_validate(instance, {"--anytime", "--time-limit", "3"}, dir);
+    INFO(instance.domain_name << " " << instance.problem_name);
+    CHECK(anytime.cost <= default_plan.cost);
+  }
 }
