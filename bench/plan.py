@@ -171,8 +171,8 @@ def run_fd(mars, domain, problem, config, args):
         row["search_time_s"] = last_number(r"Search time: ([\d.]+)s", out)
         row["expanded"] = last_number(r"Expanded (\d+) state", out, int)
         row["peak_memory_kb"] = last_number(r"Peak memory: (\d+) KB", out, int)
-        row["sas_variables"] = last_number(r"Translator variables: (\d+)", out, int)
-        row["sas_operators"] = last_number(r"Translator operators: (\d+)", out, int)
+        row["sas_variables"] = last_number(r"\] Variables: (\d+)", out, int)
+        row["sas_operators"] = last_number(r"\] Operators: (\d+)", out, int)
         plans = sorted(Path(tmp).glob("sas_plan*"),
                        key=lambda p: int(p.suffix[1:]) if p.suffix[1:].isdigit() else 0)
         if plans:

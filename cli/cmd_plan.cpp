@@ -35,6 +35,7 @@ struct PlanOptions {
   bool no_improve = false;
   std::optional<double> improve_time;
   std::optional<int> improve_patience;
+  bool improve_exact = false;
   std::string time_limit;
   std::string memory_limit;
   std::string output = "plan.json";
@@ -111,7 +112,12 @@ ExitCode run_plan(const PlanOptions& options) {
   const bool satisficing = !options.optimal && options.search != "astar";
   config.improve = options.improve || (satisficing && !options.no_improve);
   config.improve_options.time_s = options.improve_time;
-  config.improve_options.patience = options.improve_patience;
+  // Three larger neighbourhoods in vain end it (most gains come from the first few); the
+  // anytime search keeps going until its share of the time is used.
+  config.improve_options.patience = options.improve_patience
+                                        ? options.improve_patience
+                                        : (options.anytime ? std::nullopt : std::optional<int>(3));
+  config.improve_options.rejoin_kernels = !options.improve_exact;
   const planner::ResolvedConfig resolved = planner::resolve_config(config);  // usage errors first
 
   Timer total;
@@ -243,12 +249,16 @@ void setup_plan(CLI::App& app, ExitCode& result) {
                 "search (default for satisficing searches)");
   sub->add_flag("--no-improve", options->no_improve, "Return the search's plan as found");
   sub->add_option("--improve-time", options->improve_time,
-                  "Seconds for each improvement (default: 0.2 or a tenth of the time so far, "
-                  "whichever is more; with --anytime a quarter of the time left)")
+                  "Seconds for each improvement at most (default: 0.5 or a tenth of the time so "
+                  "far, whichever is more; with --anytime a quarter of the time left)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--improve-patience", options->improve_patience,
-                  "Stop improving after N larger neighbourhoods in a row held nothing cheaper")
+                  "Stop improving after N larger neighbourhoods in a row held nothing cheaper "
+                  "(default 3; with --anytime, none)")
       ->check(at_least(1));
+  sub->add_flag("--improve-exact", options->improve_exact,
+                "Neighbourhood paths end in goal states only (Nakhost & Mueller's), not in any "
+                "state that fits the rest of the plan");
   sub->add_option("--time-limit", options->time_limit, "e.g. 300, 300s, 5m (default: none)");
   sub->add_option("--memory-limit", options->memory_limit, "e.g. 8G, 512M (default: none)");
   sub->add_option("-o,--output", options->output, "plan.json to write (default plan.json)");

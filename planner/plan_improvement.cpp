@@ -25,7 +25,7 @@ ImproveOutcome improve_plan(const sas::Task& task, const ImproveOptions& options
   bool eliminate = true;
   int fruitless = 0;
   try {
-    PlanNeighbourhoodSearch neighbourhood(task);
+    PlanNeighbourhoodSearch neighbourhood(task, options.rejoin_kernels);
     while (true) {
       if (eliminate) {
         history.record("action-elimination", eliminate_actions(task, *history.best(), own));

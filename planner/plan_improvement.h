@@ -18,13 +18,16 @@ struct ImproveOptions {
   // of `min_time_s` and `time_fraction` times the time the run has taken so far (the
   // caller's limits count from the start of the run).
   std::optional<double> time_s;
-  double min_time_s = 0.2;
+  double min_time_s = 0.5;
   double time_fraction = 0.1;
   long long first_expansions = 1000;        // states in the first neighbourhood
   std::optional<long long> max_expansions;  // no neighbourhood of more states than this
   // Stop after this many larger neighbourhoods in a row have held nothing cheaper (none:
   // only the budget, the limits and max_expansions stop it).
   std::optional<int> patience;
+  // Paths through the neighbourhood may end in a state that satisfies a kernel of the plan
+  // and finish with the plan's rest; false: only in goal states, as Nakhost & Müller's.
+  bool rejoin_kernels = true;
   double budget_s(const ResourceLimits& limits) const;
 };
 

@@ -9,11 +9,17 @@
 
 namespace mars::planner {
 
-PlanNeighbourhoodSearch::PlanNeighbourhoodSearch(const sas::Task& task)
-    : SearchEngine(task, CostType::Normal) {}
+PlanNeighbourhoodSearch::PlanNeighbourhoodSearch(const sas::Task& task, bool rejoin_kernels)
+    : SearchEngine(task, CostType::Normal), rejoin_kernels_(rejoin_kernels) {}
 
 void PlanNeighbourhoodSearch::centre(const Plan& plan, long long size) {
   plan_operators_ = plan.operators;
+  if (rejoin_kernels_) {
+    kernels_ = plan_kernels(task_, plan);
+  } else {  // the goal alone, as the kernel of the last step
+    kernels_.kernels.assign(1, task_.goal);
+    kernels_.suffix_cost.assign(1, 0);
+  }
   size_ = std::max<long long>(size, static_cast<long long>(plan.operators.size()) + 1);
   visited_ = 0;
   exhausted_ = false;
@@ -74,20 +80,29 @@ void PlanNeighbourhoodSearch::start_shortest_path() {
   steps_[start] = 0;
   open_ = BucketOpenList<Entry>();
   open_.push(0, Entry{start, 0, 0});
+  best_total_ = std::numeric_limits<long long>::max();
+  best_state_ = -1;
 }
 
 StepStatus PlanNeighbourhoodSearch::shortest_path_step() {
-  if (open_.empty()) return StepStatus::Failed;  // not met: the old plan is a path here
+  if (open_.empty()) return finish();
   const Entry entry = open_.pop();
+  if (entry.g >= best_total_) return finish();  // the rest costs as much or more
   StateInfo& s = info(entry.id);
   if (s.status == Status::Closed || entry.g != s.g || entry.steps != steps_[entry.id])
     return StepStatus::InProgress;  // stale
   s.status = Status::Closed;
   registry_.unpack(entry.id, values_);
-  if (is_goal(values_)) {
-    set_solution(entry.id);
-    phase_ = Phase::Idle;
-    return StepStatus::Solved;
+  // The latest step whose kernel the state satisfies finishes cheapest; kernels further
+  // back cost more than the best way already found.
+  for (std::size_t j = kernels_.kernels.size(); j-- > 0;) {
+    if (entry.g + kernels_.suffix_cost[j] >= best_total_) break;
+    if (satisfies(values_, kernels_.kernels[j])) {
+      best_total_ = entry.g + kernels_.suffix_cost[j];
+      best_state_ = entry.id;
+      best_j_ = j;
+      break;
+    }
   }
   const int begin = first_edge_[entry.id];
   if (begin < 0) return StepStatus::InProgress;  // met but not expanded: a leaf of the graph
@@ -96,7 +111,7 @@ StepStatus PlanNeighbourhoodSearch::shortest_path_step() {
     const int g = entry.g + cost(edge.op);
     const int steps = entry.steps + 1;
     StateInfo& c = info(edge.to);
-    if (c.status == Status::Closed) continue;
+    if (c.status == Status::Closed || g >= best_total_) continue;
     if (g < c.g || (g == c.g && steps < steps_[edge.to])) {
       c.g = g;
       c.parent = entry.id;
@@ -107,6 +122,22 @@ StepStatus PlanNeighbourhoodSearch::shortest_path_step() {
     }
   }
   return StepStatus::InProgress;
+}
+
+StepStatus PlanNeighbourhoodSearch::finish() {
+  phase_ = Phase::Idle;
+  if (best_state_ < 0) return StepStatus::Failed;  // not met: the old plan is a path here
+  set_solution(best_state_);
+  Plan& plan = *plan_;
+  const std::size_t rest = plan_operators_.size() + 1 - kernels_.kernels.size();
+  for (std::size_t j = best_j_ + rest; j < plan_operators_.size(); ++j) {
+    plan.operators.push_back(plan_operators_[j]);
+    plan.cost += task_.operators[plan_operators_[j]].cost;
+  }
+  const auto states = execute(task_, task_.initial_state, plan.operators);
+  if (!satisfies_goal(task_, states.back()))
+    throw InternalError("plan neighbourhood: a kernel let through a plan that misses the goal");
+  return StepStatus::Solved;
 }
 
 StepStatus PlanNeighbourhoodSearch::step() {

@@ -3,6 +3,7 @@
 // gives the optimal plan, a bounded weighted A* finds only cheaper plans and proves the
 // optimum when there is none, and the anytime search ends proven optimal on small tasks.
 #include <catch2/catch.hpp>
+#include <random>
 
 #include "core/error.h"
 #include "core/limits.h"
@@ -13,6 +14,7 @@
 #include "planner/plan.h"
 #include "planner/plan_history.h"
 #include "planner/plan_improvement.h"
+#include "planner/plan_kernels.h"
 #include "planner/plan_neighbourhood.h"
 #include "planner/search.h"
 #include "toy_tasks.h"
@@ -205,7 +207,7 @@ TEST_CASE("the anytime search improves on the first plan until it is proven opti
   }
 }
 
-TEST_CASE("--anytime is only for the default search", "[planner][anytime]") {
+TEST_CASE("an anytime search is only for the default search (--anytime)", "[planner][anytime]") {
   SearchConfig config;
   config.anytime = true;
   config.optimal = true;
@@ -213,4 +215,58 @@ TEST_CASE("--anytime is only for the default search", "[planner][anytime]") {
   config.optimal = false;
   config.search = "gbfs";
   CHECK_THROWS_AS(resolve_config(config), UsageError);
+}
+
+TEST_CASE("every state that satisfies a kernel finishes with the rest of the plan",
+          "[planner][improve][kernels]") {
+  // Conditional effects too: each light flips only when its switch is on.
+  for (const sas::Task& task :
+       {test::conditional_task(4), test::logistics_task(3, 3), test::grid_task(5)}) {
+    const Plan plan = first_plan(task);
+    const PlanKernels k = plan_kernels(task, plan);
+    const auto states = execute(task, task.initial_state, plan.operators);
+    REQUIRE(k.kernels.size() == plan.operators.size() + 1);
+    CHECK(k.kernels.back() == task.goal);
+    CHECK(k.suffix_cost.front() == plan.cost);
+    std::mt19937 rng(17);
+    int changed = 0;
+    for (std::size_t i = 0; i <= plan.operators.size(); ++i) {
+      REQUIRE(satisfies(states[i], k.kernels[i]));
+      for (int round = 0; round < 20; ++round) {
+        // s_i with every variable the kernel leaves free set at random.
+        std::vector<int> state = states[i];
+        std::vector<bool> fixed(task.variables.size(), false);
+        for (const sas::Fact& f : k.kernels[i]) fixed[f.var] = true;
+        for (std::size_t v = 0; v < state.size(); ++v)
+          if (!fixed[v]) state[v] = static_cast<int>(rng() % task.variables[v].domain_size());
+        changed += state != states[i];
+        const std::vector<int> rest(plan.operators.begin() + static_cast<std::ptrdiff_t>(i),
+                                    plan.operators.end());
+        const auto after = execute(task, state, rest);  // throws if a step is not applicable
+        REQUIRE(satisfies_goal(task, after.back()));
+      }
+    }
+    CHECK(changed > 0);  // the kernels did leave something free
+  }
+}
+
+TEST_CASE("on the same graph, paths to kernels are never worse than paths to goal states",
+          "[planner][improve][kernels]") {
+  // The exploration does not depend on the kernels; the goal is the last kernel, so the
+  // kernels' answer is the cheapest over more ends.
+  const sas::Task task = test::logistics_task(4, 4);
+  const Plan greedy = first_plan(task);
+  for (long long size : {1LL, 200LL, 2000LL}) {
+    PlanNeighbourhoodSearch with_kernels(task, true), exact(task, false);
+    with_kernels.centre(greedy, size);
+    exact.centre(greedy, size);
+    ResourceLimits a = minute(), b = minute();
+    const SearchResult r1 = with_kernels.run(a), r2 = exact.run(b);
+    REQUIRE(r1.status == SearchStatus::Solved);
+    REQUIRE(r2.status == SearchStatus::Solved);
+    require_plan(task, *r1.plan);
+    require_plan(task, *r2.plan);
+    CHECK(r1.plan->cost <= r2.plan->cost);
+    CHECK(r2.plan->cost <= greedy.cost);
+  }
 }
