@@ -36,7 +36,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 COLUMNS = ["domain", "problem", "config", "solved", "status", "plan_length", "plan_cost",
            "total_time_s", "translate_time_s", "search_time_s", "expanded", "peak_memory_kb",
-           "sas_variables", "sas_operators", "exit_code", "cpu_time_s", "first_cost", "found_by"]
+           "sas_variables", "sas_operators", "exit_code", "cpu_time_s", "first_cost", "found_by", "improve_time_s",
+           "improve_overrun_s"]
 # "references": compared with each, the first is the one the goals are stated against.
 CONFIGS = {
     "default": {"name": "mars-default", "args": [], "references": ["fd-lama-first"]},
@@ -132,9 +133,39 @@ def run_one(mars, domain, problem, config, args):
             row["plan_length"] = summary.get("length", "")
             row["plan_cost"] = summary.get("cost", "")
             validate(mars, domain, problem, plan_ipc, row)
+            improvement_times(plan_json, row)
         elif code not in STATUS:
             print(f"{problem}: exit {code}: {stderr[-2000:]}", file=sys.stderr)
     return row
+
+
+def improvement_times(plan_json, row):
+    """From plan.json's phases: the seconds spent improving (every improvement: from the end
+    of the phase before its first phase, which carries its budget_s, to the end of its last)
+    and the most any improvement took beyond its budget (negative: all within)."""
+    try:
+        phases = json.loads(Path(plan_json).read_text())["search"]["phases"]
+    except (OSError, ValueError, KeyError):
+        return
+    improving = ("action-elimination", "plan-neighbourhood")
+    total, overrun, i = 0.0, None, 0
+    while i < len(phases):
+        if "budget_s" not in phases[i]:
+            i += 1
+            continue
+        start = phases[i - 1]["time_s"] if i > 0 else 0.0
+        j = i
+        while j + 1 < len(phases) and phases[j + 1]["phase"] in improving and \
+                "budget_s" not in phases[j + 1]:
+            j += 1
+        took = phases[j]["time_s"] - start
+        total += took
+        over = took - phases[i]["budget_s"]
+        overrun = over if overrun is None else max(overrun, over)
+        i = j + 1
+    if overrun is not None:
+        row["improve_time_s"] = f"{total:.3f}"
+        row["improve_overrun_s"] = f"{overrun:.3f}"
 
 
 def last_number(pattern, text, kind=float):
@@ -301,6 +332,18 @@ def report(config, rows, reference_path):
     print(line)
     invalid = sum(row["status"] == "invalid-plan" for row in rows)
     print(f"plans printed: {sum(str(row['exit_code']) == '0' for row in rows)}, invalid: {invalid}")
+    improved = [row for row in rows if row.get("improve_time_s") not in (None, "")]
+    if improved:
+        # Improvement must never make the search's plan worse, nor run past its budget (by
+        # more than a neighbourhood's last poll of the clock).
+        worse = [row for row in improved
+                 if row.get("first_cost") not in (None, "") and
+                 float(row["plan_cost"]) > float(row["first_cost"])]
+        overruns = [float(row["improve_overrun_s"]) for row in improved]
+        print(f"improved: {len(improved)} runs, improvement time median "
+              f"{median_text([float(r['improve_time_s']) for r in improved], 3)} s, max "
+              f"{max(float(r['improve_time_s']) for r in improved):.3f} s; most past its budget "
+              f"{max(overruns):+.3f} s; plans worse than the search's: {len(worse)}")
 
 
 def result_name(config, tier, args):

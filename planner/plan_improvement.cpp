@@ -19,17 +19,24 @@ double ImproveOptions::budget_s(const ResourceLimits& limits) const {
 ImproveOutcome improve_plan(const sas::Task& task, const ImproveOptions& options,
                             ResourceLimits& limits, PlanHistory& history) {
   if (!history.best()) throw InternalError("improve_plan: no plan to improve");
-  ResourceLimits own = limits_within(limits, options.budget_s(limits));
+  const double budget = options.budget_s(limits);
+  ResourceLimits own = limits_within(limits, budget);
   ImproveOutcome outcome;
   long long size = options.first_expansions;
   bool eliminate = true;
   int fruitless = 0;
+  bool first_phase = true;
   try {
     PlanNeighbourhoodSearch neighbourhood(task, options.rejoin_kernels);
     while (true) {
       if (eliminate) {
-        history.record("action-elimination", eliminate_actions(task, *history.best(), own));
+        // The first phase of an improvement says its budget (bench/plan.py checks it is kept).
+        nlohmann::json detail = nlohmann::json::object();
+        if (first_phase) detail["budget_s"] = budget;
+        history.record("action-elimination", eliminate_actions(task, *history.best(), own),
+                       std::move(detail));
         eliminate = false;
+        first_phase = false;
       }
       if (own.check_now() != LimitHit::None) {
         outcome.stopped = true;

@@ -147,6 +147,10 @@ TEST_CASE("improvement records its phases and ends optimal on a small task", "[p
   REQUIRE(phases.size() >= 3);
   CHECK(phases[0]["phase"] == "search");
   CHECK(phases[1]["phase"] == "action-elimination");
+  // The improvement's first phase says its budget (the default's minimum, this early in
+  // the run); no later phase repeats it.
+  CHECK(phases[1]["budget_s"] == ImproveOptions{}.min_time_s);
+  for (std::size_t i = 2; i < phases.size(); ++i) CHECK(!phases[i].contains("budget_s"));
   CHECK(phases.back()["phase"] == "plan-neighbourhood");
   CHECK(phases.back()["best_cost"] == history.best()->cost);
   // The listener heard every better plan, in order, and nothing else.
