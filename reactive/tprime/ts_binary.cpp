@@ -1,5 +1,6 @@
 #include "reactive/tprime/ts_binary.h"
 
+#include <nlohmann/json.hpp>
 #include <fmt/format.h>
 
 #include <cstring>
