@@ -6,7 +6,7 @@
 #include <cctype>
 #include <optional>
 #include <set>
-#include <sstream>
+#include <string_view>
 
 #include "core/error.h"
 #include "parser/parser.h"
@@ -110,14 +110,22 @@ std::vector<std::string> resolve_agents(const AgentSpec& spec, const sas::PddlTe
 }
 
 int operator_owner(const std::string& operator_name, const std::vector<std::string>& agents) {
-  std::istringstream words(lower(operator_name));
-  std::string word;
-  words >> word;  // the action's name is not an argument
-  while (words >> word) {
-    const auto it = std::find(agents.begin(), agents.end(), word);
-    if (it != agents.end()) return static_cast<int>(it - agents.begin());
+  // Words split by hand, not by a string stream: a team's owners read every operator's name.
+  const std::string name = lower(operator_name);
+  auto space = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+  bool first = true;  // the action's name is not an argument
+  for (std::size_t at = 0;;) {
+    while (at < name.size() && space(name[at])) ++at;
+    if (at == name.size()) return -1;
+    std::size_t end = at;
+    while (end < name.size() && !space(name[end])) ++end;
+    const std::string_view word(name.data() + at, end - at);
+    if (!first)
+      for (std::size_t k = 0; k < agents.size(); ++k)
+        if (std::string_view(agents[k]) == word) return static_cast<int>(k);
+    first = false;
+    at = end;
   }
-  return -1;
 }
 
 int Team::agent_index(const std::string& name) const {

@@ -84,6 +84,10 @@ std::vector<HelpNeeded> obligations_for_help(const TransitionSystem& ts,
   std::vector<HelpNeeded> out;
   if (wanted.empty()) return out;
   const std::vector<char> reached = relaxed_reachable(task, others, state, wanted);
+  std::vector<int> owner(task.num_operators(), -1);  // found once: it reads the names
+  if (std::find(reached.begin(), reached.end(), 1) != reached.end())
+    for (int op = 0; op < task.num_operators(); ++op)
+      if (others[op]) owner[op] = operator_owner(task.operators[op].name, ts.options.team);
   for (std::size_t k = 0; k < wanted.size(); ++k) {
     if (!reached[k]) continue;
     // Who: the agents among the others whose own actions reach it.
@@ -92,8 +96,7 @@ std::vector<HelpNeeded> obligations_for_help(const TransitionSystem& ts,
       std::vector<char> theirs(task.num_operators(), 0);
       bool any = false;
       for (int op = 0; op < task.num_operators(); ++op)
-        if (others[op] && operator_owner(task.operators[op].name, ts.options.team) >= 0 &&
-            ts.options.team[operator_owner(task.operators[op].name, ts.options.team)] == agent) {
+        if (others[op] && owner[op] >= 0 && ts.options.team[owner[op]] == agent) {
           theirs[op] = 1;
           any = true;
         }

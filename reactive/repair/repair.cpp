@@ -61,6 +61,12 @@ const planner::SuccessorGenerator& RepairContext::successors() const {
   return *successors_;
 }
 
+const Team& RepairContext::team() const {
+  std::call_once(team_made_,
+                 [&] { team_ = std::make_unique<Team>(make_team(ts_.task, ts_.options.team)); });
+  return *team_;
+}
+
 namespace {
 
 // The search over T''s own transitions is bounded by T' itself.
@@ -443,8 +449,7 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
       everyone.allowed[op] =
           !disabled[op] &&
           !(query.failed_step && op == ts.plan.operators[*query.failed_step - 1]) &&
-          (ts.options.team.empty() ||
-           operator_owner(ts.task.operators[op].name, ts.options.team) >= 0);
+          (ts.options.team.empty() || ctx.team().owner[op] >= 0);
     KernelDistance joint_distance(ts.task, everyone.allowed, ts.kernels, ts.suffix_cost);
     if (joint_distance.estimate(state, everyone.lo, everyone.hi) != KernelDistance::kDeadEnd) {
       // A tenth of the agent's own online budget: asking is worth it only when it is cheap.

@@ -12,6 +12,7 @@
 
 #include "planner/search.h"
 #include "planner/successor_generator.h"
+#include "reactive/agents/team.h"
 #include "reactive/observation/observation.h"
 #include "reactive/repair/help.h"
 #include "reactive/tprime/transition_system.h"
@@ -82,6 +83,9 @@ class RepairContext {
   // The online search's heuristic over the agent's operators (scratch state inside).
   KernelDistance& distance() const;
   const planner::SuccessorGenerator& successors() const;
+  // The team of T''s options (who owns which operator), made once: a helper's answer needs
+  // it at every request, and finding the owners reads every operator's name.
+  const Team& team() const;
 
  private:
   const TransitionSystem& ts_;
@@ -90,6 +94,8 @@ class RepairContext {
   mutable std::once_flag distance_made_, successors_made_;
   mutable std::unique_ptr<KernelDistance> distance_;
   mutable std::unique_ptr<planner::SuccessorGenerator> successors_;
+  mutable std::once_flag team_made_;
+  mutable std::unique_ptr<Team> team_;
 };
 
 // Throws UsageError for a step outside the plan or `--rejoin next` without a step.

@@ -289,7 +289,7 @@ std::vector<std::string> continuation_of(const TransitionSystem& ts, const Helpe
 HelperAnswer answer_request(const AssistRequest& request, const HelperInput& helper,
                             const AssistOptions& options, ResourceLimits& limits) {
   const TransitionSystem& ts = helper.context->ts();
-  const Team team = make_team(ts.task, ts.options.team);
+  const Team& team = helper.context->team();
   HelperAnswer out;
   out.agent = ts.options.agent;
   const int asker = team.agent_index(request.from);
@@ -332,7 +332,7 @@ AssistAnswer assist(const AssistRequest& request, const std::vector<HelperInput>
         helpers[0].file,
         "not built on a team plan file (`mars plan --agents ... --team-dir DIR`, then "
         "`mars extend DIR/AGENT.json`)");
-  const Team team = make_team(first.task, first.options.team);
+  const Team& team = helpers[0].context->team();
   const int asker = team.agent_index(request.from);
   if (asker < 0)
     throw UsageError(fmt::format("the asking agent '{}' is not one of the team ({})", request.from,
