@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/progress.h"
+#include "parser/atom_text.h"
 #include "reactive/control/simulation.h"
 #include "reactive/repair/reground.h"
 #include "reactive/transport/protocol.h"
@@ -303,8 +304,7 @@ class Control {
              back.size() > 1 ? "them" : "it");
     // A new life that joined after this tick's broadcast holds no world yet: the tick again,
     // to it (the long-day bench's restarted lead planned from nothing: "no relaxed solution").
-    for (const std::string& name : back)
-      send(MessageKind::Tick, name, TickBody{world_.atoms()});
+    for (const std::string& name : back) send(MessageKind::Tick, name, TickBody{world_.atoms()});
     for (const Party& p : active_parties()) {
       if (p.role == Role::Executor || !transport_.present(p.name)) continue;
       send(MessageKind::ReplanRequest, p.name, ReplanRequestBody{"rejoin", what, result_.lost});

@@ -1,10 +1,10 @@
 #include "reactive/tprime/ts_binary.h"
 
-#include <nlohmann/json.hpp>
 #include <fmt/format.h>
 
 #include <cstring>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <unordered_map>
 

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <random>
 
-#include "planner/plan.h"
+#include "planner/plan_file.h"
 #include "reactive/repair/answer_json.h"
 #include "reactive/repair/repair.h"
 #include "reactive/tprime/ts_binary.h"
