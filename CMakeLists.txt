@@ -44,6 +44,18 @@ if(MARS_SANITIZE)
   set(MARS_STATIC_BINARY OFF CACHE BOOL "" FORCE)  # the sanitizers' runtimes are shared
 endif()
 
+# Linking the static mars and the test executables with GNU ld is most of an incremental
+# rebuild (about 45 of 55 s after touching one reactive source); lld links them all in a
+# few seconds. Used when the compiler can (Debian: apt-get install lld).
+option(MARS_USE_LLD "Link with lld when it is there" ON)
+if(MARS_USE_LLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX "-fuse-ld=lld" MARS_HAVE_LLD)
+  if(MARS_HAVE_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
+
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)

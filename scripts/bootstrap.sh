@@ -11,7 +11,7 @@ sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"
 # python3-paho-mqtt: the reference executor of `mars run` over MQTT (examples/executor/).
 packages=(g++ cmake make libcli11-dev libfmt-dev nlohmann-json3-dev catch2 python3 graphviz
-  libmosquitto-dev mosquitto python3-paho-mqtt openssl)
+  libmosquitto-dev mosquitto python3-paho-mqtt openssl lld)
 missing=()
 for p in "${packages[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if ((${#missing[@]})); then
