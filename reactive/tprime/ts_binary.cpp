@@ -486,8 +486,14 @@ class Loader {
     index->static_atom_predicate.assign(std::move(predicate_of));
     index->predicate_has_atoms.view(
         r_.whole<i32>("atom_predicates", static_cast<std::uint64_t>(predicates)));
-    // Shares the mapping's lifetime: its views point into it.
-    return std::shared_ptr<const AtomIndex>(owner, new AtomIndex(std::move(*index)));
+    // Its views point into the mapping: the index and the mapping live and go together (the
+    // aliasing constructor alone would own the mapping and leak the index).
+    struct WithMapping {
+      std::shared_ptr<const StoredParts> mapping;
+      AtomIndex index;
+    };
+    auto both = std::make_shared<WithMapping>(WithMapping{owner, std::move(*index)});
+    return std::shared_ptr<const AtomIndex>(both, &both->index);
   }
 
  private:
