@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/json_lines.h"
 #include "cli/kept_until_exit.h"
 #include "core/error.h"
 #include "core/file_io.h"
@@ -107,28 +108,10 @@ nlohmann::json answer_line(const reactive::RepairContext& context,
 // error answer and the stream goes on. Exit 0 once the input ends.
 ExitCode run_stream(const reactive::RepairContext& context, const RepairCommand& cmd) {
   const reactive::RepairQuery defaults = query_defaults(cmd);
-  std::string line;
-  long long number = 0, answered = 0, failed = 0;
-  while (std::getline(std::cin, line)) {
-    ++number;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string where = fmt::format("stdin line {}", number);
-    nlohmann::json out;
-    try {
-      out = answer_line(context, defaults, line, where);
-      ++answered;
-    } catch (const Error& e) {
-      out = {{"status", "error"},
-             {"line", number},
-             {"exit_code", static_cast<int>(e.code())},
-             {"error", e.what()}};
-      ++failed;
-    }
-    fmt::print("{}\n", out.dump());
-    std::fflush(stdout);
-  }
-  progress("repair --stream: {} states answered, {} lines refused", answered, failed);
-  return ExitCode::Success;
+  return serve_json_lines("repair", "states",
+                          [&](const std::string& line, const std::string& where) {
+                            return answer_line(context, defaults, line, where);
+                          });
 }
 
 ExitCode run_repair(const RepairCommand& cmd) {
