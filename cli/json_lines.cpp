@@ -10,10 +10,9 @@
 
 namespace mars::cli {
 
-ExitCode serve_json_lines(
-    const std::string& command, const std::string& what,
-    const std::function<nlohmann::json(const std::string& line, const std::string& where)>&
-        answer) {
+ExitCode serve_json_lines(const std::string& command, const std::string& what,
+                          const std::function<nlohmann::json(const std::string& line,
+                                                             const std::string& where)>& answer) {
   std::string line;
   long long number = 0, answered = 0, failed = 0;
   while (std::getline(std::cin, line)) {

@@ -14,7 +14,6 @@ namespace mars::cli {
 // the input ends, then exits 0; `what` names the requests in the last progress line.
 ExitCode serve_json_lines(
     const std::string& command, const std::string& what,
-    const std::function<nlohmann::json(const std::string& line, const std::string& where)>&
-        answer);
+    const std::function<nlohmann::json(const std::string& line, const std::string& where)>& answer);
 
 }  // namespace mars::cli
