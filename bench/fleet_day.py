@@ -206,7 +206,10 @@ class Proxy:
 
 class Observer(threading.Thread):
     """Every message of the team as the broker delivers it, with its session: a lite MQTT
-    client with a persistent session (the broker queues for it while it reconnects)."""
+    client with a persistent session (the broker queues for it while it reconnects). When the
+    connection goes (a broker restart) it connects and subscribes again, and notes the window
+    it was away: what a SIGKILLed broker had queued for it is lost with the broker, and the
+    report counts ids unseen in such a window apart from gaps."""
 
     def __init__(self, port):
         super().__init__(daemon=True)
@@ -214,7 +217,10 @@ class Observer(threading.Thread):
         self.lock = threading.Lock()
         self.records = []   # (monotonic, topic, payload dict or None)
         self.tick = -1      # the last tick Control announced
-        self.reconnects = 0
+        self.reconnects = 0  # connected and subscribed again after a loss
+        self.away = []      # (monotonic from, monotonic to) while not subscribed
+        self.away_since = None
+        self.subscribed = threading.Event()
         self.stop_flag = False
 
     def run(self):
@@ -222,6 +228,12 @@ class Observer(threading.Thread):
             try:
                 c = mqtt_lite.Client(self.port, "bench-observer", clean=False)
                 c.subscribe(f"mars/{TEAM}/#")
+                with self.lock:
+                    if self.away_since is not None:
+                        self.away.append((self.away_since, time.monotonic()))
+                        self.away_since = None
+                        self.reconnects += 1
+                self.subscribed.set()
                 for topic, payload in c.messages(1e9, stop=lambda: self.stop_flag):
                     try:
                         body = json.loads(payload)
@@ -233,8 +245,14 @@ class Observer(threading.Thread):
                             self.tick = max(self.tick, body.get("tick", -1))
                 c.close()
             except (OSError, ConnectionError):
-                self.reconnects += 1
-                time.sleep(0.5)
+                with self.lock:
+                    if self.away_since is None:
+                        self.away_since = time.monotonic()
+                self.subscribed.clear()
+                time.sleep(0.2)
+
+    def is_away(self):
+        return not self.subscribed.is_set()
 
 
 class Party:
@@ -251,9 +269,13 @@ class Party:
         self.started = time.monotonic()
 
 
-def summarize_wire(records):
-    """Per sender and life: messages seen, copies, gaps; per party: what reached it."""
-    per_life = collections.defaultdict(list)   # (from, session) -> [n]
+def summarize_wire(records, away=()):
+    """Per sender and life: messages seen, copies, gaps; per party: what reached it. An id
+    never seen whose neighbours on the wire came on either side of a window in which the
+    observer was away (`away`: (from, to)) is counted as `unseen_while_away`, not as a gap:
+    the observer cannot tell it from a message queued for it by a broker that was then
+    SIGKILLed."""
+    per_life = collections.defaultdict(list)   # (from, session) -> [(n, monotonic)]
     to_party = collections.Counter()
     heartbeats = collections.defaultdict(list)  # name -> [monotonic]
     for at, topic, body in records:
@@ -265,16 +287,30 @@ def summarize_wire(records):
         m = re.fullmatch(r"(.+)#(\d+)", str(body.get("id", "")))
         if not m:
             continue
-        per_life[(body.get("from"), body.get("session"))].append(int(m.group(2)))
+        per_life[(body.get("from"), body.get("session"))].append((int(m.group(2)), at))
         to_party[levels[5]] += 1
     lives = {}
-    for (sender, session), ns in per_life.items():
-        seen = collections.Counter(ns)
-        highest = max(ns)
-        missing = [k for k in range(1, highest + 1) if k not in seen]
+    for (sender, session), seen_at in per_life.items():
+        seen = collections.Counter(n for n, _ in seen_at)
+        first_at = {}
+        for n, at in seen_at:
+            first_at.setdefault(n, at)
+        highest = max(seen)
+        gaps, unseen_away = [], []
+        for k in range(1, highest + 1):
+            if k in seen:
+                continue
+            before = max((first_at[n] for n in first_at if n < k), default=float("-inf"))
+            after_ = min((first_at[n] for n in first_at if n > k), default=float("inf"))
+            if any(a < after_ and b > before for a, b in away):
+                unseen_away.append(k)
+            else:
+                gaps.append(k)
         lives[f"{sender}@{session}"] = {"sender": sender, "messages": len(seen), "highest": highest,
                                         "copies": sum(v - 1 for v in seen.values()),
-                                        "gaps": len(missing), "missing": missing[:20]}
+                                        "gaps": len(gaps), "missing": gaps[:20],
+                                        "unseen_while_away": len(unseen_away),
+                                        "unseen_ids": unseen_away[:20]}
     return lives, to_party, heartbeats
 
 
@@ -341,6 +377,8 @@ def main():
     proxy = Proxy(broker.port)
     observer = Observer(broker.port)
     observer.start()
+    if not observer.subscribed.wait(10):
+        raise SystemExit("the observer could not subscribe to the broker")
     partitioned = rovers[6 % len(rovers)]
     url_of = {n: (f"mqtt://127.0.0.1:{proxy.port}" if n == partitioned else broker.url) for n in names}
     parties, lives = {}, collections.Counter()
@@ -405,10 +443,12 @@ def main():
         time.sleep(0.1)
         now = time.monotonic() - start
         tick = observer.tick
-        if tick != last_tick:
+        # Progress is a new tick on the wire; while the observer is away it sees none, which
+        # says nothing about Control: the watchdog counts only time the observer is there.
+        if tick != last_tick or observer.is_away():
             last_tick, last_progress = tick, time.monotonic()
         if time.monotonic() - last_progress > 180:
-            hang = f"no tick for 180 s after tick {tick}"
+            hang = f"no tick on the wire for 180 s after tick {tick} (the observer subscribed all along)"
             control.send_signal(signal.SIGTERM)
             break
         while next_fault < len(timeline) and tick >= timeline[next_fault][0]:
@@ -468,7 +508,8 @@ def main():
     control_log = (folder / "control.err").read_text(errors="replace")
     with observer.lock:
         records = list(observer.records)
-    wire_lives, to_party, heartbeats = summarize_wire(records)
+        away = list(observer.away)
+    wire_lives, to_party, heartbeats = summarize_wire(records, away)
     events = []
     if (folder / "events.jsonl").exists():
         events = [json.loads(l) for l in (folder / "events.jsonl").read_text().splitlines() if l.strip()]
@@ -506,7 +547,9 @@ def main():
               "plans_made": summary.get("plans_made"), "control_messages": summary.get("broker_messages"),
               "faults": faults, "replans_for_the_team": replans, "duplicate": {k: v for k, v in duplicate.items() if k != "party"},
               "parties": per_party, "wire": {"lives": wire_lives, "to": dict(to_party),
-                                             "observer_reconnects": observer.reconnects},
+                                             "observer_reconnects": observer.reconnects,
+                                             "observer_away_s": [[round(a - start, 1), round(b - a, 2)]
+                                                                 for a, b in away]},
               "partition_heartbeat_silences_s": [round(s[1], 1) for s in partition_silence],
               "memory": memory, "control_log": [l for l in control_log.splitlines() if "control:" in l][:200],
               "load": {"start": load_start, "end": load_end}}
@@ -552,13 +595,19 @@ def main():
                        f"| {c.get('malformed', '-')} | {c.get('reconnects', '-')} |")
     total_gaps = sum(v["gaps"] for v in wire_lives.values())
     total_copies = sum(v["copies"] for v in wire_lives.values())
+    total_away = sum(v["unseen_while_away"] for v in wire_lives.values())
+    windows = ", ".join(f"{w[1]} s at {w[0]} s" for w in result["wire"]["observer_away_s"]) or "none"
     out += ["", f"## on the wire (the observer: {sum(v['messages'] for v in wire_lives.values())} messages of "
             f"{len(wire_lives)} lives, reconnected {observer.reconnects} times)", "",
-            f"second copies on the wire: {total_copies}; ids never seen (gaps): {total_gaps}", ""]
+            f"the observer was away (not subscribed) for: {windows}",
+            f"second copies on the wire: {total_copies}; ids never seen (gaps): {total_gaps}; ids unseen "
+            f"while the observer was away (not counted as gaps: it cannot tell them from what a killed "
+            f"broker had queued for it): {total_away}", ""]
     for key, v in sorted(wire_lives.items()):
-        if v["gaps"] or v["copies"]:
+        if v["gaps"] or v["copies"] or v["unseen_while_away"]:
             out.append(f"- {key}: {v['messages']} messages up to #{v['highest']}, {v['copies']} copies, "
-                       f"{v['gaps']} gaps {v['missing']}")
+                       f"{v['gaps']} gaps {v['missing']}, {v['unseen_while_away']} unseen while away "
+                       f"{v['unseen_ids']}")
     out += ["", "## resident memory (kB; slope over the last four fifths)", "",
             "| process | first | max | last | kB/min | samples |", "|---|---|---|---|---|---|"]
     for label, m in memory.items():
