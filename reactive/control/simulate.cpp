@@ -358,12 +358,19 @@ class Control {
       if (!m) {
         const bool gone =
             !party.empty() && (!transport_.present(party) || transport_.life_of(party) != life);
-        if (left.count() > 0 && !gone) continue;
+        // In process every party has run and none answered (one that could not read its turn
+        // logs "ignored" and says nothing): waiting out the reply timeout would only spin.
+        const bool silent = !transport_.may_deliver_later();
+        if (left.count() > 0 && !gone && !silent) continue;
         result_.unavailable = true;
         result_.reason =
-            gone ? fmt::format("{} is gone (its presence was lost) at tick {}", party, tick_)
-                 : fmt::format("no party answered within {} s at tick {}",
-                               options_.reply_timeout.count() / 1000.0, tick_);
+            gone     ? fmt::format("{} is gone (its presence was lost) at tick {}", party, tick_)
+            : silent ? fmt::format(
+                           "{} did not answer its turn at tick {} (in process nothing "
+                           "else can come: it ignored the turn, see its log)",
+                           party.empty() ? "no party" : party, tick_)
+                     : fmt::format("no party answered within {} s at tick {}",
+                                   options_.reply_timeout.count() / 1000.0, tick_);
         return std::nullopt;
       }
       if (is_late(*m)) continue;

@@ -28,6 +28,9 @@ class InProcessBus : public Transport {
   void send(Message message) override;  // "all": every party but the sender
   std::optional<Message> receive(const std::string& me, std::chrono::milliseconds timeout) override;
   void settle() override;
+  // receive() ran every party until none had a message waiting, and nothing else runs in
+  // this thread: a message that has not come will not come.
+  bool may_deliver_later() const override { return false; }
 
  private:
   struct Party {

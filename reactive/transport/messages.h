@@ -69,6 +69,9 @@ class Transport {
   // Lets the parties that share this process catch up on what they were sent (in process:
   // runs them until none has a message waiting). Parties in other processes run anyway.
   virtual void settle() {}
+  // Whether a message can still come after receive() returned none: over a broker, yes
+  // (another process sends it when it is ready); in process, no (InProcessBus).
+  virtual bool may_deliver_later() const { return true; }
   // Whether the party `name` is there to answer (it said so and has not gone). A transport
   // that cannot lose parties says true.
   virtual bool present(const std::string& name) const {

@@ -11,6 +11,7 @@
 #include "parser/atom_text.h"
 #include "parser/parser.h"
 #include "reactive/agents/team.h"
+#include "reactive/control/simulation.h"
 #include "reactive/transport/bus.h"
 #include "tests/support/test_support.h"
 #include "validate/execution.h"
@@ -350,4 +351,55 @@ TEST_CASE("an agent ignores a message whose body it cannot read", "[reactive][si
       CHECK_NOTHROW(node.handle({kind, 0, "rover-a", "rover-b", body, "rover-a#1"}));
   }
   CHECK_FALSE(node.stopped());
+}
+
+namespace {
+
+// The simulated world, but from tick `from` on its sensors also read an atom of an object
+// the task does not have: an agent's monitor cannot read that world and ignores its turn
+// (docs/messages.md: a body it cannot read is logged and ignored), so no tick-done comes.
+class UnreadableFrom : public World {
+ public:
+  UnreadableFrom(Simulation& inner, int from) : inner_(inner), from_(from) {}
+  void begin_tick(int tick, const std::deque<std::string>& upcoming, const Emit& emit) override {
+    tick_ = tick;
+    inner_.begin_tick(tick, upcoming, emit);
+  }
+  std::vector<std::string> atoms() override {
+    std::vector<std::string> out = inner_.atoms();
+    if (tick_ >= from_) out.push_back("(at rover-a no-such-waypoint)");
+    return out;
+  }
+  bool goal_holds() override { return inner_.goal_holds(); }
+  void apply(int tick, const std::vector<WorldAct>& acts, const Emit& emit) override {
+    inner_.apply(tick, acts, emit);
+  }
+
+ private:
+  Simulation& inner_;
+  int from_;
+  int tick_ = 0;
+};
+
+}  // namespace
+
+TEST_CASE("a turn no agent answers ends an in-process run at once (not at the reply timeout)",
+          "[reactive][simulate]") {
+  const auto pddl =
+      pddl_of(mars_file("domains/mars/domain.pddl"), mars_file("problems/mars/team.pddl"));
+  SimulateOptions options;
+  options.parties.team = {"rover-a", "rover-b", "lander-l"};
+  // In one thread nothing answers later: without the check Control would spin for this long.
+  options.reply_timeout = std::chrono::hours(1);
+  std::vector<Message> log;
+  InProcessBus bus([&](const Message& m) { log.push_back(m); });
+  ResourceLimits limits(std::nullopt, std::nullopt);
+  Simulation simulation(pddl, options.parties.team, options.scenario, options.random, limits);
+  UnreadableFrom world(simulation, 2);
+  const SimulateResult result = run_in_process(pddl, options, bus, limits, world);
+  CHECK_FALSE(result.goal_reached);
+  CHECK(result.unavailable);
+  CHECK_THAT(result.reason, Catch::Contains("did not answer its turn"));
+  // It was a turn of tick 2 that went unanswered, with the world of that tick.
+  CHECK_THAT(result.reason, Catch::Contains("at tick 2"));
 }
