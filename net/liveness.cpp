@@ -5,10 +5,10 @@
 namespace mars::net {
 
 void Liveness::presence(const std::string& name, bool up, const std::string& session,
-                        long long since_us, Clock::time_point now, bool retained) {
+                        long long since_us, Clock::time_point now) {
   Party& p = parties_[name];
-  if (retained && !up && p.up && session == p.session && now - reconnected_ < kRejoinGrace)
-    return;  // perhaps a restarted broker's: its heartbeats will tell
+  if (!up && p.up && session == p.session && lost_ && now - reconnected_ < kRejoinGrace)
+    return;  // perhaps a restarted broker's, retained or queued: its heartbeats will tell
   if (!p.session.empty() && session != p.session && p.up && since_us < p.since_us &&
       present(name, now))
     return;  // an earlier life of a party that is up and heard
@@ -36,6 +36,7 @@ void Liveness::heartbeat(const std::string& name, const std::string& session,
 void Liveness::reconnected(Clock::time_point now) { reconnected_ = now; }
 
 void Liveness::disconnected(Clock::time_point now) {
+  lost_ = true;
   for (auto& [name, p] : parties_)
     if (!p.up && p.was_up && now - p.down_at < kWillsBeforeLoss) {
       p.up = true;

@@ -32,11 +32,14 @@ class Liveness {
   // A presence of `name`'s life `session`, begun at `since_us`. Of two lives that claim one
   // name, the one that began last keeps it while it is heard: an older life's "up" (it was
   // cut off and came back) or its "down" does not replace it.
-  // A retained "down" that comes within kRejoinGrace of this party's (re)connection, for the
-  // life it last saw up, may be stale (a broker that restarted published every last will):
-  // that life keeps kRejoinGrace from the reconnection to be heard.
+  // A "down" that comes within kRejoinGrace of this party's reconnection, for the life it
+  // last saw up, may be stale: a broker that stopped published every last will on its way
+  // out, kept them retained and queued them for the persistent sessions whose connection it
+  // had closed first, and hands them over after the restart (a queued one not flagged
+  // retained). That life keeps kRejoinGrace from the reconnection to be heard (its
+  // reconnection's "up", a heartbeat); one that does not come back is gone after it.
   void presence(const std::string& name, bool up, const std::string& session, long long since_us,
-                Clock::time_point now, bool retained = false);
+                Clock::time_point now);
   void heartbeat(const std::string& name, const std::string& session, Clock::time_point now);
   // The connection to the broker is (again) up: nobody can have been heard meanwhile.
   void reconnected(Clock::time_point now);
@@ -67,6 +70,7 @@ class Liveness {
   std::map<std::string, Party> parties_;
   Clock::time_point own_heard_{};
   Clock::time_point reconnected_{};
+  bool lost_ = false;  // the connection was lost once: a connection since is a reconnection
 };
 
 }  // namespace mars::net

@@ -72,7 +72,7 @@ class MqttTransport::Client {
   void on_subscribe(int mid);
   void on_publish(int mid);
   void on_message(const mosquitto_message& raw);
-  void on_presence(const std::string& sender, const std::string& payload, bool retained);
+  void on_presence(const std::string& sender, const std::string& payload);
   void on_alive(const std::string& sender, const std::string& payload);
   // The message, or nullopt (said on stderr, counted) when it is not one to take.
   std::optional<Message> decode(const std::string& topic, const TeamTopics::Parsed& about,
@@ -379,8 +379,7 @@ void MqttTransport::Client::on_publish(int mid) {
   changed_.notify_all();
 }
 
-void MqttTransport::Client::on_presence(const std::string& sender, const std::string& payload,
-                                        bool retained) {
+void MqttTransport::Client::on_presence(const std::string& sender, const std::string& payload) {
   const std::optional<Presence> p = read_presence(payload);
   if (!p || p->name != sender || !is_team_party(options_.parties, sender)) return;
   bool reassert = false;
@@ -402,7 +401,7 @@ void MqttTransport::Client::on_presence(const std::string& sender, const std::st
         reassert = !displaced_ && connected_;
       }
     } else {
-      liveness_.presence(sender, p->up, p->session, p->since_us, Clock::now(), retained);
+      liveness_.presence(sender, p->up, p->session, p->since_us, Clock::now());
     }
     changed_.notify_all();
   }
@@ -483,8 +482,7 @@ void MqttTransport::Client::on_message(const mosquitto_message& raw) {
   const std::string payload(static_cast<const char*>(raw.payload),
                             static_cast<std::size_t>(raw.payloadlen));
   const TeamTopics::Parsed about = topics_.parse(topic);
-  if (about.kind == TeamTopics::Kind::Presence)
-    return on_presence(about.sender, payload, raw.retain);
+  if (about.kind == TeamTopics::Kind::Presence) return on_presence(about.sender, payload);
   if (about.kind == TeamTopics::Kind::Alive) return on_alive(about.sender, payload);
   if (about.kind != TeamTopics::Kind::To) return;  // not ours to read
 

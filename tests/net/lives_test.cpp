@@ -291,3 +291,46 @@ TEST_CASE("a party cut off while another took its name leaves when it is back", 
 
 }  // namespace
 }  // namespace mars::net
+
+namespace mars::net {
+namespace {
+
+// The sequence of a broker restart as Control's Liveness sees it (mosquitto 2.0: on its way
+// out the broker publishes every client's last will, retained; a persistent session whose
+// connection it had closed first gets it queued, and after the restart gets it as a queued
+// message, not flagged retained, before the party it is about has reconnected).
+TEST_CASE("after a broker restart a queued last will does not make a party gone at once", "[net]") {
+  using namespace std::chrono_literals;
+  const Clock::time_point t0 = Clock::time_point{} + 1000s;
+  Liveness control("control");
+  for (const char* name : {"rover-b", "rover-c"}) {
+    control.presence(name, true, std::string(name) + "-life", 1, t0);
+    control.heartbeat(name, std::string(name) + "-life", t0 + 1s);
+  }
+  control.heartbeat("control", "control-life", t0 + 1s);
+  control.disconnected(t0 + 1500ms);  // the broker stops
+  control.reconnected(t0 + 2500ms);   // and is back; Control reconnects first
+  for (const char* name : {"rover-b", "rover-c"})
+    control.presence(name, false, std::string(name) + "-life", 1, t0 + 2600ms);  // the queued wills
+  control.heartbeat("control", "control-life", t0 + 3s);
+  // A second later Control asks who is there: rover-b has not reconnected yet (its
+  // libmosquitto waits 1 or 2 s between tries) but is not gone.
+  CHECK(control.present("rover-b", t0 + 3600ms));
+  CHECK(control.present("rover-c", t0 + 3600ms));
+  // rover-b reconnects (its "up" and its heartbeats); rover-c never does.
+  control.presence("rover-b", true, "rover-b-life", 1, t0 + 4500ms);
+  for (auto at = t0 + 5s; at <= t0 + 12s; at += 1s) {
+    control.heartbeat("control", "control-life", at);
+    control.heartbeat("rover-b", "rover-b-life", at);
+  }
+  CHECK(control.present("rover-b", t0 + 12s));
+  // rover-c is gone once the grace of the reconnection is over and nobody heard it.
+  CHECK(control.present("rover-c", t0 + 2500ms + Liveness::kRejoinGrace - 1ms));
+  CHECK_FALSE(control.present("rover-c", t0 + 2500ms + Liveness::kRejoinGrace));
+  // Outside the grace a "down" is believed at once (a clean leave, a party killed).
+  control.presence("rover-b", false, "rover-b-life", 1, t0 + 12s);
+  CHECK_FALSE(control.present("rover-b", t0 + 12s));
+}
+
+}  // namespace
+}  // namespace mars::net
