@@ -339,6 +339,48 @@ TEST_CASE("fleet: a broker restarted during a run is survived", "[fleet]") {
   CHECK(events_without_timings(dir / "e.jsonl") == local.events);
 }
 
+// A loaded machine at a broker restart: Control reconnects at once, the agents a while
+// later (starved of CPU; here stopped over the restart and 1.5 s after it). The broker
+// handed Control the agents' last wills it had queued for it on its way out; an agent that
+// reconnects within Liveness::kRejoinGrace of Control is not gone (before, Control took
+// the one whose answer it awaited for gone a second after its reconnection: exit 12).
+TEST_CASE("fleet: agents slow to reconnect after a broker restart are not taken for gone",
+          "[fleet]") {
+  SKIP_WITHOUT_BROKER();
+  const Run local = simulate(kTeam, {kTeamAgents, "--scenario", kTeamScenario});
+  REQUIRE(local.exit_code == 0);
+
+  TestBroker broker;
+  TempDir dir;
+  const std::string team = unique_team();
+  std::map<std::string, std::unique_ptr<Child>> agents;
+  for (const std::string name : {"rover-a", "rover-b", "lander-l"})
+    agents[name] = std::make_unique<Child>(
+        std::vector<std::string>{"agent", "--broker", broker.url(), "--team", team, "--name", name,
+                                 kTeamAgents, kDomain, kTeam},
+        dir / (name + ".out"), dir / (name + ".err"));
+  Child run({"simulate", kDomain, kTeam, kTeamAgents, "--scenario", kTeamScenario, "--broker",
+             broker.url(), "--team", team, "--tick-seconds", "0.3", "--events",
+             (dir / "e.jsonl").string()},
+            dir / "out", dir / "err");
+  REQUIRE(wait_for_tick(run, dir / "err", 5, 60s));
+  for (auto& [name, agent] : agents) agent->kill(SIGSTOP);
+  broker.restart();
+  const int restarted_at = last_tick_logged(dir / "err");
+  std::this_thread::sleep_for(1500ms);
+  for (auto& [name, agent] : agents) agent->kill(SIGCONT);
+  INFO("broker restarted at tick " << restarted_at);
+  const std::optional<int> exit_code = run.wait_for(60s);
+  const std::string err = read_text(dir / "err");
+  INFO("stderr:\n" << err << "\nbroker log:\n" << broker.log());
+  REQUIRE(exit_code);
+  CHECK(restarted_at < 14);  // during the run
+  CHECK(err.find("is gone at tick") == std::string::npos);
+  CHECK(*exit_code == 0);
+  CHECK(json::parse(read_text(dir / "out"))["fixed_by"] == local.summary["fixed_by"]);
+  CHECK(events_without_timings(dir / "e.jsonl") == local.events);
+}
+
 // A plain libmosquitto client on the team's topics, as a buggy peer or another program.
 class RawClient {
  public:
