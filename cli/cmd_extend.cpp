@@ -11,6 +11,7 @@
 #include "core/output_set.h"
 #include "core/progress.h"
 #include "planner/plan.h"
+#include "reactive/failures/ground_model.h"
 #include "reactive/team/team_json.h"
 #include "reactive/tprime/transition_system.h"
 #include "reactive/tprime/ts_binary.h"
@@ -35,6 +36,7 @@ struct ExtendCommand {
   bool keep_unrecoverable = false;
   std::string static_events = "relations";
   std::vector<std::string> exogenous_predicates;
+  std::string failures;  // a failure model
 };
 
 bool ends_with(const std::string& text, const std::string& tail) {
@@ -69,8 +71,13 @@ void run_extend(const ExtendCommand& cmd) {
     options.team = team.agents;
     if (options.agent.empty()) options.agent = team.agent;
   }
-  const reactive::TransitionSystem ts =
-      reactive::extend(plan.task, plan.plan, options, sas::pddl_text_from_source(plan.source));
+  const sas::PddlText pddl = sas::pddl_text_from_source(plan.source);
+  if (!cmd.failures.empty()) {
+    ResourceLimits grounding(options.time_limit_s, options.memory_limit_bytes);
+    options.failures = std::make_shared<const reactive::FailureModel>(
+        reactive::load_failure_model(cmd.failures, pddl, grounding));
+  }
+  const reactive::TransitionSystem ts = reactive::extend(plan.task, plan.plan, options, pddl);
   Timer write_timer;
   outputs.stage(cmd.output,
                 json ? reactive::ts_to_json(ts).dump() + "\n" : reactive::ts_to_binary(ts));
@@ -85,6 +92,16 @@ void run_extend(const ExtendCommand& cmd) {
       f.seeds_exogenous, f.static_variables, f.seeds_connected, f.seeds_unconnected,
       f.seeds_budget_hit, f.seeds_untried, f.states_pruned, f.seconds, write_timer.seconds(),
       cmd.output, json ? "json" : "binary");
+  if (f.failures.model) {
+    const auto& m = f.failures;
+    progress(
+        "T' from the failure model {}: {} event instances; per tick over the plan's steps, "
+        "failures {:.4g} (no-effect {:.4g}), harmless events {:.4g}; T' answers {:.1f}% of the "
+        "failures by lookup ({} seeds of one event, {} of two: {:.4g} of {:.4g} second-order "
+        "mass seeded)",
+        cmd.failures, m.event_instances, m.mass, m.no_effect_mass, m.harmless, 100 * m.coverage(),
+        m.single_seeds, m.pair_seeds, m.pair_seeded, m.pair_mass);
+  }
   for (std::size_t i = 0; i < f.steps.size(); ++i) {
     const auto& s = f.steps[i];
     verbose(
@@ -150,10 +167,23 @@ void setup_extend(CLI::App& app, ExitCode& /*result*/) {
                   "Seed only changes of atoms of these predicates (fluent and static, unary "
                   "static ones included), e.g. --exogenous can_traverse,at")
       ->delimiter(',');
+  sub->add_option("--failures", cmd->failures,
+                  "A failure model (docs/failure-models.md): seed the second situation with "
+                  "the states its events make from the plan's states and the first where an "
+                  "action can have no effect; T' records each seed's probability and the share "
+                  "of the model's failures it answers (figures.failures). Without it: the "
+                  "seeding above");
+  sub->add_option("--failure-pairs", cmd->options.failure_pairs,
+                  "With --failures: seeds of two events at most, most likely first (default "
+                  "500; 0: one event only)")
+      ->check(at_least(0));
   sub->add_flag("--keep-unrecoverable", cmd->keep_unrecoverable,
                 "Keep every state the searches met, with or without recovery (by default T' "
                 "keeps the plan's states, the seeds and the recoveries found)");
-  sub->footer("Example: mars extend plan.json --agent rover-a -o ts.json");
+  sub->footer(
+      "Example: mars extend plan.json --agent rover-a -o ts.json\n"
+      "         mars extend plan.json --agent rover-a --failures domains/mars/failures.json "
+      "-o ts.mars");
   sub->callback([cmd] { run_extend(*cmd); });
 }
 

@@ -18,6 +18,7 @@
 #include "parser/parser.h"
 #include "reactive/agents/team.h"
 #include "reactive/control/simulate.h"
+#include "reactive/failures/ground_model.h"
 #include "reactive/transport/bus.h"
 #ifdef MARS_HAVE_MQTT
 #include "net/mqtt_transport.h"
@@ -40,6 +41,7 @@ struct SimulateCommand {
   double no_effect = 0;
   double event_rate = 0;
   std::uint64_t seed = 1;
+  std::string failures;  // a failure model
   std::string time_limit;
   std::string memory_limit;
 };
@@ -130,6 +132,10 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
   if (cmd.no_effect < 0 || cmd.no_effect > 1 || cmd.event_rate < 0 || cmd.event_rate > 1)
     throw UsageError("--no-effect and --event-rate are probabilities between 0 and 1");
   if (cmd.spawn && cmd.broker.url.empty()) throw UsageError("--spawn needs --broker");
+  if (!cmd.failures.empty() && (cmd.no_effect > 0 || cmd.event_rate > 0))
+    throw UsageError(
+        "--failures is a failure model of its own: it replaces --no-effect and --event-rate "
+        "(the variable-level random model); give one or the other");
 #ifndef MARS_HAVE_MQTT
   if (!cmd.broker.url.empty())
     throw Error(ExitCode::Unsupported,
@@ -153,6 +159,11 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
     options.scenario =
         reactive::read_scenario(cmd.scenario, parsed.domain, parsed.problem, cmd.max_ticks);
   ResourceLimits limits = limits_from_options(cmd.time_limit, cmd.memory_limit);
+  if (!cmd.failures.empty()) {
+    options.random.model = std::make_shared<const reactive::FailureModel>(
+        reactive::load_failure_model(cmd.failures, pddl, limits));
+    options.parties.extend.failures = options.random.model;  // each agent's T' from it too
+  }
 
   EventLog log;
   reactive::SimulateResult result;
@@ -187,9 +198,22 @@ void setup_simulate(CLI::App& app, ExitCode& result) {
   sub->add_option("problem", cmd->problem, "PDDL problem")->required();
   add_party_options(*sub, cmd->parties);
   sub->add_option("--scenario", cmd->scenario, "Scripted failures (JSON, see --help footer)");
-  sub->add_option("--no-effect", cmd->no_effect, "Probability that an action does nothing");
+  sub->add_option("--failures", cmd->failures,
+                  "A failure model (docs/failure-models.md): the random failures are its "
+                  "events (each tick, each with its probability, to one instance whose result "
+                  "is a state of the task that keeps its mutex groups) and its no-effect "
+                  "draws, so every world is one the domain allows; the agents' T' are seeded "
+                  "from it too (in process; `mars agent` processes over a broker build the "
+                  "default T')");
+  sub->add_option("--no-effect", cmd->no_effect,
+                  "The variable-level random model (without --failures): probability that an "
+                  "action does nothing");
   sub->add_option("--event-rate", cmd->event_rate,
-                  "Probability per tick that a variable the plan reads changes");
+                  "The variable-level random model: probability per tick that a variable the "
+                  "rest of the plan reads takes another value, drawn only among the values that "
+                  "keep the task's mutex groups as its actions do (no group with two atoms "
+                  "true; a group that held one atom still holds one); not a model of what the "
+                  "domain's failures are");
   sub->add_option("--seed", cmd->seed, "Seed of the random failures (default 1)");
   sub->add_option("--max-ticks", cmd->max_ticks, "Stop after this many ticks (default 1000)")
       ->check(at_least(1));
@@ -216,6 +240,8 @@ void setup_simulate(CLI::App& app, ExitCode& result) {
       "\"(rock-at w1)\"}]}\n"
       "Example: mars simulate domains/mars/domain.pddl problems/mars/team.pddl \\\n"
       "  --agents rover-a,rover-b,lander-l --scenario problems/mars/team-scenario.json\n"
+      "         mars simulate domains/mars/domain.pddl problems/mars/paper.pddl \\\n"
+      "  --failures domains/mars/failures.json --seed 3\n"
       "Messages, topics and the protocol: docs/messages.md.\n"
       "Exit codes: 0 the goal holds; 12 it does not (no way left, or --max-ticks); 22 / 23 the\n"
       "memory / time limit stopped it; 31 bad input (a scenario's key named); 34 --broker in a\n"

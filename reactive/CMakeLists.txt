@@ -1,9 +1,11 @@
 # The reactive side is the paper's boxes, one library ("room") each. A room links only the
 # rooms below it, in this order from the bottom (scripts/check_layers.py checks the include
 # lines against it; README.md says what each room holds):
-#   agents -> tprime -> observation -> repair -> team -> transport -> execution -> control
+#   agents -> failures -> tprime -> observation -> repair -> team -> transport -> execution
+#   -> control
 # net/ (MQTT) builds on transport alone; cli/ on control.
 add_subdirectory(agents)
+add_subdirectory(failures)
 add_subdirectory(tprime)
 add_subdirectory(observation)
 add_subdirectory(repair)

@@ -16,8 +16,8 @@ import sys
 LAYERS = [
     "core", "parser", "sas", "planner", "validate",
     # The reactive side, the paper's boxes (reactive/CMakeLists.txt).
-    "reactive/agents", "reactive/tprime", "reactive/observation", "reactive/repair",
-    "reactive/team", "reactive/transport", "reactive/execution", "reactive/control",
+    "reactive/agents", "reactive/failures", "reactive/tprime", "reactive/observation",
+    "reactive/repair", "reactive/team", "reactive/transport", "reactive/execution", "reactive/control",
     "net", "cli",
 ]
 

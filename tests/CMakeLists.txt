@@ -59,6 +59,14 @@ if(TARGET mars_net)
   mars_test_suite(fleet mars_net mars_test_broker)
 endif()
 
+# A run's events log replayed apart from the simulator, its worlds checked against the
+# task's mutex groups (tests/reactive/world_replay.h): bench/failures.py runs it.
+add_executable(replay_check tools/replay_check.cpp reactive/world_replay.cpp)
+target_link_libraries(replay_check PRIVATE mars_control)
+if(MARS_WERROR)
+  target_compile_options(replay_check PRIVATE -Werror)
+endif()
+
 # The README's examples, run as printed (tests/readme/run_examples.sh).
 add_test(NAME readme_examples
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme/run_examples.sh $<TARGET_FILE:mars>

@@ -1,6 +1,9 @@
 #include "reactive/control/failure_injector.h"
 
+#include "parser/parser.h"
+#include "reactive/failures/mutex_groups.h"
 #include "reactive/repair/reground.h"
+#include "sas/translate.h"
 
 namespace mars::reactive {
 
@@ -13,7 +16,22 @@ FailureInjector::FailureInjector(const sas::PddlText& pddl, const std::vector<st
       random_(random),
       limits_(limits),
       rng_(random.seed),
-      pending_no_effect_(scenario.size(), 1) {}
+      pending_no_effect_(scenario.size(), 1) {
+  if (!random.model) return;
+  // The task of the problem (every action: its mutex groups are the domain's), on which
+  // the events' results are read.
+  const pddl::ParsedTask parsed =
+      pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file);
+  sas::Task task = sas::translate(parsed.domain, parsed.problem, {}, limits).task;
+  model_ = std::make_unique<Model>(
+      Model{GroundModel(*random.model, pddl, limits), std::move(task), nullptr, {}});
+  model_->projection = std::make_unique<TaskProjection>(model_->task, model_->ground);
+  model_->by_schema.resize(random.model->events.size());
+  for (std::size_t k = 0; k < model_->ground.events().size(); ++k)
+    model_->by_schema[model_->ground.events()[k].schema].push_back(static_cast<int>(k));
+}
+
+FailureInjector::~FailureInjector() = default;
 
 void FailureInjector::new_plan(const NewPlanBody& plan) {
   view_.reset();
@@ -33,7 +51,47 @@ void FailureInjector::at_tick(int tick, const std::function<std::vector<std::str
                               const std::deque<std::string>& upcoming, const SetAtom& set) {
   for (const ScenarioEvent& e : scenario_)
     if (e.tick == tick && e.kind == ScenarioEvent::Kind::SetAtom) set(e.atom, e.value, e.key);
-  if (random_.event_rate > 0 && uniform() < random_.event_rate) random_event(world(), upcoming, set);
+  if (model_) {
+    model_events(world(), set);
+    return;
+  }
+  if (random_.event_rate > 0 && uniform() < random_.event_rate)
+    random_event(world(), upcoming, set);
+}
+
+// Each event of the model, with its probability, to one instance drawn among those whose
+// result the task holds: the world stays one the domain allows.
+void FailureInjector::model_events(const std::vector<std::string>& world, const SetAtom& set) {
+  const GroundModel& ground = model_->ground;
+  AtomState state = ground.state_of(world);
+  std::vector<int> values = model_->projection->values_of(state);
+  std::vector<AtomChange> changes;
+  struct Candidate {
+    int instance, branch;
+    std::vector<int> values;
+  };
+  for (std::size_t s = 0; s < model_->by_schema.size(); ++s) {
+    const double p = random_.model->events[s].probability;
+    if (p <= 0 || uniform() >= p) continue;
+    std::vector<Candidate> allowed;
+    for (int k : model_->by_schema[s]) {
+      const int branch = ground.applicable(ground.events()[k].branches, state);
+      if (branch < 0) continue;
+      changes.clear();
+      ground.apply(branch, state, changes);
+      Projection r = model_->projection->project(values, state, changes);
+      GroundModel::undo(state, changes);
+      if (r.kind == Projection::Kind::Inside || r.kind == Projection::Kind::BrokenStatic)
+        allowed.push_back({k, branch, std::move(r.values)});
+    }
+    if (allowed.empty()) continue;
+    const Candidate& chosen = allowed[rng_() % allowed.size()];
+    changes.clear();
+    ground.apply(chosen.branch, state, changes);
+    values = chosen.values;
+    const std::string cause = "event " + ground.events()[chosen.instance].action;
+    for (const AtomChange& c : changes) set(ground.atom_name(c.atom), c.value, cause);
+  }
 }
 
 // A variable the rest of the plan reads takes another value.
@@ -51,8 +109,13 @@ void FailureInjector::random_event(const std::vector<std::string>& world,
   if (values.size() < 2) return;
   const Observation now = view_->sense(world);
   if (now.outside()) return;
-  int value = static_cast<int>(rng_() % (values.size() - 1));
-  if (value >= now.state[var]) ++value;
+  // Only values that keep the mutex groups (with all of them allowed, the draw is the one
+  // this model made before it looked at them).
+  std::vector<int> consistent;
+  for (int d = 0; d < static_cast<int>(values.size()); ++d)
+    if (d != now.state[var] && keeps_mutex_groups(task, now.state, var, d)) consistent.push_back(d);
+  if (consistent.empty()) return;
+  const int value = consistent[rng_() % consistent.size()];
   const std::string old_atom = sas::value_name_to_pddl(values[now.state[var]]);
   const std::string new_atom = sas::value_name_to_pddl(values[value]);
   if (old_atom.front() == '(' && old_atom.rfind("(not ", 0) != 0) set(old_atom, false, "random");
@@ -67,6 +130,10 @@ bool FailureInjector::no_effect(int tick, const std::string& action) {
       pending_no_effect_[k] = 0;
       return true;
     }
+  }
+  if (random_.model) {
+    const double p = random_.model->no_effect_of(schema_of(action));
+    return p > 0 && uniform() < p;
   }
   return random_.no_effect > 0 && uniform() < random_.no_effect;
 }

@@ -8,11 +8,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "parser/ast.h"
+#include "reactive/failures/failure_model.h"
 
 namespace mars::reactive {
 
@@ -36,7 +38,10 @@ struct RandomFailures {
   double event_rate = 0;  // probability per tick of an exogenous change of a variable the
                           // rest of the plan reads
   std::uint64_t seed = 1;
-  bool any() const { return no_effect > 0 || event_rate > 0; }
+  // A failure model (docs/failure-models.md): the world's random failures are its events
+  // and its no-effect draws instead (no_effect and event_rate are then not used).
+  std::shared_ptr<const FailureModel> model = nullptr;
+  bool any() const { return no_effect > 0 || event_rate > 0 || model; }
 };
 
 }  // namespace mars::reactive

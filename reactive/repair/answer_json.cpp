@@ -39,6 +39,10 @@ json answer_to_json(const TransitionSystem& ts, const RepairQuery& query,
           {"observed", sas::value_name_to_pddl(values[query.observation.state[var]])}};
     }
   }
+  if (answer.event)
+    located["event"] = {{"actions", answer.event->events},
+                        {"from_step", answer.event->step},
+                        {"probability", answer.event->probability}};
   json out = {{"status", status_name(answer.status)},
               {"located", located},
               {"observation", observation_to_json(query.observation)}};

@@ -326,6 +326,7 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
       answer.disabled_actions.push_back(planner::pddl_action(ts.task.operators[op].name));
   const Constraints c = make_constraints(ctx, query, disabled);
   answer.state_id = ts.find(state);
+  answer.event = explain_state(ts, answer.state_id, query.at_step);
   answer.on_plan_step = best_rejoin(ts, state, c);
   if (answer.on_plan_step >= 0) answer.continue_cost = ts.suffix_cost[answer.on_plan_step];
 

@@ -13,6 +13,7 @@
 #include "planner/successor_generator.h"
 #include "reactive/observation/observation.h"
 #include "reactive/repair/help.h"
+#include "reactive/tprime/seed_events.h"
 #include "reactive/tprime/transition_system.h"
 
 namespace mars::reactive {
@@ -51,6 +52,9 @@ struct RepairAnswer {
   std::vector<HelpNeeded> help;  // needs-help under --agent: what others would have to do
   std::string reason;            // why no cheaper or nearer answer
   std::optional<planner::SearchResult> replan_search;  // planner statistics when it replanned
+  // The failure model's event(s) that make the observed state from the expected plan state
+  // (a T' built with --failures), for a monitor to log.
+  std::optional<EventExplanation> event;
 };
 
 // What a repair needs besides T' itself, built once after loading.

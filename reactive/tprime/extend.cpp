@@ -15,6 +15,7 @@
 #include "planner/successor_generator.h"
 #include "reactive/agents/agents.h"
 #include "reactive/tprime/kernel_distance.h"
+#include "reactive/tprime/model_seeds.h"
 #include "reactive/tprime/static_events.h"
 #include "reactive/tprime/transition_system.h"
 
@@ -79,6 +80,7 @@ struct Seed {
   bool exogenous = false;
   int var = -1;
   int value = -1;
+  int model = -1;  // a failure model's seed: index into ModelSeeds::seeds
 };
 
 std::vector<char> operator_mask(const sas::Task& task, const std::vector<int>& ops) {
@@ -89,9 +91,10 @@ std::vector<char> operator_mask(const sas::Task& task, const std::vector<int>& o
 
 class Builder {
  public:
-  Builder(TransitionSystem& ts, ResourceLimits& limits)
+  Builder(TransitionSystem& ts, ResourceLimits& limits, const ModelSeeds* model)
       : ts_(ts),
         limits_(limits),
+        model_(model),
         agent_mask_(
             operator_mask(ts.task, agent_operators(ts.task, ts.options.agent, ts.options.team))),
         successors_(ts.task),
@@ -248,6 +251,15 @@ class Builder {
   std::vector<Seed> seeds(const std::vector<std::vector<int>>& plan_states) const {
     const int n = ts_.plan_length();
     std::vector<Seed> out;
+    if (model_) {  // a failure model's seeds, most likely first (reactive/tprime/model_seeds.h)
+      for (int i = 0; i < n; ++i)
+        if (ts_.options.first_situation && model_->no_effect[i] > 0) out.push_back({i, false});
+      for (std::size_t k = 0; k < model_->seeds.size() && ts_.options.exogenous; ++k) {
+        const ModelSeed& s = model_->seeds[k];
+        out.push_back({s.step, true, s.var, s.value, static_cast<int>(k)});
+      }
+      return out;
+    }
     for (int i = 0; i < n; ++i) {
       // In a team, an agent's T' covers the failures of its own steps.
       if (!ts_.options.team.empty() && !agent_mask_[ts_.plan.operators[i]]) continue;
@@ -295,9 +307,11 @@ class Builder {
       return search(ts_.plan_state_ids[i], i + 1, next_only ? i + 1 : n, ts_.plan.operators[i],
                     StateKind::NoEffect, i, distance);
     }
-    std::vector<int> seed_state = plan_states[i];
+    const ModelSeed* from_model = seed.model >= 0 ? &model_->seeds[seed.model] : nullptr;
+    std::vector<int> seed_state = from_model ? from_model->state : plan_states[i];
     seed_state[seed.var] = seed.value;
-    const int id = add_state(seed_state, StateKind::Exogenous, i, seed.var);
+    const int id = add_state(seed_state, StateKind::Exogenous, i,
+                             from_model ? from_model->changed_var : seed.var);
     if (id < 0) return SeedOutcome::Stopped;
     // The changed state may rejoin at s_i itself (the variable restored).
     return search(id, i, next_only ? i + 1 : n, -1, StateKind::Intermediate, i, distance_);
@@ -376,6 +390,7 @@ class Builder {
  private:
   TransitionSystem& ts_;
   ResourceLimits& limits_;
+  const ModelSeeds* model_;
   std::vector<char> agent_mask_;
   planner::SuccessorGenerator successors_;
   KernelDistance distance_;
@@ -510,7 +525,13 @@ TransitionSystem extend(const sas::Task& plan_task, const planner::Plan& plan,
   TransitionSystem ts;
   ts.pddl = std::move(pddl);
   ts.task = plan_task;
-  if (options.exogenous && options.static_events != StaticEvents::Off) {
+  std::unique_ptr<ModelSeeder> seeder;  // a failure model's seeding
+  if (options.failures) {
+    ResourceLimits grounding(options.time_limit_s, options.memory_limit_bytes);
+    seeder = std::make_unique<ModelSeeder>(plan_task, plan, ts.pddl, options.failures, grounding);
+    ts.task = with_static_variables(plan_task, seeder->static_atoms());
+    ts.figures.static_variables = static_cast<int>(seeder->static_atoms().size());
+  } else if (options.exogenous && options.static_events != StaticEvents::Off) {
     const std::vector<int> atoms =
         plan_static_atoms(plan_task, plan.operators, options.exogenous_predicates,
                           options.static_events == StaticEvents::All);
@@ -529,13 +550,17 @@ TransitionSystem extend(const sas::Task& plan_task, const planner::Plan& plan,
   for (int i = n - 1; i >= 0; --i)
     ts.suffix_cost[i] = ts.suffix_cost[i + 1] + task.operators[plan.operators[i]].cost;
 
+  const std::optional<ModelSeeds> model =
+      seeder ? std::optional<ModelSeeds>(seeder->seeds(ts, plan_states)) : std::nullopt;
   ResourceLimits limits(options.time_limit_s, options.memory_limit_bytes);
   {
-    Builder builder(ts, limits);
+    Builder builder(ts, limits, model ? &*model : nullptr);
     builder.run(plan_states);
   }
+  record_model_seeds(ts, model ? &*model : nullptr);
   compute_costs_to_go(ts);
   if (options.prune_unrecoverable) prune_unrecoverable(ts);
+  if (model) finish_failure_figures(ts, *model);
   ts.figures.seconds = timer.seconds();
   report_budgets(ts);
   return ts;

@@ -13,6 +13,7 @@
 #include "planner/int_packer.h"
 #include "planner/plan.h"
 #include "planner/state_registry.h"
+#include "reactive/failures/failure_model.h"
 #include "reactive/tprime/column.h"
 #include "reactive/tprime/kernels.h"
 #include "sas/pddl_text.h"
@@ -65,6 +66,14 @@ struct ExtendOptions {
   // (--keep-unrecoverable): also every state the searches met, recoverable or not (a repair
   // from those could only say "no path", which the online search says as well).
   bool prune_unrecoverable = true;
+  // A failure model (docs/failure-models.md): with it, the second situation's seeds are the
+  // states the model's events make from the plan's states (one event, then a second as
+  // `failure_pairs` allows, most likely first), the first situation is seeded where an
+  // action can have no effect, and the static atoms an event can delete become variables
+  // (static_events, events and exogenous_predicates then do not apply). Null: the seeding
+  // above, the paper's.
+  std::shared_ptr<const FailureModel> failures;
+  long long failure_pairs = 500;  // seeds of two events at most
 };
 
 // Seeds of one situation at one step: tried = connected + unconnected + cut.
@@ -79,6 +88,28 @@ struct SeedCounts {
 struct StepFigures {
   SeedCounts no_effect;  // first situation
   SeedCounts exogenous;  // second situation
+};
+
+// What a failure model made of T': the probability per tick of one failure at the plan's
+// (own) steps, summed over the steps, and how much of it T' answers by lookup. A failure is
+// an event after which the plan no longer works from there (K_i broken), or a no-effect.
+struct FailureFigures {
+  bool model = false;
+  std::string path;         // the model file
+  int event_instances = 0;  // ground events of the model on the problem
+  double mass = 0;          // of the failures
+  double covered = 0;       // of them: a state of T' with a stored recovery (or a retry)
+  double harmless = 0;      // events after which the plan still works: not failures
+  double outside = 0;       // failures whose state T' cannot hold (outside the task, ...)
+  double no_effect_mass = 0;
+  double no_effect_around = 0;  // of it: T' also holds a way around the action
+  long long single_seeds = 0;
+  long long pair_seeds = 0;  // second events seeded, most likely first
+  double pair_mass = 0;      // of every pair of events met (second order: apart from mass)
+  double pair_seeded = 0;
+  double pair_covered = 0;
+  // The chance that a failure drawn from the model is answered from T' without search.
+  double coverage() const { return mass > 0 ? covered / mass : 1; }
 };
 
 struct ExtendFigures {
@@ -97,6 +128,7 @@ struct ExtendFigures {
   double seconds = 0;
   std::vector<StepFigures> steps;  // per plan step i = 0 .. n-1 (seeds at s_i)
   int static_variables = 0;        // static atoms made variables for the static events
+  FailureFigures failures;
 };
 
 struct Transition {
@@ -138,6 +170,12 @@ struct TransitionSystem {
   Column<int> next_op;
   Column<int> next_state;
   Column<int> rejoin_step;
+  // Seeds of a failure model: the event(s) that make the state from s_step, an index into
+  // seed_labels ("(block-path dust-storm w2 w1)"; a second event after a space), or -1;
+  // and the probability per tick of the failures that make it there, in units of 10^-12.
+  Column<int> seed_event;
+  Column<long long> seed_ppt;
+  std::vector<std::string> seed_labels;
 
   // Transitions in compressed sparse rows: those of state s are edge_to / edge_op at
   // [out_begin[s], out_begin[s + 1]).
@@ -183,6 +221,8 @@ void for_each_state_field(TS& ts, F&& f) {
   f("next_op", ts.next_op, -1, ops - 1);
   f("next_state", ts.next_state, -1, count - 1);
   f("rejoin_step", ts.rejoin_step, -1, n);
+  f("seed_event", ts.seed_event, -1, static_cast<long long>(ts.seed_labels.size()) - 1);
+  f("seed_ppt", ts.seed_ppt, 0, 1LL << 50);
 }
 
 // An empty T' for `task`: the packer and an empty registry.

@@ -11,7 +11,7 @@
 
 namespace mars::reactive {
 
-inline constexpr int kTsBinaryVersion = 1;
+inline constexpr int kTsBinaryVersion = 2;  // 2: a failure model's seed fields
 
 // The whole file's bytes.
 std::string ts_to_binary(const TransitionSystem& ts);

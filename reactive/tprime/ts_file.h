@@ -11,7 +11,7 @@
 
 namespace mars::reactive {
 
-inline constexpr int kTsFormatVersion = 2;
+inline constexpr int kTsFormatVersion = 3;  // 3: a failure model's seed fields
 
 nlohmann::json ts_to_json(const TransitionSystem& ts);
 void write_ts_file(const std::string& path, const TransitionSystem& ts);

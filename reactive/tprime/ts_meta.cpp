@@ -32,6 +32,43 @@ SeedCounts counts_from_json(const json& j) {
   return c;
 }
 
+json failures_to_json(const FailureFigures& f) {
+  return {{"model", f.path},
+          {"event_instances", f.event_instances},
+          {"mass", f.mass},
+          {"covered", f.covered},
+          {"coverage", f.coverage()},
+          {"harmless", f.harmless},
+          {"outside", f.outside},
+          {"no_effect_mass", f.no_effect_mass},
+          {"no_effect_around", f.no_effect_around},
+          {"single_seeds", f.single_seeds},
+          {"pair_seeds", f.pair_seeds},
+          {"pair_mass", f.pair_mass},
+          {"pair_seeded", f.pair_seeded},
+          {"pair_covered", f.pair_covered}};
+}
+
+FailureFigures failures_from_json(const json& j) {
+  FailureFigures f;
+  if (!j.is_object()) return f;
+  f.model = true;
+  f.path = j.value("model", "");
+  f.event_instances = j.value("event_instances", 0);
+  f.mass = j.value("mass", 0.0);
+  f.covered = j.value("covered", 0.0);
+  f.harmless = j.value("harmless", 0.0);
+  f.outside = j.value("outside", 0.0);
+  f.no_effect_mass = j.value("no_effect_mass", 0.0);
+  f.no_effect_around = j.value("no_effect_around", 0.0);
+  f.single_seeds = j.value("single_seeds", 0LL);
+  f.pair_seeds = j.value("pair_seeds", 0LL);
+  f.pair_mass = j.value("pair_mass", 0.0);
+  f.pair_seeded = j.value("pair_seeded", 0.0);
+  f.pair_covered = j.value("pair_covered", 0.0);
+  return f;
+}
+
 }  // namespace
 
 json ts_meta_to_json(const TransitionSystem& ts) {
@@ -49,45 +86,50 @@ json ts_meta_to_json(const TransitionSystem& ts) {
   for (const StepFigures& s : f.steps)
     steps.push_back(
         {{"no_effect", counts_to_json(s.no_effect)}, {"exogenous", counts_to_json(s.exogenous)}});
-  return {{"options",
-           {{"agent", ts.options.agent},
-            {"team", ts.options.team},
-            {"rejoin", rejoin_name(ts.options.rejoin)},
-            {"match", match_name(ts.options.match)},
-            {"seed_budget", ts.options.seed_budget},
-            {"max_states", ts.options.max_states},
-            {"first_situation", ts.options.first_situation},
-            {"exogenous", ts.options.exogenous},
-            {"events", events_name(ts.options.events)},
-            {"static_events", static_events_name(ts.options.static_events)},
-            {"exogenous_predicates", ts.options.exogenous_predicates},
-            {"prune_unrecoverable", ts.options.prune_unrecoverable}}},
-          {"figures",
-           {{"states", ts.num_states()},
-            {"transitions", ts.num_transitions()},
-            {"bytes_per_state", ts.bytes_per_state()},
-            {"seeds_no_effect", f.seeds_no_effect},
-            {"seeds_exogenous", f.seeds_exogenous},
-            {"seeds_connected", f.seeds_connected},
-            {"seeds_unconnected", f.seeds_unconnected},
-            {"seeds_budget_hit", f.seeds_budget_hit},
-            {"seeds_untried", f.seeds_untried},
-            {"static_variables", f.static_variables},
-            {"steps", std::move(steps)},
-            {"expansions", f.expansions},
-            {"states_pruned", f.states_pruned},
-            {"transitions_pruned", f.transitions_pruned},
-            {"state_budget_hit", f.state_budget_hit},
-            {"time_limit_hit", f.time_limit_hit},
-            {"memory_limit_hit", f.memory_limit_hit},
-            {"seconds", f.seconds}}},
-          {"plan", {{"operators", ts.plan.operators}, {"cost", ts.plan.cost}}},
-          {"num_variables", ts.task.num_variables()},
-          {"num_states", ts.num_states()},
-          {"plan_states", ts.plan_state_ids},
-          {"kernels", std::move(kernels)},
-          {"task", sas::task_to_json(ts.task)},
-          {"source", sas::pddl_text_to_source(ts.pddl)}};
+  json out = {{"options",
+               {{"agent", ts.options.agent},
+                {"team", ts.options.team},
+                {"rejoin", rejoin_name(ts.options.rejoin)},
+                {"match", match_name(ts.options.match)},
+                {"seed_budget", ts.options.seed_budget},
+                {"max_states", ts.options.max_states},
+                {"first_situation", ts.options.first_situation},
+                {"exogenous", ts.options.exogenous},
+                {"events", events_name(ts.options.events)},
+                {"static_events", static_events_name(ts.options.static_events)},
+                {"exogenous_predicates", ts.options.exogenous_predicates},
+                {"prune_unrecoverable", ts.options.prune_unrecoverable},
+                {"failures", ts.options.failures ? json(ts.options.failures->path) : json()},
+                {"failure_pairs", ts.options.failure_pairs}}},
+              {"figures",
+               {{"states", ts.num_states()},
+                {"transitions", ts.num_transitions()},
+                {"bytes_per_state", ts.bytes_per_state()},
+                {"seeds_no_effect", f.seeds_no_effect},
+                {"seeds_exogenous", f.seeds_exogenous},
+                {"seeds_connected", f.seeds_connected},
+                {"seeds_unconnected", f.seeds_unconnected},
+                {"seeds_budget_hit", f.seeds_budget_hit},
+                {"seeds_untried", f.seeds_untried},
+                {"static_variables", f.static_variables},
+                {"steps", std::move(steps)},
+                {"expansions", f.expansions},
+                {"states_pruned", f.states_pruned},
+                {"transitions_pruned", f.transitions_pruned},
+                {"state_budget_hit", f.state_budget_hit},
+                {"time_limit_hit", f.time_limit_hit},
+                {"memory_limit_hit", f.memory_limit_hit},
+                {"seconds", f.seconds}}},
+              {"plan", {{"operators", ts.plan.operators}, {"cost", ts.plan.cost}}},
+              {"num_variables", ts.task.num_variables()},
+              {"num_states", ts.num_states()},
+              {"plan_states", ts.plan_state_ids},
+              {"kernels", std::move(kernels)},
+              {"task", sas::task_to_json(ts.task)},
+              {"source", sas::pddl_text_to_source(ts.pddl)},
+              {"seed_labels", ts.seed_labels}};
+  if (f.failures.model) out["figures"]["failures"] = failures_to_json(f.failures);
+  return out;
 }
 
 void ts_meta_from_json(const json& j, const JsonReader& in, TransitionSystem& ts) {
@@ -145,6 +187,7 @@ void ts_meta_from_json(const json& j, const JsonReader& in, TransitionSystem& ts
     ts.figures.time_limit_hit = f.value("time_limit_hit", false);
     ts.figures.memory_limit_hit = f.value("memory_limit_hit", false);
     ts.figures.seconds = f.value("seconds", 0.0);
+    if (f.contains("failures")) ts.figures.failures = failures_from_json(f["failures"]);
     if (f.contains("steps") && f["steps"].is_array())
       for (const json& s : f["steps"])
         if (s.is_object())
@@ -152,6 +195,11 @@ void ts_meta_from_json(const json& j, const JsonReader& in, TransitionSystem& ts
                                       counts_from_json(s.value("exogenous", json()))});
   }
   if (const json* source = in.find(j, "source", "")) ts.pddl = sas::pddl_text_from_source(*source);
+  ts.options.failure_pairs = options.value("failure_pairs", ts.options.failure_pairs);
+  // The events of a failure model's seeds: the per-state field seed_event indexes them.
+  const json& labels = in.array(in.member(j, "seed_labels", ""), "seed_labels");
+  for (std::size_t k = 0; k < labels.size(); ++k)
+    ts.seed_labels.push_back(in.string(labels[k], json_index("seed_labels", k)));
 
   const json& plan = in.object(in.member(j, "plan", ""), "plan");
   const json& plan_ops = in.array(in.member(plan, "operators", "plan"), "plan.operators");

@@ -1,0 +1,69 @@
+// T' seeded from a failure model (ExtendOptions::failures, docs/failure-models.md): the
+// plan executed on the PDDL (reactive/failures/ground_model.h), and at each step s_i the
+// states its events make, read on T''s task the way an agent observes them. A state after
+// which the plan still works from s_i (it has K_i) is no failure; one T' cannot hold is
+// counted, not seeded; the rest are the second situation's seeds, one event first, then
+// two as the budget allows, most likely first. The first situation is seeded where the
+// next action can have no effect. After the searches, T' records each seed's events and
+// probability and the share of the model's failures it answers by lookup.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/limits.h"
+#include "reactive/failures/ground_model.h"
+#include "reactive/tprime/transition_system.h"
+
+namespace mars::reactive {
+
+struct ModelSeed {
+  int step = 0;            // seeded at s_step
+  std::vector<int> state;  // over T''s task
+  int var = -1;            // the first variable it changes, and its value (for messages)
+  int value = -1;
+  int changed_var = -1;    // the variable it changes when it changes one only, else -1
+  double probability = 0;  // per tick, at s_step
+  int label = -1;          // index into ModelSeeds::labels
+  bool second = false;     // made by two events
+};
+
+struct ModelSeeds {
+  std::vector<std::string> labels;
+  std::vector<ModelSeed> seeds;   // one event, most likely first; then two events
+  std::vector<double> no_effect;  // per step i: the probability that a_{i+1} has no effect
+  FailureFigures figures;         // the part known before the searches
+};
+
+class ModelSeeder {
+ public:
+  // Grounds the model on `pddl` and runs the plan on it. Throws InputError when the plan's
+  // actions do not run on that PDDL.
+  ModelSeeder(const sas::Task& plan_task, const planner::Plan& plan, const sas::PddlText& pddl,
+              std::shared_ptr<const FailureModel> model, ResourceLimits& limits);
+  ~ModelSeeder();
+
+  // The static atoms (indices into plan_task.static_atoms) that an event of the model can
+  // delete and an operator relies on: T' holds them as variables.
+  const std::vector<int>& static_atoms() const { return static_atoms_; }
+  // The seeds over T' as far as it is built (its task, options and kernels), from its plan
+  // states s_0 .. s_n.
+  ModelSeeds seeds(const TransitionSystem& ts,
+                   const std::vector<std::vector<int>>& plan_states) const;
+
+ private:
+  std::shared_ptr<const FailureModel> model_;
+  GroundModel ground_;
+  std::vector<AtomState> plan_states_;  // the PDDL states along the plan
+  std::vector<int> static_atoms_;
+};
+
+// After the searches, before the pruning: seed_event, seed_ppt and seed_labels of T'
+// (-1 and 0 everywhere without a model).
+void record_model_seeds(TransitionSystem& ts, const ModelSeeds* seeds);
+// After the costs: ts.figures.failures, the share of the model's failures T' answers.
+void finish_failure_figures(TransitionSystem& ts, const ModelSeeds& seeds);
+
+}  // namespace mars::reactive

@@ -1,0 +1,304 @@
+// Failure models (docs/failure-models.md): T' seeded from the states a domain's events make,
+// repair naming the event, and bad models refused with the place and the reason.
+#include <algorithm>
+#include <catch2/catch.hpp>
+
+#include "core/error.h"
+#include "core/file_io.h"
+#include "parser/atom_text.h"
+#include "parser/parser.h"
+#include "reactive/execution/agent_plan.h"
+#include "reactive/failures/ground_model.h"
+#include "reactive/repair/answer_json.h"
+#include "reactive/tprime/seed_events.h"
+#include "reactive/tprime/ts_binary.h"
+#include "reactive/tprime/ts_file.h"
+#include "tests/reactive/world.h"
+#include "tests/support/test_support.h"
+#include "validate/execution.h"
+
+using namespace mars;
+using namespace mars::reactive;
+
+namespace {
+
+std::filesystem::path mars_file(const std::string& name) { return test::source_dir() / name; }
+
+std::shared_ptr<const FailureModel> model_at(const std::filesystem::path& path,
+                                             const sas::PddlText& pddl) {
+  ResourceLimits limits(std::nullopt, std::nullopt);
+  return std::make_shared<const FailureModel>(load_failure_model(path.string(), pddl, limits));
+}
+
+// The message of the InputError that reading `model_text` (written beside `events_text`,
+// when given, as events.pddl) against the Mars example throws; "" when it reads.
+std::string refusal(const std::string& model_text, const std::string& events_text = "") {
+  test::TempDir dir;
+  test::write_text(dir / "model.json", model_text);
+  if (!events_text.empty()) test::write_text(dir / "events.pddl", events_text);
+  const auto domain = mars_file("domains/mars/domain.pddl");
+  const auto problem = mars_file("problems/mars/paper.pddl");
+  const sas::PddlText pddl{domain.string(), problem.string(), read_file(domain.string()),
+                           read_file(problem.string())};
+  try {
+    model_at(dir / "model.json", pddl);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string model_with(const std::string& members) {
+  return R"({"format": "mars-failures", "version": 1, )" + members + "}";
+}
+
+int differing_variables(const std::vector<int>& a, const std::vector<int>& b) {
+  int n = 0;
+  for (std::size_t v = 0; v < a.size(); ++v) n += a[v] != b[v];
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("the Mars model's storm seeds the paper's blocked path, and T' repairs it by lookup",
+          "[reactive][failures]") {
+  const auto planned =
+      test::plan_pddl(mars_file("domains/mars/domain.pddl"), mars_file("problems/mars/paper.pddl"));
+  REQUIRE(planned);
+  ExtendOptions options;
+  options.agent = "rover-a";
+  options.failures = model_at(mars_file("domains/mars/failures.json"), planned->pddl);
+  const TransitionSystem ts = extend(planned->task, planned->plan, options, planned->pddl);
+
+  // The paper's s_5: s_0 without (path w2 w1), as problems/mars/blocked.json gives it.
+  const ObservationReader reader(ts.task, ts.pddl);
+  const Observation blocked = reader.read(
+      read_state_json_file(mars_file("problems/mars/blocked.json").string()), "blocked.json");
+  REQUIRE_FALSE(blocked.outside());
+  const int id = ts.find(blocked.state);
+  REQUIRE(id >= 0);
+  CHECK(ts.kind_of(id) == StateKind::Exogenous);
+  const auto why = explain_state(ts, id, 0);
+  REQUIRE(why);
+  CHECK(why->events == std::vector<std::string>{"(block-path dust-storm w2 w1)"});
+  CHECK(why->step == 0);
+  // 0.06 per tick for the storm, shared by the six paths it can block at s_0.
+  CHECK(why->probability == Approx(0.01).epsilon(1e-6));
+  CHECK_FALSE(explain_state(ts, id, 1));  // not what an event does to s_1
+
+  const RepairContext context(ts);
+  RepairQuery query;
+  query.observation = blocked;
+  const RepairAnswer answer = repair(context, query);
+  CHECK(answer.status == RepairStatus::Repaired);
+  CHECK(answer.expanded == 0);  // by lookup, no search
+  CHECK(test::recovery_actions(ts, answer) ==
+        std::vector<std::string>{"(navigate rover-a w2 w3)", "(navigate rover-a w3 w1)"});
+  CHECK(answer.resume_step == 1);
+  REQUIRE(answer.event);
+  const nlohmann::json json = answer_to_json(ts, query, answer);
+  CHECK(json["located"]["event"]["actions"][0] == "(block-path dust-storm w2 w1)");
+  CHECK(test::check_in_world(ts, blocked, answer).valid);
+
+  // The lander relocated out of sight before the report is a failure rover A cannot fix
+  // alone: T' holds it, without a recovery, so it claims less than all of the mass.
+  const FailureFigures& f = ts.figures.failures;
+  CHECK(f.model);
+  CHECK(f.mass > 0);
+  CHECK(f.coverage() > 0.5);
+  CHECK(f.coverage() < 1);
+  CHECK(f.covered < f.mass);
+  CHECK(f.harmless > 0);  // blocking a path the plan does not take
+  // Of the states one event makes, only the lander gone out of sight is without recovery
+  // (two events may block both paths to the rock).
+  int unrecoverable = 0;
+  for (int s = 0; s < ts.num_states(); ++s) {
+    const auto events = explain_state(ts, s, std::nullopt);
+    if (!events || events->events.size() != 1 || ts.cost_to_go[s] != kNoPath) continue;
+    ++unrecoverable;
+    CHECK(events->events[0] == "(relocate lander-l w2 w4)");
+  }
+  CHECK(unrecoverable > 0);
+}
+
+TEST_CASE("a failure model's seeds and figures survive ts.json and the binary T'",
+          "[reactive][failures]") {
+  const auto planned =
+      test::plan_pddl(mars_file("domains/mars/domain.pddl"), mars_file("problems/mars/paper.pddl"));
+  REQUIRE(planned);
+  ExtendOptions options;
+  options.agent = "rover-a";
+  options.failures = model_at(mars_file("domains/mars/failures.json"), planned->pddl);
+  const TransitionSystem ts = extend(planned->task, planned->plan, options, planned->pddl);
+  test::TempDir dir;
+  write_ts_file((dir / "ts.json").string(), ts);
+  write_file_atomically((dir / "ts.mars").string(), ts_to_binary(ts));
+  for (const char* name : {"ts.json", "ts.mars"}) {
+    INFO(name);
+    const TransitionSystem back = read_ts_file((dir / name).string());
+    REQUIRE(back.num_states() == ts.num_states());
+    CHECK(back.seed_labels == ts.seed_labels);
+    CHECK(std::equal(back.seed_event.span().begin(), back.seed_event.span().end(),
+                     ts.seed_event.span().begin()));
+    CHECK(std::equal(back.seed_ppt.span().begin(), back.seed_ppt.span().end(),
+                     ts.seed_ppt.span().begin()));
+    CHECK(back.figures.failures.mass == Approx(ts.figures.failures.mass));
+    CHECK(back.figures.failures.coverage() == Approx(ts.figures.failures.coverage()));
+  }
+}
+
+TEST_CASE(
+    "a logistics00 event that moves a truck and its package seeds both changes, and "
+    "repair from them holds in the PDDL",
+    "[reactive][failures][benchmarks]") {
+  const auto benchmarks = test::benchmarks_dir();
+  if (!benchmarks) {
+    WARN("benchmark folder absent (MARS_BENCHMARKS_DIR): skipped");
+    return;
+  }
+  const auto domain = *benchmarks / "logistics00" / "domain.pddl";
+  const auto problem = *benchmarks / "logistics00" / "p01.pddl";
+  const auto planned = test::plan_pddl(domain, problem);
+  REQUIRE(planned);
+  ExtendOptions options;
+  options.failures = model_at(mars_file("domains/logistics00/failures.json"), planned->pddl);
+  const TransitionSystem ts = extend(planned->task, planned->plan, options, planned->pddl);
+
+  // The world the event makes, at the PDDL level with the validator's semantics: the plan's
+  // first `step` actions, then the event as an action of the domain with the model's
+  // events added.
+  const pddl::ParsedTask parsed =
+      pddl::load_task_text(planned->pddl.domain, planned->pddl.domain_file, planned->pddl.problem,
+                           planned->pddl.problem_file);
+  const pddl::Domain with_events = options.failures->with_events(parsed.domain);
+  auto world_after = [&](int step, const std::string& event) {
+    validate::Execution world(with_events, parsed.problem);
+    auto apply = [&](const std::string& action) {
+      std::size_t pos = 0;
+      const pddl::AtomText a = pddl::read_atom(action, pos, "action");
+      REQUIRE_FALSE(world.apply({a.name, a.args, 0, 0}, 1));
+    };
+    for (int i = 0; i < step; ++i)
+      apply(planner::pddl_action(ts.task.operators[ts.plan.operators[i]].name));
+    apply(event);
+    return world.true_atoms();
+  };
+
+  const ObservationReader reader(ts.task, ts.pddl);
+  int misroutes = 0;
+  for (int id = 0; id < ts.num_states(); ++id) {
+    const auto why = explain_state(ts, id, std::nullopt);
+    if (!why || why->events.size() != 1 || why->events[0].rfind("(misroute ", 0) != 0) continue;
+    INFO(why->events[0] << " at step " << why->step);
+    ++misroutes;
+    const std::vector<int> state = ts.state(id);
+    // The truck's variable and the package's.
+    CHECK(differing_variables(state, ts.state(ts.plan_state_ids[why->step])) == 2);
+    const Observation seen =
+        reader.read(atoms_as_observed(world_after(why->step, why->events[0])), "world");
+    REQUIRE_FALSE(seen.outside());
+    CHECK(seen.state == state);  // the seed is the world the event makes, as observed
+    const RepairContext context(ts);
+    RepairQuery query;
+    query.observation = seen;
+    const RepairAnswer answer = repair(context, query);
+    REQUIRE(back_on_plan(answer));
+    CHECK(answer.status == RepairStatus::Repaired);
+    const validate::ValidationReport report = test::check_in_world(ts, seen, answer);
+    CHECK(report.valid);
+  }
+  CHECK(misroutes > 0);
+  CHECK(ts.figures.failures.single_seeds > 0);
+  CHECK(ts.figures.failures.pair_seeds > 0);
+}
+
+TEST_CASE("bad failure models are refused with the place and the reason", "[reactive][failures]") {
+  // A probability outside [0, 1]: the key, located in the model file.
+  std::string e = refusal(model_with(R"("events": {"block-path": {"probability": 1.5}})"));
+  CHECK_THAT(e, Catch::Contains("model.json:1:"));
+  CHECK_THAT(e, Catch::Contains("events.block-path.probability"));
+  CHECK_THAT(e, Catch::Contains("[0, 1]"));
+  e = refusal(model_with(R"("no_effect": {"default": -0.1})"));
+  CHECK_THAT(e, Catch::Contains("no_effect.default"));
+  e = refusal(model_with(R"("events": {"block-path": {"rate": -1}})"));
+  CHECK_THAT(e, Catch::Contains("events.block-path.rate"));
+  e = refusal(model_with(R"("events": {"block-path": {"probability": 0.1, "rate": 1}})"));
+  CHECK_THAT(e, Catch::Contains("either"));
+  // Names the domain does not have.
+  e = refusal(model_with(R"("events": {"meteor": {"probability": 0.1}})"));
+  CHECK_THAT(e, Catch::Contains("events.meteor"));
+  CHECK_THAT(e, Catch::Contains("no action 'meteor'"));
+  e = refusal(model_with(R"("no_effect": {"navigte": 0.1})"));
+  CHECK_THAT(e, Catch::Contains("no_effect.navigte"));
+  e = refusal(model_with(R"("events": {"block-path": {"probability": 0.1}},
+                            "no_effect": {"block-path": 0.1})"));
+  CHECK_THAT(e, Catch::Contains("is an event"));
+  e = refusal(model_with(R"("evnets": {})"));
+  CHECK_THAT(e, Catch::Contains("evnets"));
+
+  // An unknown predicate in an event schema: the events file, line and column.
+  const std::string events_head =
+      "(define (domain mars-events)\n  (:requirements :strips :typing)\n";
+  e = refusal(
+      model_with(R"("events_file": "events.pddl", "events": {"gust": {"probability": 0.1}})"),
+      events_head +
+          "  (:action gust :parameters (?s - store)\n"
+          "    :precondition (emptyy ?s) :effect (full ?s)))\n");
+  CHECK_THAT(e, Catch::Contains("events.pddl:4:"));
+  CHECK_THAT(e, Catch::Contains("emptyy"));
+  // A schema that can never apply: the schema, located.
+  e = refusal(
+      model_with(R"("events_file": "events.pddl", "events": {"gust": {"probability": 0.1}})"),
+      events_head +
+          "  (:action gust :parameters (?s - store)\n"
+          "    :precondition (and (empty ?s) (not (empty ?s))) :effect (full ?s)))\n");
+  CHECK_THAT(e, Catch::Contains("events.pddl:3:"));
+  CHECK_THAT(e, Catch::Contains("can never apply"));
+  // A schema without a probability, one named like a domain action, a predicate declared.
+  e = refusal(model_with(R"("events_file": "events.pddl")"),
+              events_head + "  (:action gust :parameters (?s - store) :effect (full ?s)))\n");
+  CHECK_THAT(e, Catch::Contains("events.pddl:3:"));
+  CHECK_THAT(e, Catch::Contains("no probability"));
+  e = refusal(
+      model_with(R"("events_file": "events.pddl", "events": {"drop": {"probability": 0.1}})"),
+      events_head + "  (:action drop :parameters (?s - store) :effect (full ?s)))\n");
+  CHECK_THAT(e, Catch::Contains("events.pddl:3:"));
+  CHECK_THAT(e, Catch::Contains("name of an action of the domain"));
+  e = refusal(model_with(R"("events_file": "events.pddl")"),
+              events_head + "  (:predicates (windy))\n)\n");
+  CHECK_THAT(e, Catch::Contains("events.pddl:3:"));
+  CHECK_THAT(e, Catch::Contains("declare the predicates in the domain"));
+  // A good model reads.
+  CHECK(refusal(model_with(
+            R"("events": {"block-path": {"probability": 0.1}}, "no_effect": {"default": 0.05})")) ==
+        "");
+}
+
+TEST_CASE("mars extend --failures refuses a bad model with exit 31 and writes nothing",
+          "[reactive][failures][cli]") {
+  test::TempDir dir;
+  const auto domain = mars_file("domains/mars/domain.pddl").string();
+  const auto problem = mars_file("problems/mars/paper.pddl").string();
+  REQUIRE(test::run_mars({"-q", "plan", domain, problem, "-o", (dir / "plan.json").string()})
+              .exit_code == 0);
+  test::write_text(dir / "bad.json", model_with(R"("events": {"block-path": {"probability": 2}})"));
+  const test::CommandOutput bad =
+      test::run_mars({"extend", (dir / "plan.json").string(), "--failures",
+                      (dir / "bad.json").string(), "-o", (dir / "ts.mars").string()});
+  CHECK(bad.exit_code == 31);
+  CHECK_THAT(bad.err, Catch::Contains("events.block-path.probability"));
+  CHECK_FALSE(std::filesystem::exists(dir / "ts.mars"));
+
+  const test::CommandOutput good = test::run_mars(
+      {"extend", (dir / "plan.json").string(), "--agent", "rover-a", "--failures",
+       mars_file("domains/mars/failures.json").string(), "-o", (dir / "ts.mars").string()});
+  REQUIRE(good.exit_code == 0);
+  CHECK_THAT(good.err, Catch::Contains("T' answers"));
+  const test::CommandOutput answer =
+      test::run_mars({"repair", (dir / "ts.mars").string(), "--state",
+                      mars_file("problems/mars/blocked.json").string()});
+  CHECK(answer.exit_code == 0);
+  const nlohmann::json json = nlohmann::json::parse(answer.out);
+  CHECK(json["status"] == "repaired");
+  CHECK(json["located"]["event"]["actions"][0] == "(block-path dust-storm w2 w1)");
+}

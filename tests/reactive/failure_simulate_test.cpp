@@ -1,0 +1,150 @@
+// The simulated world of `mars simulate`: from a failure model (its events and no-effect
+// draws) and from the variable-level random model, every world a run makes keeps the
+// task's mutex groups, as its events log replayed apart from the simulator shows.
+#include <catch2/catch.hpp>
+
+#include "core/file_io.h"
+#include "reactive/control/simulate.h"
+#include "reactive/failures/ground_model.h"
+#include "reactive/failures/mutex_groups.h"
+#include "reactive/transport/bus.h"
+#include "tests/reactive/world_replay.h"
+#include "tests/support/test_support.h"
+
+using namespace mars;
+using namespace mars::reactive;
+
+namespace {
+
+std::filesystem::path mars_file(const std::string& name) { return test::source_dir() / name; }
+
+sas::PddlText pddl_of(const std::filesystem::path& domain, const std::filesystem::path& problem) {
+  return {domain.string(), problem.string(), read_file(domain.string()),
+          read_file(problem.string())};
+}
+
+struct Run {
+  SimulateResult result;
+  test::ReplayReport replay;
+};
+
+Run run(const sas::PddlText& pddl, const SimulateOptions& options) {
+  std::vector<nlohmann::json> log;
+  InProcessBus bus([&](const Message& m) { log.push_back(m.to_json()); });
+  ResourceLimits limits(std::nullopt, std::nullopt);
+  Run out;
+  out.result = simulate(pddl, options, bus, limits);
+  out.replay = test::replay_log(pddl, log);
+  return out;
+}
+
+SimulateOptions with_model(const sas::PddlText& pddl, const std::filesystem::path& model,
+                           std::uint64_t seed, const std::vector<std::string>& team = {}) {
+  ResourceLimits limits(std::nullopt, std::nullopt);
+  SimulateOptions options;
+  options.parties.team = team;
+  options.max_ticks = 200;
+  options.random.seed = seed;
+  options.random.model =
+      std::make_shared<const FailureModel>(load_failure_model(model.string(), pddl, limits));
+  options.parties.extend.failures = options.random.model;
+  return options;
+}
+
+// Runs `seeds` seeds; checks each replay and returns how many failures T' answered, of how many.
+std::pair<int, int> check_runs(const sas::PddlText& pddl, const std::filesystem::path& model,
+                               int seeds, const std::vector<std::string>& team = {}) {
+  int model_events = 0, failures = 0, by_tprime = 0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    INFO("seed " << seed);
+    const Run r = run(pddl, with_model(pddl, model, seed, team));
+    CHECK(r.replay.violations.empty());
+    CHECK(r.replay.refused.empty());
+    CHECK(r.replay.goal == r.result.goal_reached);
+    model_events += r.replay.model_events;
+    for (const FailureRecord& f : r.result.failures) {
+      ++failures;
+      by_tprime += f.fixed_by == FixedBy::TPrime;
+    }
+  }
+  CHECK(model_events > 0);
+  return {by_tprime, failures};
+}
+
+}  // namespace
+
+TEST_CASE("a failure model's world: the Mars example and team, worlds the domain allows",
+          "[reactive][failures][simulate]") {
+  const auto domain = mars_file("domains/mars/domain.pddl");
+  const auto model = mars_file("domains/mars/failures.json");
+  const auto [alone, alone_failures] =
+      check_runs(pddl_of(domain, mars_file("problems/mars/paper.pddl")), model, 12);
+  const auto [team, team_failures] =
+      check_runs(pddl_of(domain, mars_file("problems/mars/team.pddl")), model, 6,
+                 {"rover-a", "rover-b", "lander-l"});
+  // The model's failures happen, and T' answers most of them.
+  CHECK(alone_failures + team_failures > 0);
+  CHECK(alone + team > (alone_failures + team_failures) / 2);
+}
+
+TEST_CASE("a failure model's world on benchmark domains keeps their mutex groups",
+          "[reactive][failures][simulate][benchmarks]") {
+  const auto benchmarks = test::benchmarks_dir();
+  if (!benchmarks) {
+    WARN("benchmark folder absent (MARS_BENCHMARKS_DIR): skipped");
+    return;
+  }
+  for (const char* name : {"logistics00", "rovers", "satellite"}) {
+    INFO(name);
+    const auto pddl = pddl_of(*benchmarks / name / "domain.pddl", *benchmarks / name / "p01.pddl");
+    check_runs(pddl, mars_file(std::string("domains/") + name + "/failures.json"), 6);
+  }
+}
+
+TEST_CASE("the variable-level random model never breaks a mutex group",
+          "[reactive][failures][simulate][benchmarks]") {
+  const auto benchmarks = test::benchmarks_dir();
+  if (!benchmarks) {
+    WARN("benchmark folder absent (MARS_BENCHMARKS_DIR): skipped");
+    return;
+  }
+  // Gripper: a ball carried by a gripper that is also free, were a ball's variable changed
+  // alone; logistics: a package's variable alone can change freely.
+  for (const char* name : {"gripper", "logistics00"}) {
+    const auto pddl = pddl_of(*benchmarks / name / "domain.pddl", *benchmarks / name / "p01.pddl");
+    int events = 0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      INFO(name << " seed " << seed);
+      SimulateOptions options;
+      options.max_ticks = 200;
+      options.random = {0.1, 0.5, seed, nullptr};
+      const Run r = run(pddl, options);
+      CHECK(r.replay.violations.empty());
+      events += r.replay.events;
+    }
+    CHECK(events > 0);
+  }
+}
+
+TEST_CASE("a change of one variable keeps the mutex groups only when it moves a token",
+          "[reactive][failures]") {
+  // A gripper's variable {free g, none}, a ball's {at b room, carry b g}, tied by the group
+  // {free g, carry b g}; a rover's position {at r w1, at r w2}; a path that can close.
+  sas::Task task;
+  task.variables = {{"var0", -1, {"Atom free(g)", "<none of those>"}},
+                    {"var1", -1, {"Atom at(b, room)", "Atom carry(b, g)"}},
+                    {"var2", -1, {"Atom at(r, w1)", "Atom at(r, w2)"}},
+                    {"var3", -1, {"Atom path(w1, w2)", "NegatedAtom path(w1, w2)"}}};
+  task.mutex_groups = {{{{0, 0}, {1, 1}}}, {{{1, 0}, {1, 1}}}, {{{2, 0}, {2, 1}}}, {{{3, 0}}}};
+  const std::vector<int> state = {0, 0, 0, 0};
+  task.initial_state = state;
+  // The ball picked up by a gripper that stays free: two atoms of one group.
+  CHECK_FALSE(keeps_mutex_groups(task, state, 1, 1));
+  // The gripper taken while it carries nothing: a group that held one atom holds none.
+  CHECK_FALSE(keeps_mutex_groups(task, state, 0, 1));
+  // The ball dropped by a gripper that stays taken: likewise.
+  CHECK_FALSE(keeps_mutex_groups(task, {1, 1, 0, 0}, 1, 0));
+  // The rover elsewhere, the path closed: the domain's own kind of change.
+  CHECK(keeps_mutex_groups(task, state, 2, 1));
+  CHECK(keeps_mutex_groups(task, state, 3, 1));
+}
