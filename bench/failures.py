@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Failure models (docs/failure-models.md): T' seeded from them, and the simulated world.
 
-For each modelled domain (mars: the paper's problem alone and the team; rovers, logistics00,
+For each modelled domain (mars: the paper's problem with rover A alone, and the team; rovers, logistics00,
 satellite: the first --problems problems, one agent) it reports:
 
 1. T' of the problem's plan (`mars plan`, then `mars extend` per agent): states and build
@@ -41,7 +41,7 @@ def instances(bench, domains, per_domain):
         model = ROOT / "domains" / name / "failures.json"
         if name == "mars":
             domain = ROOT / "domains/mars/domain.pddl"
-            out.append(("mars/paper", domain, ROOT / "problems/mars/paper.pddl", model, []))
+            out.append(("mars/paper", domain, ROOT / "problems/mars/paper.pddl", model, ["rover-a"]))
             out.append(("mars/team", domain, ROOT / "problems/mars/team.pddl", model, MARS_TEAM))
             continue
         folder = bench / name
@@ -119,7 +119,7 @@ def main():
     ap.add_argument("--benchmarks", default=os.environ.get("MARS_BENCHMARKS_DIR", str(ROOT.parent / "shared" / "benchmarks")))
     ap.add_argument("--domains", default="mars,rovers,logistics00,satellite")
     ap.add_argument("--problems", type=int, default=3)
-    ap.add_argument("--seeds", type=int, default=20)
+    ap.add_argument("--seeds", type=int, default=40)
     ap.add_argument("--max-ticks", type=int, default=300)
     ap.add_argument("--json", help="write all rows here")
     args = ap.parse_args()

@@ -93,7 +93,13 @@ void read_events_file(const std::string& path, const pddl::Domain& domain, Failu
   check.actions = events.actions;
   check.requirements.insert(check.requirements.end(), events.requirements.begin(),
                             events.requirements.end());
-  for (const std::string& w : pddl::check_domain(check, text)) warning("{}", w);
+  // The domain's own warnings (checked with the domain) would come out again, under the
+  // events file's name: only the events' are said.
+  pddl::Domain declarations = check;
+  declarations.actions.clear();
+  const std::vector<std::string> known = pddl::check_domain(declarations, text);
+  for (const std::string& w : pddl::check_domain(check, text))
+    if (std::find(known.begin(), known.end(), w) == known.end()) warning("{}", w);
   model.event_actions = std::move(events.actions);
   model.requirements = std::move(events.requirements);
 }

@@ -93,6 +93,12 @@ std::vector<int> TaskProjection::values_of(const AtomState& state) const {
   return values;
 }
 
+void TaskProjection::write(const std::vector<int>& values, AtomState& state) const {
+  for (int var = 0; var < task_.num_variables(); ++var)
+    for (int value = 0; value < static_cast<int>(value_atoms_[var].size()); ++value)
+      if (const int atom = value_atoms_[var][value]; atom >= 0) state[atom] = value == values[var];
+}
+
 std::string TaskProjection::mutex_violation(const std::vector<int>& values,
                                             const std::vector<int>& vars) const {
   std::vector<int> seen;

@@ -41,6 +41,9 @@ class TaskProjection {
   // The values of `state` on the task's variables alone (no check of the other atoms):
   // for a state known to be one of the task's (the plan's own states).
   std::vector<int> values_of(const AtomState& state) const;
+  // Writes `values` into `state`: each variable's atoms as its value says (the other atoms
+  // of `state` stay as they are).
+  void write(const std::vector<int>& values, AtomState& state) const;
 
  private:
   enum class Atom : char { Other, Value, StaticTrue, StaticFalse, Irrelevant, Unreached };

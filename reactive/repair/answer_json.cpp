@@ -41,7 +41,8 @@ json answer_to_json(const TransitionSystem& ts, const RepairQuery& query,
   }
   if (answer.event)
     located["event"] = {{"actions", answer.event->events},
-                        {"from_step", answer.event->step},
+                        {"at_steps", answer.event->at_steps},
+                        {"shows_at_step", answer.event->step},
                         {"probability", answer.event->probability}};
   json out = {{"status", status_name(answer.status)},
               {"located", located},

@@ -309,7 +309,7 @@ class Builder {
     }
     const ModelSeed* from_model = seed.model >= 0 ? &model_->seeds[seed.model] : nullptr;
     std::vector<int> seed_state = from_model ? from_model->state : plan_states[i];
-    seed_state[seed.var] = seed.value;
+    if (!from_model) seed_state[seed.var] = seed.value;
     const int id = add_state(seed_state, StateKind::Exogenous, i,
                              from_model ? from_model->changed_var : seed.var);
     if (id < 0) return SeedOutcome::Stopped;
@@ -346,9 +346,23 @@ class Builder {
       ts_.on_plan_step.owned()[ts_.plan_state_ids[i]] = on_plan_step(ts_, plan_states[i]);
     for (int i = 0; i < n; ++i)
       add_transition(ts_.plan_state_ids[i], ts_.plan_state_ids[i + 1], ts_.plan.operators[i]);
-
-    const std::vector<Seed> all = seeds(plan_states);
     ts_.figures.steps.assign(n, StepFigures{});
+    search_seeds(seeds(plan_states), plan_states);
+  }
+
+  // A failure model's seeds from `first` on (its second round, reactive/tprime/model_seeds.h).
+  void run_more(const std::vector<std::vector<int>>& plan_states, std::size_t first) {
+    std::vector<Seed> more;
+    for (std::size_t k = first; k < model_->seeds.size(); ++k) {
+      const ModelSeed& s = model_->seeds[k];
+      more.push_back({s.step, true, s.var, s.value, static_cast<int>(k)});
+    }
+    search_seeds(more, plan_states);
+  }
+
+  void search_seeds(const std::vector<Seed>& all,
+                    const std::vector<std::vector<int>>& plan_states) {
+    const int n = ts_.plan_length();
     for (const Seed& seed : all) {
       ++(seed.exogenous ? ts_.figures.steps[seed.step].exogenous.seeds
                         : ts_.figures.steps[seed.step].no_effect.seeds);
@@ -362,7 +376,7 @@ class Builder {
     for (std::size_t k = 0; k < all.size() && !stopped(); ++k) {
       outcome[k] = run_seed(all[k], plan_states);
       attempted[k] = 1;
-      if (outcome[k] == SeedOutcome::ExpansionBudget && all[k].exogenous)
+      if (outcome[k] == SeedOutcome::ExpansionBudget && all[k].exogenous && all[k].var >= 0)
         verbose("extend: step {}: seed {} := {} cut by the seed budget", all[k].step,
                 ts_.task.variables[all[k].var].name,
                 sas::value_name_to_pddl(ts_.task.variables[all[k].var].values[all[k].value]));
@@ -377,6 +391,8 @@ class Builder {
     // Seeds never reached (the time or state budget ran out first) stay untried.
     for (std::size_t k = 0; k < all.size(); ++k)
       if (attempted[k]) count(all[k], outcome[k]);
+    ts_.figures.seeds_connected = ts_.figures.seeds_unconnected = 0;  // summed again below
+    ts_.figures.seeds_budget_hit = ts_.figures.seeds_untried = 0;
     for (const StepFigures& step : ts_.figures.steps)
       for (const SeedCounts* c : {&step.no_effect, &step.exogenous}) {
         ts_.figures.seeds_connected += c->connected;
@@ -550,12 +566,18 @@ TransitionSystem extend(const sas::Task& plan_task, const planner::Plan& plan,
   for (int i = n - 1; i >= 0; --i)
     ts.suffix_cost[i] = ts.suffix_cost[i + 1] + task.operators[plan.operators[i]].cost;
 
-  const std::optional<ModelSeeds> model =
+  std::optional<ModelSeeds> model =
       seeder ? std::optional<ModelSeeds>(seeder->seeds(ts, plan_states)) : std::nullopt;
   ResourceLimits limits(options.time_limit_s, options.memory_limit_bytes);
   {
     Builder builder(ts, limits, model ? &*model : nullptr);
     builder.run(plan_states);
+    // A failure model's second round: events while the agent recovers, on T''s recoveries.
+    if (model && !builder.stopped()) {
+      compute_costs_to_go(ts);
+      const std::size_t first = model->seeds.size();
+      if (seeder->recovery_seeds(ts, plan_states, *model) > 0) builder.run_more(plan_states, first);
+    }
   }
   record_model_seeds(ts, model ? &*model : nullptr);
   compute_costs_to_go(ts);

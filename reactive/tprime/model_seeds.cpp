@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -29,57 +30,14 @@ struct Allowed {
   double probability = 0;
 };
 
-class StepSeeder {
- public:
-  StepSeeder(const GroundModel& ground, const TaskProjection& projection,
-             const std::vector<std::vector<int>>& by_schema)
-      : ground_(ground), projection_(projection), by_schema_(by_schema) {}
-
-  // Each schema of the model that fires at a tick happens to one of its instances whose
-  // result the world allows, drawn uniformly (reactive/control/failure_injector.h).
-  std::vector<Allowed> allowed(AtomState& state, const std::vector<int>& base) {
-    std::vector<Allowed> out;
-    const FailureModel& model = ground_.model();
-    for (std::size_t s = 0; s < by_schema_.size(); ++s) {
-      const double p = model.events[s].probability;
-      if (p <= 0) continue;
-      const std::size_t first = out.size();
-      for (int k : by_schema_[s]) {
-        const int branch = ground_.applicable(ground_.events()[k].branches, state);
-        if (branch < 0) continue;
-        changes_.clear();
-        ground_.apply(branch, state, changes_);
-        const Projection r = projection_.project(base, state, changes_);
-        GroundModel::undo(state, changes_);
-        if (r.kind == Projection::Kind::Outside || r.kind == Projection::Kind::MutexBroken) {
-          ++refused_;
-          continue;
-        }
-        out.push_back({branch, k, 0});
-      }
-      for (std::size_t k = first; k < out.size(); ++k)
-        out[k].probability = p / static_cast<double>(out.size() - first);
-    }
-    return out;
-  }
-  long long refused() const { return refused_; }
-
- private:
-  const GroundModel& ground_;
-  const TaskProjection& projection_;
-  const std::vector<std::vector<int>>& by_schema_;
-  std::vector<AtomChange> changes_;
-  long long refused_ = 0;
-};
-
-// The seed of `values`, changed from `base`.
-ModelSeed seed_of(int step, std::vector<int> values, const std::vector<int>& base, double p,
+// The seed of `values` at `step`, against the plan's state there.
+ModelSeed seed_of(int step, std::vector<int> values, const std::vector<int>& plan_state, double p,
                   int label, bool second) {
   ModelSeed seed;
   seed.step = step;
   int changed = 0;
   for (std::size_t v = 0; v < values.size(); ++v) {
-    if (values[v] == base[v]) continue;
+    if (values[v] == plan_state[v]) continue;
     if (changed++ == 0) {
       seed.var = static_cast<int>(v);
       seed.value = values[v];
@@ -114,6 +72,7 @@ ModelSeeder::ModelSeeder(const sas::Task& plan_task, const planner::Plan& plan,
           fmt::format("step {} of the plan, {}, does not run on this PDDL, so the failure "
                       "model cannot be grounded along the plan",
                       i + 1, action));
+    actions_.push_back(*branches);
     changes.clear();
     ground_.apply(branch, state, changes);
     plan_states_.push_back(state);
@@ -128,6 +87,293 @@ ModelSeeder::ModelSeeder(const sas::Task& plan_task, const planner::Plan& plan,
   }
 }
 
+namespace {
+
+// The seeding of one T': the model's events at every step, each run on to where it shows.
+class Seeding {
+ public:
+  Seeding(const TransitionSystem& ts, const std::vector<std::vector<int>>& plan_states,
+          const GroundModel& ground, const std::vector<AtomState>& pddl_states,
+          const std::vector<std::vector<int>>& actions, ModelSeeds& out)
+      : ts_(ts),
+        plan_states_(plan_states),
+        ground_(ground),
+        pddl_states_(pddl_states),
+        actions_(actions),
+        projection_(ts.task, ground),
+        out_(out),
+        n_(ts.plan_length()) {
+    by_schema_.resize(ground.model().events.size());
+    for (std::size_t k = 0; k < ground.events().size(); ++k)
+      by_schema_[ground.events()[k].schema].push_back(static_cast<int>(k));
+    // In a team, an agent's T' holds the failures that show at its own steps (the end of
+    // the plan is the lead's, the first of the team).
+    own_.assign(n_ + 1, 1);
+    if (!ts.options.team.empty()) {
+      std::vector<char> mine(ts.task.num_operators(), 0);
+      for (int op : agent_operators(ts.task, ts.options.agent, ts.options.team)) mine[op] = 1;
+      for (int i = 0; i < n_; ++i) own_[i] = mine[ts.plan.operators[i]];
+      own_[n_] = ts.options.agent == ts.options.team.front();
+    }
+  }
+
+  bool own(int step) const { return own_[step] != 0; }
+
+  // Each schema that fires at a tick happens to one of its instances whose result the
+  // world allows, drawn uniformly (reactive/control/failure_injector.h).
+  std::vector<Allowed> allowed(AtomState& state, const std::vector<int>& values) {
+    std::vector<Allowed> found;
+    const FailureModel& model = ground_.model();
+    for (std::size_t s = 0; s < by_schema_.size(); ++s) {
+      const double p = model.events[s].probability;
+      if (p <= 0) continue;
+      const std::size_t first = found.size();
+      for (int k : by_schema_[s]) {
+        const int branch = ground_.applicable(ground_.events()[k].branches, state);
+        if (branch < 0) continue;
+        scratch_.clear();
+        ground_.apply(branch, state, scratch_);
+        const Projection r = projection_.project(values, state, scratch_);
+        GroundModel::undo(state, scratch_);
+        if (r.kind == Projection::Kind::Outside || r.kind == Projection::Kind::MutexBroken) {
+          ++refused_;
+          continue;
+        }
+        found.push_back({branch, k, 0});
+      }
+      for (std::size_t k = first; k < found.size(); ++k)
+        found[k].probability = p / static_cast<double>(found.size() - first);
+    }
+    return found;
+  }
+
+  // The plan runs on from step `step` while its next action applies, in the SAS+ state (the
+  // monitor's check) and in the PDDL (the world's); returns the step it stops at (n: the
+  // plan ended). The PDDL changes go to `trail`.
+  int run_on(AtomState& state, std::vector<int>& values, int step,
+             std::vector<AtomChange>& trail) const {
+    for (; step < n_; ++step) {
+      const int op = ts_.plan.operators[step];
+      if (!planner::is_applicable(ts_.task, values, op)) break;
+      const int branch = ground_.applicable(actions_[step], state);
+      if (branch < 0) break;
+      ground_.apply(branch, state, trail);
+      values = planner::successor(ts_.task, values, op);
+    }
+    return step;
+  }
+
+  // A failure of probability `p` that shows at `step` in `values`; `broken`: T' cannot
+  // hold it.
+  void failure(int step, std::vector<int>& values, bool broken, double p, const std::string& label,
+               bool second) {
+    FailureFigures& f = out_.figures;
+    const int at = std::min(step, n_ - 1);  // the plan's end counts as its last step
+    if (!own(step)) return;
+    if (second) {
+      f.pair_mass += p;
+      if (broken || single_at_.count({at, values}) || taken_.count({at, values})) return;
+      if (const auto it = pair_at_.find({at, values}); it != pair_at_.end()) {
+        pairs_[it->second].probability += p;
+        return;
+      }
+      pair_at_.emplace(std::make_pair(at, values), pairs_.size());
+      pairs_.push_back(seed_of(at, values, plan_states_[at], p, label_of(label), true));
+      return;
+    }
+    f.mass += p;
+    if (broken) {
+      f.outside += p;
+      return;
+    }
+    if (const auto it = single_at_.find({at, values}); it != single_at_.end()) {
+      singles_[it->second].probability += p;  // another event, the same state
+      return;
+    }
+    single_at_.emplace(std::make_pair(at, values), singles_.size());
+    singles_.push_back(seed_of(at, values, plan_states_[at], p, label_of(label), false));
+  }
+
+  // The events of step i: each alone, and with a second one (before the first shows, or
+  // at the tick after it shows, before the agent has acted).
+  void step(int i, long long pair_budget) {
+    AtomState state = pddl_states_[i];
+    const std::vector<int>& base = plan_states_[i];
+    long long pairs_met = 0;
+    for (const Allowed& a : allowed(state, base)) {
+      std::vector<AtomChange> trail;
+      ground_.apply(a.branch, state, trail);
+      Projection r = projection_.project(base, state, trail);
+      const std::string first = event_label(a.instance, i);
+      if (r.kind == Projection::Kind::Inside && satisfies(r.values, ts_.kernels[i])) {
+        if (own(i)) out_.figures.harmless += a.probability;
+        // Two events of one tick, neither a failure alone.
+        if (pair_budget > 0)
+          second_events(state, r.values, i, a.probability, first, pairs_met, false);
+        GroundModel::undo(state, trail);
+        continue;
+      }
+      const bool broken = r.kind == Projection::Kind::BrokenStatic;
+      std::vector<int> values = r.values;
+      // Where it shows: the plan runs on from s_i while its next action applies (in the
+      // SAS+ state, the monitor's check, and in the PDDL, the world's); a second event may
+      // come on the way, or at the tick after it shows.
+      for (int k = i;; ++k) {
+        const int op = k < n_ ? ts_.plan.operators[k] : -1;
+        const int branch = op >= 0 && planner::is_applicable(ts_.task, values, op)
+                               ? ground_.applicable(actions_[k], state)
+                               : -1;
+        if (branch < 0) {
+          failure(k, values, broken, a.probability, first, false);
+          if (pair_budget > 0 && !broken)
+            second_events(state, values, k, a.probability, first, pairs_met, true);
+          break;
+        }
+        if (pair_budget > 0 && !broken)
+          second_events(state, values, k, a.probability, first, pairs_met, false);
+        ground_.apply(branch, state, trail);
+        values = planner::successor(ts_.task, values, op);
+      }
+      GroundModel::undo(state, trail);
+    }
+  }
+
+  // The second round: T' holds the first round's seeds, their recoveries and costs. Events
+  // while the agent follows the recovery from `first` and the plan after it (the agent's
+  // queue, `queue`): each runs on along the queue to where it shows. `met` counts what was
+  // looked at, up to `cap`.
+  void while_recovering(const ModelSeed& first, const std::vector<int>& queue, int recovery_length,
+                        int rejoin, long long& met, long long cap) {
+    AtomState state = pddl_states_[first.step];
+    projection_.write(first.state, state);
+    std::vector<int> values = first.state;
+    std::vector<AtomChange> trail;
+    const std::string label = out_.labels[first.label];  // a copy: labels grow below
+    for (std::size_t t = 0; t + 1 < queue.size(); ++t) {
+      const int branch = ground_.applicable(branches_of(queue[t]), state);
+      if (branch < 0 || !planner::is_applicable(ts_.task, values, queue[t])) break;
+      ground_.apply(branch, state, trail);
+      values = planner::successor(ts_.task, values, queue[t]);
+      for (const Allowed& b : allowed(state, values)) {
+        if (++met > cap) return;
+        std::vector<AtomChange> second;
+        ground_.apply(b.branch, state, second);
+        const Projection r = projection_.project(values, state, second);
+        std::vector<int> after = r.values;
+        std::size_t u = t + 1;
+        for (; u < queue.size(); ++u) {
+          const int next = ground_.applicable(branches_of(queue[u]), state);
+          if (next < 0 || !planner::is_applicable(ts_.task, after, queue[u])) break;
+          ground_.apply(next, state, second);
+          after = planner::successor(ts_.task, after, queue[u]);
+        }
+        GroundModel::undo(state, second);
+        if (u == queue.size() && planner::satisfies_goal(ts_.task, after)) continue;  // harmless
+        // Where it shows: a recovery action is the agent's own; a plan step, its owner's.
+        const int u_step = static_cast<int>(u) - recovery_length + rejoin;
+        const bool mine = static_cast<int>(u) < recovery_length || own(std::min(u_step, n_));
+        if (!mine) continue;
+        failure_while_recovering(first.step, after, r.kind == Projection::Kind::BrokenStatic,
+                                 first.probability * b.probability,
+                                 label + " " + event_label(b.instance, first.step));
+      }
+    }
+    GroundModel::undo(state, trail);
+  }
+
+  // Seeds already in `seeds` (the first round's) are not made again.
+  void take_existing(const ModelSeeds& seeds) {
+    for (std::size_t k = 0; k < seeds.labels.size(); ++k)
+      label_index_.emplace(seeds.labels[k], static_cast<int>(k));
+    for (const ModelSeed& seed : seeds.seeds) taken_.insert({seed.step, seed.state});
+  }
+
+  long long refused() const { return refused_; }
+  std::vector<ModelSeed>& singles() { return singles_; }
+  // The pairs, but for those that make the state of a single event's seed there.
+  std::vector<ModelSeed>& pairs() {
+    std::erase_if(pairs_, [&](const ModelSeed& p) { return single_at_.count({p.step, p.state}); });
+    return pairs_;
+  }
+
+ private:
+  std::string event_label(int instance, int step) const {
+    return fmt::format("{}@{}", ground_.events()[instance].action, step);
+  }
+
+  int label_of(const std::string& text) {
+    auto [it, fresh] = label_index_.emplace(text, static_cast<int>(out_.labels.size()));
+    if (fresh) out_.labels.push_back(text);
+    return it->second;
+  }
+
+  void failure_while_recovering(int step, std::vector<int>& values, bool broken, double p,
+                                const std::string& label) {
+    out_.figures.pair_mass += p;
+    // A plan state T' holds already (the agent's queue runs into a step's state again).
+    if (broken || taken_.count({step, values}) || values == plan_states_[step]) return;
+    if (const auto it = pair_at_.find({step, values}); it != pair_at_.end()) {
+      pairs_[it->second].probability += p;
+      return;
+    }
+    pair_at_.emplace(std::make_pair(step, values), pairs_.size());
+    pairs_.push_back(seed_of(step, values, plan_states_[step], p, label_of(label), true));
+  }
+
+  // The ground actions of operator `op` of T''s task.
+  const std::vector<int>& branches_of(int op) {
+    auto [it, fresh] = branches_.emplace(op, nullptr);
+    if (fresh) it->second = ground_.action(planner::pddl_action(ts_.task.operators[op].name));
+    static const std::vector<int> none;
+    return it->second ? *it->second : none;
+  }
+
+  // A second event at step k in `state` / `values` (the first one's result, not shown yet
+  // unless `shown`): where the pair shows. Shown already, the pair is what the agent
+  // observes at the next tick, before it acts.
+  void second_events(AtomState& state, const std::vector<int>& values, int k, double p1,
+                     const std::string& first, long long& met, bool shown) {
+    if (met >= kMaxPairsMetPerStep) return;
+    for (const Allowed& b : allowed(state, values)) {
+      if (++met > kMaxPairsMetPerStep) return;
+      std::vector<AtomChange> trail;
+      ground_.apply(b.branch, state, trail);
+      const Projection r = projection_.project(values, state, trail);
+      const std::string label = first + " " + event_label(b.instance, k);
+      std::vector<int> after = r.values;
+      const bool broken = r.kind == Projection::Kind::BrokenStatic;
+      if (shown) {
+        if (!(r.kind == Projection::Kind::Inside && satisfies(after, ts_.kernels[k])))
+          failure(k, after, broken, p1 * b.probability, label, true);
+      } else if (!(r.kind == Projection::Kind::Inside && satisfies(after, ts_.kernels[k]))) {
+        const int shows = run_on(state, after, k, trail);
+        failure(shows, after, broken, p1 * b.probability, label, true);
+      }
+      GroundModel::undo(state, trail);
+    }
+  }
+
+  const TransitionSystem& ts_;
+  const std::vector<std::vector<int>>& plan_states_;
+  const GroundModel& ground_;
+  const std::vector<AtomState>& pddl_states_;
+  const std::vector<std::vector<int>>& actions_;
+  const TaskProjection projection_;
+  ModelSeeds& out_;
+  const int n_;
+  std::vector<std::vector<int>> by_schema_;
+  std::vector<char> own_;
+  std::vector<AtomChange> scratch_;
+  long long refused_ = 0;
+  std::unordered_map<std::string, int> label_index_;
+  std::vector<ModelSeed> singles_, pairs_;
+  std::map<std::pair<int, std::vector<int>>, std::size_t> single_at_, pair_at_;
+  std::set<std::pair<int, std::vector<int>>> taken_;
+  std::unordered_map<int, const std::vector<int>*> branches_;
+};
+
+}  // namespace
+
 ModelSeeds ModelSeeder::seeds(const TransitionSystem& ts,
                               const std::vector<std::vector<int>>& plan_states) const {
   const FailureModel& model = *model_;
@@ -138,96 +384,28 @@ ModelSeeds ModelSeeder::seeds(const TransitionSystem& ts,
   f.model = true;
   f.path = model.path;
   f.event_instances = static_cast<int>(ground_.events().size());
+  Seeding seeding(ts, plan_states, ground_, plan_states_, actions_, out);
   const TaskProjection projection(ts.task, ground_);
-  std::vector<std::vector<int>> by_schema(model.events.size());
-  for (std::size_t k = 0; k < ground_.events().size(); ++k)
-    by_schema[ground_.events()[k].schema].push_back(static_cast<int>(k));
-  StepSeeder step_seeder(ground_, projection, by_schema);
-  // In a team, an agent's T' covers the failures of its own steps.
-  std::vector<char> own(ts.task.num_operators(), 1);
-  if (!ts.options.team.empty()) {
-    own.assign(ts.task.num_operators(), 0);
-    for (int op : agent_operators(ts.task, ts.options.agent, ts.options.team)) own[op] = 1;
-  }
-  std::unordered_map<std::string, int> label_index;
-  auto label = [&](const std::string& text) {
-    auto [it, fresh] = label_index.emplace(text, static_cast<int>(out.labels.size()));
-    if (fresh) out.labels.push_back(text);
-    return it->second;
-  };
-  std::vector<ModelSeed> singles, pairs;
-  std::vector<AtomChange> first_changes, second_changes, both;
   for (int i = 0; i < n; ++i) {
-    const int op = ts.plan.operators[i];
-    if (!own[op]) continue;
-    const std::vector<int>& base = plan_states[i];
-    AtomState state = plan_states_[i];
-    if (projection.values_of(state) != base) {
+    if (projection.values_of(plan_states_[i]) != plan_states[i]) {
       warning(
           "extend: the PDDL state before step {} does not read as the plan's state s_{}; "
           "the failure model seeds nothing there",
           i + 1, i);
       continue;
     }
-    const double no_effect = model.no_effect_of(schema_of(ts.task.operators[op].name));
-    out.no_effect[i] = no_effect;
-    f.no_effect_mass += no_effect;
-    f.mass += no_effect;
-    f.covered += no_effect;  // tried again: s_i is on the plan, in T'
-    const std::vector<Allowed> firsts = step_seeder.allowed(state, base);
-    std::map<std::vector<int>, std::size_t> single_at, pair_at;  // this step's seeds by state
-    long long pairs_met = 0;
-    for (const Allowed& a : firsts) {
-      first_changes.clear();
-      ground_.apply(a.branch, state, first_changes);
-      const Projection r = projection.project(base, state, first_changes);
-      const std::string& first_action = ground_.events()[a.instance].action;
-      const bool harmless =
-          r.kind == Projection::Kind::Inside && satisfies(r.values, ts.kernels[i]);
-      if (harmless) {
-        f.harmless += a.probability;
-      } else {
-        f.mass += a.probability;
-        if (r.kind == Projection::Kind::BrokenStatic) {
-          f.outside += a.probability;
-        } else if (const auto it = single_at.find(r.values); it != single_at.end()) {
-          singles[it->second].probability += a.probability;  // another event, the same state
-        } else {
-          single_at.emplace(r.values, singles.size());
-          singles.push_back(seed_of(i, r.values, base, a.probability, label(first_action), false));
-        }
-      }
-      // Then a second event, before the agent has acted (from a state T' can hold).
-      if (ts.options.failure_pairs > 0 && r.kind == Projection::Kind::Inside &&
-          pairs_met < kMaxPairsMetPerStep) {
-        for (const Allowed& b : step_seeder.allowed(state, r.values)) {
-          ++pairs_met;
-          second_changes.clear();
-          ground_.apply(b.branch, state, second_changes);
-          both = first_changes;
-          both.insert(both.end(), second_changes.begin(), second_changes.end());
-          const Projection r2 = projection.project(base, state, both);
-          GroundModel::undo(state, second_changes);
-          const double p = a.probability * b.probability;
-          if (r2.kind == Projection::Kind::Inside && satisfies(r2.values, ts.kernels[i])) continue;
-          f.pair_mass += p;
-          if (r2.kind != Projection::Kind::Inside || single_at.count(r2.values)) continue;
-          if (const auto it = pair_at.find(r2.values); it != pair_at.end()) {
-            pairs[it->second].probability += p;
-          } else {
-            pair_at.emplace(r2.values, pairs.size());
-            pairs.push_back(seed_of(i, r2.values, base, p,
-                                    label(first_action + " " + ground_.events()[b.instance].action),
-                                    true));
-          }
-        }
-      }
-      GroundModel::undo(state, first_changes);
+    const int op = ts.plan.operators[i];
+    if (seeding.own(i)) {
+      const double no_effect = model.no_effect_of(schema_of(ts.task.operators[op].name));
+      out.no_effect[i] = no_effect;
+      f.no_effect_mass += no_effect;
+      f.mass += no_effect;
+      f.covered += no_effect;  // tried again: s_i is on the plan, in T'
     }
-    // A pair met before the single seed of the same state: the single seed has it.
-    std::erase_if(pairs,
-                  [&](const ModelSeed& s) { return s.step == i && single_at.count(s.state); });
+    seeding.step(i, ts.options.failure_pairs);
   }
+  std::vector<ModelSeed>& singles = seeding.singles();
+  std::vector<ModelSeed>& pairs = seeding.pairs();
   const auto more_likely = [](const ModelSeed& a, const ModelSeed& b) {
     return a.probability > b.probability;
   };
@@ -238,14 +416,49 @@ ModelSeeds ModelSeeder::seeds(const TransitionSystem& ts,
   f.single_seeds = static_cast<long long>(singles.size());
   f.pair_seeds = static_cast<long long>(pairs.size());
   for (const ModelSeed& s : pairs) f.pair_seeded += s.probability;
-  if (step_seeder.refused() > 0)
+  if (seeding.refused() > 0)
     verbose(
         "extend: {} event instances not seeded: their result breaks the task's mutex groups "
         "or leaves the task (the simulated world never draws them)",
-        step_seeder.refused());
+        seeding.refused());
   out.seeds = std::move(singles);
   out.seeds.insert(out.seeds.end(), pairs.begin(), pairs.end());
   return out;
+}
+
+int ModelSeeder::recovery_seeds(const TransitionSystem& ts,
+                                const std::vector<std::vector<int>>& plan_states,
+                                ModelSeeds& seeds) const {
+  long long budget = ts.options.failure_pairs;
+  for (const ModelSeed& s : seeds.seeds) budget -= s.second;
+  if (budget <= 0) return 0;
+  Seeding seeding(ts, plan_states, ground_, plan_states_, actions_, seeds);
+  seeding.take_existing(seeds);
+  // The most likely first failures first, until enough second events were looked at.
+  const long long cap = std::max<long long>(20000, 40 * budget);
+  long long met = 0;
+  const int n = ts.plan_length();
+  for (std::size_t k = 0; k < seeds.seeds.size() && met <= cap; ++k) {
+    const ModelSeed& first = seeds.seeds[k];
+    if (first.second) continue;
+    const int id = ts.find(first.state);
+    if (id < 0 || ts.cost_to_go[id] == kNoPath) continue;
+    std::vector<int> queue;
+    for (int s = id; ts.next_op[s] >= 0; s = ts.next_state[s]) queue.push_back(ts.next_op[s]);
+    const int recovery_length = static_cast<int>(queue.size());
+    const int rejoin = ts.rejoin_step[id];
+    for (int i = rejoin; i < n; ++i) queue.push_back(ts.plan.operators[i]);
+    seeding.while_recovering(first, queue, recovery_length, rejoin, met, cap);
+  }
+  std::vector<ModelSeed>& more = seeding.pairs();
+  std::stable_sort(more.begin(), more.end(), [](const ModelSeed& a, const ModelSeed& b) {
+    return a.probability > b.probability;
+  });
+  if (static_cast<long long>(more.size()) > budget) more.resize(static_cast<std::size_t>(budget));
+  for (const ModelSeed& s : more) seeds.figures.pair_seeded += s.probability;
+  seeds.figures.pair_seeds += static_cast<long long>(more.size());
+  seeds.seeds.insert(seeds.seeds.end(), more.begin(), more.end());
+  return static_cast<int>(more.size());
 }
 
 void record_model_seeds(TransitionSystem& ts, const ModelSeeds* seeds) {

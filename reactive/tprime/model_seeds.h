@@ -1,11 +1,15 @@
 // T' seeded from a failure model (ExtendOptions::failures, docs/failure-models.md): the
 // plan executed on the PDDL (reactive/failures/ground_model.h), and at each step s_i the
 // states its events make, read on T''s task the way an agent observes them. A state after
-// which the plan still works from s_i (it has K_i) is no failure; one T' cannot hold is
-// counted, not seeded; the rest are the second situation's seeds, one event first, then
-// two as the budget allows, most likely first. The first situation is seeded where the
-// next action can have no effect. After the searches, T' records each seed's events and
-// probability and the share of the model's failures it answers by lookup.
+// which the plan still works from s_i (it has K_i) is no failure. Otherwise the plan runs
+// on from it as long as its next action applies, since that is all a monitor checks: the
+// failure shows where the next action no longer applies (or where the plan ends without
+// the goal), and that state, at that step, is the seed; one T' cannot hold is counted, not
+// seeded. One event first, then two (the second before the first shows, at the tick after
+// it, or, once T' holds the recoveries, while the agent recovers) as the budget allows, most
+// likely first. The first situation is seeded where
+// the next action can have no effect. After the searches, T' records each seed's events
+// and probability and the share of the model's failures it answers by lookup.
 #pragma once
 
 #include <memory>
@@ -20,7 +24,7 @@
 namespace mars::reactive {
 
 struct ModelSeed {
-  int step = 0;            // seeded at s_step
+  int step = 0;            // seeded at step `step`: where the failure shows
   std::vector<int> state;  // over T''s task
   int var = -1;            // the first variable it changes, and its value (for messages)
   int value = -1;
@@ -52,11 +56,18 @@ class ModelSeeder {
   // states s_0 .. s_n.
   ModelSeeds seeds(const TransitionSystem& ts,
                    const std::vector<std::vector<int>>& plan_states) const;
+  // The second round, once T' holds the first round's recoveries and costs: a second event
+  // while the agent follows a stored recovery and the plan after it, seeded where it shows
+  // (most likely first, within what `failure_pairs` leaves). Appends to `seeds`; returns
+  // how many.
+  int recovery_seeds(const TransitionSystem& ts, const std::vector<std::vector<int>>& plan_states,
+                     ModelSeeds& seeds) const;
 
  private:
   std::shared_ptr<const FailureModel> model_;
   GroundModel ground_;
-  std::vector<AtomState> plan_states_;  // the PDDL states along the plan
+  std::vector<AtomState> plan_states_;     // the PDDL states along the plan
+  std::vector<std::vector<int>> actions_;  // per plan step: its ground actions
   std::vector<int> static_atoms_;
 };
 

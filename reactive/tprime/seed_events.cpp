@@ -1,5 +1,7 @@
 #include "reactive/tprime/seed_events.h"
 
+#include <sstream>
+
 namespace mars::reactive {
 
 std::optional<EventExplanation> explain_state(const TransitionSystem& ts, int id,
@@ -10,13 +12,16 @@ std::optional<EventExplanation> explain_state(const TransitionSystem& ts, int id
   EventExplanation out;
   out.step = ts.step[id];
   out.probability = static_cast<double>(ts.seed_ppt[id]) * 1e-12;
-  // "(a x) (b y)": one event per parenthesised action.
-  const std::string& label = ts.seed_labels[ts.seed_event[id]];
-  for (std::size_t begin = label.find('('); begin != std::string::npos;) {
-    const std::size_t end = label.find(')', begin);
-    if (end == std::string::npos) break;
-    out.events.push_back(label.substr(begin, end - begin + 1));
-    begin = label.find('(', end);
+  // "(a x)@0 (b y)@2": each event with the step it happened at.
+  std::istringstream words(ts.seed_labels[ts.seed_event[id]]);
+  std::string event;
+  for (std::string word; words >> word;) {
+    event += (event.empty() ? "" : " ") + word;
+    const std::size_t at = word.rfind(")@");
+    if (at == std::string::npos) continue;
+    out.events.push_back(event.substr(0, event.size() - (word.size() - at - 1)));
+    out.at_steps.push_back(std::stoi(word.substr(at + 2)));
+    event.clear();
   }
   return out;
 }

@@ -13,13 +13,14 @@ namespace mars::reactive {
 
 struct EventExplanation {
   std::vector<std::string> events;  // ground events, in the order they happen
-  int step = 0;                     // from the plan's state s_step
-  double probability = 0;           // per tick, of the failures that make this state there
+  std::vector<int> at_steps;        // each at the plan's state s_k it happened in
+  int step = 0;            // the state is the plan's run on from there to s_step, where it shows
+  double probability = 0;  // per tick, of the failures that make this state there
 };
 
-// The events that make T' state `id` from s_step; with `expected_step`, only when that is
-// the step (the state equals an event's result from the expected state). nullopt when the
-// state is no seed of a model.
+// The events that make T' state `id`: happened at s_k (at_steps) and the plan run on to
+// step `step`, where its next action no longer applies. With `expected_step`, only when
+// that is the step. nullopt when the state is no seed of a model.
 std::optional<EventExplanation> explain_state(const TransitionSystem& ts, int id,
                                               std::optional<int> expected_step);
 

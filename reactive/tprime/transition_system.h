@@ -170,9 +170,10 @@ struct TransitionSystem {
   Column<int> next_op;
   Column<int> next_state;
   Column<int> rejoin_step;
-  // Seeds of a failure model: the event(s) that make the state from s_step, an index into
-  // seed_labels ("(block-path dust-storm w2 w1)"; a second event after a space), or -1;
-  // and the probability per tick of the failures that make it there, in units of 10^-12.
+  // Seeds of a failure model: the event(s) that make the state, an index into seed_labels
+  // ("(block-path dust-storm w2 w1)@0": the event and the step it happened at, a second
+  // event after a space), or -1; and the probability per tick of the failures that make
+  // it, in units of 10^-12 (reactive/tprime/model_seeds.h).
   Column<int> seed_event;
   Column<long long> seed_ppt;
   std::vector<std::string> seed_labels;

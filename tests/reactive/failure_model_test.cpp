@@ -165,37 +165,43 @@ TEST_CASE(
   const TransitionSystem ts = extend(planned->task, planned->plan, options, planned->pddl);
 
   // The world the event makes, at the PDDL level with the validator's semantics: the plan's
-  // first `step` actions, then the event as an action of the domain with the model's
-  // events added.
+  // actions up to the step the event happened at, the event as an action of the domain with
+  // the model's events added, then the plan's actions up to where the failure shows.
   const pddl::ParsedTask parsed =
       pddl::load_task_text(planned->pddl.domain, planned->pddl.domain_file, planned->pddl.problem,
                            planned->pddl.problem_file);
   const pddl::Domain with_events = options.failures->with_events(parsed.domain);
-  auto world_after = [&](int step, const std::string& event) {
+  auto world_after = [&](const EventExplanation& why) {
     validate::Execution world(with_events, parsed.problem);
     auto apply = [&](const std::string& action) {
       std::size_t pos = 0;
       const pddl::AtomText a = pddl::read_atom(action, pos, "action");
       REQUIRE_FALSE(world.apply({a.name, a.args, 0, 0}, 1));
     };
-    for (int i = 0; i < step; ++i)
+    auto plan_step = [&](int i) {
       apply(planner::pddl_action(ts.task.operators[ts.plan.operators[i]].name));
-    apply(event);
+    };
+    for (int i = 0; i < why.at_steps[0]; ++i) plan_step(i);
+    apply(why.events[0]);
+    for (int i = why.at_steps[0]; i < why.step; ++i) plan_step(i);
     return world.true_atoms();
   };
 
   const ObservationReader reader(ts.task, ts.pddl);
-  int misroutes = 0;
+  int misroutes = 0, both_changed = 0;
   for (int id = 0; id < ts.num_states(); ++id) {
     const auto why = explain_state(ts, id, std::nullopt);
     if (!why || why->events.size() != 1 || why->events[0].rfind("(misroute ", 0) != 0) continue;
-    INFO(why->events[0] << " at step " << why->step);
+    INFO(why->events[0] << " at step " << why->at_steps[0] << ", shows at step " << why->step);
     ++misroutes;
     const std::vector<int> state = ts.state(id);
-    // The truck's variable and the package's.
-    CHECK(differing_variables(state, ts.state(ts.plan_state_ids[why->step])) == 2);
-    const Observation seen =
-        reader.read(atoms_as_observed(world_after(why->step, why->events[0])), "world");
+    // The truck's variable and the package's (one alone when the plan's own state has one
+    // of them where the event put it).
+    const int changed = differing_variables(state, ts.state(ts.plan_state_ids[why->step]));
+    CHECK(changed >= 1);
+    CHECK(changed <= 2);
+    both_changed += changed == 2;
+    const Observation seen = reader.read(atoms_as_observed(world_after(*why)), "world");
     REQUIRE_FALSE(seen.outside());
     CHECK(seen.state == state);  // the seed is the world the event makes, as observed
     const RepairContext context(ts);
@@ -207,6 +213,7 @@ TEST_CASE(
     const validate::ValidationReport report = test::check_in_world(ts, seen, answer);
     CHECK(report.valid);
   }
+  CHECK(both_changed > 0);
   CHECK(misroutes > 0);
   CHECK(ts.figures.failures.single_seeds > 0);
   CHECK(ts.figures.failures.pair_seeds > 0);
