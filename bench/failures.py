@@ -8,7 +8,8 @@ satellite: the first --problems problems, one agent) it reports:
    time with the model's seeding (--failures) against today's seeding; the probability mass
    of the model's failures T' claims to answer by lookup (figures.failures.coverage); and,
    for the same failures (the model T''s seeds, weighted by probability), the share that
-   today's T' answers by lookup (`mars repair --stream` on it).
+   today's T' answers by lookup (`mars repair --stream` on it). Also, T' alone, for the
+   larger problems of --large (default p05,p10).
 2. `mars simulate --failures MODEL` for --seeds seeds, --strategy paper and replan: the share
    of failures answered from T' without search (fixed by t-prime; goal at least 95%)
    against the mass T' claims, and the runs reaching the goal per strategy.
@@ -121,10 +122,11 @@ def main():
     ap.add_argument("--problems", type=int, default=3)
     ap.add_argument("--seeds", type=int, default=40)
     ap.add_argument("--max-ticks", type=int, default=300)
+    ap.add_argument("--large", default="p05,p10", help="benchmark problems for the T' comparison only")
     ap.add_argument("--json", help="write all rows here")
     args = ap.parse_args()
     load = os.getloadavg()[0]
-    rows, tps = [], {}
+    rows, tps, large = [], {}, {}
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         for name, domain, problem, model, team in instances(Path(args.benchmarks), args.domains.split(","), args.problems):
@@ -160,6 +162,23 @@ def main():
                                  "deliberation_s": s["deliberation_total_s"]})
                     events.unlink(missing_ok=True)
             print(f"{name}: {args.seeds} seeds done", file=sys.stderr)
+        for name in args.domains.split(","):
+            folder = Path(args.benchmarks) / name
+            for stem in [p for p in args.large.split(",") if p] if name != "mars" else []:
+                problem = folder / f"{stem}.pddl"
+                if not problem.exists():
+                    continue
+                d = folder / f"domain-{stem}.pddl"
+                domain = d if d.exists() else folder / "domain.pddl"
+                tag = f"{name}-{stem}"
+                plan = Path(tmp) / f"{tag}.json"
+                p = run([args.mars, "-q", "plan", domain, problem, "--time-limit", "120", "-o", plan])
+                if p.returncode != 0:
+                    print(f"{name}/{stem}: plan: exit {p.returncode}", file=sys.stderr)
+                    continue
+                large[f"{name}/{stem}"] = tprime(args.mars, plan, ROOT / "domains" / name / "failures.json",
+                                                  None, Path(tmp), tag)
+                print(f"{name}/{stem}: T' done", file=sys.stderr)
     print(f"# python3 bench/failures.py --domains {args.domains} --problems {args.problems} "
           f"--seeds {args.seeds} --max-ticks {args.max_ticks}; load average {load:.1f} at start, "
           f"{os.getloadavg()[0]:.1f} at end (2 cores shared)")
@@ -173,6 +192,12 @@ def main():
         print(f"{name:18s} states {t['today_states']:7d} -> {t['model_states']:7d}  seconds "
               f"{t['today_s']:7.3f} -> {t['model_s']:7.3f}  mass {t['mass']:.4f} claimed {100 * claimed:5.1f}%  "
               f"seeded events: today's T' answers {100 * today:5.1f}%")
+    for name, t in large.items():
+        claimed = t["covered"] / t["mass"] if t["mass"] else float("nan")
+        today = t["today_answers"] / t["seed_mass"] if t["seed_mass"] else float("nan")
+        print(f"{name:18s} states {t['today_states']:7d} -> {t['model_states']:7d}  seconds "
+              f"{t['today_s']:7.3f} -> {t['model_s']:7.3f}  mass {t['mass']:.4f} claimed {100 * claimed:5.1f}%  "
+              f"seeded events: today's T' answers {100 * today:5.1f}%  (T' only)")
     print("## simulate --failures: per instance, paper strategy: failures, answered from T' "
           "(t-prime), the share, the share T' claims; runs reaching the goal per strategy")
     names = sorted({r["instance"] for r in rows}, key=list(tps).index)
@@ -207,7 +232,7 @@ def main():
     for v in broken[:10]:
         print("  " + v)
     if args.json:
-        Path(args.json).write_text(json.dumps({"tprime": tps, "runs": rows}, indent=1))
+        Path(args.json).write_text(json.dumps({"tprime": tps, "large": large, "runs": rows}, indent=1))
     return 0 if not broken else 1
 
 

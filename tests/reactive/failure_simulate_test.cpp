@@ -87,6 +87,37 @@ TEST_CASE("a failure model's world: the Mars example and team, worlds the domain
   CHECK(alone + team > (alone_failures + team_failures) / 2);
 }
 
+TEST_CASE("a failure model's world: the same seed gives the same events",
+          "[reactive][failures][simulate]") {
+  const auto pddl =
+      pddl_of(mars_file("domains/mars/domain.pddl"), mars_file("problems/mars/team.pddl"));
+  const std::vector<std::string> team = {"rover-a", "rover-b", "lander-l"};
+  auto events_of = [&](std::uint64_t seed) {
+    std::string text;
+    InProcessBus bus([&](const Message& m) {
+      nlohmann::json j = m.to_json();
+      j["body"].erase("time");
+      text += j.dump() + "\n";
+    });
+    ResourceLimits limits(std::nullopt, std::nullopt);
+    simulate(pddl, with_model(pddl, mars_file("domains/mars/failures.json"), seed, team), bus,
+             limits);
+    return text;
+  };
+  // The first seeds whose runs have events of the model: each run again gives its log.
+  std::vector<std::uint64_t> seeds;
+  std::vector<std::string> logs;
+  for (std::uint64_t seed = 1; seed <= 40 && seeds.size() < 2; ++seed) {
+    const std::string log = events_of(seed);
+    if (log.find("\"cause\":\"event (") == std::string::npos) continue;
+    seeds.push_back(seed);
+    logs.push_back(log);
+  }
+  REQUIRE(seeds.size() == 2);
+  for (std::size_t k = 0; k < seeds.size(); ++k) CHECK(events_of(seeds[k]) == logs[k]);
+  CHECK(logs[0] != logs[1]);
+}
+
 TEST_CASE("a failure model's world on benchmark domains keeps their mutex groups",
           "[reactive][failures][simulate][benchmarks]") {
   const auto benchmarks = test::benchmarks_dir();
