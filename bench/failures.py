@@ -100,7 +100,8 @@ def tprime(mars, plan, model, agent, folder, tag):
         lines.append(json.dumps({"facts": facts_of(ts["task"], ts["states"][k * n:(k + 1) * n])}))
     answered, total = 0.0, 0.0
     if lines:
-        p = run([mars, "-q", "repair", out["today"]["path"], "--stream"], input="\n".join(lines) + "\n")
+        p = run([mars, "-q", "repair", out["today"]["path"], "--stream", "--online-budget", "0"],
+                input="\n".join(lines) + "\n")
         answers = [json.loads(line) for line in p.stdout.splitlines() if line.strip()]
         for (k, ppt), a in zip(seeds, answers):
             total += ppt
