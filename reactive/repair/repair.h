@@ -20,7 +20,17 @@ namespace mars::reactive {
 
 class KernelDistance;
 
-enum class RepairStatus { OnPlan, Repaired, RepairedOnline, Replanned, NeedsHelp, NeedsReplan };
+// NoHelper: the agent cannot recover alone and no other agent's actions reach what it
+// needs (proved relaxed): only replanning is left, with the team or without.
+enum class RepairStatus {
+  OnPlan,
+  Repaired,
+  RepairedOnline,
+  Replanned,
+  NeedsHelp,
+  NeedsReplan,
+  NoHelper
+};
 const char* status_name(RepairStatus status);
 
 struct RepairQuery {
@@ -35,6 +45,10 @@ struct RepairQuery {
   // others would have to change (answer.help). Off where nobody would ask (a helper's way
   // back in `assist`).
   bool find_help = true;
+  // The plan's first steps are done: the recovery rejoins at this step or later.
+  int min_rejoin = 0;
+  // Operators the recovery must not use (actions that did nothing time and again).
+  std::vector<int> excluded_ops;
 };
 
 struct RepairAnswer {

@@ -59,7 +59,11 @@ ModelSeeder::ModelSeeder(const sas::Task& plan_task, const planner::Plan& plan,
                          const sas::PddlText& pddl, std::shared_ptr<const FailureModel> model,
                          ResourceLimits& limits)
     : model_(std::move(model)), ground_(*model_, pddl, limits) {
+  // From the plan task's own initial state: after a recovery or a delay the plan starts where
+  // the world is, not at the problem's initial state (the atoms no variable holds stay the
+  // problem's).
   AtomState state = ground_.initial_state();
+  TaskProjection(plan_task, ground_).write(plan_task.initial_state, state);
   plan_states_.push_back(state);
   std::vector<AtomChange> changes;
   for (std::size_t i = 0; i < plan.operators.size(); ++i) {

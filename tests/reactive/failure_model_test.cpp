@@ -219,6 +219,45 @@ TEST_CASE(
   CHECK(ts.figures.failures.pair_seeds > 0);
 }
 
+TEST_CASE(
+    "a plan that starts where the world is (a recovery, a delay) is seeded from its own "
+    "initial state",
+    "[reactive][failures]") {
+  // Simulate rebases a plan on the world's state and keeps the problem's PDDL: the model
+  // must be grounded along the plan from the task's initial state, not the problem's.
+  const auto planned =
+      test::plan_pddl(mars_file("domains/mars/domain.pddl"), mars_file("problems/mars/paper.pddl"));
+  REQUIRE(planned);
+  REQUIRE(planned->plan.operators.size() > 2);
+  sas::Task later = planned->task;
+  planner::Plan rest;
+  for (std::size_t i = 0; i < planned->plan.operators.size(); ++i) {
+    if (i < 2) {
+      later.initial_state =
+          planner::successor(later, later.initial_state, planned->plan.operators[i]);
+      continue;
+    }
+    rest.operators.push_back(planned->plan.operators[i]);
+    rest.cost += later.operators[planned->plan.operators[i]].cost;
+  }
+  ExtendOptions options;
+  options.agent = "rover-a";
+  options.failures = model_at(mars_file("domains/mars/failures.json"), planned->pddl);
+  const TransitionSystem ts = extend(later, rest, options, planned->pddl);
+  CHECK(ts.state(ts.plan_state_ids[0]) == later.initial_state);
+  CHECK(ts.figures.failures.mass > 0);
+  CHECK(ts.figures.failures.single_seeds > 0);
+  // Every seed an event makes differs from the plan state it happened at.
+  int seeded = 0;
+  for (int id = 0; id < ts.num_states(); ++id) {
+    const auto why = explain_state(ts, id, std::nullopt);
+    if (!why) continue;
+    ++seeded;
+    CHECK(ts.state(id) != ts.state(ts.plan_state_ids[why->step]));
+  }
+  CHECK(seeded > 0);
+}
+
 TEST_CASE("bad failure models are refused with the place and the reason", "[reactive][failures]") {
   // A probability outside [0, 1]: the key, located in the model file.
   std::string e = refusal(model_with(R"("events": {"block-path": {"probability": 1.5}})"));

@@ -64,12 +64,15 @@ ReplayReport replay_log(const sas::PddlText& pddl, const std::vector<nlohmann::j
     } else if (kind == "tick") {
       check(tick);
     } else if (kind == "act") {
-      // An "observation" of effect "none" before the tick ends says it did nothing.
+      // What became of it: the first "observation" of the same action after it (with
+      // parallel ticks it comes at the next tick's monitor turn) says whether it had effect.
       bool no_effect = false;
-      for (std::size_t j = k + 1; j < log.size() && log[j].value("kind", "") != "tick-done"; ++j)
-        if (log[j].value("kind", "") == "observation" &&
-            log[j]["body"].value("effect", "") == "none")
-          no_effect = true;
+      for (std::size_t j = k + 1; j < log.size(); ++j)
+        if (log[j].value("kind", "") == "observation" && log[j]["body"].contains("effect") &&
+            log[j]["body"].value("action", "") == body.value("action", "")) {
+          no_effect = log[j]["body"].value("effect", "") == "none";
+          break;
+        }
       if (no_effect) continue;
       const std::string text = body["action"];
       std::size_t pos = 0;
