@@ -22,6 +22,7 @@ satellite: the first --problems problems, one agent) it reports:
 Standard library only; timings mean little on a loaded machine (the header says the load).
 """
 import argparse
+import concurrent.futures
 import json
 import os
 import subprocess
@@ -114,6 +115,76 @@ def tprime(mars, plan, model, agent, folder, tag):
             "seed_mass": total * 1e-12, "today_answers": answered * 1e-12}
 
 
+def sim_large(args, tmp):
+    """--sim-large: the same model's worlds answered by T' seeded from the model and today's."""
+    jobs = []
+    for name in (args.sim_domains or args.domains).split(","):
+        folder = Path(args.benchmarks) / name
+        for stem in [p for p in args.sim_large.split(",") if p] if name != "mars" else []:
+            problem = folder / f"{stem}.pddl"
+            if not problem.exists():
+                continue
+            d = folder / f"domain-{stem}.pddl"
+            domain = d if d.exists() else folder / "domain.pddl"
+            for seed in range(1, args.sim_seeds + 1):
+                for seeding in ("model", "today"):
+                    jobs.append((f"{name}/{stem}", domain, problem, ROOT / "domains" / name / "failures.json",
+                                 seed, seeding))
+
+    def one(job):
+        name, domain, problem, model, seed, seeding = job
+        events = Path(tmp) / f"{name.replace('/', '-')}-{seed}-{seeding}.jsonl"
+        extra = ["--failures-world-only"] if seeding == "today" else []
+        p = run([args.mars, "-q", "simulate", domain, problem, "--failures", model, *extra, "--seed", seed,
+                 "--max-ticks", args.max_ticks, "--time-limit", "120", "--events", events])
+        try:
+            s = json.loads(p.stdout)
+        except json.JSONDecodeError:
+            print(f"{name} seed {seed} {seeding}: exit {p.returncode}: {p.stderr.strip()[:200]}", file=sys.stderr)
+            events.unlink(missing_ok=True)
+            return None
+        r = run([args.replay, domain, problem, events])
+        replay = json.loads(r.stdout) if r.stdout.strip() else {"violations": ["replay failed: " + r.stderr[:200]]}
+        events.unlink(missing_ok=True)
+        return {"instance": name, "seed": seed, "seeding": seeding, "reached": s["status"] == "goal-reached",
+                "failures": s["failures"], "fixed_by": s["fixed_by"], "worlds": replay.get("worlds", 0),
+                "model_events": replay.get("model_events", 0), "violations": replay["violations"],
+                "replay_goal": replay.get("goal"), "deliberation_s": s["deliberation_total_s"]}
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        rows = [r for r in pool.map(one, jobs) if r]
+    return rows
+
+
+def print_sim_large(rows):
+    print("## simulate --failures on the larger problems: failures answered from T' without search "
+          "(t-prime), T' seeded from the model against today's seeding (--failures-world-only), same seeds")
+    names = list(dict.fromkeys(r["instance"] for r in rows))
+    totals = {"model": [0, 0, 0, 0], "today": [0, 0, 0, 0]}  # failures, t-prime, reached, runs
+    for name in names:
+        parts = []
+        for seeding in ("model", "today"):
+            rs = [r for r in rows if r["instance"] == name and r["seeding"] == seeding]
+            f = sum(r["failures"] for r in rs)
+            t = sum(r["fixed_by"].get("t-prime", 0) for r in rs)
+            g = sum(r["reached"] for r in rs)
+            for k, v in enumerate((f, t, g, len(rs))):
+                totals[seeding][k] += v
+            share = 100 * t / f if f else float("nan")
+            parts.append(f"{seeding}: {t:3d}/{f:3d} ({share:5.1f}%) goal {g}/{len(rs)}")
+        print(f"{name:18s} " + "   ".join(parts))
+    for seeding, (f, t, g, n) in totals.items():
+        share = 100 * t / f if f else float("nan")
+        print(f"all, T' from {seeding:5s}: {f} failures, {t} answered from T' without search: {share:.1f}%; "
+              f"goal reached in {g}/{n} runs")
+    worlds = sum(r["worlds"] for r in rows)
+    broken = [v for r in rows for v in r["violations"]]
+    print(f"mutex groups: {worlds} worlds of {len(rows)} runs replayed from their events logs, {len(broken)} break one")
+    for v in broken[:10]:
+        print("  " + v)
+    return broken
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--mars", default=str(ROOT / "build" / "cli" / "mars"))
@@ -124,6 +195,12 @@ def main():
     ap.add_argument("--seeds", type=int, default=40)
     ap.add_argument("--max-ticks", type=int, default=300)
     ap.add_argument("--large", default="p05,p10", help="benchmark problems for the T' comparison only")
+    ap.add_argument("--sim-large", default="",
+                    help="benchmark problems (p05,p06,...) simulated with --failures for --sim-seeds seeds, "
+                         "the agents' T' seeded from the model and today's (--failures-world-only)")
+    ap.add_argument("--sim-seeds", type=int, default=20)
+    ap.add_argument("--sim-domains", default="", help="domains for --sim-large (default --domains)")
+    ap.add_argument("--jobs", type=int, default=1, help="simulate runs at once for --sim-large")
     ap.add_argument("--json", help="write all rows here")
     args = ap.parse_args()
     load = os.getloadavg()[0]
@@ -180,8 +257,10 @@ def main():
                 large[f"{name}/{stem}"] = tprime(args.mars, plan, ROOT / "domains" / name / "failures.json",
                                                   None, Path(tmp), tag)
                 print(f"{name}/{stem}: T' done", file=sys.stderr)
+        simulated = sim_large(args, tmp) if args.sim_large else []
     print(f"# python3 bench/failures.py --domains {args.domains} --problems {args.problems} "
-          f"--seeds {args.seeds} --max-ticks {args.max_ticks}; load average {load:.1f} at start, "
+          f"--seeds {args.seeds} --max-ticks {args.max_ticks} --large {args.large} --sim-large {args.sim_large} "
+          f"--sim-seeds {args.sim_seeds}; load average {load:.1f} at start, "
           f"{os.getloadavg()[0]:.1f} at end (2 cores shared)")
     print("## T' per instance: states and build seconds, today's seeding -> the model's; the model's "
           "failure mass per tick and the share T' claims; the model's event failures today's T' "
@@ -232,8 +311,10 @@ def main():
           f"{len(broken)} break one; the replay's goal disagrees with the run's in {mismatched} runs")
     for v in broken[:10]:
         print("  " + v)
+    broken += print_sim_large(simulated) if simulated else []
     if args.json:
-        Path(args.json).write_text(json.dumps({"tprime": tps, "large": large, "runs": rows}, indent=1))
+        Path(args.json).write_text(json.dumps({"tprime": tps, "large": large, "runs": rows,
+                                               "sim_large": simulated}, indent=1))
     return 0 if not broken else 1
 
 

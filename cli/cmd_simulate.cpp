@@ -41,7 +41,8 @@ struct SimulateCommand {
   double no_effect = 0;
   double event_rate = 0;
   std::uint64_t seed = 1;
-  std::string failures;  // a failure model
+  std::string failures;              // a failure model
+  bool failures_world_only = false;  // the agents' T' seeded as without a model
   std::string time_limit;
   std::string memory_limit;
 };
@@ -162,7 +163,10 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
   if (!cmd.failures.empty()) {
     options.random.model = std::make_shared<const reactive::FailureModel>(
         reactive::load_failure_model(cmd.failures, pddl, limits));
-    options.parties.extend.failures = options.random.model;  // each agent's T' from it too
+    // Each agent's T' from it too, unless it is to be measured against today's seeding.
+    if (!cmd.failures_world_only) options.parties.extend.failures = options.random.model;
+  } else if (cmd.failures_world_only) {
+    throw UsageError("--failures-world-only needs --failures");
   }
 
   EventLog log;
@@ -205,6 +209,9 @@ void setup_simulate(CLI::App& app, ExitCode& result) {
                   "draws, so every world is one the domain allows; the agents' T' are seeded "
                   "from it too (in process; `mars agent` processes over a broker build the "
                   "default T')");
+  sub->add_flag("--failures-world-only", cmd->failures_world_only,
+                "With --failures: the model makes the world's failures only; the agents' T' are "
+                "seeded as without a model (to measure the model's seeding against it)");
   sub->add_option("--no-effect", cmd->no_effect,
                   "The variable-level random model (without --failures): probability that an "
                   "action does nothing");

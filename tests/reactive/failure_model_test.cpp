@@ -348,3 +348,42 @@ TEST_CASE("mars extend --failures refuses a bad model with exit 31 and writes no
   CHECK(json["status"] == "repaired");
   CHECK(json["located"]["event"]["actions"][0] == "(block-path dust-storm w2 w1)");
 }
+
+TEST_CASE("mars simulate --failures-world-only: the model's world, T' seeded without it",
+          "[reactive][failures][cli]") {
+  test::TempDir dir;
+  const auto domain = mars_file("domains/mars/domain.pddl").string();
+  const auto problem = mars_file("problems/mars/paper.pddl").string();
+  const auto model = mars_file("domains/mars/failures.json").string();
+  const test::CommandOutput alone =
+      test::run_mars({"-q", "simulate", domain, problem, "--failures-world-only"});
+  CHECK(alone.exit_code == 36);
+  CHECK_THAT(alone.err, Catch::Contains("needs --failures"));
+
+  // The world is the model's either way: the first seed with an event of the model has it
+  // with --failures-world-only as well (the agents' T' then follow today's seeding, which
+  // the run's figures do not show; bench/failures.py --sim-large compares the two).
+  bool compared = false;
+  for (int seed = 1; seed <= 30 && !compared; ++seed) {
+    auto events_of = [&](bool world_only) {
+      const auto path = dir / (std::to_string(seed) + (world_only ? "-world.jsonl" : ".jsonl"));
+      std::vector<std::string> args = {
+          "-q",       "simulate",   domain, problem,  "--agents",
+          "rover-a",  "--failures", model,  "--seed", std::to_string(seed),
+          "--events", path.string()};
+      if (world_only) args.push_back("--failures-world-only");
+      const test::CommandOutput run = test::run_mars(args);
+      // 0: goal reached; 12: the run ended without it (a failure nobody could fix).
+      REQUIRE((run.exit_code == 0 || run.exit_code == 12));
+      return read_file(path.string());
+    };
+    const std::string with_model = events_of(false);
+    const auto first = with_model.find("\"cause\":\"event (");
+    if (first == std::string::npos) continue;
+    const std::string cause = with_model.substr(first, with_model.find('"', first + 10) - first);
+    const std::string world_only = events_of(true);
+    CHECK_THAT(world_only, Catch::Contains(cause));
+    compared = true;
+  }
+  CHECK(compared);
+}
