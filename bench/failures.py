@@ -146,10 +146,12 @@ def sim_large(args, tmp):
         r = run([args.replay, domain, problem, events])
         replay = json.loads(r.stdout) if r.stdout.strip() else {"violations": ["replay failed: " + r.stderr[:200]]}
         events.unlink(missing_ok=True)
-        return {"instance": name, "seed": seed, "seeding": seeding, "reached": s["status"] == "goal-reached",
-                "failures": s["failures"], "fixed_by": s["fixed_by"], "worlds": replay.get("worlds", 0),
-                "model_events": replay.get("model_events", 0), "violations": replay["violations"],
-                "replay_goal": replay.get("goal"), "deliberation_s": s["deliberation_total_s"]}
+        row = {"instance": name, "seed": seed, "seeding": seeding, "reached": s["status"] == "goal-reached",
+               "failures": s["failures"], "fixed_by": s["fixed_by"], "worlds": replay.get("worlds", 0),
+               "model_events": replay.get("model_events", 0), "violations": replay["violations"],
+               "replay_goal": replay.get("goal"), "deliberation_s": s["deliberation_total_s"]}
+        print("row " + json.dumps(row), file=sys.stderr, flush=True)  # a long bench stopped early keeps its rows
+        return row
 
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         rows = [r for r in pool.map(one, jobs) if r]
