@@ -15,6 +15,7 @@
 #include "reactive/agents/team.h"
 #include "reactive/observation/observation.h"
 #include "reactive/repair/help.h"
+#include "reactive/tprime/seed_events.h"
 #include "reactive/tprime/transition_system.h"
 
 namespace mars::reactive {
@@ -67,6 +68,9 @@ struct RepairAnswer {
   std::vector<HelpNeeded> help;  // needs-help under --agent: what others would have to do
   std::string reason;            // why no cheaper or nearer answer
   std::optional<planner::SearchResult> replan_search;  // planner statistics when it replanned
+  // The failure model's event(s) that make the observed state from the expected plan state
+  // (a T' built with --failures), for a monitor to log.
+  std::optional<EventExplanation> event;
 };
 
 // What a repair needs besides T' itself. What a binary T' stores (the agent's operators, the

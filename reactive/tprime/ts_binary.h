@@ -16,7 +16,7 @@
 
 namespace mars::reactive {
 
-inline constexpr int kTsBinaryVersion = 2;
+inline constexpr int kTsBinaryVersion = 3;  // 2: arrays and a string table; 3: failure-model seeds
 
 // The whole file's bytes.
 std::string ts_to_binary(const TransitionSystem& ts);

@@ -153,7 +153,8 @@ TEST_CASE("a binary T' of another format version is refused, naming both version
     std::memcpy(bytes.data() + 56, &sum, sizeof sum);
     return bytes;
   };
-  for (std::uint32_t version : {1u, 3u}) {
+  // The one before (an older mars) and the one after (a newer).
+  for (std::uint32_t version : {kTsBinaryVersion - 1u, kTsBinaryVersion + 1u}) {
     write_bytes(path, with_version(version));
     try {
       read_ts_file(path.string());
