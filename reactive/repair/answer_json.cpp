@@ -41,6 +41,12 @@ json answer_to_json(const TransitionSystem& ts, const RepairQuery& query,
           {"observed", sas::value_name_to_pddl(values[query.observation.state[var]])}};
     }
   }
+  if (answer.adapted_from >= 0) {
+    located["adapted_from"] = {
+        {"state", answer.adapted_from},
+        {"kind", kind_name(static_cast<StateKind>(ts.kind[answer.adapted_from]))},
+        {"step", ts.step[answer.adapted_from]}};
+  }
   if (answer.event)
     located["event"] = {{"actions", answer.event->events},
                         {"at_steps", answer.event->at_steps},

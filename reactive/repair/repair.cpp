@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/limits.h"
 #include "planner/bounded_search.h"
+#include "planner/plan.h"
 #include "reactive/agents/agents.h"
 #include "reactive/agents/team.h"
 #include "reactive/repair/help.h"
@@ -179,6 +180,57 @@ struct Found {
   bool budget_hit = false;
   bool time_hit = false;
 };
+
+// The T' states tried, nearest first, when the observed state is not in T'.
+constexpr std::size_t kAdaptCandidates = 32;
+
+// A state T' does not hold may differ from one it does only where the stored recovery does
+// not look: in a team acting at once, the other agents are further on than in the plan's
+// order, so s_i changed by an event is rarely met exactly. The stored recovery of a T'
+// state near the observed one (fewest variables apart), run from the observed state, is an
+// answer when every action applies and the end state has an allowed kernel; no search.
+// Returns the T' state whose recovery it is, or -1.
+int adapted_recovery(const TransitionSystem& ts, const std::vector<int>& state,
+                     const Constraints& c, Found& out) {
+  std::vector<std::pair<int, int>> nearest;  // (variables apart, id)
+  std::vector<int> values;
+  for (int id = 0; id < ts.num_states(); ++id) {
+    if (static_cast<StateKind>(ts.kind[id]) == StateKind::Plan || ts.next_op[id] < 0 ||
+        ts.cost_to_go[id] == kNoPath)
+      continue;
+    ts.state(id, values);
+    int apart = 0;
+    for (std::size_t v = 0; v < values.size(); ++v) apart += values[v] != state[v];
+    nearest.emplace_back(apart, id);
+  }
+  const std::size_t keep = std::min(kAdaptCandidates, nearest.size());
+  std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(keep),
+                    nearest.end());
+  for (std::size_t k = 0; k < keep; ++k) {
+    const int id = nearest[k].second;
+    std::vector<int> ops;
+    long long cost = 0;
+    if (!stored_recovery(ts, id, c, &ops, &cost)) continue;
+    std::vector<int> now = state;
+    bool applies = true;
+    for (int op : ops) {
+      if (!planner::is_applicable(ts.task, now, op)) {
+        applies = false;
+        break;
+      }
+      now = planner::successor(ts.task, now, op);
+    }
+    if (!applies) continue;
+    const int rejoin = best_rejoin(ts, now, c);
+    if (rejoin < 0) continue;
+    out.found = true;
+    out.ops = std::move(ops);
+    out.cost = cost;
+    out.resume_step = rejoin;
+    return id;
+  }
+  return -1;
+}
 
 // The search's space: T''s stored transitions, or (online) the allowed operators; a
 // completion is queued at each state popped that rejoins the plan (tag 2 * step) or has a
@@ -382,6 +434,16 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     answer.status = RepairStatus::OnPlan;
     answer.resume_step = answer.on_plan_step;
     return answer;
+  }
+  // Outside T': a stored recovery of a state nearby may serve as it is.
+  if (answer.state_id < 0) {
+    Found adapted;
+    const int from = adapted_recovery(ts, state, c, adapted);
+    if (from >= 0) {
+      answer.adapted_from = from;
+      take(answer, RepairStatus::Repaired, std::move(adapted));
+      return answer;
+    }
   }
   // Outside T' (or nothing there under the constraints): the nearest kernel, online.
   std::unique_ptr<KernelDistance> own_distance;

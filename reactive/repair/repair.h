@@ -55,7 +55,10 @@ struct RepairQuery {
 
 struct RepairAnswer {
   RepairStatus status = RepairStatus::NeedsHelp;
-  int state_id = -1;          // the state in T', or -1
+  int state_id = -1;  // the state in T', or -1
+  // Not in T': the T' state whose stored recovery, run from the observed state, is the
+  // answer (it differs from it only where that recovery does not look), or -1.
+  int adapted_from = -1;
   int on_plan_step = -1;      // the highest allowed step whose kernel (or state) the state has
   std::vector<int> recovery;  // operators of ts.task
   std::vector<std::string> replan_actions;  // a plan from a new grounding (status Replanned)
