@@ -94,8 +94,11 @@ TEST_CASE("recoveries on benchmark plans reach the goal", "[reactive][benchmarks
           break;
       }
       CHECK(reaches_goal(ts, query.observation.state, a));
-      if (changes == 2 && ts.find(query.observation.state) < 0 && a.status != RepairStatus::OnPlan)
-        CHECK(a.status != RepairStatus::Repaired);  // not in T': answered online or by replanning
+      // Not in T': answered online, by replanning, or (status repaired) by the stored
+      // recovery of a T' state nearby, run from here; a state of T' by its own.
+      if (ts.find(query.observation.state) < 0 && a.status == RepairStatus::Repaired)
+        CHECK(a.adapted_from >= 0);
+      if (ts.find(query.observation.state) >= 0) CHECK(a.adapted_from == -1);
     }
   }
   WARN("benchmark repairs: " << tried << " tried, " << in_ts << " from T', " << online
