@@ -65,12 +65,14 @@ STATUS = {0: "solved", 10: "unsolvable", 11: "unsolvable", 12: "incomplete", 22:
           36: "usage-error"}
 
 
-def instances(bench_dir, domains):
+def instances(bench_dir, domains, problems=()):
     out = []
     for domain_dir in sorted(p for p in bench_dir.iterdir() if p.is_dir()):
         if domains and domain_dir.name not in domains:
             continue
         for problem in sorted(domain_dir.glob("p*.pddl")):
+            if problems and problem.stem not in problems:
+                continue
             domain = domain_dir / f"domain-{problem.stem}.pddl"
             if not domain.exists():
                 domain = domain_dir / "domain.pddl"
@@ -141,24 +143,27 @@ def run_one(mars, domain, problem, config, args):
 
 def improvement_times(plan_json, row):
     """From plan.json's phases: the seconds spent improving (every improvement: from the end
-    of the phase before its first phase, which carries its budget_s, to the end of its last)
-    and the most any improvement took beyond its budget (negative: all within)."""
+    of the phase before its first phase, which carries its budget_s, to the end of its last,
+    the default's restarts within the budget, "in_budget", among them) and the most any
+    improvement took beyond its budget (negative: all within). Budgets are of the thread's
+    CPU time, so both count phases' cpu_s (time_s, wall-clock, in files from before)."""
     try:
         phases = json.loads(Path(plan_json).read_text())["search"]["phases"]
     except (OSError, ValueError, KeyError):
         return
     improving = ("action-elimination", "plan-neighbourhood")
+    clock = "cpu_s" if phases and "cpu_s" in phases[0] else "time_s"
     total, overrun, i = 0.0, None, 0
     while i < len(phases):
         if "budget_s" not in phases[i]:
             i += 1
             continue
-        start = phases[i - 1]["time_s"] if i > 0 else 0.0
+        start = phases[i - 1][clock] if i > 0 else 0.0
         j = i
-        while j + 1 < len(phases) and phases[j + 1]["phase"] in improving and \
-                "budget_s" not in phases[j + 1]:
+        while j + 1 < len(phases) and "budget_s" not in phases[j + 1] and \
+                (phases[j + 1]["phase"] in improving or phases[j + 1].get("in_budget")):
             j += 1
-        took = phases[j]["time_s"] - start
+        took = phases[j][clock] - start
         total += took
         over = took - phases[i]["budget_s"]
         overrun = over if overrun is None else max(overrun, over)
@@ -181,7 +186,8 @@ def run_fd(mars, domain, problem, config, args):
     row = dict.fromkeys(COLUMNS, "")
     with tempfile.TemporaryDirectory(prefix="fd-bench-") as tmp:
         plan = Path(tmp) / "sas_plan"
-        command = [sys.executable, args.fd, "--alias", CONFIGS[config]["fd_alias"],
+        # Resolved: the driver runs in a temporary directory, where a relative path is lost.
+        command = [sys.executable, str(Path(args.fd).resolve()), "--alias", CONFIGS[config]["fd_alias"],
                    "--overall-time-limit", f"{args.time_limit}s",
                    "--overall-memory-limit", args.memory_limit, "--plan-file", str(plan),
                    str(domain.resolve()), str(problem.resolve())]
@@ -378,7 +384,8 @@ def run_config(config, bench_dir, domains, args):
     first_reference = reference_path(CONFIGS[config]["references"][0], tier, args)
     reference_rows = read_tsv(first_reference) if first_reference else {}
     load_at_start = os.getloadavg()[0]
-    for domain_name, problem_name, domain, problem in instances(bench_dir, domains):
+    for domain_name, problem_name, domain, problem in instances(bench_dir, domains,
+                                                                args.problem_set):
         ref_row = reference_rows.get((domain_name, problem_name))
         if args.only_reference_solved and not (ref_row and ref_row["solved"] == "yes"):
             row = dict.fromkeys(COLUMNS, "")
@@ -404,6 +411,8 @@ def run_config(config, bench_dir, domains, args):
         selection = ("; only problems the reference solved" if args.only_reference_solved
                      else "; domains stop after a failure" if args.stop_domain_after_failure
                      else "")
+        if args.problem_set:
+            selection += f"; problems {','.join(sorted(args.problem_set))}"
         if runner is run_fd:
             what = (f"Fast Downward {fd_version(args.fd)} --alias {CONFIGS[config]['fd_alias']}"
                     f" (bench/plan.py --fd); --overall-time-limit {args.time_limit}s (CPU time) "
@@ -441,6 +450,8 @@ def main():
     parser.add_argument("--time-limit", type=int, default=300, help="seconds per run")
     parser.add_argument("--memory-limit", default="8G")
     parser.add_argument("--domains", default="", help="comma-separated domain names")
+    parser.add_argument("--problems", default="",
+                        help="comma-separated problem names (p09,p10): a subset of every domain")
     parser.add_argument("--configs", default="default,optimal",
                         help=f"comma-separated, of {', '.join(CONFIGS)}")
     parser.add_argument("--mars-args", default="",
@@ -475,6 +486,7 @@ def main():
     if not bench_dir.is_dir():
         sys.exit(f"no benchmark folder at {bench_dir}")
     domains = {d for d in args.domains.split(",") if d}
+    args.problem_set = {p for p in args.problems.split(",") if p}
     tier = tier_of(bench_dir)
     for config in [c for c in args.configs.split(",") if c]:
         if config not in CONFIGS:

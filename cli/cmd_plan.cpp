@@ -36,6 +36,7 @@ struct PlanOptions {
   std::optional<double> improve_time;
   std::optional<int> improve_patience;
   bool improve_exact = false;
+  bool no_improve_restarts = false;
   std::string time_limit;
   std::string memory_limit;
   std::string output = "plan.json";
@@ -131,12 +132,14 @@ ExitCode run_plan(const PlanOptions& options) {
   const bool satisficing = !options.optimal && options.search != "astar";
   config.improve = options.improve || (satisficing && !options.no_improve);
   config.improve_options.time_s = options.improve_time;
-  // Three larger neighbourhoods in vain end it (most gains come from the first few); the
-  // anytime search keeps going until its share of the time is used.
+  // Six larger neighbourhoods in vain end it (up to 64 times the first; most gains come
+  // from the first few, and the rest of the budget goes to the restarts); the anytime
+  // search keeps going until its share of the time is used.
   config.improve_options.patience = options.improve_patience
                                         ? options.improve_patience
-                                        : (options.anytime ? std::nullopt : std::optional<int>(3));
+                                        : (options.anytime ? std::nullopt : std::optional<int>(6));
   config.improve_options.rejoin_kernels = !options.improve_exact;
+  config.improve_options.restarts = !options.no_improve_restarts;
   const planner::ResolvedConfig resolved = planner::resolve_config(config);  // usage errors first
 
   Timer total;
@@ -268,13 +271,16 @@ void setup_plan(CLI::App& app, ExitCode& result) {
                 "search (default for satisficing searches)");
   sub->add_flag("--no-improve", options->no_improve, "Return the search's plan as found");
   sub->add_option("--improve-time", options->improve_time,
-                  "Seconds for each improvement at most (default: 0.5 or a tenth of the time so "
-                  "far, whichever is more; with --anytime a quarter of the time left)")
+                  "CPU seconds for each improvement at most (default: 0.25 or a tenth of the CPU "
+                  "time so far, whichever is more; with --anytime a quarter of the time left)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--improve-patience", options->improve_patience,
                   "Stop improving after N larger neighbourhoods in a row held nothing cheaper "
-                  "(default 3; with --anytime, none)")
+                  "(default 6; with --anytime, none)")
       ->check(at_least(1));
+  sub->add_flag("--no-improve-restarts", options->no_improve_restarts,
+                "Without --anytime: improve by action elimination and neighbourhoods only, no "
+                "LAMA restarts bounded by the best cost in the improvement's budget");
   sub->add_flag("--improve-exact", options->improve_exact,
                 "Neighbourhood paths end in goal states only (Nakhost & Mueller's), not in any "
                 "state that fits the rest of the plan");

@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <ctime>
@@ -76,9 +77,13 @@ std::size_t current_rss_bytes() {
 
 std::size_t peak_rss_bytes() { return read_status_kib("VmHWM"); }
 
+ResourceLimits::ResourceLimits() : cpu_start_s_(thread_cpu_seconds()) {}
+
 ResourceLimits::ResourceLimits(std::optional<double> time_limit_s,
                                std::optional<std::size_t> memory_bytes)
-    : time_limit_s_(time_limit_s), memory_bytes_(memory_bytes) {}
+    : time_limit_s_(time_limit_s),
+      memory_bytes_(memory_bytes),
+      cpu_start_s_(thread_cpu_seconds()) {}
 
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool kAddressSanitizer = true;
@@ -117,15 +122,27 @@ double thread_cpu_seconds() {
   return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
 }
 
+double ResourceLimits::thread_cpu_used() const { return thread_cpu_seconds() - cpu_start_s_; }
+
+void ResourceLimits::limit_thread_cpu(double seconds) {
+  cpu_limit_s_ = thread_cpu_used() + seconds;
+}
+
+std::optional<double> ResourceLimits::thread_cpu_left() const {
+  if (!cpu_limit_s_) return std::nullopt;
+  return std::max(0.0, *cpu_limit_s_ - thread_cpu_used());
+}
+
 LimitHit ResourceLimits::check() {
   if (last_ != LimitHit::None) return last_;
-  if (++calls_ < kCheckEvery) return LimitHit::None;
+  if (++calls_ < (cpu_limit_s_ ? kCheckEveryUnderCpuBudget : kCheckEvery)) return LimitHit::None;
   calls_ = 0;
   return check_now();
 }
 
 LimitHit ResourceLimits::check_now() {
   if (time_limit_s_ && elapsed_seconds() >= *time_limit_s_) return last_ = LimitHit::Time;
+  if (cpu_limit_s_ && thread_cpu_used() >= *cpu_limit_s_) return last_ = LimitHit::Time;
   if (memory_bytes_ && current_rss_bytes() >= *memory_bytes_) return last_ = LimitHit::Memory;
   return LimitHit::None;
 }

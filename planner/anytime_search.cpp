@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "planner/lazy_search.h"
+#include "planner/sub_limits.h"
 
 namespace mars::planner {
 
@@ -17,12 +18,14 @@ struct Restart {
 };
 
 // Between restarts improvement gets a quarter of the time left (the restarts, the rest),
-// unless it was given a budget of its own.
+// of CPU time and of wall-clock time, unless it was given a budget of its own.
 ImproveOptions between_restarts(const ImproveOptions& options, const ResourceLimits& limits) {
   ImproveOptions out = options;
   if (!out.time_s) {
-    if (const auto limit = limits.time_limit_seconds())
+    if (const auto limit = limits.time_limit_seconds()) {
       out.time_s = std::max(options.min_time_s, 0.25 * (*limit - limits.elapsed_seconds()));
+      out.wall_time_s = out.time_s;
+    }
   }
   return out;
 }
@@ -35,15 +38,13 @@ bool unit_cost(const sas::Task& task) {
 }  // namespace
 
 bool search_anytime(const sas::Task& task, const std::shared_ptr<const LandmarkCount>& landmarks,
-                    const ImproveOptions* improve, ResourceLimits& limits, PlanHistory& history) {
+                    const ImproveOptions* improve, ResourceLimits& limits, PlanHistory& history,
+                    bool one_budget) {
   if (!history.best()) throw InternalError("search_anytime: no first plan");
   const bool unit = unit_cost(task);
   // The heuristics see costs plus one on tasks with action costs (zero-cost actions would
   // look free); g is always the real cost.
   const CostType heuristic_costs = unit ? CostType::Normal : CostType::PlusOne;
-  std::shared_ptr<const LandmarkCount> counts = landmarks;
-  if (landmarks && !unit)
-    counts = std::make_shared<LandmarkCount>(task, landmarks->graph(), heuristic_costs);
   std::vector<Restart> restarts;
   if (!unit) restarts.push_back({0, false});
   for (int w : {5, 3, 2, 1}) restarts.push_back({w, true});
@@ -51,7 +52,17 @@ bool search_anytime(const sas::Task& task, const std::shared_ptr<const LandmarkC
   // The first plan is improved too: a cheaper bound prunes more in every restart.
   if (improve && improve_plan(task, between_restarts(*improve, limits), limits, history).optimal)
     return true;
+  ImproveOptions later;
+  if (improve) {
+    later = *improve;
+    if (one_budget) later.record_budget = false;
+  }
   bool proven = false;
+  // A budget the improvement used up leaves nothing for a restart.
+  if (limits.check_now() != LimitHit::None) return false;
+  std::shared_ptr<const LandmarkCount> counts = landmarks;
+  if (landmarks && !unit)
+    counts = std::make_shared<LandmarkCount>(task, landmarks->graph(), heuristic_costs);
   for (std::size_t i = 0; history.best()->cost > 0; ++i) {
     const Restart& restart = restarts[std::min(i, restarts.size() - 1)];
     LazyOptions options;
@@ -74,6 +85,7 @@ bool search_anytime(const sas::Task& task, const std::shared_ptr<const LandmarkC
                              {"expanded", result.statistics.expanded}};
     if (stopped)
       detail["stopped_by"] = result.status == SearchStatus::OutOfTime ? "time" : "memory";
+    if (one_budget) detail["in_budget"] = true;
     history.record(phase, result.plan, std::move(detail));
     if (stopped) break;
     if (result.status != SearchStatus::Solved) {
@@ -85,14 +97,24 @@ bool search_anytime(const sas::Task& task, const std::shared_ptr<const LandmarkC
       }
       continue;
     }
-    if (improve &&
-        improve_plan(task, between_restarts(*improve, limits), limits, history).optimal) {
+    if (improve && improve_plan(task, between_restarts(later, limits), limits, history).optimal) {
       proven = true;
       break;
     }
     if (limits.check_now() != LimitHit::None) break;
   }
   return proven;
+}
+
+bool improve_within_budget(const sas::Task& task,
+                           const std::shared_ptr<const LandmarkCount>& landmarks,
+                           const ImproveOptions& options, ResourceLimits& limits,
+                           PlanHistory& history) {
+  if (!options.restarts || !landmarks) return improve_plan(task, options, limits, history).optimal;
+  ResourceLimits budget = limits_within(limits, std::nullopt, options.budget_s(limits));
+  ImproveOptions inner = options;
+  inner.time_s = budget.thread_cpu_left();  // all of it: the patience ends it sooner
+  return search_anytime(task, landmarks, &inner, budget, history, true);
 }
 
 }  // namespace mars::planner

@@ -22,7 +22,20 @@ namespace mars::planner {
 // plan and every plan a restart finds are improved (planner/plan_improvement.h) before the
 // next restart, whose bound is then the improved cost.
 // Returns whether the best plan is proven optimal.
+// `one_budget`: `limits` are one improvement's budget (improve_within_budget()): the
+// improvements after the first record no budget of their own, and the restarts' phases say
+// they ran within it ("in_budget").
 bool search_anytime(const sas::Task& task, const std::shared_ptr<const LandmarkCount>& landmarks,
-                    const ImproveOptions* improve, ResourceLimits& limits, PlanHistory& history);
+                    const ImproveOptions* improve, ResourceLimits& limits, PlanHistory& history,
+                    bool one_budget = false);
+
+// The default's improvement after its search: one budget of CPU time
+// (ImproveOptions::budget_s) for improving the plan and, with `options.restarts` and
+// `landmarks`, once the neighbourhoods stall, for LAMA's restarts bounded by the best cost,
+// each plan they find improved in turn. Returns whether the best plan is proven optimal.
+bool improve_within_budget(const sas::Task& task,
+                           const std::shared_ptr<const LandmarkCount>& landmarks,
+                           const ImproveOptions& options, ResourceLimits& limits,
+                           PlanHistory& history);
 
 }  // namespace mars::planner

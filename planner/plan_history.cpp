@@ -16,6 +16,7 @@ bool PlanHistory::record(const std::string& phase, const std::optional<Plan>& pl
   entry["best_cost"] = best_ ? nlohmann::json(best_->cost) : nlohmann::json(nullptr);
   entry["length"] = best_ ? nlohmann::json(best_->operators.size()) : nlohmann::json(nullptr);
   entry["time_s"] = timer_.seconds();
+  entry["cpu_s"] = thread_cpu_seconds() - cpu_start_s_;
   if (detail.is_object()) entry.update(detail);
   phases_.push_back(std::move(entry));
   if (better && listener_) listener_(*best_, *this);

@@ -29,13 +29,15 @@ class PlanHistory {
   // The phase that found the best plan; empty when there is none.
   const std::string& found_by() const { return found_by_; }
   // [{"phase", "cost" (of its own plan, null when none), "best_cost", "length" (of the best),
-  //   "time_s" (when it ended, from the history's creation), ...detail}]
+  //   "time_s" (when it ended, from the history's creation), "cpu_s" (the thread's CPU time
+  //   then, from the same moment: what improvement budgets count), ...detail}]
   const nlohmann::json& phases() const { return phases_; }
   double elapsed_seconds() const { return timer_.seconds(); }
 
  private:
   Listener listener_;
   Timer timer_;
+  double cpu_start_s_ = thread_cpu_seconds();
   std::optional<Plan> best_;
   std::string found_by_;
   nlohmann::json phases_ = nlohmann::json::array();

@@ -13,14 +13,15 @@ namespace mars::planner {
 
 double ImproveOptions::budget_s(const ResourceLimits& limits) const {
   if (time_s) return *time_s;
-  return std::max(min_time_s, time_fraction * limits.elapsed_seconds());
+  return std::max(min_time_s, time_fraction * limits.thread_cpu_used());
 }
 
 ImproveOutcome improve_plan(const sas::Task& task, const ImproveOptions& options,
                             ResourceLimits& limits, PlanHistory& history) {
   if (!history.best()) throw InternalError("improve_plan: no plan to improve");
-  const double budget = options.budget_s(limits);
-  ResourceLimits own = limits_within(limits, budget);
+  double budget = options.budget_s(limits);
+  if (const auto left = limits.thread_cpu_left()) budget = std::min(budget, *left);
+  ResourceLimits own = limits_within(limits, options.wall_time_s, budget);
   ImproveOutcome outcome;
   long long size = options.first_expansions;
   bool eliminate = true;
@@ -32,7 +33,7 @@ ImproveOutcome improve_plan(const sas::Task& task, const ImproveOptions& options
       if (eliminate) {
         // The first phase of an improvement says its budget (bench/plan.py checks it is kept).
         nlohmann::json detail = nlohmann::json::object();
-        if (first_phase) detail["budget_s"] = budget;
+        if (first_phase && options.record_budget) detail["budget_s"] = budget;
         history.record("action-elimination", eliminate_actions(task, *history.best(), own),
                        std::move(detail));
         eliminate = false;

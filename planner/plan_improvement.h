@@ -14,12 +14,24 @@
 namespace mars::planner {
 
 struct ImproveOptions {
-  // Its own time budget, within the caller's limits: `time_s` when set, else the larger
-  // of `min_time_s` and `time_fraction` times the time the run has taken so far (the
-  // caller's limits count from the start of the run).
+  // Its own budget of the thread's CPU time, within the caller's limits: `time_s` when
+  // set, else the larger of `min_time_s` and `time_fraction` times the CPU time the run has
+  // taken so far (the caller's limits count from the start of the run). CPU time, not wall-clock
+  // time: on a loaded machine a wall-clock budget buys less work, so the plans found would depend
+  // on the load.
   std::optional<double> time_s;
-  double min_time_s = 0.5;
+  // Also at most this much wall-clock time (--anytime: its share of a wall-clock limit,
+  // which a loaded machine would otherwise let the CPU budget overrun).
+  std::optional<double> wall_time_s;
+  double min_time_s = 0.25;
   double time_fraction = 0.1;
+  // After the search (solve(), not --anytime): once the neighbourhoods stall, LAMA's bounded
+  // restarts (planner/anytime_search.h) run in what is left of the same budget, and each
+  // plan they find is improved again.
+  bool restarts = true;
+  // Whether the first phase records `budget_s` (false for an improvement inside a budget
+  // recorded before: the default's restarts).
+  bool record_budget = true;
   long long first_expansions = 1000;        // states in the first neighbourhood
   std::optional<long long> max_expansions;  // no neighbourhood of more states than this
   // Stop after this many larger neighbourhoods in a row have held nothing cheaper (none:

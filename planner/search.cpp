@@ -168,7 +168,8 @@ SearchResult solve(const sas::Task& task, const SearchConfig& config, ResourceLi
         result.proven_optimal = search_anytime(
             task, landmarks, r.improve ? &config.improve_options : nullptr, limits, history);
       else if (r.improve)
-        result.proven_optimal = improve_plan(task, config.improve_options, limits, history).optimal;
+        result.proven_optimal =
+            improve_within_budget(task, landmarks, config.improve_options, limits, history);
     } catch (const std::bad_alloc&) {
       progress("out of memory after the first plan: the best plan so far is the answer");
     }

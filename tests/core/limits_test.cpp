@@ -1,6 +1,8 @@
 #include "core/limits.h"
 
 #include <catch2/catch.hpp>
+#include <chrono>
+#include <thread>
 
 #include "core/error.h"
 
@@ -31,6 +33,23 @@ TEST_CASE("a zero time limit is hit at once, none is never hit", "[core]") {
   ResourceLimits none;
   CHECK(none.check_now() == LimitHit::None);
   CHECK(current_rss_bytes() > 0);
+}
+
+TEST_CASE("a thread CPU budget counts the thread's CPU time, not time spent waiting", "[core]") {
+  ResourceLimits limits;
+  CHECK_FALSE(limits.thread_cpu_left());
+  limits.limit_thread_cpu(0.05);
+  // A wall-clock budget of 0.05 s would be gone after this sleep; the CPU budget is not.
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  CHECK(limits.check_now() == LimitHit::None);
+  REQUIRE(limits.thread_cpu_left());
+  CHECK(*limits.thread_cpu_left() > 0.02);
+  // Work uses it up.
+  volatile double sum = 0;
+  while (limits.check_now() == LimitHit::None) sum = sum + 1;
+  CHECK(limits.thread_cpu_used() >= 0.05);
+  CHECK(*limits.thread_cpu_left() == 0.0);
+  CHECK(limits.check() == LimitHit::Time);  // and stays hit
 }
 
 TEST_CASE("diagnostics put a caret under the column", "[core]") {

@@ -17,6 +17,7 @@
 #include "planner/plan_kernels.h"
 #include "planner/plan_neighbourhood.h"
 #include "planner/search.h"
+#include "planner/sub_limits.h"
 #include "toy_tasks.h"
 
 using namespace mars;
@@ -209,6 +210,85 @@ TEST_CASE("the anytime search improves on the first plan until it is proven opti
     CHECK(result.phases.back()["cost"].is_null());  // the last restart found nothing cheaper
     CHECK(result.phases.back()["weight"].get<int>() >= 1);
   }
+}
+
+TEST_CASE("a part's limits keep the whole run's CPU budget", "[planner][improve]") {
+  ResourceLimits outer = minute();
+  outer.limit_thread_cpu(0.2);
+  const ResourceLimits more = limits_within(outer, std::nullopt, 5.0);
+  REQUIRE(more.thread_cpu_left());
+  CHECK(*more.thread_cpu_left() <= 0.2);
+  const ResourceLimits less = limits_within(outer, std::nullopt, 0.05);
+  CHECK(*less.thread_cpu_left() <= 0.05);
+  REQUIRE(less.time_limit_seconds());
+  CHECK(*less.time_limit_seconds() <= 60.0);
+  CHECK_FALSE(limits_within(minute(), std::nullopt).thread_cpu_left());
+}
+
+// The default's improvement, with neighbourhoods so small and patience so short that they
+// stall at once: LAMA's restarts run inside the same budget and end with the plan proven
+// optimal; the budget is recorded once, every restart says it ran within it.
+TEST_CASE("the default's restarts run within the improvement's budget", "[planner][improve]") {
+  for (const sas::Task& task : {test::logistics_task(3, 3), test::grid_task(6)}) {
+    SearchConfig config;
+    config.improve = true;
+    config.improve_options.first_expansions = 1;
+    config.improve_options.patience = 1;
+    config.improve_options.time_s = 30.0;  // CPU seconds: far more than these tasks need
+    ResourceLimits limits = minute();
+    const SearchResult result = solve(task, config, limits);
+    REQUIRE(result.status == SearchStatus::Solved);
+    require_plan(task, *result.plan);
+    CHECK(result.proven_optimal);
+    CHECK(result.plan->cost == optimal_cost(task));
+    const nlohmann::json& phases = result.phases;
+    REQUIRE(phases.size() >= 3);
+    CHECK(phases[0]["phase"] == "search");
+    CHECK(phases[0]["cost"].get<long long>() >= result.plan->cost);
+    int budgets = 0, restarts = 0;
+    for (const auto& phase : phases) {
+      budgets += phase.contains("budget_s");
+      const std::string name = phase["phase"];
+      if (name == "lazy-wastar" || name == "lazy-greedy") {
+        ++restarts;
+        CHECK(phase["in_budget"] == true);
+        CHECK(phase["bound"].get<long long>() >= result.plan->cost);
+      }
+      CHECK(phase["cpu_s"].get<double>() >= 0.0);
+    }
+    CHECK(budgets == 1);
+    CHECK(phases[1]["budget_s"].get<double>() <= 30.0);
+    CHECK(restarts >= 1);
+    CHECK(phases.back()["cost"].is_null());  // the last restart found nothing cheaper
+
+    config.improve_options.restarts = false;
+    ResourceLimits again = minute();
+    const SearchResult alone = solve(task, config, again);
+    REQUIRE(alone.status == SearchStatus::Solved);
+    for (const auto& phase : alone.phases) {
+      const std::string name = phase["phase"];
+      CHECK((name == "search" || name == "action-elimination" || name == "plan-neighbourhood"));
+    }
+    CHECK(alone.plan->cost >= result.plan->cost);
+  }
+}
+
+TEST_CASE("a spent CPU budget stops the default's improvement at once", "[planner][improve]") {
+  const sas::Task task = test::logistics_task(3, 3);
+  SearchConfig config;
+  config.improve = true;
+  config.improve_options.first_expansions = 1;
+  config.improve_options.patience = 1;
+  config.improve_options.time_s = 0.0;
+  ResourceLimits limits = minute();
+  const SearchResult result = solve(task, config, limits);
+  REQUIRE(result.status == SearchStatus::Solved);
+  require_plan(task, *result.plan);
+  // The first elimination runs (it is what records the budget), then nothing more.
+  REQUIRE(result.phases.size() == 2);
+  CHECK(result.phases[1]["phase"] == "action-elimination");
+  CHECK(result.phases[1]["budget_s"] == 0.0);
+  CHECK(result.plan->cost <= result.phases[0]["cost"].get<long long>());
 }
 
 TEST_CASE("an anytime search is only for the default search (--anytime)", "[planner][anytime]") {
