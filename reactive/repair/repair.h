@@ -15,6 +15,7 @@
 #include "reactive/agents/team.h"
 #include "reactive/observation/observation.h"
 #include "reactive/repair/help.h"
+#include "reactive/tprime/seed_events.h"
 #include "reactive/tprime/transition_system.h"
 
 namespace mars::reactive {
@@ -54,7 +55,10 @@ struct RepairQuery {
 
 struct RepairAnswer {
   RepairStatus status = RepairStatus::NeedsHelp;
-  int state_id = -1;          // the state in T', or -1
+  int state_id = -1;  // the state in T', or -1
+  // Not in T': the T' state whose stored recovery, run from the observed state, is the
+  // answer (it differs from it only where that recovery does not look), or -1.
+  int adapted_from = -1;
   int on_plan_step = -1;      // the highest allowed step whose kernel (or state) the state has
   std::vector<int> recovery;  // operators of ts.task
   std::vector<std::string> replan_actions;  // a plan from a new grounding (status Replanned)
@@ -67,6 +71,9 @@ struct RepairAnswer {
   std::vector<HelpNeeded> help;  // needs-help under --agent: what others would have to do
   std::string reason;            // why no cheaper or nearer answer
   std::optional<planner::SearchResult> replan_search;  // planner statistics when it replanned
+  // The failure model's event(s) that make the observed state from the expected plan state
+  // (a T' built with --failures), for a monitor to log.
+  std::optional<EventExplanation> event;
 };
 
 // What a repair needs besides T' itself. What a binary T' stores (the agent's operators, the

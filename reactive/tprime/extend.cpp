@@ -16,6 +16,7 @@
 #include "planner/successor_generator.h"
 #include "reactive/agents/agents.h"
 #include "reactive/tprime/kernel_distance.h"
+#include "reactive/tprime/model_seeds.h"
 #include "reactive/tprime/ordered_pool.h"
 #include "reactive/tprime/static_events.h"
 #include "reactive/tprime/transition_system.h"
@@ -81,6 +82,7 @@ struct Seed {
   bool exogenous = false;
   int var = -1;
   int value = -1;
+  int model = -1;  // a failure model's seed: index into ModelSeeds::seeds
 };
 
 std::vector<char> operator_mask(const sas::Task& task, const std::vector<int>& ops) {
@@ -106,9 +108,10 @@ struct SeedResult {
 
 class Builder {
  public:
-  Builder(TransitionSystem& ts, ResourceLimits& limits)
+  Builder(TransitionSystem& ts, ResourceLimits& limits, const ModelSeeds* model)
       : ts_(ts),
         limits_(limits),
+        model_(model),
         agent_mask_(
             operator_mask(ts.task, agent_operators(ts.task, ts.options.agent, ts.options.team))),
         successors_(ts.task),
@@ -298,6 +301,15 @@ class Builder {
   std::vector<Seed> seeds(const std::vector<std::vector<int>>& plan_states) const {
     const int n = ts_.plan_length();
     std::vector<Seed> out;
+    if (model_) {  // a failure model's seeds, most likely first (reactive/tprime/model_seeds.h)
+      for (int i = 0; i < n; ++i)
+        if (ts_.options.first_situation && model_->no_effect[i] > 0) out.push_back({i, false});
+      for (std::size_t k = 0; k < model_->seeds.size() && ts_.options.exogenous; ++k) {
+        const ModelSeed& s = model_->seeds[k];
+        out.push_back({s.step, true, s.var, s.value, static_cast<int>(k)});
+      }
+      return out;
+    }
     for (int i = 0; i < n; ++i) {
       // In a team, an agent's T' covers the failures of its own steps.
       if (!ts_.options.team.empty() && !agent_mask_[ts_.plan.operators[i]]) continue;
@@ -352,8 +364,9 @@ class Builder {
       return search(plan_states[i], i + 1, next_only ? i + 1 : n, ts_.plan.operators[i], distance,
                     searcher);
     }
-    std::vector<int> seed_state = plan_states[i];
-    seed_state[seed.var] = seed.value;
+    const ModelSeed* from_model = seed.model >= 0 ? &model_->seeds[seed.model] : nullptr;
+    std::vector<int> seed_state = from_model ? from_model->state : plan_states[i];
+    if (!from_model) seed_state[seed.var] = seed.value;
     // The changed state may rejoin at s_i itself (the variable restored).
     return search(seed_state, i, next_only ? i + 1 : n, -1, searcher.distance, searcher);
   }
@@ -364,7 +377,8 @@ class Builder {
     const int i = seed.step;
     int id = ts_.plan_state_ids[i];
     if (seed.exogenous) {
-      id = add_state(found.start, StateKind::Exogenous, i, seed.var);
+      const int changed = seed.model >= 0 ? model_->seeds[seed.model].changed_var : seed.var;
+      id = add_state(found.start, StateKind::Exogenous, i, changed);
       if (id < 0) return SeedOutcome::Stopped;
     }
     const StateKind new_kind = seed.exogenous ? StateKind::Intermediate : StateKind::NoEffect;
@@ -416,9 +430,23 @@ class Builder {
       ts_.on_plan_step.owned()[ts_.plan_state_ids[i]] = on_plan_step(ts_, plan_states[i]);
     for (int i = 0; i < n; ++i)
       add_transition(ts_.plan_state_ids[i], ts_.plan_state_ids[i + 1], ts_.plan.operators[i]);
-
-    const std::vector<Seed> all = seeds(plan_states);
     ts_.figures.steps.assign(n, StepFigures{});
+    search_seeds(seeds(plan_states), plan_states);
+  }
+
+  // A failure model's seeds from `first` on (its second round, reactive/tprime/model_seeds.h).
+  void run_more(const std::vector<std::vector<int>>& plan_states, std::size_t first) {
+    std::vector<Seed> more;
+    for (std::size_t k = first; k < model_->seeds.size(); ++k) {
+      const ModelSeed& s = model_->seeds[k];
+      more.push_back({s.step, true, s.var, s.value, static_cast<int>(k)});
+    }
+    search_seeds(more, plan_states);
+  }
+
+  void search_seeds(const std::vector<Seed>& all,
+                    const std::vector<std::vector<int>>& plan_states) {
+    const int n = ts_.plan_length();
     for (const Seed& seed : all) {
       ++(seed.exogenous ? ts_.figures.steps[seed.step].exogenous.seeds
                         : ts_.figures.steps[seed.step].no_effect.seeds);
@@ -437,7 +465,7 @@ class Builder {
     for (std::size_t k = 0; k < all.size() && !stopped(); ++k) {
       outcome[k] = commit_seed(all[k], searches.take(k));
       attempted[k] = 1;
-      if (outcome[k] == SeedOutcome::ExpansionBudget && all[k].exogenous)
+      if (outcome[k] == SeedOutcome::ExpansionBudget && all[k].exogenous && all[k].var >= 0)
         verbose("extend: step {}: seed {} := {} cut by the seed budget", all[k].step,
                 ts_.task.variables[all[k].var].name,
                 sas::value_name_to_pddl(ts_.task.variables[all[k].var].values[all[k].value]));
@@ -452,6 +480,8 @@ class Builder {
     // Seeds never reached (the time or state budget ran out first) stay untried.
     for (std::size_t k = 0; k < all.size(); ++k)
       if (attempted[k]) count(all[k], outcome[k]);
+    ts_.figures.seeds_connected = ts_.figures.seeds_unconnected = 0;  // summed again below
+    ts_.figures.seeds_budget_hit = ts_.figures.seeds_untried = 0;
     for (const StepFigures& step : ts_.figures.steps)
       for (const SeedCounts* c : {&step.no_effect, &step.exogenous}) {
         ts_.figures.seeds_connected += c->connected;
@@ -465,6 +495,7 @@ class Builder {
  private:
   TransitionSystem& ts_;
   ResourceLimits& limits_;
+  const ModelSeeds* model_;
   std::vector<char> agent_mask_;
   planner::SuccessorGenerator successors_;
   std::vector<planner::PackedWord> packed_;
@@ -597,7 +628,13 @@ TransitionSystem extend(const sas::Task& plan_task, const planner::Plan& plan,
   TransitionSystem ts;
   ts.pddl = std::move(pddl);
   ts.task = plan_task;
-  if (options.exogenous && options.static_events != StaticEvents::Off) {
+  std::unique_ptr<ModelSeeder> seeder;  // a failure model's seeding
+  if (options.failures) {
+    ResourceLimits grounding(options.time_limit_s, options.memory_limit_bytes);
+    seeder = std::make_unique<ModelSeeder>(plan_task, plan, ts.pddl, options.failures, grounding);
+    ts.task = with_static_variables(plan_task, seeder->static_atoms());
+    ts.figures.static_variables = static_cast<int>(seeder->static_atoms().size());
+  } else if (options.exogenous && options.static_events != StaticEvents::Off) {
     const std::vector<int> atoms =
         plan_static_atoms(plan_task, plan.operators, options.exogenous_predicates,
                           options.static_events == StaticEvents::All);
@@ -616,13 +653,23 @@ TransitionSystem extend(const sas::Task& plan_task, const planner::Plan& plan,
   for (int i = n - 1; i >= 0; --i)
     ts.suffix_cost[i] = ts.suffix_cost[i + 1] + task.operators[plan.operators[i]].cost;
 
+  std::optional<ModelSeeds> model =
+      seeder ? std::optional<ModelSeeds>(seeder->seeds(ts, plan_states)) : std::nullopt;
   ResourceLimits limits(options.time_limit_s, options.memory_limit_bytes);
   {
-    Builder builder(ts, limits);
+    Builder builder(ts, limits, model ? &*model : nullptr);
     builder.run(plan_states);
+    // A failure model's second round: events while the agent recovers, on T''s recoveries.
+    if (model && !builder.stopped()) {
+      compute_costs_to_go(ts);
+      const std::size_t first = model->seeds.size();
+      if (seeder->recovery_seeds(ts, plan_states, *model) > 0) builder.run_more(plan_states, first);
+    }
   }
+  record_model_seeds(ts, model ? &*model : nullptr);
   compute_costs_to_go(ts);
   if (options.prune_unrecoverable) prune_unrecoverable(ts);
+  if (model) finish_failure_figures(ts, *model);
   ts.figures.seconds = timer.seconds();
   report_budgets(ts);
   return ts;

@@ -54,6 +54,23 @@ void for_each_scalar(TS& ts, F&& f) {
   f("memory_limit_hit", fig.memory_limit_hit);
   f("seconds", fig.seconds);
   f("static_variables", fig.static_variables);
+  // A failure model's figures (reactive/tprime/model_seeds.h); `model` false without one.
+  f("failure_pairs", ts.options.failure_pairs);
+  auto& fail = fig.failures;
+  f("failures_model", fail.model);
+  f("failures_path", fail.path);
+  f("failures_event_instances", fail.event_instances);
+  f("failures_mass", fail.mass);
+  f("failures_covered", fail.covered);
+  f("failures_harmless", fail.harmless);
+  f("failures_outside", fail.outside);
+  f("failures_no_effect_mass", fail.no_effect_mass);
+  f("failures_no_effect_around", fail.no_effect_around);
+  f("failures_single_seeds", fail.single_seeds);
+  f("failures_pair_seeds", fail.pair_seeds);
+  f("failures_pair_mass", fail.pair_mass);
+  f("failures_pair_seeded", fail.pair_seeded);
+  f("failures_pair_covered", fail.pair_covered);
 }
 
 // The lists of names, each a section of string numbers.
@@ -65,6 +82,8 @@ void for_each_name_list(TS& ts, F&& f) {
   f("static_false", ts.task.static_false_atoms);
   f("static_preds", ts.task.static_predicates);
   f("irrelevant", ts.task.irrelevant_atoms);
+  // Before the per-state fields: seed_event's range is its size.
+  f("seed_labels", ts.seed_labels);
 }
 
 constexpr int kVariableInts = 3;  // name, axiom layer, domain size
