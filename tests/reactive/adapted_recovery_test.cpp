@@ -85,10 +85,9 @@ TEST_CASE(
   CHECK(check_moved_on_seeds(ts, 20) > 0);
 }
 
-TEST_CASE(
-    "failure states of benchmark plans changed where nothing looks are answered from T' "
-    "without search",
-    "[reactive][repair][benchmarks]") {
+TEST_CASE("failure states of benchmark plans changed where nothing looks are answered from T' "
+          "without search",
+          "[reactive][repair][benchmarks]") {
   const auto benchmarks = test::benchmarks_dir();
   if (!benchmarks) {
     WARN("benchmark folder absent (MARS_BENCHMARKS_DIR): skipped");
