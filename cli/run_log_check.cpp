@@ -18,6 +18,7 @@ using nlohmann::json;
 nlohmann::json check_run_log(const pddl::Domain& domain, const pddl::Problem& problem,
                              const std::string& log_path) {
   std::vector<json> log;
+  std::vector<int> line_of;  // each message's line in the file, for errors
   std::istringstream lines(read_file(log_path));
   std::string line;
   for (int n = 1; std::getline(lines, line); ++n) {
@@ -28,6 +29,7 @@ nlohmann::json check_run_log(const pddl::Domain& domain, const pddl::Problem& pr
       throw InputError::in_file(fmt::format("{}:{}", log_path, n),
                                 "not a message of mars simulate");
     log.push_back(std::move(m));
+    line_of.push_back(n);
   }
   validate::Execution world(domain, problem);
   json out = {{"format", "mars-run-check"}, {"version", 1}, {"valid", true}};
@@ -36,16 +38,17 @@ nlohmann::json check_run_log(const pddl::Domain& domain, const pddl::Problem& pr
     return body.contains(key) && body[key].is_string() ? body[key].get<std::string>()
                                                        : std::string();
   };
-  for (std::size_t k = 0; k < log.size(); ++k) {
+  // One message of the log; false when the replay stops there (an act the world refuses).
+  const auto replay = [&](std::size_t k) {
     const json& m = log[k];
     const json& body = m["body"];
     if (m["kind"] == "event" && body.contains("atom") && body.contains("value") &&
         body["value"].is_boolean()) {
       world.set_atom(text(body, "atom"), body["value"].get<bool>());
       ++events;
-      continue;
+      return true;
     }
-    if (m["kind"] != "act") continue;
+    if (m["kind"] != "act") return true;
     // What became of it: the tick-done that follows the `sensed` of this action.
     const std::string action = text(body, "action");
     bool had_effect = true;
@@ -58,15 +61,25 @@ nlohmann::json check_run_log(const pddl::Domain& domain, const pddl::Problem& pr
         }
       break;
     }
-    if (!had_effect) continue;
+    if (!had_effect) return true;
     std::size_t pos = 0;
     const pddl::AtomText atom = pddl::read_atom(action, pos, "action");
     if (const auto issue = world.apply({atom.name, atom.args, 0, 0}, actions + 1)) {
       out["valid"] = false;
       out["issue"] = fmt::format("{} cannot run in the replayed world: {}", action, issue->message);
-      break;
+      return false;
     }
     ++actions;
+    return true;
+  };
+  for (std::size_t k = 0; k < log.size(); ++k) {
+    try {
+      if (!replay(k)) break;
+    } catch (const pddl::AtomSyntaxError& e) {
+      // An atom or action that is not one: bad input, where it is.
+      throw InputError::in_file(fmt::format("{}:{}", log_path, line_of[k]),
+                                fmt::format("body: {}", e.what()));
+    }
   }
   out["actions"] = actions;
   out["events"] = events;

@@ -261,3 +261,19 @@ TEST_CASE(
     CHECK(summary["failures"].get<int>() >= 0);
   }
 }
+
+TEST_CASE("mars validate --events: an act whose action is no action is exit 31 at its line",
+          "[cli][hostile]") {
+  // Found by tests/fuzz/commands.py (seed 1, case 1216): the action reader's error escaped
+  // as an internal error (exit 32).
+  test::TempDir dir;
+  test::write_text(dir / "run.jsonl",
+                   "{\"kind\": \"tick\", \"body\": {}}\n"
+                   "{\"kind\": \"act\", \"body\": {\"action\": \"rover-a w1\"}}\n");
+  const auto r =
+      test::run_mars({"validate", kDomain, kTeam, "--events", (dir / "run.jsonl").string()});
+  INFO(r.err);
+  CHECK(r.exit_code == 31);
+  CHECK_THAT(r.err, Contains("run.jsonl:2"));
+  CHECK_THAT(r.err, Contains("expected '(' to open a action"));
+}
