@@ -36,6 +36,7 @@ struct RepairCommand {
   std::string memory_limit;
   std::optional<int> failed_step;
   std::optional<int> at_step;
+  std::vector<int> done;  // plan steps done (1-based), when not the first ones
   long long online_budget = 20000;
   bool replan = false;
   std::string write_sas;
@@ -51,6 +52,19 @@ reactive::RepairQuery query_defaults(const RepairCommand& cmd) {
   query.replan = cmd.replan;
   if (!cmd.time_limit.empty()) query.time_limit_s = parse_duration_seconds(cmd.time_limit);
   return query;
+}
+
+// The steps done (1-based numbers) as one flag per plan step. `where` names the option or key.
+std::vector<char> done_flags(const std::vector<int>& steps, int plan_length,
+                             const std::string& where) {
+  std::vector<char> done(plan_length, 0);
+  for (int step : steps) {
+    if (step < 1 || step > plan_length)
+      throw UsageError(
+          fmt::format("{}: step {} is not a step of the plan (1 .. {})", where, step, plan_length));
+    done[step - 1] = 1;
+  }
+  return done;
 }
 
 // No answer: 23 when the time limit stopped the online search or the replanning (as
@@ -88,6 +102,22 @@ nlohmann::json answer_line(const reactive::RepairContext& context,
     };
     take_int("failed_step", query.failed_step);
     take_int("step", query.at_step);
+    if (auto it = state.find("done"); it != state.end()) {
+      std::vector<int> steps;
+      if (!it->is_array())
+        throw InputError::in_file(where, "key 'done': expected a list of step numbers");
+      for (const auto& k : *it) {
+        if (!k.is_number_integer())
+          throw InputError::in_file(where, "key 'done': expected a list of step numbers");
+        steps.push_back(k.get<int>());
+      }
+      try {
+        query.done = done_flags(steps, context.ts().plan_length(), "key 'done'");
+      } catch (const UsageError& e) {
+        throw InputError::in_file(where, e.what());
+      }
+      state.erase(it);
+    }
     if (auto it = state.find("rejoin"); it != state.end()) {
       if (*it != "next" && *it != "any")
         throw InputError::in_file(where, "key 'rejoin': expected \"next\" or \"any\"");
@@ -107,7 +137,8 @@ nlohmann::json answer_line(const reactive::RepairContext& context,
 // Until end of input: each line answered on its own line, flushed; a bad line gets an
 // error answer and the stream goes on. Exit 0 once the input ends.
 ExitCode run_stream(const reactive::RepairContext& context, const RepairCommand& cmd) {
-  const reactive::RepairQuery defaults = query_defaults(cmd);
+  reactive::RepairQuery defaults = query_defaults(cmd);
+  if (!cmd.done.empty()) defaults.done = done_flags(cmd.done, context.ts().plan_length(), "--done");
   return serve_json_lines("repair", "states",
                           [&](const std::string& line, const std::string& where) {
                             return answer_line(context, defaults, line, where);
@@ -153,6 +184,7 @@ ExitCode run_repair(const RepairCommand& cmd) {
   const std::string state_file = cmd.state_json.empty() ? cmd.state_pddl : cmd.state_json;
   reactive::RepairQuery query = defaults;
   query.observation = context.observations().read(atoms, state_file);
+  if (!cmd.done.empty()) query.done = done_flags(cmd.done, ts.plan_length(), "--done");
   Timer repair_timer;
   const reactive::RepairAnswer answer = reactive::repair(context, query);
   const double repair_s = repair_timer.seconds();
@@ -200,7 +232,8 @@ void setup_repair(CLI::App& app, ExitCode& result) {
                   "Observed state as a PDDL (:init ...) list (or a problem file)");
   sub->add_flag("--stream", cmd->stream,
                 "Read one observed state a line on stdin (the JSON of --state, and optionally "
-                "\"failed_step\", \"step\", \"rejoin\"), answer each on one line of stdout");
+                "\"failed_step\", \"step\", \"done\", \"rejoin\"), answer each on one line of "
+                "stdout");
   sub->add_option("--failed-step", cmd->failed_step,
                   "Step N of the plan had no effect: the recovery does not use its action and "
                   "rejoins the plan at step N or later")
@@ -208,6 +241,11 @@ void setup_repair(CLI::App& app, ExitCode& result) {
   sub->add_option("--step", cmd->at_step,
                   "The plan had executed N steps when the state was observed (s_N expected)")
       ->check(at_least(0));
+  sub->add_option("--done", cmd->done,
+                  "The plan steps done, by number (1,2,5): a team ahead of the plan's order. "
+                  "The recovery rejoins at a kernel of the steps still to run")
+      ->delimiter(',')
+      ->check(at_least(1));
   sub->add_option("--rejoin", cmd->rejoin,
                   "next: back exactly at the kernel of the step after the failure (needs "
                   "--failed-step or --step); any: at any plan step (default)")

@@ -1,5 +1,9 @@
 #include "reactive/execution/agent_node.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
+
 #include "core/error.h"
 #include "core/progress.h"
 
@@ -152,13 +156,59 @@ void AgentNode::reply(TickDoneBody body) {
 void AgentNode::on_tick(const TickBody& tick) {
   party_.world = tick.atoms;
   if (executor_only() || !party_.plan) return;
-  // An agent was held while others went on: the plan in the order it ran, and its T'.
-  const int version = party_.plan_version;
-  planning_.keep_order();
-  if (party_.plan_version != version) {
-    monitor_.new_plan();
-    planning_.build_pending();
+  // The plan stays in the order it was made: when some agents are ahead, the steps done are
+  // not the first ones, and repairs rejoin at the kernels of the steps still to run.
+  AgentPlan& plan = *party_.plan;
+  const std::vector<int> own = party_.monitored_agents();
+  for (int step : monitor_.done_by_world()) {
+    const int agent = plan.progress().agent_of_step(step);
+    if (std::find(own.begin(), own.end(), agent) != own.end())
+      progress("{}: step {} ({}) is done: the world has its effects", name(), step + 1,
+               plan.step_action(step));
+    note_step(agent, step, plan.step_action(step), true);
   }
+  // Progress: steps done, or a new plan.
+  const int done = plan.progress().done_count();
+  if (done != last_done_ || party_.plan_version != last_version_) {
+    last_done_ = done;
+    last_version_ = party_.plan_version;
+    last_progress_tick_ = party_.tick;
+  }
+}
+
+std::optional<Discrepancy> AgentNode::stalled(int agent) const {
+  // A few ticks without progress while this agent's next step waits: the step it waits for
+  // is free but nobody runs it (its agent is stuck, or sees the world otherwise).
+  constexpr int kStallTicks = 6;  // past a failure's own ladder (escalation.h)
+  const PlanProgress& progress = party_.plan->progress();
+  const int step = progress.next_step(agent);
+  if (step < 0 || progress.free(step) || party_.tick - last_progress_tick_ < kStallTicks)
+    return std::nullopt;
+  int blocker = -1;
+  for (int j : progress.schedule().after[step])
+    if (!progress.done(j)) {
+      blocker = j;
+      break;
+    }
+  while (blocker >= 0 && !progress.free(blocker)) {  // the first of the chain not done
+    int next = -1;
+    for (int j : progress.schedule().after[blocker])
+      if (!progress.done(j)) {
+        next = j;
+        break;
+      }
+    blocker = next;
+  }
+  const std::string what =
+      blocker < 0
+          ? "nothing"
+          : fmt::format("step {} ({}) of {}", blocker + 1, party_.plan->step_action(blocker),
+                        party_.plan->team().agents[progress.agent_of_step(blocker)]);
+  return Discrepancy{
+      Discrepancy::Kind::Stall,
+      fmt::format("no progress for {} ticks: {} waits for {}", party_.tick - last_progress_tick_,
+                  party_.plan->step_action(step), what),
+      "stall " + party_.plan->step_action(step), agent, step};
 }
 
 void AgentNode::on_monitor_turn() {
@@ -180,18 +230,26 @@ void AgentNode::on_monitor_turn() {
       if (d) switch (monitor_.recheck(d->step)) {
           case Monitor::Stalled::Still:
             break;
-          case Monitor::Stalled::DoneByWorld:
+          case Monitor::Stalled::DoneByWorld: {
+            const std::string action = party_.plan->step_action(d->step);
             progress("{}: {} had no effect, but the world now has what it was to do: done", name(),
-                     party_.plan->step_action(d->step));
-            note_step(agent, d->step, party_.plan->step_action(d->step), true);
+                     action);
+            note_step(agent, d->step, action, true);
+            // Every party takes the step as done (each also finds it in the world).
+            if (party_.party.role == Role::Agent)
+              party_.send(
+                  MessageKind::Observation, "all",
+                  ObservationBody{action, std::string("as-expected"), std::nullopt, d->step});
             d.reset();
             break;
+          }
           case Monitor::Stalled::NotApplicable:
             d.reset();  // not to be tried again from here: the check below finds what broke
             break;
         }
     }
     if (!d) d = monitor_.check(agent);
+    if (!d) d = stalled(agent);
     if (!d) continue;
     const Failure failure = handle_failure(*d);
     TickDoneBody body;
@@ -248,7 +306,6 @@ void AgentNode::note_step(int agent, int step, const std::string& action, bool e
     party_.no_effect_in_a_row[action] = 0;
     escalation_.progress(agent);
   } else {
-    progress.mark_stalled(step);
     ++party_.no_effect_in_a_row[action];
   }
 }

@@ -62,6 +62,8 @@ class AgentNode {
   // A step `agent` ran (`effect` as expected, or none): the plan's progress and the trust
   // in the action.
   void note_step(int agent, int step, const std::string& action, bool effect);
+  // `agent`'s next step has waited for a few ticks in which the team made no progress.
+  std::optional<Discrepancy> stalled(int agent) const;
 
   PartyContext party_;
   Executor executor_;
@@ -71,6 +73,9 @@ class AgentNode {
   Escalation escalation_;
   std::map<int, Discrepancy> pending_;  // per agent: the failure to handle at its next turn
   std::optional<ActBody> order_;        // an executor's action from its monitor
+  int last_done_ = -1;  // the steps done, the plan version and the tick they last changed
+  int last_version_ = -1;
+  int last_progress_tick_ = 0;
   bool stopped_ = false;
   bool control_lost_ = false;
 };

@@ -30,6 +30,10 @@ std::vector<Means> Escalation::next(const Discrepancy& d) {
     case Discrepancy::Kind::Outside:
       ladder = {Means::Replan};
       break;
+    case Discrepancy::Kind::Stall:
+      // Nothing to go around and nothing to ask for: a plan from the world as it is.
+      ladder = {Means::Replan};
+      break;
     default:
       ladder = {Means::GoAround, Means::AskOthers, Means::Replan};
   }

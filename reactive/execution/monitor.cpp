@@ -90,18 +90,44 @@ Monitor::After Monitor::after(int agent) {
   return out;
 }
 
+namespace {
+
+// Every unconditional effect of `op` holds in `state` (and it has one).
+bool effects_hold(const sas::Operator& op, const std::vector<int>& state) {
+  bool any = false;
+  for (const sas::Effect& e : op.effects) {
+    if (!e.conditions.empty()) continue;
+    if (state[e.var] != e.value) return false;
+    any = true;
+  }
+  return any;
+}
+
+}  // namespace
+
+std::vector<int> Monitor::done_by_world() {
+  std::vector<int> out;
+  AgentPlan& plan = *party_.plan;
+  const Observation now = plan.sense(party_.relevant_world());
+  if (now.outside()) return out;
+  PlanProgress& progress = plan.progress();
+  std::vector<char> running(plan.steps(), 0);
+  for (const auto& [agent, r] : running_) running[r.step] = 1;
+  for (int step : progress.remaining()) {
+    if (running[step] || !progress.free(step)) continue;
+    if (!effects_hold(plan.task().operators[plan.plan().operators[step]], now.state)) continue;
+    progress.mark_done(step);
+    out.push_back(step);
+  }
+  return out;
+}
+
 Monitor::Stalled Monitor::recheck(int step) {
   AgentPlan& plan = *party_.plan;
   const Observation now = plan.sense(party_.relevant_world());
   if (now.outside()) return Stalled::Still;  // the monitor's check says the world left the task
-  const sas::Operator& op = plan.task().operators[plan.plan().operators[step]];
-  bool all_hold = false;
-  for (const sas::Effect& e : op.effects) {
-    if (!e.conditions.empty()) continue;
-    all_hold = now.state[e.var] == e.value;
-    if (!all_hold) break;
-  }
-  if (all_hold) return Stalled::DoneByWorld;
+  if (effects_hold(plan.task().operators[plan.plan().operators[step]], now.state))
+    return Stalled::DoneByWorld;
   if (!planner::is_applicable(plan.task(), now.state, plan.plan().operators[step]))
     return Stalled::NotApplicable;
   return Stalled::Still;

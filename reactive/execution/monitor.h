@@ -17,7 +17,9 @@ namespace mars::reactive {
 
 // What the monitor found wrong.
 struct Discrepancy {
-  enum class Kind { NoEffect, Link, Static, Ended, Outside } kind = Kind::Link;
+  // Stall: the team made no progress for a while, and this agent's next step waits for a
+  // step of another agent that nobody runs.
+  enum class Kind { NoEffect, Link, Static, Ended, Outside, Stall } kind = Kind::Link;
   std::string what;  // for the log: "no effect: (navigate ...)"
   std::string key;   // the same failure again has the same key (the action, the atom)
   int agent = 0;     // whose step it stops
@@ -49,6 +51,11 @@ class Monitor {
   // applicable (then trying it again would be refused: the monitor's check finds why).
   enum class Stalled { Still, DoneByWorld, NotApplicable };
   Stalled recheck(int step);
+  // The steps not done whose effects the world has, each once every step it follows is done
+  // (in plan order, so a chain is found in one pass), none of them running: done, whoever
+  // saw them and however late. Every party reads the same world each tick and finds the
+  // same steps, so none has to be told.
+  std::vector<int> done_by_world();
   void new_plan() { running_.clear(); }
 
  private:

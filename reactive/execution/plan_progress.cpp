@@ -9,29 +9,18 @@ PlanProgress::PlanProgress(const sas::Task& task, const std::vector<int>& plan,
     : plan_(plan),
       owner_(owner),
       schedule_(schedule_plan(task, plan, owner)),
-      done_(plan.size(), 0),
-      stalled_(plan.size(), 0) {}
-
-bool PlanProgress::in_running_order() const {
-  int i = 0;
-  while (i < steps() && done_[i]) ++i;
-  while (i < steps() && stalled_[i] && !done_[i]) ++i;
-  for (; i < steps(); ++i)
-    if (done_[i] || stalled_[i]) return false;
-  return true;
-}
-
-std::vector<int> PlanProgress::running_order() const {
-  std::vector<int> out;
-  for (int i = 0; i < steps(); ++i)
-    if (!done_[i] && stalled_[i]) out.push_back(i);
-  for (int i = 0; i < steps(); ++i)
-    if (!done_[i] && !stalled_[i]) out.push_back(i);
-  return out;
-}
+      done_(plan.size(), 0) {}
 
 int PlanProgress::done_count() const {
   return static_cast<int>(std::count(done_.begin(), done_.end(), 1));
+}
+
+bool PlanProgress::done_first() const {
+  int i = 0;
+  while (i < steps() && done_[i]) ++i;
+  for (; i < steps(); ++i)
+    if (done_[i]) return false;
+  return true;
 }
 
 int PlanProgress::next_step(int agent) const {

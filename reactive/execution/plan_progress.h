@@ -22,15 +22,11 @@ class PlanProgress {
   const Schedule& schedule() const { return schedule_; }
   bool done(int step) const { return done_[step] != 0; }
   void mark_done(int step) { done_[step] = 1; }
-  // The step ran without effect this tick: it goes first when the plan is put in the order
-  // it runs (it was free, so nothing it needs is still to run).
-  void mark_stalled(int step) { stalled_[step] = 1; }
-  bool stalled(int step) const { return stalled_[step] != 0; }
-  // The steps done are the first ones, and the stalled ones come right after them.
-  bool in_running_order() const;
-  // The steps not done in the order they will run: the stalled first, then the others.
-  std::vector<int> running_order() const;
   int done_count() const;
+  // The steps done are the plan's first ones (the team kept to the plan's order).
+  bool done_first() const;
+  // Per step: done or not (a repair query's done set).
+  std::vector<char> done_flags() const { return done_; }
   bool all_done() const { return done_count() == steps(); }
   // The first step of `agent` not done, or -1.
   int next_step(int agent) const;
@@ -48,7 +44,6 @@ class PlanProgress {
   std::vector<int> owner_;
   Schedule schedule_;
   std::vector<char> done_;
-  std::vector<char> stalled_;
 };
 
 }  // namespace mars::reactive

@@ -97,18 +97,6 @@ bool PlanningAgent::take_recovery(const RecoveryBody& recovery, const std::strin
   return true;
 }
 
-void PlanningAgent::keep_order() {
-  if (!party_.plan || party_.plan->progress().in_running_order()) return;
-  const AgentPlan& plan = *party_.plan;
-  std::vector<std::string> actions;
-  for (int i : plan.progress().running_order()) actions.push_back(plan.step_action(i));
-  std::string why_not;
-  if (auto next = plan.rebased(plan.expected_state(), actions, why_not))
-    party_.take_plan(std::move(*next), false);
-  else
-    progress("{}: cannot keep the plan in the order it runs: {}", party_.name(), why_not);
-}
-
 bool PlanningAgent::replan(Failure& failure, const std::vector<std::string>& without_given) {
   party_.send(MessageKind::ReplanRequest, party_.name(), ReplanRequestBody{{}, failure.what, {}});
   const std::vector<std::string> world = party_.relevant_world();

@@ -26,9 +26,6 @@ class PlanningAgent {
   bool take_new_plan(const NewPlanBody& plan, const std::string& from);
   // A recovery another party announced: the same task from the world it gives.
   bool take_recovery(const RecoveryBody& recovery, const std::string& from);
-  // The steps done are no longer the plan's first ones (an agent was held while others went
-  // on): the same steps in the order they ran, from the state the plan expects.
-  void keep_order();
   // A plan from the world as sensed, with every present agent's actions but those in
   // `without`, broadcast; its T' comes after the tick. True when it took one; else
   // `failure` says why.

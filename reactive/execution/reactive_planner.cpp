@@ -21,13 +21,6 @@ HelpAnswerBody cannot(const std::string& reason) {
   return out;
 }
 
-// The steps from `first` on, as actions.
-std::vector<std::string> steps_from(const AgentPlan& plan, int first) {
-  std::vector<std::string> out;
-  for (int i = std::max(0, first); i < plan.steps(); ++i) out.push_back(plan.step_action(i));
-  return out;
-}
-
 }  // namespace
 
 RepairQuery ReactivePlanner::query_now(const RepairContext& ctx) const {
@@ -36,7 +29,10 @@ RepairQuery ReactivePlanner::query_now(const RepairContext& ctx) const {
       ctx.observations().read(atoms_as_observed(party_.relevant_world()), "the simulated world");
   query.time_limit_s = party_.options.reactive_time_limit_s;
   query.online_budget = party_.search_budget();
-  query.min_rejoin = party_.plan->progress().done_count();
+  const PlanProgress& progress = party_.plan->progress();
+  query.min_rejoin = progress.done_count();
+  // Others ahead of the plan's order: rejoin at a kernel of the steps still to run.
+  if (!progress.done_first()) query.done = progress.done_flags();
   query.find_help = false;
   for (const std::string& a : party_.distrusted())
     if (const auto op = party_.plan->operator_of(a)) query.excluded_ops.push_back(*op);
@@ -79,9 +75,15 @@ bool ReactivePlanner::announce(const std::string& by, const std::vector<std::str
 bool ReactivePlanner::go_around(Failure& failure, const Discrepancy& d) {
   RepairContext& ctx = party_.repair_context();
   RepairQuery query = query_now(ctx);
-  const int done = query.min_rejoin;
-  // Going around a step that did nothing (the first one not done): T', or the online search.
-  if (d.kind == Discrepancy::Kind::NoEffect && d.step == done) query.failed_step = d.step + 1;
+  // Going around a step that did nothing: T', or the online search.
+  // A step that is not the first one not done went first (its agent is ahead of the plan's
+  // order): the rest then runs without it, in the order the done set allows.
+  const PlanProgress& progress = party_.plan->progress();
+  if (d.kind == Discrepancy::Kind::NoEffect && d.step >= 0 && !progress.done(d.step)) {
+    query.failed_step = d.step + 1;
+    if (d.step != progress.done_count() || !progress.done_first())
+      query.done = progress.done_flags();
+  }
   const RepairAnswer answer = repair(ctx, query);
   expanded_ += answer.expanded;
   if (!back_on_plan(answer)) {
@@ -92,19 +94,19 @@ bool ReactivePlanner::go_around(Failure& failure, const Discrepancy& d) {
   const int rejoin = rejoin_step(answer);
   const std::vector<std::string> recovery =
       PartyContext::actions_of(ctx.ts().task, answer.recovery);
-  if (recovery.empty() && rejoin == done) {
+  if (recovery.empty() && answer.skipped_steps.empty()) {
     // Still on the plan (the kernel holds: nothing the rest needs was lost): go on.
     failure.fixed_by = FixedBy::TPrime;
     return true;
   }
   std::vector<std::string> next = recovery;
-  for (const std::string& a : steps_from(plan, rejoin)) next.push_back(a);
+  for (int i : answer.rest_steps) next.push_back(plan.step_action(i));
   std::vector<SkippedStep> skipped;
-  for (int i = done; i < rejoin; ++i)
+  for (int i : answer.skipped_steps)
     skipped.push_back({i, plan.step_action(i),
-                       fmt::format("the recovery reaches the kernel of step {}: the plan goes on "
-                                   "from there without it",
-                                   rejoin)});
+                       fmt::format("the recovery reaches the kernel of the steps from step {} on: "
+                                   "the plan goes on from there without it",
+                                   rejoin + 1)});
   if (!announce(status_name(answer.status), recovery, next, rejoin, skipped, {}, failure))
     return false;
   failure.fixed_by =
@@ -170,12 +172,12 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
                               if (l.fact == f && l.consumer == d.step) return true;
                             return false;
                           });
-  const int done = plan.progress().done_count();
+  const std::vector<int> remaining = plan.progress().remaining();
   std::vector<int> start = now.state;
   std::vector<std::string> before_help;  // the steps that run first
   std::vector<SkippedStep> dropped;
   if (!needed_now) {
-    for (int i = done; i < plan.steps(); ++i) {
+    for (int i : remaining) {
       const int op = plan.plan().operators[i];
       if (!runs(start, op)) {
         dropped.push_back({i, plan.step_action(i), "it cannot run, and the help takes its part"});
@@ -300,7 +302,7 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
   // needless, which can no longer run, drop out), or else the paths first and the asker's
   // own way back from where they leave it.
   std::vector<int> rest;
-  for (int i = done; i < plan.steps(); ++i) rest.push_back(i);
+  for (int i : remaining) rest.push_back(i);
   for (const std::string& a : paths) {
     const auto op = plan.operator_of(a);
     if (!op) {
@@ -362,10 +364,10 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
     next.push_back(a);
   const int rejoin = rejoin_step(back);
   skipped.clear();
-  for (int i = done; i < rejoin; ++i)
+  for (int i : back.skipped_steps)
     skipped.push_back(
         {i, plan.step_action(i), "the help and its way back reach the kernel of a later step"});
-  for (const std::string& a : steps_from(plan, rejoin)) next.push_back(a);
+  for (int i : back.rest_steps) next.push_back(plan.step_action(i));
   if (!announce("other-agent", paths, next, rejoin, skipped, helper_names, failure)) return false;
   failure.fixed_by = FixedBy::OtherAgent;
   return true;

@@ -63,12 +63,22 @@ json answer_to_json(const TransitionSystem& ts, const RepairQuery& query,
   out["recovery_cost"] = answer.recovery_cost;
   if (answer.resume_step >= 0) {
     json rest = json::array();
-    for (int i = answer.resume_step; i < ts.plan_length(); ++i)
-      rest.push_back(action(ts.plan.operators[i]));
+    for (int i : answer.rest_steps) rest.push_back(action(ts.plan.operators[i]));
     out["resume_step"] = answer.resume_step;
     out["rest_of_plan"] = rest;
-    out["rest_cost"] = ts.suffix_cost[answer.resume_step];
-    out["total_cost"] = answer.recovery_cost + ts.suffix_cost[answer.resume_step];
+    out["rest_cost"] = answer.rest_cost;
+    out["total_cost"] = answer.recovery_cost + answer.rest_cost;
+    if (!query.done.empty()) {
+      // Ahead of the plan's order the rest is not a suffix: its steps by number (1-based).
+      json numbers = json::array();
+      for (int i : answer.rest_steps) numbers.push_back(i + 1);
+      out["rest_steps"] = numbers;
+    }
+    if (!answer.skipped_steps.empty()) {
+      json skipped = json::array();
+      for (int i : answer.skipped_steps) skipped.push_back(i + 1);
+      out["skipped_steps"] = skipped;
+    }
   } else {
     out["resume_step"] = nullptr;
     out["rest_of_plan"] = json::array();

@@ -10,7 +10,8 @@ namespace mars::reactive {
 
 std::vector<HelpNeeded> help_needed(const TransitionSystem& ts, const std::vector<int>& own_ops,
                                     const std::vector<int>& state,
-                                    const std::vector<int>& joint_recovery, int resume_step) {
+                                    const std::vector<int>& joint_recovery,
+                                    const PartialState& kernel) {
   const sas::Task& task = ts.task;
   std::vector<char> own(task.num_operators(), 0);
   for (int op : own_ops) own[op] = 1;
@@ -23,7 +24,7 @@ std::vector<HelpNeeded> help_needed(const TransitionSystem& ts, const std::vecto
   // own next action is that agent's business, not a fluent to ask for).
   std::vector<int> needed(task.num_variables(), -1);
   std::vector<char> for_asker(task.num_variables(), 0);
-  for (const sas::Fact& f : ts.kernels[resume_step]) {
+  for (const sas::Fact& f : kernel) {
     needed[f.var] = f.value;
     for_asker[f.var] = 1;
   }
@@ -57,30 +58,15 @@ std::vector<HelpNeeded> help_needed(const TransitionSystem& ts, const std::vecto
   return out;
 }
 
-std::vector<HelpNeeded> obligations_for_help(const TransitionSystem& ts,
-                                             const std::vector<char>& own,
-                                             const std::vector<char>& others,
-                                             const std::vector<int>& state, int from_step) {
+namespace {
+
+// `wanted` as help entries: those the others' actions reach (relaxed), each with the agents
+// whose own actions reach it.
+std::vector<HelpNeeded> reachable_by_others(const TransitionSystem& ts,
+                                            const std::vector<char>& others,
+                                            const std::vector<int>& state,
+                                            const std::vector<sas::Fact>& wanted) {
   const sas::Task& task = ts.task;
-  const int n = ts.plan_length();
-  std::vector<sas::Fact> wanted;
-  const auto want = [&](const sas::Fact& f) {
-    if (state[f.var] == f.value) return;
-    for (const sas::Fact& g : wanted)
-      if (g == f) return;
-    wanted.push_back(f);
-  };
-  // The last writer of each variable among the remaining steps, as the plan goes.
-  std::vector<int> writer(task.num_variables(), -1);
-  for (int i = std::max(0, from_step); i < n; ++i) {
-    const sas::Operator& o = task.operators[ts.plan.operators[i]];
-    if (!own[ts.plan.operators[i]])
-      for (const sas::Fact& p : o.preconditions)
-        if (writer[p.var] >= 0 && own[ts.plan.operators[writer[p.var]]]) want(p);
-    for (const sas::Effect& e : o.effects) writer[e.var] = i;
-  }
-  for (const sas::Fact& g : task.goal)
-    if (writer[g.var] >= 0 && own[ts.plan.operators[writer[g.var]]]) want(g);
   std::vector<HelpNeeded> out;
   if (wanted.empty()) return out;
   const std::vector<char> reached = relaxed_reachable(task, others, state, wanted);
@@ -107,6 +93,44 @@ std::vector<HelpNeeded> obligations_for_help(const TransitionSystem& ts,
                    who.empty() ? "the other agents together" : "an action of " + who});
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<HelpNeeded> broken_for_help(const TransitionSystem& ts, const PartialState& kernel,
+                                        const std::vector<char>& others,
+                                        const std::vector<int>& state) {
+  std::vector<sas::Fact> broken;
+  for (const sas::Fact& f : kernel)
+    if (state[f.var] != f.value) broken.push_back(f);
+  return reachable_by_others(ts, others, state, broken);
+}
+
+std::vector<HelpNeeded> obligations_for_help(const TransitionSystem& ts,
+                                             const std::vector<char>& own,
+                                             const std::vector<char>& others,
+                                             const std::vector<int>& state,
+                                             const std::vector<int>& remaining) {
+  const sas::Task& task = ts.task;
+  std::vector<sas::Fact> wanted;
+  const auto want = [&](const sas::Fact& f) {
+    if (state[f.var] == f.value) return;
+    for (const sas::Fact& g : wanted)
+      if (g == f) return;
+    wanted.push_back(f);
+  };
+  // The last writer of each variable among the remaining steps, as the plan goes.
+  std::vector<int> writer(task.num_variables(), -1);
+  for (int i : remaining) {
+    const sas::Operator& o = task.operators[ts.plan.operators[i]];
+    if (!own[ts.plan.operators[i]])
+      for (const sas::Fact& p : o.preconditions)
+        if (writer[p.var] >= 0 && own[ts.plan.operators[writer[p.var]]]) want(p);
+    for (const sas::Effect& e : o.effects) writer[e.var] = i;
+  }
+  for (const sas::Fact& g : task.goal)
+    if (writer[g.var] >= 0 && own[ts.plan.operators[writer[g.var]]]) want(g);
+  return reachable_by_others(ts, others, state, wanted);
 }
 
 }  // namespace mars::reactive

@@ -17,19 +17,28 @@ struct HelpNeeded {
   std::string action;
 };
 
-// `joint_recovery` leads from `state` to the kernel of `resume_step`; `own_ops` are the
-// operators of the agent asking.
+// `joint_recovery` leads from `state` to `kernel` (where it rejoins the plan); `own_ops`
+// are the operators of the agent asking.
 std::vector<HelpNeeded> help_needed(const TransitionSystem& ts, const std::vector<int>& own_ops,
                                     const std::vector<int>& state,
-                                    const std::vector<int>& joint_recovery, int resume_step);
+                                    const std::vector<int>& joint_recovery,
+                                    const PartialState& kernel);
 
-// What the asking agent's remaining steps (from `from_step` on) were to give that does
-// not hold in `state`: the goals they achieve last, and what other agents' later steps
-// consume from them; each with the other agents whose actions reach it (relaxed, with
-// `others` allowed), those no one reaches left out.
+// The paper's <v, d> (section 3.2): the facts of `kernel` (what the rest of the plan needs
+// where the agent stands) that do not hold in `state`, those that other agents' actions
+// (`others`) reach, relaxed, each with the agents whose own actions reach it.
+std::vector<HelpNeeded> broken_for_help(const TransitionSystem& ts, const PartialState& kernel,
+                                        const std::vector<char>& others,
+                                        const std::vector<int>& state);
+
+// What the asking agent's remaining steps (`remaining`, plan step indices in the order they
+// run) were to give that does not hold in `state`: the goals they achieve last, and what
+// other agents' later steps consume from them; each with the other agents whose actions
+// reach it (relaxed, with `others` allowed), those no one reaches left out.
 std::vector<HelpNeeded> obligations_for_help(const TransitionSystem& ts,
                                              const std::vector<char>& own,
                                              const std::vector<char>& others,
-                                             const std::vector<int>& state, int from_step);
+                                             const std::vector<int>& state,
+                                             const std::vector<int>& remaining);
 
 }  // namespace mars::reactive

@@ -76,7 +76,8 @@ constexpr long long kUnlimitedExpansions = std::numeric_limits<long long>::max()
 // What a recovery may use and where it may rejoin the plan.
 struct Constraints {
   std::vector<char> allowed;  // per operator
-  int lo = 0;                 // rejoin at s_j for lo <= j <= hi
+  Rejoins rejoins;            // the kernels of the steps still to run, by position
+  int lo = 0;                 // rejoin at position j for lo <= j <= hi
   int hi = 0;
   bool unconstrained = true;       // the T' lookup (cost_to_go) answers as it is
   std::vector<std::string> named;  // the constraints in force, for reasons
@@ -84,19 +85,27 @@ struct Constraints {
   bool may_rejoin(int j) const { return j >= lo && j <= hi; }
 };
 
-bool rejoins_at(const TransitionSystem& ts, std::span<const int> state, int j) {
-  if (ts.options.match == Match::Exact) {
+// Exact matching (the paper's mode) compares with the plan's states s_j, which exist only
+// for the plan's own order; ahead of it, the kernels of the remaining steps decide.
+bool rejoins_at(const TransitionSystem& ts, std::span<const int> state, const Constraints& c,
+                int j) {
+  if (ts.options.match == Match::Exact && c.rejoins.total_order()) {
     const int id = ts.find(state);
     return id >= 0 && ts.plan_state_ids[j] == id;
   }
-  return satisfies(state, ts.kernels[j]);
+  return satisfies(state, c.rejoins.kernel(j));
 }
 
-// The highest step the state may rejoin at, or -1 (the cheapest: costs are >= 0).
+// The highest position the state may rejoin at, or -1 (the cheapest: costs are >= 0).
 int best_rejoin(const TransitionSystem& ts, std::span<const int> state, const Constraints& c) {
   for (int j = c.hi; j >= c.lo; --j)
-    if (rejoins_at(ts, state, j)) return j;
+    if (rejoins_at(ts, state, c, j)) return j;
   return -1;
+}
+
+// The plan step the plan goes on with after rejoining at position j (n past the end).
+int step_after(const Constraints& c, int j) {
+  return j < c.rejoins.size() ? c.rejoins.step_at(j) : c.rejoins.size();
 }
 
 Constraints make_constraints(const RepairContext& ctx, const RepairQuery& query,
@@ -109,10 +118,35 @@ Constraints make_constraints(const RepairContext& ctx, const RepairQuery& query,
   c.lo = 0;
   c.hi = n;
   for (int op : query.excluded_ops) c.allowed[op] = 0;
-  if (query.min_rejoin > 0) {
-    c.lo = std::min(n, query.min_rejoin);
-    c.named.push_back(fmt::format("the plan's first {} steps are done: rejoin at step {} or later",
-                                  query.min_rejoin, c.lo));
+  if (!query.done.empty()) {
+    if (static_cast<int>(query.done.size()) != n)
+      throw UsageError(
+          fmt::format("the done steps name {} steps; the plan has {}", query.done.size(), n));
+    if (query.at_step)
+      throw UsageError("--step and the set of done steps say the same thing: give one");
+    // The step that had no effect runs first of the others: the recovery does its work.
+    const int front = query.failed_step ? *query.failed_step - 1 : -1;
+    if (front >= n || (front >= 0 && query.done[front]))
+      throw UsageError(fmt::format("--failed-step {}: that step is done", front + 1));
+    c.rejoins = Rejoins::of_done(ts, query.done, front);
+    c.lo = c.rejoins.first();
+    if (!c.rejoins.total_order())
+      c.named.push_back(fmt::format(
+          "{} steps are done, not the plan's first ones: rejoin at a kernel of the steps still "
+          "to run",
+          c.lo));
+    else if (c.lo > 0)
+      c.named.push_back(fmt::format(
+          "the plan's first {} steps are done: rejoin at step {} or later", c.lo, c.lo));
+  } else {
+    c.rejoins = Rejoins::prefix(ts, 0);
+    if (query.min_rejoin > 0) {
+      c.lo = std::min(n, query.min_rejoin);
+      c.rejoins = Rejoins::prefix(ts, c.lo);
+      c.named.push_back(
+          fmt::format("the plan's first {} steps are done: rejoin at step {} or later",
+                      query.min_rejoin, c.lo));
+    }
   }
   for (int step : {query.failed_step.value_or(1), query.at_step.value_or(0)})
     if (step < 0 || step > n)
@@ -122,8 +156,10 @@ Constraints make_constraints(const RepairContext& ctx, const RepairQuery& query,
     if (failed < 1)
       throw UsageError(
           fmt::format("--failed-step {} is not a step of the plan (1 .. {})", failed, n));
+    const int position = c.rejoins.total_order() ? failed - 1 : c.rejoins.position_of(failed - 1);
+    if (position < 0) throw UsageError(fmt::format("--failed-step {}: that step is done", failed));
     c.allowed[ts.plan.operators[failed - 1]] = 0;
-    c.lo = std::max(c.lo, failed);
+    c.lo = std::max(c.lo, position + 1);
     c.named.push_back(fmt::format(
         "--failed-step {} (no {} in the recovery, rejoin at step {} "
         "or later)",
@@ -135,40 +171,55 @@ Constraints make_constraints(const RepairContext& ctx, const RepairQuery& query,
       throw UsageError(
           "--rejoin next needs the step the failure happened at: --failed-step N "
           "or --step N (the plan had executed N steps)");
-    const int next = std::min(n, query.failed_step ? *query.failed_step : *query.at_step + 1);
+    const int next = std::min(n, query.failed_step ? c.lo : *query.at_step + 1);
     c.lo = c.hi = next;
     c.named.push_back(fmt::format("--rejoin next (back exactly at the kernel of step {})", next));
   }
   // The rest of the plan must not need an operator the observation rules out.
-  for (int k = n; k >= 1; --k) {
-    if (disabled[ts.plan.operators[k - 1]]) {
+  for (int k = n; k >= std::max(1, c.rejoins.first() + 1); --k) {
+    const int step = c.rejoins.step_at(k - 1);
+    if (disabled[ts.plan.operators[step]]) {
       if (k > c.lo) {
         c.lo = k;
         c.named.push_back(fmt::format(
             "step {} of the plan, {}, relies on a static atom observed false: the recovery "
             "must rejoin after it",
-            k, planner::pddl_action(ts.task.operators[ts.plan.operators[k - 1]].name)));
+            step + 1, planner::pddl_action(ts.task.operators[ts.plan.operators[step]].name)));
       }
       break;
     }
   }
   const bool all_agent_ops_allowed = std::all_of(ctx.agent_ops().begin(), ctx.agent_ops().end(),
                                                  [&](int op) { return c.allowed[op]; });
-  c.unconstrained = all_agent_ops_allowed && c.lo == 0 && c.hi == n;
+  c.unconstrained = all_agent_ops_allowed && c.lo == 0 && c.hi == n && c.rejoins.total_order();
   return c;
 }
 
-// The stored recovery from T' state `id` (its actions and cost), when it respects `c`.
-bool stored_recovery(const TransitionSystem& ts, int id, const Constraints& c,
-                     std::vector<int>* ops, long long* cost) {
-  if (ts.cost_to_go[id] == kNoPath || !c.may_rejoin(ts.rejoin_step[id])) return false;
-  for (int s = id; ts.next_op[s] >= 0; s = ts.next_state[s])
-    if (!c.allowed[ts.next_op[s]]) return false;
+// The actions of the stored recovery from T' state `id` and their cost.
+void stored_path(const TransitionSystem& ts, int id, std::vector<int>* ops, long long* cost) {
   for (int s = id; ts.next_op[s] >= 0; s = ts.next_state[s]) {
     if (ops) ops->push_back(ts.next_op[s]);
     if (cost) *cost += ts.task.operators[ts.next_op[s]].cost;
   }
-  return true;
+}
+
+// The stored recovery from T' state `id` (its actions and cost), when it respects `c`: the
+// position it rejoins at, or -1. T' stores where it rejoins the plan's own order; ahead of
+// that order, the state it ends in is checked against the kernels of the remaining steps.
+int stored_recovery(const TransitionSystem& ts, int id, const Constraints& c, std::vector<int>* ops,
+                    long long* cost) {
+  if (ts.cost_to_go[id] == kNoPath) return -1;
+  if (c.rejoins.total_order() && !c.may_rejoin(ts.rejoin_step[id])) return -1;
+  int last = id;
+  for (int s = id; ts.next_op[s] >= 0; s = ts.next_state[s]) {
+    if (!c.allowed[ts.next_op[s]]) return -1;
+    last = ts.next_state[s];
+  }
+  const int rejoin =
+      c.rejoins.total_order() ? ts.rejoin_step[id] : best_rejoin(ts, ts.state(last), c);
+  if (rejoin < 0) return -1;
+  stored_path(ts, id, ops, cost);
+  return rejoin;
 }
 
 struct Found {
@@ -210,7 +261,14 @@ int adapted_recovery(const TransitionSystem& ts, const std::vector<int>& state,
     const int id = nearest[k].second;
     std::vector<int> ops;
     long long cost = 0;
-    if (!stored_recovery(ts, id, c, &ops, &cost)) continue;
+    if (c.rejoins.total_order()) {
+      if (stored_recovery(ts, id, c, &ops, &cost) < 0) continue;
+    } else {
+      // Ahead of the plan's order, where the stored path ends from its own state says
+      // little: it is run from the observed state and checked there, below.
+      stored_path(ts, id, &ops, &cost);
+      if (std::any_of(ops.begin(), ops.end(), [&](int op) { return !c.allowed[op]; })) continue;
+    }
     std::vector<int> now = state;
     bool applies = true;
     for (int op : ops) {
@@ -252,12 +310,11 @@ struct ToPlanSpace {
   void completions(const std::vector<int>& state, int node, Push&& push) {
     const auto& n = search->nodes()[node];
     if (const int here = best_rejoin(ts(), state, c); here >= 0)
-      push(n.g + ts().suffix_cost[here], n.g, 2 * here);
+      push(n.g + c.rejoins.suffix_cost(here), n.g, 2 * here);
     if (n.tag >= 0 && ts().next_op[n.tag] >= 0) {
       long long cost = 0;
-      if (stored_recovery(ts(), n.tag, c, nullptr, &cost))
-        push(n.g + cost + ts().suffix_cost[ts().rejoin_step[n.tag]], n.g + cost,
-             2 * ts().rejoin_step[n.tag] + 1);
+      if (const int there = stored_recovery(ts(), n.tag, c, nullptr, &cost); there >= 0)
+        push(n.g + cost + c.rejoins.suffix_cost(there), n.g + cost, 2 * there + 1);
     }
   }
   template <typename Emit>
@@ -324,11 +381,22 @@ Found search_to_plan(const RepairContext& ctx, const std::vector<int>& start, co
   return result;
 }
 
-void take(RepairAnswer& answer, RepairStatus status, Found&& found) {
+// The answer rejoins at `position`: the steps from there on run, those before it that are
+// not done were made needless.
+void set_rejoin(RepairAnswer& answer, const Constraints& c, int position) {
+  answer.resume_step = step_after(c, position);
+  answer.rest_steps = c.rejoins.steps_from(position);
+  answer.rest_cost = c.rejoins.suffix_cost(position);
+  answer.skipped_steps.clear();
+  for (int p = c.rejoins.first(); p < position; ++p)
+    answer.skipped_steps.push_back(c.rejoins.step_at(p));
+}
+
+void take(RepairAnswer& answer, const Constraints& c, RepairStatus status, Found&& found) {
   answer.status = found.ops.empty() ? RepairStatus::OnPlan : status;
   answer.recovery = std::move(found.ops);
   answer.recovery_cost = found.cost;
-  answer.resume_step = found.resume_step;
+  set_rejoin(answer, c, found.resume_step);
 }
 
 std::string action_list(const sas::Task& task, const std::vector<int>& ops) {
@@ -359,6 +427,8 @@ bool replan_in_task(const TransitionSystem& ts, const std::vector<int>& state, c
     answer.recovery_cost = result.plan->cost;
     answer.resume_step = ts.plan_length();
   }
+  answer.rest_steps.clear();
+  answer.rest_cost = 0;
   answer.replan_search = std::move(result);
   return solved;
 }
@@ -406,8 +476,9 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
   const Constraints c = make_constraints(ctx, query, disabled);
   answer.state_id = ts.find(state);
   answer.event = explain_state(ts, answer.state_id, query.at_step);
-  answer.on_plan_step = best_rejoin(ts, state, c);
-  if (answer.on_plan_step >= 0) answer.continue_cost = ts.suffix_cost[answer.on_plan_step];
+  const int on_plan = best_rejoin(ts, state, c);
+  answer.on_plan_step = on_plan >= 0 ? step_after(c, on_plan) : -1;
+  if (on_plan >= 0) answer.continue_cost = c.rejoins.suffix_cost(on_plan);
 
   // In T': the stored answer, or a Dijkstra over T''s transitions under the constraints.
   if (answer.state_id >= 0) {
@@ -416,23 +487,23 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     // other agents' plan steps, which are not this agent's to run); else the search below.
     Found stored;
     if (c.unconstrained && ts.cost_to_go[id] != kNoPath &&
-        stored_recovery(ts, id, c, &stored.ops, &stored.cost)) {
+        stored_recovery(ts, id, c, &stored.ops, &stored.cost) >= 0) {
       stored.found = true;
       stored.resume_step = ts.rejoin_step[id];
-      take(answer, RepairStatus::Repaired, std::move(stored));
+      take(answer, c, RepairStatus::Repaired, std::move(stored));
       return answer;
     }
     Found found = search_to_plan(ctx, state, c, nullptr, kUnlimitedExpansions, nullptr);
     answer.expanded += found.expanded;
     if (found.found) {
-      take(answer, RepairStatus::Repaired, std::move(found));
+      take(answer, c, RepairStatus::Repaired, std::move(found));
       return answer;
     }
   }
   // On the plan but not in T': T' holds no path from here, so continuing is its answer.
-  if (answer.state_id < 0 && answer.on_plan_step >= 0) {
+  if (answer.state_id < 0 && on_plan >= 0) {
     answer.status = RepairStatus::OnPlan;
-    answer.resume_step = answer.on_plan_step;
+    set_rejoin(answer, c, on_plan);
     return answer;
   }
   // Outside T': a stored recovery of a state nearby may serve as it is.
@@ -441,15 +512,16 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     const int from = adapted_recovery(ts, state, c, adapted);
     if (from >= 0) {
       answer.adapted_from = from;
-      take(answer, RepairStatus::Repaired, std::move(adapted));
+      take(answer, c, RepairStatus::Repaired, std::move(adapted));
       return answer;
     }
   }
   // Outside T' (or nothing there under the constraints): the nearest kernel, online.
   std::unique_ptr<KernelDistance> own_distance;
   KernelDistance* distance = &ctx.distance();
-  if (!answer.disabled_actions.empty()) {
-    own_distance = std::make_unique<KernelDistance>(ts.task, c.allowed, ts.kernels, ts.suffix_cost);
+  if (!answer.disabled_actions.empty() || !c.rejoins.total_order()) {
+    own_distance = std::make_unique<KernelDistance>(ts.task, c.allowed, c.rejoins.kernels(),
+                                                    c.rejoins.suffix_costs());
     distance = own_distance.get();
   }
   // a_N had no effect in s_{N-1} itself: T''s own search of that seed (the paper's first
@@ -466,7 +538,7 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
   answer.expanded += online.expanded;
   answer.budget_hit = online.budget_hit || online.time_hit;
   if (online.found) {
-    take(answer, RepairStatus::RepairedOnline, std::move(online));
+    take(answer, c, RepairStatus::RepairedOnline, std::move(online));
     return answer;
   }
   answer.reason =
@@ -499,10 +571,12 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
                                  answer.disabled_actions.size(), observation.false_static[0]);
 
   // Under --agent: would other agents' actions fix it? Then say what they would change:
-  // from a joint recovery when the team's actions reach the plan at all (relaxed, which
-  // proves it cheaply when they do not) and a search within the budget finds one; else
-  // what the agent's remaining steps were to give (the goals, the other agents' needs)
-  // that some other agent's actions reach.
+  // the broken link first (the paper's <v, d>: what the rest of the plan needs where the
+  // agent stands and no longer holds) that some other agent's actions reach; else from a
+  // joint recovery when the team's actions reach the plan at all (relaxed, which proves it
+  // cheaply when they do not) and a search within the budget finds one; else what the
+  // agent's remaining steps were to give (the goals, the other agents' needs) that some
+  // other agent's actions reach.
   bool nobody = false;
   if (!ts.options.agent.empty() && query.find_help) {
     Constraints everyone = c;
@@ -513,22 +587,27 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
           !disabled[op] &&
           !(query.failed_step && op == ts.plan.operators[*query.failed_step - 1]) &&
           (ts.options.team.empty() || ctx.team().owner[op] >= 0);
-    KernelDistance joint_distance(ts.task, everyone.allowed, ts.kernels, ts.suffix_cost);
-    if (joint_distance.estimate(state, everyone.lo, everyone.hi) != KernelDistance::kDeadEnd) {
-      // A tenth of the agent's own online budget: asking is worth it only when it is cheap.
-      Found joint = search_to_plan(ctx, state, everyone, &joint_distance,
-                                   std::max<long long>(1, query.online_budget / 10), &limits);
-      answer.expanded += joint.expanded;
-      if (joint.found)
-        answer.help = help_needed(ts, ctx.agent_ops(), state, joint.ops, joint.resume_step);
+    std::vector<char> others(ts.task.num_operators(), 0);
+    std::vector<char> own(ts.task.num_operators(), 0);
+    for (int op : ctx.agent_ops()) own[op] = 1;
+    for (int op = 0; op < ts.task.num_operators(); ++op)
+      others[op] = everyone.allowed[op] && !own[op];
+    answer.help = broken_for_help(ts, c.rejoins.kernel(c.lo), others, state);
+    if (answer.help.empty()) {
+      KernelDistance joint_distance(ts.task, everyone.allowed, c.rejoins.kernels(),
+                                    c.rejoins.suffix_costs());
+      if (joint_distance.estimate(state, everyone.lo, everyone.hi) != KernelDistance::kDeadEnd) {
+        // A tenth of the agent's own online budget: asking is worth it only when it is cheap.
+        Found joint = search_to_plan(ctx, state, everyone, &joint_distance,
+                                     std::max<long long>(1, query.online_budget / 10), &limits);
+        answer.expanded += joint.expanded;
+        if (joint.found)
+          answer.help = help_needed(ts, ctx.agent_ops(), state, joint.ops,
+                                    c.rejoins.kernel(joint.resume_step));
+      }
     }
     if (answer.help.empty()) {
-      std::vector<char> others(ts.task.num_operators(), 0);
-      std::vector<char> own(ts.task.num_operators(), 0);
-      for (int op : ctx.agent_ops()) own[op] = 1;
-      for (int op = 0; op < ts.task.num_operators(); ++op)
-        others[op] = everyone.allowed[op] && !own[op];
-      answer.help = obligations_for_help(ts, own, others, state, c.lo);
+      answer.help = obligations_for_help(ts, own, others, state, c.rejoins.steps_from(c.lo));
       nobody = answer.help.empty();
       if (nobody)
         answer.reason +=

@@ -15,6 +15,7 @@
 #include "reactive/agents/team.h"
 #include "reactive/observation/observation.h"
 #include "reactive/repair/help.h"
+#include "reactive/tprime/rejoins.h"
 #include "reactive/tprime/seed_events.h"
 #include "reactive/tprime/transition_system.h"
 
@@ -49,6 +50,10 @@ struct RepairQuery {
   bool find_help = true;
   // The plan's first steps are done: the recovery rejoins at this step or later.
   int min_rejoin = 0;
+  // Per plan step, whether it is done (a team ahead of the plan's order: the steps done need
+  // not be the first ones). Empty: the first min_rejoin steps are. The recovery rejoins at
+  // a kernel of the steps still to run (reactive/tprime/rejoins.h).
+  std::vector<char> done;
   // Operators the recovery must not use (actions that did nothing time and again).
   std::vector<int> excluded_ops;
 };
@@ -64,8 +69,15 @@ struct RepairAnswer {
   std::vector<std::string> replan_actions;  // a plan from a new grounding (status Replanned)
   long long recovery_cost = 0;
   long long continue_cost = -1;  // cost of simply continuing the plan, when that is allowed
-  int resume_step = -1;          // back on the plan at s_j: the plan goes on with step j+1
-  long long expanded = 0;        // states expanded by the graph or online search
+  // Back on the plan: the plan goes on with step index resume_step (0-based; the plan's
+  // length when nothing is left), and runs rest_steps (plan step indices, in order), which
+  // cost rest_cost. With the first steps done, rest_steps are resume_step .. n-1.
+  int resume_step = -1;
+  std::vector<int> rest_steps;
+  long long rest_cost = 0;
+  // The steps not done that the recovery made needless (it rejoins after them).
+  std::vector<int> skipped_steps;
+  long long expanded = 0;  // states expanded by the graph or online search
   bool budget_hit = false;
   std::vector<std::string> disabled_actions;  // operators the observation rules out
   std::vector<HelpNeeded> help;  // needs-help under --agent: what others would have to do
