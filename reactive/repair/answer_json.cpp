@@ -41,6 +41,11 @@ json answer_to_json(const TransitionSystem& ts, const RepairQuery& query,
           {"observed", sas::value_name_to_pddl(values[query.observation.state[var]])}};
     }
   }
+  if (!answer.done_inferred.empty()) {
+    json numbers = json::array();
+    for (int i : answer.done_inferred) numbers.push_back(i + 1);
+    located["done_inferred"] = numbers;
+  }
   if (answer.adapted_from >= 0) {
     located["adapted_from"] = {
         {"state", answer.adapted_from},
@@ -68,7 +73,7 @@ json answer_to_json(const TransitionSystem& ts, const RepairQuery& query,
     out["rest_of_plan"] = rest;
     out["rest_cost"] = answer.rest_cost;
     out["total_cost"] = answer.recovery_cost + answer.rest_cost;
-    if (!query.done.empty()) {
+    if (!query.done.empty() || !answer.done_inferred.empty()) {
       // Ahead of the plan's order the rest is not a suffix: its steps by number (1-based).
       json numbers = json::array();
       for (int i : answer.rest_steps) numbers.push_back(i + 1);

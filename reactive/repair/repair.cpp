@@ -406,6 +406,29 @@ std::string action_list(const sas::Task& task, const std::vector<int>& ops) {
   return out;
 }
 
+// Where the agent stands on the plan, for the broken link of a help request: the step the
+// query says the plan had reached (--step, the done steps, the failed step), or the step of
+// its T' state, else the kernel the state is nearest to (fewest facts broken; the later on
+// a tie).
+int standing_position(const TransitionSystem& ts, const Constraints& c, const RepairQuery& query,
+                      const std::vector<int>& state, int state_id) {
+  if (query.at_step) return std::clamp(*query.at_step, c.lo, c.hi);
+  if (c.lo > 0 || !query.done.empty()) return c.lo;
+  // A state of T' belongs to the step its seed was made at.
+  if (state_id >= 0 && c.rejoins.total_order()) return std::clamp(ts.step[state_id], c.lo, c.hi);
+  int best = c.lo;
+  std::size_t fewest = std::numeric_limits<std::size_t>::max();
+  for (int j = c.lo; j <= c.hi; ++j) {
+    std::size_t broken = 0;
+    for (const sas::Fact& f : c.rejoins.kernel(j)) broken += state[f.var] != f.value;
+    if (broken <= fewest) {
+      fewest = broken;
+      best = j;
+    }
+  }
+  return best;
+}
+
 // The planner from the observed state, with the allowed operators only.
 bool replan_in_task(const TransitionSystem& ts, const std::vector<int>& state, const Constraints& c,
                     ResourceLimits& limits, RepairAnswer& answer) {
@@ -473,10 +496,27 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
   for (int op = 0; op < ts.task.num_operators(); ++op)
     if (disabled[op])
       answer.disabled_actions.push_back(planner::pddl_action(ts.task.operators[op].name));
-  const Constraints c = make_constraints(ctx, query, disabled);
+  Constraints c = make_constraints(ctx, query, disabled);
   answer.state_id = ts.find(state);
   answer.event = explain_state(ts, answer.state_id, query.at_step);
-  const int on_plan = best_rejoin(ts, state, c);
+  int on_plan = best_rejoin(ts, state, c);
+  // Off the plan's order and outside T', without being told which steps are done: the
+  // steps the state shows done (others ahead) make the kernels it is measured against.
+  if (on_plan < 0 && answer.state_id < 0 && query.done.empty() && !query.failed_step &&
+      query.rejoin == Rejoin::Any && ts.plan_length() > 0) {
+    const int base = query.at_step.value_or(
+        query.min_rejoin > 0 ? query.min_rejoin
+                             : standing_position(ts, c, query, state, answer.state_id));
+    RepairQuery inferred = query;
+    inferred.done = Rejoins::done_by_state(ts, base, state);
+    inferred.at_step.reset();
+    if (std::count(inferred.done.begin(), inferred.done.end(), 1) > base) {
+      c = make_constraints(ctx, inferred, disabled);
+      for (int i = 0; i < ts.plan_length(); ++i)
+        if (inferred.done[i]) answer.done_inferred.push_back(i);
+      on_plan = best_rejoin(ts, state, c);
+    }
+  }
   answer.on_plan_step = on_plan >= 0 ? step_after(c, on_plan) : -1;
   if (on_plan >= 0) answer.continue_cost = c.rejoins.suffix_cost(on_plan);
 
@@ -592,7 +632,9 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     for (int op : ctx.agent_ops()) own[op] = 1;
     for (int op = 0; op < ts.task.num_operators(); ++op)
       others[op] = everyone.allowed[op] && !own[op];
-    answer.help = broken_for_help(ts, c.rejoins.kernel(c.lo), others, state);
+    answer.help = broken_for_help(
+        ts, c.rejoins.kernel(standing_position(ts, c, query, state, answer.state_id)), others,
+        state);
     if (answer.help.empty()) {
       KernelDistance joint_distance(ts.task, everyone.allowed, c.rejoins.kernels(),
                                     c.rejoins.suffix_costs());

@@ -77,6 +77,9 @@ struct RepairAnswer {
   long long rest_cost = 0;
   // The steps not done that the recovery made needless (it rejoins after them).
   std::vector<int> skipped_steps;
+  // Not told which steps are done (RepairQuery::done), and off the plan's order: the steps
+  // the state shows done, which the answer's kernels were taken after; else empty.
+  std::vector<int> done_inferred;
   long long expanded = 0;  // states expanded by the graph or online search
   bool budget_hit = false;
   std::vector<std::string> disabled_actions;  // operators the observation rules out

@@ -60,8 +60,45 @@ Rejoins Rejoins::of_done(const TransitionSystem& ts, const std::vector<char>& do
         "does not reach the goal");
   r.kernels_ = compute_kernels(ts.task, ops, states);
   r.suffix_cost_.assign(n + 1, 0);
-  for (int p = n; p-- > 0;) r.suffix_cost_[p] = r.suffix_cost_[p + 1] + ts.task.operators[ops[p]].cost;
+  for (int p = n; p-- > 0;)
+    r.suffix_cost_[p] = r.suffix_cost_[p + 1] + ts.task.operators[ops[p]].cost;
   return r;
+}
+
+std::vector<char> Rejoins::done_by_state(const TransitionSystem& ts, int base,
+                                         std::span<const int> state) {
+  const int n = ts.plan_length();
+  std::vector<char> done(n, 0);
+  base = std::clamp(base, 0, n);
+  for (int i = 0; i < base; ++i) done[i] = 1;
+  // The state after the done steps in plan order: a later step joins them when it runs
+  // there and its effects are in `state`. Runs of the done steps are replayed from s_0 at
+  // each candidate, as a step taken early changes the states of those after it.
+  const std::vector<int> initial = ts.state(ts.plan_state_ids.at(0));
+  const auto runs_to_goal = [&](const std::vector<char>& flags) {
+    std::vector<int> s = initial;
+    for (int pass = 0; pass < 2; ++pass)
+      for (int i = 0; i < n; ++i) {
+        if ((flags[i] != 0) != (pass == 0)) continue;
+        const int op = ts.plan.operators[i];
+        if (!planner::is_applicable(ts.task, s, op)) return false;
+        s = planner::successor(ts.task, s, op);
+      }
+    return satisfies(s, ts.task.goal);
+  };
+  for (int i = base; i < n; ++i) {
+    const sas::Operator& op = ts.task.operators[ts.plan.operators[i]];
+    bool any = false, hold = true;
+    for (const sas::Effect& e : op.effects) {
+      if (!e.conditions.empty()) continue;
+      any = true;
+      hold = hold && state[e.var] == e.value;
+    }
+    if (!any || !hold) continue;
+    done[i] = 1;
+    if (!runs_to_goal(done)) done[i] = 0;
+  }
+  return done;
 }
 
 int Rejoins::position_of(int step) const {

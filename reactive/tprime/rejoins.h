@@ -9,6 +9,7 @@
 // kernels (docs/ts-format.md, "Kernels of the remaining steps").
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,8 +27,13 @@ class Rejoins {
   // to the goal: a done set the plan's order does not allow. `front`, a step not done, runs
   // first of the others: the step that had no effect (it was free, so nothing it follows is
   // still to run), which a recovery must then do the work of.
-  static Rejoins of_done(const TransitionSystem& ts, const std::vector<char>& done,
-                         int front = -1);
+  static Rejoins of_done(const TransitionSystem& ts, const std::vector<char>& done, int front = -1);
+
+  // The steps a state shows done: the plan's first `base` steps, then every later step (in
+  // plan order) whose effects `state` has and that can run after the steps taken as done so
+  // far. A team ahead of the plan's order, seen by someone who was not told which steps ran.
+  static std::vector<char> done_by_state(const TransitionSystem& ts, int base,
+                                         std::span<const int> state);
 
   // Positions first() .. size(): rejoining at p runs step_at(p) .. step_at(size() - 1).
   int first() const { return first_; }
