@@ -33,6 +33,7 @@ RepairQuery ReactivePlanner::query_now(const RepairContext& ctx) const {
   query.min_rejoin = progress.done_count();
   // Others ahead of the plan's order: rejoin at a kernel of the steps still to run.
   if (!progress.done_first()) query.done = progress.done_flags();
+  query.infer_done = false;  // the team's progress says which steps are done
   query.find_help = false;
   for (const std::string& a : party_.distrusted())
     if (const auto op = party_.plan->operator_of(a)) query.excluded_ops.push_back(*op);

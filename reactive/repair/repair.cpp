@@ -502,8 +502,8 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
   int on_plan = best_rejoin(ts, state, c);
   // Off the plan's order and outside T', without being told which steps are done: the
   // steps the state shows done (others ahead) make the kernels it is measured against.
-  if (on_plan < 0 && answer.state_id < 0 && query.done.empty() && !query.failed_step &&
-      query.rejoin == Rejoin::Any && ts.plan_length() > 0) {
+  if (on_plan < 0 && answer.state_id < 0 && query.done.empty() && query.infer_done &&
+      !query.failed_step && query.rejoin == Rejoin::Any && ts.plan_length() > 0) {
     const int base = query.at_step.value_or(
         query.min_rejoin > 0 ? query.min_rejoin
                              : standing_position(ts, c, query, state, answer.state_id));
@@ -611,12 +611,12 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
                                  answer.disabled_actions.size(), observation.false_static[0]);
 
   // Under --agent: would other agents' actions fix it? Then say what they would change:
-  // the broken link first (the paper's <v, d>: what the rest of the plan needs where the
-  // agent stands and no longer holds) that some other agent's actions reach; else from a
-  // joint recovery when the team's actions reach the plan at all (relaxed, which proves it
-  // cheaply when they do not) and a search within the budget finds one; else what the
-  // agent's remaining steps were to give (the goals, the other agents' needs) that some
-  // other agent's actions reach.
+  // from a joint recovery when the team's actions reach the plan at all (relaxed, which
+  // proves it cheaply when they do not) and a search within the budget finds one (the
+  // fluents and the actions that make them true); else the broken link (the paper's <v, d>:
+  // what the rest of the plan needs where the agent stands and no longer holds) that some
+  // other agent's actions reach; else what the agent's remaining steps were to give (the
+  // goals, the other agents' needs) that some other agent's actions reach.
   bool nobody = false;
   if (!ts.options.agent.empty() && query.find_help) {
     Constraints everyone = c;
@@ -632,10 +632,7 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     for (int op : ctx.agent_ops()) own[op] = 1;
     for (int op = 0; op < ts.task.num_operators(); ++op)
       others[op] = everyone.allowed[op] && !own[op];
-    answer.help = broken_for_help(
-        ts, c.rejoins.kernel(standing_position(ts, c, query, state, answer.state_id)), others,
-        state);
-    if (answer.help.empty()) {
+    {
       KernelDistance joint_distance(ts.task, everyone.allowed, c.rejoins.kernels(),
                                     c.rejoins.suffix_costs());
       if (joint_distance.estimate(state, everyone.lo, everyone.hi) != KernelDistance::kDeadEnd) {
@@ -648,6 +645,10 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
                                     c.rejoins.kernel(joint.resume_step));
       }
     }
+    if (answer.help.empty())
+      answer.help = broken_for_help(
+          ts, c.rejoins.kernel(standing_position(ts, c, query, state, answer.state_id)), others,
+          state);
     if (answer.help.empty()) {
       answer.help = obligations_for_help(ts, own, others, state, c.rejoins.steps_from(c.lo));
       nobody = answer.help.empty();

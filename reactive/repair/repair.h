@@ -54,6 +54,10 @@ struct RepairQuery {
   // not be the first ones). Empty: the first min_rejoin steps are. The recovery rejoins at
   // a kernel of the steps still to run (reactive/tprime/rejoins.h).
   std::vector<char> done;
+  // Without `done`, a state off the plan's order and outside T' is measured against the
+  // steps it shows done (a caller who was not told which steps ran); off for a caller that
+  // knows them (the execution loop).
+  bool infer_done = true;
   // Operators the recovery must not use (actions that did nothing time and again).
   std::vector<int> excluded_ops;
 };

@@ -97,12 +97,12 @@ TEST_CASE("the team scenario: T', online search, another agent and replanning, i
   CHECK(goal_holds_in_replay(pddl, log));
   const auto seen = fixes_of(result);
   // Rover A's first move does nothing: it tries again (on the plan, from T'); rover B is
-  // blown to w3: online, back to w4 (rover A moves on meanwhile); the lander moves away:
+  // blown to w3: from T', back to w4 (rover A moves on meanwhile); the lander moves away:
   // rover A, whose message needs it, asks the lander, who moves back; then the lander goes
   // where only w2 sees it, w5 is no landing site any more and a road w1-w2 opens that the
   // task has not: the world left the task, and rover A's planning agent replans.
   const std::vector<std::pair<std::string, FixedBy>> expected = {{"rover-a", FixedBy::TPrime},
-                                                                 {"rover-b", FixedBy::Online},
+                                                                 {"rover-b", FixedBy::TPrime},
                                                                  {"rover-a", FixedBy::OtherAgent},
                                                                  {"rover-a", FixedBy::Replan}};
   CHECK(seen == expected);
