@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 
 #include "core/error.h"
 #include "core/limits.h"
@@ -406,19 +407,23 @@ std::string action_list(const sas::Task& task, const std::vector<int>& ops) {
   return out;
 }
 
-// Where the agent stands on the plan, for the broken link of a help request: the step the
-// query says the plan had reached (--step, the done steps, the failed step), or the step of
-// its T' state, else the kernel the state is nearest to (fewest facts broken; the later on
-// a tie).
+// Where the agent stands on the plan (a position of c.rejoins), for the broken link of a
+// help request: the step the query says the plan had reached (--step, the done steps, the
+// steps done before), or the step of its T' state, else the kernel the state is nearest to
+// (fewest facts broken; the later on a tie). Not the lowest rejoin allowed, which a step
+// ruled out or without effect raises past where the agent is.
 int standing_position(const TransitionSystem& ts, const Constraints& c, const RepairQuery& query,
                       const std::vector<int>& state, int state_id) {
-  if (query.at_step) return std::clamp(*query.at_step, c.lo, c.hi);
-  if (c.lo > 0 || !query.done.empty()) return c.lo;
+  const int first = c.rejoins.first();
+  const int last = c.rejoins.size();
+  if (query.at_step) return std::clamp(*query.at_step, first, last);
+  if (!query.done.empty()) return first;
+  if (query.min_rejoin > 0) return std::clamp(query.min_rejoin, first, last);
   // A state of T' belongs to the step its seed was made at.
-  if (state_id >= 0 && c.rejoins.total_order()) return std::clamp(ts.step[state_id], c.lo, c.hi);
-  int best = c.lo;
+  if (state_id >= 0 && c.rejoins.total_order()) return std::clamp(ts.step[state_id], first, last);
+  int best = first;
   std::size_t fewest = std::numeric_limits<std::size_t>::max();
-  for (int j = c.lo; j <= c.hi; ++j) {
+  for (int j = first; j <= last; ++j) {
     std::size_t broken = 0;
     for (const sas::Fact& f : c.rejoins.kernel(j)) broken += state[f.var] != f.value;
     if (broken <= fewest) {
@@ -504,16 +509,36 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
   // steps the state shows done (others ahead) make the kernels it is measured against.
   if (on_plan < 0 && answer.state_id < 0 && query.done.empty() && query.infer_done &&
       !query.failed_step && query.rejoin == Rejoin::Any && ts.plan_length() > 0) {
-    const int base = query.at_step.value_or(
-        query.min_rejoin > 0 ? query.min_rejoin
-                             : standing_position(ts, c, query, state, answer.state_id));
-    RepairQuery inferred = query;
-    inferred.done = Rejoins::done_by_state(ts, base, state);
-    inferred.at_step.reset();
-    if (std::count(inferred.done.begin(), inferred.done.end(), 1) > base) {
-      c = make_constraints(ctx, inferred, disabled);
+    // From the step the caller gives; else from the start and from where the state stands
+    // (the first that puts it back on the plan wins, else the one with fewer facts broken).
+    std::vector<int> bases;
+    if (query.at_step || query.min_rejoin > 0)
+      bases.push_back(query.at_step.value_or(query.min_rejoin));
+    else
+      bases = {0, standing_position(ts, c, query, state, answer.state_id)};
+    std::optional<Constraints> best;
+    std::vector<char> best_done;
+    std::size_t best_broken = std::numeric_limits<std::size_t>::max();
+    for (int base : bases) {
+      RepairQuery inferred = query;
+      inferred.done = Rejoins::done_by_state(ts, base, state);
+      inferred.at_step.reset();
+      if (std::count(inferred.done.begin(), inferred.done.end(), 1) <= base) continue;
+      Constraints candidate = make_constraints(ctx, inferred, disabled);
+      std::size_t broken = 0;
+      for (const sas::Fact& f : candidate.rejoins.kernel(candidate.lo))
+        broken += state[f.var] != f.value;
+      if (best_rejoin(ts, state, candidate) >= 0) broken = 0;
+      if (broken < best_broken) {
+        best_broken = broken;
+        best = std::move(candidate);
+        best_done = std::move(inferred.done);
+      }
+    }
+    if (best) {
+      c = std::move(*best);
       for (int i = 0; i < ts.plan_length(); ++i)
-        if (inferred.done[i]) answer.done_inferred.push_back(i);
+        if (best_done[i]) answer.done_inferred.push_back(i);
       on_plan = best_rejoin(ts, state, c);
     }
   }

@@ -16,8 +16,10 @@ using namespace mars::reactive;
 namespace {
 
 bool reaches_goal(const TransitionSystem& ts, std::vector<int> state, const RepairAnswer& a) {
+  // The recovery, then the plan's steps the answer says still run (not always a suffix: a
+  // state that shows later steps done is measured against the steps left).
   std::vector<int> ops = a.recovery;
-  for (int i = a.resume_step; i < ts.plan_length(); ++i) ops.push_back(ts.plan.operators[i]);
+  for (int i : a.rest_steps) ops.push_back(ts.plan.operators[i]);
   for (int op : ops) {
     if (!planner::is_applicable(ts.task, state, op)) return false;
     state = planner::successor(ts.task, state, op);

@@ -67,7 +67,7 @@ validate::ValidationReport check_in_world(const reactive::TransitionSystem& ts,
   std::string plan;
   for (const std::string& a : recovery_actions(ts, answer)) plan += a + "\n";
   if (answer.replan_actions.empty() && answer.resume_step >= 0)
-    for (int i = answer.resume_step; i < ts.plan_length(); ++i)
+    for (int i : answer.rest_steps)
       plan += planner::pddl_action(ts.task.operators[ts.plan.operators[i]].name) + "\n";
   return validate::validate_plan_text(task.domain, task.problem, plan, "answer.plan");
 }
