@@ -25,27 +25,29 @@ std::string readable_body(const reactive::Message& m) {
     }
     case MessageKind::Observation: {
       const ObservationBody o = read_observation(m);
-      return o.effect == "none" ? fmt::format("{}: {} had no effect", m.from, o.action)
-                                : std::string();
+      return o.effect == StepEffect::NoEffect
+                 ? fmt::format("{}: {} had no effect", m.from, o.action)
+                 : std::string();
     }
     case MessageKind::Discrepancy:
       return fmt::format("{} monitor: {}", m.from, read_discrepancy(m).what);
     case MessageKind::Recovery: {
       const RecoveryBody r = read_recovery(m);
-      return fmt::format("{} repairs ({}): {} actions, back at step {}", m.from, r.by,
-                         r.actions.size(), r.resume_step.value_or(-1));
+      return fmt::format("{} repairs ({}): {} actions, back at step {}", m.from,
+                         recovery_by_name(r.by), r.actions.size(), r.resume_step.value_or(-1));
     }
     case MessageKind::HelpRequest: {
       return fmt::format("{} asks {} for {}", m.from, m.to,
                          nlohmann::json(read_help_request(m).fluents).dump());
     }
     case MessageKind::HelpAnswer:
-      return fmt::format("{} answers {}", m.from, read_help_answer(m).answer);
+      return fmt::format("{} answers {}", m.from, verdict_name(read_help_answer(m).answer));
     case MessageKind::ReplanRequest: {
       const ReplanRequestBody r = read_replan_request(m);
       if (m.from != kControlName)
         return fmt::format("{} asks its planning agent to replan", m.from);
-      if (r.reason == "start") return fmt::format("control asks {} for the first plan", m.to);
+      if (r.reason == ReplanReason::Start)
+        return fmt::format("control asks {} for the first plan", m.to);
       return fmt::format("control asks {} to plan without {}", m.to, fmt::join(r.without, ", "));
     }
     case MessageKind::NewPlan: {

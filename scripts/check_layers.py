@@ -16,8 +16,10 @@ import sys
 LAYERS = [
     "core", "parser", "sas", "planner", "validate",
     # The reactive side, the paper's boxes (reactive/CMakeLists.txt).
-    "reactive/agents", "reactive/failures", "reactive/tprime", "reactive/observation",
-    "reactive/repair", "reactive/team", "reactive/transport", "reactive/execution", "reactive/control",
+    # transport (the protocol's words and messages) needs only core: every room speaks it.
+    "reactive/transport", "reactive/agents", "reactive/failures", "reactive/tprime",
+    "reactive/observation", "reactive/repair", "reactive/team", "reactive/execution",
+    "reactive/control",
     "net", "cli",
 ]
 

@@ -44,15 +44,17 @@ std::string escape(const std::string& text) {
 // What the run's messages say, gathered per tick and agent.
 struct FailureView {
   int tick = 0;
-  std::string agent, what, fixed_by, reason, by_whom;
+  std::string agent, what;
+  FixedBy fixed_by = FixedBy::NotFixed;
+  std::string reason, by_whom;
   double deliberation_s = 0;
 };
 struct HelpView {
   int tick = 0;
   std::string from, to;
   bool request = true;
-  std::string text;    // the fluents asked for, or the answer
-  std::string answer;  // answers: can-help, cannot, will-not
+  std::string text;                          // the fluents asked for, or the answer
+  HelpVerdict answer = HelpVerdict::Cannot;  // answers
 };
 struct EventView {
   int tick = 0;
@@ -75,19 +77,35 @@ struct RunStory {
   std::vector<PlanView> plans;
 };
 
-const char* fixed_by_text(const std::string& fixed_by) {
-  if (fixed_by == "t-prime") return "its own T'";
-  if (fixed_by == "online") return "its own online search";
-  if (fixed_by == "other-agent") return "another agent";
-  if (fixed_by == "replan") return "replanning";
+const char* fixed_by_text(FixedBy fixed_by) {
+  switch (fixed_by) {
+    case FixedBy::TPrime:
+      return "its own T'";
+    case FixedBy::Online:
+      return "its own online search";
+    case FixedBy::OtherAgent:
+      return "another agent";
+    case FixedBy::Replan:
+      return "replanning";
+    case FixedBy::NotFixed:
+      break;
+  }
   return "not fixed";
 }
 
-const char* fixed_by_letter(const std::string& fixed_by) {
-  if (fixed_by == "t-prime") return "T";
-  if (fixed_by == "online") return "O";
-  if (fixed_by == "other-agent") return "H";
-  if (fixed_by == "replan") return "R";
+const char* fixed_by_letter(FixedBy fixed_by) {
+  switch (fixed_by) {
+    case FixedBy::TPrime:
+      return "T";
+    case FixedBy::Online:
+      return "O";
+    case FixedBy::OtherAgent:
+      return "H";
+    case FixedBy::Replan:
+      return "R";
+    case FixedBy::NotFixed:
+      break;
+  }
   return "X";
 }
 
@@ -107,19 +125,19 @@ RunStory read_story(const RunReportInput& input) {
             reasons[{m.from, m.tick}].push_back(done.failure->reason);
           break;
         case MessageKind::Recovery:
-          if (const RecoveryBody r = read_recovery(m); r.by == "other-agent")
+          if (const RecoveryBody r = read_recovery(m); r.by == RecoveryBy::OtherAgent)
             helpers[{m.from, m.tick}].push_back(r.helper);
           break;
         case MessageKind::HelpRequest: {
           const HelpRequestBody h = read_help_request(m);
           std::string fluents;
           for (const std::string& f : h.fluents) fluents += (fluents.empty() ? "" : " ") + f;
-          story.help.push_back({m.tick, m.from, m.to, true, fluents, ""});
+          story.help.push_back({m.tick, m.from, m.to, true, fluents, HelpVerdict::Cannot});
           break;
         }
         case MessageKind::HelpAnswer: {
           const HelpAnswerBody h = read_help_answer(m);
-          std::string text = h.answer;
+          std::string text = verdict_name(h.answer);
           if (!h.reason.empty()) text += ": " + h.reason;
           story.help.push_back({m.tick, m.from, m.to, false, text, h.answer});
           break;
@@ -163,19 +181,20 @@ RunStory read_story(const RunReportInput& input) {
     v.tick = f.value("tick", 0);
     v.agent = f.value("agent", "");
     v.what = f.value("what", "");
-    v.fixed_by = f.value("fixed_by", "not-fixed");
+    v.fixed_by = word_named(f.value("fixed_by", "not-fixed"), kAllFixedBy, fixed_by_name)
+                     .value_or(FixedBy::NotFixed);
     v.deliberation_s = f.value("deliberation_s", 0.0);
     const std::pair<std::string, int> key{v.agent, v.tick};
     if (const auto it = reasons.find(key); it != reasons.end() && used[key] < it->second.size())
       v.reason = it->second[used[key]++];
-    if (v.fixed_by == "other-agent") {
+    if (v.fixed_by == FixedBy::OtherAgent) {
       const auto it = helpers.find(key);
       v.by_whom = it != helpers.end() && helped[key] < it->second.size()
                       ? it->second[helped[key]++]
                       : std::string("another agent");
-    } else if (v.fixed_by == "replan") {
+    } else if (v.fixed_by == FixedBy::Replan) {
       v.by_whom = v.agent + "'s planning agent";
-    } else if (v.fixed_by == "t-prime" || v.fixed_by == "online") {
+    } else if (v.fixed_by == FixedBy::TPrime || v.fixed_by == FixedBy::Online) {
       v.by_whom = v.agent + "'s reactive planner";
     }
     story.failures.push_back(v);
@@ -222,7 +241,8 @@ std::string summary_section(const RunReportInput& input) {
         "<table id=\"fixed-by\"><tr><th>fixed by</th><th>failures</th><th>deliberation "
         "(s)</th></tr>\n";
     // In the paper's order, cheapest means first.
-    for (const char* by : {"t-prime", "online", "other-agent", "replan", "not-fixed"}) {
+    for (FixedBy fixed : kAllFixedBy) {
+      const char* by = fixed_by_name(fixed);
       if (!s["fixed_by"].contains(by)) continue;
       out += fmt::format("<tr data-fixed-by=\"{}\"><td>{}</td><td>{}</td><td>{}</td></tr>\n", by,
                          by, s["fixed_by"][by].dump(),
@@ -413,8 +433,10 @@ std::string timeline_svg(const RunReportInput& input, const RunStory& story,
         "<g class=\"help {}\" data-tick=\"{}\" data-from=\"{}\" data-to=\"{}\"{}><title>tick "
         "{}: {} {} {}: {}</title><line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" "
         "marker-end=\"url(#arrow)\"/></g>\n",
-        h.request ? "help-request" : "help-answer " + h.answer, h.tick, escape(h.from),
-        escape(h.to), h.request ? "" : fmt::format(" data-answer=\"{}\"", escape(h.answer)), h.tick,
+        h.request ? std::string("help-request")
+                  : std::string("help-answer ") + verdict_name(h.answer),
+        h.tick, escape(h.from), escape(h.to),
+        h.request ? "" : fmt::format(" data-answer=\"{}\"", verdict_name(h.answer)), h.tick,
         escape(h.from), h.request ? "asks" : "answers", escape(h.to), escape(h.text), x, y1, x,
         y2 + (y2 > y1 ? -12 : 12));
   }
@@ -431,8 +453,9 @@ std::string timeline_svg(const RunReportInput& input, const RunStory& story,
         "data-fixed-by=\"{}\"><title>tick {}: {}: {}\nfixed by {}{}{}</title>"
         "<path d=\"M{},{} l8,8 l-8,8 l-8,-8 z\"/><text x=\"{}\" y=\"{}\" "
         "class=\"failure-letter\">{}</text></g>\n",
-        k + 1, f.tick, escape(f.agent), escape(f.fixed_by), f.tick, escape(f.agent), escape(f.what),
-        fixed_by_text(f.fixed_by), f.by_whom.empty() ? "" : " (" + escape(f.by_whom) + ")",
+        k + 1, f.tick, escape(f.agent), fixed_by_name(f.fixed_by), f.tick, escape(f.agent),
+        escape(f.what), fixed_by_text(f.fixed_by),
+        f.by_whom.empty() ? "" : " (" + escape(f.by_whom) + ")",
         f.reason.empty() ? "" : "\n" + escape(f.reason), cx, cy - 8, cx, cy + 4,
         fixed_by_letter(f.fixed_by));
   }
@@ -466,8 +489,9 @@ std::string failures_table(const RunStory& story) {
         "<tr class=\"failure-row\" data-tick=\"{}\" data-agent=\"{}\" data-fixed-by=\"{}\">"
         "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
         "<td>{:.3f}</td></tr>\n",
-        f.tick, escape(f.agent), escape(f.fixed_by), k + 1, f.tick, escape(f.agent), escape(f.what),
-        escape(f.fixed_by), escape(f.by_whom), escape(f.reason), f.deliberation_s);
+        f.tick, escape(f.agent), fixed_by_name(f.fixed_by), k + 1, f.tick, escape(f.agent),
+        escape(f.what), fixed_by_name(f.fixed_by), escape(f.by_whom), escape(f.reason),
+        f.deliberation_s);
   }
   if (story.failures.empty()) out += "<tr><td colspan=\"8\">none</td></tr>\n";
   return out + "</table></section>\n";

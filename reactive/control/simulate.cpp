@@ -19,8 +19,7 @@ namespace mars::reactive {
 
 nlohmann::json SimulateResult::summary() const {
   nlohmann::json fixed = nlohmann::json::object(), seconds = nlohmann::json::object();
-  for (FixedBy by : {FixedBy::TPrime, FixedBy::Online, FixedBy::OtherAgent, FixedBy::Replan,
-                     FixedBy::NotFixed}) {
+  for (FixedBy by : kAllFixedBy) {
     fixed[fixed_by_name(by)] = 0;
     seconds[fixed_by_name(by)] = 0.0;
   }
@@ -93,7 +92,8 @@ class Control {
   SimulateResult run() {
     // The lead's planning agent makes the first plan; every agent builds its T' on it
     // before execution, as in the paper.
-    send(MessageKind::ReplanRequest, parties_.front().name, ReplanRequestBody{"start", {}, {}});
+    send(MessageKind::ReplanRequest, parties_.front().name,
+         ReplanRequestBody{ReplanReason::Start, {}, {}});
     const auto start = await_tick_done(parties_.front().name);
     if (!start) return stop();
     if (start->failure) {
@@ -155,7 +155,7 @@ class Control {
     if (!rejoin()) return false;
     std::map<std::string, char> did;
     for (const Party& party : active_parties()) {
-      send(MessageKind::Turn, party.name, TurnBody{"monitor"});
+      send(MessageKind::Turn, party.name, TurnBody{TurnPhase::Monitor});
       const auto done = await_tick_done(party.name);
       if (!done) return lose(party.name);
       if (done->failure) {
@@ -179,7 +179,7 @@ class Control {
       // With one monitor, the executor's observation goes to the monitor, which answers.
       const auto done = await_tick_done(one_monitor ? kMonitorName : a.party);
       if (!done) return lose(a.party);
-      if (done->state == "pending") {
+      if (done->state == TickState::Pending) {
         if (did[a.party] == 'a') did[a.party] = 'n';
       } else if (const auto it = std::find(upcoming_.begin(), upcoming_.end(), a.act.action);
                  it != upcoming_.end()) {
@@ -225,7 +225,7 @@ class Control {
   // The act turn of `name`: its act, or what it says instead.
   bool take_turn(const std::string& name, std::vector<Acted>& acts,
                  std::map<std::string, char>& did, std::vector<std::string>& executors) {
-    send(MessageKind::Turn, name, TurnBody{"act"});
+    send(MessageKind::Turn, name, TurnBody{TurnPhase::Act});
     auto m = await_reply(name);
     if (!m) return false;
     if (m->kind == MessageKind::Act) {
@@ -235,7 +235,7 @@ class Control {
     }
     const TickDoneBody done = read_tick_done(*m);
     for (const std::string& e : done.orders) executors.push_back(e);
-    if (done.state == "waits" || done.state == "pending") did.emplace(name, 'w');
+    if (done.state == TickState::Waits || done.state == TickState::Pending) did.emplace(name, 'w');
     return true;
   }
 
@@ -258,13 +258,13 @@ class Control {
     for (const Party& p : active_parties()) {
       if (p.role == Role::Executor || !transport_.present(p.name)) continue;
       const std::string what = name + " is gone";
-      send(MessageKind::ReplanRequest, p.name, ReplanRequestBody{"lost", what, result_.lost});
+      send(MessageKind::ReplanRequest, p.name,
+           ReplanRequestBody{ReplanReason::Lost, what, result_.lost});
       const auto done = await_tick_done(p.name, what);
       if (!done) return false;
       // No plan without it: a party that crashed may be started again (a supervisor, the
       // long-day bench); the run waits a while for one to come back before it gives up.
-      if (done->failure && done->failure->fixed_by == fixed_by_name(FixedBy::NotFixed) &&
-          await_return(name)) {
+      if (done->failure && done->failure->fixed_by == FixedBy::NotFixed && await_return(name)) {
         progress("control: no plan without {}; it is back, the team plans with it", name);
         return rejoin();
       }
@@ -307,7 +307,8 @@ class Control {
     for (const std::string& name : back) send(MessageKind::Tick, name, TickBody{world_.atoms()});
     for (const Party& p : active_parties()) {
       if (p.role == Role::Executor || !transport_.present(p.name)) continue;
-      send(MessageKind::ReplanRequest, p.name, ReplanRequestBody{"rejoin", what, result_.lost});
+      send(MessageKind::ReplanRequest, p.name,
+           ReplanRequestBody{ReplanReason::Rejoin, what, result_.lost});
       const auto done = await_tick_done(p.name, what);
       if (!done) return lose(p.name);
       if (done->failure) return record_failure(*done, p.name);
@@ -463,9 +464,7 @@ class Control {
     };
     record.deliberation_s = timing("deliberation_s");
     record.deliberation_cpu_s = timing("deliberation_cpu_s");
-    for (FixedBy b : {FixedBy::TPrime, FixedBy::Online, FixedBy::OtherAgent, FixedBy::Replan,
-                      FixedBy::NotFixed})
-      if (f.fixed_by == fixed_by_name(b)) record.fixed_by = b;
+    record.fixed_by = f.fixed_by;
     result_.failures.push_back(record);
     if (record.fixed_by != FixedBy::NotFixed) return true;
     result_.reason = "not fixed: " + (f.reason.empty() ? record.what : f.reason);

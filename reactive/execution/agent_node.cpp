@@ -73,7 +73,7 @@ void AgentNode::handle_one(const Message& m) {
     case MessageKind::ReplanRequest: {
       const ReplanRequestBody request = read_replan_request(m);
       if (m.from != kControlName || executor_only()) return;
-      if (request.reason == "start") {
+      if (request.reason == ReplanReason::Start) {
         if (planning_.first_plan()) on_new_plan();
         return;
       }
@@ -86,7 +86,7 @@ void AgentNode::handle_one(const Message& m) {
       failure.deliberation_s = timer.seconds();
       failure.deliberation_cpu_s = thread_cpu_seconds() - cpu_start;
       TickDoneBody body;
-      body.failure = FailureReport{failure.what, fixed_by_name(failure.fixed_by), failure.reason};
+      body.failure = FailureReport{failure.what, failure.fixed_by, failure.reason};
       body.time = {{"deliberation_s", failure.deliberation_s},
                    {"deliberation_cpu_s", failure.deliberation_cpu_s}};
       reply(body);
@@ -104,8 +104,8 @@ void AgentNode::handle_one(const Message& m) {
     case MessageKind::Turn: {
       const TurnBody turn = read_turn(m);
       if (m.from != kControlName) return;
-      if (turn.phase == "monitor") on_monitor_turn();
-      if (turn.phase == "act") on_act_turn();
+      if (turn.phase == TurnPhase::Monitor) on_monitor_turn();
+      if (turn.phase == TurnPhase::Act) on_act_turn();
       return;
     }
     case MessageKind::Sensed: {
@@ -195,7 +195,7 @@ void AgentNode::on_monitor_turn() {
     if (!d) continue;
     const Failure failure = handle_failure(*d);
     TickDoneBody body;
-    body.failure = FailureReport{failure.what, fixed_by_name(failure.fixed_by), failure.reason};
+    body.failure = FailureReport{failure.what, failure.fixed_by, failure.reason};
     body.time = {{"deliberation_s", failure.deliberation_s},
                  {"deliberation_cpu_s", failure.deliberation_cpu_s}};
     return reply(body);
@@ -216,14 +216,14 @@ void AgentNode::on_act_turn() {
   TickDoneBody body;
   for (int agent : party_.monitored_agents()) {
     const int step = progress.next_step(agent);
-    std::string state;
+    TickState state = TickState::None;
     if (pending_.count(agent))
-      state = "pending";
+      state = TickState::Pending;
     else if (step < 0)
-      state = "idle";
+      state = TickState::Idle;
     else if (!progress.free(step))
-      state = "waits";
-    if (!state.empty()) {
+      state = TickState::Waits;
+    if (state != TickState::None) {
       if (party_.party.role == Role::Agent) body.state = state;
       continue;
     }
@@ -259,13 +259,14 @@ void AgentNode::on_sensed(int agent) {
   // The other agents keep the same progress (one monitor holds the only plan).
   if (party_.party.role == Role::Agent)
     party_.send(MessageKind::Observation, "all",
-                ObservationBody{after.action, std::string(after.no_effect ? "none" : "as-expected"),
+                ObservationBody{after.action,
+                                after.no_effect ? StepEffect::NoEffect : StepEffect::AsExpected,
                                 std::nullopt, after.step});
   TickDoneBody body;
   if (after.no_effect) {
     pending_[agent] = Discrepancy{Discrepancy::Kind::NoEffect, "no effect: " + after.action,
                                   "no-effect " + after.action, agent, after.step};
-    body.state = "pending";
+    body.state = TickState::Pending;
   }
   reply(body);
 }
@@ -287,7 +288,7 @@ void AgentNode::on_observation(const ObservationBody& observation, const std::st
       plan.step_action(step) != observation.action)
     return;
   note_step(plan.progress().agent_of_step(step), step, observation.action,
-            *observation.effect != "none");
+            *observation.effect != StepEffect::NoEffect);
 }
 
 Failure AgentNode::handle_failure(const Discrepancy& d) {

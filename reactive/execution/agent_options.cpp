@@ -16,22 +16,6 @@ const char* strategy_name(Strategy strategy) {
   return strategy == Strategy::Paper ? "paper" : "replan";
 }
 
-const char* fixed_by_name(FixedBy by) {
-  switch (by) {
-    case FixedBy::TPrime:
-      return "t-prime";
-    case FixedBy::Online:
-      return "online";
-    case FixedBy::OtherAgent:
-      return "other-agent";
-    case FixedBy::Replan:
-      return "replan";
-    case FixedBy::NotFixed:
-      return "not-fixed";
-  }
-  return "?";
-}
-
 Composition parse_composition(const std::string& name) {
   if (name == "parties") return Composition::Parties;
   if (name == "one-monitor") return Composition::OneMonitor;

@@ -9,16 +9,13 @@
 
 #include "reactive/team/assist.h"
 #include "reactive/tprime/transition_system.h"
+#include "reactive/transport/protocol_words.h"
 
 namespace mars::reactive {
 
 enum class Strategy { Paper, Replan };
 Strategy parse_strategy(const std::string& name);  // paper, replan; UsageError
 const char* strategy_name(Strategy strategy);
-
-// How a failure was fixed.
-enum class FixedBy { TPrime, Online, OtherAgent, Replan, NotFixed };
-const char* fixed_by_name(FixedBy by);
 
 // The paper's section 2: every party with its own planning and execution agent (Fig. 1),
 // or one monitor (with the reactive and the planning agent) for several executors.

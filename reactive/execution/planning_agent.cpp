@@ -42,9 +42,9 @@ bool PlanningAgent::first_plan() {
                    ? plan->make_plan(options.plan_time_limit_s, why_not, {}, &cost)
                    : plan->adopt_plan(options.first_plan, options.first_plan_cost, why_not));
   if (!planned) {
-    party_.send(
-        MessageKind::TickDone, kControlName,
-        TickDoneBody{FailureReport{"no first plan", "not-fixed", why_not}, false, {}, {}, {}});
+    party_.send(MessageKind::TickDone, kControlName,
+                TickDoneBody{
+                    FailureReport{"no first plan", FixedBy::NotFixed, why_not}, false, {}, {}, {}});
     return false;
   }
   party_.last_planning = cost;

@@ -16,7 +16,7 @@ namespace {
 
 HelpAnswerBody cannot(const std::string& reason) {
   HelpAnswerBody out;
-  out.answer = verdict_name(HelpVerdict::Cannot);
+  out.answer = HelpVerdict::Cannot;
   out.reason = reason;
   return out;
 }
@@ -43,7 +43,7 @@ RepairQuery ReactivePlanner::query_now(const RepairContext& ctx) const {
   return query;
 }
 
-bool ReactivePlanner::announce(const std::string& by, const std::vector<std::string>& recovery,
+bool ReactivePlanner::announce(RecoveryBy by, const std::vector<std::string>& recovery,
                                const std::vector<std::string>& plan, int resume_step,
                                const std::vector<SkippedStep>& skipped, const std::string& helper,
                                Failure& failure) {
@@ -67,7 +67,7 @@ bool ReactivePlanner::announce(const std::string& by, const std::vector<std::str
   }
   if (!next) {
     failure.reason = "the way back does not hold in the world: " + why_not;
-    progress("{}: refused its own answer ({}): {}", party_.name(), by, why_not);
+    progress("{}: refused its own answer ({}): {}", party_.name(), recovery_by_name(by), why_not);
     return false;
   }
   RecoveryBody body{by, recovery, resume_step, helper, plan, world, skipped};
@@ -105,8 +105,10 @@ bool ReactivePlanner::go_around(Failure& failure, const Discrepancy& d) {
                        fmt::format("the recovery reaches the kernel of step {}: the plan goes on "
                                    "from there without it",
                                    rejoin)});
-  if (!announce(status_name(answer.status), recovery, next, rejoin, skipped, {}, failure))
-    return false;
+  const RecoveryBy by = answer.status == RepairStatus::OnPlan     ? RecoveryBy::OnPlan
+                        : answer.status == RepairStatus::Repaired ? RecoveryBy::Repaired
+                                                                  : RecoveryBy::RepairedOnline;
+  if (!announce(by, recovery, next, rejoin, skipped, {}, failure)) return false;
   failure.fixed_by =
       answer.status == RepairStatus::RepairedOnline ? FixedBy::Online : FixedBy::TPrime;
   return true;
@@ -262,8 +264,8 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
   std::vector<HelpOffer> offers;
   for (const auto& [helper, fluents] : requests) {
     HelpAnswerBody got = ask(helper, fluents, start_atoms);
-    offers.push_back({got.answer == verdict_name(HelpVerdict::CanHelp),
-                      got.offer && got.offer->rejoins, got.offer ? got.offer->total_cost : -1});
+    offers.push_back({got.answer == HelpVerdict::CanHelp, got.offer && got.offer->rejoins,
+                      got.offer ? got.offer->total_cost : -1});
     answers.push_back(std::move(got));
   }
   // The helpers' paths: the cheapest one when one helper can do all, else every part.
@@ -290,7 +292,8 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
   if (!needed_now) {
     std::vector<std::string> next = before_help;
     for (const std::string& a : paths) next.push_back(a);
-    if (!announce("other-agent", paths, next, plan.steps(), dropped, helper_names, failure))
+    if (!announce(RecoveryBy::OtherAgent, paths, next, plan.steps(), dropped, helper_names,
+                  failure))
       return false;
     failure.fixed_by = FixedBy::OtherAgent;
     return true;
@@ -338,7 +341,8 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
     if (!paths_run) continue;
     run_rest(at, rest.size());
     if (!planner::satisfies_goal(task, s)) continue;
-    if (!announce("other-agent", paths, next, plan.steps(), skipped, helper_names, failure))
+    if (!announce(RecoveryBy::OtherAgent, paths, next, plan.steps(), skipped, helper_names,
+                  failure))
       return false;
     failure.fixed_by = FixedBy::OtherAgent;
     return true;
@@ -366,7 +370,8 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
     skipped.push_back(
         {i, plan.step_action(i), "the help and its way back reach the kernel of a later step"});
   for (const std::string& a : steps_from(plan, rejoin)) next.push_back(a);
-  if (!announce("other-agent", paths, next, rejoin, skipped, helper_names, failure)) return false;
+  if (!announce(RecoveryBy::OtherAgent, paths, next, rejoin, skipped, helper_names, failure))
+    return false;
   failure.fixed_by = FixedBy::OtherAgent;
   return true;
 }
@@ -432,7 +437,7 @@ bool ReactivePlanner::answer_from_plan(const HelpRequestBody& request, HelpAnswe
     if (satisfies(state, wanted)) {
       offer.total_cost = offer.path_cost;
       offer.rejoins = true;
-      body.answer = verdict_name(HelpVerdict::CanHelp);
+      body.answer = HelpVerdict::CanHelp;
       body.reason = "the fluents lie on its own plan";
       body.offer = std::move(offer);
       return true;
@@ -473,7 +478,7 @@ void ReactivePlanner::answer_help(const HelpRequestBody& request, const std::str
       offer.back = PartyContext::actions_of(ctx.ts().task, h.back->recovery);
       offer.resume_step = rejoin_step(*h.back);
     }
-    body.answer = verdict_name(h.verdict);
+    body.answer = h.verdict;
     body.offer = std::move(offer);
     body.reason = h.reason;
     body.time = {{"answer_s", h.seconds}};

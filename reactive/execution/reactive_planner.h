@@ -41,7 +41,7 @@ class ReactivePlanner {
   std::vector<sas::Fact> fluents_needed(const Discrepancy& d, const std::vector<int>& state) const;
   // Takes `actions` from the world as sensed as the team's plan, when they reach the goal
   // there, and tells everyone.
-  bool announce(const std::string& by, const std::vector<std::string>& recovery,
+  bool announce(RecoveryBy by, const std::vector<std::string>& recovery,
                 const std::vector<std::string>& plan, int resume_step,
                 const std::vector<SkippedStep>& skipped, const std::string& helper,
                 Failure& failure);

@@ -1,1 +1,1 @@
-mars_library(NAME mars_team DEPS mars_repair)
+mars_library(NAME mars_team DEPS mars_repair mars_transport)

@@ -34,18 +34,6 @@ const char* policy_name(Policy policy) {
   return "?";
 }
 
-const char* verdict_name(HelpVerdict verdict) {
-  switch (verdict) {
-    case HelpVerdict::CanHelp:
-      return "can-help";
-    case HelpVerdict::Cannot:
-      return "cannot";
-    case HelpVerdict::WillNot:
-      return "will-not";
-  }
-  return "?";
-}
-
 const char* assist_status_name(AssistStatus status) {
   switch (status) {
     case AssistStatus::Helped:

@@ -12,6 +12,7 @@
 
 #include "core/limits.h"
 #include "reactive/repair/repair.h"
+#include "reactive/transport/protocol_words.h"
 
 namespace mars::reactive {
 
@@ -34,9 +35,6 @@ struct HelperInput {
   Observation observation;
   std::string file;  // its T', for messages
 };
-
-enum class HelpVerdict { CanHelp, Cannot, WillNot };
-const char* verdict_name(HelpVerdict verdict);
 
 struct HelperAnswer {
   std::string agent;

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <nlohmann/json.hpp>
+#include <type_traits>
 
 #include "core/json_reader.h"
 
@@ -70,6 +72,29 @@ class BodyReader {
     const json* v = in_.find(body_, name, "body");
     return v ? &in_.object(*v, key(name)) : nullptr;
   }
+  // A word of the protocol: one of `all` by name; `otherwise` when missing (none: the
+  // member is required).
+  template <typename Word, std::size_t N, typename Name>
+  Word word(const char* name, const std::array<Word, N>& all, Name name_of,
+            std::type_identity_t<std::optional<Word>> otherwise) const {
+    return word_in(body_, "body", name, all, name_of, otherwise);
+  }
+  template <typename Word, std::size_t N, typename Name>
+  Word word_in(const json& object, const std::string& where, const char* name,
+               const std::array<Word, N>& all, Name name_of,
+               std::type_identity_t<std::optional<Word>> otherwise) const {
+    const json* v = in_.find(object, name, where);
+    if (!v) {
+      if (otherwise) return *otherwise;
+      in_.member(object, name, where);  // throws: missing
+    }
+    const std::string text = in_.string(*v, json_key(where, name));
+    if (const auto w = word_named(text, all, name_of)) return *w;
+    std::string names;
+    for (Word w : all)
+      if (*name_of(w)) names += fmt::format("{}{}", names.empty() ? "" : ", ", name_of(w));
+    in_.fail(json_key(where, name), fmt::format("'{}' is not one of {}", text, names));
+  }
   static std::string key(const char* name) { return json_key("body", name); }
   const JsonReader& in() const { return in_; }
 
@@ -89,7 +114,9 @@ void put_time(json& body, const Timings& time) {
 
 TickBody read_tick(const Message& m) { return {BodyReader(m).strings("atoms")}; }
 
-TurnBody read_turn(const Message& m) { return {BodyReader(m).string("phase")}; }
+TurnBody read_turn(const Message& m) {
+  return {BodyReader(m).word("phase", kAllTurnPhases, turn_phase_name, std::nullopt)};
+}
 
 ActBody read_act(const Message& m) {
   const BodyReader b(m);
@@ -104,7 +131,8 @@ SensedBody read_sensed(const Message& m) {
 ObservationBody read_observation(const Message& m) {
   const BodyReader b(m);
   ObservationBody out{b.string("action"), std::nullopt, b.strings_if("atoms"), b.integer("step")};
-  if (b.has("effect")) out.effect = b.string("effect");
+  if (b.has("effect"))
+    out.effect = b.word("effect", kAllStepEffects, step_effect_name, std::nullopt);
   return out;
 }
 
@@ -112,7 +140,7 @@ DiscrepancyBody read_discrepancy(const Message& m) { return {BodyReader(m).strin
 
 RecoveryBody read_recovery(const Message& m) {
   const BodyReader b(m);
-  RecoveryBody out{b.string("by"),
+  RecoveryBody out{b.word("by", kAllRecoveryBy, recovery_by_name, std::nullopt),
                    b.strings("actions"),
                    b.integer("resume_step"),
                    b.string("helper"),
@@ -141,7 +169,7 @@ HelpAnswerBody read_help_answer(const Message& m) {
   const BodyReader b(m);
   HelpAnswerBody out;
   out.request = b.string("request");
-  out.answer = b.string("answer");
+  out.answer = b.word("answer", kAllHelpVerdicts, verdict_name, HelpVerdict::Cannot);
   out.reason = b.string("reason");
   out.time = b.time();
   if (b.has("path") || b.has("total_cost")) {
@@ -159,7 +187,8 @@ HelpAnswerBody read_help_answer(const Message& m) {
 
 ReplanRequestBody read_replan_request(const Message& m) {
   const BodyReader b(m);
-  return {b.string("reason"), b.string("what"), b.strings("without")};
+  return {b.word("reason", kAllReplanReasons, replan_reason_name, ReplanReason::None),
+          b.string("what"), b.strings("without")};
 }
 
 NewPlanBody read_new_plan(const Message& m) {
@@ -185,11 +214,13 @@ TickDoneBody read_tick_done(const Message& m) {
       return v ? in.string(*v, json_key(key, name)) : std::string(otherwise);
     };
     out.failure =
-        FailureReport{text("what", ""), text("fixed_by", "not-fixed"), text("reason", "")};
+        FailureReport{text("what", ""),
+                      b.word_in(*f, key, "fixed_by", kAllFixedBy, fixed_by_name, FixedBy::NotFixed),
+                      text("reason", "")};
   }
   out.report = b.has("report");
   out.time = b.time();
-  out.state = b.string("state");
+  out.state = b.word("state", kAllTickStates, tick_state_name, TickState::None);
   out.orders = b.strings("orders");
   return out;
 }
@@ -198,7 +229,7 @@ StopBody read_stop(const Message& m) { return {BodyReader(m).string("status")}; 
 
 json to_body(const TickBody& b) { return {{"atoms", b.atoms}}; }
 
-json to_body(const TurnBody& b) { return {{"phase", b.phase}}; }
+json to_body(const TurnBody& b) { return {{"phase", turn_phase_name(b.phase)}}; }
 
 json to_body(const ActBody& b) { return {{"action", b.action}, {"cost", b.cost}}; }
 
@@ -206,7 +237,7 @@ json to_body(const SensedBody& b) { return {{"action", b.action}, {"atoms", b.at
 
 json to_body(const ObservationBody& b) {
   json out = {{"action", b.action}};
-  if (b.effect) out["effect"] = *b.effect;
+  if (b.effect) out["effect"] = step_effect_name(*b.effect);
   if (b.atoms) out["atoms"] = *b.atoms;
   if (b.step) out["step"] = *b.step;
   return out;
@@ -215,7 +246,7 @@ json to_body(const ObservationBody& b) {
 json to_body(const DiscrepancyBody& b) { return {{"what", b.what}}; }
 
 json to_body(const RecoveryBody& b) {
-  json out = {{"by", b.by}, {"actions", b.actions}};
+  json out = {{"by", recovery_by_name(b.by)}, {"actions", b.actions}};
   if (b.resume_step) out["resume_step"] = *b.resume_step;
   if (!b.helper.empty()) out["helper"] = b.helper;
   if (!b.plan.empty() || b.state) out["plan"] = b.plan;
@@ -234,7 +265,7 @@ json to_body(const HelpRequestBody& b) {
 }
 
 json to_body(const HelpAnswerBody& b) {
-  json out = {{"request", b.request}, {"answer", b.answer}};
+  json out = {{"request", b.request}, {"answer", verdict_name(b.answer)}};
   if (b.offer) {
     out["path"] = b.offer->path;
     out["path_cost"] = b.offer->path_cost;
@@ -250,7 +281,7 @@ json to_body(const HelpAnswerBody& b) {
 
 json to_body(const ReplanRequestBody& b) {
   json out = json::object();
-  if (!b.reason.empty()) out["reason"] = b.reason;
+  if (b.reason != ReplanReason::None) out["reason"] = replan_reason_name(b.reason);
   if (!b.what.empty()) out["what"] = b.what;
   if (!b.without.empty()) out["without"] = b.without;
   return out;
@@ -275,10 +306,10 @@ json to_body(const TickDoneBody& b) {
   json out = json::object();
   if (b.failure)
     out["failure"] = {{"what", b.failure->what},
-                      {"fixed_by", b.failure->fixed_by},
+                      {"fixed_by", fixed_by_name(b.failure->fixed_by)},
                       {"reason", b.failure->reason}};
   if (b.report) out["report"] = json::object();
-  if (!b.state.empty()) out["state"] = b.state;
+  if (b.state != TickState::None) out["state"] = tick_state_name(b.state);
   if (!b.orders.empty()) out["orders"] = b.orders;
   put_time(out, b.time);
   return out;

@@ -3,7 +3,8 @@
 // InputError naming the key that does not fit; past that point the parties read fields,
 // not JSON. A member that is missing takes its default (a peer of an older version may
 // leave one out); a member of the wrong type is an error. to_body() writes the JSON a
-// message carries: a member that was not given stays out.
+// message carries: a member that was not given stays out. A word of the protocol
+// (protocol_words.h) that is none of its values is an error naming the key.
 #pragma once
 
 #include <map>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "reactive/transport/messages.h"
+#include "reactive/transport/protocol_words.h"
 
 namespace mars::reactive {
 
@@ -27,7 +29,7 @@ struct TickBody {  // tick: the world as the sensors read it
 // turn (control -> one party, in the team's order): "monitor" (check the monitor
 // parameters, handle a failure) or "act" (act when the next step is free).
 struct TurnBody {
-  std::string phase;
+  TurnPhase phase = TurnPhase::Monitor;  // required
 };
 
 struct ActBody {  // act (executor -> control), execute (monitor -> executor)
@@ -42,7 +44,7 @@ struct SensedBody {  // sensed (control -> the party that acted)
 
 struct ObservationBody {  // an agent to all: effect; an executor to its monitor: atoms
   std::string action;
-  std::optional<std::string> effect;  // "as-expected" or "none"
+  std::optional<StepEffect> effect;
   std::optional<std::vector<std::string>> atoms;
   std::optional<int> step;  // the plan step it was (0-based), with effect
 };
@@ -59,7 +61,7 @@ struct SkippedStep {
 };
 
 struct RecoveryBody {
-  std::string by;  // "on-plan", "repaired", "repaired-online", "other-agent"
+  RecoveryBy by = RecoveryBy::Repaired;  // required
   std::vector<std::string> actions;
   std::optional<int> resume_step;  // missing: past the plan's end
   std::string helper;              // other-agent only
@@ -78,7 +80,7 @@ struct HelpRequestBody {
 
 struct HelpAnswerBody {
   std::string request;
-  std::string answer;  // "can-help", "cannot", "will-not"
+  HelpVerdict answer = HelpVerdict::Cannot;  // missing: cannot
   // The helper's search; absent when it could not even look (no T', a bad request).
   struct Offer {
     std::vector<std::string> path;
@@ -93,10 +95,11 @@ struct HelpAnswerBody {
   Timings time;
 };
 
-// From Control: reason "start" (the first plan) or "lost" (a party is gone: plan again
-// without those in `without`); from an agent to itself: what failed.
+// From Control: reason "start" (the first plan), "lost" (a party is gone: plan again
+// without those in `without`) or "rejoin" (a party is back); from an agent to itself: no
+// reason, what failed.
 struct ReplanRequestBody {
-  std::string reason;
+  ReplanReason reason = ReplanReason::None;
   std::string what;
   std::vector<std::string> without;
 };
@@ -125,7 +128,7 @@ struct EventBody {  // from "world": an atom set by an event, or an action refus
 
 struct FailureReport {
   std::string what;
-  std::string fixed_by;  // "t-prime", "online", "other-agent", "replan", "not-fixed"
+  FixedBy fixed_by = FixedBy::NotFixed;
   std::string reason;
 };
 
@@ -133,9 +136,8 @@ struct TickDoneBody {
   std::optional<FailureReport> failure;
   bool report = false;  // an answer to stop: the party's report (its timings)
   Timings time;
-  // An answer to turn: "waits" (its next step waits for others), "idle" (nothing left),
-  // "pending" (a failure it will handle at its next monitor turn), or empty.
-  std::string state;
+  // An answer to turn or sensed instead of an act (protocol_words.h).
+  TickState state = TickState::None;
   std::vector<std::string> orders;  // one monitor: the executors it sent an action to
 };
 
