@@ -24,8 +24,9 @@
 #include "core/progress.h"
 #include "planner/plan.h"
 #include "reactive/agents/team.h"
+#include "reactive/execution/replanning.h"
 #include "reactive/observation/observed_state.h"
-#include "reactive/repair/reground.h"
+#include "reactive/observation/reground.h"
 #include "reactive/team/assist.h"
 #include "reactive/tprime/ts_file.h"
 
@@ -151,14 +152,15 @@ struct Answered {
 
 // One request answered from the helpers' observations of `atoms`.
 Answered answer_request(const Helpers& h, const reactive::AssistRequest& request,
-                        const reactive::AssistOptions& options,
+                        const reactive::AssistOptions& options, bool replan,
                         const reactive::ObservedAtoms& atoms, const std::string& state_file,
                         ResourceLimits& limits) {
   Answered a;
   for (std::size_t k = 0; k < h.contexts.size(); ++k)
     a.helpers.push_back(
         {h.contexts[k].get(), h.contexts[k]->observations().read(atoms, state_file), h.files[k]});
-  a.answer = reactive::assist(request, a.helpers, options, limits);
+  a.answer = replan ? reactive::assist_then_replan(request, a.helpers, options, limits)
+                    : reactive::assist(request, a.helpers, options, limits);
   const reactive::AssistAnswer& answer = a.answer;
   nlohmann::json& out = a.out;
   out = {{"status", reactive::assist_status_name(answer.status)},
@@ -190,7 +192,6 @@ reactive::AssistOptions assist_options(const AssistCommand& cmd) {
   reactive::AssistOptions options;
   options.policy = reactive::parse_policy(cmd.policy);
   options.online_budget = cmd.online_budget;
-  options.replan = cmd.replan;
   if (!cmd.time_limit.empty()) options.time_limit_s = parse_duration_seconds(cmd.time_limit);
   return options;
 }
@@ -243,8 +244,8 @@ nlohmann::json answer_line(const Helpers& h, const AssistCommand& cmd,
                               "--fluent)");
   Timer timer;
   ResourceLimits limits(options.time_limit_s, std::nullopt);
-  Answered a = answer_request(h, request, options, reactive::atoms_from_state_json(state, where),
-                              where, limits);
+  Answered a = answer_request(h, request, options, cmd.replan,
+                              reactive::atoms_from_state_json(state, where), where, limits);
   a.out["timings"] = {{"query_s", timer.seconds()}};
   return a.out;
 }
@@ -287,7 +288,7 @@ ExitCode run_assist(const AssistCommand& cmd) {
   const reactive::ObservedAtoms atoms = cmd.state_json.empty()
                                             ? reactive::read_state_pddl_file(cmd.state_pddl)
                                             : reactive::read_state_json_file(cmd.state_json);
-  Answered a = answer_request(h, request, options, atoms, state_file, limits);
+  Answered a = answer_request(h, request, options, cmd.replan, atoms, state_file, limits);
   const double query_s = timer.seconds();
   if (!cmd.write_problem.empty()) {
     const reactive::TransitionSystem& ts = *h.systems[0];

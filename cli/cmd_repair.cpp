@@ -16,9 +16,10 @@
 #include "core/limits.h"
 #include "core/output_set.h"
 #include "core/progress.h"
+#include "reactive/execution/replanning.h"
 #include "reactive/observation/observed_state.h"
+#include "reactive/observation/reground.h"
 #include "reactive/repair/answer_json.h"
-#include "reactive/repair/reground.h"
 #include "reactive/repair/repair.h"
 #include "reactive/tprime/ts_file.h"
 #include "sas/output_sas.h"
@@ -42,13 +43,18 @@ struct RepairCommand {
   std::string write_problem;
 };
 
+// The reactive planner's answer, and with --replan the planning agent's when it has none.
+reactive::RepairAnswer answer_of(const reactive::RepairContext& context,
+                                 const reactive::RepairQuery& query, bool replan) {
+  return replan ? reactive::repair_then_replan(context, query) : reactive::repair(context, query);
+}
+
 reactive::RepairQuery query_defaults(const RepairCommand& cmd) {
   reactive::RepairQuery query;
   query.failed_step = cmd.failed_step;
   query.at_step = cmd.at_step;
   query.rejoin = cmd.rejoin == "next" ? reactive::Rejoin::Next : reactive::Rejoin::Any;
   query.online_budget = cmd.online_budget;
-  query.replan = cmd.replan;
   if (!cmd.time_limit.empty()) query.time_limit_s = parse_duration_seconds(cmd.time_limit);
   return query;
 }
@@ -73,8 +79,8 @@ ExitCode exit_code_of(const reactive::RepairAnswer& answer, const reactive::Repa
 // One line of the stream: the JSON of --state, and optionally "failed_step", "step" and
 // "rejoin" for this state only (the command line's are the defaults).
 nlohmann::json answer_line(const reactive::RepairContext& context,
-                           const reactive::RepairQuery& defaults, const std::string& line,
-                           const std::string& where) {
+                           const reactive::RepairQuery& defaults, bool replan,
+                           const std::string& line, const std::string& where) {
   nlohmann::json state = parse_json_text(line, where);
   reactive::RepairQuery query = defaults;
   if (state.is_object()) {
@@ -98,7 +104,7 @@ nlohmann::json answer_line(const reactive::RepairContext& context,
   Timer timer;
   query.observation =
       context.observations().read(reactive::atoms_from_state_json(state, where), where);
-  const reactive::RepairAnswer answer = reactive::repair(context, query);
+  const reactive::RepairAnswer answer = answer_of(context, query, replan);
   nlohmann::json out = reactive::answer_to_json(context.ts(), query, answer);
   out["timings"] = {{"query_s", timer.seconds()}};
   return out;
@@ -110,7 +116,7 @@ ExitCode run_stream(const reactive::RepairContext& context, const RepairCommand&
   const reactive::RepairQuery defaults = query_defaults(cmd);
   return serve_json_lines("repair", "states",
                           [&](const std::string& line, const std::string& where) {
-                            return answer_line(context, defaults, line, where);
+                            return answer_line(context, defaults, cmd.replan, line, where);
                           });
 }
 
@@ -154,7 +160,7 @@ ExitCode run_repair(const RepairCommand& cmd) {
   reactive::RepairQuery query = defaults;
   query.observation = context.observations().read(atoms, state_file);
   Timer repair_timer;
-  const reactive::RepairAnswer answer = reactive::repair(context, query);
+  const reactive::RepairAnswer answer = answer_of(context, query, cmd.replan);
   const double repair_s = repair_timer.seconds();
   nlohmann::json out = reactive::answer_to_json(ts, query, answer);
   const double query_s = timer.seconds();

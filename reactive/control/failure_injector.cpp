@@ -2,7 +2,7 @@
 
 #include "parser/parser.h"
 #include "reactive/failures/mutex_groups.h"
-#include "reactive/repair/reground.h"
+#include "reactive/observation/reground.h"
 #include "sas/translate.h"
 
 namespace mars::reactive {

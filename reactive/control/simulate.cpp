@@ -11,7 +11,7 @@
 #include "core/progress.h"
 #include "parser/atom_text.h"
 #include "reactive/control/simulation.h"
-#include "reactive/repair/reground.h"
+#include "reactive/observation/reground.h"
 #include "reactive/transport/protocol.h"
 #include "sas/translate.h"
 

@@ -5,7 +5,7 @@
 #include "core/error.h"
 #include "parser/atom_text.h"
 #include "parser/parser.h"
-#include "reactive/repair/reground.h"
+#include "reactive/observation/reground.h"
 #include "validate/execution.h"
 
 namespace mars::reactive {

@@ -6,7 +6,7 @@
 
 #include "core/progress.h"
 #include "planner/plan.h"
-#include "reactive/repair/reground.h"
+#include "reactive/observation/reground.h"
 
 namespace mars::reactive {
 

@@ -7,7 +7,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "planner/plan.h"
-#include "reactive/agents/relaxed_reach.h"
+#include "reactive/team/help_steps.h"
 #include "reactive/team/team_json.h"
 
 namespace mars::reactive {
@@ -118,7 +118,6 @@ std::vector<sas::Fact> ReactivePlanner::fluents_needed(const Discrepancy& d,
                                                        const std::vector<int>& state) const {
   const AgentPlan& plan = *party_.plan;
   const PlanProgress& progress = plan.progress();
-  const sas::Task& task = plan.task();
   std::vector<sas::Fact> out;
   const auto add = [&](const sas::Fact& f) {
     if (state[f.var] == f.value) return;
@@ -140,7 +139,6 @@ std::vector<sas::Fact> ReactivePlanner::fluents_needed(const Discrepancy& d,
         (!progress.done(link.consumer) && progress.agent_of_step(link.consumer) != d.agent))
       add(link.fact);
   }
-  (void)task;
   return out;
 }
 
@@ -150,230 +148,99 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
   AgentPlan& plan = *party_.plan;
   const sas::Task& task = plan.task();
   const Observation now = plan.sense(party_.relevant_world());
+  // What may run: no action relying on a static fact observed false, none that keeps doing
+  // nothing.
   std::vector<char> disabled = disabled_operators(task, now);
   for (const std::string& a : party_.distrusted())
     if (const auto op = plan.operator_of(a)) disabled[*op] = 1;
-  // Whether `op` can run in `state`: applicable, no static fact it relies on is false, and
-  // it is not an action that keeps doing nothing.
-  const auto runs = [&](const std::vector<int>& state, int op) {
-    return !disabled[op] && planner::is_applicable(task, state, op);
-  };
   const std::vector<sas::Fact> needed = fluents_needed(d, now.state);
   if (needed.empty()) {
     failure.reason = "nothing another agent could make true would help";
     return false;
   }
+  std::vector<PlanStep> rest;
+  for (int i = plan.progress().done_count(); i < plan.steps(); ++i)
+    rest.push_back({i, plan.plan().operators[i]});
   // Where the help starts. A fluent a step needs now: from the world as it is. What the
-  // agent's remaining steps were to give: once the others' remaining steps have run (those
-  // of its own that cannot run drop out), so the helper keeps its own plan first.
+  // agent's remaining steps were to give: once the others' remaining steps have run.
   const bool needed_now = d.kind == Discrepancy::Kind::Link &&
                           std::any_of(needed.begin(), needed.end(), [&](const sas::Fact& f) {
                             for (const CausalLink& l : plan.progress().open_links(d.agent, true))
                               if (l.fact == f && l.consumer == d.step) return true;
                             return false;
                           });
-  const int done = plan.progress().done_count();
-  std::vector<int> start = now.state;
-  std::vector<std::string> before_help;  // the steps that run first
-  std::vector<SkippedStep> dropped;
-  if (!needed_now) {
-    for (int i = done; i < plan.steps(); ++i) {
-      const int op = plan.plan().operators[i];
-      if (!runs(start, op)) {
-        dropped.push_back({i, plan.step_action(i), "it cannot run, and the help takes its part"});
-        continue;
-      }
-      start = planner::successor(task, start, op);
-      before_help.push_back(plan.step_action(i));
-    }
-  }
-  const std::vector<std::string> start_atoms =
-      needed_now ? party_.relevant_world() : plan.atoms_of_state(start, party_.relevant_world());
-  // Who could make which fluent true (relaxed, with its own actions from where help starts);
-  // first all the others together, which proves at once when nobody can.
+  const HelpStart start =
+      needed_now ? HelpStart{now.state, {}, {}} : help_after_rest(task, disabled, now.state, rest);
   const Team& team = plan.team();
-  {
-    std::vector<char> others(task.num_operators(), 0);
-    for (int op = 0; op < task.num_operators(); ++op)
-      others[op] = team.owner[op] >= 0 && team.agents[team.owner[op]] != party_.name() &&
-                   party_.transport.present(team.agents[team.owner[op]]);
-    const std::vector<char> jointly = relaxed_reachable(task, others, start, needed);
-    if (std::none_of(jointly.begin(), jointly.end(), [](char c) { return c != 0; })) {
-      std::vector<std::string> atoms;
-      for (const sas::Fact& f : needed) atoms.push_back(fact_atom(task, f));
-      failure.reason = fmt::format("nobody can help: no other agent's actions reach {} (relaxed)",
-                                   fmt::join(atoms, ", "));
-      return false;
-    }
-  }
-  struct Candidate {
-    std::string agent;
-    std::vector<char> reaches;
-    bool all = false;
-  };
-  std::vector<Candidate> candidates;
-  std::vector<char> someone(needed.size(), 0);
-  for (std::size_t a = 0; a < team.agents.size(); ++a) {
-    const std::string& other = team.agents[a];
-    if (other == party_.name() || !party_.transport.present(other)) continue;
-    std::vector<char> allowed(task.num_operators(), 0);
-    for (int op = 0; op < task.num_operators(); ++op)
-      allowed[op] = team.owner[op] == static_cast<int>(a);
-    Candidate c{other, relaxed_reachable(task, allowed, start, needed), true};
-    bool any = false;
-    for (std::size_t f = 0; f < needed.size(); ++f) {
-      c.all = c.all && c.reaches[f];
-      any = any || c.reaches[f];
-      someone[f] = someone[f] || c.reaches[f];
-    }
-    if (any) candidates.push_back(std::move(c));
-  }
-  std::vector<std::string> atoms;
-  for (const sas::Fact& f : needed) atoms.push_back(fact_atom(task, f));
-  if (candidates.empty()) {
-    failure.reason = fmt::format("nobody can help: no other agent's actions reach {} (relaxed)",
-                                 fmt::join(atoms, ", "));
+  std::vector<char> present(team.agents.size(), 0);
+  for (std::size_t a = 0; a < team.agents.size(); ++a)
+    present[a] = party_.transport.present(team.agents[a]);
+  const HelpRequests asked =
+      choose_requests(task, team, party_.name(), present, start.state, needed);
+  if (!asked.nobody.empty()) {
+    failure.reason = asked.nobody;
     return false;
   }
-  // One helper for all the fluents when some can (the cheapest of those that answer), else
-  // each fluent to the first agent that can make it true.
-  std::vector<std::pair<std::string, std::vector<std::string>>> requests;
-  bool whole = false;
-  for (const Candidate& c : candidates)
-    if (c.all) {
-      requests.push_back({c.agent, atoms});
-      whole = true;
-    }
-  if (!whole) {
-    for (std::size_t f = 0; f < needed.size(); ++f) {
-      if (!someone[f]) continue;
-      for (const Candidate& c : candidates)
-        if (c.reaches[f]) {
-          bool merged = false;
-          for (auto& [agent, fluents] : requests)
-            if (agent == c.agent) {
-              fluents.push_back(atoms[f]);
-              merged = true;
-            }
-          if (!merged) requests.push_back({c.agent, {atoms[f]}});
-          break;
-        }
-    }
-  }
+  const std::vector<std::string> start_atoms =
+      needed_now ? party_.relevant_world()
+                 : plan.atoms_of_state(start.state, party_.relevant_world());
   std::vector<HelpAnswerBody> answers;
-  std::vector<HelpOffer> offers;
-  for (const auto& [helper, fluents] : requests) {
-    HelpAnswerBody got = ask(helper, fluents, start_atoms);
-    offers.push_back({got.answer == HelpVerdict::CanHelp, got.offer && got.offer->rejoins,
-                      got.offer ? got.offer->total_cost : -1});
-    answers.push_back(std::move(got));
-  }
-  // The helpers' paths: the cheapest one when one helper can do all, else every part.
-  std::vector<std::string> paths, helpers;
-  if (whole) {
-    const int k = choose_helper(offers);
-    if (k < 0) {
-      failure.reason = "no agent could help: " + answers.front().reason;
-      return false;
-    }
-    paths = answers[k].offer->path;
-    helpers.push_back(requests[k].first);
+  for (const HelpRequests::Request& r : asked.requests)
+    answers.push_back(ask(r.helper, r.fluents, start_atoms));
+  const std::optional<HelpPaths> paths = combine_answers(asked, answers, failure.reason);
+  if (!paths) return false;
+  // The team's plan after the help: the steps that run first and the paths, or the paths put
+  // into the steps still to run, or the paths and the asker's own way back from there.
+  std::optional<TeamPlan> next;
+  if (needed_now) {
+    next = plan_after_help(paths->actions, rest, now.state, disabled, failure);
+    if (!next) return false;
   } else {
-    for (std::size_t k = 0; k < answers.size(); ++k) {
-      if (!offers[k].can_help) {
-        failure.reason = fmt::format("{} cannot help: {}", requests[k].first, answers[k].reason);
-        return false;
-      }
-      for (const std::string& a : answers[k].offer->path) paths.push_back(a);
-      helpers.push_back(requests[k].first);
-    }
+    next = TeamPlan{start.before_help, plan.steps(), start.dropped};
+    next->actions.insert(next->actions.end(), paths->actions.begin(), paths->actions.end());
   }
-  const std::string helper_names = fmt::format("{}", fmt::join(helpers, ","));
-  if (!needed_now) {
-    std::vector<std::string> next = before_help;
-    for (const std::string& a : paths) next.push_back(a);
-    if (!announce(RecoveryBy::OtherAgent, paths, next, plan.steps(), dropped, helper_names,
-                  failure))
-      return false;
-    failure.fixed_by = FixedBy::OtherAgent;
-    return true;
-  }
-  // The team's plan after the help: the steps still to run with the helpers' paths put in
-  // at the earliest place from which the plan reaches the goal (the steps the help made
-  // needless, which can no longer run, drop out), or else the paths first and the asker's
-  // own way back from where they leave it.
-  std::vector<int> rest;
-  for (int i = done; i < plan.steps(); ++i) rest.push_back(i);
+  if (!announce(RecoveryBy::OtherAgent, paths->actions, next->actions, next->resume_step,
+                next->skipped, fmt::format("{}", fmt::join(paths->helpers, ",")), failure))
+    return false;
+  failure.fixed_by = FixedBy::OtherAgent;
+  return true;
+}
+
+std::optional<ReactivePlanner::TeamPlan> ReactivePlanner::plan_after_help(
+    const std::vector<std::string>& paths, const std::vector<PlanStep>& rest,
+    const std::vector<int>& now, const std::vector<char>& disabled, Failure& failure) {
+  const AgentPlan& plan = *party_.plan;
+  std::vector<int> path_ops;
   for (const std::string& a : paths) {
     const auto op = plan.operator_of(a);
     if (!op) {
       failure.reason = "a helper's path has an action the task has not: " + a;
-      return false;
+      return std::nullopt;
     }
+    path_ops.push_back(*op);
   }
-  for (std::size_t at = 0; at <= rest.size(); ++at) {
-    std::vector<int> s = now.state;
-    std::vector<std::string> next;
-    std::vector<SkippedStep> skipped;
-    bool paths_run = true;
-    const auto run_rest = [&](std::size_t from, std::size_t to) {
-      for (std::size_t k = from; k < to; ++k) {
-        const int op = plan.plan().operators[rest[k]];
-        if (!runs(s, op)) {
-          skipped.push_back({rest[k], plan.step_action(rest[k]),
-                             "it cannot run after the help, which made it needless"});
-          continue;
-        }
-        s = planner::successor(task, s, op);
-        next.push_back(plan.step_action(rest[k]));
-      }
-    };
-    run_rest(0, at);
-    for (const std::string& a : paths) {
-      const int op = *plan.operator_of(a);
-      if (!runs(s, op)) {
-        paths_run = false;
-        break;
-      }
-      s = planner::successor(task, s, op);
-      next.push_back(a);
-    }
-    if (!paths_run) continue;
-    run_rest(at, rest.size());
-    if (!planner::satisfies_goal(task, s)) continue;
-    if (!announce(RecoveryBy::OtherAgent, paths, next, plan.steps(), skipped, helper_names,
-                  failure))
-      return false;
-    failure.fixed_by = FixedBy::OtherAgent;
-    return true;
-  }
-  std::vector<std::string> next;
-  std::vector<SkippedStep> skipped;
+  if (auto spliced = splice_paths(plan.task(), disabled, now, rest, path_ops))
+    return TeamPlan{std::move(spliced->actions), plan.steps(), std::move(spliced->skipped)};
+  // Nowhere in the plan: the agent's own way back (its T') from where the paths leave the
+  // world, in T''s task (its operators are the plan's).
   RepairContext& ctx = party_.repair_context();
   RepairQuery own = query_now(ctx);
-  // Where the help leaves the world, in T''s task (its operators are the plan's).
-  for (const std::string& a : paths)
-    own.observation.state =
-        planner::successor(ctx.ts().task, own.observation.state, *plan.operator_of(a));
+  for (int op : path_ops)
+    own.observation.state = planner::successor(ctx.ts().task, own.observation.state, op);
   const RepairAnswer back = repair(ctx, own);
   expanded_ += back.expanded;
   if (!back_on_plan(back)) {
     failure.reason = "after the help there is no way back onto the plan: " + back.reason;
-    return false;
+    return std::nullopt;
   }
-  next = paths;
+  TeamPlan out{paths, rejoin_step(back), {}};
   for (const std::string& a : PartyContext::actions_of(ctx.ts().task, back.recovery))
-    next.push_back(a);
-  const int rejoin = rejoin_step(back);
-  skipped.clear();
-  for (int i = done; i < rejoin; ++i)
-    skipped.push_back(
+    out.actions.push_back(a);
+  for (int i = plan.progress().done_count(); i < out.resume_step; ++i)
+    out.skipped.push_back(
         {i, plan.step_action(i), "the help and its way back reach the kernel of a later step"});
-  for (const std::string& a : steps_from(plan, rejoin)) next.push_back(a);
-  if (!announce(RecoveryBy::OtherAgent, paths, next, rejoin, skipped, helper_names, failure))
-    return false;
-  failure.fixed_by = FixedBy::OtherAgent;
-  return true;
+  for (const std::string& a : steps_from(plan, out.resume_step)) out.actions.push_back(a);
+  return out;
 }
 
 HelpAnswerBody ReactivePlanner::ask(const std::string& helper,

@@ -1,11 +1,10 @@
 // The reactive planner RP of a party, in the paper's order: its own T' (a lookup, or an
 // online search no costlier than replanning was), then the other agents: the fluents it
-// needs from them, asked only of agents that could make them true (relaxed reachability
-// over their actions proves "nobody can help" before anyone searches), one helper at a time
-// in the team's order, so the chain of messages is the same whatever carries them. A way
-// back becomes the team's new plan: the recovery (or the helpers' paths), then the steps
-// still to run, checked from the world as sensed before anyone takes it. It also answers
-// the other agents' help requests.
+// needs from them, asked of the agents team/help_steps.h chooses, one helper at a time in
+// the team's order, so the chain of messages is the same whatever carries them; here only
+// the sending and the waiting. A way back becomes the team's new plan: the recovery (or the
+// helpers' paths), then the steps still to run, checked from the world as sensed before
+// anyone takes it. It also answers the other agents' help requests.
 #pragma once
 
 #include <optional>
@@ -13,6 +12,7 @@
 
 #include "reactive/execution/monitor.h"
 #include "reactive/execution/party_context.h"
+#include "reactive/team/help_steps.h"
 
 namespace mars::reactive {
 
@@ -46,6 +46,19 @@ class ReactivePlanner {
                 const std::vector<SkippedStep>& skipped, const std::string& helper,
                 Failure& failure);
   RepairQuery query_now(const RepairContext& ctx) const;
+  // The team's plan from the world as sensed, after help.
+  struct TeamPlan {
+    std::vector<std::string> actions;
+    int resume_step = 0;  // of the old plan
+    std::vector<SkippedStep> skipped;
+  };
+  // After help for a fluent a step needs now (`paths`, from `now`): the paths put into the
+  // steps still to run (team/help_steps.h), or else the paths and the agent's own way back
+  // from where they leave the world (its T'); nullopt with failure.reason.
+  std::optional<TeamPlan> plan_after_help(const std::vector<std::string>& paths,
+                                          const std::vector<PlanStep>& rest,
+                                          const std::vector<int>& now,
+                                          const std::vector<char>& disabled, Failure& failure);
 
   PartyContext& party_;
   int help_requests_ = 0;

@@ -12,7 +12,6 @@
 #include "reactive/agents/agents.h"
 #include "reactive/agents/team.h"
 #include "reactive/repair/help.h"
-#include "reactive/repair/reground.h"
 #include "reactive/tprime/kernel_distance.h"
 
 namespace mars::reactive {
@@ -338,31 +337,6 @@ std::string action_list(const sas::Task& task, const std::vector<int>& ops) {
   return out;
 }
 
-// The planner from the observed state, with the allowed operators only.
-bool replan_in_task(const TransitionSystem& ts, const std::vector<int>& state, const Constraints& c,
-                    ResourceLimits& limits, RepairAnswer& answer) {
-  sas::Task task = ts.task;
-  task.initial_state = state;
-  std::vector<int> original;
-  task.operators.clear();
-  for (int op = 0; op < ts.task.num_operators(); ++op) {
-    if (!c.allowed[op]) continue;
-    original.push_back(op);
-    task.operators.push_back(ts.task.operators[op]);
-  }
-  planner::SearchResult result = planner::solve(task, planner::SearchConfig{}, limits);
-  const bool solved = result.plan.has_value();
-  if (solved) {
-    answer.status = RepairStatus::Replanned;
-    answer.recovery.clear();
-    for (int op : result.plan->operators) answer.recovery.push_back(original[op]);
-    answer.recovery_cost = result.plan->cost;
-    answer.resume_step = ts.plan_length();
-  }
-  answer.replan_search = std::move(result);
-  return solved;
-}
-
 }  // namespace
 
 RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
@@ -376,23 +350,6 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     if (observation.inexpressible.size() > 1)
       answer.reason += fmt::format(" (and {} more)", observation.inexpressible.size() - 1);
     answer.status = RepairStatus::NeedsReplan;
-    if (!query.replan) return answer;
-    if (!ts.pddl.present()) {
-      answer.reason += "; the task came from a .sas file, so it cannot be grounded again";
-      return answer;
-    }
-    RegroundResult replanned = replan_from_pddl(ts.pddl, observation.true_atoms, ts.options.agent,
-                                                ts.options.team, limits);
-    answer.replan_search = std::move(replanned.search);
-    if (!replanned.actions) {
-      answer.reason += "; grounded again from the observed state: " + replanned.reason;
-      return answer;
-    }
-    answer.status = RepairStatus::Replanned;
-    answer.replan_actions = std::move(*replanned.actions);
-    answer.recovery_cost = replanned.cost;
-    answer.resume_step = ts.plan_length();
-    answer.reason.clear();
     return answer;
   }
 
@@ -536,10 +493,12 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
             "steps were to give (relaxed)";
     }
   }
-  if (query.replan && replan_in_task(ts, state, c, limits, answer)) return answer;
-  if (query.replan) answer.reason += "; replanning with the allowed actions found no plan either";
   answer.status = nobody ? RepairStatus::NoHelper : RepairStatus::NeedsHelp;
   return answer;
+}
+
+std::vector<char> allowed_operators(const RepairContext& ctx, const RepairQuery& query) {
+  return make_constraints(ctx, query, disabled_operators(ctx.ts().task, query.observation)).allowed;
 }
 
 bool back_on_plan(const RepairAnswer& answer) {

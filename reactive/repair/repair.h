@@ -1,7 +1,8 @@
 // Repair queries on T' (the paper's section 3.2, and past it): locate the observed state,
 // then take the cheapest answer T' holds under the caller's constraints (continuing the
-// plan, a stored recovery, or a path over T''s transitions), search online to the nearest
-// kernel, or replan — and say which of these answered and why the others did not.
+// plan, a stored recovery, or a path over T''s transitions), or search online to the nearest
+// kernel — and say which of these answered and why the others did not. Replanning when
+// none does is the planning agent's (reactive/execution/replanning.h).
 #pragma once
 
 #include <memory>
@@ -41,8 +42,7 @@ struct RepairQuery {
   std::optional<int> at_step;          // the plan had executed this many steps (s_i expected)
   Rejoin rejoin = Rejoin::Any;         // Next: back exactly at the kernel after the failure
   long long online_budget = 20000;     // expansions of the online search
-  bool replan = false;                 // fall back to the planner from the state
-  std::optional<double> time_limit_s;  // for the online search and replanning together
+  std::optional<double> time_limit_s;  // for the online search (and a replan after it)
   // Under --agent with no recovery: search with every agent's actions for the fluents the
   // others would have to change (answer.help). Off where nobody would ask (a helper's way
   // back in `assist`).
@@ -61,7 +61,8 @@ struct RepairAnswer {
   int adapted_from = -1;
   int on_plan_step = -1;      // the highest allowed step whose kernel (or state) the state has
   std::vector<int> recovery;  // operators of ts.task
-  std::vector<std::string> replan_actions;  // a plan from a new grounding (status Replanned)
+  // Replanned (by the planning agent, execution/replanning.h): a plan from a new grounding.
+  std::vector<std::string> replan_actions;
   long long recovery_cost = 0;
   long long continue_cost = -1;  // cost of simply continuing the plan, when that is allowed
   int resume_step = -1;          // back on the plan at s_j: the plan goes on with step j+1
@@ -107,6 +108,11 @@ class RepairContext {
 
 // Throws UsageError for a step outside the plan or `--rejoin next` without a step.
 RepairAnswer repair(const RepairContext& context, const RepairQuery& query);
+
+// The operators a recovery from the query's state may use (per operator of T''s task): the
+// agent's own, less those the observation rules out (a static fact observed false), the
+// query's excluded ones and the failed step's. A replan uses these too.
+std::vector<char> allowed_operators(const RepairContext& context, const RepairQuery& query);
 
 // The answer leads back onto the plan (on-plan, repaired, repaired online), and the plan
 // step it rejoins at (an on-plan answer may give only its on_plan_step).

@@ -10,7 +10,6 @@
 #include "planner/bounded_search.h"
 #include "planner/plan.h"
 #include "reactive/agents/team.h"
-#include "reactive/repair/reground.h"
 #include "reactive/tprime/kernel_distance.h"
 
 namespace mars::reactive {
@@ -355,20 +354,6 @@ AssistAnswer assist(const AssistRequest& request, const std::vector<HelperInput>
   out.reason = request.nobody_can_help
                    ? "the asking agent's repair proved that no other agent can help (relaxed)"
                    : "no agent can or will achieve the fluents";
-  if (!options.replan) return out;
-  if (!first.pddl.present()) {
-    out.reason += "; replanning needs the PDDL, and these T's came from a .sas task";
-    return out;
-  }
-  // The team replans from the joint observed state with every agent's actions.
-  const RegroundResult replanned =
-      replan_from_pddl(first.pddl, helpers[0].observation.true_atoms, "", team.agents, limits);
-  if (replanned.actions) {
-    out.status = AssistStatus::Replanned;
-    out.replan_actions = *replanned.actions;
-  } else {
-    out.reason += "; " + replanned.reason;
-  }
   return out;
 }
 

@@ -3,7 +3,7 @@
 // Each helper looks from its own current state for a path to a state holding them, with
 // its own operators, and for its way back onto the team's plan afterwards (a repair on its
 // own T'); a cooperation policy says whether it will. The cheapest helper by total cost
-// answers; with none, the team replans.
+// answers; with none, the team replans (the planning agent's: execution/replanning.h).
 #pragma once
 
 #include <optional>
@@ -63,14 +63,14 @@ struct AssistAnswer {
   // when it only keeps its own goals: the asker then repairs again from where the help
   // leaves it (as `mars simulate` does).
   bool complete = false;
-  std::vector<std::string> replan_actions;  // status Replanned: the team's new plan
+  // Replanned (execution/replanning.h): the team's new plan.
+  std::vector<std::string> replan_actions;
   std::string reason;
 };
 
 struct AssistOptions {
   Policy policy = Policy::KeepGoals;
   long long online_budget = 20000;  // expansions of each helper's search for the fluents
-  bool replan = false;              // with no helper: the team replans from the state
   std::optional<double> time_limit_s;
 };
 

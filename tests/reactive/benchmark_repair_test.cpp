@@ -6,6 +6,7 @@
 #include <random>
 
 #include "planner/plan_file.h"
+#include "reactive/execution/replanning.h"
 #include "reactive/repair/repair.h"
 #include "reactive/tprime/transition_system.h"
 #include "tests/support/test_support.h"
@@ -68,9 +69,9 @@ TEST_CASE("recoveries on benchmark plans reach the goal", "[reactive][benchmarks
         query.observation.state[var] =
             (query.observation.state[var] + 1 + static_cast<int>(rng() % (size - 1))) % size;
       }
-      query.replan = k % 5 == 0;  // sometimes let the planner take over
       query.online_budget = 5000;
-      const RepairAnswer a = repair(ctx, query);
+      // Sometimes the planning agent takes over.
+      const RepairAnswer a = k % 5 == 0 ? repair_then_replan(ctx, query) : repair(ctx, query);
       ++tried;
       INFO("step " << i << ", status " << status_name(a.status));
       switch (a.status) {

@@ -11,7 +11,7 @@
 #include "planner/plan.h"
 #include "reactive/agents/team.h"
 #include "reactive/control/simulate.h"
-#include "reactive/repair/reground.h"
+#include "reactive/observation/reground.h"
 #include "reactive/team/schedule.h"
 #include "reactive/transport/bus.h"
 #include "tests/reactive/world.h"

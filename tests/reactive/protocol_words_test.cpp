@@ -36,7 +36,8 @@ std::string error_of(const std::function<void()>& read) {
 
 }  // namespace
 
-TEST_CASE("protocol words: every value goes out by its name and comes back", "[reactive][protocol]") {
+TEST_CASE("protocol words: every value goes out by its name and comes back",
+          "[reactive][protocol]") {
   for (FixedBy by : kAllFixedBy) {
     TickDoneBody done;
     done.failure = FailureReport{"no effect: (navigate rover-a w2 w1)", by, "tried again"};
@@ -92,18 +93,21 @@ TEST_CASE("protocol words: every value goes out by its name and comes back", "[r
 TEST_CASE("protocol words: a name that is no value is bad input at its key",
           "[reactive][protocol]") {
   const std::string fixed = error_of([] {
-    read_tick_done(message(MessageKind::TickDone,
-                           {{"failure", {{"what", "x"}, {"fixed_by", "luck"}}}}));
+    read_tick_done(
+        message(MessageKind::TickDone, {{"failure", {{"what", "x"}, {"fixed_by", "luck"}}}}));
   });
   CHECK_THAT(fixed, Catch::Contains("body.failure.fixed_by"));
   CHECK_THAT(fixed, Catch::Contains("'luck' is not one of t-prime, online, other-agent, replan, "
                                     "not-fixed"));
   CHECK_THAT(fixed, Catch::Contains("rover-a#7"));
-  const std::string state = error_of(
-      [] { read_tick_done(message(MessageKind::TickDone, {{"state", "asleep"}})); });
+  const std::string state = error_of([] {
+    read_tick_done(message(MessageKind::TickDone, {{"state", "asleep"}}));
+  });
   // The empty name of "nothing to say" is no name a peer sends: not offered.
   CHECK_THAT(state, Catch::Contains("'asleep' is not one of waits, idle, pending"));
-  CHECK_THAT(error_of([] { read_turn(message(MessageKind::Turn, {{"phase", 3}})); }),
+  CHECK_THAT(error_of([] {
+               read_turn(message(MessageKind::Turn, {{"phase", 3}}));
+             }),
              Catch::Contains("body.phase"));
   CHECK_THAT(error_of([] {
                read_help_answer(
@@ -124,6 +128,8 @@ TEST_CASE("protocol words: a word left out takes the protocol's default", "[reac
   // A turn or a recovery that does not say which is not one: there is no default.
   CHECK_THAT(error_of([] { read_turn(message(MessageKind::Turn, json::object())); }),
              Catch::Contains("body.phase"));
-  CHECK_THAT(error_of([] { read_recovery(message(MessageKind::Recovery, {{"actions", json::array()}})); }),
+  CHECK_THAT(error_of([] {
+               read_recovery(message(MessageKind::Recovery, {{"actions", json::array()}}));
+             }),
              Catch::Contains("body.by"));
 }

@@ -13,8 +13,9 @@
 #include "core/file_io.h"
 #include "parser/parser.h"
 #include "planner/plan.h"
+#include "reactive/execution/replanning.h"
 #include "reactive/observation/observed_state.h"
-#include "reactive/repair/reground.h"
+#include "reactive/observation/reground.h"
 #include "reactive/team/assist.h"
 #include "reactive/team/schedule.h"
 #include "reactive/team/team_json.h"
@@ -170,12 +171,10 @@ TEST_CASE("the road of rover A blocked: rover B's help is found and reaches ever
   // "never": nobody will, and the team's replan from the observed state is valid.
   AssistOptions never;
   never.policy = Policy::Never;
-  never.replan = true;
-  const AssistAnswer replanned = assist(request, helpers, never, limits);
+  const AssistAnswer replanned = assist_then_replan(request, helpers, never, limits);
   CHECK(replanned.helpers[0].verdict == HelpVerdict::WillNot);
   REQUIRE(replanned.status == AssistStatus::Replanned);
   CHECK(valid_in_world(t.planned.pddl, seen.true_atoms, replanned.replan_actions).valid);
-  never.replan = false;
   CHECK(assist(request, helpers, never, limits).status == AssistStatus::NeedsReplan);
 }
 
@@ -188,9 +187,8 @@ TEST_CASE("the lander moved out of sight too: nobody helps alone, the team repla
   std::vector<HelperInput> helpers = {{t.contexts[1].get(), t.observe(1, state), "b"},
                                       {t.contexts[2].get(), t.observe(2, state), "l"}};
   AssistOptions options;
-  options.replan = true;
   ResourceLimits limits(std::nullopt, std::nullopt);
-  const AssistAnswer answer = assist(request, helpers, options, limits);
+  const AssistAnswer answer = assist_then_replan(request, helpers, options, limits);
   CHECK(answer.helpers[0].verdict == HelpVerdict::Cannot);
   CHECK(answer.helpers[1].verdict == HelpVerdict::Cannot);
   REQUIRE(answer.status == AssistStatus::Replanned);

@@ -5,7 +5,7 @@
 #include "core/error.h"
 #include "parser/checks.h"
 #include "parser/parser.h"
-#include "reactive/repair/reground.h"
+#include "reactive/observation/reground.h"
 #include "sas/load.h"
 
 namespace mars::test {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/file_io.h"
+#include "reactive/execution/replanning.h"
 #include "tests/reactive/world.h"
 #include "tests/support/test_support.h"
 
@@ -246,8 +247,7 @@ TEST_CASE("a vanished rock is outside the task: needs-replan, and --replan groun
   CHECK(a.status == RepairStatus::NeedsReplan);
   CHECK_THAT(a.reason, Catch::Contains("outside the task"));
 
-  query.replan = true;
-  a = repair(ctx, query);
+  a = repair_then_replan(ctx, query);
   REQUIRE(a.status == RepairStatus::Replanned);
   CHECK_FALSE(a.replan_actions.empty());
   const auto report = test::check_in_world(ts, query.observation, a);
@@ -268,8 +268,7 @@ TEST_CASE("a truck where no road leads is outside the task, not bad input", "[re
   query.observation = ctx.observations().read(test::observed(atoms), "s.json");
   REQUIRE(query.observation.outside());
   CHECK_THAT(query.observation.inexpressible[0], Catch::Contains("(at truck1 s4)"));
-  query.replan = true;
-  const RepairAnswer a = repair(ctx, query);
+  const RepairAnswer a = repair_then_replan(ctx, query);
   // Grounded again, the goal (at truck1 s0) cannot be reached from s4: said, not crashed.
   CHECK(a.status == RepairStatus::NeedsReplan);
   CHECK_THAT(a.reason, Catch::Contains("grounded again"));
@@ -331,9 +330,8 @@ TEST_CASE("agent: recoveries and replans use only the agent's actions", "[reacti
     state[var] = (state[var] + 1 + static_cast<int>(rng() % (size - 1))) % size;
     RepairQuery query;
     query.observation = observation_of_state(state);
-    query.replan = k % 2 == 0;
     query.online_budget = 3000;
-    const RepairAnswer a = repair(ctx, query);
+    const RepairAnswer a = k % 2 == 0 ? repair_then_replan(ctx, query) : repair(ctx, query);
     if (a.status == RepairStatus::NeedsHelp) {
       for (const HelpNeeded& h : a.help) CHECK(h.action.find("rover-a") == std::string::npos);
       continue;

@@ -1,4 +1,4 @@
-#include "reactive/repair/reground.h"
+#include "reactive/observation/reground.h"
 
 #include <fmt/format.h>
 
@@ -58,11 +58,10 @@ std::string problem_from_state(const sas::PddlText& pddl,
          text.substr(end + 1);
 }
 
-RegroundResult replan_from_pddl(const sas::PddlText& pddl,
-                                const std::vector<std::string>& true_atoms,
-                                const std::string& agent, const std::vector<std::string>& team,
-                                ResourceLimits& limits) {
-  RegroundResult out;
+RegroundTask reground(const sas::PddlText& pddl, const std::vector<std::string>& true_atoms,
+                      const std::string& agent, const std::vector<std::string>& team,
+                      ResourceLimits& limits) {
+  RegroundTask out;
   pddl::Domain domain = pddl::parse_domain(pddl.domain, pddl.domain_file);
   pddl::Problem problem = pddl::parse_problem(pddl.problem, pddl.problem_file);
   problem.init.clear();
@@ -90,19 +89,7 @@ RegroundResult replan_from_pddl(const sas::PddlText& pddl,
     }
     task.operators = std::move(kept);
   }
-  planner::SearchResult result = planner::solve(task, planner::SearchConfig{}, limits);
-  if (result.plan) {
-    std::vector<std::string> actions;
-    for (int op : result.plan->operators)
-      actions.push_back(planner::pddl_action(task.operators[op].name));
-    out.actions = std::move(actions);
-    out.cost = result.plan->cost;
-  } else {
-    out.reason = !agent.empty()  ? fmt::format("the planner found no plan with {}'s actions", agent)
-                 : !team.empty() ? "the planner found no plan with the team's actions"
-                                 : "the planner found no plan";
-  }
-  out.search = std::move(result);
+  out.task = std::move(task);
   return out;
 }
 
