@@ -10,7 +10,6 @@
 #include "planner/bounded_search.h"
 #include "planner/plan.h"
 #include "reactive/agents/team.h"
-#include "reactive/repair/reground.h"
 #include "reactive/tprime/kernel_distance.h"
 
 namespace mars::reactive {
@@ -30,18 +29,6 @@ const char* policy_name(Policy policy) {
       return "keep-goals";
     case Policy::Never:
       return "never";
-  }
-  return "?";
-}
-
-const char* verdict_name(HelpVerdict verdict) {
-  switch (verdict) {
-    case HelpVerdict::CanHelp:
-      return "can-help";
-    case HelpVerdict::Cannot:
-      return "cannot";
-    case HelpVerdict::WillNot:
-      return "will-not";
   }
   return "?";
 }
@@ -279,8 +266,7 @@ std::vector<std::string> continuation_of(const TransitionSystem& ts, const Helpe
   for (int op : h.path) out.push_back(action(op));
   if (!h.back || !back_on_plan(*h.back)) return out;
   for (int op : h.back->recovery) out.push_back(action(op));
-  for (int i = rejoin_step(*h.back); i < ts.plan_length(); ++i)
-    out.push_back(action(ts.plan.operators[i]));
+  for (int i : h.back->rest_steps) out.push_back(action(ts.plan.operators[i]));
   return out;
 }
 
@@ -367,20 +353,6 @@ AssistAnswer assist(const AssistRequest& request, const std::vector<HelperInput>
   out.reason = request.nobody_can_help
                    ? "the asking agent's repair proved that no other agent can help (relaxed)"
                    : "no agent can or will achieve the fluents";
-  if (!options.replan) return out;
-  if (!first.pddl.present()) {
-    out.reason += "; replanning needs the PDDL, and these T's came from a .sas task";
-    return out;
-  }
-  // The team replans from the joint observed state with every agent's actions.
-  const RegroundResult replanned =
-      replan_from_pddl(first.pddl, helpers[0].observation.true_atoms, "", team.agents, limits);
-  if (replanned.actions) {
-    out.status = AssistStatus::Replanned;
-    out.replan_actions = *replanned.actions;
-  } else {
-    out.reason += "; " + replanned.reason;
-  }
   return out;
 }
 

@@ -24,11 +24,11 @@ using nlohmann::json;
 
 namespace {
 
-#define BENCHMARKS_OR_SKIP(root)                                     \
-  const auto root = test::benchmarks_dir();                          \
-  if (!root) {                                                       \
-    WARN("benchmark folder absent (MARS_BENCHMARKS_DIR): skipped");  \
-    return;                                                          \
+#define BENCHMARKS_OR_SKIP(root)                                    \
+  const auto root = test::benchmarks_dir();                         \
+  if (!root) {                                                      \
+    WARN("benchmark folder absent (MARS_BENCHMARKS_DIR): skipped"); \
+    return;                                                         \
   }
 
 // The plan's steps as PDDL actions ("(navigate rover-a w2 w1)").
@@ -107,7 +107,8 @@ TEST_CASE("Rejoins: the done steps first, then the rest in plan order, with thei
   // state after the step that ran ahead satisfies it.
   const auto states = planner::execute(ts.task, ts.task.initial_state, {ts.plan.operators[ahead]});
   CHECK(satisfies(states.back(), r.kernel(r.first())));
-  CHECK(r.suffix_cost(r.first()) == ts.suffix_cost[0] - ts.task.operators[ts.plan.operators[ahead]].cost);
+  CHECK(r.suffix_cost(r.first()) ==
+        ts.suffix_cost[0] - ts.task.operators[ts.plan.operators[ahead]].cost);
   // A step done alone that cannot run from the start does not fit the plan's order.
   int late = -1;
   for (int i = n - 1; i >= 0 && late < 0; --i)
@@ -173,9 +174,10 @@ TEST_CASE("a state where another agent is ahead is on the plan of the steps stil
   CHECK(around_checked.valid);
 }
 
-TEST_CASE("logistics00 p05: a package that arrives a tick after its unload did nothing deadlocks "
-          "nobody",
-          "[reactive][partial-order][benchmarks]") {
+TEST_CASE(
+    "logistics00 p05: a package that arrives a tick after its unload did nothing deadlocks "
+    "nobody",
+    "[reactive][partial-order][benchmarks]") {
   BENCHMARKS_OR_SKIP(root);
   test::TempDir dir;
   const std::string domain = (*root / "logistics00/domain.pddl").string();
@@ -220,8 +222,8 @@ TEST_CASE("logistics00 p05: the airplane asks for the broken link, and the truck
   std::vector<int> prefix;
   for (int i = 0; i <= unload; ++i) prefix.push_back(i);
   // obj22 is back at pos2 (dropped where it came from).
-  const std::vector<std::string> world = replaced(
-      world_after(domain, problem, actions, prefix), "(at obj22 apt2)", "(at obj22 pos2)");
+  const std::vector<std::string> world =
+      replaced(world_after(domain, problem, actions, prefix), "(at obj22 apt2)", "(at obj22 pos2)");
   const std::vector<std::string> team = {"tru1", "tru2", "tru3", "apn1"};
   ExtendOptions options;
   options.agent = "apn1";
