@@ -79,6 +79,8 @@ struct RunStory {
 
 const char* fixed_by_text(FixedBy fixed_by) {
   switch (fixed_by) {
+    case FixedBy::Retry:
+      return "trying it again";
     case FixedBy::TPrime:
       return "its own T'";
     case FixedBy::Online:
@@ -95,6 +97,8 @@ const char* fixed_by_text(FixedBy fixed_by) {
 
 const char* fixed_by_letter(FixedBy fixed_by) {
   switch (fixed_by) {
+    case FixedBy::Retry:
+      return "A";
     case FixedBy::TPrime:
       return "T";
     case FixedBy::Online:
@@ -194,7 +198,8 @@ RunStory read_story(const RunReportInput& input) {
                       : std::string("another agent");
     } else if (v.fixed_by == FixedBy::Replan) {
       v.by_whom = v.agent + "'s planning agent";
-    } else if (v.fixed_by == FixedBy::TPrime || v.fixed_by == FixedBy::Online) {
+    } else if (v.fixed_by == FixedBy::Retry || v.fixed_by == FixedBy::TPrime ||
+               v.fixed_by == FixedBy::Online) {
       v.by_whom = v.agent + "'s reactive planner";
     }
     story.failures.push_back(v);
@@ -470,8 +475,8 @@ std::string legend() {
          "<li><span class=\"swatch wait\"></span>waits for others</li>"
          "<li><span class=\"swatch idle\"></span>nothing to do</li>"
          "<li><span class=\"swatch planned\"></span>the first plan's schedule</li>"
-         "<li><span class=\"mark failure-mark\">&#9670;</span>a failure: fixed by T (its T'), "
-         "O (its online search), H (another agent), R (replanning), X (not fixed)</li>"
+         "<li><span class=\"mark failure-mark\">&#9670;</span>a failure: fixed by A (tried again), "
+         "T (its T'), O (its online search), H (another agent), R (replanning), X (not fixed)</li>"
          "<li><span class=\"mark help-mark\">&#8595;</span>help asked and answered</li>"
          "<li><span class=\"mark trouble-mark\">&#10005;</span>an executor's trouble</li>"
          "<li><span class=\"mark world-mark\">&#9650;</span>the world changed</li>"

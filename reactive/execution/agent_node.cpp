@@ -362,7 +362,7 @@ Failure AgentNode::handle_failure(const Discrepancy& d) {
     switch (m) {
       case Means::Retry:
         // The step did nothing, and the state is still the plan's: run it again.
-        failure.fixed_by = FixedBy::TPrime;
+        failure.fixed_by = FixedBy::Retry;
         failure.reason = "tried again";
         fixed = true;
         break;
@@ -372,7 +372,7 @@ Failure AgentNode::handle_failure(const Discrepancy& d) {
       case Means::AroundOrRetry:
         fixed = reactive_.go_around(failure, d);
         if (!fixed) {
-          failure.fixed_by = FixedBy::TPrime;
+          failure.fixed_by = FixedBy::Retry;
           failure.reason = "tried again: nothing goes around it";
           fixed = true;
         }

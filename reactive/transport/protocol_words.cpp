@@ -4,6 +4,8 @@ namespace mars::reactive {
 
 const char* fixed_by_name(FixedBy by) {
   switch (by) {
+    case FixedBy::Retry:
+      return "retry";
     case FixedBy::TPrime:
       return "t-prime";
     case FixedBy::Online:

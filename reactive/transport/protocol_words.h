@@ -13,9 +13,12 @@ namespace mars::reactive {
 
 // How a failure was fixed (tick-done's failure.fixed_by, the run's summary), in the paper's
 // order, cheapest means first.
-enum class FixedBy { TPrime, Online, OtherAgent, Replan, NotFixed };
-inline constexpr std::array kAllFixedBy = {FixedBy::TPrime, FixedBy::Online, FixedBy::OtherAgent,
-                                           FixedBy::Replan, FixedBy::NotFixed};
+// Retry: the step that did nothing run again (no lookup, no search); TPrime: an answer of T'
+// (a stored recovery, a path over its transitions, or its kernels saying the plan still
+// holds).
+enum class FixedBy { Retry, TPrime, Online, OtherAgent, Replan, NotFixed };
+inline constexpr std::array kAllFixedBy = {FixedBy::Retry,      FixedBy::TPrime, FixedBy::Online,
+                                           FixedBy::OtherAgent, FixedBy::Replan, FixedBy::NotFixed};
 const char* fixed_by_name(FixedBy by);  // "t-prime", "online", "other-agent", ...
 
 // A helper's answer to a help request (help-answer's answer, `mars assist`).

@@ -122,7 +122,7 @@ TEST_CASE(
   CHECK(result.failures.size() <= 4);
   CHECK(result.failures.back().fixed_by == FixedBy::OtherAgent);
   for (std::size_t k = 0; k + 1 < result.failures.size(); ++k)
-    CHECK(result.failures[k].fixed_by == FixedBy::TPrime);
+    CHECK(result.failures[k].fixed_by == FixedBy::Retry);
 }
 
 TEST_CASE("rovers p03: when nobody can stand in for a broken actuator the run ends, not loops",

@@ -62,7 +62,9 @@ std::pair<int, int> check_runs(const sas::PddlText& pddl, const std::filesystem:
     CHECK(r.replay.refused.empty());
     CHECK(r.replay.goal == r.result.goal_reached);
     model_events += r.replay.model_events;
+    // Of the failures a retry does not fix: how many T' answers.
     for (const FailureRecord& f : r.result.failures) {
+      if (f.fixed_by == FixedBy::Retry) continue;
       ++failures;
       by_tprime += f.fixed_by == FixedBy::TPrime;
     }
@@ -82,7 +84,7 @@ TEST_CASE("a failure model's world: the Mars example and team, worlds the domain
   const auto [team, team_failures] =
       check_runs(pddl_of(domain, mars_file("problems/mars/team.pddl")), model, 6,
                  {"rover-a", "rover-b", "lander-l"});
-  // The model's failures happen, and T' answers most of them.
+  // The model's failures happen, and T' answers most of those a retry does not fix.
   CHECK(alone_failures + team_failures > 0);
   CHECK(alone + team > (alone_failures + team_failures) / 2);
 }

@@ -97,8 +97,9 @@ TEST_CASE("protocol words: a name that is no value is bad input at its key",
         message(MessageKind::TickDone, {{"failure", {{"what", "x"}, {"fixed_by", "luck"}}}}));
   });
   CHECK_THAT(fixed, Catch::Contains("body.failure.fixed_by"));
-  CHECK_THAT(fixed, Catch::Contains("'luck' is not one of t-prime, online, other-agent, replan, "
-                                    "not-fixed"));
+  CHECK_THAT(fixed,
+             Catch::Contains("'luck' is not one of retry, t-prime, online, other-agent, replan, "
+                             "not-fixed"));
   CHECK_THAT(fixed, Catch::Contains("rover-a#7"));
   const std::string state = error_of([] {
     read_tick_done(message(MessageKind::TickDone, {{"state", "asleep"}}));

@@ -96,12 +96,12 @@ TEST_CASE("the team scenario: T', online search, another agent and replanning, i
   CHECK(result.goal_reached);
   CHECK(goal_holds_in_replay(pddl, log));
   const auto seen = fixes_of(result);
-  // Rover A's first move does nothing: it tries again (on the plan, from T'); rover B is
+  // Rover A's first move does nothing: it tries again; rover B is
   // blown to w3: from T', back to w4 (rover A moves on meanwhile); the lander moves away:
   // rover A, whose message needs it, asks the lander, who moves back; then the lander goes
   // where only w2 sees it, w5 is no landing site any more and a road w1-w2 opens that the
   // task has not: the world left the task, and rover A's planning agent replans.
-  const std::vector<std::pair<std::string, FixedBy>> expected = {{"rover-a", FixedBy::TPrime},
+  const std::vector<std::pair<std::string, FixedBy>> expected = {{"rover-a", FixedBy::Retry},
                                                                  {"rover-b", FixedBy::TPrime},
                                                                  {"rover-a", FixedBy::OtherAgent},
                                                                  {"rover-a", FixedBy::Replan}};
@@ -137,13 +137,13 @@ TEST_CASE("the Mars scenarios: each kind of failure meets its recovery", "[react
   };
   const std::vector<std::string> team = {"rover-a", "rover-b", "lander-l"};
   const std::vector<Case> cases = {
-      // An action that did nothing once: rover A's reactive planner, from T' (try again).
-      {"team.pddl", "failed-once.json", team, {{"rover-a", FixedBy::TPrime}}},
+      // An action that did nothing once: rover A's reactive planner tries it again.
+      {"team.pddl", "failed-once.json", team, {{"rover-a", FixedBy::Retry}}},
       // The same move does nothing twice: tried again once, then gone around (via w3).
       {"paper.pddl",
        "failed-twice.json",
        {"rover-a"},
-       {{"rover-a", FixedBy::TPrime}, {"rover-a", FixedBy::TPrime}}},
+       {{"rover-a", FixedBy::Retry}, {"rover-a", FixedBy::TPrime}}},
       // The storm closes the road w2-w1: the detour through w3, from T'.
       {"paper.pddl", "blocked-path.json", {"rover-a"}, {{"rover-a", FixedBy::TPrime}}},
       // Rover A's store breaks: it cannot sample; rover B fetches the rock and sends it.
