@@ -150,8 +150,11 @@ void ExternalWorld::missed(Endpoint& e, const std::string& action, const std::st
   event.outcome = outcome;
   event.why = why;
   emit("all", event);
+  if (!action.empty()) e.missed_now = true;
+  if (e.missed_tick == tick_) return;  // one miss a tick, however many answers it owed
+  e.missed_tick = tick_;
   if (++e.missed >= options_.max_missed)
-    lose(e, fmt::format("{} answers missed in a row (the last: {})", e.missed, why));
+    lose(e, fmt::format("answers missed in {} ticks in a row (the last: {})", e.missed, why));
 }
 
 std::optional<ExecutorAnswer> ExternalWorld::await(Endpoint& e, long long id,
@@ -349,6 +352,7 @@ void ExternalWorld::take_done(const WorldAct& act, const Endpoint& e, const Emit
 void ExternalWorld::begin_tick(int tick, const std::deque<std::string>& upcoming,
                                const Emit& emit) {
   (void)upcoming;
+  tick_ = tick;
   const std::vector<std::string> believed = belief_.true_atoms();
   std::vector<std::pair<Endpoint*, long long>> asked;
   for (Endpoint& e : endpoints_) {
@@ -370,7 +374,9 @@ void ExternalWorld::apply(int tick, const std::vector<WorldAct>& acts, const Emi
     Endpoint* endpoint;
     long long id;
   };
+  tick_ = tick;
   std::vector<Sent> sent;
+  for (Endpoint& e : endpoints_) e.missed_now = false;
   for (const WorldAct& act : acts) {
     Endpoint* e = endpoint_of(act.party);
     if (!e || e->gone) {
@@ -407,6 +413,19 @@ void ExternalWorld::apply(int tick, const std::vector<WorldAct>& acts, const Emi
     }
     take_senses(answer->senses, *s.endpoint, emit);
   }
+  // An outcome missed is no outcome: what the executor senses now says what happened.
+  std::vector<std::pair<Endpoint*, long long>> asked;
+  for (Endpoint& e : endpoints_) {
+    if (e.gone || !e.missed_now) continue;
+    const long long id = next_id_++;
+    e.link->send(sense_line({id, tick, belief_.true_atoms()}));
+    e.outstanding.insert(id);
+    asked.emplace_back(&e, id);
+  }
+  const auto again = Clock::now() + options_.deadline;
+  for (auto& [e, id] : asked)
+    if (const auto answer = await(*e, id, ExecutorAnswer::Kind::Sensed, "", again, emit))
+      take_senses(answer->senses, *e, emit);
 }
 
 void ExternalWorld::finish(const std::string& status) {

@@ -16,8 +16,11 @@
 //     an atom the task has not, a world the task cannot hold such as a rover in two
 //     places): the action had no outcome, so the belief keeps what it
 //     was and the monitor sees no effect; a late answer that comes afterwards is dropped;
-//   - it misses `max_missed` answers in a row, or is gone (exited, its last will came): its
-//     agents are lost, and Control has the others plan again without them.
+//   - it misses answers in `max_missed` ticks in a row (an executor of several agents late
+//     once is one miss, not one per agent), or is gone (exited, its last will came): its
+//     agents are lost, and Control has the others plan again without them;
+//   - an outcome it missed is no outcome: the world is sensed from it again before the
+//     monitors judge what the action did (it may have run, late).
 // Each of these is an `event` from "world" with the executor, the action and the outcome.
 #pragma once
 
@@ -80,7 +83,9 @@ class ExternalWorld : public World {
     std::vector<std::string> agents;
     std::string name;  // for messages: "the executor of rover-a (`python3 robot.py`)"
     bool gone = false;
-    int missed = 0;
+    int missed = 0;                          // ticks in a row with an answer missed
+    int missed_tick = -1;                    // the last tick it missed one
+    bool missed_now = false;                 // an outcome of this tick's acts was missed
     std::set<long long> outstanding;         // requests sent and not yet answered
     std::map<long long, std::string> early;  // answers to a later request than awaited
   };
@@ -120,6 +125,7 @@ class ExternalWorld : public World {
   std::vector<Endpoint> endpoints_;
   std::vector<Lost> lost_;
   long long next_id_ = 1;
+  int tick_ = 0;  // the tick being run: misses count once per executor and tick
   bool finished_ = false;
 };
 

@@ -263,7 +263,30 @@ TEST_CASE("run: a late answer is no outcome, the late answer is dropped, the run
   const json summary = json::parse(r.out);
   CHECK(summary["status"] == "goal-reached");
   CHECK_FALSE(summary.contains("lost"));
-  CHECK(summary["failures"].get<int>() >= 1);  // the move seemed to do nothing: handled
+  // No outcome is not "no effect": the world was sensed again after the late answer, and
+  // the move had run (late), so nothing failed.
+  CHECK(summary["failures"].get<int>() == 0);
+}
+
+TEST_CASE("run: one executor for the team late once is one miss, not one per agent", "[run]") {
+  SKIP_WITHOUT_PYTHON();
+  test::TempDir dir;
+  // One executor runs the three agents; its first answer comes 1.5 s after its deadline of
+  // 2 s, and the answers it owes for the other agents of that tick queue behind it: every
+  // answer of the tick is late. That is one tick missed (of two allowed), not two answers.
+  const auto r =
+      test::run_mars_within({"-q", "run", kDomain, kTeam, kAgents, "--deadline", "2",
+                             "--max-missed", "2", "--events", (dir / "events.jsonl").string(),
+                             "--executor-cmd", executor("--late-at-tick 0 --late-by 1.5")},
+                            kLimit);
+  INFO(r.err);
+  REQUIRE_FALSE(r.timed_out);
+  CHECK(r.exit_code == 0);
+  const json summary = json::parse(r.out);
+  CHECK(summary["status"] == "goal-reached");
+  CHECK_FALSE(summary.contains("lost"));
+  // The late answers were no outcome: the world was sensed again, and the goal holds there.
+  CHECK(executor_events(dir / "events.jsonl", "late").size() >= 2);
 }
 
 TEST_CASE("run: a malformed answer is no outcome, the run goes on", "[run]") {
@@ -300,7 +323,11 @@ TEST_CASE("run: an executor that stops answering is taken as gone after the answ
   CHECK(r.seconds < 50);  // it did not wait for the sleeping executor
   const json summary = json::parse(r.out);
   CHECK(summary["lost"] == json::array({"rover-b"}));
-  CHECK(executor_events(dir / "events.jsonl", "late").size() == 3);
+  // Three ticks with an answer missed (a late dispatch, then the senses it owed since).
+  std::set<int> late_ticks;
+  for (const json& e : executor_events(dir / "events.jsonl", "late"))
+    late_ticks.insert(e["tick"].get<int>());
+  CHECK(late_ticks.size() == 3);
   CHECK(r.exit_code == 0);
   CHECK(summary["status"] == "goal-reached");
 }
