@@ -26,6 +26,8 @@ Failures on command (each the first time it applies, or the first "times" times)
                          {"tick": T, "malformed": true} and {"tick": T, "die": true}
   --no-effect A / --fail A          the first run of action A does nothing / fails
   --no-effect-rate P --seed N       each action does nothing with probability P
+  --stale-world                     each outcome reports the whole world as it was before the
+                                    action ran (a snapshot taken at dispatch)
   --late-at-tick T --late-by S      the first dispatch at or after tick T is answered S
                                     seconds after its deadline (the action runs)
   --malformed-at-tick T             ... gets an answer that is not JSON (the action does not run)
@@ -202,6 +204,9 @@ class Executor:
         if self.failures.take("malformed", tick, action):
             return None, "malformed"
         late = self.failures.take("late", tick, action)
+        # --stale-world: the whole world as it was when the action began (what a robot that
+        # reports a snapshot taken at dispatch would say; the protocol allows it).
+        before = self.robot.sense() if self.args.stale_world and self.robot.whole else None
         if self.failures.take("no_effect", tick, action) or self.failures.random_no_effect():
             answer.update(outcome="no-effect", reason="it did nothing (on command)")
         elif (failed := self.failures.take("fail", tick, action)) is not None:
@@ -212,7 +217,7 @@ class Executor:
                 answer.update(outcome="failed", reason=why)
             else:
                 answer.update(outcome="done")
-        answer.update(self.robot.sense())
+        answer.update(before if before is not None else self.robot.sense())
         log(f"tick {tick}: {action}: {answer['outcome']}")
         return answer, ("late" if late else None)
 
@@ -348,6 +353,8 @@ def main():
     parser.add_argument("--fail", action="append", default=[], metavar="ACTION")
     parser.add_argument("--no-effect-rate", type=float, default=0.0)
     parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--stale-world", action="store_true",
+                        help="report in each outcome the whole world as it was before the action")
     parser.add_argument("--late-at-tick", type=int)
     parser.add_argument("--late-by", type=float, default=1.0)
     parser.add_argument("--malformed-at-tick", type=int)

@@ -335,6 +335,21 @@ std::vector<std::string> ExternalWorld::excluded_by(const Senses& senses) const 
   return out;
 }
 
+bool ExternalWorld::seen_before(const WorldAct& act, const Senses& senses) {
+  if (!senses.world) return false;
+  std::unordered_set<std::string> world;
+  for (const std::string& atom : *senses.world) world.insert(pddl::normalize_atom(atom));
+  const std::vector<std::string> before = belief_.true_atoms();
+  const std::unordered_set<std::string> now(before.begin(), before.end());
+  bool adds = false;
+  for (const std::string& atom : after_action(act.action)) {
+    if (now.count(atom)) continue;
+    adds = true;
+    if (world.count(atom)) return false;  // it has something the action did
+  }
+  return adds;
+}
+
 void ExternalWorld::take_done(const WorldAct& act, const Endpoint& e, const Emit& emit) {
   std::size_t pos = 0;
   const pddl::AtomText atom = pddl::read_atom(act.action, pos, "action");
@@ -401,6 +416,13 @@ void ExternalWorld::apply(int tick, const std::vector<WorldAct>& acts, const Emi
     const auto answer =
         await(*s.endpoint, s.id, ExecutorAnswer::Kind::Outcome, s.act->action, deadline, emit);
     if (!answer) continue;
+    if (answer->outcome == ActionOutcome::Done && seen_before(*s.act, answer->senses)) {
+      // A whole world without what the action did: seen when it began (a snapshot at
+      // dispatch, which the protocol allows). The world at its time, then the action on it.
+      take_senses(answer->senses, *s.endpoint, emit);
+      take_done(*s.act, *s.endpoint, emit);
+      continue;
+    }
     if (answer->outcome == ActionOutcome::Done) {
       take_done(*s.act, *s.endpoint, emit);
     } else {

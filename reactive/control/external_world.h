@@ -110,6 +110,9 @@ class ExternalWorld : public World {
   // The atoms a partial sense makes false without listing them: those the task holds in
   // the same variable as an atom sensed true (a rover sensed at w1 is not at w2).
   std::vector<std::string> excluded_by(const Senses& senses) const;
+  // An outcome "done" whose whole world has none of what the action adds: a world seen
+  // before the action ran.
+  bool seen_before(const WorldAct& act, const Senses& senses);
   // An outcome "done": the action's effects on the belief.
   void take_done(const WorldAct& act, const Endpoint& e, const Emit& emit);
 

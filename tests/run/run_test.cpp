@@ -166,6 +166,34 @@ TEST_CASE("run: the Mars team with one executor process per robot", "[run]") {
   }
 }
 
+TEST_CASE("run: an executor that reports the world as it was at dispatch does not stall the team",
+          "[run][benchmarks]") {
+  SKIP_WITHOUT_PYTHON();
+  const auto root = test::benchmarks_dir();
+  if (!root) {
+    WARN("benchmark folder absent (MARS_BENCHMARKS_DIR): skipped");
+    return;
+  }
+  // logistics00 p05: the airplane waits for the trucks' unloads. The executor's outcomes
+  // carry the whole world as it was before the action ran: a world of its time, which mars
+  // reads as such (the world, then the action on it), not as an action without effect that
+  // the others would wait for until --max-ticks.
+  const std::string domain = (*root / "logistics00/domain.pddl").string();
+  const std::string problem = (*root / "logistics00/p05.pddl").string();
+  const auto r =
+      test::run_mars_within({"-q", "run", domain, problem, "--agent-type", "truck,airplane",
+                             "--max-ticks", "60", "--executor-cmd", executor("--stale-world")},
+                            kLimit);
+  INFO(r.err);
+  REQUIRE_FALSE(r.timed_out);
+  REQUIRE(r.exit_code == 0);
+  const json summary = json::parse(r.out);
+  CHECK(summary["status"] == "goal-reached");
+  CHECK(summary["failures"] == 0);
+  CHECK(summary["ticks"].get<int>() <= summary["makespan"].get<int>() + 1);
+  CHECK(goal_holds_in(domain, problem, summary["world"].get<std::vector<std::string>>()));
+}
+
 TEST_CASE(
     "run: a benchmark team (rovers p03) with an executor per rover, actions failing at random",
     "[run][benchmarks]") {
