@@ -178,8 +178,7 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
   std::vector<char> present(team.agents.size(), 0);
   for (std::size_t a = 0; a < team.agents.size(); ++a)
     present[a] = party_.transport.present(team.agents[a]);
-  const HelpRequests asked =
-      choose_requests(task, team, party_.name(), present, start.state, needed);
+  HelpRequests asked = choose_requests(task, team, party_.name(), present, start.state, needed);
   if (!asked.nobody.empty()) {
     failure.reason = asked.nobody;
     return false;
@@ -187,16 +186,31 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
   const std::vector<std::string> start_atoms =
       needed_now ? party_.relevant_world()
                  : plan.atoms_of_state(start.state, party_.relevant_world());
+  // A part its helper cannot give is asked of the next agent that could, so that the split
+  // covers every fluent some helper can give.
   std::vector<HelpAnswerBody> answers;
-  for (const HelpRequests::Request& r : asked.requests)
-    answers.push_back(ask(r.helper, r.fluents, start_atoms));
+  for (HelpRequests::Request& r : asked.requests) {
+    HelpAnswerBody got = ask(r.helper, r.fluents, start_atoms);
+    for (const std::string& other : r.alternatives) {
+      if (asked.whole || got.answer == HelpVerdict::CanHelp) break;
+      HelpAnswerBody again = ask(other, r.fluents, start_atoms);
+      if (again.answer != HelpVerdict::CanHelp) continue;
+      r.helper = other;
+      got = std::move(again);
+    }
+    answers.push_back(std::move(got));
+  }
   const std::optional<HelpPaths> paths = combine_answers(asked, answers, failure.reason);
   if (!paths) return false;
   // The team's plan after the help: the steps that run first and the paths, or the paths put
   // into the steps still to run, or the paths and the asker's own way back from there.
   std::optional<TeamPlan> next;
   if (needed_now) {
-    next = plan_after_help(paths->actions, rest, now.state, disabled, failure);
+    // The help as its helpers run it (their paths, then their ways back onto their part of
+    // the plan) first; the paths alone where that does not fit.
+    if (paths->with_back != paths->actions)
+      next = plan_after_help(paths->with_back, rest, now.state, disabled, failure);
+    if (!next) next = plan_after_help(paths->actions, rest, now.state, disabled, failure);
     if (!next) return false;
   } else {
     next = TeamPlan{start.before_help, plan.steps(), start.dropped};

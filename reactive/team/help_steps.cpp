@@ -68,7 +68,7 @@ HelpRequests choose_requests(const sas::Task& task, const Team& team, const std:
     return out;
   }
   for (const Candidate& c : candidates)
-    if (c.all) out.requests.push_back({c.agent, atoms});
+    if (c.all) out.requests.push_back({c.agent, atoms, {}});
   out.whole = !out.requests.empty();
   if (out.whole) return out;
   for (std::size_t f = 0; f < needed.size(); ++f) {
@@ -81,8 +81,18 @@ HelpRequests choose_requests(const sas::Task& task, const Team& team, const std:
     if (asked != out.requests.end())
       asked->fluents.push_back(atoms[f]);
     else
-      out.requests.push_back({first->agent, {atoms[f]}});
+      out.requests.push_back({first->agent, {atoms[f]}, {}});
   }
+  // Who else could give each part, should its helper not.
+  for (HelpRequests::Request& r : out.requests)
+    for (const Candidate& c : candidates) {
+      if (c.agent == r.helper) continue;
+      bool all = true;
+      for (std::size_t f = 0; f < needed.size(); ++f)
+        if (std::find(r.fluents.begin(), r.fluents.end(), atoms[f]) != r.fluents.end())
+          all = all && c.reaches[f];
+      if (all) r.alternatives.push_back(c.agent);
+    }
   return out;
 }
 
@@ -95,9 +105,13 @@ std::optional<HelpPaths> combine_answers(const HelpRequests& asked,
                       a.offer ? a.offer->total_cost : -1});
   HelpPaths out;
   const auto take = [&](std::size_t k) {
-    if (answers[k].offer)
-      out.actions.insert(out.actions.end(), answers[k].offer->path.begin(),
-                         answers[k].offer->path.end());
+    if (answers[k].offer) {
+      const HelpAnswerBody::Offer& offer = *answers[k].offer;
+      out.actions.insert(out.actions.end(), offer.path.begin(), offer.path.end());
+      out.with_back.insert(out.with_back.end(), offer.path.begin(), offer.path.end());
+      if (offer.rejoins)
+        out.with_back.insert(out.with_back.end(), offer.back.begin(), offer.back.end());
+    }
     out.helpers.push_back(asked.requests[k].helper);
   };
   if (asked.whole) {

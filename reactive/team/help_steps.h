@@ -42,6 +42,9 @@ struct HelpRequests {
   struct Request {
     std::string helper;
     std::vector<std::string> fluents;  // atoms
+    // Of a split: the other agents whose own operators reach every one of these fluents too
+    // (relaxed), in the team's order, to ask when the helper cannot.
+    std::vector<std::string> alternatives;
   };
   std::vector<Request> requests;  // in the team's order
   // Every request asks for all the fluents (the cheapest answer serves); else each asks for
@@ -62,6 +65,9 @@ HelpRequests choose_requests(const sas::Task& task, const Team& team, const std:
 struct HelpPaths {
   std::vector<std::string> actions;
   std::vector<std::string> helpers;
+  // The same with each helper's way back onto its own part of the plan after its path,
+  // where it gave one: the help as the helper would run it.
+  std::vector<std::string> with_back;
 };
 std::optional<HelpPaths> combine_answers(const HelpRequests& asked,
                                          const std::vector<HelpAnswerBody>& answers,

@@ -77,7 +77,7 @@ struct TeamTask {
 };
 
 HelpAnswerBody answer(HelpVerdict verdict, std::vector<std::string> path, long long total,
-                      bool rejoins, std::string reason = {}) {
+                      bool rejoins, std::string reason = {}, std::vector<std::string> back = {}) {
   HelpAnswerBody a;
   a.answer = verdict;
   a.reason = std::move(reason);
@@ -86,6 +86,7 @@ HelpAnswerBody answer(HelpVerdict verdict, std::vector<std::string> path, long l
     offer.path = std::move(path);
     offer.total_cost = total;
     offer.rejoins = rejoins;
+    offer.back = std::move(back);
     a.offer = std::move(offer);
   }
   return a;
@@ -115,6 +116,9 @@ TEST_CASE("help steps: who is asked for which fluents", "[reactive][team][help]"
   CHECK(asked.requests[0].helper == "rover-b");
   CHECK(asked.requests[0].fluents == std::vector<std::string>{"(communicated-rock-data w1)"});
   CHECK(asked.requests[1].helper == "lander-l");
+  // Nobody else reaches the lander's part; the rock's part only rover B's actions reach.
+  CHECK(asked.requests[0].alternatives.empty());
+  CHECK(asked.requests[1].alternatives.empty());
 
   // The lander is gone: nobody is asked, and the answer says why.
   asked = choose_requests(t.task(), t.team, "rover-a", {1, 1, 0}, moved,
@@ -131,8 +135,8 @@ TEST_CASE("help steps: who is asked for which fluents", "[reactive][team][help]"
 TEST_CASE("help steps: the answers combine into the helpers' paths", "[reactive][team][help]") {
   HelpRequests whole;
   whole.whole = true;
-  whole.requests = {{"rover-b", {"(communicated-rock-data w1)"}},
-                    {"lander-l", {"(communicated-rock-data w1)"}}};
+  whole.requests = {{"rover-b", {"(communicated-rock-data w1)"}, {}},
+                    {"lander-l", {"(communicated-rock-data w1)"}, {}}};
   std::string why_not;
   // The cheapest of those that get back onto the plan, whatever the order of asking.
   auto paths =
@@ -151,8 +155,8 @@ TEST_CASE("help steps: the answers combine into the helpers' paths", "[reactive]
   CHECK(why_not == "no agent could help: no path");
 
   HelpRequests split;
-  split.requests = {{"rover-b", {"(communicated-rock-data w1)"}},
-                    {"lander-l", {"(at-lander lander-l w5)"}}};
+  split.requests = {{"rover-b", {"(communicated-rock-data w1)"}, {}},
+                    {"lander-l", {"(at-lander lander-l w5)"}, {}}};
   paths = combine_answers(split,
                           {answer(HelpVerdict::CanHelp, {"(a)", "(b)"}, 5, true),
                            answer(HelpVerdict::CanHelp, {"(c)"}, 2, true)},
@@ -160,6 +164,15 @@ TEST_CASE("help steps: the answers combine into the helpers' paths", "[reactive]
   REQUIRE(paths);
   CHECK(paths->actions == std::vector<std::string>{"(a)", "(b)", "(c)"});
   CHECK(paths->helpers == std::vector<std::string>{"rover-b", "lander-l"});
+  CHECK(paths->with_back == paths->actions);  // neither gave a way back
+  // A helper's way back onto its own part of the plan follows its path in with_back.
+  paths = combine_answers(split,
+                          {answer(HelpVerdict::CanHelp, {"(a)"}, 5, true, {}, {"(a-back)"}),
+                           answer(HelpVerdict::CanHelp, {"(c)"}, 2, false, {}, {"(ignored)"})},
+                          why_not);
+  REQUIRE(paths);
+  CHECK(paths->actions == std::vector<std::string>{"(a)", "(c)"});
+  CHECK(paths->with_back == std::vector<std::string>{"(a)", "(a-back)", "(c)"});
   // Every part must be given.
   paths = combine_answers(split,
                           {answer(HelpVerdict::CanHelp, {"(a)"}, 5, true),
