@@ -117,13 +117,14 @@ ExitCode run_run(const RunCommand& cmd) {
   nlohmann::json summary = result.summary();
   summary["strategy"] = cmd.parties.strategy;
   summary["composition"] = cmd.parties.composition;
+  const std::string executors_at = cmd.executor_cmd.empty() ? cmd.executor_broker : "stdio";
   summary["transport"] = "in-process";
-  summary["executors"] = cmd.executor_cmd.empty() ? cmd.executor_broker : "stdio";
+  summary["executors"] = executors_at;
   summary["world"] = world.atoms();  // what mars believes at the end, from the executors
   if (!cmd.events.empty()) outputs.stage(cmd.events, log.text());
   if (!cmd.report.empty())
-    outputs.stage(cmd.report, run_report("mars run", cmd.domain, cmd.problem, summary,
-                                         options.parties, result, log));
+    outputs.stage(cmd.report, run_report("mars run", cmd.domain, cmd.problem, "in-process",
+                                         executors_at, options.parties, result, log));
   outputs.commit();
   fmt::print("{}\n", summary.dump(2));
   if (result.goal_reached) return ExitCode::Success;

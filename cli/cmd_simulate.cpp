@@ -168,10 +168,11 @@ ExitCode run_simulate(const SimulateCommand& cmd) {
   nlohmann::json summary = result.summary();
   summary["strategy"] = cmd.parties.strategy;
   summary["composition"] = cmd.parties.composition;
-  summary["transport"] = cmd.broker.url.empty() ? "in-process" : cmd.broker.url;
+  const std::string transport = cmd.broker.url.empty() ? "in-process" : cmd.broker.url;
+  summary["transport"] = transport;
   if (!messages.is_null()) summary["broker_messages"] = messages;
   if (!cmd.report.empty())
-    outputs.stage(cmd.report, run_report("mars simulate", cmd.domain, cmd.problem, summary,
+    outputs.stage(cmd.report, run_report("mars simulate", cmd.domain, cmd.problem, transport, "",
                                          options.parties, result, log));
   outputs.commit();
   fmt::print("{}\n", summary.dump(2));

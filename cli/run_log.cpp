@@ -31,16 +31,17 @@ std::vector<reactive::Message> EventLog::messages() const {
 }
 
 std::string run_report(const std::string& command, const std::string& domain,
-                       const std::string& problem, const nlohmann::json& summary,
-                       const reactive::AgentOptions& parties,
+                       const std::string& problem, const std::string& transport,
+                       const std::string& executors, const reactive::AgentOptions& parties,
                        const reactive::SimulateResult& result, const EventLog& log) {
   reactive::RunReportInput input;
   input.command = command;
   input.domain_file = domain;
   input.problem_file = problem;
-  input.summary = summary;
+  input.result = result;
+  input.transport = transport;
+  input.executors = executors;
   input.agents = parties.team.empty() ? std::vector<std::string>{"agent"} : parties.team;
-  input.planned = result.planned;
   input.messages = log.messages();
   return reactive::run_report_html(input);
 }

@@ -36,11 +36,12 @@ class EventLog {
   std::vector<reactive::Message> messages_;
 };
 
-// The report of a run: `command` ("mars run"), the PDDL files, the summary as printed, the
-// team (empty: the one agent "agent") and what the run kept.
+// The report of a run: `command` ("mars run"), the PDDL files, its transport ("in-process"
+// or the broker) and executors (`mars run`: "stdio" or their broker; else ""), the team
+// (empty: the one agent "agent"), the result and what the run kept.
 std::string run_report(const std::string& command, const std::string& domain,
-                       const std::string& problem, const nlohmann::json& summary,
-                       const reactive::AgentOptions& parties,
+                       const std::string& problem, const std::string& transport,
+                       const std::string& executors, const reactive::AgentOptions& parties,
                        const reactive::SimulateResult& result, const EventLog& log);
 
 }  // namespace mars::cli

@@ -1,8 +1,7 @@
 // `mars validate DOMAIN PROBLEM --events run.jsonl`: a run's events log replayed on the PDDL
-// apart from Control: from the problem's :init, every event of the world (an atom set) and
-// every action that ran and had its effect (the party that acted said so: its tick-done
-// after what it sensed is not "pending"), in the order logged. Says whether every action
-// could run and whether the goal holds at the end.
+// apart from Control (reactive/control/run_replay.h: every event of the world and every act
+// that had its effect, in the order logged). Says whether every action could run and
+// whether the goal holds at the end.
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>

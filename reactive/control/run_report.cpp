@@ -6,13 +6,12 @@
 #include <map>
 
 #include "core/error.h"
+#include "reactive/control/run_replay.h"
 #include "reactive/transport/protocol.h"
 
 namespace mars::reactive {
 
 namespace {
-
-using nlohmann::json;
 
 std::string escape(const std::string& text) {
   std::string out;
@@ -114,12 +113,25 @@ RunStory read_story(const RunReportInput& input) {
   // Per (agent, tick), in order: the reason each failure's tick-done gave, and the helper
   // of each recovery by another agent.
   std::map<std::pair<std::string, int>, std::vector<std::string>> reasons, helpers;
-  for (const Message& m : input.messages) {
+  // The world's changes (the acts, the atoms events set) as the replay reads them, by the
+  // message each is.
+  std::map<std::size_t, WorldChange> changes;
+  for (WorldChange& c : world_changes(input.messages))
+    if (c.kind != WorldChange::Kind::Tick) changes.emplace(c.message, std::move(c));
+  for (std::size_t k = 0; k < input.messages.size(); ++k) {
+    const Message& m = input.messages[k];
+    if (const auto c = changes.find(k); c != changes.end()) {
+      if (c->second.kind == WorldChange::Kind::Act)
+        story.acts[{c->second.party, c->second.tick}].push_back(c->second.what);
+      else if (m.from == "world")
+        story.events.push_back({c->second.tick, "",
+                                fmt::format("{} becomes {} ({})", c->second.what,
+                                            c->second.value ? "true" : "false", c->second.cause),
+                                ""});
+      continue;
+    }
     try {
       switch (m.kind) {
-        case MessageKind::Act:
-          story.acts[{m.from, m.tick}].push_back(read_act(m).action);
-          break;
         case MessageKind::TickDone:
           if (const TickDoneBody done = read_tick_done(m); done.failure)
             reasons[{m.from, m.tick}].push_back(done.failure->reason);
@@ -161,11 +173,6 @@ RunStory read_story(const RunReportInput& input) {
             story.events.push_back({m.tick, m.to == "all" ? "" : m.to,
                                     fmt::format("the world refuses {}: {}", e.refused, e.why),
                                     "refused"});
-          else
-            story.events.push_back(
-                {m.tick, "",
-                 fmt::format("{} becomes {} ({})", e.atom, e.value ? "true" : "false", e.cause),
-                 ""});
           break;
         }
         default:
@@ -176,14 +183,13 @@ RunStory read_story(const RunReportInput& input) {
     }
   }
   std::map<std::pair<std::string, int>, std::size_t> used, helped;
-  for (const json& f : input.summary.value("failure_list", json::array())) {
+  for (const FailureRecord& f : input.result.failures) {
     FailureView v;
-    v.tick = f.value("tick", 0);
-    v.agent = f.value("agent", "");
-    v.what = f.value("what", "");
-    v.fixed_by = word_named(f.value("fixed_by", "not-fixed"), kAllFixedBy, fixed_by_name)
-                     .value_or(FixedBy::NotFixed);
-    v.deliberation_s = f.value("deliberation_s", 0.0);
+    v.tick = f.tick;
+    v.agent = f.agent;
+    v.what = f.what;
+    v.fixed_by = f.fixed_by;
+    v.deliberation_s = f.deliberation_s;
     const std::pair<std::string, int> key{v.agent, v.tick};
     if (const auto it = reasons.find(key); it != reasons.end() && used[key] < it->second.size())
       v.reason = it->second[used[key]++];
@@ -209,62 +215,55 @@ std::string figure(const std::string& key, const std::string& label, const std::
       escape(key), escape(label), escape(value), escape(value));
 }
 
-std::string number_text(const json& value) {
-  if (value.is_number_float()) return fmt::format("{:.3f}", value.get<double>());
-  if (value.is_string()) return value.get<std::string>();
-  return value.dump();
-}
+std::string seconds_text(double seconds) { return fmt::format("{:.3f}", seconds); }
 
 std::string summary_section(const RunReportInput& input) {
-  const json& s = input.summary;
+  const SimulateResult& r = input.result;
   std::string out = "<section id=\"summary\"><h2>Summary</h2>\n<dl class=\"figures\">\n";
-  const std::vector<std::pair<std::string, std::string>> keys = {
-      {"status", "status"},
-      {"ticks", "ticks"},
-      {"makespan", "makespan (first plan)"},
-      {"failures", "failures"},
-      {"plans_made", "plans made"},
-      {"executed_cost", "executed cost"},
-      {"plan_cost", "first plan's cost"},
-      {"preparation_s", "preparation (s)"},
-      {"deliberation_total_s", "deliberation (s)"},
-      {"rebuild_total_s", "T' rebuilt while running (s)"}};
-  for (const auto& [key, label] : keys)
-    if (s.contains(key)) out += figure(key, label, number_text(s[key]));
+  out += figure("status", "status", r.status());
+  out += figure("ticks", "ticks", std::to_string(r.ticks));
+  out += figure("makespan", "makespan (first plan)", std::to_string(r.makespan));
+  out += figure("failures", "failures", std::to_string(r.failures.size()));
+  out += figure("plans_made", "plans made", std::to_string(r.plans_made));
+  out += figure("executed_cost", "executed cost", std::to_string(r.executed_cost));
+  out += figure("plan_cost", "first plan's cost", std::to_string(r.plan_cost));
+  out += figure("preparation_s", "preparation (s)", seconds_text(r.preparation_s));
+  out += figure("deliberation_total_s", "deliberation (s)", seconds_text(r.deliberation_total_s()));
+  out +=
+      figure("rebuild_total_s", "T' rebuilt while running (s)", seconds_text(r.rebuild_total_s()));
   out += "</dl>\n";
-  if (s.contains("reason"))
-    out += fmt::format("<p class=\"reason\">Why it stopped: {}</p>\n",
-                       escape(s["reason"].get<std::string>()));
+  if (!r.reason.empty())
+    out += fmt::format("<p class=\"reason\">Why it stopped: {}</p>\n", escape(r.reason));
   out += "<div class=\"tables\">\n";
-  if (s.contains("fixed_by")) {
-    out +=
-        "<table id=\"fixed-by\"><tr><th>fixed by</th><th>failures</th><th>deliberation "
-        "(s)</th></tr>\n";
-    // In the paper's order, cheapest means first.
-    for (FixedBy fixed : kAllFixedBy) {
-      const char* by = fixed_by_name(fixed);
-      if (!s["fixed_by"].contains(by)) continue;
-      out += fmt::format("<tr data-fixed-by=\"{}\"><td>{}</td><td>{}</td><td>{}</td></tr>\n", by,
-                         by, s["fixed_by"][by].dump(),
-                         s.contains("deliberation_s") && s["deliberation_s"].contains(by)
-                             ? number_text(s["deliberation_s"][by])
-                             : std::string("0"));
-    }
-    out += "</table>\n";
+  out +=
+      "<table id=\"fixed-by\"><tr><th>fixed by</th><th>failures</th><th>deliberation "
+      "(s)</th></tr>\n";
+  // In the paper's order, cheapest means first.
+  for (FixedBy fixed : kAllFixedBy) {
+    int count = 0;
+    double seconds = 0;
+    for (const FailureRecord& f : r.failures)
+      if (f.fixed_by == fixed) {
+        ++count;
+        seconds += f.deliberation_s;
+      }
+    const char* by = fixed_by_name(fixed);
+    out += fmt::format("<tr data-fixed-by=\"{}\"><td>{}</td><td>{}</td><td>{}</td></tr>\n", by, by,
+                       count, seconds_text(seconds));
   }
-  if (s.contains("per_agent")) {
+  out += "</table>\n";
+  out +=
+      "<table id=\"per-agent\"><tr><th>agent</th><th>busy ticks</th><th>idle "
+      "ticks</th></tr>\n";
+  for (const std::string& agent : input.agents) {
+    const auto it = r.timeline.find(agent);
+    if (it == r.timeline.end()) continue;
+    const int busy = SimulateResult::busy_ticks(it->second);
     out +=
-        "<table id=\"per-agent\"><tr><th>agent</th><th>busy ticks</th><th>idle "
-        "ticks</th></tr>\n";
-    for (const std::string& agent : input.agents) {
-      if (!s["per_agent"].contains(agent)) continue;
-      const json& a = s["per_agent"][agent];
-      out += fmt::format("<tr data-agent=\"{}\"><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-                         escape(agent), escape(agent), a.value("busy_ticks", 0),
-                         a.value("idle_ticks", 0));
-    }
-    out += "</table>\n";
+        fmt::format("<tr data-agent=\"{}\"><td>{}</td><td>{}</td><td>{}</td></tr>\n", escape(agent),
+                    escape(agent), busy, static_cast<int>(it->second.size()) - busy);
   }
+  out += "</table>\n";
   return out + "</div></section>\n";
 }
 
@@ -325,12 +324,12 @@ std::string cell_label(const std::string& action, const Geometry& g, int tick, i
 
 std::string timeline_svg(const RunReportInput& input, const RunStory& story,
                          const std::vector<std::string>& lanes) {
-  const json per_agent = input.summary.value("per_agent", json::object());
+  const SimulateResult& r = input.result;
   Geometry g;
-  g.ticks = std::max(1, input.summary.value("ticks", 0));
-  for (const auto& [agent, a] : per_agent.items())
-    g.ticks = std::max(g.ticks, static_cast<int>(a.value("timeline", "").size()));
-  for (const auto& p : input.planned) g.ticks = std::max(g.ticks, p.start + 1);
+  g.ticks = std::max(1, r.ticks);
+  for (const auto& [agent, line] : r.timeline)
+    g.ticks = std::max(g.ticks, static_cast<int>(line.size()));
+  for (const auto& p : r.planned) g.ticks = std::max(g.ticks, p.start + 1);
   g.cell = std::clamp(1000 / g.ticks, 8, 96);
   const int height = g.lane_y(static_cast<int>(lanes.size())) + 10;
   const auto lane_of = [&](const std::string& agent) {
@@ -383,8 +382,8 @@ std::string timeline_svg(const RunReportInput& input, const RunStory& story,
   for (std::size_t lane = 0; lane < lanes.size(); ++lane) {
     const std::string& agent = lanes[lane];
     const int y = g.lane_y(static_cast<int>(lane));
-    const std::string line =
-        per_agent.contains(agent) ? per_agent[agent].value("timeline", "") : std::string();
+    const auto timeline = r.timeline.find(agent);
+    const std::string line = timeline == r.timeline.end() ? std::string() : timeline->second;
     out += fmt::format(
         "<g class=\"lane\" data-agent=\"{}\">\n<text x=\"4\" y=\"{}\" "
         "class=\"lane-label\">{}</text>\n<text x=\"4\" y=\"{}\" class=\"plan-row-label\">"
@@ -402,7 +401,7 @@ std::string timeline_svg(const RunReportInput& input, const RunStory& story,
       if (const auto it = story.acts.find({agent, t}); it != story.acts.end())
         out += cell_label(it->second.front(), g, t, y + 18, "cell-label");
     }
-    for (const auto& p : input.planned) {
+    for (const auto& p : r.planned) {
       if (p.agent != agent) continue;
       out += fmt::format(
           "<rect class=\"planned\" data-tick=\"{}\" x=\"{}\" y=\"{}\" width=\"{}\" "
@@ -568,7 +567,7 @@ std::string run_report_html(const RunReportInput& input) {
   // A failure met by a party with no lane of its own (the one monitor): a lane for it.
   for (const FailureView& f : story.failures)
     if (std::find(lanes.begin(), lanes.end(), f.agent) == lanes.end()) lanes.push_back(f.agent);
-  const std::string status = input.summary.value("status", "");
+  const std::string status = input.result.status();
   std::string out = fmt::format(
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src "
@@ -577,10 +576,8 @@ std::string run_report_html(const RunReportInput& input) {
       "parties {}{}</p>\n",
       escape(input.command), escape(status), kStyle, escape(input.command), escape(status),
       escape(input.domain_file), escape(input.problem_file), input.agents.size(),
-      escape(input.summary.value("transport", std::string("in-process"))),
-      input.summary.contains("executors")
-          ? " &middot; executors " + escape(input.summary.value("executors", std::string()))
-          : std::string());
+      escape(input.transport),
+      input.executors.empty() ? std::string() : " &middot; executors " + escape(input.executors));
   out += summary_section(input);
   out += "<section><h2>Timeline</h2>\n" + legend() + "<div class=\"timeline-box\">\n" +
          timeline_svg(input, story, lanes) + "</div></section>\n";

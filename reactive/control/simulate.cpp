@@ -17,13 +17,36 @@
 
 namespace mars::reactive {
 
+double SimulateResult::deliberation_total_s() const {
+  double total = 0;
+  for (const FailureRecord& f : failures) total += f.deliberation_s;
+  return total;
+}
+
+double SimulateResult::deliberation_cpu_total_s() const {
+  double total = 0;
+  for (const FailureRecord& f : failures) total += f.deliberation_cpu_s;
+  return total;
+}
+
+double SimulateResult::rebuild_total_s() const {
+  double rebuild = 0;
+  for (const auto& [name, report] : agents.items())
+    rebuild += report.value("rebuild_s", 0.0) + report.value("translate_s", 0.0);
+  return rebuild;
+}
+
+int SimulateResult::busy_ticks(const std::string& line) {
+  return static_cast<int>(std::count_if(line.begin(), line.end(),
+                                        [](char c) { return c == 'a' || c == 'n' || c == 'f'; }));
+}
+
 nlohmann::json SimulateResult::summary() const {
   nlohmann::json fixed = nlohmann::json::object(), seconds = nlohmann::json::object();
   for (FixedBy by : kAllFixedBy) {
     fixed[fixed_by_name(by)] = 0;
     seconds[fixed_by_name(by)] = 0.0;
   }
-  double total = 0, total_cpu = 0;
   nlohmann::json list = nlohmann::json::array();
   for (const FailureRecord& f : failures) {
     list.push_back({{"tick", f.tick},
@@ -32,24 +55,19 @@ nlohmann::json SimulateResult::summary() const {
                     {"fixed_by", fixed_by_name(f.fixed_by)},
                     {"deliberation_s", f.deliberation_s},
                     {"deliberation_cpu_s", f.deliberation_cpu_s}});
-    total_cpu += f.deliberation_cpu_s;
     fixed[fixed_by_name(f.fixed_by)] = fixed[fixed_by_name(f.fixed_by)].get<int>() + 1;
     seconds[fixed_by_name(f.fixed_by)] =
         seconds[fixed_by_name(f.fixed_by)].get<double>() + f.deliberation_s;
-    total += f.deliberation_s;
   }
-  double rebuild = 0;
-  for (const auto& [name, report] : agents.items())
-    rebuild += report.value("rebuild_s", 0.0) + report.value("translate_s", 0.0);
-  nlohmann::json out = {{"status", goal_reached ? "goal-reached" : "failed"},
+  nlohmann::json out = {{"status", status()},
                         {"ticks", ticks},
                         {"failures", failures.size()},
                         {"failure_list", list},
                         {"fixed_by", fixed},
                         {"deliberation_s", seconds},
-                        {"deliberation_total_s", total},
-                        {"deliberation_cpu_total_s", total_cpu},
-                        {"rebuild_total_s", rebuild},
+                        {"deliberation_total_s", deliberation_total_s()},
+                        {"deliberation_cpu_total_s", deliberation_cpu_total_s()},
+                        {"rebuild_total_s", rebuild_total_s()},
                         {"executed_cost", executed_cost},
                         {"plan_cost", plan_cost},
                         {"plans_made", plans_made},
@@ -60,10 +78,9 @@ nlohmann::json SimulateResult::summary() const {
   // it did each tick: the executed schedule.
   nlohmann::json per_agent = nlohmann::json::object();
   for (const auto& [name, line] : timeline) {
-    const auto busy = std::count_if(line.begin(), line.end(),
-                                    [](char c) { return c == 'a' || c == 'n' || c == 'f'; });
+    const int busy = busy_ticks(line);
     per_agent[name] = {{"busy_ticks", busy},
-                       {"idle_ticks", static_cast<long long>(line.size()) - busy},
+                       {"idle_ticks", static_cast<int>(line.size()) - busy},
                        {"timeline", line}};
   }
   out["per_agent"] = per_agent;

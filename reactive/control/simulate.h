@@ -75,6 +75,15 @@ struct SimulateResult {
     int start = 0;  // its tick on the schedule's clock
   };
   std::vector<PlannedStep> planned;
+
+  // What the summary and the picture of a run count (typed, so that neither reads the
+  // other's JSON back).
+  const char* status() const { return goal_reached ? "goal-reached" : "failed"; }
+  double deliberation_total_s() const;
+  double deliberation_cpu_total_s() const;
+  double rebuild_total_s() const;  // T's rebuilt and tasks grounded while the plan ran
+  // Ticks an agent of `timeline` was busy (acting, or handling a failure) and idle.
+  static int busy_ticks(const std::string& line);
   nlohmann::json summary() const;
 };
 

@@ -103,7 +103,8 @@ std::optional<HelpPaths> combine_answers(const HelpRequests& asked,
   if (asked.whole) {
     const int k = choose_helper(offers);
     if (k < 0) {
-      why_not = "no agent could help: " + (answers.empty() ? std::string() : answers.front().reason);
+      why_not =
+          "no agent could help: " + (answers.empty() ? std::string() : answers.front().reason);
       return std::nullopt;
     }
     take(static_cast<std::size_t>(k));

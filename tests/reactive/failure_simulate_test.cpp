@@ -29,8 +29,8 @@ struct Run {
 };
 
 Run run(const sas::PddlText& pddl, const SimulateOptions& options) {
-  std::vector<nlohmann::json> log;
-  InProcessBus bus([&](const Message& m) { log.push_back(m.to_json()); });
+  std::vector<Message> log;
+  InProcessBus bus([&](const Message& m) { log.push_back(m); });
   ResourceLimits limits(std::nullopt, std::nullopt);
   Run out;
   out.result = simulate(pddl, options, bus, limits);

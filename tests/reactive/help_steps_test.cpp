@@ -107,8 +107,9 @@ TEST_CASE("help steps: who is asked for which fluents", "[reactive][team][help]"
   CHECK(asked.requests[0].fluents == std::vector<std::string>{"(at-lander lander-l w5)"});
 
   // Two fluents no one agent gives both of: each to the one that can, in the team's order.
-  asked = choose_requests(t.task(), t.team, "rover-a", everyone, t.task().initial_state,
-                          {t.fact("(communicated-rock-data w1)"), t.fact("(at-lander lander-l w6)")});
+  asked =
+      choose_requests(t.task(), t.team, "rover-a", everyone, t.task().initial_state,
+                      {t.fact("(communicated-rock-data w1)"), t.fact("(at-lander lander-l w6)")});
   CHECK_FALSE(asked.whole);
   REQUIRE(asked.requests.size() == 2);
   CHECK(asked.requests[0].helper == "rover-b");
@@ -134,11 +135,11 @@ TEST_CASE("help steps: the answers combine into the helpers' paths", "[reactive]
                     {"lander-l", {"(communicated-rock-data w1)"}}};
   std::string why_not;
   // The cheapest of those that get back onto the plan, whatever the order of asking.
-  auto paths = combine_answers(
-      whole,
-      {answer(HelpVerdict::CanHelp, {"(navigate rover-b w4 w3)"}, 9, true),
-       answer(HelpVerdict::CanHelp, {"(relocate lander-l w5 w6)"}, 4, false)},
-      why_not);
+  auto paths =
+      combine_answers(whole,
+                      {answer(HelpVerdict::CanHelp, {"(navigate rover-b w4 w3)"}, 9, true),
+                       answer(HelpVerdict::CanHelp, {"(relocate lander-l w5 w6)"}, 4, false)},
+                      why_not);
   REQUIRE(paths);
   CHECK(paths->helpers == std::vector<std::string>{"rover-b"});
   CHECK(paths->actions == std::vector<std::string>{"(navigate rover-b w4 w3)"});

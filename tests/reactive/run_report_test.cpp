@@ -1,5 +1,5 @@
 // The report writer (reactive/control/run_report.h) on runs made in process: what it draws
-// comes from the summary and the messages (a lane per agent, a mark per failure with who
+// comes from the run's result and its messages (a lane per agent, a mark per failure with who
 // fixed it, the help between agents, the executors' troubles), and text from the run is
 // escaped. tests/cli/report_test.cpp renders it in a browser.
 #include "reactive/control/run_report.h"
@@ -55,9 +55,8 @@ TEST_CASE("report: lanes, failures, help and the plan from a run's messages",
   REQUIRE(run.result.goal_reached);
   RunReportInput input;
   input.command = "mars simulate";
-  input.summary = run.result.summary();
+  input.result = run.result;
   input.agents = {"rover-a", "rover-b", "lander-l"};
-  input.planned = run.result.planned;
   input.messages = run.messages;
   const std::string html = run_report_html(input);
   CHECK(count(html, "<g class=\"lane\" data-agent=") == 3);
@@ -78,7 +77,7 @@ TEST_CASE("report: one monitor's failures get a lane of their own", "[reactive][
   const Run run = run_team(Composition::OneMonitor);
   REQUIRE(run.result.goal_reached);
   RunReportInput input;
-  input.summary = run.result.summary();
+  input.result = run.result;
   input.agents = {"rover-a", "rover-b", "lander-l"};
   input.messages = run.messages;
   const std::string html = run_report_html(input);
@@ -92,16 +91,10 @@ TEST_CASE("report: what the run says is escaped", "[reactive][report]") {
   input.command = "mars <run>";
   input.problem_file = "a&b.pddl";
   input.agents = {"r<1>"};
-  input.summary = {
-      {"status", "failed"},
-      {"ticks", 1},
-      {"reason", "<script>alert(1)</script>"},
-      {"per_agent", {{"r<1>", {{"timeline", "f"}, {"busy_ticks", 1}, {"idle_ticks", 0}}}}},
-      {"failure_list",
-       {{{"tick", 0},
-         {"agent", "r<1>"},
-         {"what", "\"quoted\" & <b>"},
-         {"fixed_by", "not-fixed"}}}}};
+  input.result.ticks = 1;
+  input.result.reason = "<script>alert(1)</script>";
+  input.result.timeline = {{"r<1>", "f"}};
+  input.result.failures = {{0, "r<1>", "\"quoted\" & <b>", FixedBy::NotFixed, 0, 0}};
   const std::string html = run_report_html(input);
   CHECK(html.find("<script>") == std::string::npos);
   CHECK(html.find("&lt;script&gt;") != std::string::npos);

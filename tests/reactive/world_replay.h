@@ -1,15 +1,14 @@
-// A run of `mars simulate` checked apart from the simulator, from its events log alone: a
-// fresh world (the validator's execution of the PDDL problem) takes every event's atom and
-// every action that had its effect, in order, and each world the agents were told of (at
-// each tick, after each action) is checked against the mutex groups of the problem's task:
-// no group may hold two true atoms. Used by the tests and by tests/tools/replay_check
-// (bench/failures.py).
+// A run of `mars simulate` checked apart from the simulator, from its events log alone: the
+// run replayed on the PDDL (reactive/control/run_replay.h, the replay `mars validate
+// --events` makes), and each world of it (at each tick, after each action) checked against
+// the mutex groups of the problem's task: no group may hold two true atoms. Used by the
+// tests and by tests/tools/replay_check (bench/failures.py).
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "reactive/transport/messages.h"
 #include "sas/pddl_text.h"
 
 namespace mars::test {
@@ -24,7 +23,7 @@ struct ReplayReport {
   bool goal = false;                    // the goal holds in the last world
 };
 
-// `log`: the messages of a run as the events file has them (Message::to_json()).
-ReplayReport replay_log(const sas::PddlText& pddl, const std::vector<nlohmann::json>& log);
+// `log`: the messages of a run, in the order sent.
+ReplayReport replay_log(const sas::PddlText& pddl, const std::vector<reactive::Message>& log);
 
 }  // namespace mars::test

@@ -5,11 +5,12 @@
 // unreadable input.
 #include <fmt/format.h>
 
-#include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "reactive/control/run_replay.h"
 #include "tests/reactive/world_replay.h"
 
 int main(int argc, char** argv) {
@@ -20,21 +21,13 @@ int main(int argc, char** argv) {
   }
   try {
     const sas::PddlText pddl{argv[1], argv[2], read_file(argv[1]), read_file(argv[2])};
-    std::vector<nlohmann::json> log;
-    std::ifstream in(argv[3]);
-    if (!in) throw InputError::in_file(argv[3], "cannot be read");
-    for (std::string line; std::getline(in, line);)
-      if (!line.empty()) log.push_back(nlohmann::json::parse(line));
-    const test::ReplayReport r = test::replay_log(pddl, log);
+    const test::ReplayReport r = test::replay_log(pddl, reactive::read_run_log(argv[3]).messages);
     const nlohmann::json out = {
         {"worlds", r.worlds},   {"events", r.events},         {"model_events", r.model_events},
         {"actions", r.actions}, {"violations", r.violations}, {"refused", r.refused},
         {"goal", r.goal}};
     std::cout << out.dump() << "\n";
     return r.violations.empty() ? 0 : 1;
-  } catch (const nlohmann::json::exception& e) {
-    std::cerr << argv[3] << ": " << e.what() << "\n";
-    return 31;
   } catch (const Error& e) {
     std::cerr << e.what() << "\n";
     return static_cast<int>(e.code());
