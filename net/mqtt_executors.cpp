@@ -1,7 +1,6 @@
 #include "net/mqtt_executors.h"
 
 #include <fmt/format.h>
-#include <mosquitto.h>
 #include <unistd.h>
 
 #include <condition_variable>
@@ -9,21 +8,15 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
-#include <set>
 
 #include "core/error.h"
 #include "net/broker_url.h"
-#include "net/mosquitto_api.h"
+#include "net/mqtt_connection.h"
 #include "net/topics.h"
 
 namespace mars::net {
 
 using Clock = std::chrono::steady_clock;
-
-namespace {
-constexpr int kQos = 1;
-constexpr int kKeepalive = 5;
-}  // namespace
 
 // Everything the network thread and mars's thread share is under `mutex_`.
 class MqttExecutors::Client {
@@ -45,95 +38,52 @@ class MqttExecutors::Client {
   const TeamTopics& topics() const { return topics_; }
 
  private:
-  void on_connect(int rc);
-  void on_subscribe(int mid);
-  void on_publish(int mid);
-  void on_message(const mosquitto_message& raw);
+  void on_message(const std::string& topic, const std::string& payload);
 
   BrokerUrl url_;
   TeamTopics topics_;
-  const MosquittoApi* mq_ = nullptr;
-  mosquitto* mosq_ = nullptr;
+  std::unique_ptr<MqttConnection> connection_;
 
   std::mutex mutex_;
   std::condition_variable changed_;
-  bool subscribed_ = false;
-  int refused_ = 0;
-  int subscribe_mid_ = -1;
   std::map<std::string, Inbox> inbox_;
-  // QoS 1 publishes not yet acknowledged (an acknowledgement may come before
-  // mosquitto_publish returns the mid: then it waits in acked_early_). The last `stop` must
-  // reach the broker before mars disconnects.
-  std::set<int> unacked_, acked_early_;
 };
 
 MqttExecutors::Client::Client(const std::string& url, const std::string& team,
                               std::chrono::milliseconds timeout)
     : url_(parse_broker_url(url)), topics_(team) {
-  mq_ = &mosquitto_api();
+  MqttConnection::Options options;
+  options.url = url_;
   // Its own client id per process: mars keeps no session for executors (a run that ends
   // leaves nothing queued for the next).
-  const std::string id = fmt::format("mars-{}-executors-{}", team, getpid());
-  mosq_ = mq_->mosquitto_new(id.c_str(), /*clean_session=*/true, this);
-  if (!mosq_) throw std::bad_alloc();
-  mq_->mosquitto_connect_callback_set(
-      mosq_, [](mosquitto*, void* self, int rc) { static_cast<Client*>(self)->on_connect(rc); });
-  mq_->mosquitto_subscribe_callback_set(mosq_,
-                                        [](mosquitto*, void* self, int mid, int, const int*) {
-                                          static_cast<Client*>(self)->on_subscribe(mid);
-                                        });
-  mq_->mosquitto_message_callback_set(mosq_,
-                                      [](mosquitto*, void* self, const mosquitto_message* m) {
-                                        static_cast<Client*>(self)->on_message(*m);
-                                      });
-  mq_->mosquitto_publish_callback_set(
-      mosq_, [](mosquitto*, void* self, int mid) { static_cast<Client*>(self)->on_publish(mid); });
-  mq_->mosquitto_int_option(mosq_, MOSQ_OPT_TCP_NODELAY, 1);
-  const int rc = mq_->mosquitto_connect_async(mosq_, url_.host.c_str(), url_.port, kKeepalive);
-  if (rc != MOSQ_ERR_SUCCESS && rc != MOSQ_ERR_ERRNO) {
-    mq_->mosquitto_destroy(mosq_);
-    throw UnavailableError(fmt::format("cannot connect to the MQTT broker at {}: {}", url_.text,
-                                       mq_->mosquitto_strerror(rc)));
-  }
-  mq_->mosquitto_loop_start(mosq_);
-  std::unique_lock lock(mutex_);
-  const bool ready = changed_.wait_for(lock, timeout, [&] { return subscribed_ || refused_; });
-  const int refused = refused_;
-  lock.unlock();
-  if (!ready || refused) {
-    mq_->mosquitto_disconnect(mosq_);
-    mq_->mosquitto_loop_stop(mosq_, false);
-    mq_->mosquitto_destroy(mosq_);
-    throw UnavailableError(refused ? fmt::format("the MQTT broker at {} refused mars: {}",
-                                                 url_.text, mq_->mosquitto_connack_string(refused))
-                                   : fmt::format("no MQTT broker at {} answered within {} ms",
-                                                 url_.text, timeout.count()));
+  options.client_id = fmt::format("mars-{}-executors-{}", team, getpid());
+  options.subscriptions = {topics_.executor("+", "out"), topics_.executor("+", "presence")};
+  connection_ = std::make_unique<MqttConnection>(
+      std::move(options), MqttConnection::Handlers{
+                              {}, {}, [this](const std::string& topic, const std::string& payload) {
+                                on_message(topic, payload);
+                              }});
+  connection_->start();
+  const int refused = connection_->wait_subscribed(Clock::now() + timeout);
+  if (refused != 0) {
+    const std::string why = refused > 0 ? connection_->connack_text(refused) : std::string();
+    connection_.reset();
+    throw UnavailableError(
+        refused > 0 ? fmt::format("the MQTT broker at {} refused mars: {}", url_.text, why)
+                    : fmt::format("no MQTT broker at {} answered within {} ms", url_.text,
+                                  timeout.count()));
   }
 }
 
+// The last `stop` must reach the broker before mars disconnects; the network thread ends
+// before what its callbacks use.
 MqttExecutors::Client::~Client() {
-  {
-    std::unique_lock lock(mutex_);
-    changed_.wait_for(lock, std::chrono::seconds(2), [&] { return unacked_.empty(); });
-  }
-  mq_->mosquitto_disconnect(mosq_);
-  mq_->mosquitto_loop_stop(mosq_, false);
-  mq_->mosquitto_destroy(mosq_);
+  connection_->flush(std::chrono::seconds(2));
+  connection_.reset();
 }
 
 void MqttExecutors::Client::publish(const std::string& agent, const std::string& line) {
-  const std::string topic = topics_.executor(agent, "in");
-  int mid = 0;
-  const int rc = mq_->mosquitto_publish(mosq_, &mid, topic.c_str(), static_cast<int>(line.size()),
-                                        line.data(), kQos, false);
-  // Not connected: libmosquitto keeps a QoS 1 message and sends it once connected again.
-  if (rc != MOSQ_ERR_SUCCESS && rc != MOSQ_ERR_NO_CONN) {
-    std::fprintf(stderr, "mars: cannot publish on %s at %s: %s\n", topic.c_str(), url_.text.c_str(),
-                 mq_->mosquitto_strerror(rc));
-    return;
-  }
-  std::lock_guard lock(mutex_);
-  if (!acked_early_.erase(mid)) unacked_.insert(mid);
+  connection_->publish(topics_.executor(agent, "in"), line, false);
 }
 
 bool MqttExecutors::Client::wait_up(const std::string& agent, std::chrono::milliseconds timeout) {
@@ -161,42 +111,13 @@ reactive::ExecutorLink::Received MqttExecutors::Client::receive(const std::strin
   return r;
 }
 
-void MqttExecutors::Client::on_connect(int rc) {
-  if (rc != 0) {
-    std::lock_guard lock(mutex_);
-    refused_ = rc;
-    changed_.notify_all();
-    return;
-  }
-  std::string out = topics_.executor("+", "out"), presence = topics_.executor("+", "presence");
-  char* subs[] = {out.data(), presence.data()};
-  int mid = 0;
-  mq_->mosquitto_subscribe_multiple(mosq_, &mid, 2, subs, kQos, 0, nullptr);
-  std::lock_guard lock(mutex_);
-  subscribe_mid_ = mid;
-}
-
-void MqttExecutors::Client::on_subscribe(int mid) {
-  std::lock_guard lock(mutex_);
-  if (mid == subscribe_mid_) subscribed_ = true;
-  changed_.notify_all();
-}
-
-void MqttExecutors::Client::on_publish(int mid) {
-  std::lock_guard lock(mutex_);
-  if (!unacked_.erase(mid)) acked_early_.insert(mid);
-  changed_.notify_all();
-}
-
-void MqttExecutors::Client::on_message(const mosquitto_message& raw) {
-  const auto about = topics_.parse_executor(raw.topic);
+void MqttExecutors::Client::on_message(const std::string& topic, const std::string& payload) {
+  const auto about = topics_.parse_executor(topic);
   if (!about) return;
-  std::string payload(static_cast<const char*>(raw.payload),
-                      static_cast<std::size_t>(raw.payloadlen));
   std::lock_guard lock(mutex_);
   Inbox& box = inbox_[about->agent];
   if (about->leaf == "out") {
-    box.lines.push_back(std::move(payload));
+    box.lines.push_back(payload);
   } else if (about->leaf == "presence") {
     const nlohmann::json j = nlohmann::json::parse(payload, nullptr, false);
     box.up = j.is_object() && j.value("status", "") == "up";

@@ -1,7 +1,6 @@
 #include "net/mqtt_transport.h"
 
 #include <fmt/format.h>
-#include <mosquitto.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -18,7 +17,7 @@
 #include "net/join.h"
 #include "net/liveness.h"
 #include "net/message_ids.h"
-#include "net/mosquitto_api.h"
+#include "net/mqtt_connection.h"
 #include "net/topics.h"
 
 namespace mars::net {
@@ -28,7 +27,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-constexpr int kQos = 1;
 // libmosquitto counts reconnect delays in whole seconds: 1 s, then 2 s between tries.
 constexpr unsigned kReconnectDelay = 1, kReconnectDelayMax = 2;
 // How long a clean leave waits for the broker to acknowledge what was sent.
@@ -41,8 +39,8 @@ bool is_team_party(const std::vector<std::string>& parties, const std::string& n
 }  // namespace
 
 // Everything the network thread and the caller's thread share is under `mutex_`. The
-// network thread runs the on_* callbacks, the heartbeat thread says "alive" every second;
-// libmosquitto itself is thread-safe.
+// network thread (the connection's) runs the on_* callbacks, the heartbeat thread says
+// "alive" every second; libmosquitto itself is thread-safe.
 class MqttTransport::Client {
  public:
   explicit Client(MqttOptions options);
@@ -60,18 +58,13 @@ class MqttTransport::Client {
   TransportCounts counts() const;
 
  private:
-  // QoS 1 (0 for heartbeats); while the broker is away libmosquitto keeps a QoS 1 message
-  // and sends it on reconnecting.
-  void publish(const std::string& topic, const std::string& payload, bool retain, int qos = kQos);
   void publish_presence(bool up);
   void leave();
   void heartbeats();
 
-  void on_connect(int rc);
+  void on_connect();
   void on_disconnect(int rc);
-  void on_subscribe(int mid);
-  void on_publish(int mid);
-  void on_message(const mosquitto_message& raw);
+  void on_message(const std::string& topic, const std::string& payload);
   void on_presence(const std::string& sender, const std::string& payload);
   void on_alive(const std::string& sender, const std::string& payload);
   // The message, or nullopt (said on stderr, counted) when it is not one to take.
@@ -82,16 +75,12 @@ class MqttTransport::Client {
   BrokerUrl url_;
   TeamTopics topics_;
   Life life_;
-  const MosquittoApi* mq_ = nullptr;  // libmosquitto (net/mosquitto_api.h)
-  mosquitto* mosq_ = nullptr;
+  std::unique_ptr<MqttConnection> connection_;
 
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
   bool connected_ = false;
   bool ever_connected_ = false;
-  bool subscribed_ = false;  // the broker acknowledged the subscriptions
-  int subscribe_mid_ = -1;
-  int refused_ = 0;  // the broker's CONNACK code when it refused us
   bool displaced_ = false;
   bool leaving_ = false;
   bool cut_off_said_ = false;
@@ -100,9 +89,6 @@ class MqttTransport::Client {
   Liveness liveness_;
   std::map<std::string, long long> sent_by_;
   TransportCounts counts_;
-  // QoS 1 publishes not yet acknowledged. The acknowledgement may come (on the network
-  // thread) before mosquitto_publish returns its mid: then it waits in acked_early_.
-  std::set<int> unacked_, acked_early_;
   std::thread heartbeat_thread_;
 };
 
@@ -118,62 +104,41 @@ MqttTransport::Client::Client(MqttOptions options)
     throw UsageError(
         fmt::format("an MQTT keepalive of {} s is too short (libmosquitto: 5 s or more)",
                     options_.keepalive.count()));
-  mq_ = &mosquitto_api();  // after the checks: a usage error is told first
+  const MosquittoApi& mq = mosquitto_api();  // after the checks: a usage error is told first
   const int keepalive = static_cast<int>(options_.keepalive.count());
   const auto deadline = Clock::now() + options_.connect_timeout;
   // Before joining: nobody else alive under this name, and the broker forgets what it
   // kept for this name's earlier life (net/join.h).
   check_name_and_clear(
-      *mq_, {url_, topics_, options_.me, options_.credentials, life_, keepalive, deadline});
+      mq, {url_, topics_, options_.me, options_.credentials, life_, keepalive, deadline});
 
-  mosq_ = mq_->mosquitto_new(client_id(options_.team, options_.me, life_.session).c_str(),
-                             /*clean_session=*/false, this);
-  if (!mosq_) throw std::bad_alloc();
-  if (const std::string why = apply_credentials(*mq_, mosq_, url_, options_.credentials);
-      !why.empty()) {
-    mq_->mosquitto_destroy(mosq_);
-    throw UsageError(fmt::format("the broker credentials for {}: {}", url_.text, why));
-  }
-  mq_->mosquitto_connect_callback_set(
-      mosq_, [](mosquitto*, void* self, int rc) { static_cast<Client*>(self)->on_connect(rc); });
-  mq_->mosquitto_disconnect_callback_set(
-      mosq_, [](mosquitto*, void* self, int rc) { static_cast<Client*>(self)->on_disconnect(rc); });
-  mq_->mosquitto_subscribe_callback_set(mosq_,
-                                        [](mosquitto*, void* self, int mid, int, const int*) {
-                                          static_cast<Client*>(self)->on_subscribe(mid);
-                                        });
-  mq_->mosquitto_publish_callback_set(
-      mosq_, [](mosquitto*, void* self, int mid) { static_cast<Client*>(self)->on_publish(mid); });
-  mq_->mosquitto_message_callback_set(mosq_,
-                                      [](mosquitto*, void* self, const mosquitto_message* m) {
-                                        static_cast<Client*>(self)->on_message(*m);
-                                      });
-  const std::string down = presence_payload(options_.me, false, life_);
-  mq_->mosquitto_will_set(mosq_, topics_.presence(options_.me).c_str(),
-                          static_cast<int>(down.size()), down.data(), kQos, true);
-  mq_->mosquitto_reconnect_delay_set(mosq_, kReconnectDelay, kReconnectDelayMax, false);
-  // Small messages at once: with Nagle's algorithm and the peer's delayed ACKs each one
-  // waited about 40 ms (bench/fleet.py measured 44 ms per message before this).
-  mq_->mosquitto_int_option(mosq_, MOSQ_OPT_TCP_NODELAY, 1);
-
-  // A refused TCP connect is retried by the network thread; anything else is final.
-  const int rc = mq_->mosquitto_connect_async(mosq_, url_.host.c_str(), url_.port, keepalive);
-  if (rc != MOSQ_ERR_SUCCESS && rc != MOSQ_ERR_ERRNO) {
-    const std::string why = mq_->mosquitto_strerror(rc);
-    mq_->mosquitto_destroy(mosq_);
-    throw UnavailableError(
-        fmt::format("cannot connect to the MQTT broker at {}: {}", url_.text, why));
-  }
-  mq_->mosquitto_loop_start(mosq_);
-  std::unique_lock lock(mutex_);
-  const bool ready = changed_.wait_until(lock, deadline, [&] { return subscribed_ || refused_; });
-  const int refused = refused_;
-  lock.unlock();
-  if (!ready || refused) {
-    mq_->mosquitto_disconnect(mosq_);
-    mq_->mosquitto_loop_stop(mosq_, false);
-    mq_->mosquitto_destroy(mosq_);
-    if (refused) throw refused_error(url_, options_.me, mq_->mosquitto_connack_string(refused));
+  MqttConnection::Options connection;
+  connection.url = url_;
+  connection.client_id = client_id(options_.team, options_.me, life_.session);
+  connection.clean_session = false;
+  connection.credentials = options_.credentials;
+  connection.will = MqttConnection::Will{topics_.presence(options_.me),
+                                         presence_payload(options_.me, false, life_)};
+  connection.keepalive_s = keepalive;
+  connection.reconnect_delay = std::pair{kReconnectDelay, kReconnectDelayMax};
+  if (options_.observe_all)
+    connection.subscriptions = {topics_.everything()};
+  else
+    connection.subscriptions = {topics_.to_anyone_from_all(options_.me),
+                                topics_.to_anyone_from_all("all"), topics_.all_presence(),
+                                topics_.all_alive()};
+  connection_ = std::make_unique<MqttConnection>(
+      std::move(connection),
+      MqttConnection::Handlers{[this] { on_connect(); }, [this](int rc) { on_disconnect(rc); },
+                               [this](const std::string& topic, const std::string& payload) {
+                                 on_message(topic, payload);
+                               }});
+  connection_->start();
+  const int refused = connection_->wait_subscribed(deadline);
+  if (refused != 0) {
+    const std::string why = refused > 0 ? connection_->connack_text(refused) : std::string();
+    connection_.reset();
+    if (refused > 0) throw refused_error(url_, options_.me, why);
     throw UnavailableError(fmt::format("no MQTT broker at {} answered within {} ms", url_.text,
                                        options_.connect_timeout.count()));
   }
@@ -182,11 +147,9 @@ MqttTransport::Client::Client(MqttOptions options)
 
 MqttTransport::Client::~Client() {
   leave();
-  mq_->mosquitto_disconnect(mosq_);
-  mq_->mosquitto_loop_stop(mosq_, false);
-  mq_->mosquitto_destroy(mosq_);
+  connection_.reset();
   // A clean session under this life's client id: the broker drops what it kept for it.
-  forget_session(*mq_, url_, options_.credentials,
+  forget_session(mosquitto_api(), url_, options_.credentials,
                  client_id(options_.team, options_.me, life_.session),
                  Clock::now() + kFlushTimeout);
 }
@@ -206,31 +169,14 @@ void MqttTransport::Client::leave() {
       std::fprintf(stderr, "mars: %s: %s\n", options_.me.c_str(), e.what());
     }
   }
-  std::unique_lock lock(mutex_);
-  changed_.wait_for(lock, kFlushTimeout, [&] { return unacked_.empty(); });
-  if (!unacked_.empty())
+  if (const std::size_t left = connection_->flush(kFlushTimeout))
     std::fprintf(stderr, "mars: %s: left with %zu message(s) the broker at %s did not confirm\n",
-                 options_.me.c_str(), unacked_.size(), url_.text.c_str());
-}
-
-void MqttTransport::Client::publish(const std::string& topic, const std::string& payload,
-                                    bool retain, int qos) {
-  int mid = 0;
-  const int rc = mq_->mosquitto_publish(
-      mosq_, &mid, topic.c_str(), static_cast<int>(payload.size()), payload.data(), qos, retain);
-  // While the connection is down, libmosquitto 2.0 keeps a QoS 1 message in its queue (and
-  // sends it once connected again) but says MOSQ_ERR_NO_CONN: that is not a failure here.
-  // tests/net checks that such a message arrives.
-  if (rc != MOSQ_ERR_SUCCESS && rc != MOSQ_ERR_NO_CONN)
-    throw UnavailableError(fmt::format("cannot publish on {} at {}: {}", topic, url_.text,
-                                       mq_->mosquitto_strerror(rc)));
-  if (qos == 0) return;
-  std::lock_guard lock(mutex_);
-  if (!acked_early_.erase(mid)) unacked_.insert(mid);
+                 options_.me.c_str(), left, url_.text.c_str());
 }
 
 void MqttTransport::Client::publish_presence(bool up) {
-  publish(topics_.presence(options_.me), presence_payload(options_.me, up, life_), true);
+  connection_->publish(topics_.presence(options_.me), presence_payload(options_.me, up, life_),
+                       true);
 }
 
 void MqttTransport::Client::send(Message message) {
@@ -242,7 +188,7 @@ void MqttTransport::Client::send(Message message) {
   }
   nlohmann::json wire = message.to_json();
   wire["session"] = life_.session;
-  publish(topics_.to(options_.me, message.to), wire.dump(), false);
+  connection_->publish(topics_.to(options_.me, message.to), wire.dump(), false);
 }
 
 std::optional<Message> MqttTransport::Client::receive(std::chrono::milliseconds timeout) {
@@ -299,7 +245,7 @@ void MqttTransport::Client::heartbeats() {
     if (connected_) {
       lock.unlock();
       try {
-        publish(topics_.alive(options_.me), payload, false, 0);
+        connection_->publish(topics_.alive(options_.me), payload, false, 0);
       } catch (const Error&) {
         // the connection went away meanwhile: the network thread reconnects
       }
@@ -321,29 +267,9 @@ void MqttTransport::Client::heartbeats() {
 
 // --- the network thread ---
 
-void MqttTransport::Client::on_connect(int rc) {
-  if (rc != 0) {
-    std::lock_guard lock(mutex_);
-    refused_ = rc;
-    changed_.notify_all();
-    return;
-  }
-  // After a broker restart the session may be lost (no persistence): subscribe again.
-  std::vector<std::string> topics;
-  if (options_.observe_all) {
-    topics = {topics_.everything()};
-  } else {
-    topics = {topics_.to_anyone_from_all(options_.me), topics_.to_anyone_from_all("all"),
-              topics_.all_presence(), topics_.all_alive()};
-  }
-  std::vector<char*> subs;
-  for (std::string& t : topics) subs.push_back(t.data());
-  int mid = 0;
-  mq_->mosquitto_subscribe_multiple(mosq_, &mid, static_cast<int>(subs.size()), subs.data(), kQos,
-                                    0, nullptr);
+void MqttTransport::Client::on_connect() {
   {
     std::lock_guard lock(mutex_);
-    subscribe_mid_ = mid;
     if (ever_connected_) ++counts_.reconnects;
     connected_ = ever_connected_ = true;
     liveness_.reconnected(Clock::now());
@@ -359,23 +285,10 @@ void MqttTransport::Client::on_connect(int rc) {
 void MqttTransport::Client::on_disconnect(int rc) {
   std::lock_guard lock(mutex_);
   connected_ = false;
-  subscribed_ = false;
   liveness_.disconnected(Clock::now());
   if (rc != 0)  // not our own disconnect: the network thread reconnects
     std::fprintf(stderr, "mars: %s: lost the MQTT broker at %s; reconnecting\n",
                  options_.me.c_str(), url_.text.c_str());
-  changed_.notify_all();
-}
-
-void MqttTransport::Client::on_subscribe(int mid) {
-  std::lock_guard lock(mutex_);
-  if (mid == subscribe_mid_) subscribed_ = true;
-  changed_.notify_all();
-}
-
-void MqttTransport::Client::on_publish(int mid) {
-  std::lock_guard lock(mutex_);
-  if (!unacked_.erase(mid)) acked_early_.insert(mid);
   changed_.notify_all();
 }
 
@@ -477,10 +390,7 @@ std::optional<Message> MqttTransport::Client::decode(const std::string& topic,
   return std::nullopt;
 }
 
-void MqttTransport::Client::on_message(const mosquitto_message& raw) {
-  const std::string topic = raw.topic;
-  const std::string payload(static_cast<const char*>(raw.payload),
-                            static_cast<std::size_t>(raw.payloadlen));
+void MqttTransport::Client::on_message(const std::string& topic, const std::string& payload) {
   const TeamTopics::Parsed about = topics_.parse(topic);
   if (about.kind == TeamTopics::Kind::Presence) return on_presence(about.sender, payload);
   if (about.kind == TeamTopics::Kind::Alive) return on_alive(about.sender, payload);

@@ -21,7 +21,9 @@ class ExecutorLink {
   // presence is up); false when `timeout` came first or it is gone.
   virtual bool wait_connected(std::chrono::milliseconds timeout) = 0;
   // Sends one object (without its newline). Never blocks on the executor for long; a send
-  // to an executor that is gone is lost, and the next receive() says it is gone.
+  // to an executor that is gone is lost, and the next receive() says it is gone. Throws
+  // UnavailableError when the carrier itself cannot take it (a broker's client that
+  // refuses the publish, net/mqtt_connection.h).
   virtual void send(const std::string& line) = 0;
 
   struct Received {
