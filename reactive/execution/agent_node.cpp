@@ -184,21 +184,7 @@ std::optional<Discrepancy> AgentNode::stalled(int agent) const {
   const int step = progress.next_step(agent);
   if (step < 0 || progress.free(step) || party_.tick - last_progress_tick_ < kStallTicks)
     return std::nullopt;
-  int blocker = -1;
-  for (int j : progress.schedule().after[step])
-    if (!progress.done(j)) {
-      blocker = j;
-      break;
-    }
-  while (blocker >= 0 && !progress.free(blocker)) {  // the first of the chain not done
-    int next = -1;
-    for (int j : progress.schedule().after[blocker])
-      if (!progress.done(j)) {
-        next = j;
-        break;
-      }
-    blocker = next;
-  }
+  const int blocker = progress.blocker(step);
   const std::string what =
       blocker < 0
           ? "nothing"

@@ -35,6 +35,17 @@ bool PlanProgress::free(int step) const {
   return true;
 }
 
+int PlanProgress::blocker(int step) const {
+  const auto first_not_done = [&](int s) {
+    for (int j : schedule_.after[s])
+      if (!done_[j]) return j;
+    return -1;
+  };
+  int at = first_not_done(step);
+  while (at >= 0 && !free(at)) at = first_not_done(at);
+  return at;
+}
+
 std::vector<int> PlanProgress::remaining() const {
   std::vector<int> out;
   for (int i = 0; i < steps(); ++i)

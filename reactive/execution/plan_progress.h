@@ -32,6 +32,9 @@ class PlanProgress {
   int next_step(int agent) const;
   // Every step it waits for (other agents' steps it depends on) is done.
   bool free(int step) const;
+  // What `step` waits for: a step not done that it follows, followed down to one that is
+  // free (the one that holds the others up); -1 when `step` is free.
+  int blocker(int step) const;
   // The steps not done, in plan order.
   std::vector<int> remaining() const;
   // The causal links the monitor of `agent` watches now: consumed by a step of its not
