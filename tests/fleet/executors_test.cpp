@@ -191,8 +191,8 @@ TEST_CASE("executors over MQTT: a malformed and a late answer are no outcome, th
   TempDir dir;
   const std::string team = unique_team();
   // Rover A's first answer is not JSON; rover B's first comes 1.5 s after its deadline of 1 s
-  // (and is dropped when it comes). Each counts as an action without effect, handled as
-  // any other; neither robot is lost.
+  // (and is dropped when it comes). Each is no outcome: the world is sensed again and the
+  // monitor judges the action from it; neither robot is lost.
   Process a(executor(broker.url(), team, "rover-a", "--malformed-at-tick 0"), dir / "a.err");
   Process b(executor(broker.url(), team, "rover-b", "--late-at-tick 0 --late-by 1.5"),
             dir / "b.err");
@@ -218,12 +218,17 @@ TEST_CASE("executors over MQTT: a malformed and a late answer are no outcome, th
   using Trouble = std::pair<std::string, std::string>;
   CHECK(troubles["malformed"] == std::vector<Trouble>{{"rover-a", "(navigate rover-a w2 w1)"}});
   // Rover B's executor does one thing at a time: while it sleeps past the deadline of its
-  // first action, the sense request of the next tick ("" action) is late as well; its next
-  // answer (the action it already did, which fails in its world) puts mars's belief right.
+  // first action, the sense request mars sends at once to learn what that action did ("" action)
+  // is late as well; a later answer (the action it already did) puts mars's belief right.
   REQUIRE(troubles["late"].size() == 2);
   CHECK(troubles["late"][0] == Trouble{"rover-b", "(sample-soil rover-b rover-b-store w4)"});
   CHECK(troubles["late"][1] == Trouble{"rover-b", ""});
-  CHECK(summary["failures"].get<int>() >= 2);  // both moves seemed to do nothing: handled
+  // Rover A's move did not run (its answer was not one): an action without effect, handled.
+  bool rover_a_failed = false;
+  for (const json& f : summary["failure_list"])
+    rover_a_failed = rover_a_failed || (f["agent"] == "rover-a" &&
+                                        f["what"] == "no effect: (navigate rover-a w2 w1)");
+  CHECK(rover_a_failed);
 }
 
 TEST_CASE("executors over MQTT: a robot that is not there stops the run before it starts",
