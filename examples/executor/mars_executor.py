@@ -239,6 +239,8 @@ def serve(executor, receive, send):
         if message is None:
             return
         if message.get("type") == "stop":
+            # The world first: whoever reads "stop" in the log finds the world written.
+            executor.write_world()
             log(f"stop: {message.get('status')}")
             return
         answer, trouble = executor.handle(message)

@@ -98,11 +98,12 @@ std::vector<HelpNeeded> reachable_by_others(const TransitionSystem& ts,
 }  // namespace
 
 std::vector<HelpNeeded> broken_for_help(const TransitionSystem& ts, const PartialState& kernel,
+                                        const std::vector<char>& asker_reads,
                                         const std::vector<char>& others,
                                         const std::vector<int>& state) {
   std::vector<sas::Fact> broken;
   for (const sas::Fact& f : kernel)
-    if (state[f.var] != f.value) broken.push_back(f);
+    if (state[f.var] != f.value && asker_reads[f.var]) broken.push_back(f);
   return reachable_by_others(ts, others, state, broken);
 }
 

@@ -625,10 +625,17 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
                                     c.rejoins.kernel(joint.resume_step));
       }
     }
-    if (answer.help.empty())
-      answer.help = broken_for_help(
-          ts, c.rejoins.kernel(standing_position(ts, c, query, state, answer.state_id)), others,
-          state);
+    if (answer.help.empty()) {
+      const int standing = standing_position(ts, c, query, state, answer.state_id);
+      // What the asker's steps from there read, and the goal.
+      std::vector<char> reads(ts.task.num_variables(), 0);
+      for (const sas::Fact& g : ts.task.goal) reads[g.var] = 1;
+      for (int step : c.rejoins.steps_from(standing))
+        if (own[ts.plan.operators[step]])
+          for (const sas::Fact& p : ts.task.operators[ts.plan.operators[step]].preconditions)
+            reads[p.var] = 1;
+      answer.help = broken_for_help(ts, c.rejoins.kernel(standing), reads, others, state);
+    }
     if (answer.help.empty()) {
       answer.help = obligations_for_help(ts, own, others, state, c.rejoins.steps_from(c.lo));
       nobody = answer.help.empty();
