@@ -171,6 +171,8 @@ def main():
     ap.add_argument("--first-seed", type=int, default=1)
     ap.add_argument("--no-done", action="store_true",
                     help="do not tell repair which steps are done (a binary without --done)")
+    ap.add_argument("--no-assist-done", action="store_true",
+                    help="tell repair, not assist, which steps are done (a binary whose assist has no --done)")
     ap.add_argument("--output", default=None)
     ap.add_argument("--keep", default=None, help="copy each missed case's files under this folder")
     args = ap.parse_args()
@@ -181,7 +183,7 @@ def main():
     totals = {}
     lines = [f"# python3 bench/team_repair.py --mars {args.mars} --domains {args.domains} "
              f"--problems {args.problems} --seeds {args.seeds} --first-seed {args.first_seed}"
-             f"{' --no-done' if args.no_done else ''}"]
+             f"{' --no-done' if args.no_done else ''}{' --no-assist-done' if args.no_assist_done else ''}"]
     for dname in args.domains.split(","):
         domain = bench / dname / "domain.pddl"
         events_text = (ROOT / "domains" / dname / "failure-events.pddl").read_text()
@@ -283,8 +285,10 @@ def main():
                         req = Path(work) / "need.json"
                         req.write_text(out)
                         helper_args = [x for o in others for x in ("--helper", f"{work}/{o}.mars")]
+                        done_args = (["--done", done_arg] if done and not args.no_done
+                                     and not args.no_assist_done else [])
                         code, aout, _ = mars(["assist", *helper_args, "--state", str(state),
-                                              "--request", str(req)], args.mars)
+                                              "--request", str(req), *done_args], args.mars)
                         try:
                             got = json.loads(aout)
                         except json.JSONDecodeError:
@@ -305,6 +309,7 @@ def main():
                                 keep.mkdir(parents=True, exist_ok=True)
                                 for f in ["state.json", "need.json", "plan.json", *(f"{o}.mars" for o in agents)]:
                                     (keep / f).write_bytes((Path(work) / f).read_bytes())
+                                (keep / "done.txt").write_text(done_arg + "\n")
         totals[dname] = stats
         lines.append(f"{dname}: {stats['worlds']} worlds, {stats['answers']} answers {stats['status']}; "
                      f"with actions {stats['with_actions']}, wrong in the world {stats['wrong']}; "

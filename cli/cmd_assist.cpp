@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/done_steps.h"
 #include "cli/json_lines.h"
 #include "cli/kept_until_exit.h"
 #include "core/error.h"
@@ -47,6 +48,7 @@ struct AssistCommand {
   std::string time_limit;
   std::string memory_limit;
   std::string write_problem;
+  std::vector<int> done;  // plan steps done (1-based), when not the first ones
 };
 
 // The request of a needs-help answer of `mars repair`: its "agent" and the fluents of its
@@ -227,6 +229,10 @@ nlohmann::json answer_line(const Helpers& h, const AssistCommand& cmd,
           request.fluents.push_back(in.string(list[k], json_index("fluents", k)));
         state.erase(it);
       }
+      if (auto it = state.find("done"); it != state.end()) {
+        request.done = done_flags_of_key(*it, h.systems[0]->plan_length(), where);
+        state.erase(it);
+      }
       if (auto it = state.find("policy"); it != state.end()) {
         options.policy = reactive::parse_policy(in.string(*it, "policy"));
         state.erase(it);
@@ -253,7 +259,9 @@ nlohmann::json answer_line(const Helpers& h, const AssistCommand& cmd,
 // Until end of input: each line answered on its own line, flushed; a bad line gets an error
 // answer and the stream goes on. Exit 0 once the input ends.
 ExitCode run_stream(const Helpers& h, const AssistCommand& cmd) {
-  const reactive::AssistRequest defaults = read_request(cmd);
+  reactive::AssistRequest defaults = read_request(cmd);
+  if (!cmd.done.empty())
+    defaults.done = done_flags(cmd.done, h.systems[0]->plan_length(), "--done");
   return serve_json_lines("assist", "requests",
                           [&](const std::string& line, const std::string& where) {
                             return answer_line(h, cmd, defaults, line, where);
@@ -269,7 +277,7 @@ ExitCode run_assist(const AssistCommand& cmd) {
   if (cmd.stream && !cmd.write_problem.empty())
     throw UsageError("--write-problem takes one state, not a --stream");
   const reactive::AssistOptions options = assist_options(cmd);
-  const reactive::AssistRequest request = read_request(cmd);  // usage errors first
+  reactive::AssistRequest request = read_request(cmd);  // usage errors first
   if (!cmd.stream) require_complete(request);
   OutputSet outputs;
   if (!cmd.write_problem.empty()) outputs.add(cmd.write_problem);
@@ -278,6 +286,7 @@ ExitCode run_assist(const AssistCommand& cmd) {
   Timer timer;
   const Helpers& h = make_kept_until_exit<Helpers>(load_helpers(cmd.helpers));
   const double load_s = timer.seconds();
+  if (!cmd.done.empty()) request.done = done_flags(cmd.done, h.systems[0]->plan_length(), "--done");
   if (cmd.stream) {
     progress("assist --stream: {} helpers loaded in {:.1f} ms; one request a line on stdin",
              h.systems.size(), load_s * 1e3);
@@ -342,6 +351,11 @@ void setup_assist(CLI::App& app, ExitCode& result) {
                 "agent's actions");
   sub->add_option("--time-limit", cmd->time_limit, "e.g. 10, 10s, 1m (default: none)");
   sub->add_option("--memory-limit", cmd->memory_limit, "e.g. 2G, 512M (default: none)");
+  sub->add_option("--done", cmd->done,
+                  "The plan steps done, by number (1,2,5), as given to mars repair: a helper's "
+                  "way back rejoins at a kernel of the steps still to run")
+      ->delimiter(',')
+      ->check(at_least(1));
   sub->add_option("--write-problem", cmd->write_problem,
                   "Also write the observed state as a PDDL problem (for mars validate)");
   sub->footer(

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/done_steps.h"
 #include "cli/json_lines.h"
 #include "cli/kept_until_exit.h"
 #include "core/error.h"
@@ -60,19 +61,6 @@ reactive::RepairQuery query_defaults(const RepairCommand& cmd) {
   return query;
 }
 
-// The steps done (1-based numbers) as one flag per plan step. `where` names the option or key.
-std::vector<char> done_flags(const std::vector<int>& steps, int plan_length,
-                             const std::string& where) {
-  std::vector<char> done(plan_length, 0);
-  for (int step : steps) {
-    if (step < 1 || step > plan_length)
-      throw UsageError(
-          fmt::format("{}: step {} is not a step of the plan (1 .. {})", where, step, plan_length));
-    done[step - 1] = 1;
-  }
-  return done;
-}
-
 // No answer: 23 when the time limit stopped the online search or the replanning (as
 // `mars plan` out of time), else 12. `seconds` is how long reactive::repair took; its
 // ResourceLimits start with the call, so a search stopped at or after the limit was stopped
@@ -109,19 +97,7 @@ nlohmann::json answer_line(const reactive::RepairContext& context,
     take_int("failed_step", query.failed_step);
     take_int("step", query.at_step);
     if (auto it = state.find("done"); it != state.end()) {
-      std::vector<int> steps;
-      if (!it->is_array())
-        throw InputError::in_file(where, "key 'done': expected a list of step numbers");
-      for (const auto& k : *it) {
-        if (!k.is_number_integer())
-          throw InputError::in_file(where, "key 'done': expected a list of step numbers");
-        steps.push_back(k.get<int>());
-      }
-      try {
-        query.done = done_flags(steps, context.ts().plan_length(), "key 'done'");
-      } catch (const UsageError& e) {
-        throw InputError::in_file(where, e.what());
-      }
+      query.done = done_flags_of_key(*it, context.ts().plan_length(), where);
       state.erase(it);
     }
     if (auto it = state.find("rejoin"); it != state.end()) {

@@ -1,5 +1,7 @@
 #include "cli/party_options.h"
 
+#include "cli/commands.h"
+
 namespace mars::cli {
 
 void add_party_options(CLI::App& sub, PartyFlags& flags) {

@@ -345,7 +345,13 @@ void ReactivePlanner::answer_help(const HelpRequestBody& request, const std::str
         &ctx,
         ctx.observations().read(atoms_as_observed(request.state), "the help request of " + from),
         party_.name()};
-    AssistRequest asked{from, request.fluents, "the help request of " + from};
+    AssistRequest asked;
+    asked.from = from;
+    asked.fluents = request.fluents;
+    asked.source = "the help request of " + from;
+    // Every party follows the same progress: the helper's way back rejoins at a kernel of
+    // the steps still to run.
+    if (!party_.plan->progress().done_first()) asked.done = party_.plan->progress().done_flags();
     AssistOptions assist_options;
     assist_options.policy = party_.options.policy;
     assist_options.time_limit_s = party_.options.reactive_time_limit_s;

@@ -11,6 +11,7 @@
 #include "planner/plan.h"
 #include "reactive/agents/team.h"
 #include "reactive/tprime/kernel_distance.h"
+#include "reactive/tprime/rejoins.h"
 
 namespace mars::reactive {
 
@@ -185,9 +186,31 @@ std::vector<sas::Fact> own_goals(const TransitionSystem& ts, const Team& team, i
   return out;
 }
 
+// The steps done once the helper has run `path`: `done`, and each of the helper's steps
+// still to run that the path ran (the first such step of its operator, in plan order), as
+// long as the plan's order allows that set; else `done` as given. Empty stays empty.
+std::vector<char> done_after_path(const TransitionSystem& ts, const std::vector<char>& done,
+                                  const std::vector<int>& path) {
+  if (done.empty() || static_cast<int>(done.size()) != ts.plan_length()) return done;
+  std::vector<char> after = done;
+  for (int op : path)
+    for (int i = 0; i < ts.plan_length(); ++i)
+      if (!after[i] && ts.plan.operators[i] == op) {
+        after[i] = 1;
+        break;
+      }
+  if (after == done) return done;
+  try {
+    (void)Rejoins::of_done(ts, after);
+    return after;
+  } catch (const UsageError&) {
+    return done;  // the path ran a step out of the plan's order: it is not that step
+  }
+}
+
 HelperAnswer answer_of(const HelperInput& helper, const Team& team,
-                       const std::vector<sas::Fact>& target, const AssistOptions& options,
-                       ResourceLimits& limits) {
+                       const std::vector<sas::Fact>& target, const std::vector<char>& done,
+                       const AssistOptions& options, ResourceLimits& limits) {
   const RepairContext& ctx = *helper.context;
   const TransitionSystem& ts = ctx.ts();
   Timer timer;
@@ -226,6 +249,7 @@ HelperAnswer answer_of(const HelperInput& helper, const Team& team,
   back_query.online_budget = options.online_budget;
   back_query.time_limit_s = options.time_limit_s;
   back_query.find_help = false;
+  back_query.done = done_after_path(ts, done, path.ops);
   RepairAnswer back = repair(ctx, back_query);
   out.expanded += back.expanded;
   if (back_on_plan(back)) {
@@ -284,7 +308,8 @@ HelperAnswer answer_request(const AssistRequest& request, const HelperInput& hel
     return out;
   }
   try {
-    return answer_of(helper, team, request_facts(ts.task, team, asker, request), options, limits);
+    return answer_of(helper, team, request_facts(ts.task, team, asker, request), request.done,
+                     options, limits);
   } catch (const InputError& e) {
     out.reason = e.what();
     return out;
@@ -337,7 +362,7 @@ AssistAnswer assist(const AssistRequest& request, const std::vector<HelperInput>
   if (!request.nobody_can_help) {
     const std::vector<sas::Fact> target = request_facts(first.task, team, asker, request);
     for (const HelperInput& h : helpers)
-      out.helpers.push_back(answer_of(h, team, target, options, limits));
+      out.helpers.push_back(answer_of(h, team, target, request.done, options, limits));
   }
   std::vector<HelpOffer> offers;
   for (const HelperAnswer& h : out.helpers) offers.push_back(offer_of(h));

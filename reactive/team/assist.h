@@ -27,6 +27,9 @@ struct AssistRequest {
   // The asker's repair proved that no other agent can help (status no-helper): nobody is
   // asked, the team replans.
   bool nobody_can_help = false;
+  // Per plan step, whether it is done (the team's progress, when the steps done are not the
+  // plan's first ones); empty: the helper's way back infers them from the state.
+  std::vector<char> done = {};
 };
 
 // One helper: its T' (built on its team plan file) and what it observes now.

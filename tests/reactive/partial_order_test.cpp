@@ -11,12 +11,15 @@
 #include "parser/parser.h"
 #include "planner/plan.h"
 #include "reactive/observation/observation.h"
+#include "reactive/observation/reground.h"
 #include "reactive/repair/repair.h"
+#include "reactive/team/assist.h"
 #include "reactive/team/schedule.h"
 #include "reactive/tprime/rejoins.h"
 #include "tests/reactive/world.h"
 #include "tests/support/test_support.h"
 #include "validate/execution.h"
+#include "validate/validator.h"
 
 using namespace mars;
 using namespace mars::reactive;
@@ -245,4 +248,85 @@ TEST_CASE("logistics00 p05: the airplane asks for the broken link, and the truck
   const RepairAnswer again = repair(ctx, untold);
   REQUIRE(again.help.size() == 1);
   CHECK(again.help[0].atom == "(at obj22 apt2)");
+}
+
+TEST_CASE(
+    "logistics00 p05: a helper whose help is its own next step, the team ahead of the plan's "
+    "order, gets back onto the steps still to run when told which are done",
+    "[reactive][partial-order][team][benchmarks]") {
+  BENCHMARKS_OR_SKIP(root);
+  const auto domain = *root / "logistics00/domain.pddl";
+  const auto problem = *root / "logistics00/p05.pddl";
+  const auto planned = test::plan_pddl(domain, problem);
+  REQUIRE(planned);
+  const std::vector<std::string> actions = actions_of(*planned);
+  const std::vector<std::string> team = {"tru1", "tru2", "tru3", "apn1"};
+  ExtendOptions options;
+  options.team = team;
+  options.agent = "tru3";
+  const TransitionSystem helper_ts = extend(planned->task, planned->plan, options, planned->pddl);
+  const RepairContext helper(helper_ts);
+  const int n = helper_ts.plan_length();
+  // tru3's first load is not done; every step before it is, and so is every later step of
+  // the other agents that the plan's order lets run before it (they are ahead, some so far
+  // that what their first steps made true was used since: the state alone does not show
+  // which steps ran).
+  int load = -1;
+  for (int i = 0; i < n && load < 0; ++i)
+    if (actions[i].rfind("(load-truck ", 0) == 0 && actions[i].find(" tru3 ") != std::string::npos)
+      load = i;
+  REQUIRE(load >= 0);
+  std::vector<char> done(n, 0);
+  for (int i = 0; i < load; ++i) done[i] = 1;
+  int ahead = -1;
+  for (int j = load + 1; j < n; ++j) {
+    if (actions[j].find("tru3") != std::string::npos) continue;
+    std::vector<char> candidate = done;
+    candidate[j] = 1;
+    try {
+      (void)Rejoins::of_done(helper_ts, candidate);
+      if (ahead < 0) ahead = j;
+      done = candidate;
+    } catch (const UsageError&) {
+    }
+  }
+  REQUIRE(ahead > load);
+  INFO("done: " << std::count(done.begin(), done.end(), 1) << " of " << n << ", load " << load);
+  std::vector<int> steps;
+  for (int i = 0; i < n; ++i)
+    if (done[i]) steps.push_back(i);
+  const std::vector<std::string> world = world_after(domain, problem, actions, steps);
+  // The load's add: what another agent asks tru3 for.
+  std::size_t pos = 0;
+  const pddl::AtomText step = pddl::read_atom(actions[load], pos, "action");
+  const std::string fluent = "(in " + step.args[0] + " tru3)";
+  const std::string asker = actions[ahead].find("apn1") != std::string::npos ? "apn1" : "tru1";
+
+  AssistRequest request;
+  request.from = asker;
+  request.fluents = {fluent};
+  request.done = done;
+  const std::vector<HelperInput> helpers = {
+      {&helper, helper.observations().read(test::observed(world), "the team's world"), "tru3"}};
+  ResourceLimits limits(std::nullopt, std::nullopt);
+  const AssistAnswer answer = assist(request, helpers, {}, limits);
+  REQUIRE(answer.status == AssistStatus::Helped);
+  const HelperAnswer& h = answer.helpers[answer.chosen];
+  // Its path is the load, and its way back is the steps still to run: nothing in front.
+  REQUIRE(h.path.size() == 1);
+  CHECK(planner::pddl_action(helper_ts.task.operators[h.path[0]].name) == actions[load]);
+  REQUIRE(h.back);
+  CHECK(h.back->status == RepairStatus::OnPlan);
+  CHECK(answer.complete);
+  // The continuation (the help, then every step not done) reaches the goal on the PDDL.
+  const pddl::ParsedTask observed_task =
+      pddl::load_task_text(planned->pddl.domain, planned->pddl.domain_file,
+                           problem_from_state(planned->pddl, world), "observed.pddl");
+  std::string plan;
+  for (const std::string& a : answer.continuation) plan += a + "\n";
+  const auto report =
+      validate::validate_plan_text(observed_task.domain, observed_task.problem, plan, "help.plan");
+  INFO((report.issues.empty() ? std::string() : report.issues[0].message));
+  CHECK(report.valid);
+  CHECK(answer.continuation.size() == static_cast<std::size_t>(n - steps.size()));
 }
