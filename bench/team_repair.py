@@ -38,7 +38,8 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "examples" / "executor"))
 from pddl_world import World, atom_text, parse_atom, typed_list  # noqa: E402
 
-AGENTS = {"rovers": "rover", "satellite": "satellite", "logistics00": "truck,airplane"}
+AGENTS = {"rovers": "rover", "satellite": "satellite", "logistics00": "truck,airplane",
+          "depot": "truck,hoist"}
 
 
 def mars(args, binary, stdin=None):
@@ -165,7 +166,7 @@ def main():
                     help="the mars that validates (default --mars); keep it fixed across binaries")
     ap.add_argument("--benchmarks",
                     default=os.environ.get("MARS_BENCHMARKS_DIR", str(ROOT.parent / "shared" / "benchmarks")))
-    ap.add_argument("--domains", default="rovers,satellite,logistics00")
+    ap.add_argument("--domains", default="rovers,satellite,logistics00,depot")
     ap.add_argument("--problems", default="p04,p05,p06,p07,p08")
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--first-seed", type=int, default=1)
@@ -220,14 +221,16 @@ def main():
                     own_later = [s for s in steps if s["time"] >= cut and s["agent"] == ahead]
                     done += own_later[:extra]
                     done.sort(key=lambda s: s["step"])
-                    # The done steps, in plan order, in the PDDL world: one that cannot run
-                    # there means the agent could not be that far ahead; drop its extras.
-                    ok = True
-                    for s in done:
-                        changed, _ = world.run(s["action"])
-                        if changed is None:
-                            ok = False
-                            break
+                    # The done steps, in plan order, in the PDDL world, then the others: one
+                    # that cannot run there means the agent could not be that far ahead (the
+                    # schedule keeps it behind a step that needs what it would undo); drop
+                    # its extras.
+                    ok = all(world.run(s["action"])[0] is not None for s in done)
+                    if ok:
+                        rest = World(domain_text, problem.read_text())
+                        rest.state = set(world.state)
+                        ok = all(rest.run(s["action"])[0] is not None
+                                 for s in steps if s not in done)
                     if not ok:
                         world = World(domain_text, problem.read_text())
                         done = sorted([s for s in steps if s["time"] < cut], key=lambda s: s["step"])

@@ -90,12 +90,14 @@ std::vector<sas::Fact> request_facts(const sas::Task& task, const Team& team, in
           "fluent '{}' is no value of a state variable of the task (static, unknown, or "
           "irrelevant to the goal): no agent can be asked to change it",
           atom));
+    // Another agent's actions must touch it. The asker need not: what the rest of the plan
+    // needs on another agent's own variable (a goal it cannot reach, the position a later
+    // step of the other agent needs) is asked of that agent.
     const auto& agents = team.touched_by[found->var];
-    const bool asker_touches = std::find(agents.begin(), agents.end(), asker) != agents.end();
-    if (!asker_touches || agents.size() < 2)
-      throw bad(fmt::format(
-          "fluent '{}' is on a variable {} does not share with another agent of the team", atom,
-          team.agents[asker]));
+    if (std::none_of(agents.begin(), agents.end(), [&](int a) { return a != asker; }))
+      throw bad(
+          fmt::format("fluent '{}' is on a variable no agent of the team but {} reads or changes",
+                      atom, team.agents[asker]));
     out.push_back(*found);
   }
   return out;
