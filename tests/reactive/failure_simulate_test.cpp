@@ -127,7 +127,7 @@ TEST_CASE("a failure model's world on benchmark domains keeps their mutex groups
     WARN("benchmark folder absent (MARS_BENCHMARKS_DIR): skipped");
     return;
   }
-  for (const char* name : {"logistics00", "rovers", "satellite"}) {
+  for (const char* name : {"logistics00", "rovers", "satellite", "depot"}) {
     INFO(name);
     const auto pddl = pddl_of(*benchmarks / name / "domain.pddl", *benchmarks / name / "p01.pddl");
     check_runs(pddl, mars_file(std::string("domains/") + name + "/failures.json"), 6);
