@@ -13,6 +13,10 @@
 #include "core/progress.h"
 #include "planner/plan_file.h"
 #include "planner/search.h"
+#include "planner/temporal/ipc_text.h"
+#include "planner/temporal/plan_check.h"
+#include "planner/temporal/snap_actions.h"
+#include "planner/temporal/temporal_solve.h"
 #include "reactive/agents/team.h"
 #include "reactive/team/schedule.h"
 #include "reactive/team/team_json.h"
@@ -44,6 +48,9 @@ struct PlanOptions {
   std::vector<std::string> keep_static;
   reactive::AgentSpec agents;
   std::string team_dir;  // one plan.json per agent, for each agent's own T'
+  // Temporal tasks (durative actions) only.
+  double epsilon = planner::temporal::kDefaultEpsilon;
+  std::string temporal_strategy = "auto";
   bool team() const { return !agents.empty() || !team_dir.empty(); }
 };
 
@@ -107,6 +114,93 @@ class TeamFolder {
   std::string path_;
   bool made_ = false;
 };
+
+// What `mars plan` computed before the search, for the temporal path to finish the job.
+struct Prepared {
+  const sas::LoadedTask& loaded;
+  const std::optional<reactive::Team>& team;
+  const planner::SearchConfig& classical;
+  double translate_time;
+  const Timer& total;
+};
+
+// A temporal task (durative actions): the temporal planner, the plan scheduled and checked
+// against the task before anything is written, plan.json with start times and durations,
+// --ipc in the IPC temporal format.
+[[maybe_unused]] ExitCode run_temporal_plan(const PlanOptions& options,
+                                            const sas::TemporalTask& temporal,
+                                            const Prepared& prepared, ResourceLimits& limits,
+                                            OutputSet& outputs, nlohmann::json& summary) {
+  if (options.optimal)
+    throw UsageError("--optimal: mars has no optimal temporal planner (durative actions)");
+  planner::temporal::TemporalConfig config;
+  config.epsilon = options.epsilon;
+  config.strategy = options.temporal_strategy;
+  config.classical = prepared.classical;
+  config.improve = !options.no_improve;
+  config.improve_time = options.improve_time;
+  config.anytime = options.anytime;
+  progress("temporal task: {} durative actions, epsilon {}", temporal.actions.size(),
+           options.epsilon);
+  const planner::temporal::TemporalResult result =
+      planner::temporal::solve_temporal(temporal, config, limits);
+  nlohmann::json search = result.to_json();
+  summary["temporal"] = true;
+  summary["status"] = search["status"];
+  summary["search_time_s"] = result.statistics.search_time_s;
+  summary["expanded"] = result.statistics.expanded;
+  summary["evaluated"] = result.statistics.evaluated;
+  summary["peak_memory_kb"] = peak_rss_bytes() / 1024;
+  if (result.status != planner::SearchStatus::Solved) {
+    progress("no plan: {}", search["status"].get<std::string>());
+    summary["total_time_s"] = prepared.total.seconds();
+    print_summary(summary);
+    return exit_code_of(result.status);
+  }
+  const planner::temporal::SnapActions snaps(temporal);
+  const planner::temporal::TemporalPlan& plan = *result.plan;
+  // Every plan mars prints is valid: a plan that fails its own check is a bug, not output.
+  const planner::temporal::PlanCheck check = planner::temporal::check_plan(snaps, plan);
+  if (!check.valid)
+    throw InternalError(fmt::format("the temporal plan found is not valid at time {}: {}",
+                                    check.time, check.reason));
+  planner::PlanFile file;
+  file.task = temporal.task;
+  file.durative_actions = temporal.actions;
+  file.minimize_makespan = temporal.minimize_makespan;
+  file.temporal_plan = plan;
+  file.plan.operators = planner::temporal::happenings_in_time_order(snaps, plan);
+  for (const int op : file.plan.operators) file.plan.cost += temporal.task.operators[op].cost;
+  search["config"] = {{"strategy", config.strategy},
+                      {"epsilon", config.epsilon},
+                      {"classical", planner::resolve_config(config.classical).to_json()}};
+  search["translate_time_s"] = prepared.translate_time;
+  search["total_time_s"] = prepared.total.seconds();
+  file.search = std::move(search);
+  file.source = prepared.loaded.source;
+  if (prepared.team) {
+    for (const planner::temporal::TemporalStep& s : plan.steps) {
+      const int owner = prepared.team->owner[s.op];
+      file.step_agents.push_back(owner < 0 ? "" : prepared.team->agents[owner]);
+    }
+    // The team section over the happenings in time order: the reactive side's view.
+    stage_team_files(options, *prepared.team, file, outputs, summary);
+  }
+  summary["makespan"] = planner::temporal::written_time(plan.makespan, plan.epsilon);
+  summary["length"] = plan.num_actions();
+  summary["found_by"] = result.found_by;
+  summary["file"] = options.output;
+  if (!options.ipc.empty()) summary["ipc_file"] = options.ipc;
+  outputs.stage(options.output, planner::plan_to_json(file).dump(1) + "\n");
+  if (!options.ipc.empty())
+    outputs.stage(options.ipc, planner::temporal::temporal_plan_to_ipc(snaps, plan));
+  outputs.commit();
+  progress("plan: {} actions, makespan {:.3f}, written to {}", plan.num_actions(), plan.makespan,
+           options.output);
+  summary["total_time_s"] = prepared.total.seconds();
+  print_summary(summary);
+  return ExitCode::Success;
+}
 
 ExitCode run_plan(const PlanOptions& options) {
   const TeamFolder team_folder(options.team_dir);
@@ -293,6 +387,13 @@ void setup_plan(CLI::App& app, ExitCode& result) {
                   "(repeat, or PRED1,PRED2)")
       ->allow_extra_args(false)
       ->delimiter(',');
+  sub->add_option("--epsilon", options->epsilon,
+                  "Temporal tasks: the separation of dependent happenings (default 0.001)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--temporal-strategy", options->temporal_strategy,
+                  "Temporal tasks: auto (the compressed task with the classical search, then "
+                  "the snap search), snap (the snap search only), compressed")
+      ->check(CLI::IsMember({"auto", "snap", "compressed"}));
   add_agent_options(*sub, options->agents);
   sub->add_option("--team-dir", options->team_dir,
                   "With agents: also write DIR/AGENT.json (DIR made if missing), each agent's "

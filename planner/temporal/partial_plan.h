@@ -1,0 +1,51 @@
+// A partial plan as the temporal search grows it: a sequence of happenings (snap actions and
+// instantaneous actions), their causal and threat orderings (OrderLifter), the simple
+// temporal network over their times (the orderings separated by epsilon, each action's
+// duration between its start and its end), and which actions run. A happening that would
+// make the network inconsistent is refused; every step can be taken back.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "planner/temporal/order_lifter.h"
+#include "planner/temporal/snap_actions.h"
+#include "planner/temporal/stn.h"
+
+namespace mars::planner::temporal {
+
+class PartialPlan {
+ public:
+  PartialPlan(const SnapActions& snaps, double epsilon);
+
+  // Appends `op` when the network stays consistent; false (and nothing changed) when not,
+  // or when `op` is the end of an action that does not run or the start of one that does
+  // (an action never overlaps itself). Whether `op` is applicable in the state is the
+  // caller's to check.
+  bool append(int op);
+  void truncate(int steps);  // keeps the first `steps` happenings
+  int size() const { return lifter_.size(); }
+  int op(int step) const { return lifter_.op(step); }
+  double time(int step) const { return stn_.earliest(step); }
+  // The step that started a running action, or -1.
+  int running_start(int action) const { return running_start_[action]; }
+  // For an end, the step of its start; for a start, the step of its end or -1 while it runs.
+  int partner(int step) const { return partner_[step]; }
+  int num_running() const { return num_running_; }
+  // The earliest time at which every happening so far has happened and every running
+  // action could end: a lower bound on the makespan of any plan extending this one.
+  double makespan_bound() const;
+
+ private:
+  const SnapActions& snaps_;
+  double epsilon_;
+  OrderLifter lifter_;
+  SimpleTemporalNetwork stn_;
+  std::vector<std::size_t> marks_;  // the network's mark before each step
+  std::vector<int> running_start_;
+  std::vector<int> partner_;
+  int num_running_ = 0;
+  std::vector<int> preds_;
+};
+
+}  // namespace mars::planner::temporal

@@ -1,0 +1,266 @@
+#include "planner/temporal/snap_search.h"
+
+#include <algorithm>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "planner/int_packer.h"
+#include "planner/open_list.h"
+#include "planner/successor_generator.h"
+#include "planner/temporal/partial_plan.h"
+#include "planner/temporal/temporal_state_registry.h"
+
+namespace mars::planner::temporal {
+namespace {
+
+std::vector<int> domain_sizes(const sas::Task& task) {
+  std::vector<int> sizes;
+  for (const sas::Variable& v : task.variables) sizes.push_back(v.domain_size());
+  return sizes;
+}
+
+// The search itself; snap_search() runs it once.
+class SnapSearch {
+ public:
+  SnapSearch(const SnapActions& snaps, TemporalHeuristic& heuristic, ResourceLimits& limits,
+             const SnapSearchOptions& options)
+      : snaps_(snaps),
+        task_(snaps.task()),
+        heuristic_(heuristic),
+        limits_(limits),
+        options_(options),
+        packer_(domain_sizes(task_)),
+        registry_(packer_),
+        generator_(task_),
+        partial_(snaps, options.epsilon),
+        packed_(packer_.num_words()) {}
+
+  SnapSearchResult run();
+
+ private:
+  struct Node {
+    int parent;
+    int op;
+    int depth;
+  };
+  struct Entry {
+    int parent;
+    int op;
+  };
+  class Queue {
+   public:
+    bool empty() const { return by_h_.empty() && by_f_.empty(); }
+    void push(int weight, int g, int h, const Entry& e) {
+      if (weight == 0)
+        by_h_.push(h, e);
+      else
+        by_f_.push(static_cast<long long>(g) + static_cast<long long>(weight) * h, h, e);
+    }
+    Entry pop() { return by_f_.empty() ? by_h_.pop() : by_f_.pop(); }
+
+   private:
+    BucketOpenList<Entry> by_h_;
+    HeapOpenList<Entry> by_f_;
+  };
+
+  // values_ and running_ := the state of `id`.
+  void load(int id);
+  // The state after `op` in values_/running_ into next_values_/next_running_; false when it
+  // leaves a running action's invariant broken (or `op` does not fit the running set).
+  bool successor(int op);
+  // The partial plan := the path to `id`.
+  void sync_to(int id);
+  bool is_goal() const;
+  void expand(int id, int h);
+  std::vector<int> path_to(int id) const;
+
+  const SnapActions& snaps_;
+  const sas::Task& task_;
+  TemporalHeuristic& heuristic_;
+  ResourceLimits& limits_;
+  SnapSearchOptions options_;
+  IntPacker packer_;
+  TemporalStateRegistry registry_;
+  SuccessorGenerator generator_;
+  PartialPlan partial_;
+  std::vector<int> path_nodes_;  // the node of each prefix of partial_ (index = depth)
+  std::vector<Node> nodes_;
+  Queue queues_[2];  // all successors, preferred successors
+  long long turns_[2] = {0, 0};
+  std::vector<PackedWord> packed_;
+  int loaded_ = -1;
+  std::vector<int> values_, running_, next_values_, next_running_, applicable_;
+  std::vector<char> preferred_flags_;
+  SnapSearchResult result_;
+  int best_h_ = TemporalHeuristic::kDeadEnd;
+  bool pruned_ = false;  // anything pruned by the network or the bound: exhaustion proves nothing
+};
+
+void SnapSearch::load(int id) {
+  if (loaded_ == id) return;
+  registry_.unpack(id, values_, running_);
+  loaded_ = id;
+}
+
+bool SnapSearch::successor(int op) {
+  const int action = snaps_.action_of(op);
+  const SnapKind kind = snaps_.kind(op);
+  const bool runs = action >= 0 && std::binary_search(running_.begin(), running_.end(), action);
+  if (kind == SnapKind::End && !runs) return false;
+  if (kind == SnapKind::Start && runs) return false;
+  next_values_ = values_;
+  for (const sas::Effect& e : task_.operators[op].effects) {
+    bool fires = true;
+    for (const sas::Fact& c : e.conditions)
+      if (values_[c.var] != c.value) fires = false;
+    if (fires) next_values_[e.var] = e.value;
+  }
+  next_running_ = running_;
+  if (kind == SnapKind::Start)
+    next_running_.insert(std::lower_bound(next_running_.begin(), next_running_.end(), action),
+                         action);
+  else if (kind == SnapKind::End)
+    next_running_.erase(std::lower_bound(next_running_.begin(), next_running_.end(), action));
+  for (const int a : next_running_)
+    if (!snaps_.invariant_holds(a, next_values_)) return false;
+  return true;
+}
+
+void SnapSearch::sync_to(int id) {
+  std::vector<int> chain;  // nodes below the common prefix, deepest first
+  int k = id;
+  while (k >= 0) {
+    const int depth = nodes_[k].depth;
+    if (depth < static_cast<int>(path_nodes_.size()) && path_nodes_[depth] == k) break;
+    chain.push_back(k);
+    k = nodes_[k].parent;
+  }
+  const int keep = k < 0 ? 0 : nodes_[k].depth + 1;  // path_nodes_ entries kept
+  path_nodes_.resize(keep);
+  partial_.truncate(keep == 0 ? 0 : keep - 1);
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    if (nodes_[*it].parent >= 0 && !partial_.append(nodes_[*it].op))
+      throw InternalError("temporal search: a partial plan once consistent is not any more");
+    path_nodes_.push_back(*it);
+  }
+}
+
+bool SnapSearch::is_goal() const {
+  if (!running_.empty()) return false;
+  for (const sas::Fact& g : task_.goal)
+    if (values_[g.var] != g.value) return false;
+  return true;
+}
+
+std::vector<int> SnapSearch::path_to(int id) const {
+  std::vector<int> ops;
+  for (int k = id; nodes_[k].parent >= 0; k = nodes_[k].parent) ops.push_back(nodes_[k].op);
+  std::reverse(ops.begin(), ops.end());
+  return ops;
+}
+
+void SnapSearch::expand(int id, int h) {
+  ++result_.expanded;
+  load(id);
+  applicable_.clear();
+  generator_.applicable_operators(values_, applicable_);
+  if (options_.use_preferred)
+    for (const int op : heuristic_.preferred()) preferred_flags_[op] = 1;
+  const int g = nodes_[id].depth + 1;
+  for (const int op : applicable_) {
+    if (!successor(op)) continue;
+    ++result_.generated;
+    queues_[0].push(options_.weight, g, h, {id, op});
+    if (preferred_flags_[op]) queues_[1].push(options_.weight, g, h, {id, op});
+  }
+  if (options_.use_preferred)
+    for (const int op : heuristic_.preferred()) preferred_flags_[op] = 0;
+}
+
+SnapSearchResult SnapSearch::run() {
+  Timer timer;
+  preferred_flags_.assign(task_.num_operators(), 0);
+  values_ = task_.initial_state;
+  running_.clear();
+  packer_.pack(values_, packed_.data());
+  const int root = registry_.insert(packed_.data(), running_).first;
+  nodes_.push_back({-1, -1, 0});
+  path_nodes_.push_back(root);
+  loaded_ = root;
+  auto finish = [&](SnapSearchEnd end) {
+    result_.end = end;
+    result_.seconds = timer.seconds();
+    return result_;
+  };
+  if (is_goal()) return finish(SnapSearchEnd::Found);
+  ++result_.evaluated;
+  const int h0 = heuristic_.evaluate(values_, running_);
+  if (h0 == TemporalHeuristic::kDeadEnd) return finish(SnapSearchEnd::Unsolvable);
+  best_h_ = h0;
+  progress("{}: initial h {}", options_.name, h0);
+  expand(root, h0);
+  std::vector<int> child_values, child_running;
+  long long polls = 0;
+  while (true) {
+    // By the clock every few pops: one pop can cost milliseconds on a large task.
+    if (++polls % 32 == 0 && (result_.limit = limits_.check_now()) != LimitHit::None)
+      return finish(SnapSearchEnd::Limit);
+    int q = -1;
+    for (int i = 0; i < 2; ++i)
+      if (!queues_[i].empty() && (q < 0 || turns_[i] < turns_[q])) q = i;
+    if (q < 0) return finish(pruned_ ? SnapSearchEnd::Exhausted : SnapSearchEnd::Unsolvable);
+    ++turns_[q];
+    const Entry e = queues_[q].pop();
+    load(e.parent);
+    if (!successor(e.op)) continue;
+    packer_.pack(next_values_, packed_.data());
+    if (registry_.find(packed_.data(), next_running_) >= 0) continue;
+    sync_to(e.parent);
+    if (!partial_.append(e.op)) {
+      ++result_.stn_pruned;
+      pruned_ = true;
+      continue;
+    }
+    if (partial_.makespan_bound() >= options_.makespan_bound - 1e-9) {
+      ++result_.bound_pruned;
+      pruned_ = true;
+      partial_.truncate(partial_.size() - 1);
+      continue;
+    }
+    const int id = registry_.insert(packed_.data(), next_running_).first;
+    nodes_.push_back({e.parent, e.op, nodes_[e.parent].depth + 1});
+    path_nodes_.push_back(id);
+    child_values.swap(next_values_);
+    child_running.swap(next_running_);
+    values_.swap(child_values);
+    running_.swap(child_running);
+    loaded_ = id;
+    if (is_goal()) {
+      result_.snaps = path_to(id);
+      progress("{}: plan of {} happenings, {} expanded, {} evaluated, {} pruned by the network",
+               options_.name, result_.snaps.size(), result_.expanded, result_.evaluated,
+               result_.stn_pruned);
+      return finish(SnapSearchEnd::Found);
+    }
+    ++result_.evaluated;
+    const int h = heuristic_.evaluate(values_, running_);
+    if (h == TemporalHeuristic::kDeadEnd) continue;
+    if (h < best_h_) {
+      best_h_ = h;
+      turns_[1] -= options_.boost;
+      verbose("{}: h {} after {} expanded, {} evaluated", options_.name, h, result_.expanded,
+              result_.evaluated);
+    }
+    expand(id, h);
+  }
+}
+
+}  // namespace
+
+SnapSearchResult snap_search(const SnapActions& snaps, TemporalHeuristic& heuristic,
+                             ResourceLimits& limits, const SnapSearchOptions& options) {
+  SnapSearch search(snaps, heuristic, limits, options);
+  return search.run();
+}
+
+}  // namespace mars::planner::temporal

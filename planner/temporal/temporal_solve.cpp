@@ -1,0 +1,226 @@
+#include "planner/temporal/temporal_solve.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/progress.h"
+#include "planner/sub_limits.h"
+#include "planner/temporal/action_elimination.h"
+#include "planner/temporal/compressed_task.h"
+#include "planner/temporal/plan_check.h"
+#include "planner/temporal/snap_search.h"
+#include "planner/temporal/temporal_heuristic.h"
+
+namespace mars::planner::temporal {
+namespace {
+
+std::string status_text(SearchStatus status) {
+  SearchResult r;
+  r.status = status;
+  return r.to_json()["status"].get<std::string>();
+}
+
+SearchStatus status_of(LimitHit hit) {
+  return hit == LimitHit::Memory ? SearchStatus::OutOfMemory : SearchStatus::OutOfTime;
+}
+
+// Plans as they are found, the best kept, each phase recorded.
+class Incumbent {
+ public:
+  Incumbent(const SnapActions& snaps, double epsilon) : snaps_(snaps), epsilon_(epsilon) {}
+
+  // Schedules `sequence` and checks it; a plan that fails the check (rounding the times can
+  // bring interfering happenings too close) is scheduled again with wider separations.
+  std::optional<TemporalPlan> make_plan(const std::vector<int>& sequence) const {
+    const double round_to = time_resolution(epsilon_);
+    for (const double separation : {epsilon_, epsilon_ + round_to, 2 * epsilon_ + round_to}) {
+      std::optional<TemporalPlan> plan = schedule(snaps_, sequence, separation, round_to);
+      if (!plan) return std::nullopt;
+      plan->epsilon = epsilon_;
+      const PlanCheck check = check_plan(snaps_, *plan);
+      if (check.valid) return plan;
+      verbose("schedule with separation {} fails the check at {}: {}", separation, check.time,
+              check.reason);
+    }
+    return std::nullopt;
+  }
+
+  // Records a phase; returns whether its plan is the best so far.
+  bool record(const std::string& phase, const std::optional<TemporalPlan>& plan,
+              nlohmann::json detail = nlohmann::json::object()) {
+    bool better = false;
+    if (plan && (!best_ || plan->makespan < best_->makespan - 1e-9 ||
+                 (plan->makespan <= best_->makespan + 1e-9 &&
+                  plan->num_actions() < best_->num_actions()))) {
+      best_ = plan;
+      found_by_ = phase;
+      better = true;
+    }
+    detail["phase"] = phase;
+    detail["makespan"] = plan ? nlohmann::json(plan->makespan) : nlohmann::json(nullptr);
+    if (plan) detail["actions"] = plan->num_actions();
+    detail["best_makespan"] = best_ ? nlohmann::json(best_->makespan) : nlohmann::json(nullptr);
+    detail["time_s"] = timer_.seconds();
+    phases_.push_back(std::move(detail));
+    if (better)
+      progress("{}: {} actions, makespan {:.3f}", phase, plan->num_actions(), plan->makespan);
+    return better;
+  }
+
+  const std::optional<TemporalPlan>& best() const { return best_; }
+  const std::string& found_by() const { return found_by_; }
+  nlohmann::json& phases() { return phases_; }
+
+ private:
+  const SnapActions& snaps_;
+  double epsilon_;
+  Timer timer_;
+  std::optional<TemporalPlan> best_;
+  std::string found_by_;
+  nlohmann::json phases_ = nlohmann::json::array();
+};
+
+void add_statistics(SearchStatistics& total, const SnapSearchResult& r) {
+  total.expanded += r.expanded;
+  total.evaluated += r.evaluated;
+  total.generated += r.generated;
+  total.search_time_s += r.seconds;
+}
+
+nlohmann::json snap_detail(const SnapSearchResult& r) {
+  return {{"expanded", r.expanded},
+          {"evaluated", r.evaluated},
+          {"pruned_by_network", r.stn_pruned},
+          {"pruned_by_bound", r.bound_pruned},
+          {"search_time_s", r.seconds}};
+}
+
+// Improves the incumbent's plan in the budget of `limits`.
+void improve(const SnapActions& snaps, TemporalHeuristic& heuristic, const TemporalConfig& config,
+             ResourceLimits& limits, Incumbent& incumbent, SearchStatistics& statistics) {
+  TemporalPlan eliminated = eliminate_actions(snaps, *incumbent.best(), limits);
+  incumbent.record("action-elimination", incumbent.make_plan(eliminated.snaps));
+  // Snap searches bounded by the best makespan: each plan they find is shorter.
+  for (int round = 0; limits.check_now() == LimitHit::None; ++round) {
+    SnapSearchOptions options;
+    options.epsilon = config.epsilon;
+    options.makespan_bound = incumbent.best()->makespan;
+    options.name = "bounded temporal search";
+    const SnapSearchResult r = snap_search(snaps, heuristic, limits, options);
+    add_statistics(statistics, r);
+    if (r.end != SnapSearchEnd::Found) {
+      nlohmann::json detail = snap_detail(r);
+      detail["bound"] = options.makespan_bound;
+      incumbent.record("bounded-snap-search", std::nullopt, std::move(detail));
+      break;
+    }
+    std::optional<TemporalPlan> found = incumbent.make_plan(r.snaps);
+    nlohmann::json detail = snap_detail(r);
+    detail["bound"] = options.makespan_bound;
+    const bool better = incumbent.record("bounded-snap-search", found, std::move(detail));
+    if (!found) break;
+    const TemporalPlan shorter = eliminate_actions(snaps, *found, limits);
+    incumbent.record("action-elimination", incumbent.make_plan(shorter.snaps));
+    if (!better && incumbent.best()->makespan >= options.makespan_bound - 1e-9) break;
+  }
+}
+
+}  // namespace
+
+nlohmann::json TemporalResult::to_json() const {
+  nlohmann::json j = {{"status", status_text(status)},
+                      {"expanded", statistics.expanded},
+                      {"evaluated", statistics.evaluated},
+                      {"generated", statistics.generated},
+                      {"search_time_s", statistics.search_time_s},
+                      {"peak_memory_kb", peak_rss_bytes() / 1024}};
+  if (plan) {
+    j["plan_length"] = plan->num_actions();
+    j["makespan"] = plan->makespan;
+    j["found_by"] = found_by;
+  }
+  j["phases"] = phases;
+  return j;
+}
+
+TemporalResult solve_temporal(const sas::TemporalTask& task, const TemporalConfig& config,
+                              ResourceLimits& limits) {
+  if (!(config.epsilon > 0) || !std::isfinite(config.epsilon))
+    throw UsageError(fmt::format("--epsilon must be a positive number (got {})", config.epsilon));
+  if (config.strategy != "auto" && config.strategy != "snap" && config.strategy != "compressed")
+    throw UsageError(fmt::format("unknown temporal strategy '{}' (auto, snap, compressed)",
+                                 config.strategy));
+  const SnapActions snaps(task);
+  Incumbent incumbent(snaps, config.epsilon);
+  TemporalResult result;
+  SearchStatus failure = SearchStatus::Unsolvable;
+  LimitHit hit = LimitHit::None;
+
+  if (config.strategy != "snap") {
+    const CompressedTask compressed = compress(snaps);
+    progress("compressed task: {} operators ({} durative actions cannot be compressed)",
+             compressed.task.num_operators(), compressed.dropped);
+    // "auto" leaves the snap search at least half of a time limit.
+    std::optional<double> share;
+    if (config.strategy == "auto" && limits.time_limit_seconds())
+      share = std::max(0.0, *limits.time_limit_seconds() - limits.elapsed_seconds()) / 2;
+    ResourceLimits sub = limits_within(limits, share);
+    const SearchResult classical = solve(compressed.task, config.classical, sub);
+    nlohmann::json detail = classical.to_json();
+    detail.erase("phases");
+    std::optional<TemporalPlan> plan;
+    if (classical.plan) {
+      plan = incumbent.make_plan(expand_compressed(compressed, snaps, classical.plan->operators));
+      if (!plan) warning("the compressed plan did not schedule into a valid temporal plan");
+    }
+    incumbent.record("compressed-search", plan, std::move(detail));
+    // Only without dropped actions does "no compressed plan" say anything of the task.
+    if (!plan && (compressed.dropped > 0 || classical.status != SearchStatus::Unsolvable))
+      failure = SearchStatus::Incomplete;
+    if (classical.status == SearchStatus::OutOfMemory) failure = SearchStatus::OutOfMemory;
+  }
+  std::optional<TemporalHeuristic> heuristic;
+  if (!incumbent.best() && config.strategy != "compressed" &&
+      (hit = limits.check_now()) == LimitHit::None) {
+    heuristic.emplace(snaps);
+    SnapSearchOptions options;
+    options.epsilon = config.epsilon;
+    const SnapSearchResult r = snap_search(snaps, *heuristic, limits, options);
+    add_statistics(result.statistics, r);
+    std::optional<TemporalPlan> plan;
+    if (r.end == SnapSearchEnd::Found) {
+      plan = incumbent.make_plan(r.snaps);
+      if (!plan) warning("the snap search's plan did not schedule into a valid temporal plan");
+    }
+    incumbent.record("snap-search", plan, snap_detail(r));
+    hit = r.limit;
+    // The snap search is complete (but for an action overlapping itself): its verdict.
+    failure = r.end == SnapSearchEnd::Unsolvable ? SearchStatus::Unsolvable
+                                                 : SearchStatus::Incomplete;
+  }
+  if (!incumbent.best()) {
+    result.status = hit != LimitHit::None ? status_of(hit) : failure;
+    result.phases = std::move(incumbent.phases());
+    return result;
+  }
+  if (config.improve && limits.check_now() == LimitHit::None) {
+    const double used = limits.thread_cpu_used();
+    const std::optional<double> budget =
+        config.anytime ? std::nullopt
+                       : std::optional<double>(config.improve_time.value_or(
+                             std::max(1.0, 0.25 * used)));
+    ResourceLimits sub = limits_within(limits, std::nullopt, budget);
+    if (!heuristic) heuristic.emplace(snaps);
+    improve(snaps, *heuristic, config, sub, incumbent, result.statistics);
+  }
+  result.status = SearchStatus::Solved;
+  result.plan = incumbent.best();
+  result.found_by = incumbent.found_by();
+  result.phases = std::move(incumbent.phases());
+  return result;
+}
+
+}  // namespace mars::planner::temporal
