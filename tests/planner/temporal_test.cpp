@@ -115,7 +115,8 @@ TEST_CASE("rescheduling overlaps two independent actions", "[temporal]") {
   const SnapActions snaps(task);
   // One after the other, as a sequential planner gives them.
   const std::vector<int> sequence = {start_of(task, "move r1 w1 w2"), end_of(task, "move r1 w1 w2"),
-                                     start_of(task, "move r2 w3 w4"), end_of(task, "move r2 w3 w4")};
+                                     start_of(task, "move r2 w3 w4"),
+                                     end_of(task, "move r2 w3 w4")};
   const std::optional<TemporalPlan> plan = schedule(snaps, sequence, 0.001, 0.001);
   REQUIRE(plan);
   REQUIRE(plan->num_actions() == 2);

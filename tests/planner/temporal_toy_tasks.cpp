@@ -61,7 +61,8 @@ sas::TemporalTask match_cellar(int fuses, int matches) {
     unused.push_back(b.boolean(fmt::format("unused(m{})", m + 1), true));
     light.push_back(b.boolean(fmt::format("light(m{})", m + 1), false));
   }
-  for (int f = 0; f < fuses; ++f) mended.push_back(b.boolean(fmt::format("mended(f{})", f + 1), false));
+  for (int f = 0; f < fuses; ++f)
+    mended.push_back(b.boolean(fmt::format("mended(f{})", f + 1), false));
   for (int m = 0; m < matches; ++m)
     b.durative(fmt::format("light_match m{}", m + 1), 5, {{unused[m], 1}}, {}, {},
                {{unused[m], 0}, {light[m], 1}}, {{light[m], 0}});
