@@ -9,7 +9,8 @@ coverage, and the makespan ratio mars/POPF (median) where both solve.
   python3 bench/temporal.py --popf /work/tools/popf/bin/popf --popf-only \\
       --problems p01,p02 --time-limit 30              # POPF itself, to check the reference
 
-The benchmark folder is --benchmarks (default ../shared/benchmarks-temporal beside the
+The benchmark folder is --benchmarks (default $MARS_TEMPORAL_BENCHMARKS_DIR, else
+benchmarks-temporal beside $MARS_BENCHMARKS_DIR, else ../shared/benchmarks-temporal beside the
 source tree); when it is absent the script says so and exits 2. VAL's Validate is found with
 --val, else in /work/tools/VAL (see /work/tools/README.md); without it every plan is checked
 with `mars validate` instead, and the output says so.
@@ -38,6 +39,16 @@ COLUMNS = ["domain", "problem", "solved", "makespan", "actions", "wall_s", "val"
            "cpu_s", "found_by"]
 VAL_CANDIDATES = ["/work/tools/VAL/bin/Validate", "/work/tools/VAL/Validate",
                   "/work/tools/VAL/build/bin/Validate"]
+
+
+def default_benchmarks():
+    """$MARS_TEMPORAL_BENCHMARKS_DIR; else benchmarks-temporal beside $MARS_BENCHMARKS_DIR;
+    else ../shared/benchmarks-temporal beside the source tree."""
+    if os.environ.get("MARS_TEMPORAL_BENCHMARKS_DIR"):
+        return os.environ["MARS_TEMPORAL_BENCHMARKS_DIR"]
+    if os.environ.get("MARS_BENCHMARKS_DIR"):
+        return str(Path(os.environ["MARS_BENCHMARKS_DIR"]).parent / "benchmarks-temporal")
+    return str(ROOT.parent / "shared" / "benchmarks-temporal")
 
 
 def instances(bench_dir, domains, problems):
@@ -182,9 +193,10 @@ def compare(rows, reference, label):
 def main():
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--benchmarks", default=str(ROOT.parent / "shared" / "benchmarks-temporal"))
-    p.add_argument("--reference",
-                   default=str(ROOT.parent / "shared" / "reference" / "popf-temporal.tsv"))
+    p.add_argument("--benchmarks", default=default_benchmarks())
+    p.add_argument("--reference", default="",
+                   help="POPF's figures (default: reference/popf-temporal.tsv beside the "
+                        "benchmark folder)")
     p.add_argument("--mars", default=str(ROOT / "build" / "cli" / "mars"))
     p.add_argument("--val", default="", help="VAL's Validate (default: looked for in /work/tools)")
     p.add_argument("--popf", default="", help="POPF's binary, for --popf-only")
@@ -226,6 +238,8 @@ def main():
             writer.writerow(row)
             f.flush()
             print("\t".join(row[c] for c in COLUMNS), file=sys.stderr)
+    if not args.reference:
+        args.reference = str(bench.parent / "reference" / "popf-temporal.tsv")
     reference = read_tsv(args.reference) if Path(args.reference).exists() else {}
     if not reference:
         print(f"no reference at {args.reference}: no comparison", file=sys.stderr)

@@ -5,7 +5,7 @@
 namespace mars::planner::temporal {
 
 TemporalPlan eliminate_actions(const SnapActions& snaps, const TemporalPlan& plan,
-                               ResourceLimits& limits) {
+                               ResourceLimits& limits, const std::vector<int>* owner) {
   TemporalPlan best = plan;
   const double round_to = time_resolution(plan.epsilon);
   bool changed = true;
@@ -30,7 +30,8 @@ TemporalPlan eliminate_actions(const SnapActions& snaps, const TemporalPlan& pla
         shorter.push_back(best.snaps[k]);
       }
       if (!sequence_runs(snaps, shorter, true)) continue;
-      std::optional<TemporalPlan> scheduled = schedule(snaps, shorter, plan.epsilon, round_to);
+      std::optional<TemporalPlan> scheduled =
+          schedule(snaps, shorter, plan.epsilon, round_to, owner);
       if (!scheduled || scheduled->makespan > best.makespan + 1e-9) continue;
       best = std::move(*scheduled);
       changed = true;

@@ -4,6 +4,8 @@
 // detours a greedy search leaves in its plans).
 #pragma once
 
+#include <vector>
+
 #include "core/limits.h"
 #include "planner/temporal/snap_actions.h"
 #include "planner/temporal/temporal_plan.h"
@@ -12,7 +14,8 @@ namespace mars::planner::temporal {
 
 // `plan` with every droppable action dropped (as `plan` itself when none is); stops early,
 // keeping what it has, when `limits` says so. `plan.snaps` must be its sequence.
+// `owner` as schedule()'s.
 TemporalPlan eliminate_actions(const SnapActions& snaps, const TemporalPlan& plan,
-                               ResourceLimits& limits);
+                               ResourceLimits& limits, const std::vector<int>* owner = nullptr);
 
 }  // namespace mars::planner::temporal

@@ -31,12 +31,13 @@ std::string temporal_plan_to_ipc(const SnapActions& snaps, const TemporalPlan& p
   const int d = decimals(plan.epsilon);
   std::string out;
   for (const TemporalStep& s : plan.steps) {
-    out += fmt::format("{:.{}f}: {}", written_time(s.start, plan.epsilon), d, step_action(snaps, s));
+    out +=
+        fmt::format("{:.{}f}: {}", written_time(s.start, plan.epsilon), d, step_action(snaps, s));
     if (s.action >= 0) out += fmt::format(" [{:.{}f}]", s.duration, d);
     out += "\n";
   }
-  out += fmt::format("; makespan = {:.{}f}, {} actions\n", written_time(plan.makespan, plan.epsilon),
-                     d, plan.num_actions());
+  out += fmt::format("; makespan = {:.{}f}, {} actions\n",
+                     written_time(plan.makespan, plan.epsilon), d, plan.num_actions());
   return out;
 }
 

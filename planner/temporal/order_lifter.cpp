@@ -31,6 +31,13 @@ void OrderLifter::predecessors(int op, std::vector<int>& out) const {
   out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
+int OrderLifter::last_writer(int var) const {
+  const auto& events = events_[var];
+  for (auto it = events.rbegin(); it != events.rend(); ++it)
+    if (it->write) return it->step;
+  return -1;
+}
+
 void OrderLifter::append(int op) {
   const int step = size();
   ops_.push_back(op);

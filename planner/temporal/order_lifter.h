@@ -24,6 +24,8 @@ class OrderLifter {
   void append(int op);
   int size() const { return static_cast<int>(ops_.size()); }
   int op(int step) const { return ops_[step]; }
+  // The step that last wrote `var`, or -1 (the initial state's value).
+  int last_writer(int var) const;
   // Removes the steps from `steps` on.
   void truncate(int steps);
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "planner/temporal/order_lifter.h"
@@ -16,7 +17,9 @@ namespace mars::planner::temporal {
 
 class PartialPlan {
  public:
-  PartialPlan(const SnapActions& snaps, double epsilon);
+  // `owner` (per operator: its agent, or -1; null: no agents) makes each agent do one
+  // action at a time: a start of an agent's action comes after the end of its last one.
+  PartialPlan(const SnapActions& snaps, double epsilon, const std::vector<int>* owner = nullptr);
 
   // Appends `op` when the network stays consistent; false (and nothing changed) when not,
   // or when `op` is the end of an action that does not run or the start of one that does
@@ -35,6 +38,10 @@ class PartialPlan {
   // The earliest time at which every happening so far has happened and every running
   // action could end: a lower bound on the makespan of any plan extending this one.
   double makespan_bound() const;
+  // When each variable took its current value (the time of the step that last wrote it, 0
+  // for the initial state's), and each running action with its start time.
+  void availability(std::vector<double>& available,
+                    std::vector<std::pair<int, double>>& running) const;
 
  private:
   const SnapActions& snaps_;
@@ -46,6 +53,9 @@ class PartialPlan {
   std::vector<int> partner_;
   int num_running_ = 0;
   std::vector<int> preds_;
+  const std::vector<int>* owner_;
+  std::vector<int> agent_last_;     // per agent: the step that ended its last action, or -1
+  std::vector<int> previous_last_;  // per step: its agent's agent_last_ before it (undo)
 };
 
 }  // namespace mars::planner::temporal

@@ -40,7 +40,8 @@ PlanCheck check_plan(const SnapActions& snaps, const TemporalPlan& plan) {
     happenings.push_back({s.start, s.op, i, false});
     if (s.action < 0) continue;
     const sas::DurativeAction& a = snaps.action(s.action);
-    if (s.duration < a.min_duration - kDurationSlack || s.duration > a.max_duration + kDurationSlack)
+    if (s.duration < a.min_duration - kDurationSlack ||
+        s.duration > a.max_duration + kDurationSlack)
       return fail(s.start, fmt::format("step {} ({}): duration {} outside [{}, {}]", i + 1, a.name,
                                        s.duration, a.min_duration, a.max_duration));
     happenings.push_back({s.end(), a.end_operator, i, true});

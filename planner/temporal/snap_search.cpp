@@ -1,12 +1,15 @@
 #include "planner/temporal/snap_search.h"
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 
 #include "core/error.h"
 #include "core/progress.h"
 #include "planner/int_packer.h"
 #include "planner/open_list.h"
 #include "planner/successor_generator.h"
+#include "planner/temporal/makespan_bound.h"
 #include "planner/temporal/partial_plan.h"
 #include "planner/temporal/temporal_state_registry.h"
 
@@ -32,7 +35,7 @@ class SnapSearch {
         packer_(domain_sizes(task_)),
         registry_(packer_),
         generator_(task_),
-        partial_(snaps, options.epsilon),
+        partial_(snaps, options.epsilon, options.owner),
         packed_(packer_.num_words()) {}
 
   SnapSearchResult run();
@@ -71,6 +74,8 @@ class SnapSearch {
   // The partial plan := the path to `id`.
   void sync_to(int id);
   bool is_goal() const;
+  // The relaxed lower bound of the partial plan with next_values_ / next_running_ as state.
+  double relaxed_lower_bound();
   void expand(int id, int h);
   std::vector<int> path_to(int id) const;
 
@@ -91,6 +96,9 @@ class SnapSearch {
   int loaded_ = -1;
   std::vector<int> values_, running_, next_values_, next_running_, applicable_;
   std::vector<char> preferred_flags_;
+  std::optional<MakespanBound> relaxed_bound_;
+  std::vector<double> available_;
+  std::vector<std::pair<int, double>> running_since_;
   SnapSearchResult result_;
   int best_h_ = TemporalHeuristic::kDeadEnd;
   bool pruned_ = false;  // anything pruned by the network or the bound: exhaustion proves nothing
@@ -108,6 +116,11 @@ bool SnapSearch::successor(int op) {
   const bool runs = action >= 0 && std::binary_search(running_.begin(), running_.end(), action);
   if (kind == SnapKind::End && !runs) return false;
   if (kind == SnapKind::Start && runs) return false;
+  if (options_.owner != nullptr && kind != SnapKind::End && (*options_.owner)[op] >= 0) {
+    const int agent = (*options_.owner)[op];
+    for (const int a : running_)
+      if ((*options_.owner)[snaps_.action(a).start_operator] == agent) return false;  // busy
+  }
   next_values_ = values_;
   for (const sas::Effect& e : task_.operators[op].effects) {
     bool fires = true;
@@ -145,6 +158,11 @@ void SnapSearch::sync_to(int id) {
   }
 }
 
+double SnapSearch::relaxed_lower_bound() {
+  partial_.availability(available_, running_since_);
+  return relaxed_bound_->evaluate(next_values_, available_, running_since_);
+}
+
 bool SnapSearch::is_goal() const {
   if (!running_.empty()) return false;
   for (const sas::Fact& g : task_.goal)
@@ -180,6 +198,8 @@ void SnapSearch::expand(int id, int h) {
 SnapSearchResult SnapSearch::run() {
   Timer timer;
   preferred_flags_.assign(task_.num_operators(), 0);
+  if (options_.prune_by_relaxed_bound && std::isfinite(options_.makespan_bound))
+    relaxed_bound_.emplace(snaps_);
   values_ = task_.initial_state;
   running_.clear();
   packer_.pack(values_, packed_.data());
@@ -221,7 +241,8 @@ SnapSearchResult SnapSearch::run() {
       pruned_ = true;
       continue;
     }
-    if (partial_.makespan_bound() >= options_.makespan_bound - 1e-9) {
+    if (partial_.makespan_bound() >= options_.makespan_bound - 1e-9 ||
+        (relaxed_bound_ && relaxed_lower_bound() >= options_.makespan_bound - 1e-9)) {
       ++result_.bound_pruned;
       pruned_ = true;
       partial_.truncate(partial_.size() - 1);

@@ -31,6 +31,10 @@ struct SnapSearchOptions {
   // Partial plans whose makespan bound (PartialPlan::makespan_bound) reaches this are
   // pruned: an anytime search for a shorter plan than one found.
   double makespan_bound = std::numeric_limits<double>::infinity();
+  // With a bound: the relaxed lower bound on the makespan (makespan_bound.h) prunes too.
+  bool prune_by_relaxed_bound = true;
+  // Per operator its agent or -1 (null: no agents): an agent does one action at a time.
+  const std::vector<int>* owner = nullptr;
   // Progress lines on stderr under this name.
   const char* name = "temporal search";
 };
@@ -44,8 +48,8 @@ struct SnapSearchResult {
   long long expanded = 0;
   long long evaluated = 0;
   long long generated = 0;
-  long long stn_pruned = 0;  // successors whose orderings or durations were inconsistent
-  long long bound_pruned = 0;
+  long long stn_pruned = 0;    // successors whose orderings or durations were inconsistent
+  long long bound_pruned = 0;  // by the partial plan's own bound or the relaxed one
   double seconds = 0;
 };
 

@@ -11,8 +11,7 @@ sas::Task relaxed_snap_task(const SnapActions& snaps) {
   sas::Task relaxed = snaps.task();
   const int base = relaxed.num_variables();
   const int n = snaps.num_actions();
-  for (int a = 0; a < n; ++a)
-    relaxed.variables.push_back({"started", -1, {"idle", "started"}});
+  for (int a = 0; a < n; ++a) relaxed.variables.push_back({"started", -1, {"idle", "started"}});
   for (int a = 0; a < n; ++a) relaxed.variables.push_back({"ended", -1, {"due", "ended"}});
   relaxed.initial_state.resize(base + 2 * n, 0);
   for (int a = 0; a < n; ++a) relaxed.initial_state[base + n + a] = 1;

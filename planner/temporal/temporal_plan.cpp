@@ -22,8 +22,9 @@ double time_resolution(double epsilon) {
 }
 
 std::optional<TemporalPlan> schedule(const SnapActions& snaps, const std::vector<int>& sequence,
-                                     double epsilon, double round_to) {
-  PartialPlan partial(snaps, epsilon);
+                                     double epsilon, double round_to,
+                                     const std::vector<int>* owner) {
+  PartialPlan partial(snaps, epsilon, owner);
   for (const int op : sequence)
     if (!partial.append(op)) return std::nullopt;
   if (partial.num_running() > 0) return std::nullopt;

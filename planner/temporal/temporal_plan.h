@@ -33,9 +33,11 @@ struct TemporalPlan {
 // Schedules `snaps` (a sequence of happenings in which every start is ended) at their
 // earliest times; nullopt when its orderings and durations are inconsistent, or an end has
 // no running start. Times are rounded to multiples of `round_to` (0: not rounded), which
-// keeps the separations whole when they are written with that many decimals.
+// keeps the separations whole when they are written with that many decimals. With `owner`
+// (per operator: its agent or -1), each agent's actions follow one another.
 std::optional<TemporalPlan> schedule(const SnapActions& snaps, const std::vector<int>& sequence,
-                                     double epsilon, double round_to);
+                                     double epsilon, double round_to,
+                                     const std::vector<int>* owner = nullptr);
 
 // The precision times are written with: 0.001 (three decimals), or finer for a finer
 // epsilon.

@@ -30,14 +30,15 @@ SearchStatus status_of(LimitHit hit) {
 // Plans as they are found, the best kept, each phase recorded.
 class Incumbent {
  public:
-  Incumbent(const SnapActions& snaps, double epsilon) : snaps_(snaps), epsilon_(epsilon) {}
+  Incumbent(const SnapActions& snaps, double epsilon, const std::vector<int>* owner)
+      : snaps_(snaps), epsilon_(epsilon), owner_(owner) {}
 
   // Schedules `sequence` and checks it; a plan that fails the check (rounding the times can
   // bring interfering happenings too close) is scheduled again with wider separations.
   std::optional<TemporalPlan> make_plan(const std::vector<int>& sequence) const {
     const double round_to = time_resolution(epsilon_);
     for (const double separation : {epsilon_, epsilon_ + round_to, 2 * epsilon_ + round_to}) {
-      std::optional<TemporalPlan> plan = schedule(snaps_, sequence, separation, round_to);
+      std::optional<TemporalPlan> plan = schedule(snaps_, sequence, separation, round_to, owner_);
       if (!plan) return std::nullopt;
       plan->epsilon = epsilon_;
       const PlanCheck check = check_plan(snaps_, *plan);
@@ -77,6 +78,7 @@ class Incumbent {
  private:
   const SnapActions& snaps_;
   double epsilon_;
+  const std::vector<int>* owner_;
   Timer timer_;
   std::optional<TemporalPlan> best_;
   std::string found_by_;
@@ -101,13 +103,15 @@ nlohmann::json snap_detail(const SnapSearchResult& r) {
 // Improves the incumbent's plan in the budget of `limits`.
 void improve(const SnapActions& snaps, TemporalHeuristic& heuristic, const TemporalConfig& config,
              ResourceLimits& limits, Incumbent& incumbent, SearchStatistics& statistics) {
-  TemporalPlan eliminated = eliminate_actions(snaps, *incumbent.best(), limits);
+  const std::vector<int>* owner = config.owner.empty() ? nullptr : &config.owner;
+  TemporalPlan eliminated = eliminate_actions(snaps, *incumbent.best(), limits, owner);
   incumbent.record("action-elimination", incumbent.make_plan(eliminated.snaps));
   // Snap searches bounded by the best makespan: each plan they find is shorter.
   for (int round = 0; limits.check_now() == LimitHit::None; ++round) {
     SnapSearchOptions options;
     options.epsilon = config.epsilon;
     options.makespan_bound = incumbent.best()->makespan;
+    options.owner = owner;
     options.name = "bounded temporal search";
     const SnapSearchResult r = snap_search(snaps, heuristic, limits, options);
     add_statistics(statistics, r);
@@ -122,7 +126,7 @@ void improve(const SnapActions& snaps, TemporalHeuristic& heuristic, const Tempo
     detail["bound"] = options.makespan_bound;
     const bool better = incumbent.record("bounded-snap-search", found, std::move(detail));
     if (!found) break;
-    const TemporalPlan shorter = eliminate_actions(snaps, *found, limits);
+    const TemporalPlan shorter = eliminate_actions(snaps, *found, limits, owner);
     incumbent.record("action-elimination", incumbent.make_plan(shorter.snaps));
     if (!better && incumbent.best()->makespan >= options.makespan_bound - 1e-9) break;
   }
@@ -151,10 +155,13 @@ TemporalResult solve_temporal(const sas::TemporalTask& task, const TemporalConfi
   if (!(config.epsilon > 0) || !std::isfinite(config.epsilon))
     throw UsageError(fmt::format("--epsilon must be a positive number (got {})", config.epsilon));
   if (config.strategy != "auto" && config.strategy != "snap" && config.strategy != "compressed")
-    throw UsageError(fmt::format("unknown temporal strategy '{}' (auto, snap, compressed)",
-                                 config.strategy));
+    throw UsageError(
+        fmt::format("unknown temporal strategy '{}' (auto, snap, compressed)", config.strategy));
   const SnapActions snaps(task);
-  Incumbent incumbent(snaps, config.epsilon);
+  if (!config.owner.empty() && static_cast<int>(config.owner.size()) != snaps.num_operators())
+    throw InternalError("temporal planner: an owner per operator expected");
+  const std::vector<int>* owner = config.owner.empty() ? nullptr : &config.owner;
+  Incumbent incumbent(snaps, config.epsilon, owner);
   TemporalResult result;
   SearchStatus failure = SearchStatus::Unsolvable;
   LimitHit hit = LimitHit::None;
@@ -188,6 +195,7 @@ TemporalResult solve_temporal(const sas::TemporalTask& task, const TemporalConfi
     heuristic.emplace(snaps);
     SnapSearchOptions options;
     options.epsilon = config.epsilon;
+    options.owner = owner;
     const SnapSearchResult r = snap_search(snaps, *heuristic, limits, options);
     add_statistics(result.statistics, r);
     std::optional<TemporalPlan> plan;
@@ -198,8 +206,8 @@ TemporalResult solve_temporal(const sas::TemporalTask& task, const TemporalConfi
     incumbent.record("snap-search", plan, snap_detail(r));
     hit = r.limit;
     // The snap search is complete (but for an action overlapping itself): its verdict.
-    failure = r.end == SnapSearchEnd::Unsolvable ? SearchStatus::Unsolvable
-                                                 : SearchStatus::Incomplete;
+    failure =
+        r.end == SnapSearchEnd::Unsolvable ? SearchStatus::Unsolvable : SearchStatus::Incomplete;
   }
   if (!incumbent.best()) {
     result.status = hit != LimitHit::None ? status_of(hit) : failure;
@@ -209,9 +217,9 @@ TemporalResult solve_temporal(const sas::TemporalTask& task, const TemporalConfi
   if (config.improve && limits.check_now() == LimitHit::None) {
     const double used = limits.thread_cpu_used();
     const std::optional<double> budget =
-        config.anytime ? std::nullopt
-                       : std::optional<double>(config.improve_time.value_or(
-                             std::max(1.0, 0.25 * used)));
+        config.anytime
+            ? std::nullopt
+            : std::optional<double>(config.improve_time.value_or(std::max(1.0, 0.25 * used)));
     ResourceLimits sub = limits_within(limits, std::nullopt, budget);
     if (!heuristic) heuristic.emplace(snaps);
     improve(snaps, *heuristic, config, sub, incumbent, result.statistics);

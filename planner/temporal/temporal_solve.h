@@ -35,6 +35,9 @@ struct TemporalConfig {
   // time limit.
   std::optional<double> improve_time;
   bool anytime = false;
+  // Per operator its agent, or -1 (empty: no agents): with agents, each agent does one
+  // action at a time, the agents' actions run side by side.
+  std::vector<int> owner;
 };
 
 struct TemporalResult {

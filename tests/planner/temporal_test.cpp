@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "planner/temporal/compressed_task.h"
+#include "planner/temporal/makespan_bound.h"
 #include "planner/temporal/partial_plan.h"
 #include "planner/temporal/plan_check.h"
 #include "planner/temporal/snap_actions.h"
@@ -231,4 +232,61 @@ TEST_CASE("bad temporal configuration is a usage error", "[temporal]") {
   config.epsilon = 0.001;
   config.strategy = "nonsense";
   CHECK_THROWS_AS(solve_temporal(task, config, limits), UsageError);
+}
+
+TEST_CASE("agents: one agent does one action at a time, two agents side by side", "[temporal]") {
+  const sas::TemporalTask task = test::two_robots();
+  const SnapActions snaps(task);
+  std::vector<int> one_agent(snaps.num_operators(), 0);
+  std::vector<int> two_agents(snaps.num_operators(), -1);
+  for (int a = 0; a < snaps.num_actions(); ++a) {
+    two_agents[snaps.action(a).start_operator] = a;
+    two_agents[snaps.action(a).end_operator] = a;
+  }
+  ResourceLimits limits(60.0, std::nullopt);
+  for (const std::string strategy : {"auto", "snap"}) {
+    TemporalConfig config;
+    config.strategy = strategy;
+    config.owner = one_agent;
+    const TemporalResult alone = solve_temporal(task, config, limits);
+    REQUIRE(alone.plan);
+    CHECK(alone.plan->makespan == Approx(8.001));
+    CHECK(check_plan(snaps, *alone.plan).valid);
+    config.owner = two_agents;
+    const TemporalResult team = solve_temporal(task, config, limits);
+    REQUIRE(team.plan);
+    CHECK(team.plan->makespan == Approx(5));
+  }
+}
+
+TEST_CASE("relaxed makespan bound: no plan is shorter", "[temporal]") {
+  {
+    const sas::TemporalTask task = test::two_robots();
+    const SnapActions snaps(task);
+    MakespanBound bound(snaps);
+    const std::vector<double> at_zero(task.task.num_variables(), 0.0);
+    CHECK(bound.evaluate(task.task.initial_state, at_zero, {}) == Approx(5));
+    // r1 started its move at 2: it cannot arrive before 7.
+    std::vector<int> state = task.task.initial_state;
+    state[0] = 0;
+    CHECK(bound.evaluate(state, at_zero, {{0, 2.0}}) == Approx(7));
+  }
+  {
+    const sas::TemporalTask task = test::match_cellar(2, 1);
+    const SnapActions snaps(task);
+    MakespanBound bound(snaps);
+    const std::vector<double> at_zero(task.task.num_variables(), 0.0);
+    // A mending takes 2 (the relaxation ignores that one hand does one at a time).
+    CHECK(bound.evaluate(task.task.initial_state, at_zero, {}) == Approx(2));
+  }
+  {
+    const sas::TemporalTask task = test::lamp_too_short();
+    const SnapActions snaps(task);
+    MakespanBound bound(snaps);
+    const std::vector<double> at_zero(task.task.num_variables(), 0.0);
+    CHECK(bound.evaluate(task.task.initial_state, at_zero, {}) == Approx(20));
+    std::vector<int> spent = task.task.initial_state;
+    spent[2] = 0;  // no fresh switch: the lamp never lights
+    CHECK(bound.evaluate(spent, at_zero, {}) == MakespanBound::kUnreachable);
+  }
 }
