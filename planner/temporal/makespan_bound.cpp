@@ -30,7 +30,8 @@ MakespanBound::MakespanBound(const SnapActions& snaps) : snaps_(snaps) {
     for (const sas::Fact& f : pre) precondition_of_[prop(f.var, f.value)].push_back({op, 0.0});
     num_preconditions_[op] += static_cast<int>(pre.size());
     // Effect conditions are relaxed away: more facts sooner keeps the bound a bound.
-    for (const sas::Effect& e : task.operators[op].effects) adds_[op].push_back(prop(e.var, e.value));
+    for (const sas::Effect& e : task.operators[op].effects)
+      adds_[op].push_back(prop(e.var, e.value));
     if (snaps.kind(op) == SnapKind::Start) adds_[op].push_back(num_facts_ + action);
   }
   for (const sas::Fact& g : task.goal) goals_.push_back(prop(g.var, g.value));

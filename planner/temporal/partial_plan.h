@@ -3,6 +3,13 @@
 // temporal network over their times (the orderings separated by epsilon, each action's
 // duration between its start and its end), and which actions run. A happening that would
 // make the network inconsistent is refused; every step can be taken back.
+//
+// A running action's end is in the network from its start on (as POPF keeps it), so what
+// the end will have to follow is known before the end is applied: every happening that
+// interferes with the end while the action runs must come before it, and of two running
+// actions the one whose end would break the other's invariant must end last. A partial
+// plan whose actions can no longer all end in time is refused as soon as that is so, not
+// only when an end is tried.
 #pragma once
 
 #include <cstddef>
@@ -29,7 +36,7 @@ class PartialPlan {
   void truncate(int steps);  // keeps the first `steps` happenings
   int size() const { return lifter_.size(); }
   int op(int step) const { return lifter_.op(step); }
-  double time(int step) const { return stn_.earliest(step); }
+  double time(int step) const { return stn_.earliest(point_of_step_[step]); }
   // The step that started a running action, or -1.
   int running_start(int action) const { return running_start_[action]; }
   // For an end, the step of its start; for a start, the step of its end or -1 while it runs.
@@ -44,12 +51,19 @@ class PartialPlan {
                     std::vector<std::pair<int, double>>& running) const;
 
  private:
+  // Adds the constraints of a new happening at `point`; false when inconsistent.
+  bool order_new_step(int op, int point);
+  bool order_against_running(int op, int point, int self);
+
   const SnapActions& snaps_;
   double epsilon_;
   OrderLifter lifter_;
   SimpleTemporalNetwork stn_;
   std::vector<std::size_t> marks_;  // the network's mark before each step
-  std::vector<int> running_start_;
+  std::vector<int> point_of_step_;
+  std::vector<int> running_start_;  // per action: the step of its start while it runs, or -1
+  std::vector<int> end_point_;      // per action: its end's point while it runs, or -1
+  std::vector<int> running_list_;   // the running actions, in start order
   std::vector<int> partner_;
   int num_running_ = 0;
   std::vector<int> preds_;

@@ -74,6 +74,19 @@ bool SnapActions::interfere(int a, int b) const {
   return share(writes(a), writes(b)) || share(writes(a), reads(b)) || share(reads(a), writes(b));
 }
 
+bool SnapActions::end_breaks_invariant(int a, int b) const {
+  const std::vector<sas::Fact>& invariant = temporal_.actions[b].over_all;
+  if (invariant.empty()) return false;
+  for (const sas::Effect& e : temporal_.task.operators[temporal_.actions[a].end_operator].effects) {
+    if (!e.conditions.empty()) continue;
+    const auto it =
+        std::lower_bound(invariant.begin(), invariant.end(), sas::Fact{e.var, 0},
+                         [](const sas::Fact& x, const sas::Fact& y) { return x.var < y.var; });
+    if (it != invariant.end() && it->var == e.var && it->value != e.value) return true;
+  }
+  return false;
+}
+
 bool SnapActions::invariant_holds(int a, const std::vector<int>& state) const {
   for (const sas::Fact& f : temporal_.actions[a].over_all)
     if (state[f.var] != f.value) return false;

@@ -38,6 +38,9 @@ class SnapActions {
   // that must not share a time point (PDDL 2.1's mutex happenings).
   bool interfere(int a, int b) const;
 
+  // Whether the end of action `a` sets a variable of action `b`'s invariant to another
+  // value (unconditionally): then `b` must end before `a` does, when both run.
+  bool end_breaks_invariant(int a, int b) const;
   // Whether `state` satisfies the invariant of action `a`.
   bool invariant_holds(int a, const std::vector<int>& state) const;
 

@@ -53,9 +53,12 @@ class SnapSearch {
   class Queue {
    public:
     bool empty() const { return by_h_.empty() && by_f_.empty(); }
-    void push(int weight, int g, int h, const Entry& e) {
-      if (weight == 0)
+    // tie: the second key (a partial plan's makespan in epsilons), or -1 for FIFO ties.
+    void push(int weight, int g, int h, int tie, const Entry& e) {
+      if (weight == 0 && tie < 0)
         by_h_.push(h, e);
+      else if (weight == 0)
+        by_f_.push(h, tie, e);
       else
         by_f_.push(static_cast<long long>(g) + static_cast<long long>(weight) * h, h, e);
     }
@@ -185,11 +188,16 @@ void SnapSearch::expand(int id, int h) {
   if (options_.use_preferred)
     for (const int op : heuristic_.preferred()) preferred_flags_[op] = 1;
   const int g = nodes_[id].depth + 1;
+  // The partial plan is the path to `id` here.
+  const int tie =
+      options_.makespan_ties
+          ? static_cast<int>(std::min(2e9, partial_.makespan_bound() / options_.epsilon))
+          : -1;
   for (const int op : applicable_) {
     if (!successor(op)) continue;
     ++result_.generated;
-    queues_[0].push(options_.weight, g, h, {id, op});
-    if (preferred_flags_[op]) queues_[1].push(options_.weight, g, h, {id, op});
+    queues_[0].push(options_.weight, g, h, tie, {id, op});
+    if (preferred_flags_[op]) queues_[1].push(options_.weight, g, h, tie, {id, op});
   }
   if (options_.use_preferred)
     for (const int op : heuristic_.preferred()) preferred_flags_[op] = 0;

@@ -28,6 +28,8 @@ struct SnapSearchOptions {
   int boost = 1000;
   // 0: greedy by h; W >= 1: by g + W * h (g in happenings).
   int weight = 0;
+  // Greedy: ties on h go to the partial plan of the shorter makespan (as POPF's), not FIFO.
+  bool makespan_ties = true;
   // Partial plans whose makespan bound (PartialPlan::makespan_bound) reaches this are
   // pruned: an anytime search for a shorter plan than one found.
   double makespan_bound = std::numeric_limits<double>::infinity();

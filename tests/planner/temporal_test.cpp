@@ -2,6 +2,8 @@
 // an inconsistent ordering and takes it back cleanly, rescheduling overlaps independent
 // actions, the plan check catches broken plans, and the planner solves a task that needs
 // required concurrency (a fuse mended while a match burns), through the snap search.
+#include <fmt/format.h>
+
 #include <catch2/catch.hpp>
 
 #include "core/error.h"
@@ -94,15 +96,18 @@ TEST_CASE("partial plan: an ordering the durations forbid is pruned", "[temporal
   const SnapActions snaps(task);
   PartialPlan partial(snaps, 0.001);
   REQUIRE(partial.append(start_of(task, "switch")));
-  REQUIRE(partial.append(start_of(task, "work")));
-  REQUIRE(partial.append(end_of(task, "work")));  // work ends at 20.001 at the earliest
-  // switch ends at 10 but must come after work's end (which reads the lamp): inconsistent.
-  CHECK_FALSE(partial.append(end_of(task, "switch")));
-  CHECK(partial.size() == 3);
-  CHECK(partial.running_start(1) < 0);
+  // Refused at work's start already: switch's end breaks work's invariant, so work must
+  // end first, at 20.001 at the earliest, and switch ends at 10.
+  CHECK_FALSE(partial.append(start_of(task, "work")));
+  CHECK(partial.size() == 1);
   CHECK(partial.running_start(0) == 0);
-  partial.truncate(2);
-  CHECK(partial.running_start(1) == 1);
+  CHECK(partial.running_start(1) < 0);
+  CHECK(partial.makespan_bound() == Approx(10));
+  // Without switch running, work starts (and cannot end: its invariant does not hold).
+  partial.truncate(0);
+  CHECK(partial.num_running() == 0);
+  REQUIRE(partial.append(start_of(task, "work")));
+  CHECK(partial.makespan_bound() == Approx(20));
   // The search finds nothing: every way is pruned by the network.
   TemporalHeuristic heuristic(snaps);
   ResourceLimits limits(30.0, std::nullopt);
@@ -289,4 +294,22 @@ TEST_CASE("relaxed makespan bound: no plan is shorter", "[temporal]") {
     spent[2] = 0;  // no fresh switch: the lamp never lights
     CHECK(bound.evaluate(spent, at_zero, {}) == MakespanBound::kUnreachable);
   }
+}
+
+TEST_CASE("partial plan: a third mending does not fit in one match, known at its start",
+          "[temporal]") {
+  const sas::TemporalTask task = test::match_cellar(3, 1);
+  const SnapActions snaps(task);
+  PartialPlan partial(snaps, 0.001);
+  REQUIRE(partial.append(start_of(task, "light_match m1")));
+  for (const char* fuse : {"f1", "f2"}) {
+    const std::string mend = fmt::format("mend_fuse {} m1", fuse);
+    REQUIRE(partial.append(start_of(task, mend)));
+    REQUIRE(partial.append(end_of(task, mend)));
+  }
+  CHECK(partial.time(4) == Approx(4.002));  // the second mending ends
+  // The third would end at 6.003, after the match went out at 5.
+  CHECK_FALSE(partial.append(start_of(task, "mend_fuse f3 m1")));
+  REQUIRE(partial.append(end_of(task, "light_match m1")));
+  CHECK(partial.time(5) == Approx(5));
 }
