@@ -29,9 +29,10 @@ std::optional<fs::path> benchmarks_dir() {
   return dir;
 }
 
-std::vector<BenchmarkInstance> benchmark_instances() {
+namespace {
+
+std::vector<BenchmarkInstance> instances_under(const std::optional<fs::path>& root) {
   std::vector<BenchmarkInstance> out;
-  auto root = benchmarks_dir();
   if (!root) return out;
   for (const auto& entry : fs::directory_iterator(*root)) {
     if (!entry.is_directory()) continue;
@@ -48,6 +49,25 @@ std::vector<BenchmarkInstance> benchmark_instances() {
     return std::tie(a.domain_name, a.problem_name) < std::tie(b.domain_name, b.problem_name);
   });
   return out;
+}
+
+}  // namespace
+
+std::vector<BenchmarkInstance> benchmark_instances() { return instances_under(benchmarks_dir()); }
+
+std::optional<fs::path> temporal_benchmarks_dir() {
+  const char* env = std::getenv("MARS_BENCHMARKS_DIR");
+  fs::path dir = env && *env ? fs::path(env) : fs::path(MARS_DEFAULT_BENCHMARKS_DIR);
+  dir = dir.lexically_normal();
+  if (!dir.has_filename()) dir = dir.parent_path();  // a trailing '/'
+  dir = dir.parent_path() / "benchmarks-temporal";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return std::nullopt;
+  return dir;
+}
+
+std::vector<BenchmarkInstance> temporal_benchmark_instances() {
+  return instances_under(temporal_benchmarks_dir());
 }
 
 CommandOutput run_mars(const std::vector<std::string>& args,

@@ -26,6 +26,12 @@ struct BenchmarkInstance {
 // All instances under the benchmark folder, sorted by domain and problem.
 std::vector<BenchmarkInstance> benchmark_instances();
 
+// The temporal benchmarks (PDDL 2.1 durative actions): benchmarks-temporal beside the
+// benchmark folder (../shared/benchmarks-temporal by default). Empty when absent: callers
+// skip with `WARN` saying so.
+std::optional<std::filesystem::path> temporal_benchmarks_dir();
+std::vector<BenchmarkInstance> temporal_benchmark_instances();
+
 struct CommandOutput {
   int exit_code = -1;
   std::string out;
