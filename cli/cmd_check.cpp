@@ -61,6 +61,7 @@ ExitCode run_check(const CheckOptions& options) {
   const auto predicates = names_of(d.predicates, [](const auto& x) { return x.name; });
   const auto functions = names_of(d.functions, [](const auto& x) { return x.name; });
   const auto actions = names_of(d.actions, [](const auto& x) { return x.name; });
+  const auto durative = names_of(d.durative_actions, [](const auto& x) { return x.name; });
   const size_t goal_atoms = p.goal ? count_goal_atoms(*p.goal) : 0;
 
   if (options.json) {
@@ -75,6 +76,7 @@ ExitCode run_check(const CheckOptions& options) {
     j["predicates"] = predicates;
     j["functions"] = functions;
     j["actions"] = actions;
+    if (!durative.empty()) j["durative_actions"] = durative;  // classical output as before
     j["init_facts"] = p.init.size();
     j["init_function_values"] = p.init_values.size();
     j["goal_atoms"] = goal_atoms;
@@ -96,10 +98,13 @@ ExitCode run_check(const CheckOptions& options) {
   out += fmt::format("predicates: {}\n", name_list(predicates));
   if (!functions.empty()) out += fmt::format("functions: {}\n", name_list(functions));
   out += fmt::format("actions: {}\n", name_list(actions));
+  if (!durative.empty()) out += fmt::format("durative actions: {}\n", name_list(durative));
   out += fmt::format("init facts: {}", p.init.size());
   if (!p.init_values.empty()) out += fmt::format(" (and {} function values)", p.init_values.size());
   out += fmt::format("\ngoal atoms: {}\n", goal_atoms);
-  if (p.metric) out += fmt::format("metric: {}\n", p.metric->minimize ? "minimize" : "maximize");
+  if (p.metric)
+    out += fmt::format("metric: {}{}\n", p.metric->minimize ? "minimize" : "maximize",
+                       pddl::is_total_time(p.metric->expression) ? " (total-time)" : "");
   if (!task.leniencies.empty())
     out += fmt::format("read as Fast Downward reads it: {} construct{} outside PDDL ({})\n",
                        task.leniencies.size(), task.leniencies.size() == 1 ? "" : "s",
@@ -127,7 +132,8 @@ void setup_check(CLI::App& app, ExitCode& result) {
       "Errors are printed as file:line:col: error: message, with the line and a caret.\n"
       "Warnings (e.g. a requirement used but not declared) go to stderr and do not fail.\n"
       "Exit codes: 0 the task is fine; 31 malformed PDDL; 34 PDDL mars does not support\n"
-      "(e.g. :derived-predicates, numeric fluents).\n"
+      "(e.g. :derived-predicates, numeric fluents that actions change, duration inequalities).\n"
+      "Durative actions (PDDL 2.1) are read and counted on their own line.\n"
       "Example:\n"
       "  mars check domains/mars/domain.pddl problems/mars/paper.pddl\n"
       "  mars check domain.pddl p01.pddl --json");

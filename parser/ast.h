@@ -45,12 +45,15 @@ struct Condition {
   std::vector<TypedName> variables;  // Exists, Forall
 };
 
-// A numeric expression in an `increase` effect or the metric: a number or a function term.
+// A numeric expression: in an `increase` effect or the metric a number or a function term;
+// in a duration also arithmetic over those (only durations accept Arithmetic).
 struct NumericExpr {
-  enum class Kind { Number, Function };
+  enum class Kind { Number, Function, Arithmetic };
   Kind kind = Kind::Number;
   double number = 0;
   pddl::Atom function;  // (road-length ?a ?b), (total-cost)
+  char op = 0;          // Arithmetic: '+', '-', '*', '/'; '-' with one operand negates
+  std::vector<NumericExpr> operands;  // Arithmetic: one or more
   Location location;
 };
 
@@ -102,6 +105,27 @@ inline std::vector<TypedName> all_parameters(const Action& action) {
   return out;
 }
 
+// PDDL 2.1 (level 3) `:durative-action`: the conditions and effects split by when they hold
+// or happen. `(forall ...)` and `(when ...)` around timed parts are pushed inside them, so
+// each part is an ordinary condition or effect (an empty And when the action has none).
+struct DurativeAction {
+  std::string name;
+  std::vector<TypedName> parameters;
+  std::optional<TypedName> agent;  // MA-PDDL `:agent`, as for Action
+  NumericExpr duration;            // `(= ?duration E)`: E, over numbers and static functions
+  Location duration_location;      // the `(= ?duration ...)`
+  Condition at_start, over_all, at_end;
+  Effect start_effect, end_effect;
+  Location location;
+};
+
+inline std::vector<TypedName> all_parameters(const DurativeAction& action) {
+  std::vector<TypedName> out;
+  if (action.agent) out.push_back(*action.agent);
+  out.insert(out.end(), action.parameters.begin(), action.parameters.end());
+  return out;
+}
+
 struct Domain {
   std::string file;  // path it was read from, for messages
   std::string name;
@@ -111,7 +135,8 @@ struct Domain {
   std::vector<TypedName> constants;
   std::vector<PredicateDecl> predicates;
   std::vector<FunctionDecl> functions;
-  std::vector<Action> actions;
+  std::vector<Action> actions;                   // instantaneous (`:action`)
+  std::vector<DurativeAction> durative_actions;  // `:durative-action`, in file order
   // Fast Downward's leniencies the parser applied, "file:line:col: message" each
   // (parser/leniencies.h).
   std::vector<std::string> leniencies;
@@ -123,6 +148,12 @@ struct FunctionValue {
   double value = 0;
   Location location;
 };
+
+// `(total-time)`: PDDL 2.1's built-in makespan, the metric temporal problems minimize.
+inline bool is_total_time(const NumericExpr& e) {
+  return e.kind == NumericExpr::Kind::Function && e.function.predicate == "total-time" &&
+         e.function.args.empty();
+}
 
 struct Metric {
   bool minimize = true;

@@ -204,13 +204,16 @@ class Checker {
     auto it = predicates_.find(atom.predicate);
     if (it == predicates_.end()) {
       // Kovacs-style MA-PDDL concurrency constraints use action names as atoms.
-      for (const Action& a : domain_.actions)
-        if (a.name == atom.predicate)
+      auto refuse_action = [&](const std::string& name) {
+        if (name == atom.predicate)
           source_.unsupported(atom.location,
                               fmt::format("'{}' is an action, not a predicate: conditions on "
                                           "actions (MA-PDDL concurrency constraints) are not "
                                           "supported",
                                           atom.predicate));
+      };
+      for (const Action& a : domain_.actions) refuse_action(a.name);
+      for (const DurativeAction& a : domain_.durative_actions) refuse_action(a.name);
       fail(atom.location, fmt::format("undefined predicate '{}'", atom.predicate));
     }
     last_predicate_ = it->second;
@@ -295,6 +298,22 @@ class Checker {
     }
   }
 
+  // A duration: numbers and function terms, with arithmetic around them.
+  void check_duration(const NumericExpr& e, const Scope& scope) {
+    if (e.kind == NumericExpr::Kind::Function) check_function_term(e.function, scope);
+    if (e.kind == NumericExpr::Kind::Number && e.number < 0)
+      fail(e.location, fmt::format("negative duration {} (durations must be >= 0)", e.number));
+    for (const NumericExpr& operand : e.operands) check_duration(operand, scope);
+  }
+  void check_action_name(const std::string& name, Location at,
+                         std::unordered_map<std::string, Location>& names) {
+    auto [it, fresh] = names.emplace(name, at);
+    if (!fresh)
+      fail(at,
+           fmt::format("duplicate action '{}' (first declared at {})", name, where(it->second)));
+  }
+  void check_durative_action(const DurativeAction& a);
+
   void check_types();
   void check_declarations();
   void check_actions();
@@ -369,13 +388,26 @@ void Checker::check_declarations() {
   }
 }
 
+void Checker::check_durative_action(const DurativeAction& a) {
+  need(":durative-actions", a.location, "':durative-action'");
+  const std::string what = fmt::format("durative action '{}'", a.name);
+  std::set<std::string> seen;
+  Scope scope;
+  if (a.agent) {
+    check_typed_vars({*a.agent}, what, seen);
+    scope.bindings.push_back({&a.agent->name, &a.agent->types});
+  }
+  check_typed_vars(a.parameters, what, seen);
+  push(scope, a.parameters);
+  check_duration(a.duration, scope);
+  for (const Condition* c : {&a.at_start, &a.over_all, &a.at_end}) check_condition(*c, scope);
+  for (const Effect* e : {&a.start_effect, &a.end_effect}) check_effect(*e, scope);
+}
+
 void Checker::check_actions() {
   std::unordered_map<std::string, Location> actions;
   for (const Action& a : domain_.actions) {
-    auto [it, fresh] = actions.emplace(a.name, a.location);
-    if (!fresh)
-      fail(a.location,
-           fmt::format("duplicate action '{}' (first declared at {})", a.name, where(it->second)));
+    check_action_name(a.name, a.location, actions);
     const std::string what = fmt::format("action '{}'", a.name);
     std::set<std::string> seen;
     Scope scope;
@@ -387,6 +419,10 @@ void Checker::check_actions() {
     push(scope, a.parameters);
     if (a.precondition) check_condition(*a.precondition, scope);
     if (a.effect) check_effect(*a.effect, scope);
+  }
+  for (const DurativeAction& a : domain_.durative_actions) {
+    check_action_name(a.name, a.location, actions);
+    check_durative_action(a);
   }
 }
 
@@ -410,12 +446,25 @@ std::vector<std::string> Checker::problem_checks() {
   std::vector<char> is_constant(declared.size(), 0);
   for (size_t i = 0; i < declared.size(); ++i) is_constant[i] = declared[i].line > 0 ? 1 : 0;
   std::vector<char> seen(declared.size(), 0);
+  std::vector<const TypedName*> first(declared.size(), nullptr);
   for (const TypedName& o : p.objects) {
     check_type_names(o.types, o.location);
     const int id = types_.object_id(o.name);
+    if (seen[id] && first[id] && first[id]->types != o.types) {
+      // IPC tms declares `kiln0 - kiln8` and `kiln0 - kiln20`: read as POPF and Fast Downward
+      // read it, one object of both types, and said.
+      const std::string message = fmt::format(
+          "object '{}' declared again with type {} (first at {} with type {}): read as one "
+          "object of both types",
+          o.name, type_text(o.types), where(declared[id]), type_text(first[id]->types));
+      notes_.note("object-twice", o.location, message);
+      warn(o.location, message);
+      continue;
+    }
     if (seen[id])
       fail(o.location, fmt::format("duplicate object '{}' (first declared at {})", o.name,
                                    where(declared[id])));
+    first[id] = &o;
     if (is_constant[id])
       warn(o.location, fmt::format("object '{}' is also a constant of the domain", o.name));
     seen[id] = 1;
@@ -458,7 +507,9 @@ std::vector<std::string> Checker::problem_checks() {
     check_condition(*p.goal, scope);
   }
   if (p.metric) {
-    if (p.metric->expression.kind == NumericExpr::Kind::Function)
+    // (total-time), PDDL 2.1's makespan, is built in: no domain declares it.
+    if (p.metric->expression.kind == NumericExpr::Kind::Function &&
+        !is_total_time(p.metric->expression))
       check_function_term(p.metric->expression.function, ground);
   }
   return std::move(warnings_);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "parser/durative.h"
 #include "parser/parser.h"
 #include "parser/reader.h"
 
@@ -104,23 +105,7 @@ Action action_section(Reader& in, const Token& keyword) {
       out.effect = in.effect(fmt::format("the effect of {}", context));
     } else if (key.text == ":agent") {
       once(out.agent.has_value());
-      TypedName agent;
-      agent.location = in.location();
-      agent.name = in.expect_variable(fmt::format("the agent of {}", context));
-      agent.types = {"object"};
-      if (in.peek().kind == Token::Kind::Symbol && in.peek().text == "-") {
-        in.next();
-        agent.types.clear();
-        if (in.at_list_of("either")) {
-          in.next();
-          in.next();
-          while (!in.at_rparen()) agent.types.push_back(in.expect_name("a type in (either ...)"));
-          in.next();
-        } else {
-          agent.types.push_back(in.expect_name(fmt::format("the agent type of {}", context)));
-        }
-      }
-      out.agent = std::move(agent);
+      out.agent = in.agent_parameter(context);
     } else {
       in.fail_at(key, fmt::format("unknown key '{}' in {} (expected ':parameters', "
                                   "':precondition' or ':effect')",
@@ -200,9 +185,7 @@ Domain parse_domain(std::string_view text, const std::string& file) {
                          "derived predicates (':derived', requirement ':derived-predicates') "
                          "are not supported");
     } else if (k == ":durative-action") {
-      source.unsupported(keyword.location(),
-                         "durative actions (':durative-action', requirement "
-                         "':durative-actions') are not supported");
+      domain.durative_actions.push_back(durative_action_section(in, keyword));
     } else if (k == ":constraints") {
       source.unsupported(keyword.location(),
                          "trajectory constraints (':constraints') are not supported");

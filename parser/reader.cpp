@@ -17,21 +17,17 @@ bool is_arithmetic(std::string_view s) { return s == "+" || s == "-" || s == "*"
 bool is_name(std::string_view s) { return !s.empty() && s[0] != '?' && s[0] != ':' && s != "-"; }
 bool is_variable(std::string_view s) { return s.size() >= 2 && s[0] == '?'; }
 
-constexpr std::string_view kSupported[] = {":strips",
-                                           ":typing",
-                                           ":negative-preconditions",
-                                           ":negation",  // Fast Downward's name for it
-                                           ":disjunctive-preconditions",
-                                           ":equality",
-                                           ":existential-preconditions",
-                                           ":universal-preconditions",
-                                           ":quantified-preconditions",
-                                           ":conditional-effects",
-                                           ":adl",
-                                           ":action-costs",
-                                           ":multi-agent",
-                                           ":unfactored-privacy",
-                                           ":factored-privacy"};
+constexpr std::string_view kSupported[] = {
+    ":strips", ":typing", ":negative-preconditions",
+    ":negation",  // Fast Downward's name for it
+    ":disjunctive-preconditions", ":equality", ":existential-preconditions",
+    ":universal-preconditions", ":quantified-preconditions", ":conditional-effects", ":adl",
+    ":action-costs",
+    // PDDL 2.1: read; what mars cannot do is refused
+    // where it is used (parser/durative.cpp), as FD
+    // reads requirements a domain does not use
+    ":durative-actions", ":duration-inequalities", ":continuous-effects", ":timed-initial-literals",
+    ":numeric-fluents", ":fluents", ":multi-agent", ":unfactored-privacy", ":factored-privacy"};
 
 // Refused on purpose, with the reason shown to the user.
 struct Refused {
@@ -40,14 +36,8 @@ struct Refused {
 };
 constexpr Refused kRefused[] = {
     {":derived-predicates", "derived predicates"},
-    {":numeric-fluents", "numeric fluents"},
-    {":fluents", "numeric and object fluents"},
     {":object-fluents", "object fluents"},
-    {":durative-actions", "durative actions (temporal planning)"},
-    {":duration-inequalities", "duration inequalities (temporal planning)"},
-    {":continuous-effects", "continuous effects (temporal planning)"},
     {":time", "continuous time"},
-    {":timed-initial-literals", "timed initial literals"},
     {":preferences", "preferences"},
     {":constraints", "trajectory constraints"},
 };
@@ -347,6 +337,9 @@ Condition Reader::condition(std::string_view what) {
 NumericExpr Reader::numeric_expr(std::string_view what) {
   NumericExpr out;
   out.location = location();
+  if (peek().kind == Token::Kind::Symbol && peek().text == "#t")
+    source_.unsupported(location(),
+                        fmt::format("continuous effects ('#t' in {}) are not supported", what));
   if (at_lparen()) {
     if (peek(1).kind == Token::Kind::Symbol && is_arithmetic(peek(1).text))
       source_.unsupported(peek(1).location(),
@@ -360,6 +353,70 @@ NumericExpr Reader::numeric_expr(std::string_view what) {
   out.kind = NumericExpr::Kind::Number;
   out.number = expect_number(fmt::format("a number or a function term in {}", what));
   return out;
+}
+
+NumericExpr Reader::duration_expr(std::string_view what) {
+  NumericExpr out;
+  out.location = location();
+  const Token& first = peek();
+  if (first.kind == Token::Kind::Symbol) {
+    if (first.text == "#t")
+      source_.unsupported(first.location(),
+                          fmt::format("continuous effects ('#t' in {}) are not supported", what));
+    if (first.text == "?duration") fail_here(fmt::format("'?duration' cannot be part of {}", what));
+    if (is_variable(first.text))
+      fail_here(
+          fmt::format("expected a number, a function term or arithmetic in {}, found the "
+                      "variable '{}' (only function terms take variables)",
+                      what, first.text));
+    out.kind = NumericExpr::Kind::Number;
+    out.number = expect_number(fmt::format("a number, a function term or arithmetic in {}", what));
+    return out;
+  }
+  if (!at_lparen())
+    fail_here(fmt::format("expected a number, a function term or arithmetic in {}, {}", what,
+                          describe(first)));
+  const Token head = peek(1);
+  if (head.kind == Token::Kind::Symbol && is_arithmetic(head.text)) {
+    next();
+    next();
+    out.kind = NumericExpr::Kind::Arithmetic;
+    out.op = head.text[0];
+    while (!at_rparen()) out.operands.push_back(duration_expr(what));
+    next();
+    const std::size_t n = out.operands.size();
+    const bool fits = out.op == '-' ? n == 1 || n == 2 : out.op == '/' ? n == 2 : n >= 2;
+    if (!fits)
+      fail_at(head, fmt::format("'{}' takes {} operands, found {}", out.op,
+                                out.op == '-'   ? "one or two"
+                                : out.op == '/' ? "two"
+                                                : "two or more",
+                                n));
+    return out;
+  }
+  out.kind = NumericExpr::Kind::Function;
+  out.function = atom(what);
+  return out;
+}
+
+TypedName Reader::agent_parameter(std::string_view context) {
+  TypedName agent;
+  agent.location = location();
+  agent.name = expect_variable(fmt::format("the agent of {}", context));
+  agent.types = {"object"};
+  if (peek().kind == Token::Kind::Symbol && peek().text == "-") {
+    next();
+    agent.types.clear();
+    if (at_list_of("either")) {
+      next();
+      next();
+      while (!at_rparen()) agent.types.push_back(expect_name("a type in (either ...)"));
+      next();
+    } else {
+      agent.types.push_back(expect_name(fmt::format("the agent type of {}", context)));
+    }
+  }
+  return agent;
 }
 
 Effect Reader::effect(std::string_view what) {

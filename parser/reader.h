@@ -58,6 +58,12 @@ class Reader {
   Condition condition(std::string_view what);
   Effect effect(std::string_view what);
   NumericExpr numeric_expr(std::string_view what);
+  // A duration's expression: a number, a function term, or (+ - * /) over those.
+  NumericExpr duration_expr(std::string_view what);
+  // MA-PDDL `:agent ?a - type`, after the keyword.
+  TypedName agent_parameter(std::string_view context);
+  // At '(': `(?x - t ...)` of a quantifier, consumed.
+  std::vector<TypedName> quantified_variables(std::string_view what);
   // After "(:requirements": the keywords up to ')', consumed. Refuses (exit 34) those mars
   // does not support, fails on unknown ones.
   std::vector<Requirement> requirements();
@@ -66,7 +72,6 @@ class Reader {
 
  private:
   Atom atom_body(Location open, std::string_view what);  // after '(' : name terms ')'
-  std::vector<TypedName> quantified_variables(std::string_view what);
   void fill(size_t count) const;
 
   static constexpr size_t kLookahead = 4;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 #include "core/error.h"
 #include "core/hash.h"
@@ -223,20 +224,55 @@ class Grounder {
       throw Error(ExitCode::OutOfMemory, "translation: memory limit reached");
   }
 
+  // The predicate "the start of durative action d was reached with these arguments": an
+  // end is reached only after its start (ids after the action predicates).
+  int started_pred(int durative) const {
+    return static_cast<int>(task_.predicate_names.size() + task_.actions.size()) + durative;
+  }
+  // "... and its end too": only such starts become operators (and have their duration
+  // evaluated).
+  int ended_pred(int durative) const {
+    return started_pred(static_cast<int>(task_.durative.size())) + durative;
+  }
+  static RuleAtom external_args(int pred, const lifted::ActionBranch& branch) {
+    RuleAtom out;
+    out.pred = pred;
+    for (int v = 0; v < branch.num_external; ++v) out.args.push_back(Term{v, true});
+    return out;
+  }
+
   void build_rules() {
     const int P = static_cast<int>(task_.predicate_names.size());
+    for (std::size_t b = 0; b < task_.actions.size(); ++b)
+      g_.atoms.add_predicate(static_cast<int>(task_.actions[b].params.size()));
+    for (int twice = 0; twice < 2; ++twice)
+      for (const lifted::DurativeInfo& d : task_.durative) g_.atoms.add_predicate(d.num_external);
     for (std::size_t b = 0; b < task_.actions.size(); ++b) {
       const lifted::ActionBranch& branch = task_.actions[b];
       const int action_pred = P + static_cast<int>(b);
-      g_.atoms.add_predicate(static_cast<int>(branch.params.size()));
       Rule rule;
       rule.num_vars = static_cast<int>(branch.var_type.size());
       add_body(rule, branch.precondition);
+      if (branch.snap == lifted::Snap::Start) add_body(rule, static_end_conditions(branch));
+      if (branch.snap == lifted::Snap::End) {  // the relaxed end needs its over-all too
+        add_body(rule, branch.invariant);
+        rule.body.push_back(external_args(started_pred(branch.durative), branch));
+      }
       for (int v : branch.params)
         rule.body.push_back(RuleAtom{branch.var_type[v], {Term{v, true}}});
       rule.head.pred = action_pred;
       for (int v : branch.params) rule.head.args.push_back(Term{v, true});
       rules_.push_back(std::move(rule));
+      if (branch.snap != lifted::Snap::None) {
+        Rule reached;
+        reached.num_vars = static_cast<int>(branch.var_type.size());
+        reached.body.push_back(action_head(branch, action_pred));
+        reached.head =
+            external_args(branch.snap == lifted::Snap::Start ? started_pred(branch.durative)
+                                                             : ended_pred(branch.durative),
+                          branch);
+        rules_.push_back(std::move(reached));
+      }
       for (const lifted::Effect& effect : branch.effects) {
         if (effect.literal.negated) continue;
         Rule er;
@@ -249,7 +285,8 @@ class Grounder {
         rules_.push_back(std::move(er));
       }
     }
-    triggers_.assign(P + task_.actions.size(), {});
+    const std::size_t num_preds = P + task_.actions.size() + 2 * task_.durative.size();
+    triggers_.assign(num_preds, {});
     for (std::size_t r = 0; r < rules_.size(); ++r) {
       plan_rule(rules_[r]);
       for (std::size_t pos = 0; pos < rules_[r].body.size(); ++pos) {
@@ -259,8 +296,28 @@ class Grounder {
         indexed_[pred] = 1;
       }
     }
-    by_pred_.resize(P + task_.actions.size());
-    index_.resize(P + task_.actions.size());
+    by_pred_.resize(num_preds);
+    index_.resize(num_preds);
+  }
+
+  // The static literals of a durative action's over-all and at-end conditions (on its
+  // parameters only): they hold at its end only if they hold at its start, so the start
+  // waits for them too (sokoban's `over all (MOVE-DIR ?from ?to ?dir)` would otherwise start
+  // a move between any two places). Only when the end has one branch.
+  std::vector<lifted::Literal> static_end_conditions(const lifted::ActionBranch& start) const {
+    std::vector<lifted::Literal> out;
+    const std::vector<int>& ends = task_.durative[start.durative].end_branches;
+    if (ends.size() != 1) return out;
+    const lifted::ActionBranch& end = task_.actions[ends[0]];
+    for (const auto* list : {&end.precondition, &end.invariant})
+      for (const lifted::Literal& l : *list) {
+        if (l.atom.pred != lifted::kEquality && task_.is_fluent[l.atom.pred]) continue;
+        bool external = true;
+        for (const Term& t : l.atom.args)
+          external = external && (!t.var || t.id < start.num_external);
+        if (external) out.push_back(l);
+      }
+    return out;
   }
 
   static RuleAtom action_head(const lifted::ActionBranch& branch, int action_pred) {
@@ -554,10 +611,11 @@ class Grounder {
 
   void instantiate_all() {
     const int P = g_.num_predicates;
+    const int action_end = P + static_cast<int>(task_.actions.size());
     std::vector<int> binding;
     for (int id = 0; id < g_.atoms.size(); ++id) {
       const int pred = g_.atoms.pred(id);
-      if (pred < P) continue;
+      if (pred < P || pred >= action_end) continue;
       ++g_.reachable_actions;
       if ((g_.reachable_actions & 255) == 0) check_limits();
       const int b = pred - P;
@@ -575,6 +633,15 @@ class Grounder {
         allow_contradictions_ = false;
         continue;
       }
+      // A start whose end the exploration never reached can never finish.
+      if (branch.snap == lifted::Snap::Start &&
+          g_.atoms.find(ended_pred(branch.durative), binding.data()) < 0)
+        continue;
+      Dnf invariant{{}};
+      if (branch.snap == lifted::Snap::End) {
+        invariant = conjunction(branch.invariant, branch.invariant_universals, binding);
+        if (invariant.empty()) continue;  // the over-all condition is statically false
+      }
       Operator op;
       op.branch = b;
       op.binding = binding;
@@ -582,6 +649,13 @@ class Grounder {
       for (int i = 0; i < branch.num_external; ++i) {
         if (i > 0) op.name += ' ';
         op.name += task_.object_names[binding[i]];
+      }
+      if (branch.snap != lifted::Snap::None) {
+        if (op.name.back() == ' ') op.name.pop_back();
+        op.snap = branch.snap;
+        op.instance = instance_of(branch, binding, op.name);
+        op.duration = duration_of(branch, binding, op.name);
+        op.name += branch.snap == lifted::Snap::Start ? " [start]" : " [end]";
       }
       op.cost = cost_of(branch, binding);
       record_static_preconditions(branch, binding, op);
@@ -610,12 +684,89 @@ class Grounder {
         return false;
       });
       for (std::size_t k = 0; k < pre.size(); ++k) {
-        Operator copy = k + 1 == pre.size() ? std::move(op) : op;
-        copy.precondition = std::move(pre[k]);
-        std::sort(copy.precondition.begin(), copy.precondition.end());
-        g_.operators.push_back(std::move(copy));
+        for (std::size_t i = 0; i < invariant.size(); ++i) {
+          const bool last = k + 1 == pre.size() && i + 1 == invariant.size();
+          Operator copy = last ? std::move(op) : op;
+          copy.precondition = pre[k];
+          std::sort(copy.precondition.begin(), copy.precondition.end());
+          copy.invariant = invariant[i];
+          std::sort(copy.invariant.begin(), copy.invariant.end());
+          g_.operators.push_back(std::move(copy));
+        }
       }
     }
+  }
+
+  // The id of the ground durative action (its start and end share it): the "started" atom
+  // of its arguments, which the exploration reached when it reached the start.
+  int instance_of(const lifted::ActionBranch& branch, const std::vector<int>& binding,
+                  const std::string& name) {
+    const int* args = binding.data();  // the external parameters come first
+    const int atom = g_.atoms.find(started_pred(branch.durative), args);
+    if (atom < 0) throw InternalError("translation: an end snap without its start");
+    auto [it, fresh] = instance_ids_.try_emplace(atom, static_cast<int>(g_.instance_name.size()));
+    if (fresh) {
+      g_.instance_durative.push_back(branch.durative);
+      g_.instance_name.push_back(name);
+    }
+    return it->second;
+  }
+
+  [[noreturn]] void duration_error(const lifted::DurationExpr& at,
+                                   const std::string& message) const {
+    SourceLocation where{task_.domain_file, at.location.line, at.location.column};
+    throw InputError(where, message, render_diagnostic(where, message));
+  }
+
+  double evaluate(const lifted::DurationExpr& e, const std::vector<int>& binding,
+                  const std::string& action) const {
+    using K = pddl::NumericExpr::Kind;
+    if (e.kind == K::Number) return e.number;
+    if (e.kind == K::Function) {
+      std::string key = "(" + e.function;
+      for (const Term& t : e.args) key += " " + task_.object_names[t.var ? binding[t.id] : t.id];
+      key += ")";
+      auto it = task_.function_values.find(key);
+      if (it == task_.function_values.end())
+        duration_error(e, fmt::format("the duration of ({}) uses {}, which has no value in the "
+                                      "problem's :init",
+                                      action, key));
+      return it->second;
+    }
+    std::vector<double> values;
+    for (const lifted::DurationExpr& operand : e.operands)
+      values.push_back(evaluate(operand, binding, action));
+    double out = values.at(0);
+    if (e.op == '-' && values.size() == 1) return -out;
+    for (std::size_t i = 1; i < values.size(); ++i) {
+      switch (e.op) {
+        case '+':
+          out += values[i];
+          break;
+        case '-':
+          out -= values[i];
+          break;
+        case '*':
+          out *= values[i];
+          break;
+        default:
+          if (values[i] == 0)
+            duration_error(e, fmt::format("the duration of ({}) divides by zero", action));
+          out /= values[i];
+      }
+    }
+    return out;
+  }
+
+  double duration_of(const lifted::ActionBranch& branch, const std::vector<int>& binding,
+                     const std::string& action) const {
+    const lifted::DurationExpr& e = task_.durative[branch.durative].duration;
+    const double d = evaluate(e, binding, action);
+    if (!std::isfinite(d) || d < 0)
+      duration_error(e, fmt::format("the duration of ({}) is {} (durations must be finite and "
+                                    ">= 0)",
+                                    action, d));
+    return d;
   }
 
   // Static literals of the precondition under the binding (all true, or the operator
@@ -623,7 +774,12 @@ class Grounder {
   void record_static_preconditions(const lifted::ActionBranch& branch,
                                    const std::vector<int>& binding, Operator& op) const {
     int args[16];
-    for (const lifted::Literal& l : branch.precondition) {
+    // An end snap relies on its over-all condition as much as on its at-end condition.
+    std::vector<const lifted::Literal*> literals;
+    for (const lifted::Literal& l : branch.precondition) literals.push_back(&l);
+    for (const lifted::Literal& l : branch.invariant) literals.push_back(&l);
+    for (const lifted::Literal* lp : literals) {
+      const lifted::Literal& l = *lp;
       const int pred = l.atom.pred;
       if (pred == lifted::kEquality || task_.is_fluent[pred] || task_.is_type_predicate[pred])
         continue;
@@ -693,6 +849,7 @@ class Grounder {
   std::vector<int> binding_;
   const lifted::ActionBranch* current_ = nullptr;
   bool allow_contradictions_ = false;
+  std::unordered_map<int, int> instance_ids_;  // "started" atom -> instance id
 };
 
 }  // namespace

@@ -49,8 +49,15 @@ struct Effect {
 };
 
 struct Operator {
-  std::string name;  // "navigate rover0 waypoint1 waypoint2"
+  std::string name;  // "navigate rover0 waypoint1 waypoint2" ("... [start]" for a snap)
   int branch = 0;
+  // A snap operator of a durative action: which snap, the instance (the same id for the
+  // start and the end of one ground durative action), its duration and, for the end, the
+  // over-all condition (literals, sorted) it must keep from its start to its end.
+  lifted::Snap snap = lifted::Snap::None;
+  int instance = -1;
+  double duration = 0;
+  std::vector<int> invariant;
   std::vector<int> binding;       // object per branch variable (-1 where not bound)
   std::vector<int> precondition;  // literals, sorted, no contradiction
   std::vector<Effect> adds, dels;
@@ -73,6 +80,10 @@ struct Grounding {
   long long contradictory_actions = 0;
   bool goal_reachable = true;
   std::vector<int> goal;  // literals, sorted
+  // normalize_temporal tasks: per instance id (see Operator::instance), its durative action
+  // and its name without the snap ("navigate rover0 waypoint1 waypoint2").
+  std::vector<int> instance_durative;
+  std::vector<std::string> instance_name;
 };
 
 Grounding ground(const lifted::Task& task, ResourceLimits& limits);

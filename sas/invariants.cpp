@@ -37,6 +37,10 @@ class Finder {
       std::sort(list.begin(), list.end());
       list.erase(std::unique(list.begin(), list.end()), list.end());
     }
+    starts_of_.resize(g_.instance_name.size());
+    for (std::size_t o = 0; o < g_.operators.size(); ++o)
+      if (g_.operators[o].snap == lifted::Snap::Start)
+        starts_of_[g_.operators[o].instance].push_back(static_cast<int>(o));
   }
 
   Result run() {
@@ -171,6 +175,7 @@ class Finder {
           ok = true;
           break;
         }
+        if (!ok && op.snap == lifted::Snap::End) ok = borrowed(inv, op, add.key);
         if (!ok) {
           refine(inv, op, *add.effect, queue);
           return false;
@@ -180,8 +185,38 @@ class Finder {
     return true;
   }
 
+  // A durative action whose start takes an atom of the instance `key` away (an atom its
+  // start requires and deletes, adding none of the instance) holds that atom's place until
+  // its end: counting each running action as an atom of the instances it took one from
+  // keeps the count at most one, so the end may add one back without deleting one
+  // (navigate: at start (not (at ?r ?from)), at end (at ?r ?to)). Every start of the
+  // instance must take one, for the end cannot tell which of them began it.
+  bool borrowed(const Invariant& inv, const ground::Operator& end, const std::vector<int>& key) {
+    const std::vector<int>& starts = starts_of_[end.instance];
+    std::vector<int> other;
+    for (int s : starts) {
+      const ground::Operator& start = g_.operators[s];
+      bool takes = false;
+      for (const ground::Effect& e : start.dels) {
+        const Part* part = part_of(inv, g_.atoms.pred(e.atom));
+        if (!part || !e.condition.empty()) continue;
+        key_of(*part, e.atom, other);
+        if (other == key && holds_in(start.precondition, lit_of(e.atom, false))) takes = true;
+      }
+      if (!takes) return false;
+      for (const ground::Effect& e : start.adds) {
+        const Part* part = part_of(inv, g_.atoms.pred(e.atom));
+        if (!part) continue;
+        key_of(*part, e.atom, other);
+        if (other == key) return false;
+      }
+    }
+    return !starts.empty();
+  }
+
   // New candidates: the invariant plus a part for a predicate the action deletes, matched
-  // so that the deleted atom falls into the instance of the unbalanced added atom.
+  // so that the deleted atom falls into the instance of the unbalanced added atom. For the
+  // end of a durative action, the deletes of its start count too (see `borrowed`).
   void refine(const Invariant& inv, const ground::Operator& op, const ground::Effect& add,
               std::deque<Invariant>& queue) {
     const lifted::ActionBranch& branch = task_.actions[op.branch];
@@ -189,7 +224,13 @@ class Finder {
     const Part* part = part_of(inv, add_lit.atom.pred);
     std::vector<lifted::Term> params;
     for (int pos : part->order) params.push_back(add_lit.atom.args[pos]);
-    for (const lifted::Effect& eff : branch.effects) {
+    std::vector<const lifted::Effect*> effects;
+    for (const lifted::Effect& eff : branch.effects) effects.push_back(&eff);
+    if (branch.snap == lifted::Snap::End)
+      for (int b : task_.durative[branch.durative].start_branches)
+        for (const lifted::Effect& eff : task_.actions[b].effects) effects.push_back(&eff);
+    for (const lifted::Effect* effp : effects) {
+      const lifted::Effect& eff = *effp;
       if (!eff.literal.negated) continue;
       const lifted::Atom& del = eff.literal.atom;
       if (part_of(inv, del.pred)) continue;
@@ -255,6 +296,7 @@ class Finder {
   ground::Grounding& g_;
   ResourceLimits& limits_;
   std::vector<std::vector<int>> adders_;
+  std::vector<std::vector<int>> starts_of_;  // instance -> its start snap operators
   std::set<std::vector<int>> seen_;
 };
 

@@ -61,10 +61,34 @@ struct CostTerm {
   std::vector<Term> args;
 };
 
-// One branch of an action: the action with one disjunct of its precondition.
+// A duration `(= ?duration E)` with the action's variables: evaluated at grounding from the
+// static function values of the problem.
+struct DurationExpr {
+  pddl::NumericExpr::Kind kind = pddl::NumericExpr::Kind::Number;
+  double number = 0;
+  std::string function;
+  std::vector<Term> args;
+  char op = 0;
+  std::vector<DurationExpr> operands;
+  pddl::Location location;  // in the domain file
+};
+
+// Which part of a durative action a branch is: its start or its end snap action.
+enum class Snap { None, Start, End };
+
+struct DurativeInfo {
+  std::string name;      // the PDDL action name
+  int num_external = 0;  // its parameters (the agent first): variables 0 .. num_external-1
+  DurationExpr duration;
+  std::vector<int> start_branches, end_branches;  // indices into Task::actions
+};
+
+// One branch of an action: the action with one disjunct of its precondition. A durative
+// action has start branches (precondition: at start; effects: at start) and end branches
+// (precondition: at end; invariant: over all; effects: at end) over one variable table.
 struct ActionBranch {
   std::string name;           // the PDDL action name
-  int action_index = 0;       // index in the domain's actions
+  int action_index = 0;       // index in the domain's actions (or durative actions)
   int num_external = 0;       // the PDDL parameters: variables 0 .. num_external-1
   std::vector<int> var_type;  // per variable: a type predicate id
   std::vector<int> params;    // bound by grounding: the PDDL parameters, then existentials
@@ -72,6 +96,10 @@ struct ActionBranch {
   std::vector<Formula> universals;
   std::vector<Effect> effects;
   std::vector<CostTerm> cost;  // summed
+  Snap snap = Snap::None;
+  int durative = -1;               // index into Task::durative for a snap branch
+  std::vector<Literal> invariant;  // End: the over-all condition (one disjunct of it)
+  std::vector<Formula> invariant_universals;
 };
 
 struct Task {
@@ -91,10 +119,18 @@ struct Task {
   std::vector<int> goal_var_type;  // type predicate per quantified goal variable
   std::vector<ActionBranch> actions;
   bool use_metric = false;
+  // normalize_temporal only: the durative actions (their branches come after the
+  // instantaneous actions' in `actions`) and the file their durations are read from.
+  std::vector<DurativeInfo> durative;
+  std::string domain_file;
 };
 
-// Throws UnsupportedError for numeric fluents beyond total-cost.
+// Throws UnsupportedError for numeric fluents beyond total-cost. The domain's durative
+// actions are left out (a classical task is all `normalize` makes).
 Task normalize(const pddl::Domain& domain, const pddl::Problem& problem,
                const TranslateOptions& options);
+// The same with each durative action as its start and end branches (sas/temporal_translate.h).
+Task normalize_temporal(const pddl::Domain& domain, const pddl::Problem& problem,
+                        const TranslateOptions& options);
 
 }  // namespace mars::sas::lifted

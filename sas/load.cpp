@@ -7,6 +7,7 @@
 #include "core/progress.h"
 #include "parser/parser.h"
 #include "sas/output_sas.h"
+#include "sas/temporal_translate.h"
 
 namespace mars::sas {
 
@@ -53,10 +54,19 @@ LoadedTask load_task_inputs(const std::vector<std::string>& inputs, const Transl
   pddl::ParsedTask parsed = pddl::load_task_text(domain_text, inputs[0], problem_text, inputs[1]);
   pddl::report_warnings(parsed);
   loaded.warnings = std::move(parsed.warnings);
-  TranslationResult result = translate(parsed.domain, parsed.problem, options, limits);
-  loaded.task = std::move(result.task);
-  loaded.proven_unsolvable = result.proven_unsolvable;
-  loaded.figures = std::move(result.figures);
+  if (is_temporal(parsed.domain)) {
+    TemporalTranslation result =
+        translate_temporal_task(parsed.domain, parsed.problem, options, limits);
+    loaded.task = result.temporal.task;
+    loaded.temporal = std::move(result.temporal);
+    loaded.proven_unsolvable = result.proven_unsolvable;
+    loaded.figures = std::move(result.figures);
+  } else {
+    TranslationResult result = translate(parsed.domain, parsed.problem, options, limits);
+    loaded.task = std::move(result.task);
+    loaded.proven_unsolvable = result.proven_unsolvable;
+    loaded.figures = std::move(result.figures);
+  }
   // The texts travel with the task, so that a later stage can ground again (from an
   // observed state the task cannot express) without the files.
   loaded.source = {{"kind", "pddl"},

@@ -4,18 +4,23 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/limits.h"
 #include "sas/pddl_text.h"
 #include "sas/task.h"
+#include "sas/temporal_task.h"
 #include "sas/translate.h"
 
 namespace mars::sas {
 
 struct LoadedTask {
-  Task task;  // passes sas::validate
+  Task task;  // passes sas::validate; for a temporal task a copy of temporal->task
+  // Set when the domain has durative actions (PDDL 2.1): the snap operators and the durative
+  // actions over them (sas/temporal_translate.h). A .sas file is always classical.
+  std::optional<TemporalTask> temporal;
   // True only when translation proved the goal unreachable (then `task` is the trivially
   // unsolvable task); `mars plan` exits 10 on it. Always false for a read .sas file.
   bool proven_unsolvable = false;

@@ -14,8 +14,12 @@ namespace {
 class Normalizer {
  public:
   Normalizer(const pddl::Domain& domain, const pddl::Problem& problem,
-             const TranslateOptions& options)
-      : domain_(domain), problem_(problem), options_(options), types_(domain, &problem) {}
+             const TranslateOptions& options, bool temporal)
+      : domain_(domain),
+        problem_(problem),
+        options_(options),
+        temporal_(temporal),
+        types_(domain, &problem) {}
 
   Task run() {
     task_.predicate_names.push_back("=");
@@ -29,6 +33,10 @@ class Normalizer {
       add_predicate(decl.name, static_cast<int>(decl.parameters.size()));
 
     for (std::size_t a = 0; a < domain_.actions.size(); ++a) normalize_action(a);
+    if (temporal_) {
+      task_.domain_file = domain_.file;
+      for (std::size_t a = 0; a < domain_.durative_actions.size(); ++a) normalize_durative(a);
+    }
     for (const ActionBranch& branch : task_.actions)
       for (const Effect& effect : branch.effects) task_.is_fluent[effect.literal.atom.pred] = 1;
     for (const std::string& name : options_.keep_static_predicates) {
@@ -354,21 +362,7 @@ class Normalizer {
       std::vector<Formula> conds;
       collect_effects(*action.effect, scope, var_type, vars, conds, raw, cost);
     }
-    std::vector<Effect> effects;
-    for (RawEffect& r : raw) {
-      Formula cond;
-      cond.kind = Formula::Kind::And;
-      cond.children = std::move(r.conditions);
-      for (Conjunction& c : branches(cond)) {
-        Effect e;
-        e.vars = r.vars;
-        e.vars.insert(e.vars.end(), c.extra_vars.begin(), c.extra_vars.end());
-        c.extra_vars.clear();
-        e.condition = std::move(c);
-        e.literal = r.literal;
-        effects.push_back(std::move(e));
-      }
-    }
+    std::vector<Effect> effects = expand(raw);
     for (Conjunction& c : branches(pre)) {
       ActionBranch b;
       b.name = action.name;
@@ -387,9 +381,112 @@ class Normalizer {
     }
   }
 
+  // Effects with their conditions split into conjunctive alternatives.
+  static std::vector<Effect> expand(std::vector<RawEffect>& raw) {
+    std::vector<Effect> effects;
+    for (RawEffect& r : raw) {
+      Formula cond;
+      cond.kind = Formula::Kind::And;
+      cond.children = std::move(r.conditions);
+      for (Conjunction& c : branches(cond)) {
+        Effect e;
+        e.vars = r.vars;
+        e.vars.insert(e.vars.end(), c.extra_vars.begin(), c.extra_vars.end());
+        c.extra_vars.clear();
+        e.condition = std::move(c);
+        e.literal = r.literal;
+        effects.push_back(std::move(e));
+      }
+    }
+    return effects;
+  }
+
+  DurationExpr duration(const pddl::NumericExpr& e, const Scope& scope) {
+    DurationExpr out;
+    out.kind = e.kind;
+    out.number = e.number;
+    out.op = e.op;
+    out.location = e.location;
+    if (e.kind == pddl::NumericExpr::Kind::Function) {
+      out.function = e.function.predicate;
+      out.location = e.function.location;
+      for (const pddl::Term& t : e.function.args) out.args.push_back(term(t, scope, domain_.file));
+    }
+    for (const pddl::NumericExpr& operand : e.operands)
+      out.operands.push_back(duration(operand, scope));
+    return out;
+  }
+
+  // A durative action as start branches (at start) and end branches (at end, with the
+  // over-all condition as the invariant), all over one variable table.
+  void normalize_durative(std::size_t index) {
+    const pddl::DurativeAction& action = domain_.durative_actions[index];
+    std::vector<int> var_type;
+    Scope scope;
+    if (action.agent) scope.emplace_back(action.agent->name, new_var(var_type, *action.agent));
+    for (const pddl::TypedName& p : action.parameters)
+      scope.emplace_back(p.name, new_var(var_type, p));
+    const int num_params = static_cast<int>(var_type.size());
+    const Formula at_start = nnf(action.at_start, false, scope, var_type);
+    const Formula over_all = nnf(action.over_all, false, scope, var_type);
+    const Formula at_end = nnf(action.at_end, false, scope, var_type);
+    std::vector<Effect> effects[2];
+    std::vector<CostTerm> cost[2];
+    for (int part = 0; part < 2; ++part) {
+      std::vector<RawEffect> raw;
+      std::vector<int> vars;
+      std::vector<Formula> conds;
+      collect_effects(part == 0 ? action.start_effect : action.end_effect, scope, var_type, vars,
+                      conds, raw, cost[part]);
+      effects[part] = expand(raw);
+    }
+    const int d = static_cast<int>(task_.durative.size());
+    DurativeInfo info;
+    info.name = action.name;
+    info.num_external = num_params;
+    info.duration = duration(action.duration, scope);
+    auto branch = [&](Snap snap) {
+      ActionBranch b;
+      b.name = action.name;
+      b.action_index = static_cast<int>(index);
+      b.num_external = num_params;
+      b.var_type = var_type;
+      for (int v = 0; v < num_params; ++v) b.params.push_back(v);
+      b.snap = snap;
+      b.durative = d;
+      b.effects = effects[snap == Snap::Start ? 0 : 1];
+      b.cost = cost[snap == Snap::Start ? 0 : 1];
+      return b;
+    };
+    for (Conjunction& c : branches(at_start)) {
+      ActionBranch b = branch(Snap::Start);
+      b.precondition = std::move(c.literals);
+      b.universals = std::move(c.universals);
+      b.params.insert(b.params.end(), c.extra_vars.begin(), c.extra_vars.end());
+      info.start_branches.push_back(static_cast<int>(task_.actions.size()));
+      task_.actions.push_back(std::move(b));
+    }
+    const std::vector<Conjunction> invariants = branches(over_all);
+    for (Conjunction& c : branches(at_end)) {
+      for (const Conjunction& inv : invariants) {
+        ActionBranch b = branch(Snap::End);
+        b.precondition = c.literals;
+        b.universals = c.universals;
+        b.invariant = inv.literals;
+        b.invariant_universals = inv.universals;
+        b.params.insert(b.params.end(), c.extra_vars.begin(), c.extra_vars.end());
+        b.params.insert(b.params.end(), inv.extra_vars.begin(), inv.extra_vars.end());
+        info.end_branches.push_back(static_cast<int>(task_.actions.size()));
+        task_.actions.push_back(std::move(b));
+      }
+    }
+    task_.durative.push_back(std::move(info));
+  }
+
   const pddl::Domain& domain_;
   const pddl::Problem& problem_;
   const TranslateOptions& options_;
+  bool temporal_;
   pddl::TypeTable types_;
   Task task_;
 };
@@ -398,7 +495,12 @@ class Normalizer {
 
 Task normalize(const pddl::Domain& domain, const pddl::Problem& problem,
                const TranslateOptions& options) {
-  return Normalizer(domain, problem, options).run();
+  return Normalizer(domain, problem, options, false).run();
+}
+
+Task normalize_temporal(const pddl::Domain& domain, const pddl::Problem& problem,
+                        const TranslateOptions& options) {
+  return Normalizer(domain, problem, options, true).run();
 }
 
 }  // namespace mars::sas::lifted

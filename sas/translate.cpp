@@ -12,6 +12,7 @@
 #include "sas/ground.h"
 #include "sas/invariants.h"
 #include "sas/lifted.h"
+#include "sas/translate_lifted.h"
 
 namespace mars::sas {
 namespace {
@@ -36,6 +37,12 @@ struct FdOperator {
   int cost = 1;
   std::vector<int> static_true;           // ground atom ids relied on being true
   std::vector<std::string> static_false;  // atoms relied on being false, "(pred a b)"
+  // A snap of a durative action (ground::Operator): kept although it may change nothing,
+  // for its partner may; simplified with its over-all condition.
+  lifted::Snap snap = lifted::Snap::None;
+  int instance = -1;
+  double duration = 0;
+  CondDict invariant;
 };
 
 struct FdTask {
@@ -297,7 +304,12 @@ class Translator {
   void translate_operator(const ground::Operator& op) {
     std::vector<CondDict> conditions;
     if (!translate_conditions(op.precondition, conditions)) return;
-    for (const CondDict& condition : conditions) translate_operator_aux(op, condition);
+    std::vector<CondDict> invariants(1);
+    if (op.snap == lifted::Snap::End && !translate_conditions(op.invariant, invariants)) return;
+    for (const CondDict& invariant : invariants) {
+      invariant_ = &invariant;
+      for (const CondDict& condition : conditions) translate_operator_aux(op, condition);
+    }
   }
 
   void translate_operator_aux(const ground::Operator& op, const CondDict& condition) {
@@ -463,10 +475,14 @@ class Translator {
       }
       if (added) std::erase_if(condition, [v = var](const Pair& p) { return p.first == v; });
     }
-    if (out.pre_post.empty()) {
+    if (out.pre_post.empty() && op.snap == lifted::Snap::None) {
       ++noop_operators_;
       return;
     }
+    out.snap = op.snap;
+    out.instance = op.instance;
+    out.duration = op.duration;
+    if (op.snap == lifted::Snap::End) out.invariant = *invariant_;
     out.name = op.name;
     out.prevail = std::move(condition);
     out.cost = op.cost;
@@ -483,6 +499,7 @@ class Translator {
   std::vector<std::vector<int>> mutex_of_;
   std::vector<Pair> sas_of_;
   std::vector<Pair> mutex_seen_;
+  const CondDict* invariant_ = nullptr;  // of the end snap being translated
   long long num_groups_ = 0;
 
  public:
@@ -588,6 +605,7 @@ bool remove_unreachable_values(FdTask& t, std::vector<int>& constant_atoms) {
   if (!translate(out.goal, nullptr)) return false;
   for (FdOperator& op : t.operators) {
     if (!translate(op.prevail, &op)) continue;
+    if (!translate(op.invariant, &op)) continue;  // an over-all on an unreachable value
     std::vector<PrePost> kept;
     bool impossible = false;
     for (PrePost& pp : op.pre_post) {
@@ -605,7 +623,7 @@ bool remove_unreachable_values(FdTask& t, std::vector<int>& constant_atoms) {
       if (pre == kTrue || post == kTrue) continue;  // changes nothing
       kept.push_back(PrePost{new_var[pp.var], pre, post, std::move(pp.cond)});
     }
-    if (impossible || kept.empty()) continue;
+    if (impossible || (kept.empty() && op.snap == lifted::Snap::None)) continue;
     op.pre_post = std::move(kept);
     out.operators.push_back(std::move(op));
   }
@@ -616,14 +634,34 @@ bool remove_unreachable_values(FdTask& t, std::vector<int>& constant_atoms) {
 // Fast Downward's causal-graph relevance: only variables that are the goal's ancestors in
 // the causal graph are kept (and the kept-static ones); operators left without effects go.
 // The atoms of the dropped variables go to `irrelevant_atoms`.
+// The snaps of a durative action count as one operator here: what its start, its end or its
+// over-all condition reads is a source of what either of them changes (a variable read only
+// by an over-all condition is relevant when the action is).
 void remove_irrelevant_variables(FdTask& t, std::vector<std::string>& irrelevant_atoms) {
   const int n = static_cast<int>(t.values.size());
   std::vector<std::vector<int>> preds(n);
+  std::unordered_map<int, std::vector<int>> instance_sources;
   for (const FdOperator& op : t.operators) {
     std::vector<int> sources;
     for (const Pair& p : op.prevail) sources.push_back(p.first);
     for (const PrePost& pp : op.pre_post)
       if (pp.pre != -1) sources.push_back(pp.var);
+    for (const Pair& p : op.invariant) sources.push_back(p.first);
+    if (op.snap != lifted::Snap::None) {
+      auto& all = instance_sources[op.instance];
+      all.insert(all.end(), sources.begin(), sources.end());
+      continue;
+    }
+    for (const PrePost& pp : op.pre_post) {
+      for (int s : sources)
+        if (s != pp.var) preds[pp.var].push_back(s);
+      for (const Pair& c : pp.cond)
+        if (c.first != pp.var) preds[pp.var].push_back(c.first);
+    }
+  }
+  for (const FdOperator& op : t.operators) {
+    if (op.snap == lifted::Snap::None) continue;
+    const std::vector<int>& sources = instance_sources[op.instance];
     for (const PrePost& pp : op.pre_post) {
       for (int s : sources)
         if (s != pp.var) preds[pp.var].push_back(s);
@@ -671,22 +709,41 @@ void remove_irrelevant_variables(FdTask& t, std::vector<std::string>& irrelevant
     for (const Pair& p : facts) several_vars = several_vars || p.first != facts[0].first;
     if (!facts.empty() && several_vars) out.mutexes.push_back(std::move(facts));
   }
+  // A durative action stays when one of its snaps still changes something.
+  std::unordered_map<int, char> live;
+  for (const FdOperator& op : t.operators)
+    if (op.snap != lifted::Snap::None)
+      for (const PrePost& pp : op.pre_post)
+        if (new_var[pp.var] >= 0) live[op.instance] = 1;
   for (FdOperator& op : t.operators) {
     std::vector<PrePost> kept;
     for (PrePost& pp : op.pre_post)
       if (new_var[pp.var] >= 0)
         kept.push_back(PrePost{new_var[pp.var], pp.pre, pp.post, remap(pp.cond)});
-    if (kept.empty()) continue;
+    if (kept.empty() && (op.snap == lifted::Snap::None || !live.count(op.instance))) continue;
     op.pre_post = std::move(kept);
     op.prevail = remap(op.prevail);
+    op.invariant = remap(op.invariant);
     out.operators.push_back(std::move(op));
   }
   t = std::move(out);
 }
 
+// A durative action needs both its snaps: one whose start or end was simplified away (its
+// condition can never hold) goes whole.
+void drop_unpaired_snaps(FdTask& t) {
+  std::unordered_map<int, int> has;  // instance -> 1 start, 2 end
+  for (const FdOperator& op : t.operators)
+    if (op.snap != lifted::Snap::None) has[op.instance] |= op.snap == lifted::Snap::Start ? 1 : 2;
+  std::erase_if(t.operators, [&](const FdOperator& op) {
+    return op.snap != lifted::Snap::None && has[op.instance] != 3;
+  });
+}
+
 // `static_index`: ground atom id -> index into the task's static_atoms (-1: none).
 Task to_task(FdTask& t, bool use_metric, const std::vector<int>& static_index,
-             std::vector<std::string>& static_false_atoms) {
+             std::vector<std::string>& static_false_atoms,
+             std::vector<detail::SnapOperator>& snaps) {
   std::unordered_map<std::string, int> false_index;
   for (std::size_t i = 0; i < static_false_atoms.size(); ++i)
     false_index.emplace(static_false_atoms[i], static_cast<int>(i));
@@ -735,6 +792,11 @@ Task to_task(FdTask& t, bool use_metric, const std::vector<int>& static_index,
       return a.conditions < b.conditions;
     });
     task.operators.push_back(std::move(o));
+    detail::SnapOperator& snap = snaps.emplace_back();
+    snap.snap = op.snap;
+    snap.instance = op.instance;
+    snap.duration = op.duration;
+    for (const Pair& p : op.invariant) snap.over_all.push_back(Fact{p.first, p.second});
   }
   return task;
 }
@@ -743,7 +805,25 @@ Task to_task(FdTask& t, bool use_metric, const std::vector<int>& static_index,
 
 TranslationResult translate(const pddl::Domain& domain, const pddl::Problem& problem,
                             const TranslateOptions& options, ResourceLimits& limits) {
-  TranslationResult result;
+  if (!domain.durative_actions.empty()) {
+    const pddl::DurativeAction& first = domain.durative_actions.front();
+    const SourceLocation where{domain.file, first.location.line, first.location.column};
+    throw UnsupportedError(render_diagnostic(
+        where, fmt::format("durative action '{}': this reads classical tasks only (mars check, "
+                           "translate, validate and plan read durative actions)",
+                           first.name)));
+  }
+  Timer timer;
+  const lifted::Task lifted = lifted::normalize(domain, problem, options);
+  return detail::translate_lifted(lifted, timer.seconds(), limits).result;
+}
+
+namespace detail {
+
+LiftedTranslation translate_lifted(const lifted::Task& lifted, double normalize_seconds,
+                                   ResourceLimits& limits) {
+  LiftedTranslation out;
+  TranslationResult& result = out.result;
   Timer timer;
   auto phase = [&](const char* name) {
     result.figures.phases.push_back(PhaseTime{name, timer.seconds()});
@@ -754,11 +834,11 @@ TranslationResult translate(const pddl::Domain& domain, const pddl::Problem& pro
     result.proven_unsolvable = true;
     result.unsolvable_reason = reason;
     result.figures.variables = 1;
-    return result;
+    out.snaps.assign(result.task.operators.size(), {});
+    return out;
   };
 
-  lifted::Task lifted = lifted::normalize(domain, problem, options);
-  phase("normalize");
+  result.figures.phases.push_back(PhaseTime{"normalize", normalize_seconds});
   ground::Grounding g = ground::ground(lifted, limits);
   result.figures.reachable_atoms = static_cast<long long>(g.fluent_atoms.size());
   result.figures.reachable_actions = g.reachable_actions;
@@ -788,6 +868,7 @@ TranslationResult translate(const pddl::Domain& domain, const pddl::Problem& pro
   verbose("translate: {} operators after removing unreachable values", fd.operators.size());
   std::vector<std::string> irrelevant_atoms;
   remove_irrelevant_variables(fd, irrelevant_atoms);
+  drop_unpaired_snaps(fd);
   // Static atoms compiled away: those of static predicates, and the values that turned out
   // constant; operators refer to them by index.
   std::vector<std::string> static_atoms;
@@ -808,9 +889,11 @@ TranslationResult translate(const pddl::Domain& domain, const pddl::Problem& pro
   std::vector<std::string> static_false_atoms;
   if (fd.goal.empty()) {
     result.task = trivial_task(true);
+    out.snaps.assign(result.task.operators.size(), {});
   } else {
-    result.task = to_task(fd, lifted.use_metric, static_index, static_false_atoms);
+    result.task = to_task(fd, lifted.use_metric, static_index, static_false_atoms, out.snaps);
   }
+  out.instance_name = std::move(g.instance_name);
   result.task.static_atoms = std::move(static_atoms);
   result.task.static_false_atoms = std::move(static_false_atoms);
   result.task.irrelevant_atoms = std::move(irrelevant_atoms);
@@ -822,7 +905,9 @@ TranslationResult translate(const pddl::Domain& domain, const pddl::Problem& pro
   result.figures.operators = result.task.num_operators();
   result.figures.variables = result.task.num_variables();
   result.figures.mutex_groups = static_cast<long long>(result.task.mutex_groups.size());
-  return result;
+  return out;
 }
+
+}  // namespace detail
 
 }  // namespace mars::sas

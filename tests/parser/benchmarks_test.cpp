@@ -18,7 +18,8 @@ void expect_loads(const fs::path& domain, const fs::path& problem) {
   try {
     const pddl::ParsedTask task = pddl::load_task(domain.string(), problem.string());
     CHECK_FALSE(task.domain.name.empty());
-    CHECK_FALSE(task.domain.actions.empty());
+    // Instantaneous or durative (domains/mars-temporal has only durative actions).
+    CHECK_FALSE((task.domain.actions.empty() && task.domain.durative_actions.empty()));
     CHECK(task.problem.goal.has_value());
     const pddl::TypeTable types(task.domain, &task.problem);
     CHECK(types.all_objects().size() >= task.problem.objects.size() / 2);

@@ -77,16 +77,49 @@ case('uns-derived-requirement', 'domain', 34, "requirement ':derived-predicates'
      "(define (domain d)\n  (:requirements :strips @@:derived-predicates)\n  (:predicates (p)))\n")
 case('uns-derived-section', 'domain', 34, 'derived predicates',
      "(define (domain d)\n  (:requirements :strips)\n  (:predicates (p) (q))\n  (@@:derived (q) (p)))\n")
-case('uns-numeric-fluents-requirement', 'domain', 34, "requirement ':numeric-fluents' is not supported",
-     "(define (domain d)\n  (:requirements :strips\n     @@:numeric-fluents)\n  (:predicates (p)))\n")
+# ':numeric-fluents' is read while every function is static (as Fast Downward reads it); a
+# numeric fluent that an action changes is refused where it is changed.
+case('uns-numeric-fluent-changed', 'domain', 34, "effect 'decrease'",
+     "(define (domain d)\n  (:requirements :strips :durative-actions :numeric-fluents)\n  (:predicates (p))\n  (:functions (fuel))\n  (:durative-action a :parameters () :duration (= ?duration 1)\n    :condition (at start (p)) :effect (at end (@@decrease (fuel) 1))))\n")
 case('uns-numeric-comparison', 'domain', 34, "comparison '>'",
      "(define (domain d)\n  (:requirements :strips)\n  (:predicates (p))\n  (:functions (fuel))\n  (:action a :parameters () :precondition (@@> (fuel) 0) :effect (p)))\n")
 case('uns-numeric-effect', 'domain', 34, "effect 'decrease'",
      "(define (domain d)\n  (:requirements :strips)\n  (:predicates (p))\n  (:functions (fuel))\n  (:action a :parameters ()\n    :effect (and (p) (@@decrease (fuel) 1))))\n")
 case('uns-increase-not-total-cost', 'domain', 34, "'increase' of 'fuel'",
      "(define (domain d)\n  (:requirements :strips :action-costs)\n  (:predicates (p))\n  (:functions (fuel) (total-cost))\n  (:action a :parameters ()\n    :effect (and (p) (increase @@(fuel) 1))))\n")
-case('uns-durative-action', 'domain', 34, 'durative actions',
-     "(define (domain d)\n  (:requirements :strips)\n  (:predicates (p))\n  (@@:durative-action a :parameters () :duration (= ?duration 1)\n    :condition (and) :effect (at end (p))))\n")
+# PDDL 2.1 durative actions are read (tests/parser/durative_test.cpp); what mars does not
+# model is refused at its place.
+DUR = "(define (domain d)\n  (:requirements :strips :durative-actions)\n  (:predicates (p) (q))\n"
+case('uns-duration-inequality', 'domain', 34, 'duration inequalities',
+     DUR + "  (:durative-action a :parameters () :duration (@@<= ?duration 5)\n    :condition (at start (p)) :effect (at end (q))))\n")
+case('uns-duration-at-start', 'domain', 34, "a duration constraint 'at start' or 'at end'",
+     DUR + "  (:durative-action a :parameters () :duration (@@at start (= ?duration 5))\n    :condition (at start (p)) :effect (at end (q))))\n")
+case('uns-continuous-effect', 'domain', 34, 'continuous effects',
+     "(define (domain d)\n  (:requirements :strips :durative-actions :continuous-effects)\n  (:predicates (p))\n  (:functions (fuel))\n  (:durative-action a :parameters () :duration (= ?duration 1)\n    :condition (at start (p))\n    :effect (and (at end (p)) (increase (fuel) (* @@#t 2)))))\n")
+case('uns-when-across-times', 'domain', 34, 'a conditional effect whose condition and effect are not both at start or both at end',
+     DUR + "  (:durative-action a :parameters () :duration (= ?duration 1)\n    :condition (at start (p))\n    :effect (@@when (at start (p)) (at end (q)))))\n")
+case('syn-durative-untimed-condition', 'domain', 31, "expected '(at start ...)', '(over all ...)' or '(at end ...)'",
+     DUR + "  (:durative-action a :parameters () :duration (= ?duration 1)\n    :condition (and (at start (p)) (@@q)) :effect (at end (q))))\n")
+case('syn-durative-untimed-effect', 'domain', 31, "expected '(at start ...)' or '(at end ...)'",
+     DUR + "  (:durative-action a :parameters () :duration (= ?duration 1)\n    :condition (at start (p)) :effect (and (@@q))))\n")
+case('syn-durative-over-all-effect', 'domain', 31, "'over all' is a condition, not an effect",
+     DUR + "  (:durative-action a :parameters () :duration (= ?duration 1)\n    :condition (at start (p)) :effect (@@over all (q))))\n")
+case('syn-durative-no-duration', 'domain', 31, "durative action 'a' has no ':duration'",
+     DUR + "  (:durative-action a :parameters ()\n    :condition (at start (p)) :effect (at end (q))@@))\n")
+case('syn-durative-precondition', 'domain', 31, "a durative action has ':condition', not ':precondition'",
+     DUR + "  (:durative-action a :parameters () :duration (= ?duration 1)\n    @@:precondition (p) :effect (at end (q))))\n")
+case('syn-duration-variable', 'domain', 31, "expected '?duration' in '(= ?duration E)'",
+     DUR + "  (:durative-action a :parameters (?x) :duration (= @@?x 1)\n    :condition (at start (p)) :effect (at end (q))))\n")
+case('syn-duration-arity', 'domain', 31, "'/' takes two operands, found 3",
+     "(define (domain d)\n  (:requirements :strips :durative-actions)\n  (:predicates (p))\n  (:functions (f))\n  (:durative-action a :parameters () :duration (= ?duration (@@/ (f) 2 3))\n    :condition (at start (p)) :effect (at end (p))))\n")
+case('sem-duration-undefined-function', 'domain', 31, "undefined function 'speed'",
+     "(define (domain d)\n  (:requirements :strips :typing :durative-actions)\n  (:types rover)\n  (:predicates (p))\n  (:durative-action a :parameters (?r - rover) :duration (= ?duration @@(speed ?r))\n    :condition (at start (p)) :effect (at end (p))))\n")
+case('sem-duration-negative', 'domain', 31, 'negative duration -2',
+     DUR + "  (:durative-action a :parameters () :duration (= ?duration @@-2)\n    :condition (at start (p)) :effect (at end (q))))\n")
+case('sem-durative-unbound-variable', 'domain', 31, "unbound variable '?y'",
+     "(define (domain d)\n  (:requirements :strips :durative-actions)\n  (:predicates (p ?x))\n  (:durative-action a :parameters (?x) :duration (= ?duration 1)\n    :condition (over all (p @@?y)) :effect (at end (p ?x))))\n")
+case('sem-duplicate-durative-action', 'domain', 31, "duplicate action 'a'",
+     DUR + "  (:action a :parameters () :effect (p))\n  (@@:durative-action a :parameters () :duration (= ?duration 1)\n    :condition (at start (p)) :effect (at end (q))))\n")
 case('uns-object-fluent', 'domain', 34, 'object fluents',
      "(define (domain d)\n  (:requirements :strips :typing)\n  (:types place)\n  (:predicates (p))\n  (:functions (where) - @@place))\n")
 case('uns-arithmetic-cost', 'domain', 34, "arithmetic '+'",
@@ -158,6 +191,8 @@ case('sem-variable-in-init', 'problem', 31, "variable '?w' in ':init'",
      "(define (problem p) (:domain rovers-lite)\n  (:objects w1 w2 - place)\n  (:init (road w1 @@?w))\n  (:goal (and)))\n")
 case('sem-unbound-variable-goal', 'problem', 31, "unbound variable '?r'",
      "(define (problem p) (:domain rovers-lite)\n  (:objects r1 - rover)\n  (:init (free r1))\n  (:goal (free @@?r)))\n")
+case('uns-timed-initial-literal', 'problem', 34, "timed initial literals '(at TIME (...))' are not supported",
+     "(define (problem p) (:domain rovers-lite)\n  (:objects r1 - rover)\n  (:init (free r1) @@(at 10 (free r1)))\n  (:goal (and)))\n")
 case('sem-function-value-twice', 'problem', 31, "function value '(total-cost)' given twice",
      "(define (problem p) (:domain rovers-lite)\n  (:init (= (total-cost) 0)\n         @@(= (total-cost) 1))\n  (:goal (and)))\n")
 
