@@ -127,10 +127,9 @@ struct Prepared {
 // A temporal task (durative actions): the temporal planner, the plan scheduled and checked
 // against the task before anything is written, plan.json with start times and durations,
 // --ipc in the IPC temporal format.
-[[maybe_unused]] ExitCode run_temporal_plan(const PlanOptions& options,
-                                            const sas::TemporalTask& temporal,
-                                            const Prepared& prepared, ResourceLimits& limits,
-                                            OutputSet& outputs, nlohmann::json& summary) {
+ExitCode run_temporal_plan(const PlanOptions& options, const sas::TemporalTask& temporal,
+                           const Prepared& prepared, ResourceLimits& limits, OutputSet& outputs,
+                           nlohmann::json& summary) {
   if (options.optimal)
     throw UsageError("--optimal: mars has no optimal temporal planner (durative actions)");
   planner::temporal::TemporalConfig config;
@@ -140,6 +139,7 @@ struct Prepared {
   config.improve = !options.no_improve;
   config.improve_time = options.improve_time;
   config.anytime = options.anytime;
+  if (prepared.team) config.owner = prepared.team->owner;
   progress("temporal task: {} durative actions, epsilon {}", temporal.actions.size(),
            options.epsilon);
   const planner::temporal::TemporalResult result =
@@ -272,6 +272,11 @@ ExitCode run_plan(const PlanOptions& options) {
     summary["stage"] = "translate";
     print_summary(summary);
     return ExitCode::UnsolvableByTranslation;
+  }
+
+  if (loaded.temporal) {
+    const Prepared prepared{loaded, team, config, translate_time, total};
+    return run_temporal_plan(options, *loaded.temporal, prepared, limits, outputs, summary);
   }
 
   progress("search: {}", resolved.to_json().dump());

@@ -8,8 +8,8 @@
 #include "planner/temporal/ipc_text.h"
 #include "planner/temporal/plan_check.h"
 #include "planner/temporal/snap_actions.h"
-#include "planner/temporal/temporal_task_json.h"
 #include "sas/task_json.h"
+#include "sas/temporal_task_json.h"
 
 namespace mars::planner {
 namespace {
@@ -34,8 +34,8 @@ nlohmann::json temporal_steps_to_json(const PlanFile& file, const sas::TemporalT
 
 // Reads the steps of a temporal plan.json and checks the plan against its temporal task.
 void temporal_plan_from_json(const JsonReader& in, const nlohmann::json& json, PlanFile& out) {
-  const sas::TemporalTask temporal = temporal::temporal_task_from_json(
-      in.member(json, "temporal_task", ""), out.task, in.file(), "temporal_task");
+  const sas::TemporalTask temporal = sas::temporal_from_json(
+      in.member(json, "task", ""), in.member(json, "temporal_task", ""), in.file());
   out.durative_actions = temporal.actions;
   out.minimize_makespan = temporal.minimize_makespan;
   const temporal::SnapActions snaps(temporal);
@@ -115,7 +115,7 @@ nlohmann::json plan_to_json(const PlanFile& file) {
                           {"source", file.source}};
     if (!file.team.is_null()) out["team"] = file.team;
     out["task"] = sas::task_to_json(file.task);
-    out["temporal_task"] = temporal::temporal_actions_to_json(temporal);
+    out["temporal_task"] = sas::temporal_to_json(temporal);
     return out;
   }
   nlohmann::json steps = nlohmann::json::array();

@@ -23,7 +23,7 @@ namespace mars::planner {
 //    "source": {"domain": path, "problem": path} (or {"sas": path}),
 //    "task": <sas::task_to_json>, "team": {...} (optional, reactive/team_json.h)}
 // A temporal plan adds "temporal": true, "makespan": M, "epsilon": e and
-// "temporal_task" (planner/temporal/temporal_task_json.h), and its steps, sorted by start,
+// "temporal_task" (sas/temporal_task_json.h), and its steps, sorted by start,
 // are {"step": k, "operator": its start (or instantaneous) operator, "action": "(move r a b)",
 // "start": 0.0, "duration": 5.0, "agent": "r" (with agents only)}.
 struct PlanFile {

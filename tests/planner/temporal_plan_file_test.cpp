@@ -78,7 +78,7 @@ TEST_CASE("temporal plan.json: a plan that does not hold is refused", "[temporal
     CHECK_THROWS_AS(plan_from_json(json, "plan.json"), InputError);
   }
   SECTION("a duration that is no interval") {
-    json["temporal_task"]["actions"][0]["duration"] = {5, 3};
+    json["temporal_task"]["durative_actions"][0]["min_duration"] = 7;
     CHECK_THROWS_AS(plan_from_json(json, "plan.json"), InputError);
   }
 }
