@@ -18,8 +18,7 @@ int decimals(double epsilon) {
 }  // namespace
 
 double written_time(double time, double epsilon) {
-  const double r = time_resolution(epsilon);
-  return std::round(time / r) * r;
+  return round_time(time, time_resolution(epsilon));
 }
 
 std::string step_action(const SnapActions& snaps, const TemporalStep& step) {

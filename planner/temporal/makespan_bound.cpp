@@ -16,6 +16,7 @@ MakespanBound::MakespanBound(const SnapActions& snaps) : snaps_(snaps) {
   precondition_of_.resize(num_props);
   num_preconditions_.assign(task.num_operators(), 0);
   adds_.resize(task.num_operators());
+  pre_props_.resize(task.num_operators());
   for (int op = 0; op < task.num_operators(); ++op) {
     std::vector<sas::Fact> pre = task.operators[op].preconditions;
     const int action = snaps.action_of(op);
@@ -27,7 +28,11 @@ MakespanBound::MakespanBound(const SnapActions& snaps) : snaps_(snaps) {
     }
     std::sort(pre.begin(), pre.end());
     pre.erase(std::unique(pre.begin(), pre.end()), pre.end());
-    for (const sas::Fact& f : pre) precondition_of_[prop(f.var, f.value)].push_back({op, 0.0});
+    for (const sas::Fact& f : pre) {
+      precondition_of_[prop(f.var, f.value)].push_back({op, 0.0});
+      pre_props_[op].push_back(prop(f.var, f.value));
+    }
+    if (snaps.kind(op) == SnapKind::End) pre_props_[op].push_back(num_facts_ + action);
     num_preconditions_[op] += static_cast<int>(pre.size());
     // Effect conditions are relaxed away: more facts sooner keeps the bound a bound.
     for (const sas::Effect& e : task.operators[op].effects)
@@ -36,6 +41,9 @@ MakespanBound::MakespanBound(const SnapActions& snaps) : snaps_(snaps) {
   }
   for (const sas::Fact& g : task.goal) goals_.push_back(prop(g.var, g.value));
   time_.resize(num_props);
+  achiever_.resize(num_props);
+  marked_.assign(num_props, 0);
+  op_marked_.assign(task.num_operators(), 0);
   unsatisfied_.resize(task.num_operators());
   ready_.resize(task.num_operators());
 }
@@ -43,13 +51,19 @@ MakespanBound::MakespanBound(const SnapActions& snaps) : snaps_(snaps) {
 double MakespanBound::evaluate(const std::vector<int>& state, const std::vector<double>& available,
                                const std::vector<std::pair<int, double>>& running) {
   std::fill(time_.begin(), time_.end(), kUnreachable);
+  std::fill(achiever_.begin(), achiever_.end(), -1);
+  running_ends_.clear();
+  for (const auto& [action, since] : running)
+    running_ends_.push_back(snaps_.action(action).end_operator);
   std::copy(num_preconditions_.begin(), num_preconditions_.end(), unsatisfied_.begin());
   std::fill(ready_.begin(), ready_.end(), 0.0);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+  int by = -1;  // the operator firing, for reach()
   auto reach = [&](int p, double t) {
     if (t < time_[p]) {
       time_[p] = t;
+      achiever_[p] = by;
       queue.push({t, p});
     }
   };
@@ -57,7 +71,9 @@ double MakespanBound::evaluate(const std::vector<int>& state, const std::vector<
     reach(prop(var, state[var]), available[var]);
   for (const auto& [action, since] : running) reach(num_facts_ + action, since);
   auto fire = [&](int op, double t) {
+    by = op;
     for (const int p : adds_[op]) reach(p, t);
+    by = -1;
   };
   for (int op = 0; op < static_cast<int>(unsatisfied_.size()); ++op)
     if (unsatisfied_[op] == 0) fire(op, 0.0);
@@ -81,6 +97,35 @@ double MakespanBound::evaluate(const std::vector<int>& state, const std::vector<
   for (const int g : goals_) bound = std::max(bound, time_[g]);
   for (const auto& [action, since] : running) bound = std::max(bound, end_time[action]);
   return bound;
+}
+
+int MakespanBound::relaxed_plan(std::vector<int>& preferred) {
+  preferred.clear();
+  for (const int op : marked_ops_) op_marked_[op] = 0;
+  marked_ops_.clear();
+  std::fill(marked_.begin(), marked_.end(), 0);
+  stack_.assign(goals_.begin(), goals_.end());
+  auto mark_op = [&](int op) {
+    if (op_marked_[op]) return;
+    op_marked_[op] = 1;
+    marked_ops_.push_back(op);
+    bool applicable = true;
+    for (const int q : pre_props_[op]) {
+      stack_.push_back(q);
+      if (achiever_[q] >= 0) applicable = false;
+    }
+    if (applicable) preferred.push_back(op);
+  };
+  for (const int end : running_ends_) mark_op(end);
+  while (!stack_.empty()) {
+    const int p = stack_.back();
+    stack_.pop_back();
+    if (marked_[p]) continue;
+    marked_[p] = 1;
+    if (achiever_[p] >= 0) mark_op(achiever_[p]);
+  }
+  std::sort(preferred.begin(), preferred.end());
+  return static_cast<int>(marked_ops_.size());
 }
 
 }  // namespace mars::planner::temporal

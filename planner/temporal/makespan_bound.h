@@ -27,6 +27,11 @@ class MakespanBound {
   // action with its start time. kUnreachable when the goal or a running action's end is.
   double evaluate(const std::vector<int>& state, const std::vector<double>& available,
                   const std::vector<std::pair<int, double>>& running);
+  // After evaluate() (not kUnreachable): the relaxed plan of the earliest achievers, back
+  // from the goal and the running actions' ends, as POPF's temporal relaxed plan: its
+  // number of happenings (the heuristic of the bounded searches, which then prefers an idle
+  // agent to a busy one), and in `preferred` those of them applicable now.
+  int relaxed_plan(std::vector<int>& preferred);
 
  private:
   struct Edge {
@@ -42,10 +47,15 @@ class MakespanBound {
   std::vector<int> num_preconditions_;
   std::vector<std::vector<int>> adds_;  // per operator: the facts it makes available
   std::vector<int> goals_;
+  std::vector<std::vector<int>> pre_props_;  // per operator (an end: with "started")
   // per evaluation
   std::vector<double> time_;
   std::vector<int> unsatisfied_;
   std::vector<double> ready_;
+  std::vector<int> achiever_;  // per fact: the operator that reached it first, -1: the state
+  std::vector<int> running_ends_;
+  std::vector<char> marked_, op_marked_;
+  std::vector<int> stack_, marked_ops_;
 };
 
 }  // namespace mars::planner::temporal

@@ -14,6 +14,7 @@ PartialPlan::PartialPlan(const SnapActions& snaps, double epsilon, const std::ve
   if (owner_ != nullptr) {
     const int agents = owner_->empty() ? 0 : *std::max_element(owner_->begin(), owner_->end()) + 1;
     agent_last_.assign(agents, -1);
+    agent_busy_.assign(agents, 0);
   }
 }
 
@@ -46,6 +47,8 @@ bool PartialPlan::append(int op) {
   const int action = snaps_.action_of(op);
   if (kind == SnapKind::End && running_start_[action] < 0) return false;
   if (kind == SnapKind::Start && running_start_[action] >= 0) return false;
+  const int agent = owner_ != nullptr ? (*owner_)[op] : -1;
+  if (agent >= 0 && kind != SnapKind::End && agent_busy_[agent]) return false;
   const std::size_t mark = stn_.mark();
   const int point = kind == SnapKind::End ? end_point_[action] : stn_.add_point();
   bool consistent = order_new_step(op, point);
@@ -78,7 +81,8 @@ bool PartialPlan::append(int op) {
   lifter_.append(op);
   partner_.push_back(-1);
   // An end (or an instantaneous action) is its agent's last so far.
-  const int agent = owner_ != nullptr ? (*owner_)[op] : -1;
+  if (agent >= 0 && kind == SnapKind::Start) agent_busy_[agent] = 1;
+  if (agent >= 0 && kind == SnapKind::End) agent_busy_[agent] = 0;
   previous_last_.push_back(agent >= 0 ? agent_last_[agent] : -1);
   if (agent >= 0 && kind != SnapKind::Start) agent_last_[agent] = step;
   if (kind == SnapKind::Start) {
@@ -103,7 +107,12 @@ void PartialPlan::truncate(int steps) {
   for (int step = size() - 1; step >= steps; --step) {
     const int op = lifter_.op(step);
     const int action = snaps_.action_of(op);
-    if (owner_ != nullptr && (*owner_)[op] >= 0) agent_last_[(*owner_)[op]] = previous_last_[step];
+    if (owner_ != nullptr && (*owner_)[op] >= 0) {
+      const int agent = (*owner_)[op];
+      agent_last_[agent] = previous_last_[step];
+      if (snaps_.kind(op) == SnapKind::Start) agent_busy_[agent] = 0;
+      if (snaps_.kind(op) == SnapKind::End) agent_busy_[agent] = 1;
+    }
     if (snaps_.kind(op) == SnapKind::Start) {
       running_start_[action] = -1;
       end_point_[action] = -1;

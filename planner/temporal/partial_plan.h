@@ -25,7 +25,8 @@ namespace mars::planner::temporal {
 class PartialPlan {
  public:
   // `owner` (per operator: its agent, or -1; null: no agents) makes each agent do one
-  // action at a time: a start of an agent's action comes after the end of its last one.
+  // action at a time: no start (or instantaneous action) of an agent while one of its
+  // actions runs, and each after the end of the agent's last one.
   PartialPlan(const SnapActions& snaps, double epsilon, const std::vector<int>* owner = nullptr);
 
   // Appends `op` when the network stays consistent; false (and nothing changed) when not,
@@ -70,6 +71,7 @@ class PartialPlan {
   const std::vector<int>* owner_;
   std::vector<int> agent_last_;     // per agent: the step that ended its last action, or -1
   std::vector<int> previous_last_;  // per step: its agent's agent_last_ before it (undo)
+  std::vector<char> agent_busy_;    // per agent: one of its actions runs
 };
 
 }  // namespace mars::planner::temporal

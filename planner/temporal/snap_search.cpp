@@ -42,9 +42,11 @@ class SnapSearch {
 
  private:
   struct Node {
-    int parent;
-    int op;
+    int parent;  // node
+    int op;      // a start (compressed: with its end at once), an end, an instantaneous action
     int depth;
+    int steps;  // happenings in the partial plan of the path to it
+    int state;  // in the registry
   };
   struct Entry {
     int parent;
@@ -69,14 +71,19 @@ class SnapSearch {
     HeapOpenList<Entry> by_f_;
   };
 
-  // values_ and running_ := the state of `id`.
+  // values_ and running_ := the state of node `id`.
   void load(int id);
+  // Appends the happenings of `op` to the partial plan (compressed: a start and its end).
+  bool append_ops(int op);
   // The state after `op` in values_/running_ into next_values_/next_running_; false when it
   // leaves a running action's invariant broken (or `op` does not fit the running set).
   bool successor(int op);
   // The partial plan := the path to `id`.
   void sync_to(int id);
   bool is_goal() const;
+  // h of the state in values_ / running_, whose partial plan is partial_ (with a time-aware
+  // heuristic, after relaxed_lower_bound() computed lower_bound_ for it).
+  int evaluate();
   // The relaxed lower bound of the partial plan with next_values_ / next_running_ as state.
   double relaxed_lower_bound();
   void expand(int id, int h);
@@ -93,24 +100,35 @@ class SnapSearch {
   PartialPlan partial_;
   std::vector<int> path_nodes_;  // the node of each prefix of partial_ (index = depth)
   std::vector<Node> nodes_;
-  Queue queues_[2];  // all successors, preferred successors
+  std::vector<double> best_time_;  // per state: the shortest partial plan that reached it
+  Queue queues_[2];                // all successors, preferred successors
   long long turns_[2] = {0, 0};
   std::vector<PackedWord> packed_;
   int loaded_ = -1;
-  std::vector<int> values_, running_, next_values_, next_running_, applicable_;
+  std::vector<int> values_, running_, next_values_, next_running_, applicable_, after_start_;
   std::vector<char> preferred_flags_;
   std::optional<MakespanBound> relaxed_bound_;
+  std::vector<int> time_preferred_;  // the temporal relaxed plan's, with time_aware_heuristic
   std::vector<double> available_;
   std::vector<std::pair<int, double>> running_since_;
   SnapSearchResult result_;
   int best_h_ = TemporalHeuristic::kDeadEnd;
+  double lower_bound_ = 0;
   bool pruned_ = false;  // anything pruned by the network or the bound: exhaustion proves nothing
 };
 
 void SnapSearch::load(int id) {
   if (loaded_ == id) return;
-  registry_.unpack(id, values_, running_);
+  registry_.unpack(nodes_[id].state, values_, running_);
   loaded_ = id;
+}
+
+bool SnapSearch::append_ops(int op) {
+  if (!partial_.append(op)) return false;
+  if (!options_.compressed || snaps_.kind(op) != SnapKind::Start) return true;
+  if (partial_.append(snaps_.action(snaps_.action_of(op)).end_operator)) return true;
+  partial_.truncate(partial_.size() - 1);
+  return false;
 }
 
 bool SnapSearch::successor(int op) {
@@ -119,6 +137,7 @@ bool SnapSearch::successor(int op) {
   const bool runs = action >= 0 && std::binary_search(running_.begin(), running_.end(), action);
   if (kind == SnapKind::End && !runs) return false;
   if (kind == SnapKind::Start && runs) return false;
+  if (options_.compressed && kind == SnapKind::End) return false;
   if (options_.owner != nullptr && kind != SnapKind::End && (*options_.owner)[op] >= 0) {
     const int agent = (*options_.owner)[op];
     for (const int a : running_)
@@ -139,6 +158,21 @@ bool SnapSearch::successor(int op) {
     next_running_.erase(std::lower_bound(next_running_.begin(), next_running_.end(), action));
   for (const int a : next_running_)
     if (!snaps_.invariant_holds(a, next_values_)) return false;
+  if (!options_.compressed || kind != SnapKind::Start) return true;
+  // Compressed: the end at once, from the state after the start.
+  const int end = snaps_.action(action).end_operator;
+  for (const sas::Fact& f : task_.operators[end].preconditions)
+    if (next_values_[f.var] != f.value) return false;
+  after_start_ = next_values_;
+  for (const sas::Effect& e : task_.operators[end].effects) {
+    bool fires = true;
+    for (const sas::Fact& c : e.conditions)
+      if (after_start_[c.var] != c.value) fires = false;
+    if (fires) next_values_[e.var] = e.value;
+  }
+  next_running_ = running_;
+  for (const int a : next_running_)
+    if (!snaps_.invariant_holds(a, next_values_)) return false;
   return true;
 }
 
@@ -151,11 +185,10 @@ void SnapSearch::sync_to(int id) {
     chain.push_back(k);
     k = nodes_[k].parent;
   }
-  const int keep = k < 0 ? 0 : nodes_[k].depth + 1;  // path_nodes_ entries kept
-  path_nodes_.resize(keep);
-  partial_.truncate(keep == 0 ? 0 : keep - 1);
+  path_nodes_.resize(nodes_[k].depth + 1);  // the root is always on the path
+  partial_.truncate(nodes_[k].steps);
   for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-    if (nodes_[*it].parent >= 0 && !partial_.append(nodes_[*it].op))
+    if (!append_ops(nodes_[*it].op))
       throw InternalError("temporal search: a partial plan once consistent is not any more");
     path_nodes_.push_back(*it);
   }
@@ -164,6 +197,13 @@ void SnapSearch::sync_to(int id) {
 double SnapSearch::relaxed_lower_bound() {
   partial_.availability(available_, running_since_);
   return relaxed_bound_->evaluate(next_values_, available_, running_since_);
+}
+
+int SnapSearch::evaluate() {
+  if (!options_.time_aware_heuristic) return heuristic_.evaluate(values_, running_);
+  if (partial_.size() == 0) lower_bound_ = relaxed_lower_bound();  // the root
+  if (lower_bound_ == MakespanBound::kUnreachable) return TemporalHeuristic::kDeadEnd;
+  return relaxed_bound_->relaxed_plan(time_preferred_);
 }
 
 bool SnapSearch::is_goal() const {
@@ -175,7 +215,12 @@ bool SnapSearch::is_goal() const {
 
 std::vector<int> SnapSearch::path_to(int id) const {
   std::vector<int> ops;
-  for (int k = id; nodes_[k].parent >= 0; k = nodes_[k].parent) ops.push_back(nodes_[k].op);
+  for (int k = id; nodes_[k].parent >= 0; k = nodes_[k].parent) {
+    const int op = nodes_[k].op;
+    if (options_.compressed && snaps_.kind(op) == SnapKind::Start)
+      ops.push_back(snaps_.action(snaps_.action_of(op)).end_operator);
+    ops.push_back(op);
+  }
   std::reverse(ops.begin(), ops.end());
   return ops;
 }
@@ -185,34 +230,53 @@ void SnapSearch::expand(int id, int h) {
   load(id);
   applicable_.clear();
   generator_.applicable_operators(values_, applicable_);
+  const std::vector<int>& preferred =
+      options_.time_aware_heuristic ? time_preferred_ : heuristic_.preferred();
   if (options_.use_preferred)
-    for (const int op : heuristic_.preferred()) preferred_flags_[op] = 1;
+    for (const int op : preferred) preferred_flags_[op] = 1;
   const int g = nodes_[id].depth + 1;
-  // The partial plan is the path to `id` here.
-  const int tie =
-      options_.makespan_ties
-          ? static_cast<int>(std::min(2e9, partial_.makespan_bound() / options_.epsilon))
-          : -1;
+  // The partial plan is the path to `id` here. With makespan ties each successor is tried
+  // in the network now (and taken back): its own makespan breaks the ties among siblings,
+  // which share the parent's h in a lazy search, and those the network refuses go at once.
+  const int size = partial_.size();
   for (const int op : applicable_) {
     if (!successor(op)) continue;
+    int tie = -1;
+    if (options_.makespan_ties) {
+      if (!append_ops(op)) {
+        ++result_.stn_pruned;
+        pruned_ = true;
+        continue;
+      }
+      const double time = partial_.makespan_bound();
+      partial_.truncate(size);
+      if (time >= options_.makespan_bound - 1e-9) {
+        ++result_.bound_pruned;
+        pruned_ = true;
+        continue;
+      }
+      tie = static_cast<int>(std::min(2e9, time / options_.epsilon));
+    }
     ++result_.generated;
     queues_[0].push(options_.weight, g, h, tie, {id, op});
     if (preferred_flags_[op]) queues_[1].push(options_.weight, g, h, tie, {id, op});
   }
   if (options_.use_preferred)
-    for (const int op : heuristic_.preferred()) preferred_flags_[op] = 0;
+    for (const int op : preferred) preferred_flags_[op] = 0;
 }
 
 SnapSearchResult SnapSearch::run() {
   Timer timer;
   preferred_flags_.assign(task_.num_operators(), 0);
-  if (options_.prune_by_relaxed_bound && std::isfinite(options_.makespan_bound))
+  if (options_.time_aware_heuristic ||
+      (options_.prune_by_relaxed_bound && std::isfinite(options_.makespan_bound)))
     relaxed_bound_.emplace(snaps_);
   values_ = task_.initial_state;
   running_.clear();
   packer_.pack(values_, packed_.data());
-  const int root = registry_.insert(packed_.data(), running_).first;
-  nodes_.push_back({-1, -1, 0});
+  const int root = 0;
+  nodes_.push_back({-1, -1, 0, 0, registry_.insert(packed_.data(), running_).first});
+  best_time_.push_back(0.0);
   path_nodes_.push_back(root);
   loaded_ = root;
   auto finish = [&](SnapSearchEnd end) {
@@ -222,7 +286,8 @@ SnapSearchResult SnapSearch::run() {
   };
   if (is_goal()) return finish(SnapSearchEnd::Found);
   ++result_.evaluated;
-  const int h0 = heuristic_.evaluate(values_, running_);
+  next_values_ = values_;
+  const int h0 = evaluate();
   if (h0 == TemporalHeuristic::kDeadEnd) return finish(SnapSearchEnd::Unsolvable);
   best_h_ = h0;
   progress("{}: initial h {}", options_.name, h0);
@@ -242,22 +307,38 @@ SnapSearchResult SnapSearch::run() {
     load(e.parent);
     if (!successor(e.op)) continue;
     packer_.pack(next_values_, packed_.data());
-    if (registry_.find(packed_.data(), next_running_) >= 0) continue;
+    const int known = registry_.find(packed_.data(), next_running_);
+    if (known >= 0 && !options_.reopen_shorter) continue;
     sync_to(e.parent);
-    if (!partial_.append(e.op)) {
+    const int before = partial_.size();
+    if (!append_ops(e.op)) {
       ++result_.stn_pruned;
       pruned_ = true;
       continue;
     }
-    if (partial_.makespan_bound() >= options_.makespan_bound - 1e-9 ||
-        (relaxed_bound_ && relaxed_lower_bound() >= options_.makespan_bound - 1e-9)) {
-      ++result_.bound_pruned;
-      pruned_ = true;
-      partial_.truncate(partial_.size() - 1);
+    const double time = partial_.makespan_bound();
+    // A state met again is searched again only through a shorter partial plan.
+    if (known >= 0 && time >= best_time_[known] - options_.epsilon / 2) {
+      partial_.truncate(before);
       continue;
     }
-    const int id = registry_.insert(packed_.data(), next_running_).first;
-    nodes_.push_back({e.parent, e.op, nodes_[e.parent].depth + 1});
+    if (time >= options_.makespan_bound - 1e-9 ||
+        (relaxed_bound_ &&
+         (lower_bound_ = relaxed_lower_bound()) >= options_.makespan_bound - 1e-9)) {
+      ++result_.bound_pruned;
+      pruned_ = true;
+      partial_.truncate(before);
+      continue;
+    }
+    int state = known;
+    if (state < 0) {
+      state = registry_.insert(packed_.data(), next_running_).first;
+      best_time_.push_back(time);
+    } else {
+      best_time_[state] = time;
+    }
+    const int id = static_cast<int>(nodes_.size());
+    nodes_.push_back({e.parent, e.op, nodes_[e.parent].depth + 1, partial_.size(), state});
     path_nodes_.push_back(id);
     child_values.swap(next_values_);
     child_running.swap(next_running_);
@@ -272,7 +353,7 @@ SnapSearchResult SnapSearch::run() {
       return finish(SnapSearchEnd::Found);
     }
     ++result_.evaluated;
-    const int h = heuristic_.evaluate(values_, running_);
+    const int h = evaluate();
     if (h == TemporalHeuristic::kDeadEnd) continue;
     if (h < best_h_) {
       best_h_ = h;

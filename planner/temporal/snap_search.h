@@ -30,6 +30,14 @@ struct SnapSearchOptions {
   int weight = 0;
   // Greedy: ties on h go to the partial plan of the shorter makespan (as POPF's), not FIFO.
   bool makespan_ties = true;
+  // Each action ends at once after its start (the compressed task's plans, searched with
+  // their times): a far smaller space where nothing must run while another thing does.
+  bool compressed = false;
+  // A state met again is searched again when the partial plan reaching it is shorter.
+  bool reopen_shorter = false;
+  // h from the temporal relaxed plan of the partial plan (makespan_bound.h, relaxed_plan):
+  // achievers by their earliest time, so an idle agent's actions are the helpful ones.
+  bool time_aware_heuristic = false;
   // Partial plans whose makespan bound (PartialPlan::makespan_bound) reaches this are
   // pruned: an anytime search for a shorter plan than one found.
   double makespan_bound = std::numeric_limits<double>::infinity();

@@ -6,14 +6,13 @@
 #include "planner/temporal/partial_plan.h"
 
 namespace mars::planner::temporal {
-namespace {
-
 double round_time(double t, double round_to) {
   if (round_to <= 0) return t;
-  return std::round(t / round_to) * round_to;
+  // Divided by the whole number of steps per unit: the double nearest to k / 1000 (times
+  // round_to would be off in the last digits, and JSON would show them).
+  const double per_unit = std::round(1 / round_to);
+  return std::round(t * per_unit) / per_unit;
 }
-
-}  // namespace
 
 double time_resolution(double epsilon) {
   double resolution = 0.001;

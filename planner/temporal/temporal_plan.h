@@ -39,6 +39,9 @@ std::optional<TemporalPlan> schedule(const SnapActions& snaps, const std::vector
                                      double epsilon, double round_to,
                                      const std::vector<int>* owner = nullptr);
 
+// `t` rounded to a multiple of `round_to` (0: as it is).
+double round_time(double t, double round_to);
+
 // The precision times are written with: 0.001 (three decimals), or finer for a finer
 // epsilon.
 double time_resolution(double epsilon);

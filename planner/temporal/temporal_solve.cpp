@@ -11,11 +11,15 @@
 #include "planner/temporal/action_elimination.h"
 #include "planner/temporal/compressed_task.h"
 #include "planner/temporal/plan_check.h"
+#include "planner/temporal/reorder.h"
 #include "planner/temporal/snap_search.h"
 #include "planner/temporal/temporal_heuristic.h"
 
 namespace mars::planner::temporal {
 namespace {
+
+// The improvement's CPU budget by default: this, or as long as finding the plan took.
+constexpr double kMinImproveTime = 5.0;
 
 std::string status_text(SearchStatus status) {
   SearchResult r;
@@ -100,35 +104,64 @@ nlohmann::json snap_detail(const SnapSearchResult& r) {
           {"search_time_s", r.seconds}};
 }
 
+// Half of a budget's rest: of the CPU budget `cpu_left` (cpu), or of the time limit `limit`
+// (none without one).
+std::optional<double> half_left(std::optional<double> left, const ResourceLimits& limits,
+                                bool cpu = false) {
+  if (!left) return std::nullopt;
+  if (cpu) return *left / 2;
+  return std::max(0.0, *left - limits.elapsed_seconds()) / 2;
+}
+
 // Improves the incumbent's plan in the budget of `limits`.
 void improve(const SnapActions& snaps, TemporalHeuristic& heuristic, const TemporalConfig& config,
              ResourceLimits& limits, Incumbent& incumbent, SearchStatistics& statistics) {
   const std::vector<int>* owner = config.owner.empty() ? nullptr : &config.owner;
-  TemporalPlan eliminated = eliminate_actions(snaps, *incumbent.best(), limits, owner);
-  incumbent.record("action-elimination", incumbent.make_plan(eliminated.snaps));
-  // Snap searches bounded by the best makespan: each plan they find is shorter.
-  for (int round = 0; limits.check_now() == LimitHit::None; ++round) {
-    SnapSearchOptions options;
-    options.epsilon = config.epsilon;
-    options.makespan_bound = incumbent.best()->makespan;
-    options.owner = owner;
-    options.name = "bounded temporal search";
-    const SnapSearchResult r = snap_search(snaps, heuristic, limits, options);
-    add_statistics(statistics, r);
-    if (r.end != SnapSearchEnd::Found) {
+  // The best plan without the actions it can do without, then in a shorter order.
+  auto polish = [&] {
+    const TemporalPlan eliminated = eliminate_actions(snaps, *incumbent.best(), limits, owner);
+    incumbent.record("action-elimination", incumbent.make_plan(eliminated.snaps));
+    const TemporalPlan reordered = reorder_actions(snaps, *incumbent.best(), limits, owner);
+    incumbent.record("reordering", incumbent.make_plan(reordered.snaps));
+  };
+  polish();
+  // Searches bounded by the best makespan, each plan they find shorter, one kind after the
+  // other, each kept while it finds shorter plans: first with every action ended at once
+  // after its start (the smaller space), then over snap actions (which can also overlap
+  // actions that must overlap); each guided first by the temporal relaxed plan (an idle
+  // agent's actions helpful), then by FF over snap actions with ties broken by makespan.
+  struct Kind {
+    bool compressed;
+    bool time_aware;
+    const char* phase;
+  };
+  static constexpr Kind kKinds[] = {{true, true, "bounded-compressed-search"},
+                                    {true, false, "bounded-compressed-search-ff"},
+                                    {false, true, "bounded-snap-search"},
+                                    {false, false, "bounded-snap-search-ff"}};
+  for (const Kind& kind : kKinds) {
+    bool better = true;
+    while (better && limits.check_now() == LimitHit::None) {
+      SnapSearchOptions options;
+      options.epsilon = config.epsilon;
+      options.makespan_bound = incumbent.best()->makespan;
+      options.owner = owner;
+      options.compressed = kind.compressed;
+      options.reopen_shorter = true;
+      options.time_aware_heuristic = kind.time_aware;
+      options.name = kind.phase;
+      // Half of what is left: a search that finds nothing leaves time to the next kinds.
+      ResourceLimits half = limits_within(limits, half_left(limits.time_limit_seconds(), limits),
+                                          half_left(limits.thread_cpu_left(), limits, true));
+      const SnapSearchResult r = snap_search(snaps, heuristic, half, options);
+      add_statistics(statistics, r);
       nlohmann::json detail = snap_detail(r);
       detail["bound"] = options.makespan_bound;
-      incumbent.record("bounded-snap-search", std::nullopt, std::move(detail));
-      break;
+      std::optional<TemporalPlan> found;
+      if (r.end == SnapSearchEnd::Found) found = incumbent.make_plan(r.snaps);
+      better = incumbent.record(kind.phase, found, std::move(detail));
+      if (better) polish();
     }
-    std::optional<TemporalPlan> found = incumbent.make_plan(r.snaps);
-    nlohmann::json detail = snap_detail(r);
-    detail["bound"] = options.makespan_bound;
-    const bool better = incumbent.record("bounded-snap-search", found, std::move(detail));
-    if (!found) break;
-    const TemporalPlan shorter = eliminate_actions(snaps, *found, limits, owner);
-    incumbent.record("action-elimination", incumbent.make_plan(shorter.snaps));
-    if (!better && incumbent.best()->makespan >= options.makespan_bound - 1e-9) break;
   }
 }
 
@@ -175,7 +208,11 @@ TemporalResult solve_temporal(const sas::TemporalTask& task, const TemporalConfi
     if (config.strategy == "auto" && limits.time_limit_seconds())
       share = std::max(0.0, *limits.time_limit_seconds() - limits.elapsed_seconds()) / 2;
     ResourceLimits sub = limits_within(limits, share);
-    const SearchResult classical = solve(compressed.task, config.classical, sub);
+    // The classical planner finds the plan and improves its sum of durations briefly; the
+    // makespan is this planner's to improve, never LAMA's restarts until the time limit.
+    SearchConfig classical_config = config.classical;
+    classical_config.anytime = false;
+    const SearchResult classical = solve(compressed.task, classical_config, sub);
     nlohmann::json detail = classical.to_json();
     detail.erase("phases");
     std::optional<TemporalPlan> plan;
@@ -219,7 +256,7 @@ TemporalResult solve_temporal(const sas::TemporalTask& task, const TemporalConfi
     const std::optional<double> budget =
         config.anytime
             ? std::nullopt
-            : std::optional<double>(config.improve_time.value_or(std::max(1.0, 0.25 * used)));
+            : std::optional<double>(config.improve_time.value_or(std::max(kMinImproveTime, used)));
     ResourceLimits sub = limits_within(limits, std::nullopt, budget);
     if (!heuristic) heuristic.emplace(snaps);
     improve(snaps, *heuristic, config, sub, incumbent, result.statistics);

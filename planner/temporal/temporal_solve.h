@@ -30,9 +30,8 @@ struct TemporalConfig {
   // The classical planner's configuration for the compressed task.
   SearchConfig classical;
   bool improve = true;
-  // The improvement's budget of the thread's CPU time: this, or the larger of 1 s and a
-  // quarter of the CPU time the run has taken so far; with `anytime`, what is left of the
-  // time limit.
+  // The improvement's budget of the thread's CPU time: this, or the larger of 5 s and the
+  // CPU time the run has taken so far; with `anytime`, what is left of the time limit.
   std::optional<double> improve_time;
   bool anytime = false;
   // Per operator its agent, or -1 (empty: no agents): with agents, each agent does one
