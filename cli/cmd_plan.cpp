@@ -51,6 +51,7 @@ struct PlanOptions {
   // Temporal tasks (durative actions) only.
   double epsilon = planner::temporal::kDefaultEpsilon;
   std::string temporal_strategy = "auto";
+  std::string snap_heuristic = "ff";
   bool team() const { return !agents.empty() || !team_dir.empty(); }
 };
 
@@ -135,6 +136,7 @@ ExitCode run_temporal_plan(const PlanOptions& options, const sas::TemporalTask& 
   planner::temporal::TemporalConfig config;
   config.epsilon = options.epsilon;
   config.strategy = options.temporal_strategy;
+  config.snap_heuristic = options.snap_heuristic;
   config.classical = prepared.classical;
   config.improve = !options.no_improve;
   config.improve_time = options.improve_time;
@@ -396,9 +398,14 @@ void setup_plan(CLI::App& app, ExitCode& result) {
                   "Temporal tasks: the separation of dependent happenings (default 0.001)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--temporal-strategy", options->temporal_strategy,
-                  "Temporal tasks: auto (the compressed task with the classical search, then "
-                  "the snap search), snap (the snap search only), compressed")
-      ->check(CLI::IsMember({"auto", "snap", "compressed"}));
+                  "Temporal tasks: auto (the classical search on the compressed task, then on "
+                  "the snap actions, then the snap search), compressed, compiled (the classical "
+                  "search on the snap actions), snap (the snap search only)")
+      ->check(CLI::IsMember({"auto", "compressed", "compiled", "snap"}));
+  sub->add_option("--snap-heuristic", options->snap_heuristic,
+                  "Temporal tasks: the snap search's heuristic, ff (FF over snap actions, ties "
+                  "by makespan) or temporal (the relaxed plan of earliest achievers in time)")
+      ->check(CLI::IsMember({"ff", "temporal"}));
   add_agent_options(*sub, options->agents);
   sub->add_option("--team-dir", options->team_dir,
                   "With agents: also write DIR/AGENT.json (DIR made if missing), each agent's "

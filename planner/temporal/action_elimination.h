@@ -1,7 +1,8 @@
-// Makespan improvement by action elimination: an action (its start and its end) whose
-// removal leaves a plan, scheduled no later than before, is dropped; passes repeat until
-// none can be (the temporal form of the classical plan improvement's first step, for the
-// detours a greedy search leaves in its plans).
+// Makespan improvement by greedy action elimination (the temporal form of the classical
+// plan improvement's first step, for the detours a greedy search leaves in its plans): an
+// action is dropped with every later action that no longer runs without it (a move and the
+// move back go together), and the rest is kept when it is still a plan, scheduled no later
+// than before; passes repeat until nothing can be dropped.
 #pragma once
 
 #include <vector>

@@ -30,7 +30,8 @@ TemporalPlan reorder_actions(const SnapActions& snaps, const TemporalPlan& plan,
         candidate.insert(candidate.end(), seq.begin() + i, seq.begin() + i + length);
         candidate.insert(candidate.end(), base.begin() + at, base.end());
         if (!sequence_runs(snaps, candidate, true)) continue;
-        std::optional<TemporalPlan> moved = schedule(snaps, candidate, plan.epsilon, round_to, owner);
+        std::optional<TemporalPlan> moved =
+            schedule(snaps, candidate, plan.epsilon, round_to, owner);
         const double to_beat = best_move ? best_move->makespan : best.makespan;
         if (moved && moved->makespan < to_beat - 1e-9) best_move = std::move(moved);
       }

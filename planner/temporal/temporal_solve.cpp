@@ -12,6 +12,7 @@
 #include "planner/temporal/compressed_task.h"
 #include "planner/temporal/plan_check.h"
 #include "planner/temporal/reorder.h"
+#include "planner/temporal/snap_compilation.h"
 #include "planner/temporal/snap_search.h"
 #include "planner/temporal/temporal_heuristic.h"
 
@@ -114,8 +115,11 @@ std::optional<double> half_left(std::optional<double> left, const ResourceLimits
 }
 
 // Improves the incumbent's plan in the budget of `limits`.
+// `compressed_plans`: false when the compressed task is known to have none (the actions must
+// overlap), so that no bounded search looks for one.
 void improve(const SnapActions& snaps, TemporalHeuristic& heuristic, const TemporalConfig& config,
-             ResourceLimits& limits, Incumbent& incumbent, SearchStatistics& statistics) {
+             ResourceLimits& limits, Incumbent& incumbent, SearchStatistics& statistics,
+             bool compressed_plans) {
   const std::vector<int>* owner = config.owner.empty() ? nullptr : &config.owner;
   // The best plan without the actions it can do without, then in a shorter order.
   auto polish = [&] {
@@ -140,6 +144,7 @@ void improve(const SnapActions& snaps, TemporalHeuristic& heuristic, const Tempo
                                     {false, true, "bounded-snap-search"},
                                     {false, false, "bounded-snap-search-ff"}};
   for (const Kind& kind : kKinds) {
+    if (kind.compressed && !compressed_plans) continue;
     bool better = true;
     while (better && limits.check_now() == LimitHit::None) {
       SnapSearchOptions options;
@@ -187,9 +192,13 @@ TemporalResult solve_temporal(const sas::TemporalTask& task, const TemporalConfi
                               ResourceLimits& limits) {
   if (!(config.epsilon > 0) || !std::isfinite(config.epsilon))
     throw UsageError(fmt::format("--epsilon must be a positive number (got {})", config.epsilon));
-  if (config.strategy != "auto" && config.strategy != "snap" && config.strategy != "compressed")
+  if (config.snap_heuristic != "ff" && config.snap_heuristic != "temporal")
     throw UsageError(
-        fmt::format("unknown temporal strategy '{}' (auto, snap, compressed)", config.strategy));
+        fmt::format("unknown snap heuristic '{}' (ff, temporal)", config.snap_heuristic));
+  if (config.strategy != "auto" && config.strategy != "snap" && config.strategy != "compressed" &&
+      config.strategy != "compiled")
+    throw UsageError(fmt::format(
+        "unknown temporal strategy '{}' (auto, compressed, compiled, snap)", config.strategy));
   const SnapActions snaps(task);
   if (!config.owner.empty() && static_cast<int>(config.owner.size()) != snaps.num_operators())
     throw InternalError("temporal planner: an owner per operator expected");
@@ -198,8 +207,13 @@ TemporalResult solve_temporal(const sas::TemporalTask& task, const TemporalConfi
   TemporalResult result;
   SearchStatus failure = SearchStatus::Unsolvable;
   LimitHit hit = LimitHit::None;
+  bool compressed_plans = true;
 
-  if (config.strategy != "snap") {
+  // The classical planner finds plans and improves their sum of durations briefly; the
+  // makespan is this planner's to improve, never LAMA's restarts until the time limit.
+  SearchConfig classical_config = config.classical;
+  classical_config.anytime = false;
+  if (config.strategy == "auto" || config.strategy == "compressed") {
     const CompressedTask compressed = compress(snaps);
     progress("compressed task: {} operators ({} durative actions cannot be compressed)",
              compressed.task.num_operators(), compressed.dropped);
@@ -208,10 +222,6 @@ TemporalResult solve_temporal(const sas::TemporalTask& task, const TemporalConfi
     if (config.strategy == "auto" && limits.time_limit_seconds())
       share = std::max(0.0, *limits.time_limit_seconds() - limits.elapsed_seconds()) / 2;
     ResourceLimits sub = limits_within(limits, share);
-    // The classical planner finds the plan and improves its sum of durations briefly; the
-    // makespan is this planner's to improve, never LAMA's restarts until the time limit.
-    SearchConfig classical_config = config.classical;
-    classical_config.anytime = false;
     const SearchResult classical = solve(compressed.task, classical_config, sub);
     nlohmann::json detail = classical.to_json();
     detail.erase("phases");
@@ -225,14 +235,42 @@ TemporalResult solve_temporal(const sas::TemporalTask& task, const TemporalConfi
     if (!plan && (compressed.dropped > 0 || classical.status != SearchStatus::Unsolvable))
       failure = SearchStatus::Incomplete;
     if (classical.status == SearchStatus::OutOfMemory) failure = SearchStatus::OutOfMemory;
+    if (classical.status == SearchStatus::Unsolvable && compressed.dropped == 0)
+      compressed_plans = false;
+  }
+  if (!incumbent.best() && (config.strategy == "auto" || config.strategy == "compiled") &&
+      limits.check_now() == LimitHit::None) {
+    // The snaps as a classical task: its plans fit every condition and invariant, and the
+    // network then says whether they fit the durations too.
+    const SnapCompilation compiled = compile_snaps(snaps);
+    std::optional<double> share;
+    if (config.strategy == "auto" && limits.time_limit_seconds())
+      share = std::max(0.0, *limits.time_limit_seconds() - limits.elapsed_seconds()) / 3;
+    ResourceLimits sub = limits_within(limits, share);
+    const SearchResult classical = solve(compiled.task, classical_config, sub);
+    nlohmann::json detail = classical.to_json();
+    detail.erase("phases");
+    std::optional<TemporalPlan> plan;
+    if (classical.plan) {
+      std::vector<int> sequence;
+      for (const int op : classical.plan->operators) sequence.push_back(compiled.snap_op[op]);
+      plan = incumbent.make_plan(sequence);
+      if (!plan) detail["durations"] = "the plan's order does not fit the durations";
+    }
+    incumbent.record("snap-compiled-search", plan, std::move(detail));
+    // Its plans are the snap search's without durations: none means none at all.
+    failure = classical.status == SearchStatus::Unsolvable    ? SearchStatus::Unsolvable
+              : classical.status == SearchStatus::OutOfMemory ? SearchStatus::OutOfMemory
+                                                              : SearchStatus::Incomplete;
   }
   std::optional<TemporalHeuristic> heuristic;
-  if (!incumbent.best() && config.strategy != "compressed" &&
+  if (!incumbent.best() && (config.strategy == "auto" || config.strategy == "snap") &&
       (hit = limits.check_now()) == LimitHit::None) {
     heuristic.emplace(snaps);
     SnapSearchOptions options;
     options.epsilon = config.epsilon;
     options.owner = owner;
+    options.time_aware_heuristic = config.snap_heuristic == "temporal";
     const SnapSearchResult r = snap_search(snaps, *heuristic, limits, options);
     add_statistics(result.statistics, r);
     std::optional<TemporalPlan> plan;
@@ -259,7 +297,7 @@ TemporalResult solve_temporal(const sas::TemporalTask& task, const TemporalConfi
             : std::optional<double>(config.improve_time.value_or(std::max(kMinImproveTime, used)));
     ResourceLimits sub = limits_within(limits, std::nullopt, budget);
     if (!heuristic) heuristic.emplace(snaps);
-    improve(snaps, *heuristic, config, sub, incumbent, result.statistics);
+    improve(snaps, *heuristic, config, sub, incumbent, result.statistics, compressed_plans);
   }
   result.status = SearchStatus::Solved;
   result.plan = incumbent.best();

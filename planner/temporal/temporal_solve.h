@@ -24,11 +24,15 @@ namespace mars::planner::temporal {
 
 struct TemporalConfig {
   double epsilon = kDefaultEpsilon;
-  // "auto" (compressed, then snaps), "snap" (the snap search only), "compressed" (only the
-  // compressed task: plans with no two actions overlapping before scheduling).
+  // "auto" (compressed, then compiled, then snap), "compressed" (only the compressed task:
+  // plans with no two actions overlapping before scheduling), "compiled" (only the classical
+  // search over the snap actions, snap_compilation.h), "snap" (the snap search only).
   std::string strategy = "auto";
   // The classical planner's configuration for the compressed task.
   SearchConfig classical;
+  // The first snap search's heuristic: "ff" (FF over snap actions, ties by makespan) or
+  // "temporal" (the temporal relaxed plan of earliest achievers, makespan_bound.h).
+  std::string snap_heuristic = "ff";
   bool improve = true;
   // The improvement's budget of the thread's CPU time: this, or the larger of 5 s and the
   // CPU time the run has taken so far; with `anytime`, what is left of the time limit.

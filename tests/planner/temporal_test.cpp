@@ -12,7 +12,9 @@
 #include "planner/temporal/partial_plan.h"
 #include "planner/temporal/plan_check.h"
 #include "planner/temporal/snap_actions.h"
+#include "planner/temporal/snap_compilation.h"
 #include "planner/temporal/snap_search.h"
+#include "planner/temporal/snap_sequence.h"
 #include "planner/temporal/stn.h"
 #include "planner/temporal/temporal_plan.h"
 #include "planner/temporal/temporal_solve.h"
@@ -312,4 +314,40 @@ TEST_CASE("partial plan: a third mending does not fit in one match, known at its
   CHECK_FALSE(partial.append(start_of(task, "mend_fuse f3 m1")));
   REQUIRE(partial.append(end_of(task, "light_match m1")));
   CHECK(partial.time(5) == Approx(5));
+}
+
+TEST_CASE("snap compilation: a classical task whose plans are sequences of happenings",
+          "[temporal]") {
+  ResourceLimits limits(60.0, std::nullopt);
+  {
+    // Two mendings fit in one burning match: the compiled plan schedules.
+    const sas::TemporalTask task = test::match_cellar(2, 1);
+    const SnapActions snaps(task);
+    const SnapCompilation compiled = compile_snaps(snaps);
+    REQUIRE(compiled.task.num_operators() == snaps.num_operators());
+    const SearchResult classical = solve(compiled.task, {}, limits);
+    REQUIRE(classical.plan);
+    std::vector<int> sequence;
+    for (const int op : classical.plan->operators) sequence.push_back(compiled.snap_op[op]);
+    const std::optional<TemporalPlan> plan = schedule(snaps, sequence, 0.001, 0.001);
+    REQUIRE(plan);
+    CHECK(check_plan(snaps, *plan).valid);
+    CHECK(plan->makespan <= 5 + 1e-9);
+  }
+  {
+    // The lamp is no longer on than the work it must light: the compiled task has a plan
+    // (durations left out), which the network refuses.
+    const sas::TemporalTask task = test::lamp_too_short();
+    const SnapActions snaps(task);
+    const SnapCompilation compiled = compile_snaps(snaps);
+    const SearchResult classical = solve(compiled.task, {}, limits);
+    REQUIRE(classical.plan);
+    std::vector<int> sequence;
+    for (const int op : classical.plan->operators) sequence.push_back(compiled.snap_op[op]);
+    CHECK(sequence_runs(snaps, sequence, true));
+    CHECK_FALSE(schedule(snaps, sequence, 0.001, 0.001));
+    TemporalConfig config;
+    config.strategy = "compiled";
+    CHECK(solve_temporal(task, config, limits).status == SearchStatus::Incomplete);
+  }
 }
