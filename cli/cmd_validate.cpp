@@ -22,6 +22,7 @@ struct ValidateOptions {
   std::string domain, problem, plan;
   std::string events;  // a run's events log instead of a plan
   bool json = false;
+  double epsilon = 0.001;
 };
 
 ExitCode run_validate(const ValidateOptions& options) {
@@ -42,7 +43,7 @@ ExitCode run_validate(const ValidateOptions& options) {
   }
   const std::string name = options.plan == "-" ? "<stdin>" : options.plan;
   validate::ValidationReport report =
-      validate::validate_plan_text(task.domain, task.problem, text, name);
+      validate::validate_plan_text(task.domain, task.problem, text, name, options.epsilon);
   if (options.json) {
     fmt::print("{}\n", validate::report_to_json(report).dump(2));
   } else {
@@ -70,9 +71,18 @@ void setup_validate(CLI::App& app, ExitCode& result) {
                   "init apart from mars's simulator; exit 0 when the goal holds at the end");
   sub->add_flag("--json", options->json,
                 "Print the report as JSON (\"format\": \"mars-validation\", \"version\": 1)");
+  sub->add_option("--epsilon", options->epsilon,
+                  "Temporal plans: the tolerance of VAL's -t (default 0.001): happenings closer "
+                  "than a tenth of it are one, durations must be right to within it")
+      ->check(CLI::PositiveNumber);
   sub->footer(
       "Prints \"valid, N steps, cost C\" when the plan is valid, else the failing step, its\n"
       "action and the conditions that are false (or the goal atoms that do not hold).\n"
+      "A domain with durative actions (PDDL 2.1) takes a temporal plan ('0.000: (a x) [5.000]'\n"
+      "per line, or plan.json with \"start\" and \"duration\" per step), checked as VAL's\n"
+      "`Validate -t EPSILON` checks it: at-start, over-all and at-end conditions, effects at\n"
+      "their times, no two interfering actions in one happening, durations; \"valid, N steps,\n"
+      "makespan M\", or the first failure with its time.\n"
       "Exit codes:\n"
       "  0: the plan is valid\n"
       "  1: the plan is not valid (the report says which step fails and why)\n"
@@ -81,7 +91,9 @@ void setup_validate(CLI::App& app, ExitCode& result) {
       "Example:\n"
       "  mars plan domain.pddl p01.pddl --ipc p01.plan\n"
       "  mars validate domain.pddl p01.pddl p01.plan      # valid, 11 steps, cost 11\n"
-      "  mars validate domain.pddl p01.pddl plan.json --json");
+      "  mars validate domain.pddl p01.pddl plan.json --json\n"
+      "  mars validate domains/mars-temporal/domain.pddl problems/mars-temporal/paper.pddl "
+      "paper.plan --epsilon 0.001");
   sub->callback([options, &result] { result = run_validate(*options); });
 }
 

@@ -68,9 +68,10 @@ class DurativeReader {
   // A da-GD: `()`, `(and ...)`, `(forall (vars) da-GD)` or a timed condition.
   void conditions(std::string_view what, std::vector<Timed>& out) {
     if (!in_.at_lparen())
-      in_.fail_here(fmt::format("expected a timed condition '(at start ...)', '(over all ...)' "
-                                "or '(at end ...)' in {}, {}",
-                                what, Reader::describe(in_.peek())));
+      in_.fail_here(
+          fmt::format("expected a timed condition '(at start ...)', '(over all ...)' "
+                      "or '(at end ...)' in {}, {}",
+                      what, Reader::describe(in_.peek())));
     const Location open = in_.location();
     if (in_.peek(1).kind == Token::Kind::RParen) {
       in_.next();
@@ -121,9 +122,10 @@ class DurativeReader {
   // or a timed effect; the parts go to `start` and `end`.
   void effects(std::string_view what, std::vector<Effect>& start, std::vector<Effect>& end) {
     if (!in_.at_lparen())
-      in_.fail_here(fmt::format("expected a timed effect '(at start ...)' or '(at end ...)' in "
-                                "{}, {}",
-                                what, Reader::describe(in_.peek())));
+      in_.fail_here(
+          fmt::format("expected a timed effect '(at start ...)' or '(at end ...)' in "
+                      "{}, {}",
+                      what, Reader::describe(in_.peek())));
     const Location open = in_.location();
     if (in_.peek(1).kind == Token::Kind::RParen) {
       in_.next();
@@ -132,8 +134,8 @@ class DurativeReader {
     }
     if (const auto when = timed_head(in_)) {
       if (*when == When::OverAll)
-        in_.fail_at(in_.peek(1), fmt::format("'over all' is a condition, not an effect (in {})",
-                                             what));
+        in_.fail_at(in_.peek(1),
+                    fmt::format("'over all' is a condition, not an effect (in {})", what));
       in_.next();
       in_.next();
       in_.next();
@@ -207,9 +209,8 @@ class DurativeReader {
         if (t.kind == Token::Kind::RParen) --depth;
         if (t.kind == Token::Kind::Symbol && t.text == "#t")
           in_.source().unsupported(
-              t.location(),
-              fmt::format("continuous effects ('{}' with #t in {}) are not supported",
-                          head.text, context_));
+              t.location(), fmt::format("continuous effects ('{}' with #t in {}) are not supported",
+                                        head.text, context_));
         if (t.kind == Token::Kind::End) break;
       } while (depth > 0);
       in_.source().unsupported(
@@ -232,8 +233,8 @@ class DurativeReader {
       in_.next();
       const Token v = in_.expect_symbol("'?duration' in '(= ?duration E)'");
       if (v.text != "?duration")
-        in_.fail_at(v, fmt::format("expected '?duration' in '(= ?duration E)' of {}, {}",
-                                   context_, Reader::describe(v)));
+        in_.fail_at(v, fmt::format("expected '?duration' in '(= ?duration E)' of {}, {}", context_,
+                                   Reader::describe(v)));
       out.duration = in_.duration_expr(fmt::format("the duration of {}", context_));
       in_.expect_rparen("'(= ?duration E)'");
       return;
@@ -272,8 +273,7 @@ DurativeAction durative_action_section(Reader& in, const Token& keyword) {
   out.name = in.expect_name("the action name after ':durative-action'");
   const std::string context = fmt::format("durative action '{}'", out.name);
   DurativeReader reader(in, context);
-  bool have_parameters = false, have_duration = false, have_condition = false,
-       have_effect = false;
+  bool have_parameters = false, have_duration = false, have_condition = false, have_effect = false;
   std::vector<Timed> conditions;
   std::vector<Effect> start, end;
   Location condition_at = out.location, effect_at = out.location;
@@ -314,12 +314,14 @@ DurativeAction durative_action_section(Reader& in, const Token& keyword) {
     }
   }
   if (!have_duration)
-    in.fail_here(fmt::format("{} has no ':duration' (expected ':duration (= ?duration E)')",
-                             context));
+    in.fail_here(
+        fmt::format("{} has no ':duration' (expected ':duration (= ?duration E)')", context));
   in.next();
   std::vector<Condition> at_start, over_all, at_end;
   for (Timed& t : conditions)
-    (t.when == When::Start ? at_start : t.when == When::End ? at_end : over_all)
+    (t.when == When::Start ? at_start
+     : t.when == When::End ? at_end
+                           : over_all)
         .push_back(std::move(t.condition));
   // Each part is an And (empty when the action has none), as the AST promises.
   auto conjunction = [&](std::vector<Condition> parts) {

@@ -53,8 +53,8 @@ void validate_temporal(const TemporalTask& temporal) {
       if (k > 0 && a.over_all[k - 1].var >= f.var)
         throw InternalError(fmt::format("{}: over-all facts not sorted by variable", where));
     }
-    if (!std::isfinite(a.min_duration) || !std::isfinite(a.max_duration) ||
-        a.min_duration < 0 || a.min_duration > a.max_duration)
+    if (!std::isfinite(a.min_duration) || !std::isfinite(a.max_duration) || a.min_duration < 0 ||
+        a.min_duration > a.max_duration)
       throw InternalError(fmt::format("{}: durations {} .. {} are not 0 <= min <= max", where,
                                       a.min_duration, a.max_duration));
   }
@@ -67,8 +67,9 @@ TemporalTask temporal_from_json(const json& task_json, const json& temporal_json
   temporal.task = task_from_json(task_json, file, task_key);
   const JsonReader in(file);
   in.object(temporal_json, temporal_key);
-  temporal.minimize_makespan = in.boolean(
-      in.member(temporal_json, "minimize_makespan", temporal_key), temporal_key + ".minimize_makespan");
+  temporal.minimize_makespan =
+      in.boolean(in.member(temporal_json, "minimize_makespan", temporal_key),
+                 temporal_key + ".minimize_makespan");
   const std::string list_key = temporal_key + ".durative_actions";
   const json& list = in.array(in.member(temporal_json, "durative_actions", temporal_key), list_key);
   const Task& task = temporal.task;

@@ -55,8 +55,7 @@ TemporalTranslation translate_temporal_task(const pddl::Domain& domain,
   }
   validate_temporal(temporal);
   verbose("translate: {} durative actions over {} snap operators, {} instantaneous operators",
-          temporal.actions.size(), snap_operators,
-          temporal.task.operators.size() - snap_operators);
+          temporal.actions.size(), snap_operators, temporal.task.operators.size() - snap_operators);
   return out;
 }
 

@@ -134,6 +134,16 @@ class Compiler {
     return out;
   }
 
+  CNumeric numeric(const pddl::NumericExpr& e) {
+    CNumeric out;
+    out.kind = e.kind;
+    out.number = e.number;
+    out.op = e.op;
+    if (e.kind == pddl::NumericExpr::Kind::Function) out.function = atom(e.function, true);
+    for (const auto& operand : e.operands) out.operands.push_back(numeric(operand));
+    return out;
+  }
+
  private:
   World& world_;
   const std::string& file_;
@@ -150,6 +160,22 @@ CAction compile_action(World& world, const pddl::Action& action, const std::stri
   out.parameters = compiler.open_scope(pddl::all_parameters(action));
   if (action.precondition) out.precondition = compiler.condition(*action.precondition);
   if (action.effect) out.effect = compiler.effect(*action.effect);
+  out.num_slots = compiler.num_slots();
+  return out;
+}
+
+CDurative compile_durative_action(World& world, const pddl::DurativeAction& action,
+                                  const std::string& file) {
+  Compiler compiler(world, file);
+  CDurative out;
+  out.name = action.name;
+  out.parameters = compiler.open_scope(pddl::all_parameters(action));
+  out.duration = compiler.numeric(action.duration);
+  out.at_start = compiler.condition(action.at_start);
+  out.over_all = compiler.condition(action.over_all);
+  out.at_end = compiler.condition(action.at_end);
+  out.start_effect = compiler.effect(action.start_effect);
+  out.end_effect = compiler.effect(action.end_effect);
   out.num_slots = compiler.num_slots();
   return out;
 }

@@ -57,9 +57,30 @@ struct CAction {
   std::optional<CEffect> effect;
 };
 
+// A duration: a number, a function term of :init, or arithmetic over them.
+struct CNumeric {
+  pddl::NumericExpr::Kind kind = pddl::NumericExpr::Kind::Number;
+  double number = 0;
+  CAtom function;
+  char op = 0;
+  std::vector<CNumeric> operands;
+};
+
+// A PDDL 2.1 durative action: its conditions and effects by time, and its duration.
+struct CDurative {
+  std::string name;
+  std::vector<CVariable> parameters;  // slots 0..n-1
+  int num_slots = 0;
+  CCondition at_start, over_all, at_end;
+  CEffect start_effect, end_effect;
+  CNumeric duration;
+};
+
 // Throws mars::InputError for a variable or constant the PDDL does not declare (the parser
 // normally reports these first) and mars::UnsupportedError for numeric fluents.
 CAction compile_action(World& world, const pddl::Action& action, const std::string& file);
+CDurative compile_durative_action(World& world, const pddl::DurativeAction& action,
+                                  const std::string& file);
 CCondition compile_goal(World& world, const pddl::Condition& goal, const std::string& file,
                         int& num_slots);
 

@@ -343,4 +343,106 @@ void Evaluator::collect(const CEffect& e, const State& state, Binding& binding,
   }
 }
 
+void Evaluator::atoms_read(const CCondition& c, Binding& binding, std::vector<int>& out) {
+  switch (c.kind) {
+    case CondKind::Atom:
+      out.push_back(world_.intern_atom(ground(c.atom, binding)));
+      return;
+    case CondKind::Equals:
+      return;
+    case CondKind::Exists:
+    case CondKind::Forall:
+      for_each_binding(c.variables, 0, binding, [&] {
+        atoms_read(c.children[0], binding, out);
+        return true;
+      });
+      return;
+    default:
+      for (const auto& child : c.children) atoms_read(child, binding, out);
+  }
+}
+
+bool Evaluator::walk_effects(const CEffect& e, const State& state, Binding& binding,
+                             const std::function<bool(const std::vector<int>&)>& when_read,
+                             const std::function<bool(bool add, int atom)>& touch) {
+  // One level's parts, nested conjunctions flattened into it (as VAL's effect lists are).
+  std::vector<const CEffect*> parts;
+  std::vector<const CEffect*> open{&e};
+  while (!open.empty()) {
+    const CEffect* x = open.back();
+    open.pop_back();
+    if (x->kind != EffKind::And) {
+      parts.push_back(x);
+      continue;
+    }
+    for (auto it = x->children.rbegin(); it != x->children.rend(); ++it) open.push_back(&*it);
+  }
+  for (EffKind kind : {EffKind::Add, EffKind::Delete, EffKind::When, EffKind::Forall}) {
+    for (const CEffect* x : parts) {
+      if (x->kind != kind) continue;
+      switch (kind) {
+        case EffKind::Add:
+        case EffKind::Delete:
+          if (!touch(kind == EffKind::Add, world_.intern_atom(ground(x->atom, binding))))
+            return false;
+          break;
+        case EffKind::When: {
+          if (!holds(x->condition[0], state, binding)) break;
+          std::vector<int> read;
+          atoms_read(x->condition[0], binding, read);
+          if (!when_read(read)) return false;
+          if (!walk_effects(x->children[0], state, binding, when_read, touch)) return false;
+          break;
+        }
+        default: {
+          bool ok = true;
+          for_each_binding(x->variables, 0, binding, [&] {
+            for (const auto& child : x->children)
+              ok = ok && walk_effects(child, state, binding, when_read, touch);
+            return ok;
+          });
+          if (!ok) return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+std::optional<double> Evaluator::value(const CNumeric& e, const Binding& binding,
+                                       std::string& undefined) {
+  using NK = pddl::NumericExpr::Kind;
+  if (e.kind == NK::Number) return e.number;
+  if (e.kind == NK::Function) {
+    const auto tuple = ground(e.function, binding);
+    if (auto v = world_.function_value(tuple)) return *v;
+    undefined = world_.tuple_text(tuple, true);
+    return std::nullopt;
+  }
+  std::vector<double> values;
+  for (const auto& operand : e.operands) {
+    auto v = value(operand, binding, undefined);
+    if (!v) return std::nullopt;
+    values.push_back(*v);
+  }
+  double out = values.at(0);
+  if (e.op == '-' && values.size() == 1) return -out;
+  for (std::size_t i = 1; i < values.size(); ++i) {
+    if (e.op == '+') out += values[i];
+    if (e.op == '-') out -= values[i];
+    if (e.op == '*') out *= values[i];
+    if (e.op == '/') out /= values[i];
+  }
+  return out;
+}
+
+std::string Evaluator::text(const CNumeric& e, const Binding& binding) {
+  using NK = pddl::NumericExpr::Kind;
+  if (e.kind == NK::Number) return fmt::format("{}", e.number);
+  if (e.kind == NK::Function) return world_.tuple_text(ground(e.function, binding), true);
+  std::string out = std::string("(") + e.op;
+  for (const auto& operand : e.operands) out += " " + text(operand, binding);
+  return out + ")";
+}
+
 }  // namespace mars::validate

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -38,6 +39,20 @@ class Evaluator {
 
   // Evaluates every `when` condition in `state` (the state before the action).
   void collect(const CEffect& e, const State& state, Binding& binding, EffectOutcome& out);
+
+  // What VAL's ownership check walks (validate/temporal.cpp): every ground atom `c` reads,
+  // quantifiers expanded, equalities left out; the atoms are interned.
+  void atoms_read(const CCondition& c, Binding& binding, std::vector<int>& out);
+  // The effect's atoms in VAL's order at each level (adds, deletes, the `when`s whose
+  // condition holds in `state`, then the foralls): `when_read(atoms)` with the atoms of a
+  // condition that holds before its effects, `touch(add, atom)` for each; either returning
+  // false stops the walk, and then walk_effects returns false.
+  bool walk_effects(const CEffect& e, const State& state, Binding& binding,
+                    const std::function<bool(const std::vector<int>&)>& when_read,
+                    const std::function<bool(bool add, int atom)>& touch);
+  // A duration's value, or nullopt with `undefined` set to the function term without one.
+  std::optional<double> value(const CNumeric& e, const Binding& binding, std::string& undefined);
+  std::string text(const CNumeric& e, const Binding& binding);
 
  private:
   // The ground tuple of `atom` under `binding`, in a scratch buffer valid until the next call.

@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <string_view>
 
@@ -23,6 +25,17 @@ std::string lower(std::string_view text) {
 }
 
 bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+
+// Digits with at most one '.': the numbers of an IPC plan's times and durations.
+std::optional<double> number(std::string_view text) {
+  if (text.empty() || text == "." || std::count(text.begin(), text.end(), '.') > 1)
+    return std::nullopt;
+  for (char c : text)
+    if (!std::isdigit(static_cast<unsigned char>(c)) && c != '.') return std::nullopt;
+  const double value = std::strtod(std::string(text).c_str(), nullptr);
+  if (!std::isfinite(value)) return std::nullopt;
+  return value;
+}
 
 [[noreturn]] void fail_at(const std::string& file, int line, int column, const std::string& message,
                           const std::string& source_line) {
@@ -48,17 +61,21 @@ class LineScanner {
   int column() const { return static_cast<int>(pos_) + 1; }
 
   // `0:` or `0.000:` before the action, as temporal and some classical planners print.
-  void skip_timestamp() {
+  std::optional<double> read_timestamp() {
     std::size_t p = pos_;
     while (p < text_.size() &&
            (std::isdigit(static_cast<unsigned char>(text_[p])) || text_[p] == '.'))
       ++p;
-    if (p > pos_ && p < text_.size() && text_[p] == ':') pos_ = p + 1;
+    if (p == pos_ || p >= text_.size() || text_[p] != ':') return std::nullopt;
+    // "1.2.3:" was skipped before times were read: it still is, and has no time.
+    const std::optional<double> value = number(text_.substr(pos_, p - pos_));
+    pos_ = p + 1;
+    return value;
   }
-  // `[1]` or `[1.000]` after the action: a duration, ignored for classical plans.
-  void skip_duration() {
+  // `[1]` or `[1.000]` after the action: a duration (ignored for classical plans).
+  std::optional<double> read_duration() {
     skip_blanks();
-    if (peek() != '[') return;
+    if (peek() != '[') return std::nullopt;
     const int start = column();
     std::size_t close = text_.find(']', pos_);
     if (close == std::string_view::npos) fail("missing ']' after the duration", start);
@@ -67,7 +84,11 @@ class LineScanner {
       if (!std::isdigit(static_cast<unsigned char>(c)) && c != '.' && !is_space(c))
         fail("the duration in '[...]' is not a number", static_cast<int>(p) + 1);
     }
+    std::string_view inside = text_.substr(pos_ + 1, close - pos_ - 1);
+    while (!inside.empty() && is_space(inside.front())) inside.remove_prefix(1);
+    while (!inside.empty() && is_space(inside.back())) inside.remove_suffix(1);
     pos_ = close + 1;
+    return number(inside);  // "[1.2.3]" reads as no duration, as before durations were read
   }
 
   PlanStep read_step() {
@@ -150,10 +171,10 @@ ParsedPlan parse_ipc(const std::string& text, const std::string& file) {
     const std::string line_text(line);
     LineScanner scan(line, file, line_number);
     if (!scan.at_end_or_comment()) {
-      scan.skip_timestamp();
+      const std::optional<double> time = scan.read_timestamp();
       scan.skip_blanks();
       plan.steps.push_back(scan.read_step());
-      scan.skip_duration();
+      plan.timing.push_back({time, scan.read_duration()});
       if (!scan.at_end_or_comment())
         scan.fail(fmt::format("unexpected {} after the plan step (one step per line)",
                               scan.what_is_here()),
@@ -207,8 +228,27 @@ ParsedPlan parse_json(const std::string& text, const std::string& file) {
       } catch (const InputError& e) {
         in.fail(key + ".action", fmt::format("\"{}\": {}", action_text, e.message()));
       }
+      // A temporal plan's steps: "start" and "duration", numbers >= 0.
+      StepTiming& timing = plan.timing.emplace_back();
+      for (auto [name, into] :
+           {std::pair{"start", &timing.time}, std::pair{"duration", &timing.duration}}) {
+        const auto* value = in.find(steps[i], name, key);
+        if (!value) continue;
+        const std::string value_key = key + "." + name;
+        *into = in.number(*value, value_key);
+        if (!std::isfinite(**into) || **into < 0) in.fail(value_key, "must be a number >= 0");
+      }
     }
     if (const auto* cost = in.find(json, "cost", "")) plan.reported_cost = in.number(*cost, "cost");
+    if (const auto* temporal = in.find(json, "temporal", ""))
+      plan.temporal = in.boolean(*temporal, "temporal");
+    if (const auto* makespan = in.find(json, "makespan", ""))
+      plan.reported_makespan = in.number(*makespan, "makespan");
+    if (const auto* epsilon = in.find(json, "epsilon", "")) {
+      plan.epsilon = in.number(*epsilon, "epsilon");
+      if (!(*plan.epsilon > 0) || !std::isfinite(*plan.epsilon))
+        in.fail("epsilon", "must be a number > 0");
+    }
     return plan;
   });
 }

@@ -1,6 +1,7 @@
 // Reading a plan to validate: an IPC plan file (`(action arg ...)` per line, `;` comments,
-// optionally the timestamped `0: (a b) [1]` form) or mars's plan.json, told apart by content.
-// Only the action names, their arguments and the reported cost are read: nothing else is trusted.
+// optionally the timestamped `0.000: (a b) [1.000]` form of temporal plans) or mars's
+// plan.json, told apart by content. Only the action names, their arguments, their start
+// times and durations and the reported cost and makespan are read: nothing else is trusted.
 #pragma once
 
 #include <optional>
@@ -17,6 +18,13 @@ struct PlanStep {
   int column = 0;                 // column of the '(' ; 0 when unknown
 };
 
+// A temporal plan step's `0.000:` and `[5.000]` (plan.json "start" and "duration"); a
+// classical validation ignores them.
+struct StepTiming {
+  std::optional<double> time;
+  std::optional<double> duration;
+};
+
 // "(navigate rover-a w2 w1)"
 std::string to_string(const PlanStep& step);
 
@@ -26,7 +34,12 @@ struct ParsedPlan {
   std::string file;  // name used in messages
   PlanFormat format = PlanFormat::Ipc;
   std::vector<PlanStep> steps;
+  std::vector<StepTiming> timing;       // one per step
   std::optional<double> reported_cost;  // `; cost = N ...` trailer or plan.json "cost"
+  // plan.json of a temporal plan: "temporal": true, "makespan", "epsilon".
+  bool temporal = false;
+  std::optional<double> reported_makespan;
+  std::optional<double> epsilon;
 };
 
 // Parses plan text (either format; JSON when the first non-blank character is '{').

@@ -23,8 +23,9 @@ nlohmann::json report_to_json(const ValidationReport& report) {
                       {"line", issue.line},
                       {"message", issue.message},
                       {"reasons", issue.reasons}});
+    if (report.temporal) issues.back()["time"] = issue.time ? nlohmann::json(*issue.time) : nullptr;
   }
-  return {
+  nlohmann::json out = {
       {"format", "mars-validation"},
       {"version", 1},
       {"valid", report.valid},
@@ -35,6 +36,21 @@ nlohmann::json report_to_json(const ValidationReport& report) {
       {"unit_cost", report.unit_cost},
       {"reported_cost", report.reported_cost ? number(*report.reported_cost) : nlohmann::json()},
       {"issues", issues}};
+  if (report.temporal) {  // classical reports stay as they were
+    out["temporal"] = true;
+    out["makespan"] = report.makespan;
+    out["epsilon"] = report.epsilon;
+    out["reported_makespan"] =
+        report.reported_makespan ? nlohmann::json(*report.reported_makespan) : nullptr;
+    // The time of the first failure, null when the plan is valid (or fails with no time).
+    out["failure_time"] = nullptr;
+    for (const auto& issue : report.issues)
+      if (issue.time) {
+        out["failure_time"] = *issue.time;
+        break;
+      }
+  }
+  return out;
 }
 
 }  // namespace mars::validate

@@ -13,7 +13,9 @@ namespace mars::validate {
 //    "issues": [{"kind": "not-applicable", "step": 3, "action": "(navigate rover-a w2 w1)",
 //                "line": 3, "message": "...", "reasons": ["(at rover-a w2) is false"]}]}
 // "reported_cost" is null when the plan file states none; "step" is 0 and "action" empty
-// for goal and cost issues; nested reasons keep their two-space indentation.
+// for goal and cost issues; nested reasons keep their two-space indentation. A temporal plan's
+// report adds "temporal": true, "makespan", "epsilon", "reported_makespan", "failure_time"
+// (the first issue's time, or null) and each issue's "time".
 nlohmann::json report_to_json(const ValidationReport& report);
 
 }  // namespace mars::validate

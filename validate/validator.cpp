@@ -11,102 +11,12 @@
 #include "parser/atom_text.h"
 #include "validate/evaluator.h"
 #include "validate/execution.h"
+#include "validate/step_check.h"
+#include "validate/temporal.h"
 #include "validate/world.h"
 
 namespace mars::validate {
 namespace {
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
-// " (did you mean 'navigate'?)" when one name is close, else "".
-std::string suggestion(const std::string& name, const std::vector<std::string>& candidates) {
-  std::string best;
-  std::size_t best_distance = std::max<std::size_t>(2, name.size() / 3) + 1;
-  for (const auto& c : candidates) {
-    const std::size_t d = edit_distance(name, c);
-    if (d < best_distance) {
-      best_distance = d;
-      best = c;
-    }
-  }
-  return best.empty() ? "" : fmt::format(" (did you mean '{}'?)", best);
-}
-
-std::string signature(const pddl::Action& action) {
-  std::string out = "(" + action.name;
-  for (const auto& p : pddl::all_parameters(action)) {
-    out += " " + p.name + " - ";
-    if (p.types.size() == 1) {
-      out += p.types.front();
-    } else if (p.types.empty()) {
-      out += "object";
-    } else {
-      out += "(either";
-      for (const auto& t : p.types) out += " " + t;
-      out += ")";
-    }
-  }
-  return out + ")";
-}
-
-std::string type_list(const std::vector<std::string>& types) {
-  if (types.empty()) return "object";
-  if (types.size() == 1) return types.front();
-  std::string out = "one of";
-  for (std::size_t i = 0; i < types.size(); ++i) out += (i ? ", " : " ") + types[i];
-  return out;
-}
-
-// Why the arguments of `step` do not fit `action` (count, unknown object, type), or nothing;
-// fills `objects` with the argument ids.
-std::optional<std::pair<IssueKind, std::string>> check_arguments(
-    World& world, const CAction& action, const pddl::Action& source, const PlanStep& step,
-    const std::function<std::string()>& where, std::vector<int>& objects) {
-  if (step.args.size() != action.parameters.size()) {
-    return std::pair{
-        IssueKind::WrongArity,
-        fmt::format("{}: {} has {} argument{}, but {} takes {}: {}", where(), to_string(step),
-                    step.args.size(), step.args.size() == 1 ? "" : "s", action.name,
-                    action.parameters.size(), signature(source))};
-  }
-  objects.clear();
-  for (std::size_t a = 0; a < step.args.size(); ++a) {
-    const CVariable& parameter = action.parameters[a];
-    const int object = world.object_id(step.args[a]);
-    if (object < 0) {
-      std::vector<std::string> fitting;  // the objects the parameter accepts
-      for (int o : *parameter.objects) fitting.push_back(world.object_name(o));
-      return std::pair{
-          IssueKind::UnknownObject,
-          fmt::format("{}: {}: argument {} ({}) is '{}', which is neither an object of the "
-                      "problem nor a constant of the domain{}",
-                      where(), to_string(step), a + 1, parameter.name, step.args[a],
-                      suggestion(step.args[a], fitting))};
-    }
-    if (!world.has_type(object, parameter.types)) {
-      return std::pair{
-          IssueKind::WrongType,
-          fmt::format("{}: {}: argument {} is {}, of type {}, but parameter {} of {} needs type {}",
-                      where(), to_string(step), a + 1, step.args[a], world.object_type_text(object),
-                      parameter.name, action.name, type_list(parameter.types))};
-    }
-    objects.push_back(object);
-  }
-  return std::nullopt;
-}
 
 bool same_cost(double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(1.0, std::abs(b)); }
 
@@ -130,6 +40,14 @@ const char* to_string(IssueKind kind) {
       return "goal-not-reached";
     case IssueKind::CostMismatch:
       return "cost-mismatch";
+    case IssueKind::BadDuration:
+      return "bad-duration";
+    case IssueKind::InvariantFalse:
+      return "over-all-false";
+    case IssueKind::Mutex:
+      return "mutex";
+    case IssueKind::MakespanMismatch:
+      return "makespan-mismatch";
   }
   return "unknown";
 }
@@ -192,8 +110,10 @@ std::optional<ValidationIssue> Execution::apply(const PlanStep& step, int number
                 fmt::format("{}: {}: the domain has no action '{}'{}", where(), to_string(step),
                             step.action, suggestion(step.action, x.action_names)));
   const CAction& action = x.actions[found->second];
-  if (auto misfit =
-          check_arguments(x.world, action, x.domain.actions[found->second], step, where, x.objects))
+  if (auto misfit = check_arguments(
+          x.world, action.parameters, action.name,
+          signature(action.name, pddl::all_parameters(x.domain.actions[found->second])), step,
+          where, x.objects))
     return stop(misfit->first, std::move(misfit->second));
   x.binding.assign(action.num_slots, -1);
   std::copy(x.objects.begin(), x.objects.end(), x.binding.begin());
@@ -270,6 +190,12 @@ std::vector<std::string> Execution::true_atoms() const {
 ValidationReport validate_plan(const pddl::Domain& domain, const pddl::Problem& problem,
                                const std::vector<PlanStep>& steps,
                                std::optional<double> reported_cost) {
+  if (!domain.durative_actions.empty()) {
+    ParsedPlan plan;
+    plan.steps = steps;
+    plan.reported_cost = reported_cost;
+    return validate_temporal_plan(domain, problem, plan);
+  }
   Execution execution(domain, problem);
   ValidationReport report;
   report.plan_length = static_cast<int>(steps.size());
@@ -304,20 +230,31 @@ ValidationReport validate_plan(const pddl::Domain& domain, const pddl::Problem& 
 }
 
 ValidationReport validate_plan_text(const pddl::Domain& domain, const pddl::Problem& problem,
-                                    const std::string& plan_text, const std::string& file_name) {
+                                    const std::string& plan_text, const std::string& file_name,
+                                    double epsilon) {
   ParsedPlan plan = parse_plan_text(plan_text, file_name);
+  if (!domain.durative_actions.empty()) {
+    ValidationReport report = validate_temporal_plan(domain, problem, plan, epsilon);
+    report.plan_file = file_name;
+    return report;
+  }
   ValidationReport report = validate_plan(domain, problem, plan.steps, plan.reported_cost);
   report.plan_file = file_name;
   return report;
 }
 
 std::string ValidationReport::to_text() const {
+  if (valid && temporal)
+    return fmt::format("valid, {} step{}, makespan {}", plan_length, plan_length == 1 ? "" : "s",
+                       time_text(makespan));
   if (valid)
     return fmt::format("valid, {} step{}, cost {}", plan_length, plan_length == 1 ? "" : "s", cost);
   std::string out;
   for (const auto& issue : issues) {
     if (!out.empty()) out += "\n";
-    out += "not valid: " + issue.message;
+    out += "not valid: ";
+    if (issue.time) out += "at " + time_text(*issue.time) + ": ";
+    out += issue.message;
     if (!issue.reasons.empty()) out += ":";
     for (const auto& reason : issue.reasons) out += "\n  " + reason;
   }

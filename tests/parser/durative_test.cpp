@@ -163,7 +163,8 @@ TEST_CASE("an object declared with two types is one object of both, with a warni
   CHECK_THAT(task.warnings[0], Contains("p.pddl:4:2: object 'kiln0' declared again with type "
                                         "'kiln20' (first at 3:2 with type 'kiln8')"));
   bool noted = false;
-  for (const std::string& l : task.leniencies) noted = noted || l.find("kiln0") != std::string::npos;
+  for (const std::string& l : task.leniencies)
+    noted = noted || l.find("kiln0") != std::string::npos;
   CHECK(noted);
 }
 
@@ -171,8 +172,9 @@ TEST_CASE("every temporal benchmark loads, and mars check counts its durative ac
           "[parser][temporal][benchmarks]") {
   const auto instances = test::temporal_benchmark_instances();
   if (instances.empty()) {
-    WARN("benchmarks-temporal not found beside the benchmark folder (set MARS_BENCHMARKS_DIR): "
-         "skipped");
+    WARN(
+        "benchmarks-temporal not found beside the benchmark folder (set MARS_BENCHMARKS_DIR): "
+        "skipped");
     return;
   }
   // 16 IPC domains x 10 problems and the two PlanSys2 domains x 2.
@@ -202,8 +204,8 @@ TEST_CASE("every temporal benchmark loads, and mars check counts its durative ac
   CHECK_THAT(out.out, Contains("durative actions: 9: navigate sample_soil sample_rock drop "
                                "calibrate take_image communicate_soil_data"));
   CHECK_THAT(out.out, Contains("metric: minimize (total-time)\n"));
-  const auto json = test::run_mars(
-      {"check", rovers.domain.string(), rovers.problem.string(), "--json"});
+  const auto json =
+      test::run_mars({"check", rovers.domain.string(), rovers.problem.string(), "--json"});
   CHECK(json.exit_code == 0);
   CHECK_THAT(json.out, Contains("\"durative_actions\": [\n    \"navigate\","));
 }
@@ -214,8 +216,9 @@ TEST_CASE("mars check on the temporal Mars domain; a classical domain prints no 
   const auto out = test::run_mars({"check", (src / "domains/mars-temporal/domain.pddl").string(),
                                    (src / "problems/mars-temporal/paper.pddl").string()});
   CHECK(out.exit_code == 0);
-  CHECK_THAT(out.out, Contains("durative actions: 8: navigate sample-rock sample-soil drop "
-                               "communicate-rock-data communicate-soil-data relocate block-path\n"));
+  CHECK_THAT(out.out,
+             Contains("durative actions: 8: navigate sample-rock sample-soil drop "
+                      "communicate-rock-data communicate-soil-data relocate block-path\n"));
   CHECK_THAT(out.out, Contains("functions: 5: distance speed sample-time transmit-time "
                                "relocation-time\n"));
   const auto classical = test::run_mars({"check", (src / "domains/mars/domain.pddl").string(),

@@ -2,18 +2,19 @@
 // snap operators with their over-all conditions and durations, on the shipped temporal Mars
 // domain, small tasks that show each rule, and the IPC temporal benchmarks; `mars translate`
 // writing it as JSON; and classical tasks translating byte for byte as before.
+#include "sas/temporal_translate.h"
+
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <fstream>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/error.h"
 #include "sas/load.h"
 #include "sas/output_sas.h"
-#include "sas/temporal_task_json.h"
-#include "sas/temporal_translate.h"
 #include "sas/task_json.h"
+#include "sas/temporal_task_json.h"
 #include "sas_helpers.h"
 #include "tests/support/test_support.h"
 
@@ -83,8 +84,8 @@ TEST_CASE("classical tasks translate byte for byte as before the temporal transl
     CHECK(sas::write_output_sas(test::translate_files(domain, problem).task) == expected);
     // load_task_inputs, which every command uses, goes the classical way for them.
     ResourceLimits limits;
-    const sas::LoadedTask loaded = sas::load_task_inputs({domain.string(), problem.string()}, {},
-                                                         limits);
+    const sas::LoadedTask loaded =
+        sas::load_task_inputs({domain.string(), problem.string()}, {}, limits);
     CHECK_FALSE(loaded.temporal.has_value());
     CHECK(sas::write_output_sas(loaded.task) == expected);
   }
@@ -129,7 +130,8 @@ TEST_CASE("the temporal Mars domain: snap operators, durations, over-all conditi
   CHECK(sample->over_all == std::vector<sas::Fact>{at_w1});
   // (* 2 (transmit-time lander-l)); over all: the rover and the lander stay (visibility is
   // static and compiled away).
-  const sas::DurativeAction* send = find_action(t, "communicate-rock-data rover-a lander-l w1 w1 w2");
+  const sas::DurativeAction* send =
+      find_action(t, "communicate-rock-data rover-a lander-l w1 w1 w2");
   REQUIRE(send);
   CHECK(send->min_duration == 3.0);
   CHECK(send->over_all.size() == 2);
@@ -156,8 +158,7 @@ TEST_CASE("load_task_inputs gives the temporal task when the domain has durative
   CHECK(loaded.source["kind"] == "pddl");
 }
 
-TEST_CASE("the classical translate refuses durative actions, at the first one",
-          "[sas][temporal]") {
+TEST_CASE("the classical translate refuses durative actions, at the first one", "[sas][temporal]") {
   pddl::ParsedTask parsed = pddl::load_task_text(
       "(define (domain d) (:requirements :durative-actions) (:predicates (p))\n"
       "  (:durative-action go :parameters () :duration (= ?duration 1)\n"
@@ -202,15 +203,17 @@ TEST_CASE("a duration that is negative or has no value is an error at the durati
   CHECK(negative.where().line == 5);
   CHECK(negative.where().column == 28);  // (- (len ?x) 1)
   CHECK_THAT(negative.message(), Contains("the duration of (go a) is -0.5"));
-  CHECK(translate_text(domain, "(define (problem x) (:domain d) (:objects a - r)\n"
-                               "  (:init (= (len a) 3)) (:goal (p a)))\n")
+  CHECK(translate_text(domain,
+                       "(define (problem x) (:domain d) (:objects a - r)\n"
+                       "  (:init (= (len a) 3)) (:goal (p a)))\n")
             .temporal.actions.at(0)
             .min_duration == 2.0);
 }
 
-TEST_CASE("a variable read only by an over-all condition stays, a value only a start reaches "
-          "is reachable",
-          "[sas][temporal]") {
+TEST_CASE(
+    "a variable read only by an over-all condition stays, a value only a start reaches "
+    "is reachable",
+    "[sas][temporal]") {
   // As in matchcellar: `lit` is only made true by the start of `light` and only read by
   // the over-all condition of `mend`; a classical relevance analysis would drop it.
   const auto r = translate_text(
@@ -238,7 +241,8 @@ TEST_CASE("a variable read only by an over-all condition stays, a value only a s
   for (int o = 0; o < t.task.num_operators(); ++o) {
     if (t.task.operators[o].name != "note ") continue;
     ++instantaneous;
-    for (const sas::DurativeAction& a : t.actions) CHECK((a.start_operator != o && a.end_operator != o));
+    for (const sas::DurativeAction& a : t.actions)
+      CHECK((a.start_operator != o && a.end_operator != o));
   }
   CHECK(instantaneous == 1);
 }
@@ -275,14 +279,16 @@ TEST_CASE("mars translate writes a temporal task as JSON and refuses output.sas"
   const std::string domain = (src / "domains/mars-temporal/domain.pddl").string();
   const std::string problem = (src / "problems/mars-temporal/paper.pddl").string();
   test::TempDir dir;
-  const auto file = test::run_mars({"translate", domain, problem, "-o", (dir / "task.json").string()});
+  const auto file =
+      test::run_mars({"translate", domain, problem, "-o", (dir / "task.json").string()});
   REQUIRE(file.exit_code == 0);
   CHECK(file.out.empty());
   CHECK_THAT(file.err, Contains("durative actions"));
   const nlohmann::json json = nlohmann::json::parse(test::read_text(dir / "task.json"));
   CHECK(json["format"] == "mars-task");
   CHECK(json["version"] == 1);
-  const sas::TemporalTask read = sas::temporal_from_json(json["task"], json["temporal_task"], "task.json");
+  const sas::TemporalTask read =
+      sas::temporal_from_json(json["task"], json["temporal_task"], "task.json");
   const sas::TemporalTask direct = translate_pair(domain, problem);
   CHECK(sas::task_to_json(read.task) == sas::task_to_json(direct.task));
   REQUIRE(read.actions.size() == direct.actions.size());
@@ -340,7 +346,9 @@ TEST_CASE("a temporal task's JSON that does not fit is refused at its key", "[sa
              Contains("not '"));
   CHECK_THAT(error_of([](auto& j) { j["durative_actions"][1]["min_duration"] = -1; }),
              Contains("temporal_task.durative_actions[1].min_duration"));
-  CHECK_THAT(error_of([](auto& j) { j["durative_actions"][0]["over_all"] = {{0, 99}}; }),
+  CHECK_THAT(error_of([](auto& j) {
+               j["durative_actions"][0]["over_all"] = {{0, 99}};
+             }),
              Contains("over_all[0]"));
   CHECK_THAT(error_of([](auto& j) { j.erase("minimize_makespan"); }),
              Contains("minimize_makespan"));
@@ -391,7 +399,8 @@ TEST_CASE("every temporal benchmark translates, with the variables one expects",
       // Durations from the problem's static functions: each slow move up takes the problem's
       // (travel-slow f1 f2).
       std::ifstream in(inst.problem);
-      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const std::string text((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
       int moves = 0;
       for (const sas::DurativeAction& a : t.actions) {
         if (a.name.rfind("move-up-slow ", 0) != 0) continue;
