@@ -109,9 +109,7 @@ const char* use_text(Ownership::Use use) {
   return "uses";
 }
 
-bool same_number(double a, double b, double tolerance) {
-  return std::abs(a - b) <= tolerance;
-}
+bool same_number(double a, double b, double tolerance) { return std::abs(a - b) <= tolerance; }
 
 class TemporalRun {
  public:
@@ -183,14 +181,14 @@ class TemporalRun {
       }
       s.durative = found->second.first;
       s.action = found->second.second;
-      const auto& parameters = s.durative ? duratives_[s.action].parameters
-                                          : instants_[s.action].parameters;
+      const auto& parameters =
+          s.durative ? duratives_[s.action].parameters : instants_[s.action].parameters;
       const std::string& name = s.durative ? duratives_[s.action].name : instants_[s.action].name;
       const std::string sig =
           s.durative ? signature(name, pddl::all_parameters(domain_.durative_actions[s.action]))
                      : signature(name, pddl::all_parameters(domain_.actions[s.action]));
-      if (auto misfit = check_arguments(world_, parameters, name, sig, *s.text,
-                                        [&] { return where(s); }, objects)) {
+      if (auto misfit = check_arguments(
+              world_, parameters, name, sig, *s.text, [&] { return where(s); }, objects)) {
         fail(misfit->first, &s, s.timing.time, std::move(misfit->second));
         return false;
       }
@@ -337,8 +335,8 @@ class TemporalRun {
                        "them by at least epsilon {})",
                        where(steps_[mine.step]), time_text(time), event_text(mine), other,
                        event_text(mine), adding ? "adds" : "deletes", atom_name,
-                       c.owner >= 0 ? event_text(events_[c.owner]) : "they",
-                       use_text(c.use), time_text(epsilon_)));
+                       c.owner >= 0 ? event_text(events_[c.owner]) : "they", use_text(c.use),
+                       time_text(epsilon_)));
       return false;
     }
     return true;

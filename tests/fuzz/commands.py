@@ -74,6 +74,11 @@ def make_base(mars, base, benchmarks):
              "team-scenario": m / "team-scenario.json"}
     for f in sorted((m / "scenarios").glob("*.json")):
         files["scenario-" + f.stem] = f
+    # The temporal Mars example (PDDL 2.1 durative actions) and its plan, as IPC lines and as
+    # a temporal plan.json.
+    files["mt.domain"] = SRC / "domains/mars-temporal/domain.pddl"
+    files["mt.paper"] = SRC / "problems/mars-temporal/paper.pddl"
+    files["mt.ipc"] = SRC / "problems/mars-temporal/paper.plan"
     if benchmarks and (benchmarks / "gripper/p01.pddl").exists():
         files["gripper.domain"] = benchmarks / "gripper/domain.pddl"
         files["gripper"] = benchmarks / "gripper/p01.pddl"
@@ -106,6 +111,18 @@ def make_base(mars, base, benchmarks):
     run([mars, "-q", "simulate", d, out["team"], "--agents", TEAM, "--scenario",
          out["team-scenario"], "--events", base / "run.jsonl"])
     out["run"] = base / "run.jsonl"
+    steps = []
+    for line in out["mt.ipc"].read_text().splitlines():
+        m_step = re.match(r"([\d.]+): (\(.*\)) \[([\d.]+)\]", line)
+        if m_step:
+            steps.append({"step": len(steps), "action": m_step.group(2),
+                          "start": float(m_step.group(1)), "duration": float(m_step.group(3))})
+    (base / "mt.plan.json").write_text(json.dumps(
+        {"format": "mars-plan", "version": 1, "temporal": True, "epsilon": 0.001,
+         "makespan": max(x["start"] + x["duration"] for x in steps), "plan": steps}))
+    out["mt.plan.json"] = base / "mt.plan.json"
+    run([mars, "-q", "translate", out["mt.domain"], out["mt.paper"], "-o", base / "mt.task.json"])
+    out["mt.task.json"] = base / "mt.task.json"
     state = json.loads(out["blocked"].read_text())
     (base / "stream.jsonl").write_text("\n".join(json.dumps(state) for _ in range(3)) + "\n")
     out["stream"] = base / "stream.jsonl"
@@ -122,9 +139,11 @@ def make_base(mars, base, benchmarks):
 Recipe = collections.namedtuple("Recipe", "name weight build")
 
 
-def pddl_pair(base, rng):
+def pddl_pair(base, rng, temporal=True):
     pairs = [("mars.domain", "paper"), ("mars.domain", "team"), ("mars.domain", "p01"),
              ("good.domain", "good.problem")]
+    if temporal:
+        pairs.append(("mt.domain", "mt.paper"))
     if "gripper" in base:
         pairs.append(("gripper.domain", "gripper"))
     return rng.choice(pairs)
@@ -137,12 +156,14 @@ def r_check(base, rng):
 
 def r_translate(base, rng):
     d, p = pddl_pair(base, rng)
-    return ["translate", "{in:pddl:%s}" % d, "{in:pddl:%s}" % p, "-o", "{out:task.sas}",
-            "--time-limit", "10"]
+    # A temporal task goes to JSON (output.sas is refused for it, exit 34, nothing written).
+    out = rng.choice(["{out:task.sas}", "{out:task.json}"]) if d != "mt.domain" else \
+        rng.choice(["{out:task.json}", "{out:task.json}", "{out:task.sas}"])
+    return ["translate", "{in:pddl:%s}" % d, "{in:pddl:%s}" % p, "-o", out, "--time-limit", "10"]
 
 
 def r_plan(base, rng):
-    d, p = pddl_pair(base, rng)
+    d, p = pddl_pair(base, rng, temporal=False)  # temporal planning: planner/temporal
     extra = rng.choice([[], [], ["--optimal"], ["--search", "gbfs", "--heuristic", "ff"]])
     return ["plan", "{in:pddl:%s}" % d, "{in:pddl:%s}" % p, "-o", "{out:plan.json}", "--ipc",
             "{out:plan.ipc}", "--time-limit", "5"] + extra
@@ -159,7 +180,11 @@ def r_plan_team(base, rng):
 
 
 def r_validate(base, rng):
-    p = rng.choice(["paper", "p01"] + (["gripper"] if "gripper" in base else []))
+    p = rng.choice(["paper", "p01", "mt"] + (["gripper"] if "gripper" in base else []))
+    if p == "mt":  # a temporal plan: IPC lines with times and durations, or plan.json
+        plan = rng.choice(["{in:ipc:mt.ipc}", "{in:json:mt.plan.json}"])
+        return ["validate", "{in:pddl:mt.domain}", "{in:pddl:mt.paper}", plan] + \
+            rng.choice([[], ["--json"], ["--epsilon", "0.01"], ["--json", "--epsilon", "0.0001"]])
     d = "gripper.domain" if p == "gripper" else "mars.domain"
     plan = rng.choice([f"{{in:ipc:{p}.ipc}}", f"{{in:json:{p}.plan.json}}"])
     return ["validate", "{in:pddl:%s}" % d, "{in:pddl:%s}" % p, plan] + rng.choice([[], ["--json"]])
@@ -208,7 +233,7 @@ def r_show(base, rng):
 
 
 def r_agents(base, rng):
-    d, p = pddl_pair(base, rng)
+    d, p = pddl_pair(base, rng, temporal=False)
     agents = rng.choice([["--agents", TEAM], ["--agent-type", "rover"], []])
     return ["agents", "{in:pddl:%s}" % d, "{in:pddl:%s}" % p] + agents
 

@@ -20,7 +20,11 @@ PDDL_TOKENS = [b"(", b")", b"-", b"?x", b"?", b"and", b"or", b"not", b"=", b"eit
                b":init", b":goal", b":constants", b":predicates", b":requirements", b"forall",
                b"exists", b"when", b"imply", b"increase", b"(total-cost)", b":functions",
                b":metric", b"minimize", b"0", b"-1", b"99999999999999999999", b"1.5", b"all",
-               b"control", b"#", b"+", b"/", b";", b"\n", b"\t", b"\r", b"\x00", b"\x01", b"\x7f"]
+               b"control", b"#", b"+", b"/", b";", b"\n", b"\t", b"\r", b"\x00", b"\x01", b"\x7f",
+               # PDDL 2.1
+               b":durative-action", b":duration", b":condition", b"?duration", b"at start",
+               b"at end", b"over all", b"(at start", b"(over all", b"(total-time)", b"#t", b"*",
+               b"<=", b":durative-actions", b":numeric-fluents", b"(at 10", b"[5.000]", b"0.001:"]
 SAS_TOKENS = [b"0", b"1", b"-1", b"-2", b"2147483648", b"99999999999999999999", b"", b" ",
               b"begin_variable", b"end_variable", b"begin_operator", b"end_operator",
               b"begin_state", b"end_state", b"begin_goal", b"end_goal", b"Atom a()",

@@ -35,6 +35,17 @@ if [ -d "$bench" ]; then
   for f in "$bench"/*/domain.pddl; do seed pddl "$f" '\000'; done
   for f in "$bench"/*/p01.pddl; do seed pddl "$f" '\001'; done
 fi
+# PDDL 2.1 durative actions: each temporal domain also translated against the target's small
+# problem ('\002'), the temporal Mars problem also translated against its temporal domain ('\003').
+tbench=$(dirname "$bench")/benchmarks-temporal
+for f in "$src"/domains/mars-temporal/domain.pddl "$src"/tests/data/bad/*durati*.pddl; do
+  seed pddl "$f" '\002'
+done
+for f in "$src"/problems/mars-temporal/*.pddl; do seed pddl "$f" '\003'; done
+if [ -d "$tbench" ]; then
+  for f in "$tbench"/*/domain.pddl; do seed pddl "$f" '\002'; done
+  for f in "$tbench"/*/p01.pddl; do seed pddl "$f" '\001'; done
+fi
 
 # output.sas, plan.json, T' (ts.json and binary) and states from the Mars example, made by mars itself.
 domain=$src/domains/mars/domain.pddl
@@ -50,7 +61,7 @@ for p in "$src"/problems/mars/paper.pddl "$src"/problems/mars/p01.pddl; do
   seed ts "$work/$n.ts.json"
   seed ts "$work/$n.ts.mars"
 done
-for f in "$src"/tests/data/plans/*; do seed plan "$f"; done
+for f in "$src"/tests/data/plans/* "$src"/problems/*/*.plan; do seed plan "$f"; done
 for f in "$src"/problems/mars/*.json; do seed state "$f" '\000'; done
 for f in "$src"/problems/mars/*.pddl; do seed state "$f" '\001'; done
 

@@ -3,13 +3,14 @@
 // over-all condition, durations to within epsilon), on matchcellar's required concurrency,
 // and through `mars validate`. Agreement with VAL itself is measured by
 // bench/validate_temporal.py (VAL is not needed here).
+#include "validate/temporal.h"
+
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "helpers.h"
 #include "validate/report_json.h"
-#include "validate/temporal.h"
 
 using namespace mars;
 using Catch::Matchers::Contains;
@@ -241,14 +242,14 @@ TEST_CASE("matchcellar: a fuse is mended while a match burns", "[validate][tempo
   CHECK(test::has_reason(issue, "(light match0) is false"));
 }
 
-TEST_CASE("mars validate on a temporal plan: text, JSON and --epsilon", "[validate][temporal][cli]") {
+TEST_CASE("mars validate on a temporal plan: text, JSON and --epsilon",
+          "[validate][temporal][cli]") {
   const fs::path src = test::source_dir();
   test::TempDir dir;
   test::write_text(dir / "paper.plan", kPaperPlan);
-  const std::vector<std::string> base{"validate",
-                                      (src / "domains/mars-temporal/domain.pddl").string(),
-                                      (src / "problems/mars-temporal/paper.pddl").string(),
-                                      (dir / "paper.plan").string()};
+  const std::vector<std::string> base{
+      "validate", (src / "domains/mars-temporal/domain.pddl").string(),
+      (src / "problems/mars-temporal/paper.pddl").string(), (dir / "paper.plan").string()};
   const auto ok = test::run_mars(base);
   CHECK(ok.exit_code == 0);
   CHECK(ok.out == "valid, 3 steps, makespan 16.002\n");
