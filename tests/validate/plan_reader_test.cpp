@@ -66,6 +66,45 @@ TEST_CASE("IPC plans: the timestamped form '0: (a b) [1]'", "[validate][reader]"
   CHECK(plan.steps[2].action == "move");
 }
 
+TEST_CASE("temporal plans: each step's time and duration are read", "[validate][reader]") {
+  const auto plan = parse_plan_text(
+      "0.000: (navigate r w2 w1) [5.000]\n5.001: (sample r s w1)  [ 8 ]\n(wait r)\n"
+      "2: (note r)\n1.2.3: (odd r) [1.2.3]\n",
+      "t.plan");
+  REQUIRE(plan.steps.size() == 5);
+  REQUIRE(plan.timing.size() == 5);
+  CHECK(plan.timing[0].time == 0.0);
+  CHECK(plan.timing[0].duration == 5.0);
+  CHECK(plan.timing[1].time == Approx(5.001));
+  CHECK(plan.timing[1].duration == 8.0);
+  CHECK_FALSE(plan.timing[2].time);
+  CHECK_FALSE(plan.timing[2].duration);
+  CHECK(plan.timing[3].time == 2.0);
+  CHECK_FALSE(plan.timing[3].duration);
+  // Read as they were before times were read: skipped, no time, no duration.
+  CHECK(plan.steps[4].action == "odd");
+  CHECK_FALSE(plan.timing[4].time);
+  CHECK_FALSE(plan.timing[4].duration);
+  CHECK_FALSE(plan.temporal);
+  const auto json = parse_plan_text(
+      R"J({"format": "mars-plan", "version": 1, "temporal": true, "makespan": 13, "epsilon": 0.01,
+          "plan": [{"action": "(a)", "start": 0, "duration": 5}, {"action": "(b)"}]})J",
+      "plan.json");
+  CHECK(json.temporal);
+  CHECK(json.reported_makespan == 13.0);
+  CHECK(json.epsilon == 0.01);
+  REQUIRE(json.timing.size() == 2);
+  CHECK(json.timing[0].duration == 5.0);
+  CHECK_FALSE(json.timing[1].time);
+  CHECK_THAT(error_of(R"J({"format": "mars-plan", "version": 1,
+                         "plan": [{"action": "(a)", "start": -1}]})J",
+                      "plan.json"),
+             Catch::Contains("key 'plan[0].start': must be a number >= 0"));
+  CHECK_THAT(
+      error_of(R"({"format": "mars-plan", "version": 1, "epsilon": 0, "plan": []})", "plan.json"),
+      Catch::Contains("key 'epsilon': must be a number > 0"));
+}
+
 TEST_CASE("malformed plan lines are located errors", "[validate][reader]") {
   CHECK_THAT(error_of("(a)\n(move a b\n"), Catch::Contains("p.plan:2:1: error: missing ')'"));
   CHECK_THAT(error_of("(a)\n\n  move a b\n"),
