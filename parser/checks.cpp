@@ -312,6 +312,9 @@ class Checker {
       fail(at,
            fmt::format("duplicate action '{}' (first declared at {})", name, where(it->second)));
   }
+  // The agent and the parameters, checked, as the scope of the action's body.
+  Scope parameter_scope(const std::optional<TypedName>& agent,
+                        const std::vector<TypedName>& parameters, const std::string& what);
   void check_durative_action(const DurativeAction& a);
 
   void check_types();
@@ -388,17 +391,22 @@ void Checker::check_declarations() {
   }
 }
 
-void Checker::check_durative_action(const DurativeAction& a) {
-  need(":durative-actions", a.location, "':durative-action'");
-  const std::string what = fmt::format("durative action '{}'", a.name);
+Scope Checker::parameter_scope(const std::optional<TypedName>& agent,
+                               const std::vector<TypedName>& parameters, const std::string& what) {
   std::set<std::string> seen;
   Scope scope;
-  if (a.agent) {
-    check_typed_vars({*a.agent}, what, seen);
-    scope.bindings.push_back({&a.agent->name, &a.agent->types});
+  if (agent) {
+    check_typed_vars({*agent}, what, seen);
+    scope.bindings.push_back({&agent->name, &agent->types});
   }
-  check_typed_vars(a.parameters, what, seen);
-  push(scope, a.parameters);
+  check_typed_vars(parameters, what, seen);
+  push(scope, parameters);
+  return scope;
+}
+
+void Checker::check_durative_action(const DurativeAction& a) {
+  need(":durative-actions", a.location, "':durative-action'");
+  Scope scope = parameter_scope(a.agent, a.parameters, fmt::format("durative action '{}'", a.name));
   check_duration(a.duration, scope);
   for (const Condition* c : {&a.at_start, &a.over_all, &a.at_end}) check_condition(*c, scope);
   for (const Effect* e : {&a.start_effect, &a.end_effect}) check_effect(*e, scope);
@@ -408,15 +416,7 @@ void Checker::check_actions() {
   std::unordered_map<std::string, Location> actions;
   for (const Action& a : domain_.actions) {
     check_action_name(a.name, a.location, actions);
-    const std::string what = fmt::format("action '{}'", a.name);
-    std::set<std::string> seen;
-    Scope scope;
-    if (a.agent) {
-      check_typed_vars({*a.agent}, what, seen);
-      scope.bindings.push_back({&a.agent->name, &a.agent->types});
-    }
-    check_typed_vars(a.parameters, what, seen);
-    push(scope, a.parameters);
+    Scope scope = parameter_scope(a.agent, a.parameters, fmt::format("action '{}'", a.name));
     if (a.precondition) check_condition(*a.precondition, scope);
     if (a.effect) check_effect(*a.effect, scope);
   }

@@ -65,19 +65,23 @@ class DurativeReader {
  public:
   DurativeReader(Reader& in, std::string context) : in_(in), context_(std::move(context)) {}
 
-  // A da-GD: `()`, `(and ...)`, `(forall (vars) da-GD)` or a timed condition.
-  void conditions(std::string_view what, std::vector<Timed>& out) {
+  // At '(' of a list that should be `expected`: false after consuming an empty `()`.
+  bool nonempty_list(std::string_view expected, std::string_view what) {
     if (!in_.at_lparen())
       in_.fail_here(
-          fmt::format("expected a timed condition '(at start ...)', '(over all ...)' "
-                      "or '(at end ...)' in {}, {}",
-                      what, Reader::describe(in_.peek())));
+          fmt::format("expected {} in {}, {}", expected, what, Reader::describe(in_.peek())));
+    if (in_.peek(1).kind != Token::Kind::RParen) return true;
+    in_.next();
+    in_.next();
+    return false;
+  }
+
+  // A da-GD: `()`, `(and ...)`, `(forall (vars) da-GD)` or a timed condition.
+  void conditions(std::string_view what, std::vector<Timed>& out) {
     const Location open = in_.location();
-    if (in_.peek(1).kind == Token::Kind::RParen) {
-      in_.next();
-      in_.next();
+    if (!nonempty_list("a timed condition '(at start ...)', '(over all ...)' or '(at end ...)'",
+                       what))
       return;
-    }
     if (const auto when = timed_head(in_)) {
       in_.next();
       in_.next();
@@ -121,17 +125,8 @@ class DurativeReader {
   // A da-effect: `()`, `(and ...)`, `(forall (vars) da-effect)`, `(when da-GD timed-effect)`
   // or a timed effect; the parts go to `start` and `end`.
   void effects(std::string_view what, std::vector<Effect>& start, std::vector<Effect>& end) {
-    if (!in_.at_lparen())
-      in_.fail_here(
-          fmt::format("expected a timed effect '(at start ...)' or '(at end ...)' in "
-                      "{}, {}",
-                      what, Reader::describe(in_.peek())));
     const Location open = in_.location();
-    if (in_.peek(1).kind == Token::Kind::RParen) {
-      in_.next();
-      in_.next();
-      return;
-    }
+    if (!nonempty_list("a timed effect '(at start ...)' or '(at end ...)'", what)) return;
     if (const auto when = timed_head(in_)) {
       if (*when == When::OverAll)
         in_.fail_at(in_.peek(1),

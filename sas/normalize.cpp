@@ -343,16 +343,22 @@ class Normalizer {
     }
   }
 
+  // MA-PDDL's `:agent ?a - type` is the action's first parameter, as in the unfactored
+  // files' own conversions: "(navigate rover0 w1 w2)" names the agent that acts. Returns how
+  // many variables the parameters are.
+  template <typename A>
+  int parameters(const A& action, std::vector<int>& var_type, Scope& scope) {
+    if (action.agent) scope.emplace_back(action.agent->name, new_var(var_type, *action.agent));
+    for (const pddl::TypedName& p : action.parameters)
+      scope.emplace_back(p.name, new_var(var_type, p));
+    return static_cast<int>(var_type.size());
+  }
+
   void normalize_action(std::size_t index) {
     const pddl::Action& action = domain_.actions[index];
     std::vector<int> var_type;
     Scope scope;
-    // MA-PDDL's `:agent ?a - type` is the action's first parameter, as in the unfactored
-    // files' own conversions: "(navigate rover0 w1 w2)" names the agent that acts.
-    if (action.agent) scope.emplace_back(action.agent->name, new_var(var_type, *action.agent));
-    for (const pddl::TypedName& p : action.parameters)
-      scope.emplace_back(p.name, new_var(var_type, p));
-    const int num_params = static_cast<int>(var_type.size());
+    const int num_params = parameters(action, var_type, scope);
     Formula pre;
     if (action.precondition) pre = nnf(*action.precondition, false, scope, var_type);
     std::vector<RawEffect> raw;
@@ -423,10 +429,7 @@ class Normalizer {
     const pddl::DurativeAction& action = domain_.durative_actions[index];
     std::vector<int> var_type;
     Scope scope;
-    if (action.agent) scope.emplace_back(action.agent->name, new_var(var_type, *action.agent));
-    for (const pddl::TypedName& p : action.parameters)
-      scope.emplace_back(p.name, new_var(var_type, p));
-    const int num_params = static_cast<int>(var_type.size());
+    const int num_params = parameters(action, var_type, scope);
     const Formula at_start = nnf(action.at_start, false, scope, var_type);
     const Formula over_all = nnf(action.over_all, false, scope, var_type);
     const Formula at_end = nnf(action.at_end, false, scope, var_type);
