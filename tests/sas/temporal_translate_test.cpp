@@ -273,6 +273,29 @@ TEST_CASE("a snap that changes nothing is kept with its partner", "[sas][tempora
   CHECK(t.task.num_operators() == 4);
 }
 
+TEST_CASE("a temporal goal that is not relaxed-reachable gives the trivially unsolvable task",
+          "[sas][temporal]") {
+  // `b` is only reached by an end whose over-all condition nothing makes true.
+  const auto r = translate_text(
+      "(define (domain d) (:requirements :durative-actions) (:predicates (a) (b) (never))\n"
+      "  (:durative-action go :parameters () :duration (= ?duration 1)\n"
+      "    :condition (and (at start (a)) (over all (never))) :effect (at end (b))))\n",
+      "(define (problem x) (:domain d) (:init (a)) (:goal (b)))\n");
+  CHECK(r.proven_unsolvable);
+  CHECK(r.unsolvable_reason == "no relaxed solution");
+  CHECK(r.temporal.actions.empty());
+  CHECK_NOTHROW(sas::validate_temporal(r.temporal));
+  // A goal true at the start: the trivially solved task, no action needed.
+  const auto done = translate_text(
+      "(define (domain d) (:requirements :durative-actions) (:predicates (a) (b))\n"
+      "  (:durative-action go :parameters () :duration (= ?duration 1)\n"
+      "    :condition (at start (a)) :effect (at end (b))))\n",
+      "(define (problem x) (:domain d) (:init (a) (b)) (:goal (b)))\n");
+  CHECK_FALSE(done.proven_unsolvable);
+  CHECK(done.temporal.actions.empty());
+  CHECK(done.temporal.task.goal.size() == 1);
+}
+
 TEST_CASE("mars translate writes a temporal task as JSON and refuses output.sas",
           "[sas][temporal][cli]") {
   const fs::path src = test::source_dir();
