@@ -11,6 +11,7 @@
 #include "core/limits.h"
 #include "core/output_set.h"
 #include "core/progress.h"
+#include "parser/parser.h"
 #include "planner/plan_file.h"
 #include "planner/search.h"
 #include "planner/temporal/ipc_text.h"
@@ -21,6 +22,7 @@
 #include "reactive/team/schedule.h"
 #include "reactive/team/team_json.h"
 #include "sas/load.h"
+#include "validate/validator.h"
 
 namespace mars::cli {
 namespace {
@@ -188,14 +190,26 @@ ExitCode run_temporal_plan(const PlanOptions& options, const sas::TemporalTask& 
     // The team section over the happenings in time order: the reactive side's view.
     stage_team_files(options, *prepared.team, file, outputs, summary);
   }
+  // And on the PDDL itself, as VAL would (validate/temporal.h), when the task came from PDDL.
+  const std::string ipc_text = planner::temporal::temporal_plan_to_ipc(snaps, plan);
+  const sas::PddlText pddl = sas::pddl_text_from_source(prepared.loaded.source);
+  if (pddl.present()) {
+    const pddl::ParsedTask parsed =
+        pddl::load_task_text(pddl.domain, pddl.domain_file, pddl.problem, pddl.problem_file);
+    const validate::ValidationReport report = validate::validate_plan_text(
+        parsed.domain, parsed.problem, ipc_text, "the plan found", plan.epsilon);
+    if (!report.valid)
+      throw InternalError("the temporal plan found is not valid on the PDDL task: " +
+                          report.to_text());
+    summary["validated"] = true;
+  }
   summary["makespan"] = planner::temporal::written_time(plan.makespan, plan.epsilon);
   summary["length"] = plan.num_actions();
   summary["found_by"] = result.found_by;
   summary["file"] = options.output;
   if (!options.ipc.empty()) summary["ipc_file"] = options.ipc;
   outputs.stage(options.output, planner::plan_to_json(file).dump(1) + "\n");
-  if (!options.ipc.empty())
-    outputs.stage(options.ipc, planner::temporal::temporal_plan_to_ipc(snaps, plan));
+  if (!options.ipc.empty()) outputs.stage(options.ipc, ipc_text);
   outputs.commit();
   progress("plan: {} actions, makespan {:.3f}, written to {}", plan.num_actions(), plan.makespan,
            options.output);

@@ -61,9 +61,10 @@ std::optional<sas::Operator> compile(const SnapActions& snaps, int op, int runni
   });
   out.static_true = source.static_true;
   out.static_false = source.static_false;
-  out.cost = kind == SnapKind::Start
-                 ? std::max(1, static_cast<int>(std::ceil(snaps.action(action).min_duration - 1e-9)))
-                 : 1;
+  out.cost =
+      kind == SnapKind::Start
+          ? std::max(1, static_cast<int>(std::ceil(snaps.action(action).min_duration - 1e-9)))
+          : 1;
   return out;
 }
 
@@ -76,9 +77,10 @@ SnapCompilation compile_snaps(const SnapActions& snaps) {
   out.task.use_metric = true;
   const int base = out.task.num_variables();
   for (int a = 0; a < snaps.num_actions(); ++a) {
-    out.task.variables.push_back(
-        {"var" + std::to_string(base + a), -1,
-         {"NegatedAtom running(" + std::to_string(a) + ")", "Atom running(" + std::to_string(a) + ")"}});
+    out.task.variables.push_back({"var" + std::to_string(base + a),
+                                  -1,
+                                  {"NegatedAtom running(" + std::to_string(a) + ")",
+                                   "Atom running(" + std::to_string(a) + ")"}});
     out.task.initial_state.push_back(0);
     out.task.goal.push_back({base + a, 0});
   }

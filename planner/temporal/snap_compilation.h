@@ -16,8 +16,8 @@
 namespace mars::planner::temporal {
 
 struct SnapCompilation {
-  sas::Task task;             // costs: a start its duration rounded up (at least 1), others 1
-  std::vector<int> snap_op;   // per operator of `task`: the temporal task's operator
+  sas::Task task;            // costs: a start its duration rounded up (at least 1), others 1
+  std::vector<int> snap_op;  // per operator of `task`: the temporal task's operator
 };
 
 SnapCompilation compile_snaps(const SnapActions& snaps);

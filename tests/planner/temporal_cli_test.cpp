@@ -1,8 +1,9 @@
 // `mars plan` on temporal tasks end to end: the Mars temporal domain, the domains that need
 // required concurrency (matchcellar, turnandopen, tms), the PlanSys2 domains. Every plan.json
 // is read back (which checks the plan against its temporal task), the IPC file is VAL's
-// temporal format with the makespan the summary gives, and the plans do what only
-// concurrency can (a fuse mended while its match burns).
+// temporal format with the makespan the summary gives, both are valid for the validator on
+// the PDDL itself, and the plans do what only concurrency can (a fuse mended while its
+// match burns).
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <map>
@@ -10,10 +11,12 @@
 #include <regex>
 #include <sstream>
 
+#include "parser/parser.h"
 #include "planner/plan_file.h"
 #include "planner/temporal/plan_check.h"
 #include "planner/temporal/snap_actions.h"
 #include "tests/support/test_support.h"
+#include "validate/validator.h"
 
 using namespace mars;
 namespace fs = std::filesystem;
@@ -53,8 +56,8 @@ struct Planned {
 Planned plan(const fs::path& domain, const fs::path& problem, const test::TempDir& dir,
              std::vector<std::string> extra = {}) {
   const fs::path json = dir / "plan.json", ipc = dir / "plan.ipc";
-  std::vector<std::string> args{"-q", "plan",        domain.string(), problem.string(), "-o",
-                                json.string(), "--ipc", ipc.string(), "--time-limit", "60"};
+  std::vector<std::string> args{"-q",          "plan",  domain.string(), problem.string(), "-o",
+                                json.string(), "--ipc", ipc.string(),    "--time-limit",   "60"};
   if (std::find(extra.begin(), extra.end(), "--improve-time") == extra.end())
     extra.insert(extra.end(), {"--improve-time", "1"});
   args.insert(args.end(), extra.begin(), extra.end());
@@ -72,6 +75,18 @@ Planned plan(const fs::path& domain, const fs::path& problem, const test::TempDi
   for (const IpcStep& s : p.ipc) makespan = std::max(makespan, s.start + s.duration);
   CHECK(makespan == Approx(p.summary["makespan"].get<double>()).margin(1e-6));
   CHECK(p.summary["length"] == p.ipc.size());
+  CHECK(p.summary["validated"] == true);
+  // And by the validator on the PDDL itself, as VAL checks plans.
+  const pddl::ParsedTask task = pddl::load_task(domain.string(), problem.string());
+  for (const fs::path& file : {ipc, json}) {
+    const validate::ValidationReport report =
+        validate::validate_plan_text(task.domain, task.problem, test::read_text(file),
+                                     file.string(), p.file.temporal_plan->epsilon);
+    INFO(report.to_text());
+    CHECK(report.valid);
+    CHECK(report.temporal);
+    CHECK(report.makespan == Approx(makespan).margin(1e-6));
+  }
   return p;
 }
 
@@ -105,9 +120,9 @@ TEST_CASE("mars plan: the Mars temporal domain, the paper's plan with times", "[
   CHECK(p.ipc[2].action == "(communicate-rock-data rover-a lander-l w1 w1 w2)");
   CHECK(p.summary["makespan"] == Approx(16.002));
   // With the rover as an agent: the same plan, each step its agent's.
-  const Planned team = plan(source / "domains/mars-temporal/domain.pddl",
-                            source / "problems/mars-temporal/paper.pddl", dir,
-                            {"--agents", "rover-a,lander-l"});
+  const Planned team =
+      plan(source / "domains/mars-temporal/domain.pddl",
+           source / "problems/mars-temporal/paper.pddl", dir, {"--agents", "rover-a,lander-l"});
   REQUIRE(team.file.step_agents.size() == 3);
   CHECK(team.file.step_agents[0] == "rover-a");
   CHECK(team.summary["makespan"] == Approx(16.002));
