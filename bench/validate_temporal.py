@@ -3,8 +3,9 @@
 
 For every problem of benchmarks-temporal that POPF solves (the reference table says which, and
 how long it took) and the shipped temporal Mars example, a valid plan is made by POPF (or
-taken from --plans when it is there already), then broken plans are made from it, with a fixed
-seed: a start shifted (earlier or later, onto another happening's time, or a fraction of epsilon
+taken from --plans when it is there already), and for the problems POPF does not solve a plan
+of --extra-plans (another planner's) when there is one; then broken plans are made from each,
+with a fixed seed: a start shifted (earlier or later, onto another happening's time, or a fraction of epsilon
 beside it), an action dropped, a duration shortened or lengthened (by more and by less than
 epsilon), two dependent happenings put at one time (epsilon 0), two actions' start times
 swapped; one round of these per seed. Each plan goes to both validators; a case agrees when both say
@@ -155,6 +156,9 @@ def main():
     p.add_argument("--popf", default="/work/tools/popf/bin/popf")
     p.add_argument("--plans", default=os.path.join(tempfile.gettempdir(), "mars-popf-plans"),
                    help="where POPF's plans are kept between runs")
+    p.add_argument("--extra-plans", default=None,
+                   help="a folder of DOMAIN-PROBLEM.plan files (IPC temporal) for problems POPF "
+                        "does not solve, e.g. from another planner: checked and broken the same way")
     p.add_argument("--epsilon", type=float, default=0.001)
     p.add_argument("--seeds", default="1", help="comma-separated: one round of broken plans each")
     p.add_argument("--output", default=os.path.join(REPO, "bench", "results",
@@ -175,6 +179,17 @@ def main():
         if not os.path.exists(d):
             d = os.path.join(bench, domain, "domain.pddl")
         cases.append((domain, problem, d, os.path.join(bench, domain, problem + ".pddl"), wall))
+    if args.extra_plans:
+        for name in sorted(os.listdir(args.extra_plans)):
+            m = re.fullmatch(r"(.+)-(p\d+)\.plan", name)
+            if not m or (m.group(1), m.group(2)) in solved:
+                continue
+            domain, problem = m.groups()
+            d = os.path.join(bench, domain, "domain-%s.pddl" % problem)
+            if not os.path.exists(d):
+                d = os.path.join(bench, domain, "domain.pddl")
+            cases.append((domain, problem, d, os.path.join(bench, domain, problem + ".pddl"),
+                          os.path.join(args.extra_plans, name)))
     mars_domain = os.path.join(REPO, "domains", "mars-temporal", "domain.pddl")
     cases.append(("mars-temporal", "paper", mars_domain,
                   os.path.join(REPO, "problems", "mars-temporal", "paper.pddl"), 1.0))
@@ -186,6 +201,8 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         for domain, problem, dfile, pfile, wall in cases:
             cached = os.path.join(args.plans, "%s-%s.plan" % (domain, problem))
+            if isinstance(wall, str):  # a plan of --extra-plans
+                cached = wall
             if os.path.exists(cached):
                 steps = read_steps(open(cached).read())
             else:
@@ -196,7 +213,7 @@ def main():
                     continue
                 with open(cached, "w") as f:
                     f.write(write_steps(steps))
-            variants = [("popf", steps)]
+            variants = [("popf" if not isinstance(wall, str) else "extra", steps)]
             for seed in seeds:
                 variants += mutants(steps, random.Random("%d %s %s" % (seed, domain, problem)),
                                     args.epsilon)
