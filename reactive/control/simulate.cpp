@@ -11,20 +11,42 @@
 #include "core/progress.h"
 #include "parser/atom_text.h"
 #include "reactive/control/simulation.h"
-#include "reactive/repair/reground.h"
+#include "reactive/observation/reground.h"
 #include "reactive/transport/protocol.h"
 #include "sas/translate.h"
 
 namespace mars::reactive {
 
+double SimulateResult::deliberation_total_s() const {
+  double total = 0;
+  for (const FailureRecord& f : failures) total += f.deliberation_s;
+  return total;
+}
+
+double SimulateResult::deliberation_cpu_total_s() const {
+  double total = 0;
+  for (const FailureRecord& f : failures) total += f.deliberation_cpu_s;
+  return total;
+}
+
+double SimulateResult::rebuild_total_s() const {
+  double rebuild = 0;
+  for (const auto& [name, report] : agents.items())
+    rebuild += report.value("rebuild_s", 0.0) + report.value("translate_s", 0.0);
+  return rebuild;
+}
+
+int SimulateResult::busy_ticks(const std::string& line) {
+  return static_cast<int>(std::count_if(line.begin(), line.end(),
+                                        [](char c) { return c == 'a' || c == 'n' || c == 'f'; }));
+}
+
 nlohmann::json SimulateResult::summary() const {
   nlohmann::json fixed = nlohmann::json::object(), seconds = nlohmann::json::object();
-  for (FixedBy by : {FixedBy::TPrime, FixedBy::Online, FixedBy::OtherAgent, FixedBy::Replan,
-                     FixedBy::NotFixed}) {
+  for (FixedBy by : kAllFixedBy) {
     fixed[fixed_by_name(by)] = 0;
     seconds[fixed_by_name(by)] = 0.0;
   }
-  double total = 0, total_cpu = 0;
   nlohmann::json list = nlohmann::json::array();
   for (const FailureRecord& f : failures) {
     list.push_back({{"tick", f.tick},
@@ -33,24 +55,19 @@ nlohmann::json SimulateResult::summary() const {
                     {"fixed_by", fixed_by_name(f.fixed_by)},
                     {"deliberation_s", f.deliberation_s},
                     {"deliberation_cpu_s", f.deliberation_cpu_s}});
-    total_cpu += f.deliberation_cpu_s;
     fixed[fixed_by_name(f.fixed_by)] = fixed[fixed_by_name(f.fixed_by)].get<int>() + 1;
     seconds[fixed_by_name(f.fixed_by)] =
         seconds[fixed_by_name(f.fixed_by)].get<double>() + f.deliberation_s;
-    total += f.deliberation_s;
   }
-  double rebuild = 0;
-  for (const auto& [name, report] : agents.items())
-    rebuild += report.value("rebuild_s", 0.0) + report.value("translate_s", 0.0);
-  nlohmann::json out = {{"status", goal_reached ? "goal-reached" : "failed"},
+  nlohmann::json out = {{"status", status()},
                         {"ticks", ticks},
                         {"failures", failures.size()},
                         {"failure_list", list},
                         {"fixed_by", fixed},
                         {"deliberation_s", seconds},
-                        {"deliberation_total_s", total},
-                        {"deliberation_cpu_total_s", total_cpu},
-                        {"rebuild_total_s", rebuild},
+                        {"deliberation_total_s", deliberation_total_s()},
+                        {"deliberation_cpu_total_s", deliberation_cpu_total_s()},
+                        {"rebuild_total_s", rebuild_total_s()},
                         {"executed_cost", executed_cost},
                         {"plan_cost", plan_cost},
                         {"plans_made", plans_made},
@@ -61,10 +78,9 @@ nlohmann::json SimulateResult::summary() const {
   // it did each tick: the executed schedule.
   nlohmann::json per_agent = nlohmann::json::object();
   for (const auto& [name, line] : timeline) {
-    const auto busy = std::count_if(line.begin(), line.end(),
-                                    [](char c) { return c == 'a' || c == 'n' || c == 'f'; });
+    const int busy = busy_ticks(line);
     per_agent[name] = {{"busy_ticks", busy},
-                       {"idle_ticks", static_cast<long long>(line.size()) - busy},
+                       {"idle_ticks", static_cast<int>(line.size()) - busy},
                        {"timeline", line}};
   }
   out["per_agent"] = per_agent;
@@ -93,7 +109,8 @@ class Control {
   SimulateResult run() {
     // The lead's planning agent makes the first plan; every agent builds its T' on it
     // before execution, as in the paper.
-    send(MessageKind::ReplanRequest, parties_.front().name, ReplanRequestBody{"start", {}, {}});
+    send(MessageKind::ReplanRequest, parties_.front().name,
+         ReplanRequestBody{ReplanReason::Start, {}, {}});
     const auto start = await_tick_done(parties_.front().name);
     if (!start) return stop();
     if (start->failure) {
@@ -155,7 +172,7 @@ class Control {
     if (!rejoin()) return false;
     std::map<std::string, char> did;
     for (const Party& party : active_parties()) {
-      send(MessageKind::Turn, party.name, TurnBody{"monitor"});
+      send(MessageKind::Turn, party.name, TurnBody{TurnPhase::Monitor});
       const auto done = await_tick_done(party.name);
       if (!done) return lose(party.name);
       if (done->failure) {
@@ -179,7 +196,7 @@ class Control {
       // With one monitor, the executor's observation goes to the monitor, which answers.
       const auto done = await_tick_done(one_monitor ? kMonitorName : a.party);
       if (!done) return lose(a.party);
-      if (done->state == "pending") {
+      if (done->state == TickState::Pending) {
         if (did[a.party] == 'a') did[a.party] = 'n';
       } else if (const auto it = std::find(upcoming_.begin(), upcoming_.end(), a.act.action);
                  it != upcoming_.end()) {
@@ -225,7 +242,7 @@ class Control {
   // The act turn of `name`: its act, or what it says instead.
   bool take_turn(const std::string& name, std::vector<Acted>& acts,
                  std::map<std::string, char>& did, std::vector<std::string>& executors) {
-    send(MessageKind::Turn, name, TurnBody{"act"});
+    send(MessageKind::Turn, name, TurnBody{TurnPhase::Act});
     auto m = await_reply(name);
     if (!m) return false;
     if (m->kind == MessageKind::Act) {
@@ -235,7 +252,7 @@ class Control {
     }
     const TickDoneBody done = read_tick_done(*m);
     for (const std::string& e : done.orders) executors.push_back(e);
-    if (done.state == "waits" || done.state == "pending") did.emplace(name, 'w');
+    if (done.state == TickState::Waits || done.state == TickState::Pending) did.emplace(name, 'w');
     return true;
   }
 
@@ -258,13 +275,13 @@ class Control {
     for (const Party& p : active_parties()) {
       if (p.role == Role::Executor || !transport_.present(p.name)) continue;
       const std::string what = name + " is gone";
-      send(MessageKind::ReplanRequest, p.name, ReplanRequestBody{"lost", what, result_.lost});
+      send(MessageKind::ReplanRequest, p.name,
+           ReplanRequestBody{ReplanReason::Lost, what, result_.lost});
       const auto done = await_tick_done(p.name, what);
       if (!done) return false;
       // No plan without it: a party that crashed may be started again (a supervisor, the
       // long-day bench); the run waits a while for one to come back before it gives up.
-      if (done->failure && done->failure->fixed_by == fixed_by_name(FixedBy::NotFixed) &&
-          await_return(name)) {
+      if (done->failure && done->failure->fixed_by == FixedBy::NotFixed && await_return(name)) {
         progress("control: no plan without {}; it is back, the team plans with it", name);
         return rejoin();
       }
@@ -307,7 +324,8 @@ class Control {
     for (const std::string& name : back) send(MessageKind::Tick, name, TickBody{world_.atoms()});
     for (const Party& p : active_parties()) {
       if (p.role == Role::Executor || !transport_.present(p.name)) continue;
-      send(MessageKind::ReplanRequest, p.name, ReplanRequestBody{"rejoin", what, result_.lost});
+      send(MessageKind::ReplanRequest, p.name,
+           ReplanRequestBody{ReplanReason::Rejoin, what, result_.lost});
       const auto done = await_tick_done(p.name, what);
       if (!done) return lose(p.name);
       if (done->failure) return record_failure(*done, p.name);
@@ -463,9 +481,7 @@ class Control {
     };
     record.deliberation_s = timing("deliberation_s");
     record.deliberation_cpu_s = timing("deliberation_cpu_s");
-    for (FixedBy b : {FixedBy::TPrime, FixedBy::Online, FixedBy::OtherAgent, FixedBy::Replan,
-                      FixedBy::NotFixed})
-      if (f.fixed_by == fixed_by_name(b)) record.fixed_by = b;
+    record.fixed_by = f.fixed_by;
     result_.failures.push_back(record);
     if (record.fixed_by != FixedBy::NotFixed) return true;
     result_.reason = "not fixed: " + (f.reason.empty() ? record.what : f.reason);

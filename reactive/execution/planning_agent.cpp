@@ -6,7 +6,7 @@
 
 #include "core/progress.h"
 #include "planner/plan.h"
-#include "reactive/repair/reground.h"
+#include "reactive/observation/reground.h"
 
 namespace mars::reactive {
 
@@ -42,9 +42,9 @@ bool PlanningAgent::first_plan() {
                    ? plan->make_plan(options.plan_time_limit_s, why_not, {}, &cost)
                    : plan->adopt_plan(options.first_plan, options.first_plan_cost, why_not));
   if (!planned) {
-    party_.send(
-        MessageKind::TickDone, kControlName,
-        TickDoneBody{FailureReport{"no first plan", "not-fixed", why_not}, false, {}, {}, {}});
+    party_.send(MessageKind::TickDone, kControlName,
+                TickDoneBody{
+                    FailureReport{"no first plan", FixedBy::NotFixed, why_not}, false, {}, {}, {}});
     return false;
   }
   party_.last_planning = cost;
@@ -95,18 +95,6 @@ bool PlanningAgent::take_recovery(const RecoveryBody& recovery, const std::strin
   }
   party_.take_plan(std::move(*next));
   return true;
-}
-
-void PlanningAgent::keep_order() {
-  if (!party_.plan || party_.plan->progress().in_running_order()) return;
-  const AgentPlan& plan = *party_.plan;
-  std::vector<std::string> actions;
-  for (int i : plan.progress().running_order()) actions.push_back(plan.step_action(i));
-  std::string why_not;
-  if (auto next = plan.rebased(plan.expected_state(), actions, why_not))
-    party_.take_plan(std::move(*next), false);
-  else
-    progress("{}: cannot keep the plan in the order it runs: {}", party_.name(), why_not);
 }
 
 bool PlanningAgent::replan(Failure& failure, const std::vector<std::string>& without_given) {

@@ -1,7 +1,8 @@
 // Repair queries on T' (the paper's section 3.2, and past it): locate the observed state,
 // then take the cheapest answer T' holds under the caller's constraints (continuing the
-// plan, a stored recovery, or a path over T''s transitions), search online to the nearest
-// kernel, or replan — and say which of these answered and why the others did not.
+// plan, a stored recovery, or a path over T''s transitions), or search online to the nearest
+// kernel — and say which of these answered and why the others did not. Replanning when
+// none does is the planning agent's (reactive/execution/replanning.h).
 #pragma once
 
 #include <memory>
@@ -15,6 +16,7 @@
 #include "reactive/agents/team.h"
 #include "reactive/observation/observation.h"
 #include "reactive/repair/help.h"
+#include "reactive/tprime/rejoins.h"
 #include "reactive/tprime/seed_events.h"
 #include "reactive/tprime/transition_system.h"
 
@@ -41,14 +43,21 @@ struct RepairQuery {
   std::optional<int> at_step;          // the plan had executed this many steps (s_i expected)
   Rejoin rejoin = Rejoin::Any;         // Next: back exactly at the kernel after the failure
   long long online_budget = 20000;     // expansions of the online search
-  bool replan = false;                 // fall back to the planner from the state
-  std::optional<double> time_limit_s;  // for the online search and replanning together
+  std::optional<double> time_limit_s;  // for the online search (and a replan after it)
   // Under --agent with no recovery: search with every agent's actions for the fluents the
   // others would have to change (answer.help). Off where nobody would ask (a helper's way
   // back in `assist`).
   bool find_help = true;
   // The plan's first steps are done: the recovery rejoins at this step or later.
   int min_rejoin = 0;
+  // Per plan step, whether it is done (a team ahead of the plan's order: the steps done need
+  // not be the first ones). Empty: the first min_rejoin steps are. The recovery rejoins at
+  // a kernel of the steps still to run (reactive/tprime/rejoins.h).
+  std::vector<char> done;
+  // Without `done`, a state off the plan's order and outside T' is measured against the
+  // steps it shows done (a caller who was not told which steps ran); off for a caller that
+  // knows them (the execution loop).
+  bool infer_done = true;
   // Operators the recovery must not use (actions that did nothing time and again).
   std::vector<int> excluded_ops;
 };
@@ -61,11 +70,22 @@ struct RepairAnswer {
   int adapted_from = -1;
   int on_plan_step = -1;      // the highest allowed step whose kernel (or state) the state has
   std::vector<int> recovery;  // operators of ts.task
-  std::vector<std::string> replan_actions;  // a plan from a new grounding (status Replanned)
+  // Replanned (by the planning agent, execution/replanning.h): a plan from a new grounding.
+  std::vector<std::string> replan_actions;
   long long recovery_cost = 0;
   long long continue_cost = -1;  // cost of simply continuing the plan, when that is allowed
-  int resume_step = -1;          // back on the plan at s_j: the plan goes on with step j+1
-  long long expanded = 0;        // states expanded by the graph or online search
+  // Back on the plan: the plan goes on with step index resume_step (0-based; the plan's
+  // length when nothing is left), and runs rest_steps (plan step indices, in order), which
+  // cost rest_cost. With the first steps done, rest_steps are resume_step .. n-1.
+  int resume_step = -1;
+  std::vector<int> rest_steps;
+  long long rest_cost = 0;
+  // The steps not done that the recovery made needless (it rejoins after them).
+  std::vector<int> skipped_steps;
+  // Not told which steps are done (RepairQuery::done), and off the plan's order: the steps
+  // the state shows done, which the answer's kernels were taken after; else empty.
+  std::vector<int> done_inferred;
+  long long expanded = 0;  // states expanded by the graph or online search
   bool budget_hit = false;
   std::vector<std::string> disabled_actions;  // operators the observation rules out
   std::vector<HelpNeeded> help;  // needs-help under --agent: what others would have to do
@@ -107,6 +127,11 @@ class RepairContext {
 
 // Throws UsageError for a step outside the plan or `--rejoin next` without a step.
 RepairAnswer repair(const RepairContext& context, const RepairQuery& query);
+
+// The operators a recovery from the query's state may use (per operator of T''s task): the
+// agent's own, less those the observation rules out (a static fact observed false), the
+// query's excluded ones and the failed step's. A replan uses these too.
+std::vector<char> allowed_operators(const RepairContext& context, const RepairQuery& query);
 
 // The answer leads back onto the plan (on-plan, repaired, repaired online), and the plan
 // step it rejoins at (an on-plan answer may give only its on_plan_step).

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "planner/plan_file.h"
+#include "reactive/execution/replanning.h"
 #include "reactive/repair/repair.h"
 #include "reactive/tprime/transition_system.h"
 #include "tests/support/test_support.h"
@@ -16,8 +17,10 @@ using namespace mars::reactive;
 namespace {
 
 bool reaches_goal(const TransitionSystem& ts, std::vector<int> state, const RepairAnswer& a) {
+  // The recovery, then the plan's steps the answer says still run (not always a suffix: a
+  // state that shows later steps done is measured against the steps left).
   std::vector<int> ops = a.recovery;
-  for (int i = a.resume_step; i < ts.plan_length(); ++i) ops.push_back(ts.plan.operators[i]);
+  for (int i : a.rest_steps) ops.push_back(ts.plan.operators[i]);
   for (int op : ops) {
     if (!planner::is_applicable(ts.task, state, op)) return false;
     state = planner::successor(ts.task, state, op);
@@ -68,9 +71,9 @@ TEST_CASE("recoveries on benchmark plans reach the goal", "[reactive][benchmarks
         query.observation.state[var] =
             (query.observation.state[var] + 1 + static_cast<int>(rng() % (size - 1))) % size;
       }
-      query.replan = k % 5 == 0;  // sometimes let the planner take over
       query.online_budget = 5000;
-      const RepairAnswer a = repair(ctx, query);
+      // Sometimes the planning agent takes over.
+      const RepairAnswer a = k % 5 == 0 ? repair_then_replan(ctx, query) : repair(ctx, query);
       ++tried;
       INFO("step " << i << ", status " << status_name(a.status));
       switch (a.status) {
