@@ -102,7 +102,7 @@ void require_complete(const reactive::AssistRequest& request) {
 nlohmann::json helper_json(const reactive::TransitionSystem& ts, const reactive::HelperAnswer& h) {
   auto actions = [&](const std::vector<int>& ops) {
     nlohmann::json out = nlohmann::json::array();
-    for (int op : ops) out.push_back(planner::pddl_action(ts.task.operators[op].name));
+    for (int op : ops) out.push_back(reactive::pddl_action(ts.view(), op));
     return out;
   };
   nlohmann::json out = {{"agent", h.agent},

@@ -165,7 +165,7 @@ ExitCode run_repair(const RepairCommand& cmd) {
       throw InputError::in_file(state_file,
                                 "the observed state is outside the task: no .sas "
                                 "can hold it (use --replan to ground it again)");
-    sas::Task task = ts.task;
+    sas::Task task = ts.task();
     task.initial_state = query.observation.state;
     outputs.stage(cmd.write_sas, sas::write_output_sas(task));
   }

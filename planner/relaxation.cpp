@@ -16,12 +16,19 @@ constexpr long long kCostCap = 100000000;  // h^add sums saturate here, as FD's
 
 RelaxationHeuristic::RelaxationHeuristic(const sas::Task& task, CostType cost_type,
                                          RelaxedCombine combine)
-    : task_(task), combine_(combine) {
+    : RelaxationHeuristic(unary_of(task, cost_type), combine) {}
+
+RelaxationHeuristic::Arrays RelaxationHeuristic::unary_of(const sas::Task& task,
+                                                          CostType cost_type) {
+  Arrays out;
+  out.num_operators = task.num_operators();
   int num_props = 0;
   for (const sas::Variable& v : task.variables) {
-    offsets_.push_back(num_props);
+    out.offsets.push_back(num_props);
     num_props += v.domain_size();
   }
+  out.offsets.push_back(num_props);
+  const auto prop = [&](int var, int value) { return out.offsets[var] + value; };
   struct Candidate {
     std::vector<int> pre;
     int effect, base_cost, op;
@@ -82,7 +89,6 @@ RelaxationHeuristic::RelaxationHeuristic(const sas::Task& task, CostType cost_ty
     const std::size_t slot = slot_of(candidates[i].effect, candidates[i].pre);
     if (table[slot] < 0 || better(i, table[slot])) table[slot] = i;
   }
-  std::vector<std::vector<int>> precondition_of(num_props);
   int subset[5];
   for (int i = 0; i < static_cast<int>(candidates.size()); ++i) {
     const Candidate& c = candidates[i];
@@ -99,29 +105,44 @@ RelaxationHeuristic::RelaxationHeuristic(const sas::Task& task, CostType cost_ty
       }
     if (dominated) continue;
     UnaryOperator unary;
-    unary.pre_begin = static_cast<int>(preconditions_.size());
-    preconditions_.insert(preconditions_.end(), c.pre.begin(), c.pre.end());
-    unary.pre_end = static_cast<int>(preconditions_.size());
+    unary.pre_begin = static_cast<int>(out.preconditions.size());
+    out.preconditions.insert(out.preconditions.end(), c.pre.begin(), c.pre.end());
+    unary.pre_end = static_cast<int>(out.preconditions.size());
     unary.effect = c.effect;
     unary.base_cost = c.base_cost;
     unary.op = c.op;
-    const int index = static_cast<int>(unary_.size());
-    for (int p = unary.pre_begin; p < unary.pre_end; ++p)
-      precondition_of[preconditions_[p]].push_back(index);
-    if (unary.pre_begin == unary.pre_end) no_precondition_ops_.push_back(index);
-    unary_.push_back(unary);
-    hot_init_.push_back(
-        Hot{unary.pre_end - unary.pre_begin, unary.base_cost, unary.effect, unary.base_cost});
+    out.unary.push_back(unary);
   }
-  precondition_of_begin_.push_back(0);
-  for (const auto& list : precondition_of) {
-    precondition_of_.insert(precondition_of_.end(), list.begin(), list.end());
-    precondition_of_begin_.push_back(static_cast<int>(precondition_of_.size()));
+  for (const sas::Fact& g : task.goal) out.goals.push_back(prop(g.var, g.value));
+  return out;
+}
+
+RelaxationHeuristic::RelaxationHeuristic(Arrays arrays, RelaxedCombine combine)
+    : num_variables_(static_cast<int>(arrays.offsets.size()) - 1),
+      combine_(combine),
+      unary_(std::move(arrays.unary)),
+      preconditions_(std::move(arrays.preconditions)),
+      goals_(std::move(arrays.goals)) {
+  const int num_props = arrays.offsets.back();
+  arrays.offsets.pop_back();
+  offsets_ = std::move(arrays.offsets);
+  // Proposition -> the unary operators it is a precondition of, in compressed rows.
+  precondition_of_begin_.assign(num_props + 1, 0);
+  for (const UnaryOperator& u : unary_)
+    for (int p = u.pre_begin; p < u.pre_end; ++p) ++precondition_of_begin_[preconditions_[p] + 1];
+  for (int p = 0; p < num_props; ++p) precondition_of_begin_[p + 1] += precondition_of_begin_[p];
+  precondition_of_.resize(precondition_of_begin_.back());
+  std::vector<int> fill(precondition_of_begin_.begin(), precondition_of_begin_.end() - 1);
+  for (int index = 0; index < static_cast<int>(unary_.size()); ++index) {
+    const UnaryOperator& u = unary_[index];
+    for (int p = u.pre_begin; p < u.pre_end; ++p)
+      precondition_of_[fill[preconditions_[p]]++] = index;
+    if (u.pre_begin == u.pre_end) no_precondition_ops_.push_back(index);
+    hot_init_.push_back(Hot{u.pre_end - u.pre_begin, u.base_cost, u.effect, u.base_cost});
   }
-  for (const sas::Fact& g : task.goal) goals_.push_back(prop(g.var, g.value));
   props_.resize(num_props);
   hot_ = hot_init_;
-  op_in_plan_.assign(task.num_operators(), 0);
+  op_in_plan_.assign(arrays.num_operators, 0);
 }
 
 std::string RelaxationHeuristic::name() const {
@@ -152,7 +173,7 @@ void RelaxationHeuristic::explore(const std::vector<int>& state, bool stop_at_go
   for (Proposition& p : props_) p = Proposition{};
   std::copy(hot_init_.begin(), hot_init_.end(), hot_.begin());
   queue_.clear();
-  for (int var = 0; var < task_.num_variables(); ++var) {
+  for (int var = 0; var < num_variables_; ++var) {
     const int p = prop(var, state[var]);
     props_[p].cost = 0;
     push(0, p);

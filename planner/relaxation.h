@@ -16,7 +16,25 @@ enum class RelaxedCombine { Max, Add, FF };
 
 class RelaxationHeuristic final : public Heuristic {
  public:
+  struct UnaryOperator {
+    int pre_begin = 0;  // into preconditions
+    int pre_end = 0;
+    int effect = 0;  // proposition id
+    int base_cost = 0;
+    int op = 0;  // the task operator it comes from
+  };
+  // The unary operators as flat arrays: what the constructor from a task builds, or what a
+  // caller with the task in another form (the flat arrays of a mapped T') gives.
+  struct Arrays {
+    std::vector<int> offsets;  // per variable its first proposition, then their count
+    std::vector<UnaryOperator> unary;
+    std::vector<int> preconditions;  // proposition ids
+    std::vector<int> goals;          // proposition ids
+    int num_operators = 0;
+  };
+
   RelaxationHeuristic(const sas::Task& task, CostType cost_type, RelaxedCombine combine);
+  RelaxationHeuristic(Arrays arrays, RelaxedCombine combine);
   int evaluate(const std::vector<int>& state) override;
   bool computes_preferred() const override { return combine_ == RelaxedCombine::FF; }
   std::string name() const override;
@@ -30,13 +48,6 @@ class RelaxationHeuristic final : public Heuristic {
   int facts_cost(const std::vector<sas::Fact>& facts) const;
 
  private:
-  struct UnaryOperator {
-    int pre_begin = 0;  // into preconditions_
-    int pre_end = 0;
-    int effect = 0;  // proposition id
-    int base_cost = 0;
-    int op = 0;  // the task operator it comes from
-  };
   struct Proposition {
     int cost = -1;        // -1: not reached
     int reached_by = -1;  // unary operator, for the relaxed plan
@@ -49,7 +60,9 @@ class RelaxationHeuristic final : public Heuristic {
   void mark_relaxed_plan(int goal);
   void push(int cost, int prop);
 
-  const sas::Task& task_;
+  static Arrays unary_of(const sas::Task& task, CostType cost_type);
+
+  int num_variables_ = 0;
   RelaxedCombine combine_;
   std::vector<int> offsets_;
   std::vector<UnaryOperator> unary_;

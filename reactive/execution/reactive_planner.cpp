@@ -91,7 +91,7 @@ bool ReactivePlanner::go_around(Failure& failure, const Discrepancy& d) {
   const AgentPlan& plan = *party_.plan;
   const int rejoin = rejoin_step(answer);
   const std::vector<std::string> recovery =
-      PartyContext::actions_of(ctx.ts().task, answer.recovery);
+      PartyContext::actions_of(ctx.ts().task(), answer.recovery);
   if (recovery.empty() && rejoin == done) {
     // Still on the plan (the kernel holds: nothing the rest needs was lost): go on.
     failure.fixed_by = FixedBy::TPrime;
@@ -350,7 +350,7 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
   // Where the help leaves the world, in T''s task (its operators are the plan's).
   for (const std::string& a : paths)
     own.observation.state =
-        planner::successor(ctx.ts().task, own.observation.state, *plan.operator_of(a));
+        planner::successor(ctx.ts().task(), own.observation.state, *plan.operator_of(a));
   const RepairAnswer back = repair(ctx, own);
   expanded_ += back.expanded;
   if (!back_on_plan(back)) {
@@ -358,7 +358,7 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
     return false;
   }
   next = paths;
-  for (const std::string& a : PartyContext::actions_of(ctx.ts().task, back.recovery))
+  for (const std::string& a : PartyContext::actions_of(ctx.ts().task(), back.recovery))
     next.push_back(a);
   const int rejoin = rejoin_step(back);
   skipped.clear();
@@ -465,12 +465,12 @@ void ReactivePlanner::answer_help(const HelpRequestBody& request, const std::str
     const HelperAnswer h = answer_request(asked, input, assist_options, search_limits);
     expanded_ += h.expanded;
     HelpAnswerBody::Offer offer;
-    offer.path = PartyContext::actions_of(ctx.ts().task, h.path);
+    offer.path = PartyContext::actions_of(ctx.ts().task(), h.path);
     offer.path_cost = h.path_cost;
     offer.total_cost = h.total_cost;
     offer.rejoins = h.back && back_on_plan(*h.back);
     if (offer.rejoins) {
-      offer.back = PartyContext::actions_of(ctx.ts().task, h.back->recovery);
+      offer.back = PartyContext::actions_of(ctx.ts().task(), h.back->recovery);
       offer.resume_step = rejoin_step(*h.back);
     }
     body.answer = verdict_name(h.verdict);

@@ -36,9 +36,17 @@ std::string normalized_or_fail(const std::string& file, const GivenAtom& atom) {
 
 ObservationReader::ObservationReader(const sas::Task& task, sas::PddlText pddl,
                                      std::shared_ptr<const AtomIndex> index)
-    : task_(task),
+    : own_(std::make_shared<TaskSource>(
+          std::shared_ptr<const sas::Task>(std::shared_ptr<const void>(), &task))),
+      task_(own_->view()),
       pddl_(std::move(pddl)),
       index_(index ? std::move(index) : build_atom_index(task)) {}
+
+ObservationReader::ObservationReader(const TaskView& task, sas::PddlText pddl,
+                                     std::shared_ptr<const AtomIndex> index)
+    : task_(task), pddl_(std::move(pddl)), index_(std::move(index)) {
+  if (!index_) throw InternalError("ObservationReader: a task view comes with its atom index");
+}
 
 ObservationReader::~ObservationReader() = default;
 
@@ -48,13 +56,13 @@ const Vocabulary* ObservationReader::vocabulary() const {
 }
 
 Observation ObservationReader::read(const ObservedAtoms& atoms, const std::string& file) const {
-  const sas::Task& task = task_;
+  const TaskView& task = task_;
   Observation out;
   out.state.assign(task.num_variables(), -1);
   std::vector<int> given_by(task.num_variables(), -1);
   const AtomIndex& index = *index_;
   using Kind = AtomIndex::Kind;
-  std::vector<char> listed(task.static_predicates.size(), 0);
+  std::vector<char> listed(static_cast<std::size_t>(task.num_static_predicates()), 0);
   std::unordered_set<int> static_seen;
   std::unordered_set<std::string> seen_false;
 
@@ -99,7 +107,7 @@ Observation ObservationReader::read(const ObservedAtoms& atoms, const std::strin
       if (given_by[fact.var] >= 0 && out.state[fact.var] != fact.value)
         fail_at(file, atom,
                 fmt::format("two values for one variable ({}): '{}' and '{}' exclude each other",
-                            task.variables[fact.var].name,
+                            task.variable_name(fact.var),
                             normalize_atom(atoms.true_atoms[given_by[fact.var]].text), normalized));
       out.state[fact.var] = fact.value;
       given_by[fact.var] = static_cast<int>(&atom - atoms.true_atoms.data());
@@ -129,7 +137,7 @@ Observation ObservationReader::read(const ObservedAtoms& atoms, const std::strin
 
   // Static atoms the task compiled away: held as in the problem unless the observation
   // listed atoms of their predicate (then only those) or named them false.
-  for (std::size_t i = 0; i < task.static_atoms.size(); ++i) {
+  for (int i = 0; i < task.num_static_atoms(); ++i) {
     const int first = index.static_atom_index[i];  // the table's entry for its text
     if (first < 0) continue;                       // held by a variable
     const std::string atom(index.strings[index.static_atom_text[i]]);
@@ -161,19 +169,19 @@ Observation ObservationReader::read(const ObservedAtoms& atoms, const std::strin
     out.state[var] = index.default_value[var];
     if (out.state[var] >= 0) continue;
     std::string options;
-    for (const std::string& v : task.variables[var].values)
-      options += (options.empty() ? "" : ", ") + sas::value_name_to_pddl(v);
+    for (int v = 0; v < task.domain_size(var); ++v)
+      options += (options.empty() ? "" : ", ") + value_atom(task, var, v);
     const GivenAtom* named_false = given_false_of[var];
     out.inexpressible.push_back(fmt::format(
         "none of {} holds{}: the task always has one of them (variable {})", options,
         named_false ? fmt::format(" ('{}' is listed false)", normalize_atom(named_false->text))
                     : "",
-        task.variables[var].name));
+        task.variable_name(var)));
   }
 
-  for (std::size_t p = 0; p < task.static_predicates.size(); ++p)
+  for (int p = 0; p < task.num_static_predicates(); ++p)
     if (index.predicate_has_atoms[p] && !listed[p])
-      out.assumed_predicates.push_back(task.static_predicates[p]);
+      out.assumed_predicates.emplace_back(task.static_predicate(p));
   return out;
 }
 
@@ -192,6 +200,22 @@ std::vector<char> disabled_operators(const sas::Task& task, const Observation& o
   for (int op = 0; op < task.num_operators(); ++op) {
     for (int i : task.operators[op].static_true) disabled[op] |= broken_true[i];
     for (int i : task.operators[op].static_false) disabled[op] |= broken_false[i];
+  }
+  return disabled;
+}
+
+std::vector<char> disabled_operators(const TaskView& task, const Observation& observation) {
+  std::vector<char> disabled(static_cast<std::size_t>(task.num_operators()), 0);
+  // Nothing broken (the usual observation): no operator is read.
+  if (observation.broken_static_true.empty() && observation.broken_static_false.empty())
+    return disabled;
+  std::vector<char> broken_true(static_cast<std::size_t>(task.num_static_atoms()), 0);
+  std::vector<char> broken_false(static_cast<std::size_t>(task.num_static_false_atoms()), 0);
+  for (int i : observation.broken_static_true) broken_true[i] = 1;
+  for (int i : observation.broken_static_false) broken_false[i] = 1;
+  for (int op = 0; op < task.num_operators(); ++op) {
+    for (int i : task.static_true(op)) disabled[op] |= broken_true[i];
+    for (int i : task.static_false(op)) disabled[op] |= broken_false[i];
   }
   return disabled;
 }

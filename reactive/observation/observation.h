@@ -20,6 +20,7 @@
 #include "reactive/observation/observed_state.h"
 #include "reactive/observation/vocabulary.h"
 #include "reactive/tprime/atom_index.h"
+#include "reactive/tprime/task_view.h"
 #include "sas/pddl_text.h"
 #include "sas/task.h"
 
@@ -58,6 +59,10 @@ class ObservationReader {
   // the task's atoms as a binary T' stores them; null: built from the task now.
   ObservationReader(const sas::Task& task, sas::PddlText pddl,
                     std::shared_ptr<const AtomIndex> index = nullptr);
+  // Over a T''s task view (reactive/tprime/task_view.h), which must outlive the reader, and
+  // its atom index.
+  ObservationReader(const TaskView& task, sas::PddlText pddl,
+                    std::shared_ptr<const AtomIndex> index);
   ~ObservationReader();
   // Throws InputError naming `file` and the key, line or atom.
   Observation read(const ObservedAtoms& atoms, const std::string& file) const;
@@ -68,7 +73,8 @@ class ObservationReader {
  private:
   const Vocabulary* vocabulary() const;
 
-  const sas::Task& task_;
+  std::shared_ptr<const TaskSource> own_;  // the view of a sas::Task given
+  const TaskView& task_;
   sas::PddlText pddl_;
   mutable std::unique_ptr<Vocabulary> vocabulary_;
   std::shared_ptr<const AtomIndex> index_;
@@ -80,5 +86,6 @@ Observation observation_of_state(std::vector<int> state);
 
 // Operators whose grounding relied on a static atom the observation breaks.
 std::vector<char> disabled_operators(const sas::Task& task, const Observation& observation);
+std::vector<char> disabled_operators(const TaskView& task, const Observation& observation);
 
 }  // namespace mars::reactive

@@ -24,7 +24,8 @@ json observation_to_json(const Observation& o) {
 
 json answer_to_json(const TransitionSystem& ts, const RepairQuery& query,
                     const RepairAnswer& answer) {
-  auto action = [&](int op) { return planner::pddl_action(ts.task.operators[op].name); };
+  const TaskView& task = ts.view();
+  auto action = [&](int op) { return pddl_action(task, op); };
   json located = {{"in_ts", answer.state_id >= 0},
                   {"on_plan_step", answer.on_plan_step >= 0 ? json(answer.on_plan_step) : json()}};
   if (answer.state_id >= 0) {
@@ -34,11 +35,9 @@ json answer_to_json(const TransitionSystem& ts, const RepairQuery& query,
     located["step"] = ts.step[id];
     if (ts.changed_var[id] >= 0) {
       const int var = ts.changed_var[id];
-      const auto& values = ts.task.variables[var].values;
       const int plan_value = ts.state(ts.plan_state_ids[ts.step[id]])[var];
-      located["changed"] = {
-          {"expected", sas::value_name_to_pddl(values[plan_value])},
-          {"observed", sas::value_name_to_pddl(values[query.observation.state[var]])}};
+      located["changed"] = {{"expected", value_atom(task, var, plan_value)},
+                            {"observed", value_atom(task, var, query.observation.state[var])}};
     }
   }
   if (answer.adapted_from >= 0) {

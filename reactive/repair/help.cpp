@@ -11,7 +11,7 @@ namespace mars::reactive {
 std::vector<HelpNeeded> help_needed(const TransitionSystem& ts, const std::vector<int>& own_ops,
                                     const std::vector<int>& state,
                                     const std::vector<int>& joint_recovery, int resume_step) {
-  const sas::Task& task = ts.task;
+  const sas::Task& task = ts.task();
   std::vector<char> own(task.num_operators(), 0);
   for (int op : own_ops) own[op] = 1;
   // The states along the recovery, to read which conditional effects fire.
@@ -61,7 +61,7 @@ std::vector<HelpNeeded> obligations_for_help(const TransitionSystem& ts,
                                              const std::vector<char>& own,
                                              const std::vector<char>& others,
                                              const std::vector<int>& state, int from_step) {
-  const sas::Task& task = ts.task;
+  const sas::Task& task = ts.task();
   const int n = ts.plan_length();
   std::vector<sas::Fact> wanted;
   const auto want = [&](const sas::Fact& f) {

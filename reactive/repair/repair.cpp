@@ -39,32 +39,58 @@ const char* status_name(RepairStatus status) {
 
 RepairContext::~RepairContext() = default;
 
+namespace {
+
+// The agent's operators, one flag each: as a binary T' stores them, or found from the names.
+std::vector<char> agent_mask_of(const TransitionSystem& ts) {
+  if (!ts.agent_mask.empty()) {
+    const std::span<const std::uint8_t> mask = ts.agent_mask.span();
+    return {mask.begin(), mask.end()};
+  }
+  std::vector<char> mask(static_cast<std::size_t>(ts.view().num_operators()), 0);
+  for (int op : agent_operators(ts.task(), ts.options.agent, ts.options.team)) mask[op] = 1;
+  return mask;
+}
+
+}  // namespace
+
 RepairContext::RepairContext(const TransitionSystem& ts)
     : ts_(ts),
-      agent_ops_(ts.agent_ops ? *ts.agent_ops
-                              : agent_operators(ts.task, ts.options.agent, ts.options.team)),
-      observations_(ts.task, ts.pddl, ts.atom_index) {}
+      agent_mask_(agent_mask_of(ts)),
+      observations_(ts.view(), ts.pddl,
+                    ts.atom_index ? ts.atom_index : build_atom_index(ts.task())) {}
+
+const std::vector<int>& RepairContext::agent_ops() const {
+  std::call_once(agent_ops_made_, [&] {
+    for (int op = 0; op < static_cast<int>(agent_mask_.size()); ++op)
+      if (agent_mask_[op]) agent_ops_.push_back(op);
+  });
+  return agent_ops_;
+}
 
 KernelDistance& RepairContext::distance() const {
   std::call_once(distance_made_, [&] {
-    std::vector<char> own(ts_.task.num_operators(), 0);
-    for (int op : agent_ops_) own[op] = 1;
-    distance_ = std::make_unique<KernelDistance>(ts_.task, own, ts_.kernels, ts_.suffix_cost);
+    distance_ =
+        std::make_unique<KernelDistance>(ts_.view(), agent_mask_, ts_.kernels, ts_.suffix_cost);
   });
   return *distance_;
 }
 
-const planner::SuccessorGenerator& RepairContext::successors() const {
+const MatchTree& RepairContext::successors() const {
   std::call_once(successors_made_, [&] {
-    if (ts_.stored) successors_ = ts_.stored->successors(ts_.task);
-    if (!successors_) successors_ = std::make_unique<planner::SuccessorGenerator>(ts_.task);
+    successors_ = ts_.successor_tree;
+    if (!successors_)
+      successors_ = std::make_shared<MatchTree>(planner::SuccessorGenerator(ts_.task()).arrays());
   });
   return *successors_;
 }
 
 const Team& RepairContext::team() const {
-  std::call_once(team_made_,
-                 [&] { team_ = std::make_unique<Team>(make_team(ts_.task, ts_.options.team)); });
+  std::call_once(team_made_, [&] {
+    team_ = std::make_unique<Team>(ts_.team_arrays
+                                       ? team_from_arrays(*ts_.team_arrays, ts_.options.team)
+                                       : make_team(ts_.task(), ts_.options.team));
+  });
   return *team_;
 }
 
@@ -104,11 +130,18 @@ Constraints make_constraints(const RepairContext& ctx, const RepairQuery& query,
   const TransitionSystem& ts = ctx.ts();
   const int n = ts.plan_length();
   Constraints c;
-  c.allowed.assign(ts.task.num_operators(), 0);
-  for (int op : ctx.agent_ops()) c.allowed[op] = !disabled[op];
+  c.allowed = ctx.agent_mask();
+  int shut = 0;  // the agent's operators ruled out
+  const auto shut_off = [&](int op) {
+    shut += c.allowed[op];
+    c.allowed[op] = 0;
+  };
+  if (std::find(disabled.begin(), disabled.end(), 1) != disabled.end())
+    for (int op = 0; op < static_cast<int>(disabled.size()); ++op)
+      if (disabled[op]) shut_off(op);
   c.lo = 0;
   c.hi = n;
-  for (int op : query.excluded_ops) c.allowed[op] = 0;
+  for (int op : query.excluded_ops) shut_off(op);
   if (query.min_rejoin > 0) {
     c.lo = std::min(n, query.min_rejoin);
     c.named.push_back(fmt::format("the plan's first {} steps are done: rejoin at step {} or later",
@@ -122,13 +155,12 @@ Constraints make_constraints(const RepairContext& ctx, const RepairQuery& query,
     if (failed < 1)
       throw UsageError(
           fmt::format("--failed-step {} is not a step of the plan (1 .. {})", failed, n));
-    c.allowed[ts.plan.operators[failed - 1]] = 0;
+    shut_off(ts.plan.operators[failed - 1]);
     c.lo = std::max(c.lo, failed);
-    c.named.push_back(fmt::format(
-        "--failed-step {} (no {} in the recovery, rejoin at step {} "
-        "or later)",
-        failed, planner::pddl_action(ts.task.operators[ts.plan.operators[failed - 1]].name),
-        failed));
+    c.named.push_back(
+        fmt::format("--failed-step {} (no {} in the recovery, rejoin at step {} "
+                    "or later)",
+                    failed, pddl_action(ts.view(), ts.plan.operators[failed - 1]), failed));
   }
   if (query.rejoin == Rejoin::Next) {
     if (!query.failed_step && !query.at_step)
@@ -147,14 +179,12 @@ Constraints make_constraints(const RepairContext& ctx, const RepairQuery& query,
         c.named.push_back(fmt::format(
             "step {} of the plan, {}, relies on a static atom observed false: the recovery "
             "must rejoin after it",
-            k, planner::pddl_action(ts.task.operators[ts.plan.operators[k - 1]].name)));
+            k, pddl_action(ts.view(), ts.plan.operators[k - 1])));
       }
       break;
     }
   }
-  const bool all_agent_ops_allowed = std::all_of(ctx.agent_ops().begin(), ctx.agent_ops().end(),
-                                                 [&](int op) { return c.allowed[op]; });
-  c.unconstrained = all_agent_ops_allowed && c.lo == 0 && c.hi == n;
+  c.unconstrained = shut == 0 && c.lo == 0 && c.hi == n;
   return c;
 }
 
@@ -166,7 +196,7 @@ bool stored_recovery(const TransitionSystem& ts, int id, const Constraints& c,
     if (!c.allowed[ts.next_op[s]]) return false;
   for (int s = id; ts.next_op[s] >= 0; s = ts.next_state[s]) {
     if (ops) ops->push_back(ts.next_op[s]);
-    if (cost) *cost += ts.task.operators[ts.next_op[s]].cost;
+    if (cost) *cost += ts.view().cost(ts.next_op[s]);
   }
   return true;
 }
@@ -214,11 +244,11 @@ int adapted_recovery(const TransitionSystem& ts, const std::vector<int>& state,
     std::vector<int> now = state;
     bool applies = true;
     for (int op : ops) {
-      if (!planner::is_applicable(ts.task, now, op)) {
+      if (!is_applicable(ts.view(), now, op)) {
         applies = false;
         break;
       }
-      now = planner::successor(ts.task, now, op);
+      now = successor(ts.view(), now, op);
     }
     if (!applies) continue;
     const int rejoin = best_rejoin(ts, now, c);
@@ -240,7 +270,7 @@ struct ToPlanSpace {
   const Constraints& c;
   KernelDistance* distance;  // null: over T''s transitions, h = 0
   const planner::BoundedSearch<ToPlanSpace>* search = nullptr;  // its nodes' tags: T' ids
-  std::vector<int> values, applicable;
+  std::vector<int> values, applicable, next;
 
   const TransitionSystem& ts() const { return ctx.ts(); }
   long long estimate(const std::vector<int>& state) {
@@ -262,15 +292,15 @@ struct ToPlanSpace {
   }
   template <typename Emit>
   void expand(const std::vector<int>& state, int node, Emit&& emit) {
-    const sas::Task& task = ts().task;
+    const TaskView& task = ts().view();
     if (distance) {
       applicable.clear();
       ctx.successors().applicable_operators(state, applicable);
       for (int op : applicable) {
         if (!c.allowed[op]) continue;
-        std::vector<int> next = planner::successor(task, state, op);
+        apply(task, state, op, next);
         if (next == state) continue;
-        emit(next, op, task.operators[op].cost, -1);
+        emit(next, op, task.cost(op), -1);
       }
       return;
     }
@@ -280,7 +310,7 @@ struct ToPlanSpace {
       const int op = ts().edge_op[k];
       if (!c.allowed[op]) continue;
       ts().state(ts().edge_to[k], values);
-      emit(values, op, task.operators[op].cost, ts().edge_to[k]);
+      emit(values, op, task.cost(op), ts().edge_to[k]);
     }
   }
   // A state met online may be one of T''s: its stored recovery then serves.
@@ -300,7 +330,7 @@ struct ToPlanSpace {
 Found search_to_plan(const RepairContext& ctx, const std::vector<int>& start, const Constraints& c,
                      KernelDistance* distance, long long budget, ResourceLimits* limits) {
   const TransitionSystem& ts = ctx.ts();
-  ToPlanSpace space{ctx, c, distance, nullptr, {}, {}};
+  ToPlanSpace space{ctx, c, distance, nullptr, {}, {}, {}};
   planner::BoundedSearchOptions options;
   options.max_expansions = budget;
   options.limits = limits;
@@ -331,24 +361,23 @@ void take(RepairAnswer& answer, RepairStatus status, Found&& found) {
   answer.resume_step = found.resume_step;
 }
 
-std::string action_list(const sas::Task& task, const std::vector<int>& ops) {
+std::string action_list(const TaskView& task, const std::vector<int>& ops) {
   std::string out;
-  for (int op : ops)
-    out += (out.empty() ? "" : " ") + planner::pddl_action(task.operators[op].name);
+  for (int op : ops) out += (out.empty() ? "" : " ") + pddl_action(task, op);
   return out;
 }
 
 // The planner from the observed state, with the allowed operators only.
 bool replan_in_task(const TransitionSystem& ts, const std::vector<int>& state, const Constraints& c,
                     ResourceLimits& limits, RepairAnswer& answer) {
-  sas::Task task = ts.task;
+  sas::Task task = ts.task();
   task.initial_state = state;
   std::vector<int> original;
   task.operators.clear();
-  for (int op = 0; op < ts.task.num_operators(); ++op) {
+  for (int op = 0; op < ts.task().num_operators(); ++op) {
     if (!c.allowed[op]) continue;
     original.push_back(op);
-    task.operators.push_back(ts.task.operators[op]);
+    task.operators.push_back(ts.task().operators[op]);
   }
   planner::SearchResult result = planner::solve(task, planner::SearchConfig{}, limits);
   const bool solved = result.plan.has_value();
@@ -397,12 +426,13 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
   }
 
   const std::vector<int>& state = observation.state;
-  if (static_cast<int>(state.size()) != ts.task.num_variables())
+  const TaskView& task = ts.view();
+  if (static_cast<int>(state.size()) != task.num_variables())
     throw InternalError("repair: the state does not have one value per variable");
-  const std::vector<char> disabled = disabled_operators(ts.task, observation);
-  for (int op = 0; op < ts.task.num_operators(); ++op)
-    if (disabled[op])
-      answer.disabled_actions.push_back(planner::pddl_action(ts.task.operators[op].name));
+  const std::vector<char> disabled = disabled_operators(task, observation);
+  if (!observation.broken_static_true.empty() || !observation.broken_static_false.empty())
+    for (int op = 0; op < task.num_operators(); ++op)
+      if (disabled[op]) answer.disabled_actions.push_back(pddl_action(task, op));
   const Constraints c = make_constraints(ctx, query, disabled);
   answer.state_id = ts.find(state);
   answer.event = explain_state(ts, answer.state_id, query.at_step);
@@ -449,7 +479,7 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
   std::unique_ptr<KernelDistance> own_distance;
   KernelDistance* distance = &ctx.distance();
   if (!answer.disabled_actions.empty()) {
-    own_distance = std::make_unique<KernelDistance>(ts.task, c.allowed, ts.kernels, ts.suffix_cost);
+    own_distance = std::make_unique<KernelDistance>(task, c.allowed, ts.kernels, ts.suffix_cost);
     distance = own_distance.get();
   }
   // a_N had no effect in s_{N-1} itself: T''s own search of that seed (the paper's first
@@ -491,7 +521,7 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
       answer.reason += fmt::format(
           ". Without them T' holds a recovery of total cost {} rejoining at step {}: {}",
           ts.cost_to_go[answer.state_id], ts.rejoin_step[answer.state_id],
-          ops.empty() ? "continue the plan" : action_list(ts.task, ops));
+          ops.empty() ? "continue the plan" : action_list(task, ops));
     }
   }
   if (!answer.disabled_actions.empty())
@@ -508,12 +538,12 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     Constraints everyone = c;
     // Within a team, "everyone" is the team's agents: an action of no agent (a storm's)
     // is nobody to ask.
-    for (int op = 0; op < ts.task.num_operators(); ++op)
+    for (int op = 0; op < task.num_operators(); ++op)
       everyone.allowed[op] =
           !disabled[op] &&
           !(query.failed_step && op == ts.plan.operators[*query.failed_step - 1]) &&
           (ts.options.team.empty() || ctx.team().owner[op] >= 0);
-    KernelDistance joint_distance(ts.task, everyone.allowed, ts.kernels, ts.suffix_cost);
+    KernelDistance joint_distance(task, everyone.allowed, ts.kernels, ts.suffix_cost);
     if (joint_distance.estimate(state, everyone.lo, everyone.hi) != KernelDistance::kDeadEnd) {
       // A tenth of the agent's own online budget: asking is worth it only when it is cheap.
       Found joint = search_to_plan(ctx, state, everyone, &joint_distance,
@@ -523,10 +553,10 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
         answer.help = help_needed(ts, ctx.agent_ops(), state, joint.ops, joint.resume_step);
     }
     if (answer.help.empty()) {
-      std::vector<char> others(ts.task.num_operators(), 0);
-      std::vector<char> own(ts.task.num_operators(), 0);
+      std::vector<char> others(task.num_operators(), 0);
+      std::vector<char> own(task.num_operators(), 0);
       for (int op : ctx.agent_ops()) own[op] = 1;
-      for (int op = 0; op < ts.task.num_operators(); ++op)
+      for (int op = 0; op < task.num_operators(); ++op)
         others[op] = everyone.allowed[op] && !own[op];
       answer.help = obligations_for_help(ts, own, others, state, c.lo);
       nobody = answer.help.empty();

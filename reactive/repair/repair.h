@@ -60,7 +60,7 @@ struct RepairAnswer {
   // answer (it differs from it only where that recovery does not look), or -1.
   int adapted_from = -1;
   int on_plan_step = -1;      // the highest allowed step whose kernel (or state) the state has
-  std::vector<int> recovery;  // operators of ts.task
+  std::vector<int> recovery;  // operators of ts.task()
   std::vector<std::string> replan_actions;  // a plan from a new grounding (status Replanned)
   long long recovery_cost = 0;
   long long continue_cost = -1;  // cost of simply continuing the plan, when that is allowed
@@ -85,22 +85,26 @@ class RepairContext {
   explicit RepairContext(const TransitionSystem& ts);
   ~RepairContext();
   const TransitionSystem& ts() const { return ts_; }
-  const std::vector<int>& agent_ops() const { return agent_ops_; }
+  // The agent's operators, and one flag per operator of the task: whether it is the agent's.
+  const std::vector<int>& agent_ops() const;
+  const std::vector<char>& agent_mask() const { return agent_mask_; }
   const ObservationReader& observations() const { return observations_; }
   // The online search's heuristic over the agent's operators (scratch state inside).
   KernelDistance& distance() const;
-  const planner::SuccessorGenerator& successors() const;
+  const MatchTree& successors() const;
   // The team of T''s options (who owns which operator), made once: a helper's answer needs
   // it at every request, and finding the owners reads every operator's name.
   const Team& team() const;
 
  private:
   const TransitionSystem& ts_;
-  std::vector<int> agent_ops_;
+  std::vector<char> agent_mask_;
+  mutable std::once_flag agent_ops_made_;
+  mutable std::vector<int> agent_ops_;
   ObservationReader observations_;
   mutable std::once_flag distance_made_, successors_made_;
   mutable std::unique_ptr<KernelDistance> distance_;
-  mutable std::unique_ptr<planner::SuccessorGenerator> successors_;
+  mutable std::shared_ptr<const MatchTree> successors_;
   mutable std::once_flag team_made_;
   mutable std::unique_ptr<Team> team_;
 };

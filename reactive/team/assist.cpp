@@ -65,13 +65,14 @@ namespace {
 void check_same_task(const TransitionSystem& a, const TransitionSystem& b,
                      const std::string& file) {
   auto differs = [&] {
-    if (a.task.num_variables() != b.task.num_variables() ||
-        a.task.num_operators() != b.task.num_operators() || a.plan.operators != b.plan.operators)
+    if (a.task().num_variables() != b.task().num_variables() ||
+        a.task().num_operators() != b.task().num_operators() ||
+        a.plan.operators != b.plan.operators)
       return true;
-    for (int v = 0; v < a.task.num_variables(); ++v)
-      if (a.task.variables[v].values != b.task.variables[v].values) return true;
-    for (int op = 0; op < a.task.num_operators(); ++op)
-      if (a.task.operators[op].name != b.task.operators[op].name) return true;
+    for (int v = 0; v < a.task().num_variables(); ++v)
+      if (a.task().variables[v].values != b.task().variables[v].values) return true;
+    for (int op = 0; op < a.task().num_operators(); ++op)
+      if (a.task().operators[op].name != b.task().operators[op].name) return true;
     return false;
   };
   if (differs())
@@ -138,7 +139,7 @@ struct FluentSpace {
   void completions(const std::vector<int>&, int, Push&&) {}
   template <typename Emit>
   void expand(const std::vector<int>& state, int, Emit&& emit) {
-    const sas::Task& task = ctx.ts().task;
+    const sas::Task& task = ctx.ts().task();
     applicable.clear();
     ctx.successors().applicable_operators(state, applicable);
     for (int op : applicable) {
@@ -188,10 +189,10 @@ PathFound search_for_fluents(const RepairContext& ctx, const std::vector<int>& s
 // variable is its step).
 std::vector<sas::Fact> own_goals(const TransitionSystem& ts, const Team& team, int agent) {
   std::vector<sas::Fact> out;
-  for (const sas::Fact& g : ts.task.goal) {
+  for (const sas::Fact& g : ts.task().goal) {
     int last = -1;
     for (int i = 0; i < ts.plan_length(); ++i)
-      for (const sas::Effect& e : ts.task.operators[ts.plan.operators[i]].effects)
+      for (const sas::Effect& e : ts.task().operators[ts.plan.operators[i]].effects)
         if (e.var == g.var) last = i;
     if (last >= 0 && team.owner[ts.plan.operators[last]] == agent) out.push_back(g);
   }
@@ -216,9 +217,9 @@ HelperAnswer answer_of(const HelperInput& helper, const Team& team,
     out.reason = "its observed state is outside the task: " + helper.observation.inexpressible[0];
     return out;
   }
-  std::vector<char> allowed = disabled_operators(ts.task, helper.observation);
+  std::vector<char> allowed = disabled_operators(ts.task(), helper.observation);
   for (char& a : allowed) a = !a;
-  std::vector<char> own(ts.task.num_operators(), 0);
+  std::vector<char> own(ts.task().num_operators(), 0);
   for (int op : ctx.agent_ops()) own[op] = allowed[op];
   const PathFound path =
       search_for_fluents(ctx, helper.observation.state, own, target, options.online_budget, limits);
@@ -274,7 +275,7 @@ HelperAnswer answer_of(const HelperInput& helper, const Team& team,
 }
 
 std::vector<std::string> continuation_of(const TransitionSystem& ts, const HelperAnswer& h) {
-  auto action = [&](int op) { return planner::pddl_action(ts.task.operators[op].name); };
+  auto action = [&](int op) { return planner::pddl_action(ts.task().operators[op].name); };
   std::vector<std::string> out;
   for (int op : h.path) out.push_back(action(op));
   if (!h.back || !back_on_plan(*h.back)) return out;
@@ -298,7 +299,7 @@ HelperAnswer answer_request(const AssistRequest& request, const HelperInput& hel
     return out;
   }
   try {
-    return answer_of(helper, team, request_facts(ts.task, team, asker, request), options, limits);
+    return answer_of(helper, team, request_facts(ts.task(), team, asker, request), options, limits);
   } catch (const InputError& e) {
     out.reason = e.what();
     return out;
@@ -349,7 +350,7 @@ AssistAnswer assist(const AssistRequest& request, const std::vector<HelperInput>
   }
   AssistAnswer out;
   if (!request.nobody_can_help) {
-    const std::vector<sas::Fact> target = request_facts(first.task, team, asker, request);
+    const std::vector<sas::Fact> target = request_facts(first.task(), team, asker, request);
     for (const HelperInput& h : helpers)
       out.helpers.push_back(answer_of(h, team, target, options, limits));
   }

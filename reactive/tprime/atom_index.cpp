@@ -15,14 +15,30 @@ std::string_view predicate_of_atom(std::string_view normalized) {
 }
 
 const AtomIndex::Entry* AtomIndex::find(Kind kind, std::string_view text) const {
-  const std::span<const Entry> all = entries.span();
+  // A binary search that reads (and so checks, in a mapped T') only the entries it probes.
   const auto k = static_cast<std::int32_t>(kind);
-  const auto it = std::lower_bound(all.begin(), all.end(), text, [&](const Entry& e, auto t) {
+  std::size_t lo = 0, hi = entries.size();
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    const Entry& e = entries[mid];
     const std::string_view et = strings[e.key];
-    return et < t || (et == t && e.kind < k);
-  });
-  if (it == all.end() || it->kind != k || strings[it->key] != text) return nullptr;
-  return &*it;
+    if (et < text || (et == text && e.kind < k))
+      lo = mid + 1;
+    else
+      hi = mid;
+  }
+  if (lo == entries.size()) return nullptr;
+  const Entry& found = entries[lo];
+  if (found.kind != k || strings[found.key] != text) return nullptr;
+  return &found;
+}
+
+void AtomIndex::check_all() const {
+  entries.span();
+  for (const auto* column :
+       {&default_value, &static_var_predicate, &static_var_atom, &static_atom_text,
+        &static_atom_index, &static_atom_predicate, &predicate_has_atoms})
+    column->span();
 }
 
 std::shared_ptr<const AtomIndex> build_atom_index(const sas::Task& task) {

@@ -53,6 +53,8 @@ struct AtomIndex {
   // The entry of `kind` for `text`, or null.
   const Entry* find(Kind kind, std::string_view text) const;
   std::string_view text(const Entry& entry) const { return strings[entry.key]; }
+  // Every block of a mapped index now.
+  void check_all() const;
 };
 
 // The index of `task` (normalizing every name once).

@@ -15,7 +15,7 @@ constexpr std::uint32_t kByteOrder = 0x01020304;
 constexpr std::size_t kHeaderBytes = 64;
 constexpr std::size_t kNameBytes = 16;
 constexpr std::uint32_t kWhole = 0xffffffff;  // block_shift of a section checked whole
-constexpr std::size_t kBlockBytes = 4096;     // a page: what a first read maps anyway
+constexpr std::size_t kBlockBytes = 1024;     // what a first read checks: a quarter page
 
 struct Header {
   std::array<char, 8> magic;
@@ -97,6 +97,9 @@ SectionWriter::~SectionWriter() = default;
 void SectionWriter::add(const char* name, const void* data, std::size_t element_bytes,
                         std::size_t count) {
   Part part{};
+  if (std::strlen(name) >= kNameBytes)
+    throw InternalError(
+        fmt::format("section name '{}' longer than {} bytes", name, kNameBytes - 1));
   std::strncpy(part.section.name, name, kNameBytes - 1);
   part.section.element_bytes = static_cast<std::uint32_t>(element_bytes);
   part.section.record_elements = 1;
@@ -109,13 +112,16 @@ void SectionWriter::add(const char* name, const void* data, std::size_t element_
 }
 
 void SectionWriter::add_blocks(const char* name, const void* data, std::size_t element_bytes,
-                               std::size_t count, std::size_t record_elements) {
+                               std::size_t count, std::size_t record_elements,
+                               std::size_t block_records) {
   add(name, data, element_bytes, count);
   Part& part = parts_.back();
   const std::size_t record_bytes = element_bytes * std::max<std::size_t>(1, record_elements);
   part.section.record_elements =
       static_cast<std::uint32_t>(std::max<std::size_t>(1, record_elements));
-  part.section.block_shift = block_shift_for(record_bytes);
+  std::uint32_t shift = 0;
+  while (block_records > 0 && (std::size_t{2} << shift) <= block_records) ++shift;
+  part.section.block_shift = block_records > 0 ? shift : block_shift_for(record_bytes);
   const std::size_t block_bytes = record_bytes << part.section.block_shift;
   const auto* bytes = reinterpret_cast<const std::byte*>(part.bytes.data());
   for (std::size_t at = 0; at < part.bytes.size(); at += block_bytes)
@@ -245,8 +251,8 @@ SectionReader::Placed SectionReader::place(const char* name, std::size_t element
     if (s.offset % 8 != 0 || s.offset > bytes.size() ||
         s.count > (bytes.size() - s.offset) / element_bytes)
       fail(fmt::format("section '{}' lies outside the file", name));
-    if (s.block_shift != kWhole) {
-      const std::uint64_t records = record_elements == 0 ? 0 : s.count / record_elements;
+    if (s.block_shift != kWhole && record_elements != 0) {
+      const std::uint64_t records = s.count / record_elements;
       if (s.record_elements != record_elements || s.count % record_elements != 0 ||
           s.block_shift > 40)
         fail(fmt::format("section '{}': records that do not fit its elements", name));

@@ -31,9 +31,10 @@ class SectionWriter {
   ~SectionWriter();
   // A section checked whole when read.
   void add(const char* name, const void* data, std::size_t element_bytes, std::size_t count);
-  // A section checked by blocks of records of `record_elements` elements (a packed state).
+  // A section checked by blocks of records of `record_elements` elements (a packed state),
+  // `block_records` records a block (rounded down to a power of two; 0: about a page).
   void add_blocks(const char* name, const void* data, std::size_t element_bytes, std::size_t count,
-                  std::size_t record_elements = 1);
+                  std::size_t record_elements = 1, std::size_t block_records = 0);
   template <typename T>
   void add(const char* name, std::span<const T> values) {
     add(name, values.data(), sizeof(T), values.size());
@@ -90,7 +91,7 @@ class SectionReader {
   // use): the bytes, and the check.
   template <typename T>
   std::span<const T> unchecked(const char* name, std::uint64_t count) const {
-    return as<T>(place(name, sizeof(T), count));
+    return as<T>(place(name, sizeof(T), count, 0));
   }
   void check_whole(const char* name) const;
 
@@ -120,6 +121,7 @@ class SectionReader {
   static std::span<const T> as(const Placed& p) {
     return {reinterpret_cast<const T*>(p.data), static_cast<std::size_t>(p.count)};
   }
+  // `record_elements` 0: any records (a section only counted or checked whole).
   Placed place(const char* name, std::size_t element_bytes, std::uint64_t count,
                std::uint64_t record_elements = 1) const;
   Placed checked_whole(const char* name, std::size_t element_bytes, std::uint64_t count) const;

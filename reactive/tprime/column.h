@@ -34,6 +34,12 @@ class BlockCheck {
     if (block < blocks_ && done_[block].load(std::memory_order_acquire) != 0) return;
     verify_block(block);
   }
+  // The blocks holding records [first, end).
+  void touch_range(std::size_t first, std::size_t end) const {
+    if (first >= end) return;
+    for (std::size_t b = first >> shift_, last = (end - 1) >> shift_; b <= last; ++b)
+      if (b >= blocks_ || done_[b].load(std::memory_order_acquire) == 0) verify_block(b);
+  }
   // Every block (a writer or a whole-graph pass).
   void touch_all() const {
     for (std::size_t b = 0; b < blocks_; ++b)
@@ -82,6 +88,16 @@ class Column {
     if (check_ != nullptr) check_->touch_all();
     return span_;
   }
+
+  // Values [first, end) (their blocks checked first when they are a checked view).
+  std::span<const T> range(std::size_t first, std::size_t end) const {
+    if (!view_) return std::span<const T>(own_).subspan(first, end - first);
+    if (check_ != nullptr) check_->touch_range(first, end);
+    return span_.subspan(first, end - first);
+  }
+  const BlockCheck* check() const { return check_; }
+  // All values without checking them: only to view them elsewhere with check().
+  std::span<const T> span_unchecked() const { return view_ ? span_ : std::span<const T>(own_); }
 
   // The owned values, to build or change (a view is copied first).
   std::vector<T>& owned() {

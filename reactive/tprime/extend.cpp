@@ -112,9 +112,9 @@ class Builder {
       : ts_(ts),
         limits_(limits),
         model_(model),
-        agent_mask_(
-            operator_mask(ts.task, agent_operators(ts.task, ts.options.agent, ts.options.team))),
-        successors_(ts.task),
+        agent_mask_(operator_mask(ts.task(),
+                                  agent_operators(ts.task(), ts.options.agent, ts.options.team))),
+        successors_(ts.task()),
         packed_(ts.packer->num_words()) {
     // Exact matching looks states up in T' while it grows: one thread then.
     const int threads = ts.options.match == Match::Exact ? 1 : std::max(1, ts.options.threads);
@@ -170,7 +170,7 @@ class Builder {
   // state between calls), buffers, estimates, and a copy of the limits (the same deadline).
   struct Searcher {
     explicit Searcher(const Builder& b)
-        : distance(b.ts_.task, b.agent_mask_, b.ts_.kernels, b.ts_.suffix_cost,
+        : distance(b.ts_.task(), b.agent_mask_, b.ts_.kernels, b.ts_.suffix_cost,
                    planner::CostType::One),
           limits(b.limits_),
           packed(b.ts_.packer->num_words()) {}
@@ -262,7 +262,7 @@ class Builder {
       builder.successors_.applicable_operators(state, searcher.applicable);
       for (int op : searcher.applicable) {
         if (!builder.agent_mask_[op] || op == excluded_op) continue;
-        searcher.next = planner::successor(builder.ts_.task, state, op);
+        searcher.next = planner::successor(builder.ts_.task(), state, op);
         if (searcher.next == state) continue;
         emit(searcher.next, op, 1, -1);
       }
@@ -319,12 +319,12 @@ class Builder {
       if (ts_.options.events == Events::Kernel) {
         for (const sas::Fact& f : ts_.kernels[i]) vars.push_back(f.var);
       } else {
-        for (const sas::Fact& f : ts_.task.operators[ts_.plan.operators[i]].preconditions)
+        for (const sas::Fact& f : ts_.task().operators[ts_.plan.operators[i]].preconditions)
           vars.push_back(f.var);
       }
       for (int var : vars) {
         if (!variable_selected(var)) continue;
-        for (int d = 0; d < ts_.task.variables[var].domain_size(); ++d)
+        for (int d = 0; d < ts_.task().variables[var].domain_size(); ++d)
           if (d != plan_states[i][var]) out.push_back({i, true, var, d});
       }
     }
@@ -334,7 +334,7 @@ class Builder {
   bool variable_selected(int var) const {
     const auto& wanted = ts_.options.exogenous_predicates;
     if (wanted.empty()) return true;
-    for (const std::string& value : ts_.task.variables[var].values) {
+    for (const std::string& value : ts_.task().variables[var].values) {
       const std::string atom = sas::value_name_to_pddl(value);
       if (atom.rfind("(not ", 0) == 0 || atom.front() != '(') continue;
       const std::string predicate = atom.substr(1, atom.find_first_of(" )") - 1);
@@ -359,7 +359,7 @@ class Builder {
       // once instead of searched for.
       std::vector<char> without = agent_mask_;
       without[ts_.plan.operators[i]] = 0;
-      KernelDistance distance(ts_.task, without, ts_.kernels, ts_.suffix_cost,
+      KernelDistance distance(ts_.task(), without, ts_.kernels, ts_.suffix_cost,
                               planner::CostType::One);
       return search(plan_states[i], i + 1, next_only ? i + 1 : n, ts_.plan.operators[i], distance,
                     searcher);
@@ -467,8 +467,8 @@ class Builder {
       attempted[k] = 1;
       if (outcome[k] == SeedOutcome::ExpansionBudget && all[k].exogenous && all[k].var >= 0)
         verbose("extend: step {}: seed {} := {} cut by the seed budget", all[k].step,
-                ts_.task.variables[all[k].var].name,
-                sas::value_name_to_pddl(ts_.task.variables[all[k].var].values[all[k].value]));
+                ts_.task().variables[all[k].var].name,
+                sas::value_name_to_pddl(ts_.task().variables[all[k].var].values[all[k].value]));
       else if (outcome[k] == SeedOutcome::ExpansionBudget)
         verbose("extend: step {}: no-effect seed cut by the seed budget", all[k].step);
       if (clock_.seconds() >= next_progress_s_) {  // long extensions say where they are
@@ -541,7 +541,7 @@ void compute_costs_to_go(TransitionSystem& ts) {
     if (c > cost[s]) continue;
     for (long long k = start[s]; k < start[s + 1]; ++k) {
       const int from = from_of[k];
-      const long long via = c + ts.task.operators[op_of[k]].cost;
+      const long long via = c + ts.task().operators[op_of[k]].cost;
       if (cost[from] == kNoPath || via < cost[from]) {
         cost[from] = via;
         next_op[from] = op_of[k];
@@ -627,21 +627,21 @@ TransitionSystem extend(const sas::Task& plan_task, const planner::Plan& plan,
   Timer timer;
   TransitionSystem ts;
   ts.pddl = std::move(pddl);
-  ts.task = plan_task;
+  ts.set_task(plan_task);
   std::unique_ptr<ModelSeeder> seeder;  // a failure model's seeding
   if (options.failures) {
     ResourceLimits grounding(options.time_limit_s, options.memory_limit_bytes);
     seeder = std::make_unique<ModelSeeder>(plan_task, plan, ts.pddl, options.failures, grounding);
-    ts.task = with_static_variables(plan_task, seeder->static_atoms());
+    ts.set_task(with_static_variables(plan_task, seeder->static_atoms()));
     ts.figures.static_variables = static_cast<int>(seeder->static_atoms().size());
   } else if (options.exogenous && options.static_events != StaticEvents::Off) {
     const std::vector<int> atoms =
         plan_static_atoms(plan_task, plan.operators, options.exogenous_predicates,
                           options.static_events == StaticEvents::All);
-    ts.task = with_static_variables(plan_task, atoms);
+    ts.set_task(with_static_variables(plan_task, atoms));
     ts.figures.static_variables = static_cast<int>(atoms.size());
   }
-  const sas::Task& task = ts.task;
+  const sas::Task& task = ts.task();
   ts.plan = plan;
   ts.options = options;
   init_states(ts);

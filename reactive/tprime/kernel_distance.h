@@ -12,6 +12,7 @@
 
 #include "planner/relaxation.h"
 #include "reactive/tprime/kernels.h"
+#include "reactive/tprime/task_view.h"
 
 namespace mars::reactive {
 
@@ -29,6 +30,13 @@ class KernelDistance {
                  const std::vector<PartialState>& kernels,
                  const std::vector<long long>& suffix_cost,
                  planner::CostType cost_type = planner::CostType::Normal);
+  // The same over a T''s task view: the relaxation's unary operators are read off the flat
+  // arrays of the allowed operators (no dominance pruning among them, which only saves time:
+  // the estimates are the same).
+  KernelDistance(const TaskView& task, const std::vector<char>& allowed,
+                 const std::vector<PartialState>& kernels,
+                 const std::vector<long long>& suffix_cost,
+                 planner::CostType cost_type = planner::CostType::Normal);
   ~KernelDistance();
 
   // The estimate for rejoining at a step in [lo, hi], or kDeadEnd.
@@ -43,7 +51,10 @@ class KernelDistance {
     int first;  // steps first .. last have the fact in their kernel
     int last;
   };
-  sas::Task task_;  // the allowed operators only
+  void init(const std::vector<PartialState>& kernels, const std::vector<long long>& suffix_cost,
+            planner::CostType cost_type, int num_variables);
+
+  sas::Task task_;  // the allowed operators only (built from a sas::Task)
   std::unique_ptr<planner::RelaxationHeuristic> relaxation_;
   std::vector<Run> runs_;
   std::vector<long long> suffix_;  // the plan's cost from each step, in the chosen costs

@@ -104,7 +104,7 @@ class Seeding {
         ground_(ground),
         pddl_states_(pddl_states),
         actions_(actions),
-        projection_(ts.task, ground),
+        projection_(ts.task(), ground),
         out_(out),
         n_(ts.plan_length()) {
     by_schema_.resize(ground.model().events.size());
@@ -114,8 +114,8 @@ class Seeding {
     // the plan is the lead's, the first of the team).
     own_.assign(n_ + 1, 1);
     if (!ts.options.team.empty()) {
-      std::vector<char> mine(ts.task.num_operators(), 0);
-      for (int op : agent_operators(ts.task, ts.options.agent, ts.options.team)) mine[op] = 1;
+      std::vector<char> mine(ts.task().num_operators(), 0);
+      for (int op : agent_operators(ts.task(), ts.options.agent, ts.options.team)) mine[op] = 1;
       for (int i = 0; i < n_; ++i) own_[i] = mine[ts.plan.operators[i]];
       own_[n_] = ts.options.agent == ts.options.team.front();
     }
@@ -158,11 +158,11 @@ class Seeding {
              std::vector<AtomChange>& trail) const {
     for (; step < n_; ++step) {
       const int op = ts_.plan.operators[step];
-      if (!planner::is_applicable(ts_.task, values, op)) break;
+      if (!planner::is_applicable(ts_.task(), values, op)) break;
       const int branch = ground_.applicable(actions_[step], state);
       if (branch < 0) break;
       ground_.apply(branch, state, trail);
-      values = planner::successor(ts_.task, values, op);
+      values = planner::successor(ts_.task(), values, op);
     }
     return step;
   }
@@ -224,7 +224,7 @@ class Seeding {
       // come on the way, or at the tick after it shows.
       for (int k = i;; ++k) {
         const int op = k < n_ ? ts_.plan.operators[k] : -1;
-        const int branch = op >= 0 && planner::is_applicable(ts_.task, values, op)
+        const int branch = op >= 0 && planner::is_applicable(ts_.task(), values, op)
                                ? ground_.applicable(actions_[k], state)
                                : -1;
         if (branch < 0) {
@@ -236,7 +236,7 @@ class Seeding {
         if (pair_budget > 0 && !broken)
           second_events(state, values, k, a.probability, first, pairs_met, false);
         ground_.apply(branch, state, trail);
-        values = planner::successor(ts_.task, values, op);
+        values = planner::successor(ts_.task(), values, op);
       }
       GroundModel::undo(state, trail);
     }
@@ -255,9 +255,9 @@ class Seeding {
     const std::string label = out_.labels[first.label];  // a copy: labels grow below
     for (std::size_t t = 0; t + 1 < queue.size(); ++t) {
       const int branch = ground_.applicable(branches_of(queue[t]), state);
-      if (branch < 0 || !planner::is_applicable(ts_.task, values, queue[t])) break;
+      if (branch < 0 || !planner::is_applicable(ts_.task(), values, queue[t])) break;
       ground_.apply(branch, state, trail);
-      values = planner::successor(ts_.task, values, queue[t]);
+      values = planner::successor(ts_.task(), values, queue[t]);
       for (const Allowed& b : allowed(state, values)) {
         if (++met > cap) return;
         std::vector<AtomChange> second;
@@ -267,12 +267,12 @@ class Seeding {
         std::size_t u = t + 1;
         for (; u < queue.size(); ++u) {
           const int next = ground_.applicable(branches_of(queue[u]), state);
-          if (next < 0 || !planner::is_applicable(ts_.task, after, queue[u])) break;
+          if (next < 0 || !planner::is_applicable(ts_.task(), after, queue[u])) break;
           ground_.apply(next, state, second);
-          after = planner::successor(ts_.task, after, queue[u]);
+          after = planner::successor(ts_.task(), after, queue[u]);
         }
         GroundModel::undo(state, second);
-        if (u == queue.size() && planner::satisfies_goal(ts_.task, after)) continue;  // harmless
+        if (u == queue.size() && planner::satisfies_goal(ts_.task(), after)) continue;  // harmless
         // Where it shows: a recovery action is the agent's own; a plan step, its owner's.
         const int u_step = static_cast<int>(u) - recovery_length + rejoin;
         const bool mine = static_cast<int>(u) < recovery_length || own(std::min(u_step, n_));
@@ -327,7 +327,7 @@ class Seeding {
   // The ground actions of operator `op` of T''s task.
   const std::vector<int>& branches_of(int op) {
     auto [it, fresh] = branches_.emplace(op, nullptr);
-    if (fresh) it->second = ground_.action(planner::pddl_action(ts_.task.operators[op].name));
+    if (fresh) it->second = ground_.action(planner::pddl_action(ts_.task().operators[op].name));
     static const std::vector<int> none;
     return it->second ? *it->second : none;
   }
@@ -389,7 +389,7 @@ ModelSeeds ModelSeeder::seeds(const TransitionSystem& ts,
   f.path = model.path;
   f.event_instances = static_cast<int>(ground_.events().size());
   Seeding seeding(ts, plan_states, ground_, plan_states_, actions_, out);
-  const TaskProjection projection(ts.task, ground_);
+  const TaskProjection projection(ts.task(), ground_);
   for (int i = 0; i < n; ++i) {
     if (projection.values_of(plan_states_[i]) != plan_states[i]) {
       warning(
@@ -400,7 +400,7 @@ ModelSeeds ModelSeeder::seeds(const TransitionSystem& ts,
     }
     const int op = ts.plan.operators[i];
     if (seeding.own(i)) {
-      const double no_effect = model.no_effect_of(schema_of(ts.task.operators[op].name));
+      const double no_effect = model.no_effect_of(schema_of(ts.task().operators[op].name));
       out.no_effect[i] = no_effect;
       f.no_effect_mass += no_effect;
       f.mass += no_effect;

@@ -50,13 +50,13 @@ std::string state_name(const TransitionSystem& ts, int id) {
 // that differ from its step's plan state (at most two shown).
 std::string difference(const TransitionSystem& ts, int id) {
   const auto& values = [&](int var) -> const std::vector<std::string>& {
-    return ts.task.variables[var].values;
+    return ts.task().variables[var].values;
   };
   const std::vector<int> plan = ts.state(ts.plan_state_ids[ts.step[id]]);
   const std::vector<int> state = ts.state(id);
   std::vector<std::string> parts;
   int shown = 0, differ = 0;
-  for (int var = 0; var < ts.task.num_variables(); ++var) {
+  for (int var = 0; var < ts.task().num_variables(); ++var) {
     if (plan[var] == state[var]) continue;
     ++differ;
     if (shown++ < 2) parts.push_back(sas::value_name_to_pddl(values(var)[state[var]]));
@@ -68,7 +68,7 @@ std::string difference(const TransitionSystem& ts, int id) {
 }
 
 std::string action_label(const TransitionSystem& ts, int op) {
-  return escape(ts.task.operators[op].name);
+  return escape(ts.task().operators[op].name);
 }
 
 }  // namespace
@@ -157,12 +157,12 @@ std::string render_text(const TransitionSystem& ts, const RenderOptions& options
   out += "plan:\n";
   for (int i = 0; i < ts.plan_length(); ++i)
     out += fmt::format("  s{} --{}--> s{}\n", i,
-                       planner::pddl_action(ts.task.operators[ts.plan.operators[i]].name), i + 1);
+                       planner::pddl_action(ts.task().operators[ts.plan.operators[i]].name), i + 1);
   out += "kernels:\n";
   for (int i = 0; i <= ts.plan_length(); ++i) {
     out += fmt::format("  K{}:", i);
     for (const sas::Fact& f : ts.kernels[i])
-      out += " " + sas::value_name_to_pddl(ts.task.variables[f.var].values[f.value]);
+      out += " " + sas::value_name_to_pddl(ts.task().variables[f.var].values[f.value]);
     out += "\n";
   }
   out += "states:\n";
@@ -181,7 +181,7 @@ std::string render_text(const TransitionSystem& ts, const RenderOptions& options
       out += fmt::format("  on plan at s{}\n", ts.rejoin_step[id]);
     } else {
       out += fmt::format("  next {} -> {}, rejoins s{}, cost to go {}\n",
-                         planner::pddl_action(ts.task.operators[ts.next_op[id]].name),
+                         planner::pddl_action(ts.task().operators[ts.next_op[id]].name),
                          state_name(ts, ts.next_state[id]), ts.rejoin_step[id], ts.cost_to_go[id]);
     }
   }

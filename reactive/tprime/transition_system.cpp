@@ -8,7 +8,8 @@ namespace mars::reactive {
 
 void init_states(TransitionSystem& ts) {
   std::vector<int> sizes;
-  for (const sas::Variable& v : ts.task.variables) sizes.push_back(v.domain_size());
+  const TaskView& task = ts.view();
+  for (int v = 0; v < task.num_variables(); ++v) sizes.push_back(task.domain_size(v));
   ts.packer = std::make_unique<planner::IntPacker>(sizes);
   ts.states = std::make_unique<planner::StateRegistry>(*ts.packer);
 }
@@ -21,7 +22,7 @@ std::vector<int> TransitionSystem::state(int id) const {
 
 void TransitionSystem::state(int id, std::vector<int>& values) const {
   if (state_check != nullptr) state_check->touch(static_cast<std::size_t>(id));
-  values.resize(task.num_variables());
+  values.resize(static_cast<std::size_t>(packer->num_variables()));
   packer->unpack(states->get(id), values);
 }
 
@@ -58,6 +59,11 @@ int TransitionSystem::find_packed(const planner::PackedWord* packed) const {
 }
 
 void TransitionSystem::check_all() const {
+  if (task_source->mapped()) view().check_all();
+  if (atom_index) atom_index->check_all();
+  if (successor_tree) successor_tree->check_all();
+  if (team_arrays) team_arrays->check_all();
+  agent_mask.span();
   if (state_check != nullptr) state_check->touch_all();
   if (table_check != nullptr) table_check->touch_all();
   for_each_state_field(

@@ -17,6 +17,9 @@
 #include "reactive/tprime/atom_index.h"
 #include "reactive/tprime/column.h"
 #include "reactive/tprime/kernels.h"
+#include "reactive/tprime/match_tree.h"
+#include "reactive/tprime/task_view.h"
+#include "reactive/tprime/team_arrays.h"
 #include "sas/pddl_text.h"
 #include "sas/task.h"
 
@@ -142,20 +145,22 @@ struct Transition {
 
 inline constexpr long long kNoPath = -1;
 
-// What a binary T' stores for queries besides T' itself, read only when a query needs it
-// (reactive/ts_binary.cpp); it also owns the mapping every view of that T' points into.
+// What owns the mapping of a binary T' (reactive/ts_binary.cpp), which every view of that T'
+// points into: kept by the T' and by what it hands out.
 class StoredParts {
  public:
   virtual ~StoredParts() = default;
-  // The successor generator of the task, as extend built it, checked now (InputError when
-  // it does not fit the task); null when the file stores none.
-  virtual std::unique_ptr<planner::SuccessorGenerator> successors(const sas::Task& task) const = 0;
 };
 
 struct TransitionSystem {
   // The task T' is built on: plan.json's, plus a variable per static atom when static
-  // events are on (the plan's operator indices are unchanged).
-  sas::Task task;
+  // events are on (the plan's operator indices are unchanged). Queries read its view
+  // (reactive/tprime/task_view.h); a mapped binary T' makes the sas::Task only when asked
+  // for it (replanning, a .sas, a search over other agents' operators).
+  const sas::Task& task() const { return task_source->task(); }
+  const TaskView& view() const { return task_source->view(); }
+  void set_task(sas::Task task) { task_source = std::make_shared<TaskSource>(std::move(task)); }
+  std::shared_ptr<const TaskSource> task_source = std::make_shared<TaskSource>(sas::Task{});
   sas::PddlText pddl;  // the PDDL the task came from, for grounding again (may be empty)
   planner::Plan plan;
   ExtendOptions options;
@@ -197,12 +202,16 @@ struct TransitionSystem {
   Column<int> edge_to;
   Column<int> edge_op;
 
-  // The operators of options.agent in options.team (reactive/agents/agents.h), when known
-  // (stored in a binary T'; else found from the operators' names when needed).
-  std::optional<std::vector<int>> agent_ops;
+  // Per operator, 1 when it is one of options.agent's in options.team (reactive/agents/
+  // agents.h): stored in a binary T'; empty: found from the operators' names when needed.
+  Column<std::uint8_t> agent_mask;
   // The task's atoms as the observation reader looks them up (stored in a binary T'; null:
   // built from the task when needed).
   std::shared_ptr<const AtomIndex> atom_index;
+  // The task's successor generator and the team of options.team (stored in a binary T';
+  // null: made from the task when needed).
+  std::shared_ptr<const MatchTree> successor_tree;
+  std::shared_ptr<const TeamArrays> team_arrays;
 
   // Set for a mapped binary T': what it stores (and the mapping), and the checks its packed
   // states and their hash table run block by block on first use.
@@ -213,7 +222,7 @@ struct TransitionSystem {
   int num_states() const { return states ? states->size() : 0; }
   long long num_transitions() const { return static_cast<long long>(edge_to.size()); }
   int plan_length() const { return static_cast<int>(plan.operators.size()); }
-  int num_variables() const { return task.num_variables(); }
+  int num_variables() const { return view().num_variables(); }
 
   StateKind kind_of(int id) const { return static_cast<StateKind>(kind[id]); }
   // f(from, to, op) for every transition, by source state.
@@ -238,8 +247,8 @@ struct TransitionSystem {
 template <typename TS, typename F>
 void for_each_state_field(TS& ts, F&& f) {
   const long long n = ts.plan_length();
-  const long long vars = ts.task.num_variables();
-  const long long ops = ts.task.num_operators();
+  const long long vars = ts.view().num_variables();
+  const long long ops = ts.view().num_operators();
   const long long count = ts.num_states();
   f("kind", ts.kind, 0, 3);
   f("step", ts.step, 0, n);

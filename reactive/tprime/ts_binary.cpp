@@ -5,8 +5,6 @@
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <stdexcept>
-#include <unordered_map>
 
 #include "core/error.h"
 #include "reactive/agents/agents.h"
@@ -18,12 +16,13 @@ namespace {
 
 using i32 = std::int32_t;
 using i64 = std::int64_t;
+constexpr auto kAny = SectionReader::kAnyCount;
 
 // The scalars of T' (options, figures, the PDDL's names and texts as string numbers), in
 // the one order the writer and the reader walk: section "scalars", one i64 each.
-template <typename TS, typename F>
-void for_each_scalar(TS& ts, F&& f) {
-  f("use_metric", ts.task.use_metric);
+template <typename TS, typename Bool, typename F>
+void for_each_scalar(TS& ts, Bool& use_metric, F&& f) {
+  f("use_metric", use_metric);
   f("plan_cost", ts.plan.cost);
   f("agent", ts.options.agent);
   f("rejoin", ts.options.rejoin);
@@ -73,48 +72,27 @@ void for_each_scalar(TS& ts, F&& f) {
   f("failures_pair_covered", fail.pair_covered);
 }
 
-// The lists of names, each a section of string numbers.
+// The lists of names read into memory at load, each a section of string numbers (short:
+// the team, the predicates events were restricted to, a failure model's events).
 template <typename TS, typename F>
 void for_each_name_list(TS& ts, F&& f) {
   f("team", ts.options.team);
   f("exogenous_preds", ts.options.exogenous_predicates);
-  f("static_atoms", ts.task.static_atoms);
-  f("static_false", ts.task.static_false_atoms);
-  f("static_preds", ts.task.static_predicates);
-  f("irrelevant", ts.task.irrelevant_atoms);
   // Before the per-state fields: seed_event's range is its size.
   f("seed_labels", ts.seed_labels);
 }
 
-constexpr int kVariableInts = 3;  // name, axiom layer, domain size
-constexpr int kOperatorInts = 6;  // name, cost, #pre, #effects, #static_true, #static_false
-constexpr int kEffectInts = 3;    // var, value, #conditions
 constexpr int kStepInts =
     10;  // no-effect then exogenous: seeds, tried, connected, unconnected, cut
-constexpr int kAtomVarInts = 3;     // default value, static predicate, static atom text
-constexpr int kAtomStaticInts = 3;  // text, index, predicate
+// Operators a block: each block's check reads its operators' facts, so a query touching a
+// few operators checks a few dozen, not a page of them.
+constexpr std::size_t kOperatorBlock = 16;
 
 // ---------------------------------------------------------------------------------------
 // Writing
 
-class Strings {
- public:
-  i32 id(std::string_view text) {
-    auto it = ids_.find(std::string(text));
-    if (it != ids_.end()) return it->second;
-    const i32 id = table_.add(text);
-    ids_.emplace(std::string(text), id);
-    return id;
-  }
-  const StringTable& table() const { return table_; }
-
- private:
-  StringTable table_;
-  std::unordered_map<std::string, i32> ids_;
-};
-
 struct ScalarWriter {
-  Strings& strings;
+  StringIds& strings;
   std::vector<i64>& out;
   void operator()(const char*, bool v) { out.push_back(v ? 1 : 0); }
   void operator()(const char*, int v) { out.push_back(v); }
@@ -130,65 +108,59 @@ struct ScalarWriter {
   void operator()(const char*, E v) { out.push_back(static_cast<i64>(v)); }
 };
 
-void put_facts(std::vector<i32>& out, const std::vector<sas::Fact>& facts) {
-  for (const sas::Fact& f : facts) out.insert(out.end(), {f.var, f.value});
+// A column's values as a section checked by blocks.
+template <typename T>
+void add_column(SectionWriter& w, const char* name, const Column<T>& column,
+                std::size_t block_records = 0) {
+  const std::span<const T> values = column.span();
+  w.add_blocks(name, values.data(), sizeof(T), values.size(), 1, block_records);
 }
 
-void write_task(const sas::Task& task, Strings& strings, SectionWriter& w) {
-  std::vector<i32> variables, value_names;
-  for (const sas::Variable& v : task.variables) {
-    variables.insert(variables.end(), {strings.id(v.name), v.axiom_layer, v.domain_size()});
-    for (const std::string& name : v.values) value_names.push_back(strings.id(name));
-  }
-  std::vector<i32> operators, pre, effects, conditions, static_true, static_false;
-  for (const sas::Operator& op : task.operators) {
-    operators.insert(operators.end(),
-                     {strings.id(op.name), op.cost, static_cast<i32>(op.preconditions.size()),
-                      static_cast<i32>(op.effects.size()), static_cast<i32>(op.static_true.size()),
-                      static_cast<i32>(op.static_false.size())});
-    put_facts(pre, op.preconditions);
-    for (const sas::Effect& e : op.effects) {
-      effects.insert(effects.end(), {e.var, e.value, static_cast<i32>(e.conditions.size())});
-      put_facts(conditions, e.conditions);
-    }
-    static_true.insert(static_true.end(), op.static_true.begin(), op.static_true.end());
-    static_false.insert(static_false.end(), op.static_false.begin(), op.static_false.end());
-  }
-  std::vector<i32> mutex_sizes, mutex_facts, goal;
-  for (const sas::MutexGroup& g : task.mutex_groups) {
-    mutex_sizes.push_back(static_cast<i32>(g.facts.size()));
-    put_facts(mutex_facts, g.facts);
-  }
-  put_facts(goal, task.goal);
-  w.add("variables", variables);
-  w.add("value_names", value_names);
-  w.add("operators", operators);
-  w.add("preconditions", pre);
-  w.add("effects", effects);
-  w.add("conditions", conditions);
-  w.add("op_static_true", static_true);
-  w.add("op_static_false", static_false);
-  w.add("mutex_sizes", mutex_sizes);
-  w.add("mutex_facts", mutex_facts);
-  w.add("initial_state", task.initial_state);
-  w.add("goal", goal);
+template <typename T>
+void add_column(SectionWriter& w, const char* name, const std::vector<T>& values) {
+  w.add_blocks(name, values.data(), sizeof(T), values.size());
 }
 
-void write_atom_index(const AtomIndex& index, Strings& strings, SectionWriter& w) {
+void write_task(const TaskArrays& a, SectionWriter& w) {
+  add_column(w, "variables", a.variables);
+  add_column(w, "value_names", a.value_names);
+  add_column(w, "operator_heads", a.operator_heads);
+  add_column(w, "operators", a.operators, kOperatorBlock);
+  add_column(w, "preconditions", a.preconditions);
+  add_column(w, "effects", a.effects);
+  add_column(w, "conditions", a.conditions);
+  add_column(w, "op_static_true", a.op_static_true);
+  add_column(w, "op_static_false", a.op_static_false);
+  add_column(w, "goal", a.goal);
+  add_column(w, "initial_state", a.initial_state);
+  add_column(w, "mutex_sizes", a.mutex_sizes);
+  add_column(w, "mutex_facts", a.mutex_facts);
+  add_column(w, "static_atoms", a.static_atoms);
+  add_column(w, "static_false", a.static_false_atoms);
+  add_column(w, "static_preds", a.static_predicates);
+  add_column(w, "irrelevant", a.irrelevant_atoms);
+}
+
+void write_atom_index(const AtomIndex& index, StringIds& strings, SectionWriter& w) {
   auto global = [&](i32 id) { return id < 0 ? id : strings.id(index.strings[id]); };
-  std::vector<i32> entries, vars, statics;
-  for (const AtomIndex::Entry& e : index.entries.span())
-    entries.insert(entries.end(), {global(e.key), e.kind, e.a, e.b});
-  for (std::size_t v = 0; v < index.default_value.size(); ++v)
-    vars.insert(vars.end(), {index.default_value[v], index.static_var_predicate[v],
-                             global(index.static_var_atom[v])});
-  for (std::size_t i = 0; i < index.static_atom_text.size(); ++i)
-    statics.insert(statics.end(), {global(index.static_atom_text[i]), index.static_atom_index[i],
-                                   index.static_atom_predicate[i]});
-  w.add("atom_entries", entries);
-  w.add("atom_vars", vars);
-  w.add("atom_statics", statics);
-  w.add("atom_predicates", index.predicate_has_atoms.span());
+  std::vector<AtomIndex::Entry> entries;
+  for (AtomIndex::Entry e : index.entries.span()) {
+    e.key = global(e.key);
+    entries.push_back(e);
+  }
+  auto strings_of = [&](const Column<i32>& ids) {
+    std::vector<i32> out;
+    for (i32 id : ids.span()) out.push_back(global(id));
+    return out;
+  };
+  add_column(w, "atom_entries", entries);
+  add_column(w, "atom_default", index.default_value);
+  add_column(w, "atom_var_pred", index.static_var_predicate);
+  add_column(w, "atom_var_atom", strings_of(index.static_var_atom));
+  add_column(w, "atom_st_text", strings_of(index.static_atom_text));
+  add_column(w, "atom_st_index", index.static_atom_index);
+  add_column(w, "atom_st_pred", index.static_atom_predicate);
+  add_column(w, "atom_predicates", index.predicate_has_atoms);
 }
 
 }  // namespace
@@ -196,27 +168,30 @@ void write_atom_index(const AtomIndex& index, Strings& strings, SectionWriter& w
 std::string ts_to_binary(const TransitionSystem& ts) {
   ts.check_all();
   SectionWriter w;
-  Strings strings;
+  StringIds strings;
   const std::string meta = ts_summary_to_json(ts).dump();  // for people and tools, not mars
   w.add("meta", meta.data(), 1, meta.size());
 
+  const sas::Task& task = ts.task();
+  bool use_metric = task.use_metric;
   std::vector<i64> scalars;
-  for_each_scalar(ts, ScalarWriter{strings, scalars});
+  for_each_scalar(ts, use_metric, ScalarWriter{strings, scalars});
   w.add("scalars", scalars);
   for_each_name_list(ts, [&](const char* name, const std::vector<std::string>& names) {
     std::vector<i32> ids;
     for (const std::string& n : names) ids.push_back(strings.id(n));
     w.add(name, ids);
   });
-  write_task(ts.task, strings, w);
+  write_task(flatten_task(task, strings), w);
 
   w.add("plan", ts.plan.operators);
   w.add("plan_states", ts.plan_state_ids);
   w.add("suffix_cost", ts.suffix_cost);
-  std::vector<i32> kernel_sizes, kernel_facts;
+  std::vector<i32> kernel_sizes;
+  std::vector<sas::Fact> kernel_facts;
   for (const PartialState& k : ts.kernels) {
     kernel_sizes.push_back(static_cast<i32>(k.size()));
-    put_facts(kernel_facts, k);
+    kernel_facts.insert(kernel_facts.end(), k.begin(), k.end());
   }
   w.add("kernel_sizes", kernel_sizes);
   w.add("kernel_facts", kernel_facts);
@@ -225,14 +200,26 @@ std::string ts_to_binary(const TransitionSystem& ts) {
     for (const SeedCounts* c : {&s.no_effect, &s.exogenous})
       steps.insert(steps.end(), {c->seeds, c->tried, c->connected, c->unconnected, c->cut});
   w.add("figure_steps", steps);
-  w.add("agent_ops",
-        ts.agent_ops ? *ts.agent_ops : agent_operators(ts.task, ts.options.agent, ts.options.team));
-  write_atom_index(ts.atom_index ? *ts.atom_index : *build_atom_index(ts.task), strings, w);
-  const planner::SuccessorGenerator::Arrays successors =
-      planner::SuccessorGenerator(ts.task).arrays();
-  w.add("succ_nodes", successors.nodes);
-  w.add("succ_children", successors.children);
-  w.add("succ_operators", successors.operators);
+  if (ts.agent_mask.empty()) {
+    std::vector<std::uint8_t> mask(static_cast<std::size_t>(task.num_operators()), 0);
+    for (int op : agent_operators(task, ts.options.agent, ts.options.team)) mask[op] = 1;
+    add_column(w, "agent_mask", mask);
+  } else {
+    add_column(w, "agent_mask", ts.agent_mask);
+  }
+  write_atom_index(ts.atom_index ? *ts.atom_index : *build_atom_index(task), strings, w);
+  const planner::SuccessorGenerator::Arrays successors = planner::SuccessorGenerator(task).arrays();
+  w.add_blocks("succ_nodes", successors.nodes.data(), sizeof(i32), successors.nodes.size(),
+               MatchTree::kNodeInts);
+  add_column(w, "succ_children", successors.children);
+  add_column(w, "succ_operators", successors.operators);
+  const TeamArrays team =
+      ts.team_arrays ? *ts.team_arrays : team_arrays(make_team(task, ts.options.team));
+  add_column(w, "team_owner", team.owner);
+  add_column(w, "team_touched_at", team.touched_at);
+  add_column(w, "team_touched", team.touched);
+  add_column(w, "team_achiev_at", team.achievers_at);
+  add_column(w, "team_achievers", team.achievers);
 
   // T' itself, checked a block at a time when read.
   const auto storage = ts.states->storage();
@@ -240,21 +227,20 @@ std::string ts_to_binary(const TransitionSystem& ts) {
                static_cast<std::size_t>(ts.packer->num_words()));
   const auto table = ts.states->table();
   w.add_blocks("state_table", table.data(), sizeof(planner::StateId), table.size());
-  auto add_column = [&](const char* name, const auto& column) {
-    const auto span = column.span();
-    w.add_blocks(name, span.data(), sizeof(typename std::decay_t<decltype(column)>::value_type),
-                 span.size());
-  };
-  add_column("out_begin", ts.out_begin);
-  add_column("edge_to", ts.edge_to);
-  add_column("edge_op", ts.edge_op);
+  add_column(w, "out_begin", ts.out_begin);
+  add_column(w, "edge_to", ts.edge_to);
+  add_column(w, "edge_op", ts.edge_op);
   for_each_state_field(ts, [&](const char* name, const auto& column, long long, long long) {
-    add_column(name, column);
+    add_column(w, name, column);
   });
 
   // The string table last: every name above has its number by now.
-  w.add("string_at", strings.table().offsets());
-  w.add("strings", strings.table().chars());
+  add_column(w, "string_at",
+             Column<std::uint64_t>(std::vector<std::uint64_t>(strings.table().offsets().begin(),
+                                                              strings.table().offsets().end())));
+  add_column(w, "strings",
+             Column<char>(std::vector<char>(strings.table().chars().begin(),
+                                            strings.table().chars().end())));
   return w.finish(kTsBinaryVersion, static_cast<std::uint32_t>(ts.packer->num_words()),
                   static_cast<std::uint64_t>(ts.num_states()),
                   static_cast<std::uint64_t>(ts.num_transitions()));
@@ -277,37 +263,99 @@ class MappedParts final : public StoredParts {
   explicit MappedParts(std::unique_ptr<SectionReader> reader) : reader_(std::move(reader)) {}
   SectionReader& reader() const { return *reader_; }
 
-  std::unique_ptr<planner::SuccessorGenerator> successors(const sas::Task& task) const override {
-    for (const char* name : {"succ_nodes", "succ_children", "succ_operators"})
-      reader_->check_whole(name);
-    const auto any = SectionReader::kAnyCount;
-    try {
-      return std::make_unique<planner::SuccessorGenerator>(
-          task, reader_->unchecked<i32>("succ_nodes", any),
-          reader_->unchecked<i32>("succ_children", any),
-          reader_->unchecked<i32>("succ_operators", any));
-    } catch (const std::invalid_argument& e) {
-      reader_->fail(fmt::format("sections 'succ_*': {}", e.what()));
-    }
-  }
-
  private:
   std::unique_ptr<SectionReader> reader_;
 };
 
-// Reads the sections checked whole at load into T', with every index they hold checked.
+// Something viewing the mapping, kept alive with it (the aliasing constructor alone would
+// own the mapping and leak the part).
+template <typename T>
+struct WithMapping {
+  template <typename... Args>
+  explicit WithMapping(std::shared_ptr<const StoredParts> m, Args&&... args)
+      : mapping(std::move(m)), part(std::forward<Args>(args)...) {}
+  std::shared_ptr<const StoredParts> mapping;
+  T part;
+};
+
+template <typename T, typename... Args>
+std::pair<std::shared_ptr<T>, T*> with_mapping(const std::shared_ptr<const StoredParts>& mapping,
+                                               Args&&... args) {
+  auto both = std::make_shared<WithMapping<T>>(mapping, std::forward<Args>(args)...);
+  T* part = &both->part;
+  return {std::shared_ptr<T>(both, part), part};
+}
+
+bool in(long long v, long long lo, long long hi) { return v >= lo && v <= hi; }
+
+[[noreturn]] void bad_record(const std::string& path, const char* section, std::size_t record,
+                             const std::string& what) {
+  throw InputError::in_file(path, fmt::format("section '{}'[{}]: {} (a binary T' from `mars "
+                                              "extend`, damaged? extend again)",
+                                              section, record, what));
+}
+
+// Every value of `values[first, end)` in [lo, hi].
+template <typename T>
+void check_range(const std::string& path, const char* name, std::span<const T> values,
+                 std::size_t first, std::size_t end, long long lo, long long hi) {
+  for (std::size_t i = first; i < end; ++i)
+    if (static_cast<long long>(values[i]) < lo || static_cast<long long>(values[i]) > hi)
+      bad_record(
+          path, name, i,
+          fmt::format("{} is out of range [{}, {}]", static_cast<long long>(values[i]), lo, hi));
+}
+
+// A span [begin, begin + count) inside a section of `size` elements.
+bool fits(long long begin, long long count, std::size_t size) {
+  return begin >= 0 && count >= 0 && begin + count <= static_cast<long long>(size);
+}
+
+// Reads the sections of a binary T' into it: the small ones now, the rest as views whose
+// blocks are checked (checksum, then every index they hold) on their first read.
 class Loader {
  public:
-  Loader(SectionReader& r, TransitionSystem& ts) : r_(r), ts_(ts) {}
+  Loader(SectionReader& r, TransitionSystem& ts, const std::shared_ptr<const StoredParts>& mapping)
+      : r_(r), ts_(ts), mapping_(mapping), path_(r.path()) {}
+
+  // A section checked by blocks with `values(all, first, end)` after each block's checksum,
+  // as a column.
+  template <typename T, typename Values>
+  void column(Column<T>& into, const char* name, std::uint64_t count, Values values) {
+    const auto [span, check] = r_.blocks<T>(name, count, 1, values);
+    into.view(span, check);
+  }
+  template <typename T>
+  void column(Column<T>& into, const char* name, std::uint64_t count = kAny) {
+    column(into, name, count, [](std::span<const T>, std::size_t, std::size_t) {});
+  }
+  // Values all in [lo, hi].
+  template <typename T>
+  void ranged(Column<T>& into, const char* name, std::uint64_t count, long long lo, long long hi) {
+    const std::string path = path_;
+    column(into, name, count,
+           [path, name, lo, hi](std::span<const T> all, std::size_t first, std::size_t end) {
+             check_range(path, name, all, first, end, lo, hi);
+           });
+  }
 
   void strings() {
-    const auto at = r_.whole<std::uint64_t>("string_at", SectionReader::kAnyCount);
-    const auto chars = r_.whole<char>("strings", SectionReader::kAnyCount);
-    if (at.empty() || at[0] != 0 || at.back() != chars.size())
-      r_.fail("section 'string_at': does not span the strings");
-    for (std::size_t i = 1; i < at.size(); ++i)
-      if (at[i] < at[i - 1]) r_.fail("section 'string_at': not increasing");
-    strings_.view(at, chars);
+    const std::uint64_t chars = r_.unchecked<char>("strings", kAny).size();
+    const std::string path = path_;
+    const auto [at, at_check] = r_.blocks<std::uint64_t>(
+        "string_at", kAny, 1,
+        [path, chars](std::span<const std::uint64_t> all, std::size_t first, std::size_t end) {
+          for (std::size_t i = first; i < end; ++i) {
+            // Against its neighbour as stored: that one's own block is checked before it is used.
+            const bool ok = all[i] <= chars && (i == 0 ? all[i] == 0 : all[i] >= all[i - 1]) &&
+                            (i + 1 != all.size() || all[i] == chars);
+            if (!ok) bad_record(path, "string_at", i, "does not span the strings in order");
+          }
+        });
+    if (at.empty()) r_.fail("section 'string_at': empty");
+    const auto [text, text_check] =
+        r_.blocks<char>("strings", kAny, 1, [](std::span<const char>, std::size_t, std::size_t) {});
+    strings_.view(at, text, at_check, text_check);
   }
 
   std::string text(i64 id, const char* where) const {
@@ -318,83 +366,128 @@ class Loader {
 
   void scalars() {
     std::size_t count = 0;
-    for_each_scalar(ts_, [&](const char*, auto&) { ++count; });
+    bool use_metric = false;
+    for_each_scalar(ts_, use_metric, [&](const char*, auto&) { ++count; });
     const auto values = r_.whole<i64>("scalars", count);
     std::size_t k = 0;
-    for_each_scalar(ts_,
+    for_each_scalar(ts_, use_metric,
                     [&](const char* name, auto& field) { read_scalar(name, values[k++], field); });
+    use_metric_ = use_metric;
     for_each_name_list(ts_, [&](const char* name, std::vector<std::string>& names) {
-      for (i32 id : r_.whole<i32>(name, SectionReader::kAnyCount)) names.push_back(text(id, name));
+      for (i32 id : r_.whole<i32>(name, kAny)) names.push_back(text(id, name));
     });
   }
 
-  void task() {
-    sas::Task& task = ts_.task;
-    const auto vars = r_.whole<i32>("variables", SectionReader::kAnyCount);
-    const auto value_names = r_.whole<i32>("value_names", SectionReader::kAnyCount);
-    if (vars.size() % kVariableInts != 0) r_.fail("section 'variables': not whole records");
-    std::size_t next_value = 0;
-    task.variables.resize(vars.size() / kVariableInts);
-    for (std::size_t v = 0; v < task.variables.size(); ++v) {
-      sas::Variable& var = task.variables[v];
-      var.name = text(vars[v * kVariableInts], "variables");
-      var.axiom_layer = vars[v * kVariableInts + 1];
-      const i32 domain = vars[v * kVariableInts + 2];
-      if (domain < 1 || static_cast<std::size_t>(domain) > value_names.size() - next_value)
-        r_.fail(fmt::format("section 'variables': variable {} has {} values", v, domain));
-      var.values.reserve(domain);
-      for (i32 d = 0; d < domain; ++d)
-        var.values.push_back(text(value_names[next_value++], "value_names"));
-    }
-    if (next_value != value_names.size()) r_.fail("section 'value_names': values left over");
+  // The task, as views into the file (reactive/tprime/task_view.h).
+  std::shared_ptr<const TaskSource> task() {
+    auto [shared, source] = with_mapping<TaskSource>(mapping_, path_);
+    TaskView& view = source->fill();
+    TaskArrays& a = view.fill_arrays();
+    view.fill_strings().view_of(strings_);
+    a.use_metric = use_metric_;
+    const std::string path = path_;
+    const long long strings = strings_.size();
+    const long long values = static_cast<long long>(r_.unchecked<i32>("value_names", kAny).size());
+    const TaskView* v = &view;
 
-    const auto ops = r_.whole<i32>("operators", SectionReader::kAnyCount);
-    Cursor pre(r_, "preconditions"), effects(r_, "effects"), conditions(r_, "conditions"),
-        static_true(r_, "op_static_true"), static_false(r_, "op_static_false");
-    if (ops.size() % kOperatorInts != 0) r_.fail("section 'operators': not whole records");
-    task.operators.resize(ops.size() / kOperatorInts);
-    for (std::size_t o = 0; o < task.operators.size(); ++o) {
-      const i32* rec = ops.data() + o * kOperatorInts;
-      sas::Operator& op = task.operators[o];
-      op.name = text(rec[0], "operators");
-      op.cost = rec[1];
-      if (op.cost < 0)
-        r_.fail(fmt::format("section 'operators': operator {} costs {}", o, op.cost));
-      facts(pre, rec[2], op.preconditions, true);
-      const auto effect_records = effects.take(rec[3], kEffectInts);
-      op.effects.resize(rec[3]);
-      for (i32 e = 0; e < rec[3]; ++e) {
-        sas::Effect& effect = op.effects[e];
-        effect.var = effect_records[e * kEffectInts];
-        effect.value = effect_records[e * kEffectInts + 1];
-        check_fact({effect.var, effect.value}, "effects");
-        facts(conditions, effect_records[e * kEffectInts + 2], effect.conditions, false);
-      }
-      indices(static_true, rec[4], task.static_atoms.size(), op.static_true);
-      indices(static_false, rec[5], task.static_false_atoms.size(), op.static_false);
-    }
-    for (const Cursor* c : {&pre, &effects, &conditions, &static_true, &static_false}) c->finish();
-
-    Cursor mutex(r_, "mutex_facts");
-    for (i32 size : r_.whole<i32>("mutex_sizes", SectionReader::kAnyCount)) {
-      task.mutex_groups.emplace_back();
-      facts(mutex, size, task.mutex_groups.back().facts, false);
-    }
-    mutex.finish();
-    const auto init = r_.whole<i32>("initial_state", task.variables.size());
-    task.initial_state.assign(init.begin(), init.end());
-    for (int v = 0; v < task.num_variables(); ++v)
-      check_fact({v, task.initial_state[v]}, "initial_state");
-    Cursor goal(r_, "goal");
-    facts(goal, static_cast<i64>(goal.size() / 2), task.goal, true);
-    goal.finish();
+    column(a.variables, "variables", kAny,
+           [path, strings, values](std::span<const VariableRecord> all, std::size_t first,
+                                   std::size_t end) {
+             for (std::size_t i = first; i < end; ++i) {
+               const VariableRecord& x = all[i];
+               if (!in(x.name, 0, strings - 1) || !in(x.domain, 1, 1 << 30) ||
+                   !fits(x.value_begin, x.domain, static_cast<std::size_t>(values)))
+                 bad_record(path, "variables", i, "a name or values out of range");
+             }
+           });
+    const long long vars = static_cast<long long>(a.variables.size());
+    // A fact (var, value) of the task.
+    auto fact_ok = [v, vars](const sas::Fact& f) {
+      return in(f.var, 0, vars - 1) && in(f.value, 0, v->domain_size(f.var) - 1);
+    };
+    auto sorted_facts = [path, fact_ok](const char* name, std::span<const sas::Fact> all,
+                                        std::size_t first, std::size_t end) {
+      for (std::size_t i = first; i < end; ++i)
+        if (!fact_ok(all[i]) || (i > 0 && all[i].var <= all[i - 1].var))
+          bad_record(path, name, i, "a fact out of range or out of order");
+    };
+    ranged(a.value_names, "value_names", kAny, 0, strings - 1);
+    for (auto [list, name] : {std::pair{&a.static_atoms, "static_atoms"},
+                              {&a.static_false_atoms, "static_false"},
+                              {&a.static_predicates, "static_preds"},
+                              {&a.irrelevant_atoms, "irrelevant"}})
+      ranged(*list, name, kAny, 0, strings - 1);
+    // The operators' own arrays: their checksums here, what they hold with their operators.
+    column(a.preconditions, "preconditions");
+    column(a.effects, "effects");
+    column(a.conditions, "conditions");
+    column(a.op_static_true, "op_static_true");
+    column(a.op_static_false, "op_static_false");
+    column(a.operator_heads, "operator_heads", kAny,
+           [path, strings](std::span<const OperatorHead> all, std::size_t first, std::size_t end) {
+             for (std::size_t o = first; o < end; ++o)
+               if (!in(all[o].name, 0, strings - 1) || all[o].cost < 0)
+                 bad_record(path, "operator_heads", o, "a name or cost out of range");
+           });
+    column(
+        a.operators, "operators", a.operator_heads.size(),
+        [path, fact_ok, a = &a](std::span<const OperatorRecord> all, std::size_t first,
+                                std::size_t end) {
+          for (std::size_t o = first; o < end; ++o) {
+            const OperatorRecord& r = all[o];
+            auto bad = [&](const char* what) { bad_record(path, "operators", o, what); };
+            if (!fits(r.pre_begin, r.pre_count, a->preconditions.size()) ||
+                !fits(r.eff_begin, r.eff_count, a->effects.size()) ||
+                !fits(r.st_begin, r.st_count, a->op_static_true.size()) ||
+                !fits(r.sf_begin, r.sf_count, a->op_static_false.size()))
+              bad("its preconditions, effects or static atoms lie outside their sections");
+            const auto pre = a->preconditions.range(r.pre_begin, r.pre_begin + r.pre_count);
+            for (std::size_t k = 0; k < pre.size(); ++k)
+              if (!fact_ok(pre[k]) || (k > 0 && pre[k].var <= pre[k - 1].var))
+                bad("a precondition out of range or out of order");
+            for (const EffectRecord& e : a->effects.range(r.eff_begin, r.eff_begin + r.eff_count)) {
+              if (!fact_ok({e.var, e.value}) ||
+                  !fits(e.cond_begin, e.cond_count, a->conditions.size()))
+                bad("an effect out of range");
+              for (const sas::Fact& c :
+                   a->conditions.range(e.cond_begin, e.cond_begin + e.cond_count))
+                if (!fact_ok(c)) bad("an effect condition out of range");
+            }
+            for (i32 s : a->op_static_true.range(r.st_begin, r.st_begin + r.st_count))
+              if (!in(s, 0, static_cast<long long>(a->static_atoms.size()) - 1))
+                bad("a static atom out of range");
+            for (i32 s : a->op_static_false.range(r.sf_begin, r.sf_begin + r.sf_count))
+              if (!in(s, 0, static_cast<long long>(a->static_false_atoms.size()) - 1))
+                bad("a static atom out of range");
+          }
+        });
+    column(a.goal, "goal", kAny,
+           [sorted_facts](std::span<const sas::Fact> all, std::size_t first, std::size_t end) {
+             sorted_facts("goal", all, first, end);
+           });
+    column(a.initial_state, "initial_state", static_cast<std::uint64_t>(vars),
+           [path, v](std::span<const i32> all, std::size_t first, std::size_t end) {
+             for (std::size_t i = first; i < end; ++i)
+               if (!in(all[i], 0, v->domain_size(static_cast<int>(i)) - 1))
+                 bad_record(path, "initial_state", i, "not a value of its variable");
+           });
+    ranged(a.mutex_sizes, "mutex_sizes", kAny, 0, 1 << 30);
+    column(a.mutex_facts, "mutex_facts", kAny,
+           [path, fact_ok](std::span<const sas::Fact> all, std::size_t first, std::size_t end) {
+             for (std::size_t i = first; i < end; ++i)
+               if (!fact_ok(all[i])) bad_record(path, "mutex_facts", i, "a fact out of range");
+           });
+    source->filled();
+    view_ = v;
+    return shared;
   }
 
   void plan() {
-    const sas::Task& task = ts_.task;
-    const auto plan = r_.whole<i32>("plan", SectionReader::kAnyCount);
+    const TaskView& task = *view_;
+    const long long ops = task.num_operators();
+    const auto plan = r_.whole<i32>("plan", kAny);
     for (i32 op : plan)
-      if (op < 0 || op >= task.num_operators()) r_.fail("section 'plan': operator out of range");
+      if (!in(op, 0, ops - 1)) r_.fail("section 'plan': operator out of range");
     ts_.plan.operators.assign(plan.begin(), plan.end());
     const std::uint64_t n = plan.size();
     const std::uint64_t count = r_.header().num_states;
@@ -403,22 +496,36 @@ class Loader {
       if (id < 0 || static_cast<std::uint64_t>(id) >= count)
         r_.fail("section 'plan_states': a state id is out of range");
     ts_.plan_state_ids.assign(plan_states.begin(), plan_states.end());
+    // Costs are sums, not indices: their section's checksum vouches for them (reading the
+    // plan's operators here would check a block of operators per step at every load).
     const auto suffix = r_.whole<i64>("suffix_cost", n + 1);
-    long long cost = 0;
-    for (std::size_t i = n + 1; i-- > 0;) {
-      if (i < n) cost += task.operators[plan[i]].cost;
-      if (suffix[i] != cost) r_.fail("section 'suffix_cost': not the plan's costs");
-    }
+    for (std::size_t i = 0; i <= n; ++i)
+      if ((i < n && suffix[i] < suffix[i + 1]) || suffix[n] != 0)
+        r_.fail("section 'suffix_cost': not the costs of the plan's suffixes");
     ts_.suffix_cost.assign(suffix.begin(), suffix.end());
-    if (ts_.plan.cost != cost) r_.fail("section 'scalars': plan_cost is not the plan's cost");
+    if (ts_.plan.cost != suffix[0]) r_.fail("section 'scalars': plan_cost is not the plan's cost");
 
     const auto sizes = r_.whole<i32>("kernel_sizes", n + 1);
-    Cursor kernel_facts(r_, "kernel_facts");
+    const auto facts = r_.whole<sas::Fact>("kernel_facts", kAny);
     ts_.kernels.resize(n + 1);
-    for (std::size_t i = 0; i <= n; ++i) facts(kernel_facts, sizes[i], ts_.kernels[i], true);
-    kernel_facts.finish();
+    std::size_t at = 0;
+    const long long vars = task.num_variables();
+    for (std::size_t i = 0; i <= n; ++i) {
+      if (!fits(static_cast<long long>(at), sizes[i], facts.size()))
+        r_.fail("section 'kernel_facts': shorter than the kernels' sizes say");
+      PartialState& kernel = ts_.kernels[i];
+      kernel.assign(facts.begin() + static_cast<std::ptrdiff_t>(at),
+                    facts.begin() + static_cast<std::ptrdiff_t>(at + sizes[i]));
+      at += static_cast<std::size_t>(sizes[i]);
+      for (std::size_t k = 0; k < kernel.size(); ++k)
+        if (!in(kernel[k].var, 0, vars - 1) ||
+            !in(kernel[k].value, 0, task.domain_size(kernel[k].var) - 1) ||
+            (k > 0 && kernel[k].var <= kernel[k - 1].var))
+          r_.fail("section 'kernel_facts': a fact out of range or out of order");
+    }
+    if (at != facts.size()) r_.fail("section 'kernel_facts': values left over");
 
-    const auto steps = r_.whole<i32>("figure_steps", SectionReader::kAnyCount);
+    const auto steps = r_.whole<i32>("figure_steps", kAny);
     if (steps.size() % kStepInts != 0 || steps.size() / kStepInts > n)
       r_.fail("section 'figure_steps': not one record per plan step");
     for (std::size_t s = 0; s < steps.size(); s += kStepInts) {
@@ -427,148 +534,147 @@ class Loader {
       };
       ts_.figures.steps.push_back({counts(s), counts(s + 5)});
     }
-    const auto agent_ops = r_.whole<i32>("agent_ops", SectionReader::kAnyCount);
-    for (std::size_t k = 0; k < agent_ops.size(); ++k)
-      if (agent_ops[k] < 0 || agent_ops[k] >= task.num_operators() ||
-          (k > 0 && agent_ops[k] <= agent_ops[k - 1]))
-        r_.fail("section 'agent_ops': not increasing operators");
-    ts_.agent_ops.emplace(agent_ops.begin(), agent_ops.end());
+    ranged(ts_.agent_mask, "agent_mask", static_cast<std::uint64_t>(ops), 0, 1);
   }
 
   // The observation reader's tables, read in place.
-  std::shared_ptr<const AtomIndex> atom_index(const std::shared_ptr<const StoredParts>& owner) {
-    const sas::Task& task = ts_.task;
-    auto index = std::make_shared<AtomIndex>();
-    index->strings.view(strings_.offsets(), strings_.chars());
-    const auto any = SectionReader::kAnyCount;
-    const auto raw = r_.whole<i32>("atom_entries", any);
-    if (raw.size() % 4 != 0) r_.fail("section 'atom_entries': not whole records");
-    const std::span<const AtomIndex::Entry> entries(
-        reinterpret_cast<const AtomIndex::Entry*>(raw.data()), raw.size() / 4);
-    const long long vars = task.num_variables();
-    const long long statics = static_cast<long long>(task.static_atoms.size());
-    const long long predicates = static_cast<long long>(task.static_predicates.size());
-    for (const AtomIndex::Entry& e : entries) {
-      bool fits = e.key >= 0 && e.key < strings_.size();
-      switch (static_cast<AtomIndex::Kind>(e.kind)) {
-        case AtomIndex::Kind::Value:
-          fits =
-              fits && e.a >= 0 && e.a < vars && e.b >= 0 && e.b < task.variables[e.a].domain_size();
-          break;
-        case AtomIndex::Kind::StaticAtom:
-          fits = fits && in(e.a, 0, statics - 1) && in(e.b, -1, predicates - 1);
-          break;
-        case AtomIndex::Kind::StaticFalse:
-          fits = fits && in(e.a, 0, static_cast<long long>(task.static_false_atoms.size()) - 1);
-          break;
-        case AtomIndex::Kind::Irrelevant:
-          fits = fits && in(e.a, 0, static_cast<long long>(task.irrelevant_atoms.size()) - 1);
-          break;
-        case AtomIndex::Kind::StaticPredicate:
-          fits = fits && in(e.a, 0, predicates - 1);
-          break;
-        default:
-          fits = false;
-      }
-      if (!fits) r_.fail("section 'atom_entries': an entry out of range");
-    }
-    index->entries.view(entries);
-    const auto atom_vars =
-        r_.whole<i32>("atom_vars", static_cast<std::uint64_t>(vars) * kAtomVarInts);
-    std::vector<i32> default_value, var_predicate, var_atom;
-    for (long long v = 0; v < vars; ++v) {
-      const i32* rec = atom_vars.data() + v * kAtomVarInts;
-      if (!in(rec[0], -1, task.variables[v].domain_size() - 1) || !in(rec[1], -1, predicates - 1) ||
-          !in(rec[2], rec[1] >= 0 ? 0 : -1, strings_.size() - 1))
-        r_.fail("section 'atom_vars': a value out of range");
-      default_value.push_back(rec[0]);
-      var_predicate.push_back(rec[1]);
-      var_atom.push_back(rec[2]);
-    }
-    const auto atom_statics =
-        r_.whole<i32>("atom_statics", static_cast<std::uint64_t>(statics) * kAtomStaticInts);
-    std::vector<i32> text_of, index_of, predicate_of;
-    for (long long i = 0; i < statics; ++i) {
-      const i32* rec = atom_statics.data() + i * kAtomStaticInts;
-      if (!in(rec[0], 0, strings_.size() - 1) || !in(rec[1], -1, statics - 1) ||
-          !in(rec[2], -1, predicates - 1))
-        r_.fail("section 'atom_statics': a value out of range");
-      text_of.push_back(rec[0]);
-      index_of.push_back(rec[1]);
-      predicate_of.push_back(rec[2]);
-    }
-    index->default_value.assign(std::move(default_value));
-    index->static_var_predicate.assign(std::move(var_predicate));
-    index->static_var_atom.assign(std::move(var_atom));
-    index->static_atom_text.assign(std::move(text_of));
-    index->static_atom_index.assign(std::move(index_of));
-    index->static_atom_predicate.assign(std::move(predicate_of));
-    index->predicate_has_atoms.view(
-        r_.whole<i32>("atom_predicates", static_cast<std::uint64_t>(predicates)));
-    // Its views point into the mapping: the index and the mapping live and go together (the
-    // aliasing constructor alone would own the mapping and leak the index).
-    struct WithMapping {
-      std::shared_ptr<const StoredParts> mapping;
-      AtomIndex index;
-    };
-    auto both = std::make_shared<WithMapping>(WithMapping{owner, std::move(*index)});
-    return std::shared_ptr<const AtomIndex>(both, &both->index);
+  std::shared_ptr<const AtomIndex> atom_index() {
+    const TaskView* task = view_;
+    auto [shared, index] = with_mapping<AtomIndex>(mapping_);
+    index->strings.view_of(strings_);
+    const std::string path = path_;
+    const long long strings = strings_.size();
+    const long long vars = task->num_variables();
+    const long long statics = task->num_static_atoms();
+    const long long falses = task->num_static_false_atoms();
+    const long long irrelevant = task->num_irrelevant_atoms();
+    const long long predicates = task->num_static_predicates();
+    column(index->entries, "atom_entries", kAny,
+           [=](std::span<const AtomIndex::Entry> all, std::size_t first, std::size_t end) {
+             for (std::size_t i = first; i < end; ++i) {
+               const AtomIndex::Entry& e = all[i];
+               bool ok = in(e.key, 0, strings - 1);
+               switch (static_cast<AtomIndex::Kind>(e.kind)) {
+                 case AtomIndex::Kind::Value:
+                   ok = ok && in(e.a, 0, vars - 1) && in(e.b, 0, task->domain_size(e.a) - 1);
+                   break;
+                 case AtomIndex::Kind::StaticAtom:
+                   ok = ok && in(e.a, 0, statics - 1) && in(e.b, -1, predicates - 1);
+                   break;
+                 case AtomIndex::Kind::StaticFalse:
+                   ok = ok && in(e.a, 0, falses - 1);
+                   break;
+                 case AtomIndex::Kind::Irrelevant:
+                   ok = ok && in(e.a, 0, irrelevant - 1);
+                   break;
+                 case AtomIndex::Kind::StaticPredicate:
+                   ok = ok && in(e.a, 0, predicates - 1);
+                   break;
+                 default:
+                   ok = false;
+               }
+               if (!ok) bad_record(path, "atom_entries", i, "an entry out of range");
+             }
+           });
+    const auto per_var = static_cast<std::uint64_t>(vars);
+    column(index->default_value, "atom_default", per_var,
+           [path, task](std::span<const i32> all, std::size_t first, std::size_t end) {
+             for (std::size_t i = first; i < end; ++i)
+               if (!in(all[i], -1, task->domain_size(static_cast<int>(i)) - 1))
+                 bad_record(path, "atom_default", i, "not a value of its variable");
+           });
+    ranged(index->static_var_predicate, "atom_var_pred", per_var, -1, predicates - 1);
+    ranged(index->static_var_atom, "atom_var_atom", per_var, -1, strings - 1);
+    const auto per_static = static_cast<std::uint64_t>(statics);
+    ranged(index->static_atom_text, "atom_st_text", per_static, 0, strings - 1);
+    ranged(index->static_atom_index, "atom_st_index", per_static, -1, statics - 1);
+    ranged(index->static_atom_predicate, "atom_st_pred", per_static, -1, predicates - 1);
+    ranged(index->predicate_has_atoms, "atom_predicates", static_cast<std::uint64_t>(predicates), 0,
+           1);
+    return shared;
   }
+
+  // The successor generator, walked in place (reactive/tprime/match_tree.h).
+  std::shared_ptr<const MatchTree> successors() {
+    const TaskView* task = view_;
+    const long long ops = task->num_operators();
+    return match_tree("succ_nodes", "succ_children", "succ_operators", ops);
+  }
+
+  // A tree of `items` below `item_count`, each node checked when first read: its variable,
+  // its items' range, its children (after it, within the children of its variable's values).
+  std::shared_ptr<const MatchTree> match_tree(const char* nodes_name, const char* children_name,
+                                              const char* items_name, long long item_count) {
+    const TaskView* task = view_;
+    const std::string path = path_;
+    Column<i32> nodes, children, items;
+    ranged(items, items_name, kAny, 0, item_count - 1);
+    column(children, children_name);
+    const long long node_ints = static_cast<long long>(r_.unchecked<i32>(nodes_name, kAny).size());
+    if (node_ints % MatchTree::kNodeInts != 0)
+      r_.fail(fmt::format("section '{}': not whole nodes", nodes_name));
+    const long long count = node_ints / MatchTree::kNodeInts;
+    const long long vars = task->num_variables();
+    const auto item_size = static_cast<long long>(items.size());
+    auto [shared, tree] = with_mapping<MatchTree>(mapping_);
+    // A node's children are read through the tree's own column (and its block checks).
+    // Nodes are records of kNodeInts: checked by blocks of whole nodes.
+    const auto [node_span, node_check] = r_.blocks<i32>(
+        nodes_name, static_cast<std::uint64_t>(count), MatchTree::kNodeInts,
+        [=](std::span<const i32> all, std::size_t first, std::size_t end) {
+          for (std::size_t node = first; node < end; ++node) {
+            const i32* n = all.data() + node * MatchTree::kNodeInts;
+            const long long i = static_cast<long long>(node);
+            auto after = [&](long long child) {
+              return child == -1 || in(child, i + 1, count - 1);
+            };
+            bool ok = in(n[0], -1, vars - 1) && n[1] >= 0 && n[1] <= n[2] && n[2] <= item_size;
+            if (ok && n[0] >= 0) {
+              const long long domain = task->domain_size(n[0]);
+              ok = fits(n[3], domain, tree->children_size()) && after(n[4]);
+              for (long long c = 0; ok && c < domain; ++c)
+                ok = after(tree->child(static_cast<std::size_t>(n[3] + c)));
+            }
+            if (!ok) bad_record(path, nodes_name, node, "a node out of range");
+          }
+        });
+    nodes.view(node_span, node_check);
+    *tree = MatchTree(std::move(nodes), std::move(children), std::move(items));
+    return shared;
+  }
+
+  std::shared_ptr<const TeamArrays> team() {
+    const TaskView* task = view_;
+    auto [shared, team] = with_mapping<TeamArrays>(mapping_);
+    const long long agents = static_cast<long long>(ts_.options.team.size());
+    ranged(team->owner, "team_owner", static_cast<std::uint64_t>(task->num_operators()), -1,
+           agents - 1);
+    ranged(team->touched, "team_touched", kAny, 0, agents - 1);
+    ranged(team->achievers, "team_achievers", kAny, 0, agents - 1);
+    offsets(team->touched_at, "team_touched_at", static_cast<std::uint64_t>(task->num_variables()),
+            team->touched.size());
+    offsets(team->achievers_at, "team_achiev_at", task->goal().size(), team->achievers.size());
+    return shared;
+  }
+
+  // lists + 1 offsets from 0 to `items`, never decreasing.
+  void offsets(Column<i64>& into, const char* name, std::uint64_t lists, std::size_t items) {
+    const std::string path = path_;
+    column(into, name, lists + 1,
+           [path, name, items](std::span<const i64> all, std::size_t first, std::size_t end) {
+             for (std::size_t i = first; i < end; ++i) {
+               const bool ok = in(all[i], 0, static_cast<long long>(items)) &&
+                               (i == 0 ? all[i] == 0 : all[i] >= all[i - 1]) &&
+                               (i + 1 != all.size() || all[i] == static_cast<long long>(items));
+               if (!ok) bad_record(path, name, i, "offsets out of order");
+             }
+           });
+  }
+
+  const TaskView& view() const { return *view_; }
+  const std::string& path() const { return path_; }
 
  private:
-  // Reads consecutive records of one section.
-  class Cursor {
-   public:
-    Cursor(const SectionReader& r, const char* name)
-        : r_(r), name_(name), values_(r.whole<i32>(name, SectionReader::kAnyCount)) {}
-    std::span<const i32> take(i64 records, int ints) {
-      const std::size_t want = static_cast<std::size_t>(records) * static_cast<std::size_t>(ints);
-      if (records < 0 || want > values_.size() - at_)
-        r_.fail(fmt::format("section '{}': shorter than its records say", name_));
-      const auto out = values_.subspan(at_, want);
-      at_ += want;
-      return out;
-    }
-    std::size_t size() const { return values_.size(); }
-    void finish() const {
-      if (at_ != values_.size()) r_.fail(fmt::format("section '{}': values left over", name_));
-    }
-
-   private:
-    const SectionReader& r_;
-    const char* name_;
-    std::span<const i32> values_;
-    std::size_t at_ = 0;
-  };
-
-  static bool in(long long v, long long lo, long long hi) { return v >= lo && v <= hi; }
-
-  void check_fact(const sas::Fact& f, const char* where) const {
-    const sas::Task& task = ts_.task;
-    if (f.var < 0 || f.var >= task.num_variables() || f.value < 0 ||
-        f.value >= task.variables[f.var].domain_size())
-      r_.fail(fmt::format("section '{}': fact ({}, {}) out of range", where, f.var, f.value));
-  }
-
-  // `count` facts; `sorted`: by variable, one per variable (preconditions, goal, kernels).
-  void facts(Cursor& c, i64 count, std::vector<sas::Fact>& out, bool sorted) const {
-    const auto values = c.take(count, 2);
-    out.resize(static_cast<std::size_t>(count));
-    for (i64 k = 0; k < count; ++k) {
-      out[k] = {values[2 * k], values[2 * k + 1]};
-      check_fact(out[k], "facts");
-      if (sorted && k > 0 && out[k].var <= out[k - 1].var)
-        r_.fail("facts not sorted by variable, one per variable");
-    }
-  }
-
-  void indices(Cursor& c, i64 count, std::size_t size, std::vector<int>& out) const {
-    const auto values = c.take(count, 1);
-    for (i32 v : values)
-      if (v < 0 || static_cast<std::size_t>(v) >= size) r_.fail("a static atom out of range");
-    out.assign(values.begin(), values.end());
-  }
-
   void read_scalar(const char* name, i64 v, bool& field) const {
     if (v != 0 && v != 1) bad_scalar(name, v);
     field = v == 1;
@@ -603,28 +709,19 @@ class Loader {
 
   SectionReader& r_;
   TransitionSystem& ts_;
+  std::shared_ptr<const StoredParts> mapping_;
+  std::string path_;
   StringTable strings_;
+  bool use_metric_ = false;
+  const TaskView* view_ = nullptr;
 };
 
 // The hash table's size: a power of two above the state count (the registry's invariant).
 std::uint64_t table_size(const SectionReader& r, std::uint64_t count) {
-  const std::uint64_t size =
-      r.unchecked<planner::StateId>("state_table", SectionReader::kAnyCount).size();
+  const std::uint64_t size = r.unchecked<planner::StateId>("state_table", kAny).size();
   if (size <= count || (size & (size - 1)) != 0)
     r.fail("section 'state_table': its size is not a power of two above the state count");
   return size;
-}
-
-// Every value of `values[first, end)` in [lo, hi].
-template <typename T>
-void check_range(const std::string& path, const char* name, std::span<const T> values,
-                 std::size_t first, std::size_t end, long long lo, long long hi) {
-  for (std::size_t i = first; i < end; ++i)
-    if (static_cast<long long>(values[i]) < lo || static_cast<long long>(values[i]) > hi)
-      throw InputError::in_file(
-          path, fmt::format("section '{}'[{}]: {} is out of range [{}, {}] (a binary T' from "
-                            "`mars extend`, damaged? extend again)",
-                            name, i, static_cast<long long>(values[i]), lo, hi));
 }
 
 }  // namespace
@@ -637,16 +734,18 @@ TransitionSystem read_ts_binary(const std::string& path) {
   TransitionSystem ts;
   ts.stored = parts;
 
-  Loader load(r, ts);
+  Loader load(r, ts, parts);
   load.strings();
   load.scalars();
-  load.task();
+  ts.task_source = load.task();
   load.plan();
-  ts.atom_index = load.atom_index(parts);
+  ts.atom_index = load.atom_index();
+  ts.successor_tree = load.successors();
+  ts.team_arrays = load.team();
 
-  const sas::Task& task = ts.task;
-  std::vector<int> sizes;
-  for (const sas::Variable& v : task.variables) sizes.push_back(v.domain_size());
+  const TaskView& task = load.view();
+  std::vector<int> sizes(task.num_variables());
+  for (int v = 0; v < task.num_variables(); ++v) sizes[v] = task.domain_size(v);
   ts.packer = std::make_unique<planner::IntPacker>(sizes);
   const std::uint64_t count = header.num_states;
   const std::uint64_t words = static_cast<std::uint64_t>(ts.packer->num_words());
@@ -688,33 +787,22 @@ TransitionSystem read_ts_binary(const std::string& path) {
 
   const long long edges = static_cast<long long>(header.num_transitions);
   const long long ops = task.num_operators();
-  const auto out_begin = r.blocks<long long>(
-      "out_begin", count + 1, 1,
-      [path, edges](std::span<const long long> all, std::size_t first, std::size_t end) {
-        check_range(path, "out_begin", all, first, end, 0, edges);
-        for (std::size_t s = first + 1; s < end; ++s)
-          if (all[s] < all[s - 1])
-            throw InputError::in_file(path,
-                                      "section 'out_begin': not increasing (a binary T' "
-                                      "from `mars extend`, damaged? extend again)");
-        if ((first == 0 && all[0] != 0) || (end == all.size() && all[end - 1] != edges))
-          throw InputError::in_file(path, "section 'out_begin': does not span the transitions");
-      });
-  ts.out_begin.view(out_begin.first, out_begin.second);
-  auto lazy_column = [&](const char* name, auto& column, std::uint64_t size, long long lo,
-                         long long hi) {
-    using T = typename std::decay_t<decltype(column)>::value_type;
-    const auto values = r.blocks<T>(
-        name, size, 1,
-        [path, name, lo, hi](std::span<const T> all, std::size_t first, std::size_t end) {
-          check_range(path, name, all, first, end, lo, hi);
-        });
-    column.view(values.first, values.second);
-  };
-  lazy_column("edge_to", ts.edge_to, static_cast<std::uint64_t>(edges), 0, last_id);
-  lazy_column("edge_op", ts.edge_op, static_cast<std::uint64_t>(edges), 0, ops - 1);
+  load.column(ts.out_begin, "out_begin", count + 1,
+              [path, edges](std::span<const long long> all, std::size_t first, std::size_t end) {
+                check_range(path, "out_begin", all, first, end, 0, edges);
+                for (std::size_t s = first + 1; s < end; ++s)
+                  if (all[s] < all[s - 1])
+                    throw InputError::in_file(path,
+                                              "section 'out_begin': not increasing (a binary T' "
+                                              "from `mars extend`, damaged? extend again)");
+                if ((first == 0 && all[0] != 0) || (end == all.size() && all[end - 1] != edges))
+                  throw InputError::in_file(path,
+                                            "section 'out_begin': does not span the transitions");
+              });
+  load.ranged(ts.edge_to, "edge_to", static_cast<std::uint64_t>(edges), 0, last_id);
+  load.ranged(ts.edge_op, "edge_op", static_cast<std::uint64_t>(edges), 0, ops - 1);
   for_each_state_field(ts, [&](const char* name, auto& column, long long lo, long long hi) {
-    lazy_column(name, column, count, lo, hi);
+    load.ranged(column, name, count, lo, hi);
   });
   return ts;
 }

@@ -16,7 +16,8 @@
 
 namespace mars::reactive {
 
-inline constexpr int kTsBinaryVersion = 3;  // 2: arrays and a string table; 3: failure-model seeds
+// 2: arrays and a string table; 3: failure-model seeds; 4: the task read in place, indexes.
+inline constexpr int kTsBinaryVersion = 4;
 
 // The whole file's bytes.
 std::string ts_to_binary(const TransitionSystem& ts);

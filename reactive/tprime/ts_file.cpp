@@ -184,7 +184,7 @@ TransitionSystem read_ts_json_text(const std::string& text, const std::string& p
   } catch (const JsonKeyError& e) {
     throw locate_json_error(e, text);
   }
-  const sas::Task& task = ts.task;
+  const sas::Task& task = ts.task();
   const int vars = task.num_variables();
   const long long count = j["num_states"].get<long long>();
 

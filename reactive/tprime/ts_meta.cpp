@@ -134,7 +134,7 @@ json ts_summary_to_json(const TransitionSystem& ts) {
                 {"memory_limit_hit", f.memory_limit_hit},
                 {"seconds", f.seconds}}},
               {"plan", {{"operators", ts.plan.operators}, {"cost", ts.plan.cost}}},
-              {"num_variables", ts.task.num_variables()},
+              {"num_variables", ts.task().num_variables()},
               {"num_states", ts.num_states()}};
   if (f.failures.model) out["figures"]["failures"] = failures_to_json(f.failures);
   return out;
@@ -153,7 +153,7 @@ json ts_meta_to_json(const TransitionSystem& ts) {
   json out = ts_summary_to_json(ts);
   out["plan_states"] = ts.plan_state_ids;
   out["kernels"] = std::move(kernels);
-  out["task"] = sas::task_to_json(ts.task);
+  out["task"] = sas::task_to_json(ts.task());
   out["source"] = sas::pddl_text_to_source(ts.pddl);
   out["seed_labels"] = ts.seed_labels;
   return out;
@@ -161,8 +161,8 @@ json ts_meta_to_json(const TransitionSystem& ts) {
 
 void ts_meta_from_json(const json& j, const JsonReader& in, TransitionSystem& ts) {
   in.object(j, "");
-  ts.task = sas::task_from_json(in.member(j, "task", ""), in.file(), "task");
-  const sas::Task& task = ts.task;
+  ts.set_task(sas::task_from_json(in.member(j, "task", ""), in.file(), "task"));
+  const sas::Task& task = ts.task();
   const long long ops = task.num_operators();
 
   const json& options = in.object(in.member(j, "options", ""), "options");

@@ -18,7 +18,7 @@ namespace {
 std::set<int> recovery_variables(const TransitionSystem& ts, int id) {
   std::set<int> vars;
   for (int s = id; ts.next_op[s] >= 0; s = ts.next_state[s]) {
-    const sas::Operator& op = ts.task.operators[ts.next_op[s]];
+    const sas::Operator& op = ts.task().operators[ts.next_op[s]];
     for (const sas::Fact& f : op.preconditions) vars.insert(f.var);
     for (const sas::Effect& e : op.effects) {
       vars.insert(e.var);
@@ -50,16 +50,16 @@ int check_moved_on_seeds(const TransitionSystem& ts, int at_most) {
     const std::vector<int> seed = ts.state(id);
     std::set<int> vars = recovery_variables(ts, id);
     for (const sas::Fact& f : ts.kernels[ts.rejoin_step[id]]) vars.insert(f.var);
-    for (int op = 0; op < ts.task.num_operators(); ++op) {
-      if (touches(ts.task.operators[op], vars) || !planner::is_applicable(ts.task, seed, op))
+    for (int op = 0; op < ts.task().num_operators(); ++op) {
+      if (touches(ts.task().operators[op], vars) || !planner::is_applicable(ts.task(), seed, op))
         continue;
-      const std::vector<int> moved = planner::successor(ts.task, seed, op);
+      const std::vector<int> moved = planner::successor(ts.task(), seed, op);
       if (moved == seed || ts.find(moved) >= 0) continue;
       RepairQuery query;
       query.observation =
-          ctx.observations().read(test::observed(test::fluent_atoms(ts.task, moved)), "s.json");
+          ctx.observations().read(test::observed(test::fluent_atoms(ts.task(), moved)), "s.json");
       if (query.observation.outside() || query.observation.state != moved) continue;
-      INFO("T' state " << id << " changed by " << ts.task.operators[op].name);
+      INFO("T' state " << id << " changed by " << ts.task().operators[op].name);
       const RepairAnswer answer = repair(ctx, query);
       CHECK(answer.status == RepairStatus::Repaired);
       CHECK(answer.adapted_from >= 0);

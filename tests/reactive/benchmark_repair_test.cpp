@@ -19,10 +19,10 @@ bool reaches_goal(const TransitionSystem& ts, std::vector<int> state, const Repa
   std::vector<int> ops = a.recovery;
   for (int i = a.resume_step; i < ts.plan_length(); ++i) ops.push_back(ts.plan.operators[i]);
   for (int op : ops) {
-    if (!planner::is_applicable(ts.task, state, op)) return false;
-    state = planner::successor(ts.task, state, op);
+    if (!planner::is_applicable(ts.task(), state, op)) return false;
+    state = planner::successor(ts.task(), state, op);
   }
-  return planner::satisfies_goal(ts.task, state);
+  return planner::satisfies_goal(ts.task(), state);
 }
 
 }  // namespace
@@ -56,14 +56,14 @@ TEST_CASE("recoveries on benchmark plans reach the goal", "[reactive][benchmarks
       const int i = static_cast<int>(rng() % n);
       RepairQuery query;
       query.observation = observation_of_state(ts.state(ts.plan_state_ids[i]));
-      const sas::Operator& op = ts.task.operators[ts.plan.operators[i]];
+      const sas::Operator& op = ts.task().operators[ts.plan.operators[i]];
       for (int c = 0; c < changes; ++c) {
         // The first change on a precondition variable of a_{i+1} (the paper's exogenous
         // events), the second anywhere.
         const int var = c == 0 && !op.preconditions.empty()
                             ? op.preconditions[rng() % op.preconditions.size()].var
-                            : static_cast<int>(rng() % ts.task.num_variables());
-        const int size = ts.task.variables[var].domain_size();
+                            : static_cast<int>(rng() % ts.task().num_variables());
+        const int size = ts.task().variables[var].domain_size();
         if (size < 2) continue;
         query.observation.state[var] =
             (query.observation.state[var] + 1 + static_cast<int>(rng() % (size - 1))) % size;

@@ -71,7 +71,7 @@ TEST_CASE("the Mars model's storm seeds the paper's blocked path, and T' repairs
   const TransitionSystem ts = extend(planned->task, planned->plan, options, planned->pddl);
 
   // The paper's s_5: s_0 without (path w2 w1), as problems/mars/blocked.json gives it.
-  const ObservationReader reader(ts.task, ts.pddl);
+  const ObservationReader reader(ts.task(), ts.pddl);
   const Observation blocked = reader.read(
       read_state_json_file(mars_file("problems/mars/blocked.json").string()), "blocked.json");
   REQUIRE_FALSE(blocked.outside());
@@ -182,7 +182,7 @@ TEST_CASE(
       REQUIRE_FALSE(world.apply({a.name, a.args, 0, 0}, 1));
     };
     auto plan_step = [&](int i) {
-      apply(planner::pddl_action(ts.task.operators[ts.plan.operators[i]].name));
+      apply(planner::pddl_action(ts.task().operators[ts.plan.operators[i]].name));
     };
     for (int i = 0; i < why.at_steps[0]; ++i) plan_step(i);
     apply(why.events[0]);
@@ -190,7 +190,7 @@ TEST_CASE(
     return world.true_atoms();
   };
 
-  const ObservationReader reader(ts.task, ts.pddl);
+  const ObservationReader reader(ts.task(), ts.pddl);
   int misroutes = 0, both_changed = 0;
   for (int id = 0; id < ts.num_states(); ++id) {
     const auto why = explain_state(ts, id, std::nullopt);

@@ -24,7 +24,7 @@ std::vector<std::string> actions(const sas::Task& task, const std::vector<int>& 
 bool has_transition(const TransitionSystem& ts, int from, int to, const std::string& name) {
   bool found = false;
   ts.for_each_transition([&](int f, int t, int op) {
-    found = found || (f == from && t == to && ts.task.operators[op].name == name);
+    found = found || (f == from && t == to && ts.task().operators[op].name == name);
   });
   return found;
 }
@@ -34,10 +34,10 @@ bool reaches_goal(const TransitionSystem& ts, std::vector<int> state, const Repa
   std::vector<int> ops = a.recovery;
   for (int i = a.resume_step; i < ts.plan_length(); ++i) ops.push_back(ts.plan.operators[i]);
   for (int op : ops) {
-    if (!planner::is_applicable(ts.task, state, op)) return false;
-    state = planner::successor(ts.task, state, op);
+    if (!planner::is_applicable(ts.task(), state, op)) return false;
+    state = planner::successor(ts.task(), state, op);
   }
-  return planner::satisfies_goal(ts.task, state);
+  return planner::satisfies_goal(ts.task(), state);
 }
 
 ExtendOptions rover_options() {
@@ -83,7 +83,7 @@ TEST_CASE("T' holds the paper's detour navigate w2->w3, w3->w1 back to s1", "[re
     CHECK(has_transition(ts, s4, s1, "navigate rover-a w3 w1"));
     // Only the rover's own operators are used.
     ts.for_each_transition([&](int, int, int op) {
-      CHECK(ts.task.operators[op].name.find("rover-a") != std::string::npos);
+      CHECK(ts.task().operators[op].name.find("rover-a") != std::string::npos);
     });
   }
 }

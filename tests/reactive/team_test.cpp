@@ -247,7 +247,7 @@ TEST_CASE("assist refuses requests the team cannot take", "[reactive][team]") {
   const TransitionSystem foreign = extend(other->task, other->plan, options, other->pddl);
   const RepairContext foreign_context(foreign);
   helpers.push_back(
-      {&foreign_context, observation_of_state(foreign.task.initial_state), "p03.mars"});
+      {&foreign_context, observation_of_state(foreign.task().initial_state), "p03.mars"});
   CHECK(code_of({"rover-a", {"(communicated-rock-data w1)"}}, helpers) == ExitCode::BadInput);
 }
 

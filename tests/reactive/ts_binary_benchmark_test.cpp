@@ -82,7 +82,7 @@ TEST_CASE("binary T', ts.json and T' in memory answer alike on the benchmark pla
     const TransitionSystem text = read_ts_file((dir / "ts.json").string());
     REQUIRE(binary.num_states() == built.num_states());
     REQUIRE(binary.num_transitions() == built.num_transitions());
-    CHECK(same_task(binary.task, built.task));
+    CHECK(same_task(binary.task(), built.task()));
     CHECK(binary.kernels == built.kernels);
     const RepairContext in_memory(built), from_binary(binary), from_text(text);
     CHECK(from_binary.agent_ops() == in_memory.agent_ops());
@@ -95,7 +95,7 @@ TEST_CASE("binary T', ts.json and T' in memory answer alike on the benchmark pla
       std::vector<int> state = built.state(built.plan_state_ids[i]);
       for (int c = 0; c < k % 3; ++c) {  // on the plan, one change, two changes
         const int var = static_cast<int>(rng() % state.size());
-        state[var] = static_cast<int>(rng() % built.task.variables[var].domain_size());
+        state[var] = static_cast<int>(rng() % built.task().variables[var].domain_size());
       }
       INFO("step " << i << ", changes " << k % 3);
       const Observation values = observation_of_state(state);
@@ -103,7 +103,7 @@ TEST_CASE("binary T', ts.json and T' in memory answer alike on the benchmark pla
       CHECK(answer(from_binary, values) == expected);
       CHECK(answer(from_text, values) == expected);
       // As a user gives it: atoms, read by each context's observation reader.
-      const ObservedAtoms atoms = test::observed(test::fluent_atoms(built.task, state));
+      const ObservedAtoms atoms = test::observed(test::fluent_atoms(built.task(), state));
       const json read = answer(in_memory, in_memory.observations().read(atoms, "state.json"));
       CHECK(answer(from_binary, from_binary.observations().read(atoms, "state.json")) == read);
       CHECK(answer(from_text, from_text.observations().read(atoms, "state.json")) == read);

@@ -73,7 +73,7 @@ TEST_CASE("binary and JSON T' give the same answers on every state and on pertur
       if (id % 7 != 0) continue;
       std::vector<int> perturbed = ts.state(id);
       const int var = static_cast<int>(rng() % perturbed.size());
-      perturbed[var] = static_cast<int>(rng() % ts.task.variables[var].domain_size());
+      perturbed[var] = static_cast<int>(rng() % ts.task().variables[var].domain_size());
       CHECK(answer(ca, perturbed) == answer(cb, perturbed));
     }
   }
@@ -228,7 +228,7 @@ TEST_CASE("a damaged block of T' is refused when a query first reads it, exit 31
   } catch (const InputError& e) {
     CHECK_THAT(e.what(), Catch::Contains("section 'cost_to_go'") && Catch::Contains("checksum"));
   }
-  const json state{{"facts", test::fluent_atoms(ts.task, ts.state(ts.plan_state_ids[0]))}};
+  const json state{{"facts", test::fluent_atoms(ts.task(), ts.state(ts.plan_state_ids[0]))}};
   write_bytes(dir / "s.json", state.dump());
   const auto out = test::run_mars({"repair", path.string(), "--state", (dir / "s.json").string()});
   CHECK(out.exit_code == 31);
@@ -247,9 +247,9 @@ TEST_CASE("mars repair --stream answers every line and survives a bad one",
   for (int id = 0; id < ts.num_states(); ++id) {
     if (id == 2) input += "{\"facts\": [\"(at rover-a\"]}\n";  // malformed atom
     if (id == 4) input += "not json at all\n";
-    input += json{{"facts", test::fluent_atoms(ts.task, ts.state(id))}}.dump() + "\n";
+    input += json{{"facts", test::fluent_atoms(ts.task(), ts.state(id))}}.dump() + "\n";
   }
-  input += "{\"facts\": " + json(test::fluent_atoms(ts.task, ts.state(0))).dump() +
+  input += "{\"facts\": " + json(test::fluent_atoms(ts.task(), ts.state(0))).dump() +
            ", \"failed_step\": 1}\n";
   const auto out = test::run_mars({"repair", path.string(), "--stream"}, input);
   REQUIRE(out.exit_code == 0);

@@ -52,7 +52,7 @@ reactive::ObservedAtoms observed(const std::vector<std::string>& true_atoms,
 std::vector<std::string> recovery_actions(const reactive::TransitionSystem& ts,
                                           const reactive::RepairAnswer& answer) {
   std::vector<std::string> out;
-  for (int op : answer.recovery) out.push_back(planner::pddl_action(ts.task.operators[op].name));
+  for (int op : answer.recovery) out.push_back(planner::pddl_action(ts.task().operators[op].name));
   for (const std::string& a : answer.replan_actions) out.push_back(a);
   return out;
 }
@@ -68,7 +68,7 @@ validate::ValidationReport check_in_world(const reactive::TransitionSystem& ts,
   for (const std::string& a : recovery_actions(ts, answer)) plan += a + "\n";
   if (answer.replan_actions.empty() && answer.resume_step >= 0)
     for (int i = answer.resume_step; i < ts.plan_length(); ++i)
-      plan += planner::pddl_action(ts.task.operators[ts.plan.operators[i]].name) + "\n";
+      plan += planner::pddl_action(ts.task().operators[ts.plan.operators[i]].name) + "\n";
   return validate::validate_plan_text(task.domain, task.problem, plan, "answer.plan");
 }
 

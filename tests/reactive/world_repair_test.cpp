@@ -69,7 +69,7 @@ TEST_CASE("each benchmark problem file, given as the observed state, is s_0 of i
     REQUIRE_FALSE(query.observation.outside());
     CHECK(query.observation.false_static.empty());
     CHECK(query.observation.assumed_predicates.empty());  // the file lists every static atom
-    CHECK(query.observation.state == ts.task.initial_state);
+    CHECK(query.observation.state == ts.task().initial_state);
     const RepairAnswer a = repair(ctx, query);
     CHECK(a.state_id == ts.plan_state_ids[0]);
     ++checked;
@@ -102,7 +102,7 @@ TEST_CASE("a road map without one road: the recovery avoids it and holds in the 
   REQUIRE(links.size() == 10);
   int repaired = 0;
   for (int i = 0; i < ts.plan_length(); ++i) {
-    const std::string action = planner::pddl_action(ts.task.operators[ts.plan.operators[i]].name);
+    const std::string action = planner::pddl_action(ts.task().operators[ts.plan.operators[i]].name);
     if (action.rfind("(drive ", 0) != 0) continue;
     // (drive truck1 s0 s1 driver1) uses (link s0 s1)
     std::istringstream words(action.substr(1, action.size() - 2));
@@ -139,13 +139,13 @@ TEST_CASE("the observation rule for static predicates", "[reactive][world]") {
   REQUIRE(planned);
   const TransitionSystem ts = extend(planned->task, planned->plan, ExtendOptions{}, planned->pddl);
   const RepairContext ctx(ts);
-  const std::vector<std::string> s0 = test::fluent_atoms(ts.task, ts.task.initial_state);
+  const std::vector<std::string> s0 = test::fluent_atoms(ts.task(), ts.task().initial_state);
 
   SECTION("listing none of a predicate's atoms leaves them as in the problem") {
     const Observation o = ctx.observations().read(test::observed(s0), "s.json");
     CHECK(o.false_static.empty());
     CHECK(contains(o.assumed_predicates, "link"));
-    CHECK(o.state == ts.task.initial_state);
+    CHECK(o.state == ts.task().initial_state);
   }
   SECTION("listing some lists all: the others are false and their operators disabled") {
     std::vector<std::string> atoms = s0;
@@ -155,9 +155,9 @@ TEST_CASE("the observation rule for static predicates", "[reactive][world]") {
     CHECK(contains(o.false_static, "(link s1 s2)"));
     CHECK_FALSE(contains(o.false_static, "(truck truck1)"));
     CHECK(contains(o.assumed_predicates, "driver"));
-    const std::vector<char> disabled = disabled_operators(ts.task, o);
-    for (int op = 0; op < ts.task.num_operators(); ++op)
-      if (ts.task.operators[op].name == "drive truck1 s1 s2 driver1") CHECK(disabled[op]);
+    const std::vector<char> disabled = disabled_operators(ts.task(), o);
+    for (int op = 0; op < ts.task().num_operators(); ++op)
+      if (ts.task().operators[op].name == "drive truck1 s1 s2 driver1") CHECK(disabled[op]);
   }
   SECTION("an atom under \"false\" is false, the rest of its predicate as in the problem") {
     const Observation o = ctx.observations().read(test::observed(s0, {"(link s2 s0)"}), "s.json");
@@ -198,13 +198,14 @@ TEST_CASE("rovers: can_traverse of the next move false is repaired from T' by a 
         extend(planned->task, planned->plan, ExtendOptions{}, planned->pddl);
     const RepairContext ctx(ts);
     for (int i = 0; i < ts.plan_length(); ++i) {
-      const std::string action = planner::pddl_action(ts.task.operators[ts.plan.operators[i]].name);
+      const std::string action =
+          planner::pddl_action(ts.task().operators[ts.plan.operators[i]].name);
       if (action.rfind("(navigate ", 0) != 0) continue;
       ++moves;
       const std::string traverse = "(can_traverse " + action.substr(10);
       RepairQuery query;
       query.observation = ctx.observations().read(
-          test::observed(test::fluent_atoms(ts.task, ts.state(ts.plan_state_ids[i])), {traverse}),
+          test::observed(test::fluent_atoms(ts.task(), ts.state(ts.plan_state_ids[i])), {traverse}),
           "state.json");
       INFO(problem << " step " << i << ": " << traverse << " false");
       CHECK(contains(query.observation.false_static, traverse));
@@ -261,7 +262,7 @@ TEST_CASE("a truck where no road leads is outside the task, not bad input", "[re
   REQUIRE(planned);
   const TransitionSystem ts = extend(planned->task, planned->plan, ExtendOptions{}, planned->pddl);
   const RepairContext ctx(ts);
-  std::vector<std::string> atoms = test::fluent_atoms(ts.task, ts.task.initial_state);
+  std::vector<std::string> atoms = test::fluent_atoms(ts.task(), ts.task().initial_state);
   std::replace(atoms.begin(), atoms.end(), std::string("(at truck1 s0)"),
                std::string("(at truck1 s4)"));
   RepairQuery query;
@@ -288,10 +289,10 @@ TEST_CASE("failed step: the recovery never contains a_N and rejoins at N or late
     const RepairContext ctx(ts);
     for (int step = 1; step <= ts.plan_length(); ++step) {
       const int failed_op = ts.plan.operators[step - 1];
-      if (ts.task.operators[failed_op].name.find("rover-a") == std::string::npos) continue;
+      if (ts.task().operators[failed_op].name.find("rover-a") == std::string::npos) continue;
       RepairQuery query;
       query.observation = ctx.observations().read(
-          test::observed(test::fluent_atoms(ts.task, ts.state(ts.plan_state_ids[step - 1]))),
+          test::observed(test::fluent_atoms(ts.task(), ts.state(ts.plan_state_ids[step - 1]))),
           "state.json");
       query.failed_step = step;
       const RepairAnswer a = repair(ctx, query);
@@ -327,7 +328,7 @@ TEST_CASE("agent: recoveries and replans use only the agent's actions", "[reacti
     const int i = static_cast<int>(rng() % (ts.plan_length() + 1));
     std::vector<int> state = ts.state(ts.plan_state_ids[i]);
     const int var = static_cast<int>(rng() % planned->task.num_variables());
-    const int size = ts.task.variables[var].domain_size();
+    const int size = ts.task().variables[var].domain_size();
     state[var] = (state[var] + 1 + static_cast<int>(rng() % (size - 1))) % size;
     RepairQuery query;
     query.observation = observation_of_state(state);
@@ -367,7 +368,7 @@ TEST_CASE("on states of T', the answer's cost is the cheapest path T' holds", "[
         changed = false;
         ts.for_each_transition([&](int from, int to, int op) {
           if (g[from] < 0 || op == banned_op) return;
-          const long long via = g[from] + ts.task.operators[op].cost;
+          const long long via = g[from] + ts.task().operators[op].cost;
           if (g[to] < 0 || via < g[to]) {
             g[to] = via;
             changed = true;
