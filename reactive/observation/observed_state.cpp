@@ -11,7 +11,26 @@
 #include "core/utf8.h"
 
 namespace mars::reactive {
+namespace {
+
+// Already "(pred a b)": lower case, one space between words, nothing around (what mars
+// writes and most callers send): returned as it is, without splitting it into words.
+bool normalized_already(const std::string& text) {
+  if (text.size() < 3 || text.front() != '(' || text.back() != ')') return false;
+  bool space_before = true;  // no word may start with a space, nor be empty
+  for (std::size_t i = 1; i + 1 < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '(' || c == ')' || std::isupper(c) || (std::isspace(c) && c != ' ')) return false;
+    if (c == ' ' && space_before) return false;
+    space_before = c == ' ';
+  }
+  return !space_before;
+}
+
+}  // namespace
+
 std::string normalize_atom(const std::string& text) {
+  if (normalized_already(text)) return text;
   std::vector<std::string> words;
   std::string word;
   int depth = 0;

@@ -62,8 +62,7 @@ json answer_to_json(const TransitionSystem& ts, const RepairQuery& query,
   out["recovery_cost"] = answer.recovery_cost;
   if (answer.resume_step >= 0) {
     json rest = json::array();
-    for (int i = answer.resume_step; i < ts.plan_length(); ++i)
-      rest.push_back(action(ts.plan.operators[i]));
+    for (int i = answer.resume_step; i < ts.plan_length(); ++i) rest.push_back(ts.plan_action(i));
     out["resume_step"] = answer.resume_step;
     out["rest_of_plan"] = rest;
     out["rest_cost"] = ts.suffix_cost[answer.resume_step];

@@ -1,9 +1,11 @@
 #include "reactive/tprime/atom_index.h"
 
 #include <algorithm>
+#include <cstring>
 #include <string>
 #include <unordered_map>
 
+#include "core/hash.h"
 #include "parser/atom_text.h"
 
 namespace mars::reactive {
@@ -14,23 +16,33 @@ std::string_view predicate_of_atom(std::string_view normalized) {
   return normalized.substr(1, (end == std::string_view::npos ? normalized.size() : end) - 1);
 }
 
-const AtomIndex::Entry* AtomIndex::find(Kind kind, std::string_view text) const {
-  // A binary search that reads (and so checks, in a mapped T') only the entries it probes.
-  const auto k = static_cast<std::int32_t>(kind);
-  std::size_t lo = 0, hi = entries.size();
-  while (lo < hi) {
-    const std::size_t mid = lo + (hi - lo) / 2;
-    const Entry& e = entries[mid];
-    const std::string_view et = strings[e.key];
-    if (et < text || (et == text && e.kind < k))
-      lo = mid + 1;
-    else
-      hi = mid;
+std::uint64_t atom_key_hash(AtomIndex::Kind kind, std::string_view text) {
+  Hasher h(text.size());
+  h.add(static_cast<std::uint64_t>(kind));
+  std::size_t at = 0;
+  for (; at + 8 <= text.size(); at += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, text.data() + at, 8);
+    h.add(word);
   }
-  if (lo == entries.size()) return nullptr;
-  const Entry& found = entries[lo];
-  if (found.kind != k || strings[found.key] != text) return nullptr;
-  return &found;
+  std::uint64_t tail = 0;
+  std::memcpy(&tail, text.data() + at, text.size() - at);
+  h.add(tail);
+  return h.finish();
+}
+
+const AtomIndex::Entry* AtomIndex::find(Kind kind, std::string_view text) const {
+  const auto k = static_cast<std::int32_t>(kind);
+  const std::size_t mask = table.size() - 1;
+  if (table.empty()) return nullptr;
+  std::size_t slot = atom_key_hash(kind, text) & mask;
+  for (std::size_t probes = 0; probes <= mask; ++probes, slot = (slot + 1) & mask) {
+    const std::int32_t e = table[slot];
+    if (e < 0) return nullptr;
+    const Entry& entry = entries[static_cast<std::size_t>(e)];
+    if (entry.kind == k && strings[entry.key] == text) return &entry;
+  }
+  return nullptr;
 }
 
 void AtomIndex::check_all() const {
@@ -124,6 +136,17 @@ std::shared_ptr<const AtomIndex> build_atom_index(const sas::Task& task) {
     entry.key = id_of(text);
     entries.push_back(entry);
   }
+  std::size_t size = 16;
+  while (size < 2 * entries.size()) size *= 2;
+  std::vector<std::int32_t> table(size, -1);
+  for (std::size_t e = 0; e < entries.size(); ++e) {
+    std::size_t slot =
+        atom_key_hash(static_cast<AtomIndex::Kind>(entries[e].kind), out.strings[entries[e].key]) &
+        (size - 1);
+    while (table[slot] >= 0) slot = (slot + 1) & (size - 1);
+    table[slot] = static_cast<std::int32_t>(e);
+  }
+  out.table.assign(std::move(table));
   out.entries.assign(std::move(entries));
   out.default_value.assign(std::move(default_value));
   out.static_var_predicate.assign(std::move(var_predicate));

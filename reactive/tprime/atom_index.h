@@ -49,6 +49,9 @@ struct AtomIndex {
   Column<std::int32_t> static_atom_predicate;
   // Per static predicate: whether any atom of it is compiled away or kept as a variable.
   Column<std::int32_t> predicate_has_atoms;
+  // The entries by (kind, text) hash: open addressing over a power-of-two table of entry
+  // numbers (-1 empty) with linear probing, so that finding an atom is a probe or two.
+  Column<std::int32_t> table;
 
   // The entry of `kind` for `text`, or null.
   const Entry* find(Kind kind, std::string_view text) const;
@@ -56,6 +59,9 @@ struct AtomIndex {
   // Every block of a mapped index now.
   void check_all() const;
 };
+
+// The hash of an entry's key, for `table`.
+std::uint64_t atom_key_hash(AtomIndex::Kind kind, std::string_view text);
 
 // The index of `task` (normalizing every name once).
 std::shared_ptr<const AtomIndex> build_atom_index(const sas::Task& task);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstring>
 
@@ -175,6 +176,7 @@ struct SectionReader::State {
   explicit State(const std::string& path) : file(path) {}
   MappedFile file;
   std::vector<Section> sections;
+  std::vector<std::uint32_t> by_name;  // section numbers sorted by name
   // By-block sections: whether their block checksums were checked (on first touch).
   std::unique_ptr<std::atomic<std::uint8_t>[]> sums_checked;
   std::vector<std::unique_ptr<BlockCheck>> checks;
@@ -224,6 +226,11 @@ SectionReader::SectionReader(const std::string& path, std::uint32_t version)
     s.name[kNameBytes - 1] = '\0';
     state_->sections.push_back(s);
   }
+  auto& by_name = state_->by_name;
+  for (std::uint32_t i = 0; i < h.num_sections; ++i) by_name.push_back(i);
+  std::sort(by_name.begin(), by_name.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return std::strcmp(state_->sections[a].name, state_->sections[b].name) < 0;
+  });
   state_->sums_checked = std::make_unique<std::atomic<std::uint8_t>[]>(h.num_sections);
   header_ = {h.version, h.words_per_state, h.num_states, h.num_transitions};
 }
@@ -240,9 +247,13 @@ SectionReader::Placed SectionReader::place(const char* name, std::size_t element
                                            std::uint64_t count,
                                            std::uint64_t record_elements) const {
   const auto bytes = state_->file.bytes();
-  for (std::size_t k = 0; k < state_->sections.size(); ++k) {
+  const auto& by_name = state_->by_name;
+  const auto found = std::lower_bound(
+      by_name.begin(), by_name.end(), name,
+      [&](std::uint32_t k, const char* n) { return std::strcmp(state_->sections[k].name, n) < 0; });
+  if (found != by_name.end() && std::strcmp(state_->sections[*found].name, name) == 0) {
+    const std::size_t k = *found;
     const Section& s = state_->sections[k];
-    if (std::strcmp(s.name, name) != 0) continue;
     if (s.element_bytes != element_bytes)
       fail(fmt::format("section '{}': elements of {} bytes, expected {}", name, s.element_bytes,
                        element_bytes));
@@ -287,32 +298,33 @@ void SectionReader::check_whole(const char* name) const {
 
 const BlockCheck* SectionReader::make_block_check(
     const Placed& p, std::function<void(std::size_t, std::size_t)> values) {
-  const Section s = state_->sections[p.section];
+  const Section& s = state_->sections[p.section];
   if (s.block_shift == kWhole) fail(fmt::format("section '{}': expected block checksums", s.name));
-  const std::size_t record_bytes = std::size_t{s.element_bytes} * s.record_elements;
   const std::uint64_t records = s.count / s.record_elements;
-  const std::uint64_t blocks = block_count(records, s.block_shift);
   State* state = state_.get();
-  const std::byte* base = state->file.bytes().data();
-  const std::byte* data = p.data;
   const std::size_t section = p.section;
-  const std::string file = path();
-  auto verify = [=](std::size_t first, std::size_t end) {
+  // What it captures stays small: the section is found again in the reader's table.
+  auto verify = [state, section, values = std::move(values)](std::size_t first, std::size_t end) {
+    const Section& s = state->sections[section];
+    const std::byte* base = state->file.bytes().data();
+    const std::size_t record_bytes = std::size_t{s.element_bytes} * s.record_elements;
+    const std::uint64_t blocks = block_count(s.count / s.record_elements, s.block_shift);
     const auto* sums = reinterpret_cast<const std::uint64_t*>(base + s.sums_offset);
     if (state->sums_checked[section].load(std::memory_order_acquire) == 0) {
       if (section_checksum(reinterpret_cast<const std::byte*>(sums),
                            blocks * sizeof(std::uint64_t)) != s.checksum)
-        fail_in(file, fmt::format("section '{}': block checksums damaged", s.name));
+        fail_in(state->file.path(), fmt::format("section '{}': block checksums damaged", s.name));
       state->sums_checked[section].store(1, std::memory_order_release);
     }
     const std::size_t block = first >> s.block_shift;
-    if (section_checksum(data + first * record_bytes, (end - first) * record_bytes) != sums[block])
-      fail_in(file, fmt::format("section '{}': checksum mismatch in records {} to {}", s.name,
-                                first, end - 1));
+    if (section_checksum(base + s.offset + first * record_bytes, (end - first) * record_bytes) !=
+        sums[block])
+      fail_in(state->file.path(), fmt::format("section '{}': checksum mismatch in records {} to {}",
+                                              s.name, first, end - 1));
     values(first, end);
   };
-  state_->checks.push_back(
-      std::make_unique<BlockCheck>(static_cast<std::size_t>(records), s.block_shift, verify));
+  state_->checks.push_back(std::make_unique<BlockCheck>(static_cast<std::size_t>(records),
+                                                        s.block_shift, std::move(verify)));
   return state_->checks.back().get();
 }
 

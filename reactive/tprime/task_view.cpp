@@ -26,9 +26,9 @@ void TaskView::check_all() const {
   for (const auto* facts : {&a_.preconditions, &a_.conditions, &a_.goal, &a_.mutex_facts})
     facts->span();
   a_.effects.span();
-  for (const auto* ints : {&a_.op_static_true, &a_.op_static_false, &a_.initial_state,
-                           &a_.mutex_sizes, &a_.static_atoms, &a_.static_false_atoms,
-                           &a_.static_predicates, &a_.irrelevant_atoms})
+  for (const auto* ints :
+       {&a_.op_static_true, &a_.op_static_false, &a_.initial_state, &a_.mutex_sizes,
+        &a_.static_atoms, &a_.static_false_atoms, &a_.static_predicates, &a_.irrelevant_atoms})
     ints->span();
   strings_.offsets();
   strings_.chars();
@@ -171,8 +171,7 @@ sas::Task materialize_task(const TaskView& view, const std::string& file) {
     for (int i = 0; i < count; ++i) out.emplace_back(at_index(i));
     return out;
   };
-  task.static_atoms =
-      names(view.num_static_atoms(), [&](int i) { return view.static_atom(i); });
+  task.static_atoms = names(view.num_static_atoms(), [&](int i) { return view.static_atom(i); });
   task.static_false_atoms =
       names(view.num_static_false_atoms(), [&](int i) { return view.static_false_atom(i); });
   task.static_predicates =
@@ -182,14 +181,18 @@ sas::Task materialize_task(const TaskView& view, const std::string& file) {
   return task;
 }
 
-TaskSource::TaskSource(sas::Task task) : task_(std::make_shared<const sas::Task>(std::move(task))) {}
+TaskSource::TaskSource(sas::Task task)
+    : task_(std::make_shared<const sas::Task>(std::move(task))) {}
 
 TaskSource::TaskSource(std::shared_ptr<const sas::Task> task) : task_(std::move(task)) {}
 
 TaskSource::TaskSource(std::string file) : mapped_(true), file_(std::move(file)) {}
 
 const sas::Task& TaskSource::task() const {
-  if (mapped_) std::call_once(task_made_, [&] { task_ = std::make_shared<const sas::Task>(materialize_task(view_, file_)); });
+  if (mapped_)
+    std::call_once(task_made_, [&] {
+      task_ = std::make_shared<const sas::Task>(materialize_task(view_, file_));
+    });
   return *task_;
 }
 

@@ -21,7 +21,8 @@ std::vector<std::vector<int>> lists(const Column<std::int64_t>& at,
                                     const Column<std::int32_t>& items) {
   std::vector<std::vector<int>> out;
   for (std::size_t k = 0; k + 1 < at.size(); ++k) {
-    const auto list = items.range(static_cast<std::size_t>(at[k]), static_cast<std::size_t>(at[k + 1]));
+    const auto list =
+        items.range(static_cast<std::size_t>(at[k]), static_cast<std::size_t>(at[k + 1]));
     out.emplace_back(list.begin(), list.end());
   }
   return out;

@@ -73,6 +73,11 @@ void TransitionSystem::check_all() const {
   edge_op.span();
 }
 
+std::string TransitionSystem::plan_action(int step) const {
+  if (plan_actions.size() > step) return plan_actions.text(step);
+  return pddl_action(view(), plan.operators[step]);
+}
+
 std::size_t TransitionSystem::bytes_per_state() const {
   std::size_t bytes = packer->num_words() * sizeof(planner::PackedWord);
   for_each_state_field(*this, [&](const char*, const auto& column, long long, long long) {

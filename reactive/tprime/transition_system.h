@@ -18,6 +18,7 @@
 #include "reactive/tprime/column.h"
 #include "reactive/tprime/kernels.h"
 #include "reactive/tprime/match_tree.h"
+#include "reactive/tprime/string_table.h"
 #include "reactive/tprime/task_view.h"
 #include "reactive/tprime/team_arrays.h"
 #include "sas/pddl_text.h"
@@ -208,6 +209,10 @@ struct TransitionSystem {
   // The task's atoms as the observation reader looks them up (stored in a binary T'; null:
   // built from the task when needed).
   std::shared_ptr<const AtomIndex> atom_index;
+  // The plan's actions as PDDL, "(navigate rover-a w2 w1)" per step (stored in a binary T',
+  // what answers print of the rest of the plan; empty: made from the operators' names).
+  StringTable plan_actions;
+  std::string plan_action(int step) const;
   // The task's successor generator and the team of options.team (stored in a binary T';
   // null: made from the task when needed).
   std::shared_ptr<const MatchTree> successor_tree;

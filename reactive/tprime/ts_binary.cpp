@@ -161,6 +161,7 @@ void write_atom_index(const AtomIndex& index, StringIds& strings, SectionWriter&
   add_column(w, "atom_st_index", index.static_atom_index);
   add_column(w, "atom_st_pred", index.static_atom_predicate);
   add_column(w, "atom_predicates", index.predicate_has_atoms);
+  add_column(w, "atom_hash", index.table);
 }
 
 }  // namespace
@@ -185,6 +186,10 @@ std::string ts_to_binary(const TransitionSystem& ts) {
   write_task(flatten_task(task, strings), w);
 
   w.add("plan", ts.plan.operators);
+  StringTable actions;
+  for (int i = 0; i < ts.plan_length(); ++i) actions.add(ts.plan_action(i));
+  w.add("plan_text_at", actions.offsets());
+  w.add("plan_text", actions.chars());
   w.add("plan_states", ts.plan_state_ids);
   w.add("suffix_cost", ts.suffix_cost);
   std::vector<i32> kernel_sizes;
@@ -316,7 +321,7 @@ bool fits(long long begin, long long count, std::size_t size) {
 class Loader {
  public:
   Loader(SectionReader& r, TransitionSystem& ts, const std::shared_ptr<const StoredParts>& mapping)
-      : r_(r), ts_(ts), mapping_(mapping), path_(r.path()) {}
+      : r_(r), ts_(ts), mapping_(mapping), path_(&r.path()) {}
 
   // A section checked by blocks with `values(all, first, end)` after each block's checksum,
   // as a column.
@@ -332,16 +337,16 @@ class Loader {
   // Values all in [lo, hi].
   template <typename T>
   void ranged(Column<T>& into, const char* name, std::uint64_t count, long long lo, long long hi) {
-    const std::string path = path_;
+    const std::string* path = path_;
     column(into, name, count,
            [path, name, lo, hi](std::span<const T> all, std::size_t first, std::size_t end) {
-             check_range(path, name, all, first, end, lo, hi);
+             check_range(*path, name, all, first, end, lo, hi);
            });
   }
 
   void strings() {
     const std::uint64_t chars = r_.unchecked<char>("strings", kAny).size();
-    const std::string path = path_;
+    const std::string* path = path_;
     const auto [at, at_check] = r_.blocks<std::uint64_t>(
         "string_at", kAny, 1,
         [path, chars](std::span<const std::uint64_t> all, std::size_t first, std::size_t end) {
@@ -349,7 +354,7 @@ class Loader {
             // Against its neighbour as stored: that one's own block is checked before it is used.
             const bool ok = all[i] <= chars && (i == 0 ? all[i] == 0 : all[i] >= all[i - 1]) &&
                             (i + 1 != all.size() || all[i] == chars);
-            if (!ok) bad_record(path, "string_at", i, "does not span the strings in order");
+            if (!ok) bad_record(*path, "string_at", i, "does not span the strings in order");
           }
         });
     if (at.empty()) r_.fail("section 'string_at': empty");
@@ -380,12 +385,12 @@ class Loader {
 
   // The task, as views into the file (reactive/tprime/task_view.h).
   std::shared_ptr<const TaskSource> task() {
-    auto [shared, source] = with_mapping<TaskSource>(mapping_, path_);
+    auto [shared, source] = with_mapping<TaskSource>(mapping_, *path_);
     TaskView& view = source->fill();
     TaskArrays& a = view.fill_arrays();
     view.fill_strings().view_of(strings_);
     a.use_metric = use_metric_;
-    const std::string path = path_;
+    const std::string* path = path_;
     const long long strings = strings_.size();
     const long long values = static_cast<long long>(r_.unchecked<i32>("value_names", kAny).size());
     const TaskView* v = &view;
@@ -397,7 +402,7 @@ class Loader {
                const VariableRecord& x = all[i];
                if (!in(x.name, 0, strings - 1) || !in(x.domain, 1, 1 << 30) ||
                    !fits(x.value_begin, x.domain, static_cast<std::size_t>(values)))
-                 bad_record(path, "variables", i, "a name or values out of range");
+                 bad_record(*path, "variables", i, "a name or values out of range");
              }
            });
     const long long vars = static_cast<long long>(a.variables.size());
@@ -409,7 +414,7 @@ class Loader {
                                         std::size_t first, std::size_t end) {
       for (std::size_t i = first; i < end; ++i)
         if (!fact_ok(all[i]) || (i > 0 && all[i].var <= all[i - 1].var))
-          bad_record(path, name, i, "a fact out of range or out of order");
+          bad_record(*path, name, i, "a fact out of range or out of order");
     };
     ranged(a.value_names, "value_names", kAny, 0, strings - 1);
     for (auto [list, name] : {std::pair{&a.static_atoms, "static_atoms"},
@@ -427,7 +432,7 @@ class Loader {
            [path, strings](std::span<const OperatorHead> all, std::size_t first, std::size_t end) {
              for (std::size_t o = first; o < end; ++o)
                if (!in(all[o].name, 0, strings - 1) || all[o].cost < 0)
-                 bad_record(path, "operator_heads", o, "a name or cost out of range");
+                 bad_record(*path, "operator_heads", o, "a name or cost out of range");
            });
     column(
         a.operators, "operators", a.operator_heads.size(),
@@ -435,7 +440,7 @@ class Loader {
                                 std::size_t end) {
           for (std::size_t o = first; o < end; ++o) {
             const OperatorRecord& r = all[o];
-            auto bad = [&](const char* what) { bad_record(path, "operators", o, what); };
+            auto bad = [&](const char* what) { bad_record(*path, "operators", o, what); };
             if (!fits(r.pre_begin, r.pre_count, a->preconditions.size()) ||
                 !fits(r.eff_begin, r.eff_count, a->effects.size()) ||
                 !fits(r.st_begin, r.st_count, a->op_static_true.size()) ||
@@ -469,18 +474,23 @@ class Loader {
            [path, v](std::span<const i32> all, std::size_t first, std::size_t end) {
              for (std::size_t i = first; i < end; ++i)
                if (!in(all[i], 0, v->domain_size(static_cast<int>(i)) - 1))
-                 bad_record(path, "initial_state", i, "not a value of its variable");
+                 bad_record(*path, "initial_state", i, "not a value of its variable");
            });
     ranged(a.mutex_sizes, "mutex_sizes", kAny, 0, 1 << 30);
     column(a.mutex_facts, "mutex_facts", kAny,
            [path, fact_ok](std::span<const sas::Fact> all, std::size_t first, std::size_t end) {
              for (std::size_t i = first; i < end; ++i)
-               if (!fact_ok(all[i])) bad_record(path, "mutex_facts", i, "a fact out of range");
+               if (!fact_ok(all[i])) bad_record(*path, "mutex_facts", i, "a fact out of range");
            });
     source->filled();
     view_ = v;
+    domains_.resize(static_cast<std::size_t>(vars));
+    for (int var = 0; var < vars; ++var) domains_[var] = view.domain_size(var);
     return shared;
   }
+
+  // Every variable's domain size (the packer needs them all).
+  const std::vector<int>& domains() const { return domains_; }
 
   void plan() {
     const TaskView& task = *view_;
@@ -491,6 +501,14 @@ class Loader {
     ts_.plan.operators.assign(plan.begin(), plan.end());
     const std::uint64_t n = plan.size();
     const std::uint64_t count = r_.header().num_states;
+    // The plan's actions as text: checked whole, one small section, what answers print.
+    const auto text_at = r_.whole<std::uint64_t>("plan_text_at", n + 1);
+    const auto text = r_.whole<char>("plan_text", kAny);
+    for (std::size_t i = 0; i <= n; ++i)
+      if ((i == 0 ? text_at[0] != 0 : text_at[i] < text_at[i - 1]) || text_at[i] > text.size() ||
+          (i == n && text_at[i] != text.size()))
+        r_.fail("section 'plan_text_at': does not span the plan's actions");
+    ts_.plan_actions.view(text_at, text);
     const auto plan_states = r_.whole<i32>("plan_states", n + 1);
     for (i32 id : plan_states)
       if (id < 0 || static_cast<std::uint64_t>(id) >= count)
@@ -510,6 +528,7 @@ class Loader {
     ts_.kernels.resize(n + 1);
     std::size_t at = 0;
     const long long vars = task.num_variables();
+    const std::vector<int>& domain = domains_;
     for (std::size_t i = 0; i <= n; ++i) {
       if (!fits(static_cast<long long>(at), sizes[i], facts.size()))
         r_.fail("section 'kernel_facts': shorter than the kernels' sizes say");
@@ -518,8 +537,7 @@ class Loader {
                     facts.begin() + static_cast<std::ptrdiff_t>(at + sizes[i]));
       at += static_cast<std::size_t>(sizes[i]);
       for (std::size_t k = 0; k < kernel.size(); ++k)
-        if (!in(kernel[k].var, 0, vars - 1) ||
-            !in(kernel[k].value, 0, task.domain_size(kernel[k].var) - 1) ||
+        if (!in(kernel[k].var, 0, vars - 1) || !in(kernel[k].value, 0, domain[kernel[k].var] - 1) ||
             (k > 0 && kernel[k].var <= kernel[k - 1].var))
           r_.fail("section 'kernel_facts': a fact out of range or out of order");
     }
@@ -542,7 +560,7 @@ class Loader {
     const TaskView* task = view_;
     auto [shared, index] = with_mapping<AtomIndex>(mapping_);
     index->strings.view_of(strings_);
-    const std::string path = path_;
+    const std::string* path = path_;
     const long long strings = strings_.size();
     const long long vars = task->num_variables();
     const long long statics = task->num_static_atoms();
@@ -573,7 +591,7 @@ class Loader {
                  default:
                    ok = false;
                }
-               if (!ok) bad_record(path, "atom_entries", i, "an entry out of range");
+               if (!ok) bad_record(*path, "atom_entries", i, "an entry out of range");
              }
            });
     const auto per_var = static_cast<std::uint64_t>(vars);
@@ -581,7 +599,7 @@ class Loader {
            [path, task](std::span<const i32> all, std::size_t first, std::size_t end) {
              for (std::size_t i = first; i < end; ++i)
                if (!in(all[i], -1, task->domain_size(static_cast<int>(i)) - 1))
-                 bad_record(path, "atom_default", i, "not a value of its variable");
+                 bad_record(*path, "atom_default", i, "not a value of its variable");
            });
     ranged(index->static_var_predicate, "atom_var_pred", per_var, -1, predicates - 1);
     ranged(index->static_var_atom, "atom_var_atom", per_var, -1, strings - 1);
@@ -591,6 +609,10 @@ class Loader {
     ranged(index->static_atom_predicate, "atom_st_pred", per_static, -1, predicates - 1);
     ranged(index->predicate_has_atoms, "atom_predicates", static_cast<std::uint64_t>(predicates), 0,
            1);
+    const std::uint64_t slots = r_.unchecked<i32>("atom_hash", kAny).size();
+    if (slots == 0 || (slots & (slots - 1)) != 0 || slots < index->entries.size())
+      r_.fail("section 'atom_hash': its size is not a power of two above the entries");
+    ranged(index->table, "atom_hash", slots, -1, static_cast<long long>(index->entries.size()) - 1);
     return shared;
   }
 
@@ -606,7 +628,7 @@ class Loader {
   std::shared_ptr<const MatchTree> match_tree(const char* nodes_name, const char* children_name,
                                               const char* items_name, long long item_count) {
     const TaskView* task = view_;
-    const std::string path = path_;
+    const std::string* path = path_;
     Column<i32> nodes, children, items;
     ranged(items, items_name, kAny, 0, item_count - 1);
     column(children, children_name);
@@ -635,7 +657,7 @@ class Loader {
               for (long long c = 0; ok && c < domain; ++c)
                 ok = after(tree->child(static_cast<std::size_t>(n[3] + c)));
             }
-            if (!ok) bad_record(path, nodes_name, node, "a node out of range");
+            if (!ok) bad_record(*path, nodes_name, node, "a node out of range");
           }
         });
     nodes.view(node_span, node_check);
@@ -659,20 +681,20 @@ class Loader {
 
   // lists + 1 offsets from 0 to `items`, never decreasing.
   void offsets(Column<i64>& into, const char* name, std::uint64_t lists, std::size_t items) {
-    const std::string path = path_;
+    const std::string* path = path_;
     column(into, name, lists + 1,
            [path, name, items](std::span<const i64> all, std::size_t first, std::size_t end) {
              for (std::size_t i = first; i < end; ++i) {
                const bool ok = in(all[i], 0, static_cast<long long>(items)) &&
                                (i == 0 ? all[i] == 0 : all[i] >= all[i - 1]) &&
                                (i + 1 != all.size() || all[i] == static_cast<long long>(items));
-               if (!ok) bad_record(path, name, i, "offsets out of order");
+               if (!ok) bad_record(*path, name, i, "offsets out of order");
              }
            });
   }
 
   const TaskView& view() const { return *view_; }
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return *path_; }
 
  private:
   void read_scalar(const char* name, i64 v, bool& field) const {
@@ -710,10 +732,11 @@ class Loader {
   SectionReader& r_;
   TransitionSystem& ts_;
   std::shared_ptr<const StoredParts> mapping_;
-  std::string path_;
+  const std::string* path_;  // the reader's: lives with the mapping
   StringTable strings_;
   bool use_metric_ = false;
   const TaskView* view_ = nullptr;
+  std::vector<int> domains_;
 };
 
 // The hash table's size: a power of two above the state count (the registry's invariant).
@@ -735,6 +758,7 @@ TransitionSystem read_ts_binary(const std::string& path) {
   ts.stored = parts;
 
   Loader load(r, ts, parts);
+  const std::string* file = &r.path();  // the checks' (not a copy each)
   load.strings();
   load.scalars();
   ts.task_source = load.task();
@@ -744,8 +768,7 @@ TransitionSystem read_ts_binary(const std::string& path) {
   ts.team_arrays = load.team();
 
   const TaskView& task = load.view();
-  std::vector<int> sizes(task.num_variables());
-  for (int v = 0; v < task.num_variables(); ++v) sizes[v] = task.domain_size(v);
+  const std::vector<int>& sizes = load.domains();
   ts.packer = std::make_unique<planner::IntPacker>(sizes);
   const std::uint64_t count = header.num_states;
   const std::uint64_t words = static_cast<std::uint64_t>(ts.packer->num_words());
@@ -764,22 +787,22 @@ TransitionSystem read_ts_binary(const std::string& path) {
   const planner::IntPacker* packer = ts.packer.get();
   const auto states = r.blocks<planner::PackedWord>(
       "states", count, words,
-      [path, packer, partial, sizes, words](std::span<const planner::PackedWord> all,
+      [file, packer, partial, sizes, words](std::span<const planner::PackedWord> all,
                                             std::size_t first, std::size_t end) {
         for (std::size_t s = first; s < end; ++s)
           for (int v : partial)
             if (packer->get(all.data() + s * words, v) >= sizes[v])
               throw InputError::in_file(
-                  path, fmt::format("section 'states': state {} has value {} for variable {} of "
-                                    "{} values (a binary T' from `mars extend`, damaged? extend "
-                                    "again)",
-                                    s, packer->get(all.data() + s * words, v), v, sizes[v]));
+                  *file, fmt::format("section 'states': state {} has value {} for variable {} of "
+                                     "{} values (a binary T' from `mars extend`, damaged? extend "
+                                     "again)",
+                                     s, packer->get(all.data() + s * words, v), v, sizes[v]));
       });
   const long long last_id = static_cast<long long>(count) - 1;
   const auto table = r.blocks<planner::StateId>(
       "state_table", table_size(r, count), 1,
-      [path, last_id](std::span<const planner::StateId> all, std::size_t first, std::size_t end) {
-        check_range(path, "state_table", all, first, end, -1, last_id);
+      [file, last_id](std::span<const planner::StateId> all, std::size_t first, std::size_t end) {
+        check_range(*file, "state_table", all, first, end, -1, last_id);
       });
   ts.states = std::make_unique<planner::StateRegistry>(*ts.packer, states.first, table.first);
   ts.state_check = states.second;
@@ -788,15 +811,15 @@ TransitionSystem read_ts_binary(const std::string& path) {
   const long long edges = static_cast<long long>(header.num_transitions);
   const long long ops = task.num_operators();
   load.column(ts.out_begin, "out_begin", count + 1,
-              [path, edges](std::span<const long long> all, std::size_t first, std::size_t end) {
-                check_range(path, "out_begin", all, first, end, 0, edges);
+              [file, edges](std::span<const long long> all, std::size_t first, std::size_t end) {
+                check_range(*file, "out_begin", all, first, end, 0, edges);
                 for (std::size_t s = first + 1; s < end; ++s)
                   if (all[s] < all[s - 1])
-                    throw InputError::in_file(path,
+                    throw InputError::in_file(*file,
                                               "section 'out_begin': not increasing (a binary T' "
                                               "from `mars extend`, damaged? extend again)");
                 if ((first == 0 && all[0] != 0) || (end == all.size() && all[end - 1] != edges))
-                  throw InputError::in_file(path,
+                  throw InputError::in_file(*file,
                                             "section 'out_begin': does not span the transitions");
               });
   load.ranged(ts.edge_to, "edge_to", static_cast<std::uint64_t>(edges), 0, last_id);
