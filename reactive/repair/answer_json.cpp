@@ -40,6 +40,20 @@ json answer_to_json(const TransitionSystem& ts, const RepairQuery& query,
                             {"observed", value_atom(task, var, query.observation.state[var])}};
     }
   }
+  if (answer.state_id < 0 && !query.observation.outside()) {
+    // Not in T': one event from a plan state that T' did not seed, or further away.
+    const NearPlan* near = answer.near ? &*answer.near : nullptr;
+    located["kind"] = near && near->changed.size() == 1 ? "not-seeded" : "outside";
+    if (near) {
+      const std::vector<int> plan = ts.state(ts.plan_state_ids[near->step]);
+      json changed = json::array();
+      for (int var : near->changed)
+        changed.push_back({{"expected", value_atom(task, var, plan[var])},
+                           {"observed", value_atom(task, var, query.observation.state[var])}});
+      located["near"] = {{"step", near->step}, {"changed", changed}};
+      if (!near->why.empty()) located["near"]["why"] = near->why;
+    }
+  }
   if (answer.adapted_from >= 0) {
     located["adapted_from"] = {
         {"state", answer.adapted_from},

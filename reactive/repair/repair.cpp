@@ -14,6 +14,8 @@
 #include "reactive/repair/help.h"
 #include "reactive/repair/reground.h"
 #include "reactive/tprime/kernel_distance.h"
+#include "reactive/tprime/recovery_index.h"
+#include "reactive/tprime/seed_proof.h"
 
 namespace mars::reactive {
 
@@ -83,6 +85,23 @@ const MatchTree& RepairContext::successors() const {
       successors_ = std::make_shared<MatchTree>(planner::SuccessorGenerator(ts_.task()).arrays());
   });
   return *successors_;
+}
+
+const MatchTree& RepairContext::recoveries() const {
+  std::call_once(recoveries_made_, [&] {
+    recoveries_ = ts_.recovery_tree ? ts_.recovery_tree : build_recovery_index(ts_);
+  });
+  return *recoveries_;
+}
+
+const Column<long long>& RepairContext::seed_index() const {
+  std::call_once(seed_index_made_, [&] {
+    if (!ts_.seed_index.empty())
+      seed_index_.view(ts_.seed_index.span_unchecked(), ts_.seed_index.check());
+    else
+      seed_index_.assign(seed_keys(ts_));
+  });
+  return seed_index_;
 }
 
 const Team& RepairContext::team() const {
@@ -211,33 +230,23 @@ struct Found {
   bool time_hit = false;
 };
 
-// The T' states tried, nearest first, when the observed state is not in T'.
+// The T' states tried when the observed state is not in T'.
 constexpr std::size_t kAdaptCandidates = 32;
 
 // A state T' does not hold may differ from one it does only where the stored recovery does
 // not look: in a team acting at once, the other agents are further on than in the plan's
 // order, so s_i changed by an event is rarely met exactly. The stored recovery of a T'
-// state near the observed one (fewest variables apart), run from the observed state, is an
-// answer when every action applies and the end state has an allowed kernel; no search.
-// Returns the T' state whose recovery it is, or -1.
-int adapted_recovery(const TransitionSystem& ts, const std::vector<int>& state,
-                     const Constraints& c, Found& out) {
-  std::vector<std::pair<int, int>> nearest;  // (variables apart, id)
-  std::vector<int> values;
-  for (int id = 0; id < ts.num_states(); ++id) {
-    if (static_cast<StateKind>(ts.kind[id]) == StateKind::Plan || ts.next_op[id] < 0 ||
-        ts.cost_to_go[id] == kNoPath)
-      continue;
-    ts.state(id, values);
-    int apart = 0;
-    for (std::size_t v = 0; v < values.size(); ++v) apart += values[v] != state[v];
-    nearest.emplace_back(apart, id);
-  }
+// state t whose recovery's kernel R(t) the observed state has (reactive/tprime/
+// recovery_index.h: found in a few probes, cheapest first), run from the observed state, is
+// an answer when it respects the constraints, every action applies and the end state has
+// an allowed kernel; no search. Returns the T' state whose recovery it is, or -1.
+int adapted_recovery(const RepairContext& ctx, const std::vector<int>& state, const Constraints& c,
+                     Found& out) {
+  const TransitionSystem& ts = ctx.ts();
+  const std::vector<int> nearest = recovery_candidates(ts, ctx.recoveries(), state);
   const std::size_t keep = std::min(kAdaptCandidates, nearest.size());
-  std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(keep),
-                    nearest.end());
   for (std::size_t k = 0; k < keep; ++k) {
-    const int id = nearest[k].second;
+    const int id = nearest[k];
     std::vector<int> ops;
     long long cost = 0;
     if (!stored_recovery(ts, id, c, &ops, &cost)) continue;
@@ -436,6 +445,8 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
   const Constraints c = make_constraints(ctx, query, disabled);
   answer.state_id = ts.find(state);
   answer.event = explain_state(ts, answer.state_id, query.at_step);
+  if (answer.state_id < 0)
+    answer.near = near_plan_state(ts, state, query.at_step, ctx.seed_index());
   answer.on_plan_step = best_rejoin(ts, state, c);
   if (answer.on_plan_step >= 0) answer.continue_cost = ts.suffix_cost[answer.on_plan_step];
 
@@ -468,7 +479,7 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
   // Outside T': a stored recovery of a state nearby may serve as it is.
   if (answer.state_id < 0) {
     Found adapted;
-    const int from = adapted_recovery(ts, state, c, adapted);
+    const int from = adapted_recovery(ctx, state, c, adapted);
     if (from >= 0) {
       answer.adapted_from = from;
       take(answer, RepairStatus::Repaired, std::move(adapted));
@@ -476,23 +487,28 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     }
   }
   // Outside T' (or nothing there under the constraints): the nearest kernel, online.
-  std::unique_ptr<KernelDistance> own_distance;
-  KernelDistance* distance = &ctx.distance();
-  if (!answer.disabled_actions.empty()) {
-    own_distance = std::make_unique<KernelDistance>(task, c.allowed, ts.kernels, ts.suffix_cost);
-    distance = own_distance.get();
-  }
   // a_N had no effect in s_{N-1} itself: T''s own search of that seed (the paper's first
   // situation) has already proved that no path avoids a_N; searching again would only
-  // prove it twice.
+  // prove it twice. The same for a seed of the second situation whose search met every
+  // state the agent's actions reach (reactive/tprime/seed_proof.h).
   const int failed = query.failed_step.value_or(0);
   const bool proven_none = failed >= 1 && failed <= static_cast<int>(ts.figures.steps.size()) &&
                            answer.state_id >= 0 &&
                            answer.state_id == ts.plan_state_ids[failed - 1] &&
                            ts.figures.steps[failed - 1].no_effect.unconnected == 1 &&
                            query.rejoin == Rejoin::Any && answer.disabled_actions.empty();
+  const bool seed_proven =
+      !proven_none && proves_no_recovery(ts, answer.state_id, c.lo, c.hi, ctx.agent_mask());
   Found online;
-  if (!proven_none) online = search_to_plan(ctx, state, c, distance, query.online_budget, &limits);
+  if (!proven_none && !seed_proven) {
+    std::unique_ptr<KernelDistance> own_distance;
+    KernelDistance* distance = &ctx.distance();
+    if (!answer.disabled_actions.empty()) {
+      own_distance = std::make_unique<KernelDistance>(task, c.allowed, ts.kernels, ts.suffix_cost);
+      distance = own_distance.get();
+    }
+    online = search_to_plan(ctx, state, c, distance, query.online_budget, &limits);
+  }
   answer.expanded += online.expanded;
   answer.budget_hit = online.budget_hit || online.time_hit;
   if (online.found) {
@@ -504,6 +520,11 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
                         "no recovery: T''s search of the first situation at step {} proved "
                         "that no path avoids a_{}",
                         failed - 1, failed)
+      : seed_proven
+          ? fmt::format(
+                "no recovery: T''s search of this state (a seed of step {}) met every state "
+                "the agent's actions reach from it, and none is back on the plan",
+                ts.step[answer.state_id])
       : online.time_hit ? "no recovery in T', and the time limit stopped the online search"
       : online.budget_hit
           ? fmt::format("no recovery in T' and none within the online budget of {} expansions",

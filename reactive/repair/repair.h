@@ -15,6 +15,7 @@
 #include "reactive/agents/team.h"
 #include "reactive/observation/observation.h"
 #include "reactive/repair/help.h"
+#include "reactive/tprime/near_plan.h"
 #include "reactive/tprime/seed_events.h"
 #include "reactive/tprime/transition_system.h"
 
@@ -74,6 +75,9 @@ struct RepairAnswer {
   // The failure model's event(s) that make the observed state from the expected plan state
   // (a T' built with --failures), for a monitor to log.
   std::optional<EventExplanation> event;
+  // Not in T': the plan state it is one or two variables from, and why T' holds no seed
+  // equal to it (reactive/tprime/near_plan.h).
+  std::optional<NearPlan> near;
 };
 
 // What a repair needs besides T' itself. What a binary T' stores (the agent's operators, the
@@ -95,6 +99,11 @@ class RepairContext {
   // The team of T''s options (who owns which operator), made once: a helper's answer needs
   // it at every request, and finding the owners reads every operator's name.
   const Team& team() const;
+  // T''s stored recoveries by kernel (reactive/tprime/recovery_index.h): stored in a binary
+  // T', else built on first use.
+  const MatchTree& recoveries() const;
+  // The second situation's seeds by step and changed variable (stored, or made once).
+  const Column<long long>& seed_index() const;
 
  private:
   const TransitionSystem& ts_;
@@ -107,6 +116,10 @@ class RepairContext {
   mutable std::shared_ptr<const MatchTree> successors_;
   mutable std::once_flag team_made_;
   mutable std::unique_ptr<Team> team_;
+  mutable std::once_flag recoveries_made_;
+  mutable std::shared_ptr<const MatchTree> recoveries_;
+  mutable std::once_flag seed_index_made_;
+  mutable Column<long long> seed_index_;
 };
 
 // Throws UsageError for a step outside the plan or `--rejoin next` without a step.

@@ -132,6 +132,7 @@ class Builder {
     }
     const int id = ts_.states->insert(packed_.data()).first;
     ts_.kind.owned().push_back(static_cast<std::uint8_t>(kind));
+    ts_.seed_search.owned().push_back(static_cast<std::uint8_t>(SeedSearch::None));
     ts_.step.owned().push_back(step);
     ts_.changed_var.owned().push_back(changed_var);
     ts_.on_plan_step.owned().push_back(on_plan_step(ts_, state));
@@ -376,11 +377,17 @@ class Builder {
   SeedOutcome commit_seed(const Seed& seed, const SeedResult& found) {
     const int i = seed.step;
     int id = ts_.plan_state_ids[i];
+    bool fresh = false;  // the seed's state entered T' with this seed: its search is its own
     if (seed.exogenous) {
       const int changed = seed.model >= 0 ? model_->seeds[seed.model].changed_var : seed.var;
+      const int before = ts_.num_states();
       id = add_state(found.start, StateKind::Exogenous, i, changed);
       if (id < 0) return SeedOutcome::Stopped;
+      fresh = ts_.num_states() > before;
     }
+    auto mark = [&](SeedSearch how) {
+      if (fresh) ts_.seed_search.owned()[id] = static_cast<std::uint8_t>(how);
+    };
     const StateKind new_kind = seed.exogenous ? StateKind::Intermediate : StateKind::NoEffect;
     ts_.figures.expansions += found.expansions;
     switch (found.end) {
@@ -389,15 +396,18 @@ class Builder {
         return store_path(found, id, new_kind, i);
       case planner::SearchEnd::Budget:
         keep_searched(found, id, new_kind, i);
+        mark(SeedSearch::Cut);
         return SeedOutcome::ExpansionBudget;
       case planner::SearchEnd::Limit:
         (found.limit == LimitHit::Time ? ts_.figures.time_limit_hit
                                        : ts_.figures.memory_limit_hit) = true;
+        mark(SeedSearch::Cut);
         return SeedOutcome::Stopped;
       case planner::SearchEnd::Exhausted:
         break;
     }
     keep_searched(found, id, new_kind, i);
+    mark(SeedSearch::Exhausted);
     return SeedOutcome::Unconnected;
   }
 

@@ -34,7 +34,10 @@ class MatchTree {
     collect(state, out);
   }
   bool empty() const { return nodes_.empty(); }
-  // The children array (a reader's node check reads it).
+  // Its arrays (a writer), the children one by one (a reader's node check).
+  const Column<std::int32_t>& nodes() const { return nodes_; }
+  const Column<std::int32_t>& children() const { return children_; }
+  const Column<std::int32_t>& items() const { return items_; }
   std::size_t children_size() const { return children_.size(); }
   int child(std::size_t at) const { return children_[at]; }
   // Every block now.

@@ -62,8 +62,10 @@ void TransitionSystem::check_all() const {
   if (task_source->mapped()) view().check_all();
   if (atom_index) atom_index->check_all();
   if (successor_tree) successor_tree->check_all();
+  if (recovery_tree) recovery_tree->check_all();
   if (team_arrays) team_arrays->check_all();
   agent_mask.span();
+  seed_index.span();
   if (state_check != nullptr) state_check->touch_all();
   if (table_check != nullptr) table_check->touch_all();
   for_each_state_field(

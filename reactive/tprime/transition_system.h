@@ -41,6 +41,11 @@ StaticEvents parse_static_events(const std::string& name);  // throws UsageError
 // of a truck and is needed five steps later).
 enum class Events { Preconditions, Kernel };
 
+// seed_search of a state: None (not a seed's root, or its search connected), Exhausted (its
+// search, with the agent's operators from the seed's step s_i on, met every state it could
+// reach without reaching a kernel: no recovery, proven), Cut (stopped by a budget).
+enum class SeedSearch : std::uint8_t { None = 0, Exhausted = 1, Cut = 2 };
+
 enum class Rejoin { Next, Any };  // recover to s_{i+1} only, or to any later plan state
 enum class Match { Kernel, Exact };
 
@@ -196,6 +201,10 @@ struct TransitionSystem {
   Column<int> seed_event;
   Column<long long> seed_ppt;
   std::vector<std::string> seed_labels;
+  // How the search of a second-situation seed (a state of kind Exogenous, made at its step)
+  // ended when it found no recovery: SeedSearch below. What lets a repair from that state
+  // answer from T' that the agent cannot get back alone, without searching again.
+  Column<std::uint8_t> seed_search;
 
   // Transitions in compressed sparse rows: those of state s are edge_to / edge_op at
   // [out_begin[s], out_begin[s + 1]).
@@ -217,6 +226,12 @@ struct TransitionSystem {
   // null: made from the task when needed).
   std::shared_ptr<const MatchTree> successor_tree;
   std::shared_ptr<const TeamArrays> team_arrays;
+  // The stored recoveries by kernel (reactive/tprime/recovery_index.h; stored in a binary
+  // T', null: built when first needed).
+  std::shared_ptr<const MatchTree> recovery_tree;
+  // The second situation's seeds by step and changed variable (reactive/tprime/near_plan.h;
+  // stored in a binary T', empty: made when first needed).
+  Column<long long> seed_index;
 
   // Set for a mapped binary T': what it stores (and the mapping), and the checks its packed
   // states and their hash table run block by block on first use.
@@ -265,6 +280,7 @@ void for_each_state_field(TS& ts, F&& f) {
   f("rejoin_step", ts.rejoin_step, -1, n);
   f("seed_event", ts.seed_event, -1, static_cast<long long>(ts.seed_labels.size()) - 1);
   f("seed_ppt", ts.seed_ppt, 0, 1LL << 50);
+  f("seed_search", ts.seed_search, 0, 2);
 }
 
 // An empty T' for `task`: the packer and an empty registry.

@@ -9,6 +9,8 @@
 #include "core/error.h"
 #include "reactive/agents/agents.h"
 #include "reactive/tprime/binary_sections.h"
+#include "reactive/tprime/near_plan.h"
+#include "reactive/tprime/recovery_index.h"
 #include "reactive/tprime/ts_meta.h"
 
 namespace mars::reactive {
@@ -164,6 +166,14 @@ void write_atom_index(const AtomIndex& index, StringIds& strings, SectionWriter&
   add_column(w, "atom_hash", index.table);
 }
 
+void write_tree(SectionWriter& w, const MatchTree& tree, const char* nodes, const char* children,
+                const char* items) {
+  const std::span<const i32> node_ints = tree.nodes().span();
+  w.add_blocks(nodes, node_ints.data(), sizeof(i32), node_ints.size(), MatchTree::kNodeInts);
+  add_column(w, children, tree.children());
+  add_column(w, items, tree.items());
+}
+
 }  // namespace
 
 std::string ts_to_binary(const TransitionSystem& ts) {
@@ -213,11 +223,12 @@ std::string ts_to_binary(const TransitionSystem& ts) {
     add_column(w, "agent_mask", ts.agent_mask);
   }
   write_atom_index(ts.atom_index ? *ts.atom_index : *build_atom_index(task), strings, w);
-  const planner::SuccessorGenerator::Arrays successors = planner::SuccessorGenerator(task).arrays();
-  w.add_blocks("succ_nodes", successors.nodes.data(), sizeof(i32), successors.nodes.size(),
-               MatchTree::kNodeInts);
-  add_column(w, "succ_children", successors.children);
-  add_column(w, "succ_operators", successors.operators);
+  const MatchTree successors(planner::SuccessorGenerator(task).arrays());
+  write_tree(w, successors, "succ_nodes", "succ_children", "succ_operators");
+  write_tree(w, ts.recovery_tree ? *ts.recovery_tree : *build_recovery_index(ts), "rec_nodes",
+             "rec_children", "rec_states");
+  add_column(w, "seed_index",
+             ts.seed_index.empty() ? Column<long long>(seed_keys(ts)) : ts.seed_index);
   const TeamArrays team =
       ts.team_arrays ? *ts.team_arrays : team_arrays(make_team(task, ts.options.team));
   add_column(w, "team_owner", team.owner);
@@ -765,9 +776,24 @@ TransitionSystem read_ts_binary(const std::string& path) {
   load.plan();
   ts.atom_index = load.atom_index();
   ts.successor_tree = load.successors();
+  ts.recovery_tree = load.match_tree("rec_nodes", "rec_children", "rec_states",
+                                     static_cast<long long>(header.num_states));
   ts.team_arrays = load.team();
 
   const TaskView& task = load.view();
+  {
+    const long long keys = static_cast<long long>(ts.plan_length() + 1) * task.num_variables();
+    load.column(ts.seed_index, "seed_index", kAny,
+                [file, keys](std::span<const long long> all, std::size_t first, std::size_t end) {
+                  for (std::size_t i = first; i < end; ++i)
+                    if (all[i] < 0 || all[i] >= keys || (i > 0 && all[i] <= all[i - 1]))
+                      throw InputError::in_file(*file,
+                                                fmt::format("section 'seed_index'[{}]: out of "
+                                                            "range or out of order (damaged? "
+                                                            "extend again)",
+                                                            i));
+                });
+  }
   const std::vector<int>& sizes = load.domains();
   ts.packer = std::make_unique<planner::IntPacker>(sizes);
   const std::uint64_t count = header.num_states;

@@ -11,7 +11,7 @@
 
 namespace mars::reactive {
 
-inline constexpr int kTsFormatVersion = 3;  // 3: a failure model's seed fields
+inline constexpr int kTsFormatVersion = 4;  // 3: a failure model's seed fields; 4: seed_search
 
 nlohmann::json ts_to_json(const TransitionSystem& ts);
 void write_ts_file(const std::string& path, const TransitionSystem& ts);
