@@ -155,9 +155,16 @@ Answered answer_request(const Helpers& h, const reactive::AssistRequest& request
                         const reactive::ObservedAtoms& atoms, const std::string& state_file,
                         ResourceLimits& limits) {
   Answered a;
-  for (std::size_t k = 0; k < h.contexts.size(); ++k)
+  // Helpers on one task (a team's T's: the same digest) read the state alike: read it once.
+  for (std::size_t k = 0; k < h.contexts.size(); ++k) {
+    const reactive::TaskSource& task = *h.systems[k]->task_source;
+    const bool same = k > 0 && task.digest() == h.systems[0]->task_source->digest() &&
+                      h.systems[k]->view().num_variables() == h.systems[0]->view().num_variables();
     a.helpers.push_back(
-        {h.contexts[k].get(), h.contexts[k]->observations().read(atoms, state_file), h.files[k]});
+        {h.contexts[k].get(),
+         same ? a.helpers[0].observation : h.contexts[k]->observations().read(atoms, state_file),
+         h.files[k]});
+  }
   a.answer = reactive::assist(request, a.helpers, options, limits);
   const reactive::AssistAnswer& answer = a.answer;
   nlohmann::json& out = a.out;

@@ -59,8 +59,8 @@ std::vector<char> agent_mask_of(const TransitionSystem& ts) {
 RepairContext::RepairContext(const TransitionSystem& ts)
     : ts_(ts),
       agent_mask_(agent_mask_of(ts)),
-      observations_(ts.view(), ts.pddl,
-                    ts.atom_index ? ts.atom_index : build_atom_index(ts.task())) {}
+      atoms_(ts.atom_index ? ts.atom_index : build_atom_index(ts.task())),
+      observations_(ts.view(), ts.pddl, atoms_) {}
 
 const std::vector<int>& RepairContext::agent_ops() const {
   std::call_once(agent_ops_made_, [&] {

@@ -93,6 +93,8 @@ class RepairContext {
   const std::vector<int>& agent_ops() const;
   const std::vector<char>& agent_mask() const { return agent_mask_; }
   const ObservationReader& observations() const { return observations_; }
+  // The task's atoms by their text (reactive/tprime/atom_index.h): stored, or built once.
+  const AtomIndex& atoms() const { return *atoms_; }
   // The online search's heuristic over the agent's operators (scratch state inside).
   KernelDistance& distance() const;
   const MatchTree& successors() const;
@@ -108,6 +110,7 @@ class RepairContext {
  private:
   const TransitionSystem& ts_;
   std::vector<char> agent_mask_;
+  std::shared_ptr<const AtomIndex> atoms_;
   mutable std::once_flag agent_ops_made_;
   mutable std::vector<int> agent_ops_;
   ObservationReader observations_;

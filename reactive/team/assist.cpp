@@ -61,43 +61,40 @@ const char* assist_status_name(AssistStatus status) {
 namespace {
 
 // Every helper's T' must be built on the same task and plan: answers are merged into one
-// continuation of one plan.
+// continuation of one plan. The tasks are compared by their digests (reactive/tprime/
+// task_view.h), which a binary T' stores: no name is read.
 void check_same_task(const TransitionSystem& a, const TransitionSystem& b,
                      const std::string& file) {
-  auto differs = [&] {
-    if (a.task().num_variables() != b.task().num_variables() ||
-        a.task().num_operators() != b.task().num_operators() ||
-        a.plan.operators != b.plan.operators)
-      return true;
-    for (int v = 0; v < a.task().num_variables(); ++v)
-      if (a.task().variables[v].values != b.task().variables[v].values) return true;
-    for (int op = 0; op < a.task().num_operators(); ++op)
-      if (a.task().operators[op].name != b.task().operators[op].name) return true;
-    return false;
-  };
-  if (differs())
+  const bool differs = a.view().num_variables() != b.view().num_variables() ||
+                       a.view().num_operators() != b.view().num_operators() ||
+                       a.plan.operators != b.plan.operators ||
+                       a.task_source->digest() != b.task_source->digest();
+  if (differs)
     throw InputError::in_file(
         file,
         "built on another task or plan than the first helper's T': the helpers' T's must "
         "all come from one `mars plan --agents ... --team-dir` run");
 }
 
-std::vector<sas::Fact> request_facts(const sas::Task& task, const Team& team, int asker,
+std::vector<sas::Fact> request_facts(const RepairContext& ctx, const Team& team, int asker,
                                      const AssistRequest& request) {
   const std::vector<std::string>& fluents = request.fluents;
   auto bad = [&](const std::string& message) {
     return InputError::in_file(request.source, message);
   };
   if (fluents.empty()) throw bad("the request names no fluent to achieve");
+  const TaskView& task = ctx.ts().view();
   std::vector<sas::Fact> out;
   for (const std::string& text : fluents) {
     const std::string atom = pddl::normalize_atom(text);
     if (atom.empty()) throw bad(fmt::format("fluent '{}' is not one atom \"(pred a b)\"", text));
     std::optional<sas::Fact> found;
-    for (int var = 0; var < task.num_variables() && !found; ++var)
-      for (int d = 0; d < task.variables[var].domain_size(); ++d)
-        if (sas::value_name_to_pddl(task.variables[var].values[d]) == atom)
-          found = sas::Fact{var, d};
+    // A value's atom by the T''s table of atoms; a negated value ("(not (p a))") by its name.
+    if (const AtomIndex::Entry* e = ctx.atoms().find(AtomIndex::Kind::Value, atom))
+      found = sas::Fact{e->a, e->b};
+    for (int var = 0; var < task.num_variables() && !found && atom.rfind("(not ", 0) == 0; ++var)
+      for (int d = 0; d < task.domain_size(var); ++d)
+        if (value_atom(task, var, d) == atom) found = sas::Fact{var, d};
     if (!found)
       throw bad(fmt::format(
           "fluent '{}' is no value of a state variable of the task (static, unknown, or "
@@ -129,7 +126,7 @@ struct FluentSpace {
   const RepairContext& ctx;
   const std::vector<char>& allowed;
   const std::vector<sas::Fact>& target;
-  std::vector<int> applicable;
+  std::vector<int> applicable, next;
 
   long long estimate(const std::vector<int>& state) {
     return ctx.distance().estimate_facts(state, target);
@@ -139,13 +136,13 @@ struct FluentSpace {
   void completions(const std::vector<int>&, int, Push&&) {}
   template <typename Emit>
   void expand(const std::vector<int>& state, int, Emit&& emit) {
-    const sas::Task& task = ctx.ts().task();
+    const TaskView& task = ctx.ts().view();
     applicable.clear();
     ctx.successors().applicable_operators(state, applicable);
     for (int op : applicable) {
       if (!allowed[op]) continue;
-      std::vector<int> next = planner::successor(task, state, op);
-      if (next != state) emit(next, op, task.operators[op].cost, -1);
+      apply(task, state, op, next);
+      if (next != state) emit(next, op, task.cost(op), -1);
     }
   }
   int tag_of_new(const planner::PackedWord*, int tag) const { return tag; }
@@ -156,7 +153,7 @@ struct FluentSpace {
 PathFound search_for_fluents(const RepairContext& ctx, const std::vector<int>& start,
                              const std::vector<char>& allowed, const std::vector<sas::Fact>& target,
                              long long budget, ResourceLimits& limits) {
-  FluentSpace space{ctx, allowed, target, {}};
+  FluentSpace space{ctx, allowed, target, {}, {}};
   planner::BoundedSearchOptions options;
   options.max_expansions = budget;
   options.limits = &limits;
@@ -189,10 +186,11 @@ PathFound search_for_fluents(const RepairContext& ctx, const std::vector<int>& s
 // variable is its step).
 std::vector<sas::Fact> own_goals(const TransitionSystem& ts, const Team& team, int agent) {
   std::vector<sas::Fact> out;
-  for (const sas::Fact& g : ts.task().goal) {
+  const TaskView& task = ts.view();
+  for (const sas::Fact& g : task.goal()) {
     int last = -1;
     for (int i = 0; i < ts.plan_length(); ++i)
-      for (const sas::Effect& e : ts.task().operators[ts.plan.operators[i]].effects)
+      for (const EffectRecord& e : task.effects(ts.plan.operators[i]))
         if (e.var == g.var) last = i;
     if (last >= 0 && team.owner[ts.plan.operators[last]] == agent) out.push_back(g);
   }
@@ -217,10 +215,10 @@ HelperAnswer answer_of(const HelperInput& helper, const Team& team,
     out.reason = "its observed state is outside the task: " + helper.observation.inexpressible[0];
     return out;
   }
-  std::vector<char> allowed = disabled_operators(ts.task(), helper.observation);
-  for (char& a : allowed) a = !a;
-  std::vector<char> own(ts.task().num_operators(), 0);
-  for (int op : ctx.agent_ops()) own[op] = allowed[op];
+  // The agent's operators, but those the observation rules out.
+  std::vector<char> own = ctx.agent_mask();
+  const std::vector<char> disabled = disabled_operators(ts.view(), helper.observation);
+  for (std::size_t op = 0; op < own.size(); ++op) own[op] = own[op] && !disabled[op];
   const PathFound path =
       search_for_fluents(ctx, helper.observation.state, own, target, options.online_budget, limits);
   out.expanded = path.expanded;
@@ -275,13 +273,12 @@ HelperAnswer answer_of(const HelperInput& helper, const Team& team,
 }
 
 std::vector<std::string> continuation_of(const TransitionSystem& ts, const HelperAnswer& h) {
-  auto action = [&](int op) { return planner::pddl_action(ts.task().operators[op].name); };
+  auto action = [&](int op) { return pddl_action(ts.view(), op); };
   std::vector<std::string> out;
   for (int op : h.path) out.push_back(action(op));
   if (!h.back || !back_on_plan(*h.back)) return out;
   for (int op : h.back->recovery) out.push_back(action(op));
-  for (int i = rejoin_step(*h.back); i < ts.plan_length(); ++i)
-    out.push_back(action(ts.plan.operators[i]));
+  for (int i = rejoin_step(*h.back); i < ts.plan_length(); ++i) out.push_back(ts.plan_action(i));
   return out;
 }
 
@@ -299,7 +296,8 @@ HelperAnswer answer_request(const AssistRequest& request, const HelperInput& hel
     return out;
   }
   try {
-    return answer_of(helper, team, request_facts(ts.task(), team, asker, request), options, limits);
+    return answer_of(helper, team, request_facts(*helper.context, team, asker, request), options,
+                     limits);
   } catch (const InputError& e) {
     out.reason = e.what();
     return out;
@@ -350,7 +348,7 @@ AssistAnswer assist(const AssistRequest& request, const std::vector<HelperInput>
   }
   AssistAnswer out;
   if (!request.nobody_can_help) {
-    const std::vector<sas::Fact> target = request_facts(first.task(), team, asker, request);
+    const std::vector<sas::Fact> target = request_facts(*helpers[0].context, team, asker, request);
     for (const HelperInput& h : helpers)
       out.helpers.push_back(answer_of(h, team, target, options, limits));
   }

@@ -35,7 +35,8 @@ std::string why_not_seeded(const TransitionSystem& ts, int i, int var, bool vari
   if (!ts.options.exogenous) return "extend ran with --no-exogenous: no second situation";
   if (ts.options.events == Events::Preconditions) {
     bool precondition = false;
-    for (const sas::Fact& f : ts.view().preconditions(op)) precondition = precondition || f.var == var;
+    for (const sas::Fact& f : ts.view().preconditions(op))
+      precondition = precondition || f.var == var;
     if (!precondition)
       return fmt::format(
           "the seeding changes the preconditions of the next action {} only (--events kernel "
@@ -74,7 +75,8 @@ std::optional<NearPlan> near_plan_state(const TransitionSystem& ts, std::span<co
     if (better) best = NearPlan{j, std::move(changed), false, {}};
   }
   if (best && best->changed.size() == 1) {
-    const long long key = best->step * static_cast<long long>(ts.num_variables()) + best->changed[0];
+    const long long key =
+        best->step * static_cast<long long>(ts.num_variables()) + best->changed[0];
     std::size_t lo = 0, hi = keys.size();  // a binary search that reads only what it probes
     while (lo < hi) {
       const std::size_t mid = lo + (hi - lo) / 2;

@@ -14,8 +14,8 @@
 namespace mars::reactive {
 
 struct NearPlan {
-  int step = -1;              // s_step, the plan state nearest
-  std::vector<int> changed;   // the variables apart from it (one or two)
+  int step = -1;                 // s_step, the plan state nearest
+  std::vector<int> changed;      // the variables apart from it (one or two)
   bool variable_seeded = false;  // T' seeds changes of changed[0] at that step (one apart)
   std::string why;               // one apart: why T' holds no seed equal to the state
 };

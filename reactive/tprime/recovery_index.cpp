@@ -64,9 +64,8 @@ std::shared_ptr<const MatchTree> build_recovery_index(const TransitionSystem& ts
   for (int id = 0; id < count; ++id)
     if (ts.kind_of(id) != StateKind::Plan && ts.next_op[id] >= 0 && ts.cost_to_go[id] != kNoPath)
       wanted.push_back(id);
-  std::stable_sort(wanted.begin(), wanted.end(), [&](int a, int b) {
-    return priority(ts.kind_of(a)) < priority(ts.kind_of(b));
-  });
+  std::stable_sort(wanted.begin(), wanted.end(),
+                   [&](int a, int b) { return priority(ts.kind_of(a)) < priority(ts.kind_of(b)); });
 
   // R of every state on the wanted states' recoveries, each once (recoveries share their
   // ends): facts [begin[id], begin[id] + size[id]) of `flat`.

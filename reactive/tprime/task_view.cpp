@@ -1,6 +1,7 @@
 #include "reactive/tprime/task_view.h"
 
 #include "core/error.h"
+#include "core/hash.h"
 #include "planner/plan.h"
 
 namespace mars::reactive {
@@ -62,6 +63,25 @@ std::string pddl_action(const TaskView& task, int op) {
 
 std::string value_atom(const TaskView& task, int var, int value) {
   return sas::value_name_to_pddl(std::string(task.value_name(var, value)));
+}
+
+std::uint64_t task_digest(const TaskView& task) {
+  Hasher h(static_cast<std::uint64_t>(task.num_variables()));
+  auto add = [&](std::string_view text) {
+    h.add(text.size());
+    for (char c : text) h.add(static_cast<unsigned char>(c));
+  };
+  for (int v = 0; v < task.num_variables(); ++v)
+    for (int d = 0; d < task.domain_size(v); ++d) add(task.value_name(v, d));
+  h.add(static_cast<std::uint64_t>(task.num_operators()));
+  for (int op = 0; op < task.num_operators(); ++op) add(task.operator_name(op));
+  return h.finish();
+}
+
+std::uint64_t TaskSource::digest() const {
+  std::call_once(digest_made_,
+                 [&] { digest_ = stored_digest_ ? *stored_digest_ : task_digest(view()); });
+  return digest_;
 }
 
 TaskArrays flatten_task(const sas::Task& task, StringIds& strings) {

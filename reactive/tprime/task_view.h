@@ -160,6 +160,10 @@ std::string pddl_action(const TaskView& task, int op);
 // "(at rover-a w1)" (sas::value_name_to_pddl of the value's name).
 std::string value_atom(const TaskView& task, int var, int value);
 
+// A fingerprint of the task's names (every value's, every operator's, in order): two T's
+// whose tasks have the same one were built on one task (a team's T's, for `mars assist`).
+std::uint64_t task_digest(const TaskView& task);
+
 // The arrays of `task`, its names numbered by `strings` (shared with the rest of a file).
 TaskArrays flatten_task(const sas::Task& task, StringIds& strings);
 // The task as a sas::Task again, every block read (and checked) on the way; `file` names
@@ -183,11 +187,18 @@ class TaskSource {
   const sas::Task& task() const;
   const TaskView& view() const;
   bool mapped() const { return mapped_; }
+  // Whether task() has been made from a mapped view (what queries are meant not to need).
+  bool materialized() const { return mapped_ && task_ != nullptr; }
+  // task_digest of the view: as the file stores it (set by its reader), or computed once.
+  std::uint64_t digest() const;
+  void set_digest(std::uint64_t digest) { stored_digest_ = digest; }
 
  private:
   bool mapped_ = false;
   std::string file_;
-  mutable std::once_flag task_made_, view_made_;
+  mutable std::once_flag task_made_, view_made_, digest_made_;
+  std::optional<std::uint64_t> stored_digest_;
+  mutable std::uint64_t digest_ = 0;
   mutable std::shared_ptr<const sas::Task> task_;
   mutable TaskView view_;
 };

@@ -194,6 +194,8 @@ std::string ts_to_binary(const TransitionSystem& ts) {
     w.add(name, ids);
   });
   write_task(flatten_task(task, strings), w);
+  const std::uint64_t digest = ts.task_source->digest();
+  w.add("task_digest", &digest, sizeof digest, 1);
 
   w.add("plan", ts.plan.operators);
   StringTable actions;
@@ -494,6 +496,7 @@ class Loader {
                if (!fact_ok(all[i])) bad_record(*path, "mutex_facts", i, "a fact out of range");
            });
     source->filled();
+    source->set_digest(r_.whole<std::uint64_t>("task_digest", 1)[0]);
     view_ = v;
     domains_.resize(static_cast<std::size_t>(vars));
     for (int var = 0; var < vars; ++var) domains_[var] = view.domain_size(var);
