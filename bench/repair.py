@@ -192,6 +192,7 @@ def main():
     ap.add_argument("--extend-time-limit", default="60s", help="--cpu-survey: per T'")
     ap.add_argument("--work", help="--cpu-survey: keep plans and T's here (reused when present)")
     ap.add_argument("--survey-domains", default="", help="--cpu-survey: comma-separated; default all")
+    ap.add_argument("--survey-problems", default="", help="--cpu-survey: these problems (p05,p06,..); default all")
     args = ap.parse_args()
     if args.cpu_survey:
         cpu_survey(args)
@@ -325,9 +326,52 @@ def load_sweep(mars, bench, tmp):
             rows.append({"format": fmt, "states": states, "file_bytes": ts.stat().st_size,
                          "load_s": statistics.median(l for l, _ in loads),
                          "command_s": statistics.median(w for _, w in loads)})
+            if fmt == "mars":
+                rows[-1].update(inside_outside(mars, ts, state, tmp))
             print(f"load sweep: {fmt} {states} states, {ts.stat().st_size / 1e6:.1f} MB, "
-                  f"load {rows[-1]['load_s'] * 1e3:.1f} ms", file=sys.stderr)
+                  f"load {rows[-1]['load_s'] * 1e3:.1f} ms"
+                  + (f"; query in T' {rows[-1]['inside_query_s'] * 1e6:.0f} us, outside "
+                     f"({rows[-1]['outside_kind']}) {rows[-1]['outside_query_s'] * 1e6:.0f} us"
+                     if "outside_query_s" in rows[-1] else ""), file=sys.stderr)
     return rows
+
+
+# Packages moved from the initial state of logistics00 p10 (pos1 and pos2 are in two cities):
+# the first variant T' does not hold is the query outside T'.
+OUTSIDE_MOVES = ([("obj11", "pos1", "pos2"), ("obj21", "pos2", "pos1")],
+                 [("obj11", "pos1", "pos2"), ("obj21", "pos2", "pos1"), ("obj31", "pos3", "pos1")],
+                 [("obj11", "pos1", "pos3"), ("obj22", "pos2", "pos3"), ("obj33", "pos3", "pos1"),
+                  ("obj41", "pos4", "pos2")])
+
+
+def inside_outside(mars, ts, state, tmp):
+    """`timings.query_s` (median of 5) of a query on T''s plan state s_0 and on a state T'
+    does not hold (two or more packages moved): the adapted lookup and the nearest-state
+    questions are probes, so the two should cost alike however many states T' holds."""
+    def query_s(pddl, *extra):
+        out = []
+        for _ in range(5):
+            proc, _ = run([mars, "-q", "repair", str(ts), "--state-pddl", str(pddl), *extra])
+            if proc.returncode not in (0, 12):
+                return None, None
+            answer = json.loads(proc.stdout)
+            out.append(answer["timings"]["query_s"])
+        return statistics.median(out), answer
+    inside, _ = query_s(state)
+    for moves in OUTSIDE_MOVES:
+        text = state.read_text()
+        for obj, old, new in moves:
+            text = text.replace(f"(at {obj} {old})", f"(at {obj} {new})")
+        outside = tmp / "sweep-outside.pddl"
+        outside.write_text(text)
+        # --online-budget 0: the lookups alone (seeds by step and variable, recoveries by
+        # kernel, the nearest plan state); an online search after them costs what it costs.
+        seconds, answer = query_s(outside, "--online-budget", "0")
+        if seconds is not None and not answer["located"]["in_ts"]:
+            return {"inside_query_s": inside, "outside_query_s": seconds,
+                    "outside_kind": answer["located"].get("kind", "?"), "outside_status": answer["status"],
+                    "outside_expanded": answer.get("search", {}).get("expanded", 0)}
+    return {"inside_query_s": inside}
 
 
 def survey_instances(bench):
@@ -350,6 +394,8 @@ def cpu_survey(args):
     wanted = set(filter(None, args.survey_domains.split(",")))
     for domain_name, problem_name, domain, problem in survey_instances(Path(args.benchmarks)):
         if wanted and domain_name not in wanted:
+            continue
+        if args.survey_problems and problem_name not in args.survey_problems.split(","):
             continue
         tag = f"{domain_name}/{problem_name}"
         base = work_dir / f"{domain_name}-{problem_name}"
@@ -401,6 +447,8 @@ def cpu_survey(args):
                "file_bytes": ts_file.stat().st_size,
                "load_s": statistics.median(a["timings"]["load_s"] for a in answers.values()),
                "status": {k: a["status"] for k, a in answers.items()},
+               "located": {k: a.get("located", {}).get("kind", "?") for k, a in answers.items()},
+               "expanded": {k: a.get("search", {}).get("expanded", 0) for k, a in answers.items()},
                "stream_query_s": statistics.median(a["timings"]["query_s"] for a in streamed if "timings" in a),
                "stream_lines": len(streamed)}
         for k, values in cpu.items():
@@ -431,16 +479,24 @@ def summarize_cpu(rows, load_start, args):
               f"{r['one_cpu_s'] * 1e3:>7.2f} {r['one_cpu_s'] / v:>5.2f} {r['two_cpu_s'] * 1e3:>7.2f} "
               f"{r['two_cpu_s'] / v:>5.2f} {r['load_s'] * 1e3:>8.3f} {r['stream_query_s'] * 1e6:>9.1f}")
     largest = max(rows, key=lambda r: r["file_bytes"])
-    for kind, name in (("plan", "from a plan state"), ("one", "one variable changed (in T')"),
-                       ("two", "two variables changed (online search)")):
+    # Issue 30's goals: from a plan state median <= 1.2x, the largest <= 1.5x; one event away
+    # median <= 1.5x (two variables: no goal, reported).
+    goals = {"plan": "(goal: median <= 1.2, largest <= 1.5)", "one": "(goal: median <= 1.5)", "two": ""}
+    for kind, name in (("plan", "from a plan state"), ("one", "one precondition variable changed"),
+                       ("two", "two variables changed")):
         ratios = [r[f"{kind}_cpu_s"] / r["version_cpu_s"] for r in rows]
-        print(f"repair {name}: median {statistics.median(ratios):.2f}x `mars --version` (goal <= 1.3), "
+        kinds = {}
+        for r in rows:
+            k = r.get("located", {}).get(kind, "?")
+            kinds[k] = kinds.get(k, 0) + 1
+        print(f"repair {name}: median {statistics.median(ratios):.2f}x `mars --version`, "
               f"max {max(ratios):.2f}x; on the largest T' ({largest['instance']}, "
-              f"{largest['file_bytes'] / 1e6:.1f} MB) {largest[f'{kind}_cpu_s'] / largest['version_cpu_s']:.2f}x (goal <= 2)")
+              f"{largest['file_bytes'] / 1e6:.1f} MB) {largest[f'{kind}_cpu_s'] / largest['version_cpu_s']:.2f}x "
+              f"{goals[kind]}; located: {kinds}")
     print(f"load time against file size, log-log slope: {loglog_slope([(r['file_bytes'], r['load_s']) for r in rows]):.2f} "
           f"(in-process timings.load_s; 0 = not growing)")
     excess = [(r["file_bytes"], max(1e-6, r["plan_cpu_s"] - r["version_cpu_s"])) for r in rows]
-    print(f"CPU above `mars --version` from a plan state against file size, log-log slope: {loglog_slope(excess):.2f}")
+    print(f"CPU above `mars --version` from a plan state against file size, log-log slope: {loglog_slope(excess):.2f} (goal <= 0.1)")
     q = [r["stream_query_s"] for r in rows]
     print(f"--stream per request: median over the T's {statistics.median(q) * 1e6:.1f} us, max "
           f"{max(q) * 1e6:.1f} us ({largest['instance']}: {largest['stream_query_s'] * 1e6:.1f} us; goal <= 50 us)")

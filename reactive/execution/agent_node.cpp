@@ -1,5 +1,9 @@
 #include "reactive/execution/agent_node.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
+
 #include "core/error.h"
 #include "core/progress.h"
 
@@ -73,7 +77,7 @@ void AgentNode::handle_one(const Message& m) {
     case MessageKind::ReplanRequest: {
       const ReplanRequestBody request = read_replan_request(m);
       if (m.from != kControlName || executor_only()) return;
-      if (request.reason == "start") {
+      if (request.reason == ReplanReason::Start) {
         if (planning_.first_plan()) on_new_plan();
         return;
       }
@@ -86,7 +90,7 @@ void AgentNode::handle_one(const Message& m) {
       failure.deliberation_s = timer.seconds();
       failure.deliberation_cpu_s = thread_cpu_seconds() - cpu_start;
       TickDoneBody body;
-      body.failure = FailureReport{failure.what, fixed_by_name(failure.fixed_by), failure.reason};
+      body.failure = FailureReport{failure.what, failure.fixed_by, failure.reason};
       body.time = {{"deliberation_s", failure.deliberation_s},
                    {"deliberation_cpu_s", failure.deliberation_cpu_s}};
       reply(body);
@@ -104,8 +108,8 @@ void AgentNode::handle_one(const Message& m) {
     case MessageKind::Turn: {
       const TurnBody turn = read_turn(m);
       if (m.from != kControlName) return;
-      if (turn.phase == "monitor") on_monitor_turn();
-      if (turn.phase == "act") on_act_turn();
+      if (turn.phase == TurnPhase::Monitor) on_monitor_turn();
+      if (turn.phase == TurnPhase::Act) on_act_turn();
       return;
     }
     case MessageKind::Sensed: {
@@ -152,13 +156,45 @@ void AgentNode::reply(TickDoneBody body) {
 void AgentNode::on_tick(const TickBody& tick) {
   party_.world = tick.atoms;
   if (executor_only() || !party_.plan) return;
-  // An agent was held while others went on: the plan in the order it ran, and its T'.
-  const int version = party_.plan_version;
-  planning_.keep_order();
-  if (party_.plan_version != version) {
-    monitor_.new_plan();
-    planning_.build_pending();
+  // The plan stays in the order it was made: when some agents are ahead, the steps done are
+  // not the first ones, and repairs rejoin at the kernels of the steps still to run.
+  AgentPlan& plan = *party_.plan;
+  const std::vector<int> own = party_.monitored_agents();
+  for (int step : monitor_.done_by_world()) {
+    const int agent = plan.progress().agent_of_step(step);
+    if (std::find(own.begin(), own.end(), agent) != own.end())
+      progress("{}: step {} ({}) is done: the world has its effects", name(), step + 1,
+               plan.step_action(step));
+    note_step(agent, step, plan.step_action(step), true);
   }
+  // Progress: steps done, or a new plan.
+  const int done = plan.progress().done_count();
+  if (done != last_done_ || party_.plan_version != last_version_) {
+    last_done_ = done;
+    last_version_ = party_.plan_version;
+    last_progress_tick_ = party_.tick;
+  }
+}
+
+std::optional<Discrepancy> AgentNode::stalled(int agent) const {
+  // A few ticks without progress while this agent's next step waits: the step it waits for
+  // is free but nobody runs it (its agent is stuck, or sees the world otherwise).
+  constexpr int kStallTicks = 6;  // past a failure's own ladder (escalation.h)
+  const PlanProgress& progress = party_.plan->progress();
+  const int step = progress.next_step(agent);
+  if (step < 0 || progress.free(step) || party_.tick - last_progress_tick_ < kStallTicks)
+    return std::nullopt;
+  const int blocker = progress.blocker(step);
+  const std::string what =
+      blocker < 0
+          ? "nothing"
+          : fmt::format("step {} ({}) of {}", blocker + 1, party_.plan->step_action(blocker),
+                        party_.plan->team().agents[progress.agent_of_step(blocker)]);
+  return Discrepancy{
+      Discrepancy::Kind::Stall,
+      fmt::format("no progress for {} ticks: {} waits for {}", party_.tick - last_progress_tick_,
+                  party_.plan->step_action(step), what),
+      "stall " + party_.plan->step_action(step), agent, step};
 }
 
 void AgentNode::on_monitor_turn() {
@@ -180,22 +216,29 @@ void AgentNode::on_monitor_turn() {
       if (d) switch (monitor_.recheck(d->step)) {
           case Monitor::Stalled::Still:
             break;
-          case Monitor::Stalled::DoneByWorld:
+          case Monitor::Stalled::DoneByWorld: {
+            const std::string action = party_.plan->step_action(d->step);
             progress("{}: {} had no effect, but the world now has what it was to do: done", name(),
-                     party_.plan->step_action(d->step));
-            note_step(agent, d->step, party_.plan->step_action(d->step), true);
+                     action);
+            note_step(agent, d->step, action, true);
+            // Every party takes the step as done (each also finds it in the world).
+            if (party_.party.role == Role::Agent)
+              party_.send(MessageKind::Observation, "all",
+                          ObservationBody{action, StepEffect::AsExpected, std::nullopt, d->step});
             d.reset();
             break;
+          }
           case Monitor::Stalled::NotApplicable:
             d.reset();  // not to be tried again from here: the check below finds what broke
             break;
         }
     }
     if (!d) d = monitor_.check(agent);
+    if (!d) d = stalled(agent);
     if (!d) continue;
     const Failure failure = handle_failure(*d);
     TickDoneBody body;
-    body.failure = FailureReport{failure.what, fixed_by_name(failure.fixed_by), failure.reason};
+    body.failure = FailureReport{failure.what, failure.fixed_by, failure.reason};
     body.time = {{"deliberation_s", failure.deliberation_s},
                  {"deliberation_cpu_s", failure.deliberation_cpu_s}};
     return reply(body);
@@ -216,14 +259,14 @@ void AgentNode::on_act_turn() {
   TickDoneBody body;
   for (int agent : party_.monitored_agents()) {
     const int step = progress.next_step(agent);
-    std::string state;
+    TickState state = TickState::None;
     if (pending_.count(agent))
-      state = "pending";
+      state = TickState::Pending;
     else if (step < 0)
-      state = "idle";
+      state = TickState::Idle;
     else if (!progress.free(step))
-      state = "waits";
-    if (!state.empty()) {
+      state = TickState::Waits;
+    if (state != TickState::None) {
       if (party_.party.role == Role::Agent) body.state = state;
       continue;
     }
@@ -248,7 +291,6 @@ void AgentNode::note_step(int agent, int step, const std::string& action, bool e
     party_.no_effect_in_a_row[action] = 0;
     escalation_.progress(agent);
   } else {
-    progress.mark_stalled(step);
     ++party_.no_effect_in_a_row[action];
   }
 }
@@ -259,13 +301,14 @@ void AgentNode::on_sensed(int agent) {
   // The other agents keep the same progress (one monitor holds the only plan).
   if (party_.party.role == Role::Agent)
     party_.send(MessageKind::Observation, "all",
-                ObservationBody{after.action, std::string(after.no_effect ? "none" : "as-expected"),
+                ObservationBody{after.action,
+                                after.no_effect ? StepEffect::NoEffect : StepEffect::AsExpected,
                                 std::nullopt, after.step});
   TickDoneBody body;
   if (after.no_effect) {
     pending_[agent] = Discrepancy{Discrepancy::Kind::NoEffect, "no effect: " + after.action,
                                   "no-effect " + after.action, agent, after.step};
-    body.state = "pending";
+    body.state = TickState::Pending;
   }
   reply(body);
 }
@@ -287,7 +330,7 @@ void AgentNode::on_observation(const ObservationBody& observation, const std::st
       plan.step_action(step) != observation.action)
     return;
   note_step(plan.progress().agent_of_step(step), step, observation.action,
-            *observation.effect != "none");
+            *observation.effect != StepEffect::NoEffect);
 }
 
 Failure AgentNode::handle_failure(const Discrepancy& d) {
@@ -305,7 +348,7 @@ Failure AgentNode::handle_failure(const Discrepancy& d) {
     switch (m) {
       case Means::Retry:
         // The step did nothing, and the state is still the plan's: run it again.
-        failure.fixed_by = FixedBy::TPrime;
+        failure.fixed_by = FixedBy::Retry;
         failure.reason = "tried again";
         fixed = true;
         break;
@@ -315,7 +358,7 @@ Failure AgentNode::handle_failure(const Discrepancy& d) {
       case Means::AroundOrRetry:
         fixed = reactive_.go_around(failure, d);
         if (!fixed) {
-          failure.fixed_by = FixedBy::TPrime;
+          failure.fixed_by = FixedBy::Retry;
           failure.reason = "tried again: nothing goes around it";
           fixed = true;
         }

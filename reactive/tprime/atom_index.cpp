@@ -49,7 +49,7 @@ void AtomIndex::check_all() const {
   entries.span();
   for (const auto* column :
        {&default_value, &static_var_predicate, &static_var_atom, &static_atom_text,
-        &static_atom_index, &static_atom_predicate, &predicate_has_atoms})
+        &static_atom_index, &static_atom_predicate, &predicate_has_atoms, &table})
     column->span();
 }
 
