@@ -105,7 +105,7 @@ void require_complete(const reactive::AssistRequest& request) {
 nlohmann::json helper_json(const reactive::TransitionSystem& ts, const reactive::HelperAnswer& h) {
   auto actions = [&](const std::vector<int>& ops) {
     nlohmann::json out = nlohmann::json::array();
-    for (int op : ops) out.push_back(planner::pddl_action(ts.task.operators[op].name));
+    for (int op : ops) out.push_back(reactive::pddl_action(ts.view(), op));
     return out;
   };
   nlohmann::json out = {{"agent", h.agent},
@@ -158,9 +158,16 @@ Answered answer_request(const Helpers& h, const reactive::AssistRequest& request
                         const reactive::ObservedAtoms& atoms, const std::string& state_file,
                         ResourceLimits& limits) {
   Answered a;
-  for (std::size_t k = 0; k < h.contexts.size(); ++k)
+  // Helpers on one task (a team's T's: the same digest) read the state alike: read it once.
+  for (std::size_t k = 0; k < h.contexts.size(); ++k) {
+    const reactive::TaskSource& task = *h.systems[k]->task_source;
+    const bool same = k > 0 && task.digest() == h.systems[0]->task_source->digest() &&
+                      h.systems[k]->view().num_variables() == h.systems[0]->view().num_variables();
     a.helpers.push_back(
-        {h.contexts[k].get(), h.contexts[k]->observations().read(atoms, state_file), h.files[k]});
+        {h.contexts[k].get(),
+         same ? a.helpers[0].observation : h.contexts[k]->observations().read(atoms, state_file),
+         h.files[k]});
+  }
   a.answer = replan ? reactive::assist_then_replan(request, a.helpers, options, limits)
                     : reactive::assist(request, a.helpers, options, limits);
   const reactive::AssistAnswer& answer = a.answer;

@@ -94,7 +94,7 @@ bool ReactivePlanner::go_around(Failure& failure, const Discrepancy& d) {
   const AgentPlan& plan = *party_.plan;
   const int rejoin = rejoin_step(answer);
   const std::vector<std::string> recovery =
-      PartyContext::actions_of(ctx.ts().task, answer.recovery);
+      PartyContext::actions_of(ctx.ts().task(), answer.recovery);
   if (recovery.empty() && answer.skipped_steps.empty()) {
     // Still on the plan (the kernel holds: nothing the rest needs was lost): go on.
     failure.fixed_by = FixedBy::TPrime;
@@ -243,7 +243,7 @@ std::optional<ReactivePlanner::TeamPlan> ReactivePlanner::plan_after_help(
   RepairContext& ctx = party_.repair_context();
   RepairQuery own = query_now(ctx);
   for (int op : path_ops)
-    own.observation.state = planner::successor(ctx.ts().task, own.observation.state, op);
+    own.observation.state = planner::successor(ctx.ts().task(), own.observation.state, op);
   const RepairAnswer back = repair(ctx, own);
   expanded_ += back.expanded;
   if (!back_on_plan(back)) {
@@ -251,7 +251,7 @@ std::optional<ReactivePlanner::TeamPlan> ReactivePlanner::plan_after_help(
     return std::nullopt;
   }
   TeamPlan out{paths, rejoin_step(back), {}};
-  for (const std::string& a : PartyContext::actions_of(ctx.ts().task, back.recovery))
+  for (const std::string& a : PartyContext::actions_of(ctx.ts().task(), back.recovery))
     out.actions.push_back(a);
   for (int i : back.skipped_steps)
     out.skipped.push_back(
@@ -360,12 +360,12 @@ void ReactivePlanner::answer_help(const HelpRequestBody& request, const std::str
     const HelperAnswer h = answer_request(asked, input, assist_options, search_limits);
     expanded_ += h.expanded;
     HelpAnswerBody::Offer offer;
-    offer.path = PartyContext::actions_of(ctx.ts().task, h.path);
+    offer.path = PartyContext::actions_of(ctx.ts().task(), h.path);
     offer.path_cost = h.path_cost;
     offer.total_cost = h.total_cost;
     offer.rejoins = h.back && back_on_plan(*h.back);
     if (offer.rejoins) {
-      offer.back = PartyContext::actions_of(ctx.ts().task, h.back->recovery);
+      offer.back = PartyContext::actions_of(ctx.ts().task(), h.back->recovery);
       offer.resume_step = rejoin_step(*h.back);
     }
     body.answer = h.verdict;

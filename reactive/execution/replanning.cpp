@@ -48,14 +48,14 @@ NewPlan plan_regrounded(const sas::PddlText& pddl, const std::vector<std::string
 bool replan_in_task(const TransitionSystem& ts, const std::vector<int>& state,
                     const std::vector<char>& allowed, ResourceLimits& limits,
                     RepairAnswer& answer) {
-  sas::Task task = ts.task;
+  sas::Task task = ts.task();
   task.initial_state = state;
   std::vector<int> original;
   task.operators.clear();
-  for (int op = 0; op < ts.task.num_operators(); ++op) {
+  for (int op = 0; op < ts.task().num_operators(); ++op) {
     if (!allowed[op]) continue;
     original.push_back(op);
-    task.operators.push_back(ts.task.operators[op]);
+    task.operators.push_back(ts.task().operators[op]);
   }
   planner::SearchResult result = planner::solve(task, planner::SearchConfig{}, limits);
   const bool solved = result.plan.has_value();

@@ -24,7 +24,8 @@ json observation_to_json(const Observation& o) {
 
 json answer_to_json(const TransitionSystem& ts, const RepairQuery& query,
                     const RepairAnswer& answer) {
-  auto action = [&](int op) { return planner::pddl_action(ts.task.operators[op].name); };
+  const TaskView& task = ts.view();
+  auto action = [&](int op) { return pddl_action(task, op); };
   json located = {{"in_ts", answer.state_id >= 0},
                   {"on_plan_step", answer.on_plan_step >= 0 ? json(answer.on_plan_step) : json()}};
   if (answer.state_id >= 0) {
@@ -34,11 +35,23 @@ json answer_to_json(const TransitionSystem& ts, const RepairQuery& query,
     located["step"] = ts.step[id];
     if (ts.changed_var[id] >= 0) {
       const int var = ts.changed_var[id];
-      const auto& values = ts.task.variables[var].values;
       const int plan_value = ts.state(ts.plan_state_ids[ts.step[id]])[var];
-      located["changed"] = {
-          {"expected", sas::value_name_to_pddl(values[plan_value])},
-          {"observed", sas::value_name_to_pddl(values[query.observation.state[var]])}};
+      located["changed"] = {{"expected", value_atom(task, var, plan_value)},
+                            {"observed", value_atom(task, var, query.observation.state[var])}};
+    }
+  }
+  if (answer.state_id < 0 && !query.observation.outside()) {
+    // Not in T': one event from a plan state that T' did not seed, or further away.
+    const NearPlan* near = answer.near ? &*answer.near : nullptr;
+    located["kind"] = near && near->changed.size() == 1 ? "not-seeded" : "outside";
+    if (near) {
+      const std::vector<int> plan = ts.state(ts.plan_state_ids[near->step]);
+      json changed = json::array();
+      for (int var : near->changed)
+        changed.push_back({{"expected", value_atom(task, var, plan[var])},
+                           {"observed", value_atom(task, var, query.observation.state[var])}});
+      located["near"] = {{"step", near->step}, {"changed", changed}};
+      if (!near->why.empty()) located["near"]["why"] = near->why;
     }
   }
   if (!answer.done_inferred.empty()) {
@@ -68,7 +81,7 @@ json answer_to_json(const TransitionSystem& ts, const RepairQuery& query,
   out["recovery_cost"] = answer.recovery_cost;
   if (answer.resume_step >= 0) {
     json rest = json::array();
-    for (int i : answer.rest_steps) rest.push_back(action(ts.plan.operators[i]));
+    for (int i : answer.rest_steps) rest.push_back(ts.plan_action(i));
     out["resume_step"] = answer.resume_step;
     out["rest_of_plan"] = rest;
     out["rest_cost"] = answer.rest_cost;

@@ -12,7 +12,7 @@ std::vector<HelpNeeded> help_needed(const TransitionSystem& ts, const std::vecto
                                     const std::vector<int>& state,
                                     const std::vector<int>& joint_recovery,
                                     const PartialState& kernel) {
-  const sas::Task& task = ts.task;
+  const sas::Task& task = ts.task();
   std::vector<char> own(task.num_operators(), 0);
   for (int op : own_ops) own[op] = 1;
   // The states along the recovery, to read which conditional effects fire.
@@ -66,7 +66,7 @@ std::vector<HelpNeeded> reachable_by_others(const TransitionSystem& ts,
                                             const std::vector<char>& others,
                                             const std::vector<int>& state,
                                             const std::vector<sas::Fact>& wanted) {
-  const sas::Task& task = ts.task;
+  const sas::Task& task = ts.task();
   std::vector<HelpNeeded> out;
   if (wanted.empty()) return out;
   const std::vector<char> reached = relaxed_reachable(task, others, state, wanted);
@@ -112,7 +112,7 @@ std::vector<HelpNeeded> obligations_for_help(const TransitionSystem& ts,
                                              const std::vector<char>& others,
                                              const std::vector<int>& state,
                                              const std::vector<int>& remaining) {
-  const sas::Task& task = ts.task;
+  const sas::Task& task = ts.task();
   std::vector<sas::Fact> wanted;
   const auto want = [&](const sas::Fact& f) {
     if (state[f.var] == f.value) return;

@@ -14,6 +14,8 @@
 #include "reactive/agents/team.h"
 #include "reactive/repair/help.h"
 #include "reactive/tprime/kernel_distance.h"
+#include "reactive/tprime/recovery_index.h"
+#include "reactive/tprime/seed_proof.h"
 
 namespace mars::reactive {
 
@@ -39,32 +41,75 @@ const char* status_name(RepairStatus status) {
 
 RepairContext::~RepairContext() = default;
 
+namespace {
+
+// The agent's operators, one flag each: as a binary T' stores them, or found from the names.
+std::vector<char> agent_mask_of(const TransitionSystem& ts) {
+  if (!ts.agent_mask.empty()) {
+    const std::span<const std::uint8_t> mask = ts.agent_mask.span();
+    return {mask.begin(), mask.end()};
+  }
+  std::vector<char> mask(static_cast<std::size_t>(ts.view().num_operators()), 0);
+  for (int op : agent_operators(ts.task(), ts.options.agent, ts.options.team)) mask[op] = 1;
+  return mask;
+}
+
+}  // namespace
+
 RepairContext::RepairContext(const TransitionSystem& ts)
     : ts_(ts),
-      agent_ops_(ts.agent_ops ? *ts.agent_ops
-                              : agent_operators(ts.task, ts.options.agent, ts.options.team)),
-      observations_(ts.task, ts.pddl, ts.atom_index) {}
+      agent_mask_(agent_mask_of(ts)),
+      atoms_(ts.atom_index ? ts.atom_index : build_atom_index(ts.task())),
+      observations_(ts.view(), ts.pddl, atoms_) {}
+
+const std::vector<int>& RepairContext::agent_ops() const {
+  std::call_once(agent_ops_made_, [&] {
+    for (int op = 0; op < static_cast<int>(agent_mask_.size()); ++op)
+      if (agent_mask_[op]) agent_ops_.push_back(op);
+  });
+  return agent_ops_;
+}
 
 KernelDistance& RepairContext::distance() const {
   std::call_once(distance_made_, [&] {
-    std::vector<char> own(ts_.task.num_operators(), 0);
-    for (int op : agent_ops_) own[op] = 1;
-    distance_ = std::make_unique<KernelDistance>(ts_.task, own, ts_.kernels, ts_.suffix_cost);
+    distance_ =
+        std::make_unique<KernelDistance>(ts_.view(), agent_mask_, ts_.kernels, ts_.suffix_cost);
   });
   return *distance_;
 }
 
-const planner::SuccessorGenerator& RepairContext::successors() const {
+const MatchTree& RepairContext::successors() const {
   std::call_once(successors_made_, [&] {
-    if (ts_.stored) successors_ = ts_.stored->successors(ts_.task);
-    if (!successors_) successors_ = std::make_unique<planner::SuccessorGenerator>(ts_.task);
+    successors_ = ts_.successor_tree;
+    if (!successors_)
+      successors_ = std::make_shared<MatchTree>(planner::SuccessorGenerator(ts_.task()).arrays());
   });
   return *successors_;
 }
 
+const MatchTree& RepairContext::recoveries() const {
+  std::call_once(recoveries_made_, [&] {
+    recoveries_ = ts_.recovery_tree ? ts_.recovery_tree : build_recovery_index(ts_);
+  });
+  return *recoveries_;
+}
+
+const Column<long long>& RepairContext::seed_index() const {
+  std::call_once(seed_index_made_, [&] {
+    if (!ts_.seed_index.empty())
+      seed_index_.view(ts_.seed_index.span_unchecked(), ts_.seed_index.check());
+    else
+      seed_index_.assign(seed_keys(ts_));
+  });
+  return seed_index_;
+}
+
 const Team& RepairContext::team() const {
-  std::call_once(team_made_,
-                 [&] { team_ = std::make_unique<Team>(make_team(ts_.task, ts_.options.team)); });
+  std::call_once(team_made_, [&] {
+    team_ = std::make_unique<Team>(ts_.team_arrays
+                                       ? team_from_arrays(*ts_.team_arrays, ts_.options.team)
+                                       : make_team(ts_.task(), ts_.options.team));
+  });
   return *team_;
 }
 
@@ -113,11 +158,18 @@ Constraints make_constraints(const RepairContext& ctx, const RepairQuery& query,
   const TransitionSystem& ts = ctx.ts();
   const int n = ts.plan_length();
   Constraints c;
-  c.allowed.assign(ts.task.num_operators(), 0);
-  for (int op : ctx.agent_ops()) c.allowed[op] = !disabled[op];
+  c.allowed = ctx.agent_mask();
+  int shut = 0;  // the agent's operators ruled out
+  const auto shut_off = [&](int op) {
+    shut += c.allowed[op];
+    c.allowed[op] = 0;
+  };
+  if (std::find(disabled.begin(), disabled.end(), 1) != disabled.end())
+    for (int op = 0; op < static_cast<int>(disabled.size()); ++op)
+      if (disabled[op]) shut_off(op);
   c.lo = 0;
   c.hi = n;
-  for (int op : query.excluded_ops) c.allowed[op] = 0;
+  for (int op : query.excluded_ops) shut_off(op);
   if (!query.done.empty()) {
     if (static_cast<int>(query.done.size()) != n)
       throw UsageError(
@@ -158,13 +210,12 @@ Constraints make_constraints(const RepairContext& ctx, const RepairQuery& query,
           fmt::format("--failed-step {} is not a step of the plan (1 .. {})", failed, n));
     const int position = c.rejoins.total_order() ? failed - 1 : c.rejoins.position_of(failed - 1);
     if (position < 0) throw UsageError(fmt::format("--failed-step {}: that step is done", failed));
-    c.allowed[ts.plan.operators[failed - 1]] = 0;
+    shut_off(ts.plan.operators[failed - 1]);
     c.lo = std::max(c.lo, position + 1);
-    c.named.push_back(fmt::format(
-        "--failed-step {} (no {} in the recovery, rejoin at step {} "
-        "or later)",
-        failed, planner::pddl_action(ts.task.operators[ts.plan.operators[failed - 1]].name),
-        failed));
+    c.named.push_back(
+        fmt::format("--failed-step {} (no {} in the recovery, rejoin at step {} "
+                    "or later)",
+                    failed, pddl_action(ts.view(), ts.plan.operators[failed - 1]), failed));
   }
   if (query.rejoin == Rejoin::Next) {
     if (!query.failed_step && !query.at_step)
@@ -184,14 +235,12 @@ Constraints make_constraints(const RepairContext& ctx, const RepairQuery& query,
         c.named.push_back(fmt::format(
             "step {} of the plan, {}, relies on a static atom observed false: the recovery "
             "must rejoin after it",
-            step + 1, planner::pddl_action(ts.task.operators[ts.plan.operators[step]].name)));
+            step + 1, pddl_action(ts.view(), ts.plan.operators[step])));
       }
       break;
     }
   }
-  const bool all_agent_ops_allowed = std::all_of(ctx.agent_ops().begin(), ctx.agent_ops().end(),
-                                                 [&](int op) { return c.allowed[op]; });
-  c.unconstrained = all_agent_ops_allowed && c.lo == 0 && c.hi == n && c.rejoins.total_order();
+  c.unconstrained = shut == 0 && c.lo == 0 && c.hi == n && c.rejoins.total_order();
   return c;
 }
 
@@ -199,7 +248,7 @@ Constraints make_constraints(const RepairContext& ctx, const RepairQuery& query,
 void stored_path(const TransitionSystem& ts, int id, std::vector<int>* ops, long long* cost) {
   for (int s = id; ts.next_op[s] >= 0; s = ts.next_state[s]) {
     if (ops) ops->push_back(ts.next_op[s]);
-    if (cost) *cost += ts.task.operators[ts.next_op[s]].cost;
+    if (cost) *cost += ts.view().cost(ts.next_op[s]);
   }
 }
 
@@ -232,22 +281,55 @@ struct Found {
   bool time_hit = false;
 };
 
-// The T' states tried, nearest first, when the observed state is not in T'.
+// The T' states tried when the observed state is not in T'.
 constexpr std::size_t kAdaptCandidates = 32;
 
 // A state T' does not hold may differ from one it does only where the stored recovery does
 // not look: in a team acting at once, the other agents are further on than in the plan's
 // order, so s_i changed by an event is rarely met exactly. The stored recovery of a T'
-// state near the observed one (fewest variables apart), run from the observed state, is an
-// answer when every action applies and the end state has an allowed kernel; no search.
-// Returns the T' state whose recovery it is, or -1.
-int adapted_recovery(const TransitionSystem& ts, const std::vector<int>& state,
-                     const Constraints& c, Found& out) {
+// state t whose recovery's kernel R(t) the observed state has (reactive/tprime/
+// recovery_index.h: found in a few probes, cheapest first), run from the observed state, is
+// an answer when it respects the constraints, every action applies and the end state has
+// an allowed kernel; no search. Returns the T' state whose recovery it is, or -1.
+int adapted_recovery(const RepairContext& ctx, const std::vector<int>& state, const Constraints& c,
+                     Found& out) {
+  const TransitionSystem& ts = ctx.ts();
+  // T' state `id`'s stored recovery as the answer from `state`, when it serves.
+  const auto serves = [&](int id) {
+    std::vector<int> ops;
+    long long cost = 0;
+    if (c.rejoins.total_order()) {
+      if (stored_recovery(ts, id, c, &ops, &cost) < 0) return false;
+    } else {
+      // Ahead of the plan's order, where the stored path ends from its own state says
+      // little: it is run from the observed state and checked there, below.
+      stored_path(ts, id, &ops, &cost);
+      if (std::any_of(ops.begin(), ops.end(), [&](int op) { return !c.allowed[op]; })) return false;
+    }
+    std::vector<int> now = state;
+    for (int op : ops) {
+      if (!is_applicable(ts.view(), now, op)) return false;
+      now = successor(ts.view(), now, op);
+    }
+    const int rejoin = best_rejoin(ts, now, c);
+    if (rejoin < 0) return false;
+    out.found = true;
+    out.ops = std::move(ops);
+    out.cost = cost;
+    out.resume_step = rejoin;
+    return true;
+  };
+  const std::vector<int> indexed = recovery_candidates(ts, ctx.recoveries(), state);
+  for (std::size_t k = 0; k < std::min(kAdaptCandidates, indexed.size()); ++k)
+    if (serves(indexed[k])) return indexed[k];
+  if (c.rejoins.total_order()) return -1;
+  // Ahead of the plan's order the index's R(t), regressed from the plan's own kernels, ask
+  // for facts the other agents' steps have changed: the stored recoveries nearest the state
+  // (fewest variables apart) are tried instead, a scan of T''s states with a recovery.
   std::vector<std::pair<int, int>> nearest;  // (variables apart, id)
   std::vector<int> values;
   for (int id = 0; id < ts.num_states(); ++id) {
-    if (static_cast<StateKind>(ts.kind[id]) == StateKind::Plan || ts.next_op[id] < 0 ||
-        ts.cost_to_go[id] == kNoPath)
+    if (ts.kind_of(id) == StateKind::Plan || ts.next_op[id] < 0 || ts.cost_to_go[id] == kNoPath)
       continue;
     ts.state(id, values);
     int apart = 0;
@@ -257,36 +339,8 @@ int adapted_recovery(const TransitionSystem& ts, const std::vector<int>& state,
   const std::size_t keep = std::min(kAdaptCandidates, nearest.size());
   std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(keep),
                     nearest.end());
-  for (std::size_t k = 0; k < keep; ++k) {
-    const int id = nearest[k].second;
-    std::vector<int> ops;
-    long long cost = 0;
-    if (c.rejoins.total_order()) {
-      if (stored_recovery(ts, id, c, &ops, &cost) < 0) continue;
-    } else {
-      // Ahead of the plan's order, where the stored path ends from its own state says
-      // little: it is run from the observed state and checked there, below.
-      stored_path(ts, id, &ops, &cost);
-      if (std::any_of(ops.begin(), ops.end(), [&](int op) { return !c.allowed[op]; })) continue;
-    }
-    std::vector<int> now = state;
-    bool applies = true;
-    for (int op : ops) {
-      if (!planner::is_applicable(ts.task, now, op)) {
-        applies = false;
-        break;
-      }
-      now = planner::successor(ts.task, now, op);
-    }
-    if (!applies) continue;
-    const int rejoin = best_rejoin(ts, now, c);
-    if (rejoin < 0) continue;
-    out.found = true;
-    out.ops = std::move(ops);
-    out.cost = cost;
-    out.resume_step = rejoin;
-    return id;
-  }
+  for (std::size_t k = 0; k < keep; ++k)
+    if (serves(nearest[k].second)) return nearest[k].second;
   return -1;
 }
 
@@ -298,7 +352,7 @@ struct ToPlanSpace {
   const Constraints& c;
   KernelDistance* distance;  // null: over T''s transitions, h = 0
   const planner::BoundedSearch<ToPlanSpace>* search = nullptr;  // its nodes' tags: T' ids
-  std::vector<int> values, applicable;
+  std::vector<int> values, applicable, next;
 
   const TransitionSystem& ts() const { return ctx.ts(); }
   long long estimate(const std::vector<int>& state) {
@@ -319,15 +373,15 @@ struct ToPlanSpace {
   }
   template <typename Emit>
   void expand(const std::vector<int>& state, int node, Emit&& emit) {
-    const sas::Task& task = ts().task;
+    const TaskView& task = ts().view();
     if (distance) {
       applicable.clear();
       ctx.successors().applicable_operators(state, applicable);
       for (int op : applicable) {
         if (!c.allowed[op]) continue;
-        std::vector<int> next = planner::successor(task, state, op);
+        apply(task, state, op, next);
         if (next == state) continue;
-        emit(next, op, task.operators[op].cost, -1);
+        emit(next, op, task.cost(op), -1);
       }
       return;
     }
@@ -337,7 +391,7 @@ struct ToPlanSpace {
       const int op = ts().edge_op[k];
       if (!c.allowed[op]) continue;
       ts().state(ts().edge_to[k], values);
-      emit(values, op, task.operators[op].cost, ts().edge_to[k]);
+      emit(values, op, task.cost(op), ts().edge_to[k]);
     }
   }
   // A state met online may be one of T''s: its stored recovery then serves.
@@ -357,7 +411,7 @@ struct ToPlanSpace {
 Found search_to_plan(const RepairContext& ctx, const std::vector<int>& start, const Constraints& c,
                      KernelDistance* distance, long long budget, ResourceLimits* limits) {
   const TransitionSystem& ts = ctx.ts();
-  ToPlanSpace space{ctx, c, distance, nullptr, {}, {}};
+  ToPlanSpace space{ctx, c, distance, nullptr, {}, {}, {}};
   planner::BoundedSearchOptions options;
   options.max_expansions = budget;
   options.limits = limits;
@@ -399,10 +453,9 @@ void take(RepairAnswer& answer, const Constraints& c, RepairStatus status, Found
   set_rejoin(answer, c, found.resume_step);
 }
 
-std::string action_list(const sas::Task& task, const std::vector<int>& ops) {
+std::string action_list(const TaskView& task, const std::vector<int>& ops) {
   std::string out;
-  for (int op : ops)
-    out += (out.empty() ? "" : " ") + planner::pddl_action(task.operators[op].name);
+  for (int op : ops) out += (out.empty() ? "" : " ") + pddl_action(task, op);
   return out;
 }
 
@@ -450,15 +503,18 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
   }
 
   const std::vector<int>& state = observation.state;
-  if (static_cast<int>(state.size()) != ts.task.num_variables())
+  const TaskView& task = ts.view();
+  if (static_cast<int>(state.size()) != task.num_variables())
     throw InternalError("repair: the state does not have one value per variable");
-  const std::vector<char> disabled = disabled_operators(ts.task, observation);
-  for (int op = 0; op < ts.task.num_operators(); ++op)
-    if (disabled[op])
-      answer.disabled_actions.push_back(planner::pddl_action(ts.task.operators[op].name));
+  const std::vector<char> disabled = disabled_operators(task, observation);
+  if (!observation.broken_static_true.empty() || !observation.broken_static_false.empty())
+    for (int op = 0; op < task.num_operators(); ++op)
+      if (disabled[op]) answer.disabled_actions.push_back(pddl_action(task, op));
   Constraints c = make_constraints(ctx, query, disabled);
   answer.state_id = ts.find(state);
   answer.event = explain_state(ts, answer.state_id, query.at_step);
+  if (answer.state_id < 0)
+    answer.near = near_plan_state(ts, state, query.at_step, ctx.seed_index());
   int on_plan = best_rejoin(ts, state, c);
   // Off the plan's order and outside T', without being told which steps are done: the
   // steps the state shows done (others ahead) make the kernels it is measured against.
@@ -529,7 +585,7 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
   // Outside T': a stored recovery of a state nearby may serve as it is.
   if (answer.state_id < 0) {
     Found adapted;
-    const int from = adapted_recovery(ts, state, c, adapted);
+    const int from = adapted_recovery(ctx, state, c, adapted);
     if (from >= 0) {
       answer.adapted_from = from;
       take(answer, c, RepairStatus::Repaired, std::move(adapted));
@@ -537,24 +593,30 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     }
   }
   // Outside T' (or nothing there under the constraints): the nearest kernel, online.
-  std::unique_ptr<KernelDistance> own_distance;
-  KernelDistance* distance = &ctx.distance();
-  if (!answer.disabled_actions.empty() || !c.rejoins.total_order()) {
-    own_distance = std::make_unique<KernelDistance>(ts.task, c.allowed, c.rejoins.kernels(),
-                                                    c.rejoins.suffix_costs());
-    distance = own_distance.get();
-  }
   // a_N had no effect in s_{N-1} itself: T''s own search of that seed (the paper's first
   // situation) has already proved that no path avoids a_N; searching again would only
-  // prove it twice.
+  // prove it twice. The same for a seed of the second situation whose search met every
+  // state the agent's actions reach (reactive/tprime/seed_proof.h).
   const int failed = query.failed_step.value_or(0);
   const bool proven_none = failed >= 1 && failed <= static_cast<int>(ts.figures.steps.size()) &&
                            answer.state_id >= 0 &&
                            answer.state_id == ts.plan_state_ids[failed - 1] &&
                            ts.figures.steps[failed - 1].no_effect.unconnected == 1 &&
                            query.rejoin == Rejoin::Any && answer.disabled_actions.empty();
+  // The seed's proof is about the kernels of the plan's order.
+  const bool seed_proven = !proven_none && c.rejoins.total_order() &&
+                           proves_no_recovery(ts, answer.state_id, c.lo, c.hi, ctx.agent_mask());
   Found online;
-  if (!proven_none) online = search_to_plan(ctx, state, c, distance, query.online_budget, &limits);
+  if (!proven_none && !seed_proven) {
+    std::unique_ptr<KernelDistance> own_distance;
+    KernelDistance* distance = &ctx.distance();
+    if (!answer.disabled_actions.empty() || !c.rejoins.total_order()) {
+      own_distance = std::make_unique<KernelDistance>(task, c.allowed, c.rejoins.kernels(),
+                                                      c.rejoins.suffix_costs());
+      distance = own_distance.get();
+    }
+    online = search_to_plan(ctx, state, c, distance, query.online_budget, &limits);
+  }
   answer.expanded += online.expanded;
   answer.budget_hit = online.budget_hit || online.time_hit;
   if (online.found) {
@@ -566,6 +628,11 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
                         "no recovery: T''s search of the first situation at step {} proved "
                         "that no path avoids a_{}",
                         failed - 1, failed)
+      : seed_proven
+          ? fmt::format(
+                "no recovery: T''s search of this state (a seed of step {}) met every state "
+                "the agent's actions reach from it, and none is back on the plan",
+                ts.step[answer.state_id])
       : online.time_hit ? "no recovery in T', and the time limit stopped the online search"
       : online.budget_hit
           ? fmt::format("no recovery in T' and none within the online budget of {} expansions",
@@ -583,7 +650,7 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
       answer.reason += fmt::format(
           ". Without them T' holds a recovery of total cost {} rejoining at step {}: {}",
           ts.cost_to_go[answer.state_id], ts.rejoin_step[answer.state_id],
-          ops.empty() ? "continue the plan" : action_list(ts.task, ops));
+          ops.empty() ? "continue the plan" : action_list(task, ops));
     }
   }
   if (!answer.disabled_actions.empty())
@@ -602,18 +669,17 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     Constraints everyone = c;
     // Within a team, "everyone" is the team's agents: an action of no agent (a storm's)
     // is nobody to ask.
-    for (int op = 0; op < ts.task.num_operators(); ++op)
+    for (int op = 0; op < task.num_operators(); ++op)
       everyone.allowed[op] =
           !disabled[op] &&
           !(query.failed_step && op == ts.plan.operators[*query.failed_step - 1]) &&
           (ts.options.team.empty() || ctx.team().owner[op] >= 0);
-    std::vector<char> others(ts.task.num_operators(), 0);
-    std::vector<char> own(ts.task.num_operators(), 0);
+    std::vector<char> others(task.num_operators(), 0);
+    std::vector<char> own(task.num_operators(), 0);
     for (int op : ctx.agent_ops()) own[op] = 1;
-    for (int op = 0; op < ts.task.num_operators(); ++op)
-      others[op] = everyone.allowed[op] && !own[op];
+    for (int op = 0; op < task.num_operators(); ++op) others[op] = everyone.allowed[op] && !own[op];
     {
-      KernelDistance joint_distance(ts.task, everyone.allowed, c.rejoins.kernels(),
+      KernelDistance joint_distance(task, everyone.allowed, c.rejoins.kernels(),
                                     c.rejoins.suffix_costs());
       if (joint_distance.estimate(state, everyone.lo, everyone.hi) != KernelDistance::kDeadEnd) {
         // A tenth of the agent's own online budget: asking is worth it only when it is cheap.
@@ -628,12 +694,11 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     if (answer.help.empty()) {
       const int standing = standing_position(ts, c, query, state, answer.state_id);
       // What the asker's steps from there read, and the goal.
-      std::vector<char> reads(ts.task.num_variables(), 0);
-      for (const sas::Fact& g : ts.task.goal) reads[g.var] = 1;
+      std::vector<char> reads(task.num_variables(), 0);
+      for (const sas::Fact& g : task.goal()) reads[g.var] = 1;
       for (int step : c.rejoins.steps_from(standing))
         if (own[ts.plan.operators[step]])
-          for (const sas::Fact& p : ts.task.operators[ts.plan.operators[step]].preconditions)
-            reads[p.var] = 1;
+          for (const sas::Fact& p : task.preconditions(ts.plan.operators[step])) reads[p.var] = 1;
       answer.help = broken_for_help(ts, c.rejoins.kernel(standing), reads, others, state);
     }
     if (answer.help.empty()) {
@@ -650,7 +715,8 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
 }
 
 std::vector<char> allowed_operators(const RepairContext& ctx, const RepairQuery& query) {
-  return make_constraints(ctx, query, disabled_operators(ctx.ts().task, query.observation)).allowed;
+  return make_constraints(ctx, query, disabled_operators(ctx.ts().view(), query.observation))
+      .allowed;
 }
 
 bool back_on_plan(const RepairAnswer& answer) {

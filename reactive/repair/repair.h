@@ -16,6 +16,7 @@
 #include "reactive/agents/team.h"
 #include "reactive/observation/observation.h"
 #include "reactive/repair/help.h"
+#include "reactive/tprime/near_plan.h"
 #include "reactive/tprime/rejoins.h"
 #include "reactive/tprime/seed_events.h"
 #include "reactive/tprime/transition_system.h"
@@ -69,7 +70,7 @@ struct RepairAnswer {
   // answer (it differs from it only where that recovery does not look), or -1.
   int adapted_from = -1;
   int on_plan_step = -1;      // the highest allowed step whose kernel (or state) the state has
-  std::vector<int> recovery;  // operators of ts.task
+  std::vector<int> recovery;  // operators of ts.task()
   // Replanned (by the planning agent, execution/replanning.h): a plan from a new grounding.
   std::vector<std::string> replan_actions;
   long long recovery_cost = 0;
@@ -94,6 +95,9 @@ struct RepairAnswer {
   // The failure model's event(s) that make the observed state from the expected plan state
   // (a T' built with --failures), for a monitor to log.
   std::optional<EventExplanation> event;
+  // Not in T': the plan state it is one or two variables from, and why T' holds no seed
+  // equal to it (reactive/tprime/near_plan.h).
+  std::optional<NearPlan> near;
 };
 
 // What a repair needs besides T' itself. What a binary T' stores (the agent's operators, the
@@ -105,24 +109,40 @@ class RepairContext {
   explicit RepairContext(const TransitionSystem& ts);
   ~RepairContext();
   const TransitionSystem& ts() const { return ts_; }
-  const std::vector<int>& agent_ops() const { return agent_ops_; }
+  // The agent's operators, and one flag per operator of the task: whether it is the agent's.
+  const std::vector<int>& agent_ops() const;
+  const std::vector<char>& agent_mask() const { return agent_mask_; }
   const ObservationReader& observations() const { return observations_; }
+  // The task's atoms by their text (reactive/tprime/atom_index.h): stored, or built once.
+  const AtomIndex& atoms() const { return *atoms_; }
   // The online search's heuristic over the agent's operators (scratch state inside).
   KernelDistance& distance() const;
-  const planner::SuccessorGenerator& successors() const;
+  const MatchTree& successors() const;
   // The team of T''s options (who owns which operator), made once: a helper's answer needs
   // it at every request, and finding the owners reads every operator's name.
   const Team& team() const;
+  // T''s stored recoveries by kernel (reactive/tprime/recovery_index.h): stored in a binary
+  // T', else built on first use.
+  const MatchTree& recoveries() const;
+  // The second situation's seeds by step and changed variable (stored, or made once).
+  const Column<long long>& seed_index() const;
 
  private:
   const TransitionSystem& ts_;
-  std::vector<int> agent_ops_;
+  std::vector<char> agent_mask_;
+  std::shared_ptr<const AtomIndex> atoms_;
+  mutable std::once_flag agent_ops_made_;
+  mutable std::vector<int> agent_ops_;
   ObservationReader observations_;
   mutable std::once_flag distance_made_, successors_made_;
   mutable std::unique_ptr<KernelDistance> distance_;
-  mutable std::unique_ptr<planner::SuccessorGenerator> successors_;
+  mutable std::shared_ptr<const MatchTree> successors_;
   mutable std::once_flag team_made_;
   mutable std::unique_ptr<Team> team_;
+  mutable std::once_flag recoveries_made_;
+  mutable std::shared_ptr<const MatchTree> recoveries_;
+  mutable std::once_flag seed_index_made_;
+  mutable Column<long long> seed_index_;
 };
 
 // Throws UsageError for a step outside the plan or `--rejoin next` without a step.

@@ -10,6 +10,8 @@
 
 namespace mars::reactive {
 
+class TaskView;  // reactive/tprime/task_view.h
+
 // A partial state: facts sorted by variable, at most one per variable.
 using PartialState = std::vector<sas::Fact>;
 
@@ -18,6 +20,10 @@ using PartialState = std::vector<sas::Fact>;
 // condition variables are fixed to their values in s_i, so any state satisfying K_i fires
 // exactly the effects s_i fires on those variables.
 std::vector<PartialState> compute_kernels(const sas::Task& task,
+                                          const std::vector<int>& plan_operators,
+                                          const std::vector<std::vector<int>>& plan_states);
+// The same over a task read in place (a mapped T''s), building nothing per operator.
+std::vector<PartialState> compute_kernels(const TaskView& task,
                                           const std::vector<int>& plan_operators,
                                           const std::vector<std::vector<int>>& plan_states);
 

@@ -5,9 +5,19 @@
 #include <algorithm>
 
 #include "core/error.h"
-#include "planner/plan.h"
+#include "reactive/tprime/task_view.h"
 
 namespace mars::reactive {
+
+namespace {
+
+bool holds(std::span<const int> state, std::span<const sas::Fact> facts) {
+  for (const sas::Fact& f : facts)
+    if (state[f.var] != f.value) return false;
+  return true;
+}
+
+}  // namespace
 
 Rejoins Rejoins::prefix(const TransitionSystem& ts, int done) {
   Rejoins r;
@@ -47,21 +57,20 @@ Rejoins Rejoins::of_done(const TransitionSystem& ts, const std::vector<char>& do
   // s_0 ..; the first is the task's initial state).
   std::vector<std::vector<int>> states{ts.state(ts.plan_state_ids.at(0))};
   for (std::size_t k = 0; k < ops.size(); ++k) {
-    if (!planner::is_applicable(ts.task, states.back(), ops[k]))
+    if (!is_applicable(ts.view(), states.back(), ops[k]))
       throw UsageError(fmt::format(
           "the done steps do not fit the plan's order: with the done steps first, step {} ({}) "
           "cannot run",
-          r.order_[k] + 1, planner::pddl_action(ts.task.operators[ops[k]].name)));
-    states.push_back(planner::successor(ts.task, states.back(), ops[k]));
+          r.order_[k] + 1, pddl_action(ts.view(), ops[k])));
+    states.push_back(successor(ts.view(), states.back(), ops[k]));
   }
-  if (!satisfies(states.back(), ts.task.goal))
+  if (!holds(states.back(), ts.view().goal()))
     throw UsageError(
         "the done steps do not fit the plan's order: with the done steps first, the plan "
         "does not reach the goal");
-  r.kernels_ = compute_kernels(ts.task, ops, states);
+  r.kernels_ = compute_kernels(ts.view(), ops, states);
   r.suffix_cost_.assign(n + 1, 0);
-  for (int p = n; p-- > 0;)
-    r.suffix_cost_[p] = r.suffix_cost_[p + 1] + ts.task.operators[ops[p]].cost;
+  for (int p = n; p-- > 0;) r.suffix_cost_[p] = r.suffix_cost_[p + 1] + ts.view().cost(ops[p]);
   return r;
 }
 
@@ -81,16 +90,15 @@ std::vector<char> Rejoins::done_by_state(const TransitionSystem& ts, int base,
       for (int i = 0; i < n; ++i) {
         if ((flags[i] != 0) != (pass == 0)) continue;
         const int op = ts.plan.operators[i];
-        if (!planner::is_applicable(ts.task, s, op)) return false;
-        s = planner::successor(ts.task, s, op);
+        if (!is_applicable(ts.view(), s, op)) return false;
+        s = successor(ts.view(), s, op);
       }
-    return satisfies(s, ts.task.goal);
+    return holds(s, ts.view().goal());
   };
   for (int i = base; i < n; ++i) {
-    const sas::Operator& op = ts.task.operators[ts.plan.operators[i]];
     bool any = false, hold = true;
-    for (const sas::Effect& e : op.effects) {
-      if (!e.conditions.empty()) continue;
+    for (const EffectRecord& e : ts.view().effects(ts.plan.operators[i])) {
+      if (!ts.view().conditions(e).empty()) continue;
       any = true;
       hold = hold && state[e.var] == e.value;
     }

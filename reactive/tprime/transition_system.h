@@ -17,6 +17,10 @@
 #include "reactive/tprime/atom_index.h"
 #include "reactive/tprime/column.h"
 #include "reactive/tprime/kernels.h"
+#include "reactive/tprime/match_tree.h"
+#include "reactive/tprime/string_table.h"
+#include "reactive/tprime/task_view.h"
+#include "reactive/tprime/team_arrays.h"
 #include "sas/pddl_text.h"
 #include "sas/task.h"
 
@@ -36,6 +40,11 @@ StaticEvents parse_static_events(const std::string& name);  // throws UsageError
 // preconditions (the paper), or every variable of the kernel K_i (a package that falls out
 // of a truck and is needed five steps later).
 enum class Events { Preconditions, Kernel };
+
+// seed_search of a state: None (not a seed's root, or its search connected), Exhausted (its
+// search, with the agent's operators from the seed's step s_i on, met every state it could
+// reach without reaching a kernel: no recovery, proven), Cut (stopped by a budget).
+enum class SeedSearch : std::uint8_t { None = 0, Exhausted = 1, Cut = 2 };
 
 enum class Rejoin { Next, Any };  // recover to s_{i+1} only, or to any later plan state
 enum class Match { Kernel, Exact };
@@ -142,20 +151,22 @@ struct Transition {
 
 inline constexpr long long kNoPath = -1;
 
-// What a binary T' stores for queries besides T' itself, read only when a query needs it
-// (reactive/ts_binary.cpp); it also owns the mapping every view of that T' points into.
+// What owns the mapping of a binary T' (reactive/ts_binary.cpp), which every view of that T'
+// points into: kept by the T' and by what it hands out.
 class StoredParts {
  public:
   virtual ~StoredParts() = default;
-  // The successor generator of the task, as extend built it, checked now (InputError when
-  // it does not fit the task); null when the file stores none.
-  virtual std::unique_ptr<planner::SuccessorGenerator> successors(const sas::Task& task) const = 0;
 };
 
 struct TransitionSystem {
   // The task T' is built on: plan.json's, plus a variable per static atom when static
-  // events are on (the plan's operator indices are unchanged).
-  sas::Task task;
+  // events are on (the plan's operator indices are unchanged). Queries read its view
+  // (reactive/tprime/task_view.h); a mapped binary T' makes the sas::Task only when asked
+  // for it (replanning, a .sas, a search over other agents' operators).
+  const sas::Task& task() const { return task_source->task(); }
+  const TaskView& view() const { return task_source->view(); }
+  void set_task(sas::Task task) { task_source = std::make_shared<TaskSource>(std::move(task)); }
+  std::shared_ptr<const TaskSource> task_source = std::make_shared<TaskSource>(sas::Task{});
   sas::PddlText pddl;  // the PDDL the task came from, for grounding again (may be empty)
   planner::Plan plan;
   ExtendOptions options;
@@ -190,6 +201,10 @@ struct TransitionSystem {
   Column<int> seed_event;
   Column<long long> seed_ppt;
   std::vector<std::string> seed_labels;
+  // How the search of a second-situation seed (a state of kind Exogenous, made at its step)
+  // ended when it found no recovery: SeedSearch below. What lets a repair from that state
+  // answer from T' that the agent cannot get back alone, without searching again.
+  Column<std::uint8_t> seed_search;
 
   // Transitions in compressed sparse rows: those of state s are edge_to / edge_op at
   // [out_begin[s], out_begin[s + 1]).
@@ -197,12 +212,26 @@ struct TransitionSystem {
   Column<int> edge_to;
   Column<int> edge_op;
 
-  // The operators of options.agent in options.team (reactive/agents/agents.h), when known
-  // (stored in a binary T'; else found from the operators' names when needed).
-  std::optional<std::vector<int>> agent_ops;
+  // Per operator, 1 when it is one of options.agent's in options.team (reactive/agents/
+  // agents.h): stored in a binary T'; empty: found from the operators' names when needed.
+  Column<std::uint8_t> agent_mask;
   // The task's atoms as the observation reader looks them up (stored in a binary T'; null:
   // built from the task when needed).
   std::shared_ptr<const AtomIndex> atom_index;
+  // The plan's actions as PDDL, "(navigate rover-a w2 w1)" per step (stored in a binary T',
+  // what answers print of the rest of the plan; empty: made from the operators' names).
+  StringTable plan_actions;
+  std::string plan_action(int step) const;
+  // The task's successor generator and the team of options.team (stored in a binary T';
+  // null: made from the task when needed).
+  std::shared_ptr<const MatchTree> successor_tree;
+  std::shared_ptr<const TeamArrays> team_arrays;
+  // The stored recoveries by kernel (reactive/tprime/recovery_index.h; stored in a binary
+  // T', null: built when first needed).
+  std::shared_ptr<const MatchTree> recovery_tree;
+  // The second situation's seeds by step and changed variable (reactive/tprime/near_plan.h;
+  // stored in a binary T', empty: made when first needed).
+  Column<long long> seed_index;
 
   // Set for a mapped binary T': what it stores (and the mapping), and the checks its packed
   // states and their hash table run block by block on first use.
@@ -213,7 +242,7 @@ struct TransitionSystem {
   int num_states() const { return states ? states->size() : 0; }
   long long num_transitions() const { return static_cast<long long>(edge_to.size()); }
   int plan_length() const { return static_cast<int>(plan.operators.size()); }
-  int num_variables() const { return task.num_variables(); }
+  int num_variables() const { return view().num_variables(); }
 
   StateKind kind_of(int id) const { return static_cast<StateKind>(kind[id]); }
   // f(from, to, op) for every transition, by source state.
@@ -238,8 +267,8 @@ struct TransitionSystem {
 template <typename TS, typename F>
 void for_each_state_field(TS& ts, F&& f) {
   const long long n = ts.plan_length();
-  const long long vars = ts.task.num_variables();
-  const long long ops = ts.task.num_operators();
+  const long long vars = ts.view().num_variables();
+  const long long ops = ts.view().num_operators();
   const long long count = ts.num_states();
   f("kind", ts.kind, 0, 3);
   f("step", ts.step, 0, n);
@@ -251,6 +280,7 @@ void for_each_state_field(TS& ts, F&& f) {
   f("rejoin_step", ts.rejoin_step, -1, n);
   f("seed_event", ts.seed_event, -1, static_cast<long long>(ts.seed_labels.size()) - 1);
   f("seed_ppt", ts.seed_ppt, 0, 1LL << 50);
+  f("seed_search", ts.seed_search, 0, 2);
 }
 
 // An empty T' for `task`: the packer and an empty registry.

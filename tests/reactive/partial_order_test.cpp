@@ -93,7 +93,7 @@ TEST_CASE("Rejoins: the done steps first, then the rest in plan order, with thei
   const std::vector<std::string> actions = actions_of(*planned);
   std::vector<char> done(n, 0);
   int ahead = -1;
-  const Schedule schedule = schedule_plan(ts.task, ts.plan.operators, {});
+  const Schedule schedule = schedule_plan(ts.task(), ts.plan.operators, {});
   for (int i = n - 1; i > 0 && ahead < 0; --i)
     if (schedule.after[i].empty()) ahead = i;
   if (ahead < 0) {
@@ -108,14 +108,15 @@ TEST_CASE("Rejoins: the done steps first, then the rest in plan order, with thei
   CHECK(r.position_of(ahead) == -1);
   // Its kernel at the first position is the goal regressed through the other steps: the
   // state after the step that ran ahead satisfies it.
-  const auto states = planner::execute(ts.task, ts.task.initial_state, {ts.plan.operators[ahead]});
+  const auto states =
+      planner::execute(ts.task(), ts.task().initial_state, {ts.plan.operators[ahead]});
   CHECK(satisfies(states.back(), r.kernel(r.first())));
   CHECK(r.suffix_cost(r.first()) ==
-        ts.suffix_cost[0] - ts.task.operators[ts.plan.operators[ahead]].cost);
+        ts.suffix_cost[0] - ts.task().operators[ts.plan.operators[ahead]].cost);
   // A step done alone that cannot run from the start does not fit the plan's order.
   int late = -1;
   for (int i = n - 1; i >= 0 && late < 0; --i)
-    if (!planner::is_applicable(ts.task, ts.task.initial_state, ts.plan.operators[i])) late = i;
+    if (!planner::is_applicable(ts.task(), ts.task().initial_state, ts.plan.operators[i])) late = i;
   REQUIRE(late >= 0);
   std::vector<char> bad(n, 0);
   bad[late] = 1;
