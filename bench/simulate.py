@@ -28,6 +28,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -64,9 +65,14 @@ def instances(bench, sets, problems):
 
 def one_run(args, name, prob, domain, problem, agent_args, seed, strategy, workdir):
     events = Path(workdir) / f"{name}-{prob}-{seed}-{strategy}.jsonl"
+    model = ROOT / "domains" / name / "failures.json"
+    failures = (["--failures", str(model)] if args.failures else
+                ["--no-effect", args.no_effect, "--event-rate", args.event_rate])
+    if args.failures and not model.exists():
+        return {"instance": f"{name}/{prob}", "domain": name, "seed": seed, "strategy": strategy,
+                "error": f"no failure model {model}"}
     proc = subprocess.run([args.mars, "-q", "simulate", str(domain), str(problem), *agent_args,
-                           "--seed", str(seed), "--no-effect", args.no_effect,
-                           "--event-rate", args.event_rate, "--strategy", strategy,
+                           "--seed", str(seed), *failures, "--strategy", strategy,
                            "--max-ticks", str(args.max_ticks), "--time-limit", str(args.time_limit),
                            "--events", str(events)], capture_output=True, text=True)
     try:
@@ -81,18 +87,32 @@ def one_run(args, name, prob, domain, problem, agent_args, seed, strategy, workd
                                 str(events)], capture_output=True, text=True)
         replayed = check.returncode == 0
     events.unlink(missing_ok=True)
-    rebuild_cpu = sum(a.get("rebuild_s", 0) + a.get("translate_s", 0) for a in s["agents"].values())
+    rebuild_wall = sum(a.get("rebuild_s", 0) + a.get("translate_s", 0) for a in s["agents"].values())
     return {"instance": f"{name}/{prob}", "domain": name, "seed": seed, "strategy": strategy,
             "reached": reached, "replayed": replayed, "failures": s["failures"],
             "fixed_by": s["fixed_by"], "failure_list": s["failure_list"],
             "deliberation_cpu_s": s["deliberation_cpu_total_s"],
-            "deliberation_s": s["deliberation_total_s"], "rebuild_s": rebuild_cpu,
+            "deliberation_s": s["deliberation_total_s"], "rebuild_s": rebuild_wall,
+            "preparation_cpu_s": s.get("preparation_cpu_s", 0), "rebuild_cpu_s": s.get("rebuild_cpu_s", 0),
+            "tprime_builds": sum(a.get("tprime_builds", 0) for a in s["agents"].values()),
             "executed_cost": s["executed_cost"], "plan_cost": s["plan_cost"], "ticks": s["ticks"],
             "makespan": s.get("makespan", 0), "reason": s.get("reason", "")}
 
 
+def commit():
+    p = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True, text=True)
+    dirty = subprocess.run(["git", "-C", str(ROOT), "status", "--porcelain", "--untracked-files=no"],
+                           capture_output=True, text=True).stdout.strip()
+    return (p.stdout.strip() or "?") + ("+changes" if dirty else "") + " " + time.strftime("%Y-%m-%d %H:%M")
+
+
 def median(values):
     return statistics.median(values) if values else float("nan")
+
+
+def total_cpu(rows):
+    """Preparation (the first T's) + rebuild (T's and tasks of later plans) + deliberation."""
+    return sum(r["preparation_cpu_s"] + r["rebuild_cpu_s"] + r["deliberation_cpu_s"] for r in rows)
 
 
 def report(rows, label):
@@ -107,14 +127,22 @@ def report(rows, label):
         for f in failures:
             fixed[f["fixed_by"]] = fixed.get(f["fixed_by"], 0) + 1
         reached = [r for r in rs if r["reached"]]
+        not_retry = len(failures) - fixed.get("retry", 0)
         out.append(f"  {st:6s} reached {len(reached):3d}/{len(rs):3d}  failures {len(failures):4d} ("
                    + ", ".join(f"{k} {v}" for k, v in sorted(fixed.items()))
-                   + f")  deliberation CPU {sum(r['deliberation_cpu_s'] for r in rs):8.3f} s"
-                   f"  rebuild {sum(r['rebuild_s'] for r in rs):7.3f} s"
+                   + f"; t-prime of those a retry does not fix: {fixed.get('t-prime', 0)}/{not_retry}"
+                   + (f" = {100 * fixed.get('t-prime', 0) / not_retry:.1f}%" if not_retry else "") + ")")
+        out.append(f"         CPU s: preparation {sum(r['preparation_cpu_s'] for r in rs):7.3f}"
+                   f"  rebuild {sum(r['rebuild_cpu_s'] for r in rs):7.3f}"
+                   f"  deliberation {sum(r['deliberation_cpu_s'] for r in rs):7.3f}"
+                   f"  total {total_cpu(rs):7.3f}  (T' builds {sum(r['tprime_builds'] for r in rs)})"
                    f"  executed cost median {median([r['executed_cost'] for r in reached]):.0f}"
                    f"  ticks/makespan median {median([r['ticks'] / r['makespan'] for r in reached if r['makespan']]):.2f}")
     paper, replan = by["paper"], by["replan"]
     if paper and replan:
+        tp, tr = total_cpu(paper), total_cpu(replan)
+        out.append(f"  CPU paper / replan: preparation + rebuild + deliberation {tp / tr if tr else float('nan'):.2f}"
+                   " (goal <= 3, at best <= 1)")
         dp = sum(r["deliberation_cpu_s"] for r in paper)
         dr = sum(r["deliberation_cpu_s"] for r in replan)
         pairs = {(r["instance"], r["seed"]): r for r in replan if r["reached"]}
@@ -134,6 +162,8 @@ def main():
     ap.add_argument("--problems", default="p04,p05,p06,p07,p08,p09,p10")
     ap.add_argument("--seeds", type=int, default=10)
     ap.add_argument("--first-seed", type=int, default=1)
+    ap.add_argument("--failures", action="store_true",
+                    help="the shipped failure models (domains/<set>/failures.json) instead of --no-effect/--event-rate")
     ap.add_argument("--no-effect", default="0.1")
     ap.add_argument("--event-rate", default="0.05")
     ap.add_argument("--max-ticks", type=int, default=500)
@@ -158,7 +188,9 @@ def main():
                 print(f"{k + 1}/{len(todo)} runs", file=sys.stderr)
     rows.sort(key=lambda r: (r["instance"], r["seed"], r["strategy"]))
     lines = [f"# python3 bench/simulate.py --sets {args.sets} --problems {args.problems} --seeds {args.seeds}"
-             f" --first-seed {args.first_seed} --no-effect {args.no_effect} --event-rate {args.event_rate};"
+             f" --first-seed {args.first_seed}"
+             + (" --failures" if args.failures else f" --no-effect {args.no_effect} --event-rate {args.event_rate}")
+             + f" at {commit()};"
              f" load average {load_start:.1f} -> {os.getloadavg()[0]:.1f}"]
     for r in rows:
         if "error" in r:

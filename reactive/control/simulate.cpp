@@ -38,9 +38,15 @@ nlohmann::json SimulateResult::summary() const {
         seconds[fixed_by_name(f.fixed_by)].get<double>() + f.deliberation_s;
     total += f.deliberation_s;
   }
-  double rebuild = 0;
-  for (const auto& [name, report] : agents.items())
+  // What the parties spent beside deliberation (PlanningAgent::report): their first T's
+  // (preparation), the T's built again on later plans and the grounding of those plans
+  // (rebuild). CPU seconds of the threads that did it; the wall seconds as well.
+  double rebuild = 0, preparation_cpu = 0, rebuild_cpu = 0;
+  for (const auto& [name, report] : agents.items()) {
     rebuild += report.value("rebuild_s", 0.0) + report.value("translate_s", 0.0);
+    preparation_cpu += report.value("prepare_cpu_s", 0.0);
+    rebuild_cpu += report.value("rebuild_cpu_s", 0.0) + report.value("translate_cpu_s", 0.0);
+  }
   nlohmann::json out = {{"status", goal_reached ? "goal-reached" : "failed"},
                         {"ticks", ticks},
                         {"failures", failures.size()},
@@ -50,6 +56,9 @@ nlohmann::json SimulateResult::summary() const {
                         {"deliberation_total_s", total},
                         {"deliberation_cpu_total_s", total_cpu},
                         {"rebuild_total_s", rebuild},
+                        {"preparation_cpu_s", preparation_cpu},
+                        {"rebuild_cpu_s", rebuild_cpu},
+                        {"cpu_total_s", preparation_cpu + rebuild_cpu + total_cpu},
                         {"executed_cost", executed_cost},
                         {"plan_cost", plan_cost},
                         {"plans_made", plans_made},

@@ -213,10 +213,8 @@ Observation AgentPlan::sense(const std::vector<std::string>& true_atoms) {
   }
 }
 
-RepairContext& AgentPlan::context(const std::string& agent, const ExtendOptions& options,
-                                  double* built_s) {
+RepairContext& AgentPlan::context(const std::string& agent, const ExtendOptions& options) {
   if (!context_) {
-    Timer timer;
     ExtendOptions o = options;
     if (!agent.empty()) {
       o.agent = agent;
@@ -225,7 +223,6 @@ RepairContext& AgentPlan::context(const std::string& agent, const ExtendOptions&
     ts_ = std::make_unique<TransitionSystem>(extend(*task_, plan_, o, pddl_));
     context_ = std::make_unique<RepairContext>(*ts_);
     context_->observations().prepare();
-    if (built_s) *built_s = timer.seconds();
   }
   return *context_;
 }

@@ -81,9 +81,8 @@ class AgentPlan {
   // What the sensors read, over this task.
   Observation sense(const std::vector<std::string>& true_atoms);
   // The agent's T' on this plan (`agent` empty: one T' over every operator), built at the
-  // first call; `built_s` gets the seconds it took when it is built now.
-  RepairContext& context(const std::string& agent, const ExtendOptions& options,
-                         double* built_s = nullptr);
+  // first call.
+  RepairContext& context(const std::string& agent, const ExtendOptions& options);
   bool has_context() const { return context_ != nullptr; }
 
  private:

@@ -5,6 +5,7 @@
 
 #include "parser/atom_text.h"
 #include "planner/plan.h"
+#include "reactive/failures/ground_model.h"
 
 namespace mars::reactive {
 
@@ -44,6 +45,30 @@ std::vector<std::string> PartyContext::actions_of(const sas::Task& task,
   std::vector<std::string> out;
   for (int op : ops) out.push_back(planner::pddl_action(task.operators[op].name));
   return out;
+}
+
+RepairContext& PartyContext::repair_context() {
+  if (plan->has_context()) return plan->context(own_agent(), options.extend);
+  Timer timer;
+  const double cpu_start = thread_cpu_seconds();
+  ExtendOptions extend = options.extend;
+  if (extend.failures) {
+    const sas::PddlText& now = plan->pddl();
+    if (!grounded_failures_ || grounded_model_ != extend.failures.get() ||
+        grounded_on_.domain != now.domain || grounded_on_.problem != now.problem) {
+      ResourceLimits grounding(extend.time_limit_s, extend.memory_limit_bytes);
+      grounded_failures_ = std::make_shared<const GroundModel>(*extend.failures, now, grounding);
+      grounded_model_ = extend.failures.get();
+      grounded_on_ = now;
+      ++tprime_cost.model_groundings;
+    }
+    extend.grounded_failures = grounded_failures_;
+  }
+  RepairContext& ctx = plan->context(own_agent(), extend);
+  const bool first = tprime_cost.built++ == 0;
+  (first ? tprime_cost.first_s : tprime_cost.later_s) += timer.seconds();
+  (first ? tprime_cost.first_cpu_s : tprime_cost.later_cpu_s) += thread_cpu_seconds() - cpu_start;
+  return ctx;
 }
 
 void PartyContext::take_plan(AgentPlan next, bool by_schedule) {

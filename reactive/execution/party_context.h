@@ -39,8 +39,9 @@ class PartyContext {
   }
   // The PDDL actions of `ops` in `task`.
   static std::vector<std::string> actions_of(const sas::Task& task, const std::vector<int>& ops);
-  // The T' of this party on the current plan (built at the first call).
-  RepairContext& repair_context() { return plan->context(own_agent(), options.extend); }
+  // The T' of this party on the current plan (built at the first call, and counted in
+  // tprime_cost).
+  RepairContext& repair_context();
   // Takes `next` as the team's plan (a new plan, a recovery, a plan rebased after a delay):
   // with `by_schedule`, its steps in the schedule's order, so that the steps done are the
   // first ones as long as every agent keeps to the schedule.
@@ -63,12 +64,27 @@ class PartyContext {
   std::deque<Message> backlog;          // came in while waiting for help answers
   int tick = 0;
   PlanningCost last_planning;  // of the plan's last planning call (any party's)
+  // What this party's T's cost: the first (preparation: before the first tick) and those on
+  // later plans (rebuilds), in seconds and in this thread's CPU seconds.
+  struct TPrimeCost {
+    int built = 0;
+    double first_s = 0, first_cpu_s = 0;
+    double later_s = 0, later_cpu_s = 0;
+    int model_groundings = 0;  // of the failure model, for those T's
+  };
+  TPrimeCost tprime_cost;
   // Per action: how often in a row it had no effect; from two on it is not trusted.
   std::map<std::string, int> no_effect_in_a_row;
   std::set<std::string> distrusted() const;
 
  private:
   void send_json(MessageKind kind, const std::string& to, nlohmann::json body);
+
+  // The failure model grounded on the PDDL of the plan's task, kept from one T' to the next
+  // while that PDDL stays the same (a recovery: the same problem, another initial state).
+  std::shared_ptr<const GroundModel> grounded_failures_;
+  const FailureModel* grounded_model_ = nullptr;
+  sas::PddlText grounded_on_;
 };
 
 }  // namespace mars::reactive

@@ -48,11 +48,12 @@ bool PlanningAgent::first_plan() {
     return false;
   }
   party_.last_planning = cost;
+  first_planning_ = cost;
   party_.send(MessageKind::NewPlan, "all",
               NewPlanBody{plan_actions(*plan), plan->plan().cost, std::nullopt, {}, cost.expanded});
   const double planned_s = timer.seconds();
   party_.take_plan(std::move(*plan));
-  build_context(true);
+  build_context();
   party_.send(MessageKind::TickDone, kControlName,
               TickDoneBody{std::nullopt,
                            false,
@@ -69,17 +70,20 @@ bool PlanningAgent::take_new_plan(const NewPlanBody& body, const std::string& fr
     now.problem = problem_from_state(party_.pddl, *body.state);
     now.problem_file = "the simulated world";
   }
+  const double cpu_start = thread_cpu_seconds();
   std::string why_not;
   auto plan = AgentPlan::translate(now, party_.options.team, party_.limits, why_not, body.without);
   if (plan && !plan->adopt_plan(body.plan, body.cost, why_not)) plan.reset();
-  translate_s_ += timer.seconds();
+  // The first plan's task is grounded by every strategy before the run: not a rebuild.
+  (first_built_ ? translate_s_ : first_translate_s_) += timer.seconds();
+  (first_built_ ? translate_cpu_s_ : first_translate_cpu_s_) += thread_cpu_seconds() - cpu_start;
   if (!plan) {
     progress("{}: cannot take the new plan of {}: {}", party_.name(), from, why_not);
     return false;
   }
   if (body.expanded >= 0) party_.last_planning.expanded = body.expanded;
   party_.take_plan(std::move(*plan));
-  build_context(!first_built_);
+  build_context();
   return true;
 }
 
@@ -154,19 +158,31 @@ bool PlanningAgent::replan(Failure& failure, const std::vector<std::string>& wit
 void PlanningAgent::build_pending() {
   // After a new plan a T' is built while the plan runs, not inside a failure's
   // deliberation.
-  if (party_.plan && !party_.plan->has_context()) build_context(!first_built_);
+  if (party_.plan && !party_.plan->has_context()) build_context();
 }
 
-void PlanningAgent::build_context(bool first) {
-  if (party_.options.strategy != Strategy::Paper || !party_.plan) return;
-  double seconds = 0;
-  party_.plan->context(party_.own_agent(), party_.options.extend, &seconds);
-  (first ? prepare_s_ : rebuild_s_) += seconds;
+void PlanningAgent::build_context() {
   first_built_ = true;
+  if (party_.options.strategy != Strategy::Paper || !party_.plan) return;
+  party_.repair_context();
 }
 
 Timings PlanningAgent::report() const {
-  return {{"prepare_s", prepare_s_}, {"rebuild_s", rebuild_s_}, {"translate_s", translate_s_}};
+  // Every T' the party built, wherever (here, or at a failure or a help request that found
+  // none yet): the first is its preparation, the later ones its rebuilds.
+  const PartyContext::TPrimeCost& t = party_.tprime_cost;
+  return {{"prepare_s", t.first_s},
+          {"prepare_cpu_s", t.first_cpu_s},
+          {"rebuild_s", t.later_s},
+          {"rebuild_cpu_s", t.later_cpu_s},
+          {"tprime_builds", static_cast<double>(t.built)},
+          {"model_groundings", static_cast<double>(t.model_groundings)},
+          {"first_translate_s", first_translate_s_},
+          {"first_translate_cpu_s", first_translate_cpu_s_},
+          {"translate_s", translate_s_},
+          {"translate_cpu_s", translate_cpu_s_},
+          {"first_plan_cpu_s", first_planning_.cpu_s},
+          {"first_plan_expanded", static_cast<double>(first_planning_.expanded)}};
 }
 
 }  // namespace mars::reactive

@@ -32,17 +32,19 @@ class PlanningAgent {
   bool replan(Failure& failure, const std::vector<std::string>& without = {});
   // Its T' on a plan that has none yet.
   void build_pending();
-  // What it reports when the run stops: the seconds its T's and translations took.
+  // What it reports when the run stops: the seconds (and CPU seconds) its T's and
+  // translations took.
   Timings report() const;
 
  private:
-  void build_context(bool first);
+  void build_context();
 
   PartyContext& party_;
-  double prepare_s_ = 0;    // its T' on the first plan
-  double rebuild_s_ = 0;    // its T's on later plans (built while the plan runs)
-  double translate_s_ = 0;  // grounding the tasks of plans made by others
-  bool first_built_ = false;
+  // Grounding the tasks of plans made by others: the first plan's, and later ones.
+  double first_translate_s_ = 0, first_translate_cpu_s_ = 0;
+  double translate_s_ = 0, translate_cpu_s_ = 0;
+  bool first_built_ = false;     // it has taken its first plan
+  PlanningCost first_planning_;  // the lead's: what the first plan cost
 };
 
 }  // namespace mars::reactive

@@ -631,7 +631,8 @@ TransitionSystem extend(const sas::Task& plan_task, const planner::Plan& plan,
   std::unique_ptr<ModelSeeder> seeder;  // a failure model's seeding
   if (options.failures) {
     ResourceLimits grounding(options.time_limit_s, options.memory_limit_bytes);
-    seeder = std::make_unique<ModelSeeder>(plan_task, plan, ts.pddl, options.failures, grounding);
+    seeder = std::make_unique<ModelSeeder>(plan_task, plan, ts.pddl, options.failures, grounding,
+                                           options.grounded_failures);
     ts.task = with_static_variables(plan_task, seeder->static_atoms());
     ts.figures.static_variables = static_cast<int>(seeder->static_atoms().size());
   } else if (options.exogenous && options.static_events != StaticEvents::Off) {

@@ -57,19 +57,21 @@ ModelSeeder::~ModelSeeder() = default;
 
 ModelSeeder::ModelSeeder(const sas::Task& plan_task, const planner::Plan& plan,
                          const sas::PddlText& pddl, std::shared_ptr<const FailureModel> model,
-                         ResourceLimits& limits)
-    : model_(std::move(model)), ground_(*model_, pddl, limits) {
+                         ResourceLimits& limits, std::shared_ptr<const GroundModel> ground)
+    : model_(std::move(model)),
+      ground_(ground ? std::move(ground)
+                     : std::make_shared<const GroundModel>(*model_, pddl, limits)) {
   // From the plan task's own initial state: after a recovery or a delay the plan starts where
   // the world is, not at the problem's initial state (the atoms no variable holds stay the
   // problem's).
-  AtomState state = ground_.initial_state();
-  TaskProjection(plan_task, ground_).write(plan_task.initial_state, state);
+  AtomState state = ground_->initial_state();
+  TaskProjection(plan_task, *ground_).write(plan_task.initial_state, state);
   plan_states_.push_back(state);
   std::vector<AtomChange> changes;
   for (std::size_t i = 0; i < plan.operators.size(); ++i) {
     const std::string action = planner::pddl_action(plan_task.operators[plan.operators[i]].name);
-    const std::vector<int>* branches = ground_.action(action);
-    const int branch = branches ? ground_.applicable(*branches, state) : -1;
+    const std::vector<int>* branches = ground_->action(action);
+    const int branch = branches ? ground_->applicable(*branches, state) : -1;
     if (branch < 0)
       throw InputError::in_file(
           pddl.problem_file,
@@ -78,15 +80,15 @@ ModelSeeder::ModelSeeder(const sas::Task& plan_task, const planner::Plan& plan,
                       i + 1, action));
     actions_.push_back(*branches);
     changes.clear();
-    ground_.apply(branch, state, changes);
+    ground_->apply(branch, state, changes);
     plan_states_.push_back(state);
   }
-  const std::vector<char> deleted = ground_.deleted_by_events();
+  const std::vector<char> deleted = ground_->deleted_by_events();
   std::vector<char> relied_on(plan_task.static_atoms.size(), 0);
   for (const sas::Operator& op : plan_task.operators)
     for (int i : op.static_true) relied_on[i] = 1;
   for (std::size_t i = 0; i < plan_task.static_atoms.size(); ++i) {
-    const int atom = ground_.atom_id(plan_task.static_atoms[i]);
+    const int atom = ground_->atom_id(plan_task.static_atoms[i]);
     if (atom >= 0 && deleted[atom] && relied_on[i]) static_atoms_.push_back(static_cast<int>(i));
   }
 }
@@ -387,9 +389,9 @@ ModelSeeds ModelSeeder::seeds(const TransitionSystem& ts,
   FailureFigures& f = out.figures;
   f.model = true;
   f.path = model.path;
-  f.event_instances = static_cast<int>(ground_.events().size());
-  Seeding seeding(ts, plan_states, ground_, plan_states_, actions_, out);
-  const TaskProjection projection(ts.task, ground_);
+  f.event_instances = static_cast<int>(ground_->events().size());
+  Seeding seeding(ts, plan_states, *ground_, plan_states_, actions_, out);
+  const TaskProjection projection(ts.task, *ground_);
   for (int i = 0; i < n; ++i) {
     if (projection.values_of(plan_states_[i]) != plan_states[i]) {
       warning(
@@ -436,7 +438,7 @@ int ModelSeeder::recovery_seeds(const TransitionSystem& ts,
   long long budget = ts.options.failure_pairs;
   for (const ModelSeed& s : seeds.seeds) budget -= s.second;
   if (budget <= 0) return 0;
-  Seeding seeding(ts, plan_states, ground_, plan_states_, actions_, seeds);
+  Seeding seeding(ts, plan_states, *ground_, plan_states_, actions_, seeds);
   seeding.take_existing(seeds);
   // The most likely first failures first, until enough second events were looked at.
   const long long cap = std::max<long long>(20000, 40 * budget);

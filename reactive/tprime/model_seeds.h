@@ -43,10 +43,12 @@ struct ModelSeeds {
 
 class ModelSeeder {
  public:
-  // Grounds the model on `pddl` and runs the plan on it. Throws InputError when the plan's
-  // actions do not run on that PDDL.
+  // Grounds the model on `pddl` (or takes `ground`, the same model grounded on the same
+  // PDDL before) and runs the plan on it. Throws InputError when the plan's actions do not
+  // run on that PDDL.
   ModelSeeder(const sas::Task& plan_task, const planner::Plan& plan, const sas::PddlText& pddl,
-              std::shared_ptr<const FailureModel> model, ResourceLimits& limits);
+              std::shared_ptr<const FailureModel> model, ResourceLimits& limits,
+              std::shared_ptr<const GroundModel> ground = nullptr);
   ~ModelSeeder();
 
   // The static atoms (indices into plan_task.static_atoms) that an event of the model can
@@ -65,7 +67,7 @@ class ModelSeeder {
 
  private:
   std::shared_ptr<const FailureModel> model_;
-  GroundModel ground_;
+  std::shared_ptr<const GroundModel> ground_;
   std::vector<AtomState> plan_states_;     // the PDDL states along the plan
   std::vector<std::vector<int>> actions_;  // per plan step: its ground actions
   std::vector<int> static_atoms_;

@@ -22,6 +22,8 @@
 
 namespace mars::reactive {
 
+class GroundModel;  // reactive/failures/ground_model.h
+
 // How a state entered T'. NoEffect: found by a search for the first situation (a_{i+1}
 // had no effect in s_i); Exogenous: s_i with one precondition variable of a_{i+1} changed;
 // Intermediate: found by a search from an exogenous state.
@@ -77,6 +79,9 @@ struct ExtendOptions {
   // above, the paper's.
   std::shared_ptr<const FailureModel> failures;
   long long failure_pairs = 500;  // seeds of two events at most
+  // `failures` grounded on this T''s PDDL before (a party keeps it from one T' to the next
+  // while its problem stays the same); null: grounded by extend.
+  std::shared_ptr<const GroundModel> grounded_failures;
 };
 
 // Seeds of one situation at one step: tried = connected + unconnected + cut.

@@ -261,6 +261,51 @@ TEST_CASE(
   CHECK(seeded > 0);
 }
 
+TEST_CASE(
+    "a failure model grounded once serves the T' of a later plan on the same PDDL, as if "
+    "grounded again",
+    "[reactive][failures]") {
+  // A party keeps the model grounded on its problem from one T' to the next (a recovery
+  // keeps the problem's PDDL and starts where the world is): the T's must be those that a
+  // grounding of their own gives.
+  const auto planned =
+      test::plan_pddl(mars_file("domains/mars/domain.pddl"), mars_file("problems/mars/paper.pddl"));
+  REQUIRE(planned);
+  REQUIRE(planned->plan.operators.size() > 2);
+  sas::Task later = planned->task;
+  planner::Plan rest;
+  for (std::size_t i = 0; i < planned->plan.operators.size(); ++i) {
+    if (i < 2) {
+      later.initial_state =
+          planner::successor(later, later.initial_state, planned->plan.operators[i]);
+      continue;
+    }
+    rest.operators.push_back(planned->plan.operators[i]);
+    rest.cost += later.operators[planned->plan.operators[i]].cost;
+  }
+  ExtendOptions own;
+  own.agent = "rover-a";
+  own.failures = model_at(mars_file("domains/mars/failures.json"), planned->pddl);
+  ExtendOptions kept = own;
+  ResourceLimits limits(std::nullopt, std::nullopt);
+  kept.grounded_failures =
+      std::make_shared<const GroundModel>(*own.failures, planned->pddl, limits);
+  const std::vector<std::pair<const sas::Task*, const planner::Plan*>> plans = {
+      {&planned->task, &planned->plan}, {&later, &rest}};
+  for (const auto& [task, plan] : plans) {
+    INFO("plan of " << plan->operators.size() << " steps");
+    const TransitionSystem a = extend(*task, *plan, own, planned->pddl);
+    const TransitionSystem b = extend(*task, *plan, kept, planned->pddl);
+    CHECK(b.state(b.plan_state_ids[0]) == task->initial_state);
+    REQUIRE(a.num_states() == b.num_states());
+    CHECK(a.figures.failures.single_seeds > 0);
+    CHECK(a.figures.failures.single_seeds == b.figures.failures.single_seeds);
+    CHECK(a.figures.failures.mass == Approx(b.figures.failures.mass));
+    CHECK(a.seed_labels == b.seed_labels);
+    for (int id = 0; id < a.num_states(); ++id) CHECK(a.state(id) == b.state(id));
+  }
+}
+
 TEST_CASE("bad failure models are refused with the place and the reason", "[reactive][failures]") {
   // A probability outside [0, 1]: the key, located in the model file.
   std::string e = refusal(model_with(R"("events": {"block-path": {"probability": 1.5}})"));

@@ -120,6 +120,84 @@ TEST_CASE("a failure model's world: the same seed gives the same events",
   CHECK(logs[0] != logs[1]);
 }
 
+// What each party reports of its T's, checked against the summary's totals; returns how
+// many parties built a T' again and how many of those reused the model's grounding.
+static std::pair<int, int> check_tprime_cost(const SimulateResult& result, std::size_t parties) {
+  const nlohmann::json s = result.summary();
+  const double preparation = s.at("preparation_cpu_s").get<double>();
+  const double rebuild = s.at("rebuild_cpu_s").get<double>();
+  CHECK(preparation > 0);  // every party built a T' on the first plan
+  CHECK(rebuild >= 0);
+  CHECK(s.at("cpu_total_s").get<double>() ==
+        Approx(preparation + rebuild + s.at("deliberation_cpu_total_s").get<double>()));
+  REQUIRE(result.agents.size() == parties);
+  int rebuilt = 0, reused = 0;
+  for (const auto& [name, report] : result.agents.items()) {
+    INFO(name);
+    const int builds = static_cast<int>(report.at("tprime_builds").get<double>());
+    const int groundings = static_cast<int>(report.at("model_groundings").get<double>());
+    CHECK(builds >= 1);
+    CHECK(report.at("prepare_cpu_s").get<double>() > 0);
+    CHECK(groundings >= 1);
+    CHECK(groundings <= builds);
+    if (builds > 1) {
+      ++rebuilt;
+      CHECK(report.at("rebuild_cpu_s").get<double>() > 0);
+      reused += groundings < builds;
+    }
+  }
+  return {rebuilt, reused};
+}
+
+TEST_CASE("simulate's summary counts the CPU of T' (first builds, rebuilds) beside deliberation",
+          "[reactive][failures][simulate]") {
+  const auto pddl =
+      pddl_of(mars_file("domains/mars/domain.pddl"), mars_file("problems/mars/team.pddl"));
+  const auto model = mars_file("domains/mars/failures.json");
+  const std::vector<std::string> team = {"rover-a", "rover-b", "lander-l"};
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    INFO("seed " << seed);
+    check_tprime_cost(run(pddl, with_model(pddl, model, seed, team)).result, team.size());
+  }
+  // Replanning builds no T'.
+  SimulateOptions replan = with_model(pddl, model, 1, team);
+  replan.parties.strategy = Strategy::Replan;
+  const nlohmann::json s = run(pddl, replan).result.summary();
+  CHECK(s.at("preparation_cpu_s").get<double>() == 0);
+  CHECK(
+      s.at("cpu_total_s").get<double>() ==
+      Approx(s.at("rebuild_cpu_s").get<double>() + s.at("deliberation_cpu_total_s").get<double>()));
+}
+
+TEST_CASE("a party grounds the failure model once for the T's of plans on the same problem",
+          "[reactive][failures][simulate][benchmarks]") {
+  const auto benchmarks = test::benchmarks_dir();
+  if (!benchmarks) {
+    WARN("benchmark folder absent (MARS_BENCHMARKS_DIR): skipped");
+    return;
+  }
+  const auto model = mars_file("domains/rovers/failures.json");
+  int rebuilt = 0, reused = 0;
+  const std::vector<std::pair<std::string, std::vector<std::string>>> problems = {
+      {"p01", {"rover0"}}, {"p03", {"rover0", "rover1"}}};
+  for (const auto& [problem, team] : problems) {
+    const auto pddl = pddl_of(*benchmarks / "rovers" / "domain.pddl",
+                              *benchmarks / "rovers" / (problem + ".pddl"));
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      INFO(problem << " seed " << seed);
+      const Run r = run(pddl, with_model(pddl, model, seed, team));
+      CHECK(r.replay.violations.empty());
+      const auto [b, u] = check_tprime_cost(r.result, team.size());
+      rebuilt += b;
+      reused += u;
+    }
+  }
+  // Recoveries made new plans on the problem's PDDL: the T's built again took the model
+  // grounded for the first.
+  CHECK(rebuilt > 0);
+  CHECK(reused == rebuilt);
+}
+
 TEST_CASE("a failure model's world on benchmark domains keeps their mutex groups",
           "[reactive][failures][simulate][benchmarks]") {
   const auto benchmarks = test::benchmarks_dir();
