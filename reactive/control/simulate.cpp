@@ -17,13 +17,56 @@
 
 namespace mars::reactive {
 
+double SimulateResult::deliberation_total_s() const {
+  double total = 0;
+  for (const FailureRecord& f : failures) total += f.deliberation_s;
+  return total;
+}
+
+double SimulateResult::deliberation_cpu_total_s() const {
+  double total = 0;
+  for (const FailureRecord& f : failures) total += f.deliberation_cpu_s;
+  return total;
+}
+
+double SimulateResult::rebuild_total_s() const {
+  double rebuild = 0;
+  for (const auto& [name, report] : agents.items())
+    rebuild += report.value("rebuild_s", 0.0) + report.value("translate_s", 0.0);
+  return rebuild;
+}
+
+// What the parties spent beside deliberation (PlanningAgent::report), in CPU seconds of the
+// threads that did it: their first T's (preparation), and the T's built again on later plans
+// with the grounding of those plans' tasks (rebuild).
+double SimulateResult::preparation_cpu_s() const {
+  double total = 0;
+  for (const auto& [name, report] : agents.items()) total += report.value("prepare_cpu_s", 0.0);
+  return total;
+}
+
+double SimulateResult::rebuild_cpu_s() const {
+  double total = 0;
+  for (const auto& [name, report] : agents.items())
+    total += report.value("rebuild_cpu_s", 0.0) + report.value("translate_cpu_s", 0.0);
+  return total;
+}
+
+double SimulateResult::cpu_total_s() const {
+  return preparation_cpu_s() + rebuild_cpu_s() + deliberation_cpu_total_s();
+}
+
+int SimulateResult::busy_ticks(const std::string& line) {
+  return static_cast<int>(std::count_if(line.begin(), line.end(),
+                                        [](char c) { return c == 'a' || c == 'n' || c == 'f'; }));
+}
+
 nlohmann::json SimulateResult::summary() const {
   nlohmann::json fixed = nlohmann::json::object(), seconds = nlohmann::json::object();
   for (FixedBy by : kAllFixedBy) {
     fixed[fixed_by_name(by)] = 0;
     seconds[fixed_by_name(by)] = 0.0;
   }
-  double total = 0, total_cpu = 0;
   nlohmann::json list = nlohmann::json::array();
   for (const FailureRecord& f : failures) {
     list.push_back({{"tick", f.tick},
@@ -32,33 +75,22 @@ nlohmann::json SimulateResult::summary() const {
                     {"fixed_by", fixed_by_name(f.fixed_by)},
                     {"deliberation_s", f.deliberation_s},
                     {"deliberation_cpu_s", f.deliberation_cpu_s}});
-    total_cpu += f.deliberation_cpu_s;
     fixed[fixed_by_name(f.fixed_by)] = fixed[fixed_by_name(f.fixed_by)].get<int>() + 1;
     seconds[fixed_by_name(f.fixed_by)] =
         seconds[fixed_by_name(f.fixed_by)].get<double>() + f.deliberation_s;
-    total += f.deliberation_s;
   }
-  // What the parties spent beside deliberation (PlanningAgent::report): their first T's
-  // (preparation), the T's built again on later plans and the grounding of those plans
-  // (rebuild). CPU seconds of the threads that did it; the wall seconds as well.
-  double rebuild = 0, preparation_cpu = 0, rebuild_cpu = 0;
-  for (const auto& [name, report] : agents.items()) {
-    rebuild += report.value("rebuild_s", 0.0) + report.value("translate_s", 0.0);
-    preparation_cpu += report.value("prepare_cpu_s", 0.0);
-    rebuild_cpu += report.value("rebuild_cpu_s", 0.0) + report.value("translate_cpu_s", 0.0);
-  }
-  nlohmann::json out = {{"status", goal_reached ? "goal-reached" : "failed"},
+  nlohmann::json out = {{"status", status()},
                         {"ticks", ticks},
                         {"failures", failures.size()},
                         {"failure_list", list},
                         {"fixed_by", fixed},
                         {"deliberation_s", seconds},
-                        {"deliberation_total_s", total},
-                        {"deliberation_cpu_total_s", total_cpu},
-                        {"rebuild_total_s", rebuild},
-                        {"preparation_cpu_s", preparation_cpu},
-                        {"rebuild_cpu_s", rebuild_cpu},
-                        {"cpu_total_s", preparation_cpu + rebuild_cpu + total_cpu},
+                        {"deliberation_total_s", deliberation_total_s()},
+                        {"deliberation_cpu_total_s", deliberation_cpu_total_s()},
+                        {"rebuild_total_s", rebuild_total_s()},
+                        {"preparation_cpu_s", preparation_cpu_s()},
+                        {"rebuild_cpu_s", rebuild_cpu_s()},
+                        {"cpu_total_s", cpu_total_s()},
                         {"executed_cost", executed_cost},
                         {"plan_cost", plan_cost},
                         {"plans_made", plans_made},
@@ -69,10 +101,9 @@ nlohmann::json SimulateResult::summary() const {
   // it did each tick: the executed schedule.
   nlohmann::json per_agent = nlohmann::json::object();
   for (const auto& [name, line] : timeline) {
-    const auto busy = std::count_if(line.begin(), line.end(),
-                                    [](char c) { return c == 'a' || c == 'n' || c == 'f'; });
+    const int busy = busy_ticks(line);
     per_agent[name] = {{"busy_ticks", busy},
-                       {"idle_ticks", static_cast<long long>(line.size()) - busy},
+                       {"idle_ticks", static_cast<int>(line.size()) - busy},
                        {"timeline", line}};
   }
   out["per_agent"] = per_agent;

@@ -75,6 +75,20 @@ struct SimulateResult {
     int start = 0;  // its tick on the schedule's clock
   };
   std::vector<PlannedStep> planned;
+
+  // What the summary and the picture of a run count (typed, so that neither reads the
+  // other's JSON back).
+  const char* status() const { return goal_reached ? "goal-reached" : "failed"; }
+  double deliberation_total_s() const;
+  double deliberation_cpu_total_s() const;
+  double rebuild_total_s() const;  // T's rebuilt and tasks grounded while the plan ran
+  // CPU seconds: every party's first T' (preparation); the T's built again on later plans
+  // and the tasks of others' plans (rebuild); those two and the deliberation (total).
+  double preparation_cpu_s() const;
+  double rebuild_cpu_s() const;
+  double cpu_total_s() const;
+  // Ticks an agent of `timeline` was busy (acting, or handling a failure) and idle.
+  static int busy_ticks(const std::string& line);
   nlohmann::json summary() const;
 };
 
