@@ -74,7 +74,7 @@ def one_run(args, name, prob, domain, problem, agent_args, seed, strategy, workd
     proc = subprocess.run([args.mars, "-q", "simulate", str(domain), str(problem), *agent_args,
                            "--seed", str(seed), *failures, "--strategy", strategy,
                            "--max-ticks", str(args.max_ticks), "--time-limit", str(args.time_limit),
-                           "--events", str(events)], capture_output=True, text=True)
+                           "--events", str(events), *args.agent_flags], capture_output=True, text=True)
     try:
         s = json.loads(proc.stdout)
     except json.JSONDecodeError:
@@ -169,9 +169,11 @@ def main():
     ap.add_argument("--max-ticks", type=int, default=500)
     ap.add_argument("--time-limit", type=int, default=120)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--tprime-budget", help="mars simulate --tprime-budget K (0: every seed; default: mars's)")
     ap.add_argument("--json", help="write all rows here")
     ap.add_argument("--output", default=str(ROOT / "bench" / "results" / "simulate.txt"))
     args = ap.parse_args()
+    args.agent_flags = ["--tprime-budget", args.tprime_budget] if args.tprime_budget else []
     bench = Path(args.benchmarks)
     if not bench.is_dir():
         sys.exit(f"the benchmark folder {bench} is absent (set --benchmarks or MARS_BENCHMARKS_DIR)")
@@ -190,6 +192,7 @@ def main():
     lines = [f"# python3 bench/simulate.py --sets {args.sets} --problems {args.problems} --seeds {args.seeds}"
              f" --first-seed {args.first_seed}"
              + (" --failures" if args.failures else f" --no-effect {args.no_effect} --event-rate {args.event_rate}")
+             + (f" --tprime-budget {args.tprime_budget}" if args.tprime_budget else "")
              + f" at {commit()};"
              f" load average {load_start:.1f} -> {os.getloadavg()[0]:.1f}"]
     for r in rows:

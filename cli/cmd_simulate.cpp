@@ -62,7 +62,8 @@ std::vector<std::string> agent_command(const SimulateCommand& cmd,
                cmd.parties.composition, "--strategy", cmd.parties.strategy, "--policy",
                cmd.parties.policy, "--help-timeout", fmt::format("{}", cmd.parties.help_timeout_s),
                "--reactive-time-limit", fmt::format("{}", cmd.parties.reactive_time_limit_s),
-               "--plan-time-limit", fmt::format("{}", cmd.parties.plan_time_limit_s)});
+               "--plan-time-limit", fmt::format("{}", cmd.parties.plan_time_limit_s),
+               "--tprime-budget", fmt::format("{}", cmd.parties.tprime_budget)});
   if (!options.team.empty())  // one word: a list option would take the files that follow
     args.push_back(fmt::format("--agents={}", fmt::join(options.team, ",")));
   args.insert(args.end(), {cmd.domain, cmd.problem});

@@ -21,6 +21,11 @@ void add_party_options(CLI::App& sub, PartyFlags& flags) {
                  "Seconds each call of a planning agent may take (the first plan, a replan; "
                  "default 30)")
       ->check(CLI::PositiveNumber);
+  sub.add_option("--tprime-budget", flags.tprime_budget,
+                 "With --failures: the work each T' may spend, in times the planner's "
+                 "expansions for the plan, its most likely seeds first (default 32; 0: every "
+                 "seed)")
+      ->check(CLI::NonNegativeNumber);
 }
 
 reactive::AgentOptions party_options(const PartyFlags& flags, const sas::PddlText& pddl) {
@@ -32,6 +37,7 @@ reactive::AgentOptions party_options(const PartyFlags& flags, const sas::PddlTex
       std::chrono::milliseconds(static_cast<long long>(flags.help_timeout_s * 1000));
   options.reactive_time_limit_s = flags.reactive_time_limit_s;
   options.plan_time_limit_s = flags.plan_time_limit_s;
+  options.tprime_budget = flags.tprime_budget;
   // Named agents, or else the domain's MA-PDDL :agent types; without either one agent
   // runs every action.
   if (!flags.agents.empty() || reactive::domain_names_agents(pddl)) {

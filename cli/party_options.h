@@ -22,6 +22,7 @@ struct PartyFlags {
   double help_timeout_s = 10;
   double reactive_time_limit_s = 1;
   double plan_time_limit_s = 30;
+  double tprime_budget = 32;
 };
 void add_party_options(CLI::App& sub, PartyFlags& flags);
 // The team resolved against the PDDL (a name that is no object: exit 36).

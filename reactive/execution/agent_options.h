@@ -45,6 +45,10 @@ struct AgentOptions {
   // tasks make each state's heuristic costly, and a repair slower than replanning defeats
   // its purpose.
   double reactive_time_limit_s = 1.0;
+  // With a failure model, a T' may spend this many times the expansions of the plan's
+  // planning call (its seed searches and the model's seeding, most likely seeds first);
+  // 0: no bound.
+  double tprime_budget = 32;
   // The lead's first plan as given (`mars agent PLAN.json`); empty: its planning agent plans.
   std::vector<std::string> first_plan;
   long long first_plan_cost = 0;

@@ -64,6 +64,8 @@ RepairContext& PartyContext::repair_context() {
     }
     extend.grounded_failures = grounded_failures_;
   }
+  // Within a budget only with a failure model: its probabilities say which seeds go first.
+  if (extend.failures) extend.work_budget = tprime_budget();
   RepairContext& ctx = plan->context(own_agent(), extend);
   const bool first = tprime_cost.built++ == 0;
   (first ? tprime_cost.first_s : tprime_cost.later_s) += timer.seconds();
@@ -108,6 +110,17 @@ long long PartyContext::search_budget() const {
   constexpr long long kFloor = 500;
   const long long planned = last_planning.expanded > 0 ? 2 * last_planning.expanded : 20000;
   return std::max(kFloor, std::min<long long>(20000, planned));
+}
+
+long long PartyContext::tprime_budget() const {
+  // A T' may cost a multiple of what the planner spent on the plan (measured: at 32 times
+  // its expansions T' answers as many failures as unbounded on rovers, satellite and
+  // logistics00 p05-p08, for less than half the CPU; bench/README.md), with a floor for a
+  // plan found at once. Expansions, not seconds: the same seed gives the same run.
+  if (options.tprime_budget <= 0) return -1;
+  constexpr long long kFloor = 200;
+  const double planned = static_cast<double>(std::max(kFloor, last_planning.expanded));
+  return static_cast<long long>(options.tprime_budget * planned);
 }
 
 std::set<std::string> PartyContext::distrusted() const {

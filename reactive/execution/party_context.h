@@ -50,6 +50,9 @@ class PartyContext {
   std::vector<std::string> relevant_world() const;
   // The expansions a reactive search may spend: no more than replanning cost.
   long long search_budget() const;
+  // The work the party's next T' may spend (ExtendOptions::work_budget): a multiple
+  // (AgentOptions::tprime_budget) of the last planning call's expansions; -1: no bound.
+  long long tprime_budget() const;
 
   Party party;
   sas::PddlText pddl;  // the problem as first given

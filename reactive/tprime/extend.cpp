@@ -308,6 +308,13 @@ class Builder {
         const ModelSeed& s = model_->seeds[k];
         out.push_back({s.step, true, s.var, s.value, static_cast<int>(k)});
       }
+      // Within a budget, by how likely each is to be looked up: an event's seed when it
+      // happens, a no-effect seed when the action did nothing twice in a row (the first
+      // time it is tried again).
+      if (ts_.options.work_budget >= 0)
+        std::stable_sort(out.begin(), out.end(), [&](const Seed& a, const Seed& b) {
+          return lookup_probability(a) > lookup_probability(b);
+        });
       return out;
     }
     for (int i = 0; i < n; ++i) {
@@ -329,6 +336,21 @@ class Builder {
       }
     }
     return out;
+  }
+
+  double lookup_probability(const Seed& seed) const {
+    if (seed.model >= 0) return model_->seeds[seed.model].probability;
+    const double p = model_->no_effect[seed.step];
+    return p * p;
+  }
+
+  // The work left of ExtendOptions::work_budget (-1: no bound).
+  void set_work_left(long long left) { work_left_ = left; }
+  long long work_left() const { return work_left_; }
+  bool out_of_work() const { return work_left_ == 0; }
+  void spend(long long work) {
+    ts_.figures.work += work;
+    if (work_left_ >= 0) work_left_ = std::max(0LL, work_left_ - work);
   }
 
   bool variable_selected(int var) const {
@@ -463,7 +485,13 @@ class Builder {
     std::vector<SeedOutcome> outcome(all.size(), SeedOutcome::Stopped);
     std::vector<char> attempted(all.size(), 0);
     for (std::size_t k = 0; k < all.size() && !stopped(); ++k) {
-      outcome[k] = commit_seed(all[k], searches.take(k));
+      if (out_of_work()) {
+        ts_.figures.work_budget_hit = true;  // the rest stay untried
+        break;
+      }
+      SeedResult found = searches.take(k);
+      spend(found.expansions + 1);  // + 1: a seed that is proven at once costs too
+      outcome[k] = commit_seed(all[k], found);
       attempted[k] = 1;
       if (outcome[k] == SeedOutcome::ExpansionBudget && all[k].exogenous && all[k].var >= 0)
         verbose("extend: step {}: seed {} := {} cut by the seed budget", all[k].step,
@@ -500,6 +528,7 @@ class Builder {
   planner::SuccessorGenerator successors_;
   std::vector<planner::PackedWord> packed_;
   std::vector<std::unique_ptr<Searcher>> searchers_;  // one per searching thread
+  long long work_left_ = -1;
   std::vector<Transition> transitions_;
   std::vector<std::vector<int>> out_edges_;
   Timer clock_;
@@ -654,18 +683,35 @@ TransitionSystem extend(const sas::Task& plan_task, const planner::Plan& plan,
   for (int i = n - 1; i >= 0; --i)
     ts.suffix_cost[i] = ts.suffix_cost[i + 1] + task.operators[plan.operators[i]].cost;
 
+  // Within a work budget the seeds of one event come first, searched most likely first;
+  // seeds of two events are looked for only with the work they leave.
+  const bool budgeted = options.work_budget >= 0;
   std::optional<ModelSeeds> model =
-      seeder ? std::optional<ModelSeeds>(seeder->seeds(ts, plan_states)) : std::nullopt;
+      seeder ? std::optional<ModelSeeds>(seeder->seeds(ts, plan_states, !budgeted)) : std::nullopt;
   ResourceLimits limits(options.time_limit_s, options.memory_limit_bytes);
   {
     Builder builder(ts, limits, model ? &*model : nullptr);
+    if (budgeted) builder.set_work_left(options.work_budget);
+    if (model) builder.spend(model->work / kEventsPerExpansion);
     builder.run(plan_states);
+    if (model && budgeted && !builder.stopped() && !builder.out_of_work()) {
+      const std::size_t first = model->seeds.size();
+      const long long work =
+          seeder->pair_seeds(ts, plan_states, *model, builder.work_left() * kEventsPerExpansion);
+      builder.spend(work / kEventsPerExpansion);
+      if (model->seeds.size() > first) builder.run_more(plan_states, first);
+    }
     // A failure model's second round: events while the agent recovers, on T''s recoveries.
-    if (model && !builder.stopped()) {
+    if (model && !builder.stopped() && !builder.out_of_work()) {
       compute_costs_to_go(ts);
       const std::size_t first = model->seeds.size();
-      if (seeder->recovery_seeds(ts, plan_states, *model) > 0) builder.run_more(plan_states, first);
+      const long long before = model->work;
+      const long long cap = budgeted ? builder.work_left() * kEventsPerExpansion : -1;
+      const int more = seeder->recovery_seeds(ts, plan_states, *model, cap);
+      builder.spend((model->work - before) / kEventsPerExpansion);
+      if (more > 0) builder.run_more(plan_states, first);
     }
+    if (budgeted && builder.out_of_work()) ts.figures.work_budget_hit = true;
   }
   record_model_seeds(ts, model ? &*model : nullptr);
   compute_costs_to_go(ts);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -137,6 +138,7 @@ class Seeding {
       for (int k : by_schema_[s]) {
         const int branch = ground_.applicable(ground_.events()[k].branches, state);
         if (branch < 0) continue;
+        ++work_;
         scratch_.clear();
         ground_.apply(branch, state, scratch_);
         const Projection r = projection_.project(values, state, scratch_);
@@ -175,7 +177,7 @@ class Seeding {
                bool second) {
     FailureFigures& f = out_.figures;
     const int at = std::min(step, n_ - 1);  // the plan's end counts as its last step
-    if (!own(step)) return;
+    if (!own(step) || (pairs_only_ && !second)) return;
     if (second) {
       f.pair_mass += p;
       if (broken || single_at_.count({at, values}) || taken_.count({at, values})) return;
@@ -201,18 +203,21 @@ class Seeding {
   }
 
   // The events of step i: each alone, and with a second one (before the first shows, or
-  // at the tick after it shows, before the agent has acted).
-  void step(int i, long long pair_budget) {
+  // at the tick after it shows, before the agent has acted). With `pairs_only` the single
+  // events are walked again for their pairs only (recorded by an earlier pass).
+  void step(int i, long long pair_budget, bool pairs_only = false) {
     AtomState state = pddl_states_[i];
     const std::vector<int>& base = plan_states_[i];
     long long pairs_met = 0;
+    pairs_only_ = pairs_only;
     for (const Allowed& a : allowed(state, base)) {
+      if (pairs_only && work_ >= work_cap_) break;
       std::vector<AtomChange> trail;
       ground_.apply(a.branch, state, trail);
       Projection r = projection_.project(base, state, trail);
       const std::string first = event_label(a.instance, i);
       if (r.kind == Projection::Kind::Inside && satisfies(r.values, ts_.kernels[i])) {
-        if (own(i)) out_.figures.harmless += a.probability;
+        if (own(i) && !pairs_only) out_.figures.harmless += a.probability;
         // Two events of one tick, neither a failure alone.
         if (pair_budget > 0)
           second_events(state, r.values, i, a.probability, first, pairs_met, false);
@@ -295,6 +300,9 @@ class Seeding {
   }
 
   long long refused() const { return refused_; }
+  // Event instances applied so far (what the seeding cost), and where a pass stops.
+  long long work() const { return work_; }
+  void cap_work(long long cap) { work_cap_ = cap; }
   std::vector<ModelSeed>& singles() { return singles_; }
   // The pairs, but for those that make the state of a single event's seed there.
   std::vector<ModelSeed>& pairs() {
@@ -339,7 +347,7 @@ class Seeding {
   // observes at the next tick, before it acts.
   void second_events(AtomState& state, const std::vector<int>& values, int k, double p1,
                      const std::string& first, long long& met, bool shown) {
-    if (met >= kMaxPairsMetPerStep) return;
+    if (met >= kMaxPairsMetPerStep || work_ >= work_cap_) return;
     for (const Allowed& b : allowed(state, values)) {
       if (++met > kMaxPairsMetPerStep) return;
       std::vector<AtomChange> trail;
@@ -371,6 +379,9 @@ class Seeding {
   std::vector<char> own_;
   std::vector<AtomChange> scratch_;
   long long refused_ = 0;
+  long long work_ = 0;
+  long long work_cap_ = std::numeric_limits<long long>::max();
+  bool pairs_only_ = false;
   std::unordered_map<std::string, int> label_index_;
   std::vector<ModelSeed> singles_, pairs_;
   std::map<std::pair<int, std::vector<int>>, std::size_t> single_at_, pair_at_;
@@ -381,7 +392,8 @@ class Seeding {
 }  // namespace
 
 ModelSeeds ModelSeeder::seeds(const TransitionSystem& ts,
-                              const std::vector<std::vector<int>>& plan_states) const {
+                              const std::vector<std::vector<int>>& plan_states,
+                              bool with_pairs) const {
   const FailureModel& model = *model_;
   const int n = ts.plan_length();
   ModelSeeds out;
@@ -408,8 +420,9 @@ ModelSeeds ModelSeeder::seeds(const TransitionSystem& ts,
       f.mass += no_effect;
       f.covered += no_effect;  // tried again: s_i is on the plan, in T'
     }
-    seeding.step(i, ts.options.failure_pairs);
+    seeding.step(i, with_pairs ? ts.options.failure_pairs : 0);
   }
+  out.work = seeding.work();
   std::vector<ModelSeed>& singles = seeding.singles();
   std::vector<ModelSeed>& pairs = seeding.pairs();
   const auto more_likely = [](const ModelSeed& a, const ModelSeed& b) {
@@ -432,19 +445,47 @@ ModelSeeds ModelSeeder::seeds(const TransitionSystem& ts,
   return out;
 }
 
-int ModelSeeder::recovery_seeds(const TransitionSystem& ts,
-                                const std::vector<std::vector<int>>& plan_states,
-                                ModelSeeds& seeds) const {
+long long ModelSeeder::pair_seeds(const TransitionSystem& ts,
+                                  const std::vector<std::vector<int>>& plan_states,
+                                  ModelSeeds& seeds, long long work) const {
   long long budget = ts.options.failure_pairs;
   for (const ModelSeed& s : seeds.seeds) budget -= s.second;
-  if (budget <= 0) return 0;
+  if (budget <= 0 || work <= 0) return 0;
   Seeding seeding(ts, plan_states, *ground_, plan_states_, actions_, seeds);
   seeding.take_existing(seeds);
+  seeding.cap_work(work);
+  // The steps in plan order: the nearest failures first, as the plan runs.
+  const TaskProjection projection(ts.task, *ground_);
+  for (int i = 0; i < ts.plan_length() && seeding.work() < work; ++i)
+    if (projection.values_of(plan_states_[i]) == plan_states[i])
+      seeding.step(i, ts.options.failure_pairs, true);
+  std::vector<ModelSeed>& more = seeding.pairs();
+  std::stable_sort(more.begin(), more.end(), [](const ModelSeed& a, const ModelSeed& b) {
+    return a.probability > b.probability;
+  });
+  if (static_cast<long long>(more.size()) > budget) more.resize(static_cast<std::size_t>(budget));
+  for (const ModelSeed& s : more) seeds.figures.pair_seeded += s.probability;
+  seeds.figures.pair_seeds += static_cast<long long>(more.size());
+  seeds.seeds.insert(seeds.seeds.end(), more.begin(), more.end());
+  seeds.work += seeding.work();
+  return seeding.work();
+}
+
+int ModelSeeder::recovery_seeds(const TransitionSystem& ts,
+                                const std::vector<std::vector<int>>& plan_states, ModelSeeds& seeds,
+                                long long work) const {
+  long long budget = ts.options.failure_pairs;
+  for (const ModelSeed& s : seeds.seeds) budget -= s.second;
+  if (budget <= 0 || work == 0) return 0;
+  Seeding seeding(ts, plan_states, *ground_, plan_states_, actions_, seeds);
+  seeding.take_existing(seeds);
+  if (work > 0) seeding.cap_work(work);
   // The most likely first failures first, until enough second events were looked at.
   const long long cap = std::max<long long>(20000, 40 * budget);
   long long met = 0;
   const int n = ts.plan_length();
-  for (std::size_t k = 0; k < seeds.seeds.size() && met <= cap; ++k) {
+  for (std::size_t k = 0;
+       k < seeds.seeds.size() && met <= cap && (work < 0 || seeding.work() < work); ++k) {
     const ModelSeed& first = seeds.seeds[k];
     if (first.second) continue;
     const int id = ts.find(first.state);
@@ -464,6 +505,7 @@ int ModelSeeder::recovery_seeds(const TransitionSystem& ts,
   for (const ModelSeed& s : more) seeds.figures.pair_seeded += s.probability;
   seeds.figures.pair_seeds += static_cast<long long>(more.size());
   seeds.seeds.insert(seeds.seeds.end(), more.begin(), more.end());
+  seeds.work += seeding.work();
   return static_cast<int>(more.size());
 }
 

@@ -39,6 +39,7 @@ struct ModelSeeds {
   std::vector<ModelSeed> seeds;   // one event, most likely first; then two events
   std::vector<double> no_effect;  // per step i: the probability that a_{i+1} has no effect
   FailureFigures figures;         // the part known before the searches
+  long long work = 0;             // event instances applied to find them
 };
 
 class ModelSeeder {
@@ -55,15 +56,20 @@ class ModelSeeder {
   // delete and an operator relies on: T' holds them as variables.
   const std::vector<int>& static_atoms() const { return static_atoms_; }
   // The seeds over T' as far as it is built (its task, options and kernels), from its plan
-  // states s_0 .. s_n.
-  ModelSeeds seeds(const TransitionSystem& ts,
-                   const std::vector<std::vector<int>>& plan_states) const;
+  // states s_0 .. s_n: one event, and (with `pairs`) two events as failure_pairs allows.
+  ModelSeeds seeds(const TransitionSystem& ts, const std::vector<std::vector<int>>& plan_states,
+                   bool pairs = true) const;
+  // Seeds of two events after seeds(..., false), step by step from the first, until `work`
+  // event instances were applied (a T' within a budget): appended to `seeds`, most likely
+  // first. Returns the work spent.
+  long long pair_seeds(const TransitionSystem& ts, const std::vector<std::vector<int>>& plan_states,
+                       ModelSeeds& seeds, long long work) const;
   // The second round, once T' holds the first round's recoveries and costs: a second event
   // while the agent follows a stored recovery and the plan after it, seeded where it shows
-  // (most likely first, within what `failure_pairs` leaves). Appends to `seeds`; returns
-  // how many.
+  // (most likely first, within what `failure_pairs` leaves, and at most `work` event
+  // instances applied; -1: no bound). Appends to `seeds`; returns how many.
   int recovery_seeds(const TransitionSystem& ts, const std::vector<std::vector<int>>& plan_states,
-                     ModelSeeds& seeds) const;
+                     ModelSeeds& seeds, long long work = -1) const;
 
  private:
   std::shared_ptr<const FailureModel> model_;

@@ -79,6 +79,12 @@ struct ExtendOptions {
   // above, the paper's.
   std::shared_ptr<const FailureModel> failures;
   long long failure_pairs = 500;  // seeds of two events at most
+  // The work T' may spend on its seeds, in expansions (-1: no bound): the seed searches'
+  // expansions, and with a failure model the event instances applied to find the seeds
+  // (kEventsPerExpansion of them count as one). Within it the seeds go most likely first:
+  // one event or a first no-effect by probability, then two events as the budget leaves
+  // (those of the nearest steps first), then the second round; the rest stay untried.
+  long long work_budget = -1;
   // `failures` grounded on this T''s PDDL before (a party keeps it from one T' to the next
   // while its problem stays the same); null: grounded by extend.
   std::shared_ptr<const GroundModel> grounded_failures;
@@ -137,7 +143,16 @@ struct ExtendFigures {
   std::vector<StepFigures> steps;  // per plan step i = 0 .. n-1 (seeds at s_i)
   int static_variables = 0;        // static atoms made variables for the static events
   FailureFigures failures;
+  // With a work budget: the work spent (expansions, and event instances applied in
+  // expansions), and whether the budget left seeds untried.
+  long long work = 0;
+  bool work_budget_hit = false;
 };
+
+// Event instances applied while seeding from a failure model counted as one expansion of a
+// seed search (satellite p06, thread CPU: one expansion costs 2.5 to 3.7 event instances;
+// 8 lets the cheap seeding run a little further than its share).
+inline constexpr long long kEventsPerExpansion = 8;
 
 struct Transition {
   int from = 0;

@@ -2,6 +2,9 @@
 // repair naming the event, and bad models refused with the place and the reason.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <limits>
+#include <map>
+#include <optional>
 
 #include "core/error.h"
 #include "core/file_io.h"
@@ -304,6 +307,57 @@ TEST_CASE(
     CHECK(a.seed_labels == b.seed_labels);
     for (int id = 0; id < a.num_states(); ++id) CHECK(a.state(id) == b.state(id));
   }
+}
+
+TEST_CASE("a T' within a work budget holds the most likely failures first",
+          "[reactive][failures][benchmarks]") {
+  const auto benchmarks = test::benchmarks_dir();
+  if (!benchmarks) {
+    WARN("benchmark folder absent (MARS_BENCHMARKS_DIR): skipped");
+    return;
+  }
+  const auto planned = test::plan_pddl(*benchmarks / "satellite" / "domain.pddl",
+                                       *benchmarks / "satellite" / "p05.pddl");
+  REQUIRE(planned);
+  ExtendOptions all;
+  all.failures = model_at(mars_file("domains/satellite/failures.json"), planned->pddl);
+  const TransitionSystem full = extend(planned->task, planned->plan, all, planned->pddl);
+  CHECK_FALSE(full.figures.work_budget_hit);
+  // The seeds of one event each: those the budget kept are at least as likely as those it
+  // left out.
+  auto single_seeds = [](const TransitionSystem& ts) {
+    std::map<std::string, long long> out;
+    for (int id = 0; id < ts.num_states(); ++id) {
+      const int e = ts.seed_event[id];
+      if (e < 0) continue;
+      // "(event args)@step", and a second event after a space for a pair
+      const std::string& label = ts.seed_labels[e];
+      if (label.find(")@") != label.rfind(")@")) continue;
+      out[label] = std::max(out[label], ts.seed_ppt[id]);
+    }
+    return out;
+  };
+  const auto every = single_seeds(full);
+  // The smallest budget (doubling from 500) under which T' holds some of the seeds.
+  ExtendOptions budgeted = all;
+  std::map<std::string, long long> kept;
+  std::optional<TransitionSystem> part;
+  for (budgeted.work_budget = 500; budgeted.work_budget < full.figures.work && kept.empty();
+       budgeted.work_budget *= 2) {
+    part.emplace(extend(planned->task, planned->plan, budgeted, planned->pddl));
+    kept = single_seeds(*part);
+  }
+  REQUIRE(!kept.empty());
+  INFO("work budget " << budgeted.work_budget / 2 << " of " << full.figures.work);
+  CHECK(part->figures.work_budget_hit);
+  CHECK(part->num_states() < full.num_states());
+  CHECK(part->figures.work < full.figures.work);
+  long long least_kept = std::numeric_limits<long long>::max(), most_left = 0;
+  for (const auto& [label, ppt] : kept) least_kept = std::min(least_kept, ppt);
+  for (const auto& [label, ppt] : every)
+    if (!kept.count(label)) most_left = std::max(most_left, ppt);
+  CHECK(every.size() > kept.size());
+  CHECK(most_left <= least_kept);
 }
 
 TEST_CASE("bad failure models are refused with the place and the reason", "[reactive][failures]") {
