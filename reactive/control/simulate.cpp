@@ -36,6 +36,26 @@ double SimulateResult::rebuild_total_s() const {
   return rebuild;
 }
 
+// What the parties spent beside deliberation (PlanningAgent::report), in CPU seconds of the
+// threads that did it: their first T's (preparation), and the T's built again on later plans
+// with the grounding of those plans' tasks (rebuild).
+double SimulateResult::preparation_cpu_s() const {
+  double total = 0;
+  for (const auto& [name, report] : agents.items()) total += report.value("prepare_cpu_s", 0.0);
+  return total;
+}
+
+double SimulateResult::rebuild_cpu_s() const {
+  double total = 0;
+  for (const auto& [name, report] : agents.items())
+    total += report.value("rebuild_cpu_s", 0.0) + report.value("translate_cpu_s", 0.0);
+  return total;
+}
+
+double SimulateResult::cpu_total_s() const {
+  return preparation_cpu_s() + rebuild_cpu_s() + deliberation_cpu_total_s();
+}
+
 int SimulateResult::busy_ticks(const std::string& line) {
   return static_cast<int>(std::count_if(line.begin(), line.end(),
                                         [](char c) { return c == 'a' || c == 'n' || c == 'f'; }));
@@ -68,6 +88,9 @@ nlohmann::json SimulateResult::summary() const {
                         {"deliberation_total_s", deliberation_total_s()},
                         {"deliberation_cpu_total_s", deliberation_cpu_total_s()},
                         {"rebuild_total_s", rebuild_total_s()},
+                        {"preparation_cpu_s", preparation_cpu_s()},
+                        {"rebuild_cpu_s", rebuild_cpu_s()},
+                        {"cpu_total_s", cpu_total_s()},
                         {"executed_cost", executed_cost},
                         {"plan_cost", plan_cost},
                         {"plans_made", plans_made},

@@ -5,6 +5,7 @@
 
 #include "parser/atom_text.h"
 #include "planner/plan.h"
+#include "reactive/failures/ground_model.h"
 
 namespace mars::reactive {
 
@@ -46,6 +47,32 @@ std::vector<std::string> PartyContext::actions_of(const sas::Task& task,
   return out;
 }
 
+RepairContext& PartyContext::repair_context() {
+  if (plan->has_context()) return plan->context(own_agent(), options.extend);
+  Timer timer;
+  const double cpu_start = thread_cpu_seconds();
+  ExtendOptions extend = options.extend;
+  if (extend.failures) {
+    const sas::PddlText& now = plan->pddl();
+    if (!grounded_failures_ || grounded_model_ != extend.failures.get() ||
+        grounded_on_.domain != now.domain || grounded_on_.problem != now.problem) {
+      ResourceLimits grounding(extend.time_limit_s, extend.memory_limit_bytes);
+      grounded_failures_ = std::make_shared<const GroundModel>(*extend.failures, now, grounding);
+      grounded_model_ = extend.failures.get();
+      grounded_on_ = now;
+      ++tprime_cost.model_groundings;
+    }
+    extend.grounded_failures = grounded_failures_;
+  }
+  // Within a budget only with a failure model: its probabilities say which seeds go first.
+  if (extend.failures) extend.work_budget = tprime_budget();
+  RepairContext& ctx = plan->context(own_agent(), extend);
+  const bool first = tprime_cost.built++ == 0;
+  (first ? tprime_cost.first_s : tprime_cost.later_s) += timer.seconds();
+  (first ? tprime_cost.first_cpu_s : tprime_cost.later_cpu_s) += thread_cpu_seconds() - cpu_start;
+  return ctx;
+}
+
 void PartyContext::take_plan(AgentPlan next, bool by_schedule) {
   if (by_schedule) {
     // The plan in the schedule's order: by time, then as planned. Any order of the steps
@@ -83,6 +110,17 @@ long long PartyContext::search_budget() const {
   constexpr long long kFloor = 500;
   const long long planned = last_planning.expanded > 0 ? 2 * last_planning.expanded : 20000;
   return std::max(kFloor, std::min<long long>(20000, planned));
+}
+
+long long PartyContext::tprime_budget() const {
+  // A T' may cost a multiple of what the planner spent on the plan (measured: at 32 times
+  // its expansions T' answers as many failures as unbounded on rovers, satellite and
+  // logistics00 p05-p08, for less than half the CPU; bench/README.md), with a floor for a
+  // plan found at once. Expansions, not seconds: the same seed gives the same run.
+  if (options.tprime_budget <= 0) return -1;
+  constexpr long long kFloor = 200;
+  const double planned = static_cast<double>(std::max(kFloor, last_planning.expanded));
+  return static_cast<long long>(options.tprime_budget * planned);
 }
 
 std::set<std::string> PartyContext::distrusted() const {

@@ -2,6 +2,9 @@
 // repair naming the event, and bad models refused with the place and the reason.
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <limits>
+#include <map>
+#include <optional>
 
 #include "core/error.h"
 #include "core/file_io.h"
@@ -259,6 +262,102 @@ TEST_CASE(
     CHECK(ts.state(id) != ts.state(ts.plan_state_ids[why->step]));
   }
   CHECK(seeded > 0);
+}
+
+TEST_CASE(
+    "a failure model grounded once serves the T' of a later plan on the same PDDL, as if "
+    "grounded again",
+    "[reactive][failures]") {
+  // A party keeps the model grounded on its problem from one T' to the next (a recovery
+  // keeps the problem's PDDL and starts where the world is): the T's must be those that a
+  // grounding of their own gives.
+  const auto planned =
+      test::plan_pddl(mars_file("domains/mars/domain.pddl"), mars_file("problems/mars/paper.pddl"));
+  REQUIRE(planned);
+  REQUIRE(planned->plan.operators.size() > 2);
+  sas::Task later = planned->task;
+  planner::Plan rest;
+  for (std::size_t i = 0; i < planned->plan.operators.size(); ++i) {
+    if (i < 2) {
+      later.initial_state =
+          planner::successor(later, later.initial_state, planned->plan.operators[i]);
+      continue;
+    }
+    rest.operators.push_back(planned->plan.operators[i]);
+    rest.cost += later.operators[planned->plan.operators[i]].cost;
+  }
+  ExtendOptions own;
+  own.agent = "rover-a";
+  own.failures = model_at(mars_file("domains/mars/failures.json"), planned->pddl);
+  ExtendOptions kept = own;
+  ResourceLimits limits(std::nullopt, std::nullopt);
+  kept.grounded_failures =
+      std::make_shared<const GroundModel>(*own.failures, planned->pddl, limits);
+  const std::vector<std::pair<const sas::Task*, const planner::Plan*>> plans = {
+      {&planned->task, &planned->plan}, {&later, &rest}};
+  for (const auto& [task, plan] : plans) {
+    INFO("plan of " << plan->operators.size() << " steps");
+    const TransitionSystem a = extend(*task, *plan, own, planned->pddl);
+    const TransitionSystem b = extend(*task, *plan, kept, planned->pddl);
+    CHECK(b.state(b.plan_state_ids[0]) == task->initial_state);
+    REQUIRE(a.num_states() == b.num_states());
+    CHECK(a.figures.failures.single_seeds > 0);
+    CHECK(a.figures.failures.single_seeds == b.figures.failures.single_seeds);
+    CHECK(a.figures.failures.mass == Approx(b.figures.failures.mass));
+    CHECK(a.seed_labels == b.seed_labels);
+    for (int id = 0; id < a.num_states(); ++id) CHECK(a.state(id) == b.state(id));
+  }
+}
+
+TEST_CASE("a T' within a work budget holds the most likely failures first",
+          "[reactive][failures][benchmarks]") {
+  const auto benchmarks = test::benchmarks_dir();
+  if (!benchmarks) {
+    WARN("benchmark folder absent (MARS_BENCHMARKS_DIR): skipped");
+    return;
+  }
+  const auto planned = test::plan_pddl(*benchmarks / "satellite" / "domain.pddl",
+                                       *benchmarks / "satellite" / "p05.pddl");
+  REQUIRE(planned);
+  ExtendOptions all;
+  all.failures = model_at(mars_file("domains/satellite/failures.json"), planned->pddl);
+  const TransitionSystem full = extend(planned->task, planned->plan, all, planned->pddl);
+  CHECK_FALSE(full.figures.work_budget_hit);
+  // The seeds of one event each: those the budget kept are at least as likely as those it
+  // left out.
+  auto single_seeds = [](const TransitionSystem& ts) {
+    std::map<std::string, long long> out;
+    for (int id = 0; id < ts.num_states(); ++id) {
+      const int e = ts.seed_event[id];
+      if (e < 0) continue;
+      // "(event args)@step", and a second event after a space for a pair
+      const std::string& label = ts.seed_labels[e];
+      if (label.find(")@") != label.rfind(")@")) continue;
+      out[label] = std::max(out[label], ts.seed_ppt[id]);
+    }
+    return out;
+  };
+  const auto every = single_seeds(full);
+  // The smallest budget (doubling from 500) under which T' holds some of the seeds.
+  ExtendOptions budgeted = all;
+  std::map<std::string, long long> kept;
+  std::optional<TransitionSystem> part;
+  for (budgeted.work_budget = 500; budgeted.work_budget < full.figures.work && kept.empty();
+       budgeted.work_budget *= 2) {
+    part.emplace(extend(planned->task, planned->plan, budgeted, planned->pddl));
+    kept = single_seeds(*part);
+  }
+  REQUIRE(!kept.empty());
+  INFO("work budget " << budgeted.work_budget / 2 << " of " << full.figures.work);
+  CHECK(part->figures.work_budget_hit);
+  CHECK(part->num_states() < full.num_states());
+  CHECK(part->figures.work < full.figures.work);
+  long long least_kept = std::numeric_limits<long long>::max(), most_left = 0;
+  for (const auto& [label, ppt] : kept) least_kept = std::min(least_kept, ppt);
+  for (const auto& [label, ppt] : every)
+    if (!kept.count(label)) most_left = std::max(most_left, ppt);
+  CHECK(every.size() > kept.size());
+  CHECK(most_left <= least_kept);
 }
 
 TEST_CASE("bad failure models are refused with the place and the reason", "[reactive][failures]") {

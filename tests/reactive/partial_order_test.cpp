@@ -315,7 +315,7 @@ TEST_CASE(
   const HelperAnswer& h = answer.helpers[answer.chosen];
   // Its path is the load, and its way back is the steps still to run: nothing in front.
   REQUIRE(h.path.size() == 1);
-  CHECK(planner::pddl_action(helper_ts.task.operators[h.path[0]].name) == actions[load]);
+  CHECK(planner::pddl_action(helper_ts.task().operators[h.path[0]].name) == actions[load]);
   REQUIRE(h.back);
   CHECK(h.back->status == RepairStatus::OnPlan);
   CHECK(answer.complete);
