@@ -2,6 +2,8 @@
 // gets the same ones.
 #include "cli/broker_options.h"
 
+#include <nlohmann/json.hpp>
+
 #include "cli/party_options.h"
 
 namespace mars::cli {

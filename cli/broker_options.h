@@ -6,7 +6,7 @@
 #ifdef MARS_HAVE_MQTT
 #include <fmt/format.h>
 
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 

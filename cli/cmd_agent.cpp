@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "cli/message_text.h"

@@ -205,11 +205,11 @@ ExitCode run_plan(const PlanOptions& options) {
       nlohmann::json search = {{"status", "in-progress"},
                                {"plan_cost", plan.cost},
                                {"plan_length", plan.operators.size()},
-                               {"found_by", history.found_by()},
-                               {"phases", history.phases()}};
+                               {"found_by", history.found_by},
+                               {"phases", planner::phases_to_json(history.phases)}};
       write_outputs(plan, std::move(search));
       progress("plan: {} steps, cost {} ({}), written to {}", plan.operators.size(), plan.cost,
-               history.found_by(), options.output);
+               history.found_by, options.output);
     };
   const planner::SearchResult result = planner::solve(task, config, limits, on_better);
   nlohmann::json search = result.to_json();
@@ -223,7 +223,8 @@ ExitCode run_plan(const PlanOptions& options) {
     summary["length"] = result.plan->operators.size();
     if (!result.found_by.empty()) {
       summary["found_by"] = result.found_by;
-      summary["first_cost"] = result.phases.front()["cost"];
+      const std::optional<long long>& first = result.phases.front().cost;  // the search's own
+      summary["first_cost"] = first ? nlohmann::json(*first) : nlohmann::json(nullptr);
     }
     summary["file"] = options.output;
     if (!options.ipc.empty()) summary["ipc_file"] = options.ipc;

@@ -7,6 +7,8 @@
 // --events, --report as for simulate.
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
+
 #include "cli/commands.h"
 #include "cli/party_options.h"
 #include "cli/run_log.h"

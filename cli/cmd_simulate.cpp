@@ -4,6 +4,8 @@
 // --report FILE: the run as a picture (HTML); stderr: a readable log and progress.
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
+
 #include "cli/agent_processes.h"
 #include "cli/commands.h"
 #include "cli/party_options.h"

@@ -1,5 +1,7 @@
 #include "cli/run_log.h"
 
+#include <nlohmann/json.hpp>
+
 #include "cli/message_text.h"
 #include "core/progress.h"
 #include "reactive/control/run_report.h"

@@ -40,7 +40,7 @@ bool unit_cost(const sas::Task& task) {
 bool search_anytime(const sas::Task& task, const std::shared_ptr<const LandmarkCount>& landmarks,
                     const ImproveOptions* improve, ResourceLimits& limits, PlanHistory& history,
                     bool one_budget) {
-  if (!history.best()) throw InternalError("search_anytime: no first plan");
+  if (!history.best) throw InternalError("search_anytime: no first plan");
   const bool unit = unit_cost(task);
   // The heuristics see costs plus one on tasks with action costs (zero-cost actions would
   // look free); g is always the real cost.
@@ -63,12 +63,12 @@ bool search_anytime(const sas::Task& task, const std::shared_ptr<const LandmarkC
   std::shared_ptr<const LandmarkCount> counts = landmarks;
   if (landmarks && !unit)
     counts = std::make_shared<LandmarkCount>(task, landmarks->graph(), heuristic_costs);
-  for (std::size_t i = 0; history.best()->cost > 0; ++i) {
+  for (std::size_t i = 0; history.best->cost > 0; ++i) {
     const Restart& restart = restarts[std::min(i, restarts.size() - 1)];
     LazyOptions options;
     options.weight = restart.weight;
     options.reopen_closed = restart.reopen_closed;
-    options.bound = history.best()->cost;
+    options.bound = history.best->cost;
     const std::string phase = restart.weight == 0 ? "lazy-greedy" : "lazy-wastar";
     progress("restart: {} (weight {}), plans cheaper than {}", phase, restart.weight,
              options.bound);
@@ -80,13 +80,13 @@ bool search_anytime(const sas::Task& task, const std::shared_ptr<const LandmarkC
     }
     const bool stopped =
         result.status == SearchStatus::OutOfTime || result.status == SearchStatus::OutOfMemory;
-    nlohmann::json detail = {{"weight", restart.weight},
-                             {"bound", options.bound},
-                             {"expanded", result.statistics.expanded}};
-    if (stopped)
-      detail["stopped_by"] = result.status == SearchStatus::OutOfTime ? "time" : "memory";
-    if (one_budget) detail["in_budget"] = true;
-    history.record(phase, result.plan, std::move(detail));
+    PlanPhase done(phase);
+    done.weight = restart.weight;
+    done.bound = options.bound;
+    done.expanded = result.statistics.expanded;
+    if (stopped) done.stopped_by = result.status == SearchStatus::OutOfTime ? "time" : "memory";
+    done.in_budget = one_budget;
+    history.record(std::move(done), result.plan);
     if (stopped) break;
     if (result.status != SearchStatus::Solved) {
       // Weighted A* reopens closed states: it met every state cheaper than the bound.

@@ -18,7 +18,7 @@ double ImproveOptions::budget_s(const ResourceLimits& limits) const {
 
 ImproveOutcome improve_plan(const sas::Task& task, const ImproveOptions& options,
                             ResourceLimits& limits, PlanHistory& history) {
-  if (!history.best()) throw InternalError("improve_plan: no plan to improve");
+  if (!history.best) throw InternalError("improve_plan: no plan to improve");
   double budget = options.budget_s(limits);
   if (const auto left = limits.thread_cpu_left()) budget = std::min(budget, *left);
   ResourceLimits own = limits_within(limits, options.wall_time_s, budget);
@@ -32,10 +32,9 @@ ImproveOutcome improve_plan(const sas::Task& task, const ImproveOptions& options
     while (true) {
       if (eliminate) {
         // The first phase of an improvement says its budget (bench/plan.py checks it is kept).
-        nlohmann::json detail = nlohmann::json::object();
-        if (first_phase && options.record_budget) detail["budget_s"] = budget;
-        history.record("action-elimination", eliminate_actions(task, *history.best(), own),
-                       std::move(detail));
+        PlanPhase done("action-elimination");
+        if (first_phase && options.record_budget) done.budget_s = budget;
+        history.record(std::move(done), eliminate_actions(task, *history.best, own));
         eliminate = false;
         first_phase = false;
       }
@@ -44,24 +43,25 @@ ImproveOutcome improve_plan(const sas::Task& task, const ImproveOptions& options
         break;
       }
       if (options.max_expansions && size > *options.max_expansions) break;
-      const long long before = history.best()->cost;
-      neighbourhood.centre(*history.best(), size);
+      const long long before = history.best->cost;
+      neighbourhood.centre(*history.best, size);
       const SearchResult result = neighbourhood.run(own);
       if (result.status != SearchStatus::Solved) {
         outcome.stopped = true;
         break;
       }
-      history.record("plan-neighbourhood", result.plan,
-                     {{"neighbourhood", size},
-                      {"graph_states", neighbourhood.graph_states()},
-                      {"expanded", neighbourhood.expanded()}});
+      PlanPhase done("plan-neighbourhood");
+      done.neighbourhood = size;
+      done.graph_states = neighbourhood.graph_states();
+      done.expanded = neighbourhood.expanded();
+      history.record(std::move(done), result.plan);
       if (neighbourhood.exhausted()) {
         outcome.optimal = true;
         progress("plan neighbourhood: the whole state space, the plan (cost {}) is optimal",
-                 history.best()->cost);
+                 history.best->cost);
         break;
       }
-      if (history.best()->cost < before) {
+      if (history.best->cost < before) {
         eliminate = true;  // the same size again around the new plan, after elimination
         fruitless = 0;
       } else {

@@ -58,9 +58,9 @@ nlohmann::json SearchResult::to_json() const {
     j["plan_length"] = plan->operators.size();
     j["plan_cost"] = plan->cost;
   }
-  if (phases.is_array() && !phases.empty()) {
+  if (!phases.empty()) {
     j["found_by"] = found_by;
-    j["phases"] = phases;
+    j["phases"] = phases_to_json(phases);
     j["proven_optimal"] = proven_optimal;
   }
   return j;
@@ -160,8 +160,10 @@ SearchResult solve(const sas::Task& task, const SearchConfig& config, ResourceLi
     result.status = SearchStatus::OutOfMemory;
     result.statistics.peak_memory_bytes = peak_rss_bytes();
   }
-  history.record("search", result.plan,
-                 {{"search", r.search}, {"expanded", result.statistics.expanded}});
+  PlanPhase searched("search");
+  searched.search = r.search;
+  searched.expanded = result.statistics.expanded;
+  history.record(std::move(searched), result.plan);
   if (result.status == SearchStatus::Solved) {
     try {
       if (r.anytime)
@@ -173,10 +175,10 @@ SearchResult solve(const sas::Task& task, const SearchConfig& config, ResourceLi
     } catch (const std::bad_alloc&) {
       progress("out of memory after the first plan: the best plan so far is the answer");
     }
-    result.plan = history.best();
+    result.plan = history.best;
   }
-  result.phases = history.phases();
-  result.found_by = history.found_by();
+  result.phases = history.phases;
+  result.found_by = history.found_by;
   return result;
 }
 

@@ -68,8 +68,8 @@ struct SearchResult {
   std::optional<Plan> plan;
   SearchStatistics statistics;  // of the first search
   // With improvement or restarts (solve()): each phase, which one found the plan, and
-  // whether it is proven optimal (PlanHistory::phases()).
-  nlohmann::json phases;
+  // whether it is proven optimal (PlanHistory).
+  std::vector<PlanPhase> phases;
   std::string found_by;
   bool proven_optimal = false;
   nlohmann::json to_json() const;  // status and statistics, for plan.json "search"

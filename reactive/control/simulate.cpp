@@ -31,8 +31,12 @@ double SimulateResult::deliberation_cpu_total_s() const {
 
 double SimulateResult::rebuild_total_s() const {
   double rebuild = 0;
-  for (const auto& [name, report] : agents.items())
-    rebuild += report.value("rebuild_s", 0.0) + report.value("translate_s", 0.0);
+  const auto seconds = [](const Timings& report, const char* part) {
+    const auto it = report.find(part);
+    return it == report.end() ? 0.0 : it->second;
+  };
+  for (const auto& [name, report] : agents)
+    rebuild += seconds(report, "rebuild_s") + seconds(report, "translate_s");
   return rebuild;
 }
 
@@ -59,6 +63,8 @@ nlohmann::json SimulateResult::summary() const {
     seconds[fixed_by_name(f.fixed_by)] =
         seconds[fixed_by_name(f.fixed_by)].get<double>() + f.deliberation_s;
   }
+  nlohmann::json agents_json = nlohmann::json::object();
+  for (const auto& [name, report] : agents) agents_json[name] = report;
   nlohmann::json out = {{"status", status()},
                         {"ticks", ticks},
                         {"failures", failures.size()},
@@ -73,7 +79,7 @@ nlohmann::json SimulateResult::summary() const {
                         {"plans_made", plans_made},
                         {"preparation_s", preparation_s},
                         {"makespan", makespan},
-                        {"agents", agents}};
+                        {"agents", agents_json}};
   // Per agent its ticks busy (acting, or handling a failure) and idle, and the line of what
   // it did each tick: the executed schedule.
   nlohmann::json per_agent = nlohmann::json::object();
@@ -518,9 +524,7 @@ class Control {
           TickDoneBody done = read_tick_done(*m);
           if (!done.report) continue;
           done.time.erase("sent_us");  // when it was sent, not what it reports
-          nlohmann::json report = nlohmann::json::object();
-          for (const auto& [name, seconds] : done.time) report[name] = seconds;
-          result_.agents[m->from] = report;
+          result_.agents[m->from] = std::move(done.time);
           break;
         } catch (const InputError& e) {
           progress("control: ignored the report {} from {}: {}", m->id, m->from, e.what());

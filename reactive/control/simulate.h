@@ -9,7 +9,7 @@
 
 #include <chrono>
 #include <map>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -19,6 +19,7 @@
 #include "reactive/execution/agent_node.h"
 #include "reactive/transport/bus.h"
 #include "reactive/transport/messages.h"
+#include "reactive/transport/protocol.h"
 #include "sas/pddl_text.h"
 
 namespace mars::reactive {
@@ -50,11 +51,11 @@ struct FailureRecord {
 struct SimulateResult {
   bool goal_reached = false;
   int ticks = 0;
-  long long executed_cost = 0;  // of the actions that ran (failed ones included)
-  long long plan_cost = 0;      // of the first plan
-  int plans_made = 0;           // the first one and every replan
-  double preparation_s = 0;     // before execution: the first plan and the lead's T'
-  nlohmann::json agents = nlohmann::json::object();  // what each party reported at the end
+  long long executed_cost = 0;            // of the actions that ran (failed ones included)
+  long long plan_cost = 0;                // of the first plan
+  int plans_made = 0;                     // the first one and every replan
+  double preparation_s = 0;               // before execution: the first plan and the lead's T'
+  std::map<std::string, Timings> agents;  // what each party reported at the end
   std::vector<FailureRecord> failures;
   std::string reason;        // why it stopped without the goal
   bool limit_hit = false;    // --time-limit / --memory-limit stopped it (exit 23 / 22)

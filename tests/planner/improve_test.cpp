@@ -137,29 +137,29 @@ TEST_CASE("improvement records its phases and ends optimal on a small task", "[p
   std::vector<long long> heard;
   PlanHistory history([&](const Plan& best, const PlanHistory&) { heard.push_back(best.cost); });
   const Plan greedy = first_plan(task);
-  history.record("search", greedy);
+  history.record(PlanPhase("search"), greedy);
   ResourceLimits limits = minute();
   const ImproveOutcome outcome = improve_plan(task, ImproveOptions{}, limits, history);
-  REQUIRE(history.best());
-  require_plan(task, *history.best());
+  REQUIRE(history.best);
+  require_plan(task, *history.best);
   CHECK(outcome.optimal);
-  CHECK(history.best()->cost == optimal_cost(task));
-  const nlohmann::json& phases = history.phases();
+  CHECK(history.best->cost == optimal_cost(task));
+  const std::vector<PlanPhase>& phases = history.phases;
   REQUIRE(phases.size() >= 3);
-  CHECK(phases[0]["phase"] == "search");
-  CHECK(phases[1]["phase"] == "action-elimination");
+  CHECK(phases[0].phase == "search");
+  CHECK(phases[1].phase == "action-elimination");
   // The improvement's first phase says its budget (the default's minimum, this early in
   // the run); no later phase repeats it.
-  CHECK(phases[1]["budget_s"] == ImproveOptions{}.min_time_s);
-  for (std::size_t i = 2; i < phases.size(); ++i) CHECK(!phases[i].contains("budget_s"));
-  CHECK(phases.back()["phase"] == "plan-neighbourhood");
-  CHECK(phases.back()["best_cost"] == history.best()->cost);
+  CHECK(phases[1].budget_s == ImproveOptions{}.min_time_s);
+  for (std::size_t i = 2; i < phases.size(); ++i) CHECK(!phases[i].budget_s);
+  CHECK(phases.back().phase == "plan-neighbourhood");
+  CHECK(phases.back().best_cost == history.best->cost);
   // The listener heard every better plan, in order, and nothing else.
   REQUIRE(!heard.empty());
   CHECK(heard.front() == greedy.cost);
-  CHECK(heard.back() == history.best()->cost);
+  CHECK(heard.back() == history.best->cost);
   CHECK(std::is_sorted(heard.rbegin(), heard.rend()));
-  if (greedy.cost > history.best()->cost) CHECK(history.found_by() != "search");
+  if (greedy.cost > history.best->cost) CHECK(history.found_by != "search");
 }
 
 TEST_CASE("a bounded weighted A* finds only cheaper plans and proves there is none",
@@ -205,10 +205,10 @@ TEST_CASE("the anytime search improves on the first plan until it is proven opti
     CHECK(last_heard == result.plan->cost);
     CHECK(heard >= 1);
     REQUIRE(result.phases.size() >= 2);
-    CHECK(result.phases[0]["phase"] == "search");
-    CHECK(result.phases.back()["phase"] == "lazy-wastar");
-    CHECK(result.phases.back()["cost"].is_null());  // the last restart found nothing cheaper
-    CHECK(result.phases.back()["weight"].get<int>() >= 1);
+    CHECK(result.phases[0].phase == "search");
+    CHECK(result.phases.back().phase == "lazy-wastar");
+    CHECK_FALSE(result.phases.back().cost);  // the last restart found nothing cheaper
+    CHECK(result.phases.back().weight.value_or(0) >= 1);
   }
 }
 
@@ -241,32 +241,34 @@ TEST_CASE("the default's restarts run within the improvement's budget", "[planne
     require_plan(task, *result.plan);
     CHECK(result.proven_optimal);
     CHECK(result.plan->cost == optimal_cost(task));
-    const nlohmann::json& phases = result.phases;
+    const std::vector<PlanPhase>& phases = result.phases;
     REQUIRE(phases.size() >= 3);
-    CHECK(phases[0]["phase"] == "search");
-    CHECK(phases[0]["cost"].get<long long>() >= result.plan->cost);
+    CHECK(phases[0].phase == "search");
+    REQUIRE(phases[0].cost);
+    CHECK(*phases[0].cost >= result.plan->cost);
     int budgets = 0, restarts = 0;
-    for (const auto& phase : phases) {
-      budgets += phase.contains("budget_s");
-      const std::string name = phase["phase"];
-      if (name == "lazy-wastar" || name == "lazy-greedy") {
+    for (const PlanPhase& phase : phases) {
+      budgets += phase.budget_s.has_value();
+      if (phase.phase == "lazy-wastar" || phase.phase == "lazy-greedy") {
         ++restarts;
-        CHECK(phase["in_budget"] == true);
-        CHECK(phase["bound"].get<long long>() >= result.plan->cost);
+        CHECK(phase.in_budget);
+        REQUIRE(phase.bound);
+        CHECK(*phase.bound >= result.plan->cost);
       }
-      CHECK(phase["cpu_s"].get<double>() >= 0.0);
+      CHECK(phase.cpu_s >= 0.0);
     }
     CHECK(budgets == 1);
-    CHECK(phases[1]["budget_s"].get<double>() <= 30.0);
+    REQUIRE(phases[1].budget_s);
+    CHECK(*phases[1].budget_s <= 30.0);
     CHECK(restarts >= 1);
-    CHECK(phases.back()["cost"].is_null());  // the last restart found nothing cheaper
+    CHECK_FALSE(phases.back().cost);  // the last restart found nothing cheaper
 
     config.improve_options.restarts = false;
     ResourceLimits again = minute();
     const SearchResult alone = solve(task, config, again);
     REQUIRE(alone.status == SearchStatus::Solved);
-    for (const auto& phase : alone.phases) {
-      const std::string name = phase["phase"];
+    for (const PlanPhase& phase : alone.phases) {
+      const std::string& name = phase.phase;
       CHECK((name == "search" || name == "action-elimination" || name == "plan-neighbourhood"));
     }
     CHECK(alone.plan->cost >= result.plan->cost);
@@ -286,9 +288,10 @@ TEST_CASE("a spent CPU budget stops the default's improvement at once", "[planne
   require_plan(task, *result.plan);
   // The first elimination runs (it is what records the budget), then nothing more.
   REQUIRE(result.phases.size() == 2);
-  CHECK(result.phases[1]["phase"] == "action-elimination");
-  CHECK(result.phases[1]["budget_s"] == 0.0);
-  CHECK(result.plan->cost <= result.phases[0]["cost"].get<long long>());
+  CHECK(result.phases[1].phase == "action-elimination");
+  CHECK(result.phases[1].budget_s == 0.0);
+  REQUIRE(result.phases[0].cost);
+  CHECK(result.plan->cost <= *result.phases[0].cost);
 }
 
 TEST_CASE("an anytime search is only for the default search (--anytime)", "[planner][anytime]") {
