@@ -60,12 +60,15 @@ reactive::RepairQuery query_defaults(const RepairCommand& cmd) {
   return query;
 }
 
-// No answer: 23 when the time limit stopped the online search or the replanning (as
-// `mars plan` out of time), else 12. `seconds` is how long reactive::repair took; its
-// ResourceLimits start with the call, so a search stopped at or after the limit was stopped
-// by it.
+// Unsolvable (--replan proved it, nobody to ask): 10 or 11 as `mars plan`, by translation
+// (of the PDDL grounded again) or by search. No answer: 23 when the time limit stopped the
+// online search or the replanning (as `mars plan` out of time), else 12. `seconds` is how long
+// reactive::repair took; its ResourceLimits start with the call, so a search stopped at or after
+// the limit was stopped by it.
 ExitCode exit_code_of(const reactive::RepairAnswer& answer, const reactive::RepairQuery& query,
                       double seconds) {
+  if (answer.status == reactive::RepairStatus::Unsolvable)
+    return answer.replan_search ? ExitCode::UnsolvableBySearch : ExitCode::UnsolvableByTranslation;
   if (answer.status != reactive::RepairStatus::NeedsHelp &&
       answer.status != reactive::RepairStatus::NeedsReplan &&
       answer.status != reactive::RepairStatus::NoHelper)
@@ -242,8 +245,10 @@ void setup_repair(CLI::App& app, ExitCode& result) {
       "Atoms of variables the translator dropped are ignored (reported). A state the task\n"
       "cannot express is needs-replan; --replan grounds the PDDL again from it.\n"
       "Status and exit code: on-plan, repaired (from T'), repaired-online, replanned: 0;\n"
-      "needs-help, needs-replan: 12, or 23 when --time-limit stopped the search; bad state or\n"
-      "T' file: 31. --stream exits 0 at the end of input; a bad line gets\n"
+      "needs-help, needs-replan: 12, or 23 when --time-limit stopped the search; unsolvable\n"
+      "(--replan proved that no plan reaches the goal, and a T' of no single agent has nobody\n"
+      "to ask): 10 (translation) or 11 (search); bad state or T' file: 31. --stream exits 0 at the "
+      "end of input; a bad line gets\n"
       "{\"status\": \"error\", \"line\": N, \"exit_code\": 31, ...}.\n"
       "Example: mars repair ts.mars --state observed.json --failed-step 1");
   sub->callback([cmd, &result] { result = run_repair(*cmd); });

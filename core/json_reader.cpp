@@ -144,9 +144,7 @@ std::string json_index(const std::string& parent, std::size_t index) {
 }
 
 JsonKeyError::JsonKeyError(const std::string& file, std::string key, const std::string& what)
-    : InputError(InputError::in_file(file, key_message(key, what))),
-      key_(std::move(key)),
-      what_(what) {}
+    : InputError(InputError::in_file(file, key_message(key, what))), key_(std::move(key)) {}
 
 void JsonReader::fail(const std::string& key, const std::string& what) const {
   throw JsonKeyError(file_, key, what);

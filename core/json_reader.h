@@ -36,11 +36,9 @@ class JsonKeyError : public InputError {
  public:
   JsonKeyError(const std::string& file, std::string key, const std::string& what);
   const std::string& key() const { return key_; }
-  const std::string& what_is_wrong() const { return what_; }
 
  private:
   std::string key_;
-  std::string what_;
 };
 
 class JsonReader {

@@ -21,7 +21,6 @@ class HeapOpenList {
     std::push_heap(heap_.begin(), heap_.end(), later);
   }
   const Entry& top() const { return heap_.front().entry; }
-  long long top_primary() const { return heap_.front().primary; }
   Entry pop() {
     std::pop_heap(heap_.begin(), heap_.end(), later);
     Entry entry = heap_.back().entry;

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/file_kind.h"
 #include "core/json_reader.h"
 #include "sas/task_json.h"
 
@@ -33,8 +34,7 @@ nlohmann::json plan_to_json(const PlanFile& file) {
 PlanFile plan_from_json(const nlohmann::json& json, const std::string& file) {
   const JsonReader in(file);
   in.object(json, "");
-  in.expect_string(in.member(json, "format", ""), "format", "mars-plan",
-                   "(is this a plan.json written by `mars plan`?)");
+  expect_file_format(in, json, "mars-plan", "a plan.json written by `mars plan`");
   if (in.integer(in.member(json, "version", ""), "version") != 1)
     in.fail("version", "expected 1, the only plan.json version this mars reads");
   PlanFile out;

@@ -17,13 +17,13 @@ namespace mars::planner {
 //    "length": n, "cost": c, "unit_cost": bool,
 //    "search": {...free-form statistics and configuration...},
 //    "source": {"domain": path, "problem": path} (or {"sas": path}),
-//    "task": <sas::task_to_json>, "team": {...} (optional, reactive/team_json.h)}
+//    "task": <sas::task_to_json>, "team": {...} (optional, reactive/team/team_json.h)}
 struct PlanFile {
   sas::Task task;
   Plan plan;
   nlohmann::json search = nlohmann::json::object();  // statistics, configuration
   nlohmann::json source = nlohmann::json::object();
-  // Written by `mars plan --agents` (reactive/team_json.h): the agents, the schedule, the
+  // Written by `mars plan --agents` (reactive/team/team_json.h): the agents, the schedule, the
   // monitor parameters, and in an agent's own file which agent it is. Null when absent.
   nlohmann::json team;
 };

@@ -63,10 +63,6 @@ void SearchEngine::set_solution(StateId goal) {
   plan_ = std::move(plan);
 }
 
-std::size_t SearchEngine::memory_estimate_bytes() const {
-  return registry_.memory_bytes() + info_.capacity() * sizeof(StateInfo);
-}
-
 SearchResult Searcher::run(ResourceLimits& limits) {
   Timer timer;
   Timer since_report;

@@ -61,7 +61,6 @@ class SearchEngine : public Searcher {
   bool is_goal(const std::vector<int>& values) const;
   int cost(int op) const { return op_costs_[op]; }
   void set_solution(StateId goal);
-  std::size_t memory_estimate_bytes() const;
 
   const sas::Task& task_;
   IntPacker packer_;

@@ -30,7 +30,6 @@ class SuccessorGenerator {
 
   // Appends the operators applicable in `state` (one value per variable) to `out`.
   void applicable_operators(const std::vector<int>& state, std::vector<int>& out) const;
-  int num_nodes() const { return static_cast<int>(nodes_.size()); }
 
  private:
   struct Node {

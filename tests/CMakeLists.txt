@@ -1,5 +1,6 @@
-# One test executable per source folder (tests mirror the source layout). Each links only
-# the library it tests (and what that pulls in); CLI tests run the built `mars` binary.
+# One test executable per source folder (tests mirror the source layout; tests/reactive/
+# has a folder per room, one executable for all of them). Each links only the library it
+# tests (and what that pulls in); CLI tests run the built `mars` binary.
 include(Catch)
 
 add_library(mars_test_main OBJECT support/catch_main.cpp support/test_support.cpp)
@@ -12,7 +13,7 @@ target_compile_definitions(mars_test_main PUBLIC
   MARS_BINARY="$<TARGET_FILE:mars>")
 
 function(mars_test_suite folder)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(NOT sources)
     return()
   endif()
@@ -33,14 +34,23 @@ function(mars_test_suite folder)
   add_dependencies(tests_${folder} mars)
   # Exit code 77: the test said it skipped (tests/support/catch_main.cpp). Labels: `ctest -L
   # unit` runs the tests on our own inputs, `ctest -L benchmark` those over the benchmark
-  # PDDL (Catch tag [benchmarks]). A folder without benchmark tests warns "contains no tests"
-  # for the second set.
+  # PDDL (Catch tag [benchmarks]), discovered only in a folder whose sources have that tag:
+  # an empty set would warn that the executable "contains no tests".
   catch_discover_tests(tests_${folder} TEST_SPEC "~[benchmarks]~[.]"
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 LABELS unit)
-  catch_discover_tests(tests_${folder} TEST_SPEC "[benchmarks]"
-                       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 LABELS benchmark)
+  set(has_benchmarks FALSE)
+  foreach(source IN LISTS sources)
+    file(STRINGS ${source} tagged REGEX "\\[benchmarks\\]")
+    if(tagged)
+      set(has_benchmarks TRUE)
+    endif()
+  endforeach()
+  if(has_benchmarks)
+    catch_discover_tests(tests_${folder} TEST_SPEC "[benchmarks]"
+                         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                         PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 LABELS benchmark)
+  endif()
 endfunction()
 
 mars_test_suite(core mars_core)
@@ -69,10 +79,11 @@ if(MARS_WERROR)
   target_compile_options(replay_check PRIVATE -Werror)
 endif()
 
-# The README's examples, run as printed (tests/readme/run_examples.sh).
+# The README's examples, run as printed from an installed share/mars/
+# (tests/readme/run_examples.sh).
 add_test(NAME readme_examples
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme/run_examples.sh $<TARGET_FILE:mars>
-                 ${PROJECT_SOURCE_DIR})
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme/run_examples.sh ${CMAKE_COMMAND}
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(readme_examples PROPERTIES SKIP_RETURN_CODE 77 LABELS unit TIMEOUT 300)
 
 # Dependencies between folders and between the rooms of reactive/ run one way: every
@@ -81,3 +92,12 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py
                              ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers PROPERTIES LABELS unit)
+
+# scripts/test.sh's summary of CTest's output counts the skipped tests apart from the passed
+# (a recorded CTest output with one test of each outcome).
+add_test(NAME ctest_summary
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/ctest_summary.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/ctest_output.txt)
+set_tests_properties(ctest_summary PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "\n3 tests: 1 passed, 1 skipped, 1 failed\n"
+  FAIL_REGULAR_EXPRESSION "% tests passed")

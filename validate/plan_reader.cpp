@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/file_kind.h"
 #include "core/json_reader.h"
 #include "core/utf8.h"
 #include "parser/atom_text.h"
@@ -179,8 +180,7 @@ ParsedPlan parse_json(const std::string& text, const std::string& file) {
   return read_json_text(text, file, [&](const nlohmann::json& json) {
     const JsonReader in(file);
     in.object(json, "");
-    in.expect_string(in.member(json, "format", ""), "format", "mars-plan",
-                     "(is this a mars plan.json file?)");
+    expect_file_format(in, json, "mars-plan", "a plan.json written by `mars plan`");
     if (in.integer(in.member(json, "version", ""), "version") != 1)
       in.fail("version", "expected 1, the only plan.json version this mars reads");
     const auto& steps = in.array(in.member(json, "plan", ""), "plan");

@@ -62,7 +62,6 @@ class World {
   int predicate_id(const std::string& name);  // interned on first use
   int function_id(const std::string& name);
   const std::string& predicate_name(int id) const { return predicate_names_[id]; }
-  const std::string& function_name(int id) const { return function_names_[id]; }
   // A ground atom (predicate id, object ids): -1 when it was never interned (so never true).
   int find_atom(std::span<const int> tuple) const { return atoms_.find(tuple); }
   int intern_atom(std::span<const int> tuple) { return atoms_.intern(tuple); }

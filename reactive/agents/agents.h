@@ -12,7 +12,7 @@ namespace mars::reactive {
 // Indices of the operators whose name has `agent` among its arguments (case-insensitive);
 // all operators when `agent` is empty. Within a team (`team` non-empty: the agents of
 // `mars plan --agents`), the operators `agent` owns: it is the first agent among their
-// arguments (reactive/team.h). Throws UsageError when no operator has it.
+// arguments (reactive/agents/team.h). Throws UsageError when no operator has it.
 std::vector<int> agent_operators(const sas::Task& task, const std::string& agent,
                                  const std::vector<std::string>& team = {});
 

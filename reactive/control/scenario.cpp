@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/file_kind.h"
 #include "core/json_reader.h"
 #include "parser/atom_text.h"
 #include "parser/types.h"
@@ -61,6 +62,8 @@ std::vector<ScenarioEvent> read_scenario(const std::string& path, const pddl::Do
   return read_json_text(read_file(path), path, [&](const nlohmann::json& root) {
     const JsonReader in(path);
     std::vector<ScenarioEvent> out;
+    in.object(root, "");
+    expect_no_other_kind(in, root, kScenarioKind);
     const nlohmann::json& events = in.array(in.member(root, "events", ""), "events");
     for (std::size_t k = 0; k < events.size(); ++k) {
       const std::string key = json_index("events", k);

@@ -12,10 +12,6 @@ Strategy parse_strategy(const std::string& name) {
   throw UsageError(fmt::format("unknown strategy '{}': expected paper or replan", name));
 }
 
-const char* strategy_name(Strategy strategy) {
-  return strategy == Strategy::Paper ? "paper" : "replan";
-}
-
 Composition parse_composition(const std::string& name) {
   if (name == "parties") return Composition::Parties;
   if (name == "one-monitor") return Composition::OneMonitor;

@@ -15,7 +15,6 @@ namespace mars::reactive {
 
 enum class Strategy { Paper, Replan };
 Strategy parse_strategy(const std::string& name);  // paper, replan; UsageError
-const char* strategy_name(Strategy strategy);
 
 // The paper's section 2: every party with its own planning and execution agent (Fig. 1),
 // or one monitor (with the reactive and the planning agent) for several executors.

@@ -4,22 +4,6 @@
 
 namespace mars::reactive {
 
-const char* means_name(Means means) {
-  switch (means) {
-    case Means::Retry:
-      return "retry";
-    case Means::GoAround:
-      return "go around";
-    case Means::AroundOrRetry:
-      return "go around, or retry";
-    case Means::AskOthers:
-      return "ask the others";
-    case Means::Replan:
-      return "replan";
-  }
-  return "?";
-}
-
 std::vector<Means> Escalation::next(const Discrepancy& d) {
   std::vector<Means> ladder;
   switch (d.kind) {

@@ -16,7 +16,6 @@ namespace mars::reactive {
 // AroundOrRetry: go around an action that did nothing; when nothing goes around it within
 // the bounds, run it again: an action that fails at random rarely fails three times.
 enum class Means { Retry, GoAround, AroundOrRetry, AskOthers, Replan };
-const char* means_name(Means means);
 
 class Escalation {
  public:

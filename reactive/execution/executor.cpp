@@ -6,10 +6,6 @@ void Executor::act(const std::string& action, long long cost) {
   party_.send(MessageKind::Act, kControlName, ActBody{action, cost});
 }
 
-void Executor::on_execute(const ActBody& order, const std::string& from) {
-  if (from == kMonitorName) act(order.action, order.cost);
-}
-
 void Executor::on_sensed(const SensedBody& sensed) {
   party_.send(MessageKind::Observation, kMonitorName,
               ObservationBody{sensed.action, std::nullopt, sensed.atoms, std::nullopt});

@@ -1,6 +1,7 @@
 // The executor EX of a party: it runs actions in the world (it asks Control, which holds the
-// simulated world, to apply them) and passes on what it senses. With one monitor for
-// several executors it takes the monitor's `execute` and sends its observation back.
+// world, to apply them) and passes on what it senses. With one monitor for several
+// executors, the party keeps the monitor's `execute` until its act turn
+// (execution/agent_node.h), and the executor sends what it sensed back to the monitor.
 #pragma once
 
 #include <string>
@@ -14,8 +15,7 @@ class Executor {
   explicit Executor(PartyContext& party) : party_(party) {}
   // Runs `action` in the world.
   void act(const std::string& action, long long cost);
-  // One monitor, several executors: the monitor's order, and what the world then showed.
-  void on_execute(const ActBody& order, const std::string& from);
+  // One monitor, several executors: what the world showed after the action, to the monitor.
   void on_sensed(const SensedBody& sensed);
 
  private:

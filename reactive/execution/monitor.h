@@ -33,7 +33,6 @@ class Monitor {
   // `step` of `agent` runs now, from the world as last sensed.
   void started(int agent, int step);
   bool waiting(int agent) const { return running_.count(agent) != 0; }
-  bool waiting_any() const { return !running_.empty(); }
 
   struct After {
     int agent = 0;

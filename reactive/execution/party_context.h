@@ -27,7 +27,6 @@ class PartyContext {
                ResourceLimits& limits);
 
   const std::string& name() const { return party.name; }
-  bool is_lead() const { return lead == party.name; }
   std::string own_agent() const;  // the agent whose lane the T' keeps; "" for all
   // The agents (indices into the plan's team) whose steps this party monitors: its own, or
   // every agent's for one monitor.

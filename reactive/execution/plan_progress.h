@@ -25,7 +25,6 @@ class PlanProgress {
   // The step ran without effect this tick: it goes first when the plan is put in the order
   // it runs (it was free, so nothing it needs is still to run).
   void mark_stalled(int step) { stalled_[step] = 1; }
-  bool stalled(int step) const { return stalled_[step] != 0; }
   // The steps done are the first ones, and the stalled ones come right after them.
   bool in_running_order() const;
   // The steps not done in the order they will run: the stalled first, then the others.

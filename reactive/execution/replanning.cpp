@@ -16,15 +16,21 @@ struct NewPlan {
   long long cost = 0;
   std::string reason;  // when there is none
   std::optional<planner::SearchResult> search;
+  bool proven_unsolvable = false;  // no plan, by translation or by a search exhausted
 };
+
+bool proved_no_plan(const planner::SearchResult& result) {
+  return result.status == planner::SearchStatus::Unsolvable;
+}
 
 NewPlan plan_regrounded(const sas::PddlText& pddl, const std::vector<std::string>& true_atoms,
                         const std::string& agent, const std::vector<std::string>& team,
                         ResourceLimits& limits) {
   NewPlan out;
   RegroundTask regrounded = reground(pddl, true_atoms, agent, team, limits);
-  if (!regrounded.task) {
+  if (!regrounded.task) {  // the translation proved the goal out of reach
     out.reason = std::move(regrounded.reason);
+    out.proven_unsolvable = true;
     return out;
   }
   const sas::Task& task = *regrounded.task;
@@ -39,6 +45,7 @@ NewPlan plan_regrounded(const sas::PddlText& pddl, const std::vector<std::string
     out.reason = !agent.empty()  ? fmt::format("the planner found no plan with {}'s actions", agent)
                  : !team.empty() ? "the planner found no plan with the team's actions"
                                  : "the planner found no plan";
+    out.proven_unsolvable = proved_no_plan(result);
   }
   out.search = std::move(result);
   return out;
@@ -80,9 +87,20 @@ RepairAnswer repair_then_replan(const RepairContext& ctx, const RepairQuery& que
     return answer;
   const TransitionSystem& ts = ctx.ts();
   const Observation& observation = query.observation;
+  // Unsolvable, not needs-help: a T' of no single agent has nobody to ask, and the replan
+  // kept every operator the state allows (none left out for having failed), so its proof
+  // that no plan exists is the last word.
+  const bool last_word =
+      ts.options.agent.empty() && !query.failed_step && query.excluded_ops.empty();
   if (!observation.outside()) {
-    if (!replan_in_task(ts, observation.state, allowed_operators(ctx, query), limits, answer))
-      answer.reason += "; replanning with the allowed actions found no plan either";
+    if (!replan_in_task(ts, observation.state, allowed_operators(ctx, query), limits, answer)) {
+      if (last_word && proved_no_plan(*answer.replan_search)) {
+        answer.status = RepairStatus::Unsolvable;
+        answer.reason += "; the planner proved that no plan reaches the goal from the state";
+      } else {
+        answer.reason += "; replanning with the allowed actions found no plan either";
+      }
+    }
     return answer;
   }
   if (!ts.pddl.present()) {
@@ -93,6 +111,7 @@ RepairAnswer repair_then_replan(const RepairContext& ctx, const RepairQuery& que
       plan_regrounded(ts.pddl, observation.true_atoms, ts.options.agent, ts.options.team, limits);
   answer.replan_search = std::move(replanned.search);
   if (!replanned.actions) {
+    if (last_word && replanned.proven_unsolvable) answer.status = RepairStatus::Unsolvable;
     answer.reason += "; grounded again from the observed state: " + replanned.reason;
     return answer;
   }

@@ -14,8 +14,10 @@
 namespace mars::reactive {
 
 // repair(), and when it finds no way back (needs-help, no-helper, needs-replan) the planner
-// from the observed state: status Replanned with the plan, or the same answer with the
-// reason saying why there is none. The query's time limit covers both.
+// from the observed state: status Replanned with the plan, Unsolvable when it proved there
+// is none and nobody is left to ask (a T' of no single agent, no operator left out for having
+// failed), or the same answer with the reason saying why there is none. The query's time
+// limit covers both.
 RepairAnswer repair_then_replan(const RepairContext& context, const RepairQuery& query);
 
 // assist(), and when no helper answers the team's plan from the joint observed state with

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/file_kind.h"
 #include "core/json_reader.h"
 #include "core/progress.h"
 #include "parser/checks.h"
@@ -120,8 +121,7 @@ FailureModel read_failure_model(const std::string& path, const pddl::Domain& dom
     FailureModel model;
     model.path = path;
     in.object(root, "");
-    in.expect_string(in.member(root, "format", ""), "format", "mars-failures",
-                     "(a failure model: docs/failure-models.md)");
+    expect_file_format(in, root, "mars-failures", "a failure model, docs/failure-models.md");
     if (in.integer(in.member(root, "version", ""), "version") != 1)
       in.fail("version", "expected 1");
     static const std::set<std::string> known = {"format",      "version", "description",

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/file_kind.h"
 #include "core/json_file.h"
 #include "core/utf8.h"
 
@@ -45,6 +46,8 @@ std::string normalize_atom(const std::string& text) {
 ObservedAtoms atoms_from_state_json(const nlohmann::json& json, const std::string& file) {
   if (!json.is_object())
     throw InputError::in_file(file, "key '(root)': expected an object {\"facts\": [...]}");
+  if (std::string other = other_kind_message(json, kObservedStateKind); !other.empty())
+    throw InputError::in_file(file, other);
   for (auto it = json.begin(); it != json.end(); ++it)
     if (it.key() != "facts" && it.key() != "false" && it.key() != "format" &&
         it.key() != "version" && it.key() != "comment")

@@ -1,7 +1,7 @@
 // Reading an observed state as a user writes it: true PDDL atoms from a JSON file
 // {"facts": ["(at rover-a w3)", ...], "false": [...]} or a PDDL (:init ...) list (or a whole
-// problem file). Mapping the atoms onto the task is reactive/observation.h. Errors name the
-// atom or key (exit 31).
+// problem file). Mapping the atoms onto the task is reactive/observation/observation.h. Errors name
+// the atom or key (exit 31).
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>

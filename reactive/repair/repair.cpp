@@ -32,6 +32,8 @@ const char* status_name(RepairStatus status) {
       return "needs-replan";
     case RepairStatus::NoHelper:
       return "no-helper";
+    case RepairStatus::Unsolvable:
+      return "unsolvable";
   }
   return "?";
 }

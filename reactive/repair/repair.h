@@ -24,7 +24,10 @@ namespace mars::reactive {
 class KernelDistance;
 
 // NoHelper: the agent cannot recover alone and no other agent's actions reach what it
-// needs (proved relaxed): only replanning is left, with the team or without.
+// needs (proved relaxed): only replanning is left, with the team or without. Unsolvable:
+// replanning proved that no plan reaches the goal from the state, and nobody is left to ask
+// (a T' of no single agent: every actor's operators are its own); only the planning agent
+// says it (execution/replanning.h).
 enum class RepairStatus {
   OnPlan,
   Repaired,
@@ -32,7 +35,8 @@ enum class RepairStatus {
   Replanned,
   NeedsHelp,
   NeedsReplan,
-  NoHelper
+  NoHelper,
+  Unsolvable
 };
 const char* status_name(RepairStatus status);
 

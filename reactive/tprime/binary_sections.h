@@ -1,4 +1,4 @@
-// The container of the binary T' (reactive/ts_binary.h): a 64-byte header (magic, version,
+// The container of the binary T' (reactive/tprime/ts_binary.h): a 64-byte header (magic, version,
 // byte order, file size, the section table's checksum), a table of named sections, and the
 // sections, each at an offset that is a multiple of 8. A section is checked whole (one
 // checksum over its bytes) or by blocks (a checksum per block of records, kept beside it,

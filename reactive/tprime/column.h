@@ -1,5 +1,5 @@
 // One array of T' (a per-state field, the CSR of its transitions): owned while T' is built
-// or read from ts.json, or a read-only view into a mapped binary T' (reactive/ts_binary.h),
+// or read from ts.json, or a read-only view into a mapped binary T' (reactive/tprime/ts_binary.h),
 // so that opening a large T' copies nothing. A view of a large array carries a BlockCheck:
 // each block is checked (checksum, value ranges) the first time one of its values is read,
 // so a query reads the pages it uses and no others, and a damaged block is still refused

@@ -198,7 +198,7 @@ class Builder {
   // Best-first search from `start` (a seed) to a state back on the plan at a step in
   // [lo, hi], never using `excluded_op` (the paper's first situation: paths without
   // a_{i+1}). It wants a connection first: f = g + 2 h in unit costs, h the kernel distance
-  // (reactive/kernel_distance.h) evaluated when a state is popped, not when generated (as
+  // (reactive/tprime/kernel_distance.h) evaluated when a state is popped, not when generated (as
   // lama-first steers); on the benchmarks this connects several times the seeds that g + h
   // in real costs does within the same budget. T' then costs the recoveries found with the
   // real costs. The search keeps its states to itself (it reads the task and the kernels,

@@ -58,7 +58,7 @@ struct ExtendOptions {
   bool exogenous = true;
   Events events = Events::Preconditions;
   // Second situation on static atoms too: the static preconditions of the plan's actions
-  // become state variables of T' (reactive/static_events.h) and are seeded false. Relations
+  // become state variables of T' (reactive/tprime/static_events.h) and are seeded false. Relations
   // (static predicates of two or more arguments: roads, traverses, visibility) by default;
   // unary ones are mostly types in untyped domains ("(truck t1)"), seeded only under All or
   // when named in exogenous_predicates.
@@ -143,7 +143,7 @@ struct Transition {
 inline constexpr long long kNoPath = -1;
 
 // What a binary T' stores for queries besides T' itself, read only when a query needs it
-// (reactive/ts_binary.cpp); it also owns the mapping every view of that T' points into.
+// (reactive/tprime/ts_binary.cpp); it also owns the mapping every view of that T' points into.
 class StoredParts {
  public:
   virtual ~StoredParts() = default;

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/file_io.h"
+#include "core/file_kind.h"
 #include "core/json_reader.h"
 #include "reactive/tprime/ts_binary.h"
 #include "reactive/tprime/ts_meta.h"
@@ -174,8 +175,7 @@ TransitionSystem read_ts_json_text(const std::string& text, const std::string& p
   const JsonReader in(path);
   try {
     in.object(j, "");
-    in.expect_string(in.member(j, "format", ""), "format", "mars-ts",
-                     "(is this a T' written by `mars extend`?)");
+    expect_file_format(in, j, "mars-ts", "a T' written by `mars extend`");
     const json& version = in.member(j, "version", "");
     if (in.integer(version, "version") != kTsFormatVersion)
       in.fail("version",

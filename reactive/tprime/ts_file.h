@@ -1,6 +1,6 @@
 // T' on disk, in two forms with the same content (layouts in docs/ts-format.md): ts.json for
 // people and scripts, and the binary T' that `mars repair` maps into memory
-// (reactive/ts_binary.h). Written atomically; read back with an error naming the key or
+// (reactive/tprime/ts_binary.h). Written atomically; read back with an error naming the key or
 // section (exit 31) when anything does not fit.
 #pragma once
 

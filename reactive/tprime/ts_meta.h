@@ -1,6 +1,6 @@
 // The parts of T' that do not grow with its states, as JSON: how it was built (options,
 // figures), the plan, its kernels, the task and the PDDL it came from, at the top level of
-// ts.json. (The binary T' holds them as arrays, reactive/ts_binary.h.)
+// ts.json. (The binary T' holds them as arrays, reactive/tprime/ts_binary.h.)
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>

@@ -2,7 +2,7 @@
 // Control starts each tick with what the sensors read, an agent's monitor checks its
 // monitor parameters and its executor acts, reactive planners ask each other for help and
 // answer, the planning agent sends a new plan. Each is a Message with a JSON form, passed
-// through a Transport: in process (a cooperative bus, reactive/bus.h) or over an MQTT
+// through a Transport: in process (a cooperative bus, reactive/transport/bus.h) or over an MQTT
 // broker (net/). The protocol is in docs/messages.md.
 #pragma once
 

@@ -1,4 +1,5 @@
-// libFuzzer target for the observed-state readers (reactive/observed_state.h): the JSON form
+// libFuzzer target for the observed-state readers (reactive/observation/observed_state.h): the JSON
+// form
 // {"facts": [...]} and the PDDL (:init ...) form (first byte: even JSON, odd PDDL), then the
 // atoms mapped onto the task of the paper's Mars example by reactive::ObservationReader (with
 // the PDDL, so unknown atoms meet the vocabulary too). Only mars::Error may come out.

@@ -1,4 +1,4 @@
-// libFuzzer target for the T' readers (reactive/ts_file.h): the ts.json text reader
+// libFuzzer target for the T' readers (reactive/tprime/ts_file.h): the ts.json text reader
 // (read_ts_json_text) and the file path `mars repair` takes (read_ts_file: the binary T' when
 // the bytes start with its magic, else ts.json), fed the same bytes. A binary T' checks its
 // large arrays block by block when a query first reads them, and its successor generator

@@ -1,4 +1,4 @@
-#include "paper_task.h"
+#include "tests/reactive/paper_task.h"
 
 #include <stdexcept>
 

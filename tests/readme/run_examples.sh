@@ -1,20 +1,25 @@
 #!/usr/bin/env bash
-# Runs every command of the README's ```sh blocks that starts with `mars`, as printed, in a
-# fresh folder holding the source's domains/, problems/ and examples/, with the built mars first on
-# the PATH. Fails on the first command that fails; exits 77 (CTest: skipped) only when a
+# Runs every command of the README's ```sh blocks that starts with `mars`, as printed, where
+# a new user runs them: mars installed (`cmake --install BUILD_DIR`) into a fresh prefix, its
+# bin/ first on the PATH, in the installed share/mars/ (the Mars example and the reference
+# executor). Fails on the first command that fails; exits 77 (CTest: skipped) only when a
 # tool a command pipes into (dot) is missing and everything else passed.
-# Usage: run_examples.sh MARS_BINARY SOURCE_DIR
+# Usage: run_examples.sh CMAKE BUILD_DIR SOURCE_DIR
 set -euo pipefail
-mars_bin=$(realpath "$1")
-src=$(realpath "$2")
+cmake_bin=$1
+build=$(realpath "$2")
+src=$(realpath "$3")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-ln -s "$src/domains" "$work/domains"
-ln -s "$src/problems" "$work/problems"
-ln -s "$src/examples" "$work/examples"
-mkdir "$work/bin"
-ln -s "$mars_bin" "$work/bin/mars"
-export PATH="$work/bin:$PATH"
+"$cmake_bin" --install "$build" --prefix "$work/prefix" > "$work/install.log"
+export PATH="$work/prefix/bin:$PATH"
+share="$work/prefix/share/mars"
+for needed in domains/mars problems/mars examples/executor/mars_executor.py; do
+  if [ ! -e "$share/$needed" ]; then
+    echo "not installed: share/mars/$needed" >&2
+    exit 1
+  fi
+done
 
 awk '/^```sh/ { inside = 1; next } /^```/ { inside = 0 } inside && /^mars / { print }' \
   "$src/README.md" > "$work/commands"
@@ -23,7 +28,7 @@ if [ "$count" -lt 4 ]; then
   echo "found only $count mars commands in the README's sh blocks" >&2
   exit 1
 fi
-cd "$work"
+cd "$share"
 skipped=0
 while IFS= read -r line; do
   if [[ $line == *"| dot "* ]] && ! command -v dot >/dev/null; then
@@ -33,10 +38,10 @@ while IFS= read -r line; do
   fi
   echo "+ $line"
   if ! bash -o pipefail -c "$line" > "$work/out" 2> "$work/err"; then
-    echo "README example failed: $line" >&2
+    echo "README example failed (in the installed share/mars/): $line" >&2
     cat "$work/out" "$work/err" >&2
     exit 1
   fi
 done < "$work/commands"
-echo "$count README commands ran"
+echo "$count README commands ran in the installed share/mars/"
 exit $((skipped ? 77 : 0))

@@ -269,8 +269,9 @@ TEST_CASE("a truck where no road leads is outside the task, not bad input", "[re
   REQUIRE(query.observation.outside());
   CHECK_THAT(query.observation.inexpressible[0], Catch::Contains("(at truck1 s4)"));
   const RepairAnswer a = repair_then_replan(ctx, query);
-  // Grounded again, the goal (at truck1 s0) cannot be reached from s4: said, not crashed.
-  CHECK(a.status == RepairStatus::NeedsReplan);
+  // Grounded again, the goal (at truck1 s0) cannot be reached from s4: said, not crashed;
+  // a T' of no single agent has nobody to ask, so that proof is the answer.
+  CHECK(a.status == RepairStatus::Unsolvable);
   CHECK_THAT(a.reason, Catch::Contains("grounded again"));
 }
 

@@ -4,11 +4,11 @@
 #include <catch2/catch.hpp>
 
 #include "core/error.h"
-#include "paper_task.h"
 #include "planner/plan_file.h"
 #include "reactive/repair/repair.h"
 #include "reactive/tprime/transition_system.h"
 #include "reactive/tprime/ts_file.h"
+#include "tests/reactive/paper_task.h"
 
 using namespace mars;
 using namespace mars::reactive;

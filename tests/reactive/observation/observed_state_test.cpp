@@ -3,8 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "core/error.h"
-#include "paper_task.h"
 #include "reactive/observation/observation.h"
+#include "tests/reactive/paper_task.h"
 
 using namespace mars;
 using namespace mars::reactive;

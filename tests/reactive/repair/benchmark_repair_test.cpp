@@ -77,6 +77,7 @@ TEST_CASE("recoveries on benchmark plans reach the goal", "[reactive][benchmarks
       switch (a.status) {
         case RepairStatus::NeedsHelp:
         case RepairStatus::NoHelper:
+        case RepairStatus::Unsolvable:  // the replan proved a changed state a dead end
           ++help;
           continue;
         case RepairStatus::NeedsReplan:
@@ -104,7 +105,7 @@ TEST_CASE("recoveries on benchmark plans reach the goal", "[reactive][benchmarks
   }
   WARN("benchmark repairs: " << tried << " tried, " << in_ts << " from T', " << online
                              << " online, " << replanned << " replanned, " << help
-                             << " needs help");
+                             << " needs help or unsolvable");
   CHECK(tried > 0);
   CHECK(in_ts > 0);
   CHECK(online > 0);
