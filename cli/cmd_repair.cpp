@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/done_steps.h"
 #include "cli/json_lines.h"
 #include "cli/kept_until_exit.h"
 #include "core/error.h"
@@ -38,6 +39,7 @@ struct RepairCommand {
   std::string memory_limit;
   std::optional<int> failed_step;
   std::optional<int> at_step;
+  std::vector<int> done;  // plan steps done (1-based), when not the first ones
   long long online_budget = 20000;
   bool replan = false;
   std::string write_sas;
@@ -98,6 +100,10 @@ nlohmann::json answer_line(const reactive::RepairContext& context,
     };
     take_int("failed_step", query.failed_step);
     take_int("step", query.at_step);
+    if (auto it = state.find("done"); it != state.end()) {
+      query.done = done_flags_of_key(*it, context.ts().plan_length(), where);
+      state.erase(it);
+    }
     if (auto it = state.find("rejoin"); it != state.end()) {
       if (*it != "next" && *it != "any")
         throw InputError::in_file(where, "key 'rejoin': expected \"next\" or \"any\"");
@@ -117,7 +123,8 @@ nlohmann::json answer_line(const reactive::RepairContext& context,
 // Until end of input: each line answered on its own line, flushed; a bad line gets an
 // error answer and the stream goes on. Exit 0 once the input ends.
 ExitCode run_stream(const reactive::RepairContext& context, const RepairCommand& cmd) {
-  const reactive::RepairQuery defaults = query_defaults(cmd);
+  reactive::RepairQuery defaults = query_defaults(cmd);
+  if (!cmd.done.empty()) defaults.done = done_flags(cmd.done, context.ts().plan_length(), "--done");
   return serve_json_lines("repair", "states",
                           [&](const std::string& line, const std::string& where) {
                             return answer_line(context, defaults, cmd.replan, line, where);
@@ -163,6 +170,7 @@ ExitCode run_repair(const RepairCommand& cmd) {
   const std::string state_file = cmd.state_json.empty() ? cmd.state_pddl : cmd.state_json;
   reactive::RepairQuery query = defaults;
   query.observation = context.observations().read(atoms, state_file);
+  if (!cmd.done.empty()) query.done = done_flags(cmd.done, ts.plan_length(), "--done");
   Timer repair_timer;
   const reactive::RepairAnswer answer = answer_of(context, query, cmd.replan);
   const double repair_s = repair_timer.seconds();
@@ -210,7 +218,8 @@ void setup_repair(CLI::App& app, ExitCode& result) {
                   "Observed state as a PDDL (:init ...) list (or a problem file)");
   sub->add_flag("--stream", cmd->stream,
                 "Read one observed state a line on stdin (the JSON of --state, and optionally "
-                "\"failed_step\", \"step\", \"rejoin\"), answer each on one line of stdout");
+                "\"failed_step\", \"step\", \"done\", \"rejoin\"), answer each on one line of "
+                "stdout");
   sub->add_option("--failed-step", cmd->failed_step,
                   "Step N of the plan had no effect: the recovery does not use its action and "
                   "rejoins the plan at step N or later")
@@ -218,6 +227,11 @@ void setup_repair(CLI::App& app, ExitCode& result) {
   sub->add_option("--step", cmd->at_step,
                   "The plan had executed N steps when the state was observed (s_N expected)")
       ->check(at_least(0));
+  sub->add_option("--done", cmd->done,
+                  "The plan steps done, by number (1,2,5): a team ahead of the plan's order. "
+                  "The recovery rejoins at a kernel of the steps still to run")
+      ->delimiter(',')
+      ->check(at_least(1));
   sub->add_option("--rejoin", cmd->rejoin,
                   "next: back exactly at the kernel of the step after the failure (needs "
                   "--failed-step or --step); any: at any plan step (default)")

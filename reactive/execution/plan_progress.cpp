@@ -9,29 +9,18 @@ PlanProgress::PlanProgress(const sas::Task& task, const std::vector<int>& plan,
     : plan_(plan),
       owner_(owner),
       schedule_(schedule_plan(task, plan, owner)),
-      done_(plan.size(), 0),
-      stalled_(plan.size(), 0) {}
-
-bool PlanProgress::in_running_order() const {
-  int i = 0;
-  while (i < steps() && done_[i]) ++i;
-  while (i < steps() && stalled_[i] && !done_[i]) ++i;
-  for (; i < steps(); ++i)
-    if (done_[i] || stalled_[i]) return false;
-  return true;
-}
-
-std::vector<int> PlanProgress::running_order() const {
-  std::vector<int> out;
-  for (int i = 0; i < steps(); ++i)
-    if (!done_[i] && stalled_[i]) out.push_back(i);
-  for (int i = 0; i < steps(); ++i)
-    if (!done_[i] && !stalled_[i]) out.push_back(i);
-  return out;
-}
+      done_(plan.size(), 0) {}
 
 int PlanProgress::done_count() const {
   return static_cast<int>(std::count(done_.begin(), done_.end(), 1));
+}
+
+bool PlanProgress::done_first() const {
+  int i = 0;
+  while (i < steps() && done_[i]) ++i;
+  for (; i < steps(); ++i)
+    if (done_[i]) return false;
+  return true;
 }
 
 int PlanProgress::next_step(int agent) const {
@@ -44,6 +33,17 @@ bool PlanProgress::free(int step) const {
   for (int j : schedule_.after[step])
     if (!done_[j]) return false;
   return true;
+}
+
+int PlanProgress::blocker(int step) const {
+  const auto first_not_done = [&](int s) {
+    for (int j : schedule_.after[s])
+      if (!done_[j]) return j;
+    return -1;
+  };
+  int at = first_not_done(step);
+  while (at >= 0 && !free(at)) at = first_not_done(at);
+  return at;
 }
 
 std::vector<int> PlanProgress::remaining() const {

@@ -21,13 +21,6 @@ HelpAnswerBody cannot(const std::string& reason) {
   return out;
 }
 
-// The steps from `first` on, as actions.
-std::vector<std::string> steps_from(const AgentPlan& plan, int first) {
-  std::vector<std::string> out;
-  for (int i = std::max(0, first); i < plan.steps(); ++i) out.push_back(plan.step_action(i));
-  return out;
-}
-
 }  // namespace
 
 RepairQuery ReactivePlanner::query_now(const RepairContext& ctx) const {
@@ -36,7 +29,11 @@ RepairQuery ReactivePlanner::query_now(const RepairContext& ctx) const {
       ctx.observations().read(atoms_as_observed(party_.relevant_world()), "the simulated world");
   query.time_limit_s = party_.options.reactive_time_limit_s;
   query.online_budget = party_.search_budget();
-  query.min_rejoin = party_.plan->progress().done_count();
+  const PlanProgress& progress = party_.plan->progress();
+  query.min_rejoin = progress.done_count();
+  // Others ahead of the plan's order: rejoin at a kernel of the steps still to run.
+  if (!progress.done_first()) query.done = progress.done_flags();
+  query.infer_done = false;  // the team's progress says which steps are done
   query.find_help = false;
   for (const std::string& a : party_.distrusted())
     if (const auto op = party_.plan->operator_of(a)) query.excluded_ops.push_back(*op);
@@ -79,9 +76,15 @@ bool ReactivePlanner::announce(RecoveryBy by, const std::vector<std::string>& re
 bool ReactivePlanner::go_around(Failure& failure, const Discrepancy& d) {
   RepairContext& ctx = party_.repair_context();
   RepairQuery query = query_now(ctx);
-  const int done = query.min_rejoin;
-  // Going around a step that did nothing (the first one not done): T', or the online search.
-  if (d.kind == Discrepancy::Kind::NoEffect && d.step == done) query.failed_step = d.step + 1;
+  // Going around a step that did nothing: T', or the online search.
+  // A step that is not the first one not done went first (its agent is ahead of the plan's
+  // order): the rest then runs without it, in the order the done set allows.
+  const PlanProgress& progress = party_.plan->progress();
+  if (d.kind == Discrepancy::Kind::NoEffect && d.step >= 0 && !progress.done(d.step)) {
+    query.failed_step = d.step + 1;
+    if (d.step != progress.done_count() || !progress.done_first())
+      query.done = progress.done_flags();
+  }
   const RepairAnswer answer = repair(ctx, query);
   expanded_ += answer.expanded;
   if (!back_on_plan(answer)) {
@@ -92,19 +95,19 @@ bool ReactivePlanner::go_around(Failure& failure, const Discrepancy& d) {
   const int rejoin = rejoin_step(answer);
   const std::vector<std::string> recovery =
       PartyContext::actions_of(ctx.ts().task, answer.recovery);
-  if (recovery.empty() && rejoin == done) {
+  if (recovery.empty() && answer.skipped_steps.empty()) {
     // Still on the plan (the kernel holds: nothing the rest needs was lost): go on.
     failure.fixed_by = FixedBy::TPrime;
     return true;
   }
   std::vector<std::string> next = recovery;
-  for (const std::string& a : steps_from(plan, rejoin)) next.push_back(a);
+  for (int i : answer.rest_steps) next.push_back(plan.step_action(i));
   std::vector<SkippedStep> skipped;
-  for (int i = done; i < rejoin; ++i)
+  for (int i : answer.skipped_steps)
     skipped.push_back({i, plan.step_action(i),
-                       fmt::format("the recovery reaches the kernel of step {}: the plan goes on "
-                                   "from there without it",
-                                   rejoin)});
+                       fmt::format("the recovery reaches the kernel of the steps from step {} on: "
+                                   "the plan goes on from there without it",
+                                   rejoin + 1)});
   const RecoveryBy by = answer.status == RepairStatus::OnPlan     ? RecoveryBy::OnPlan
                         : answer.status == RepairStatus::Repaired ? RecoveryBy::Repaired
                                                                   : RecoveryBy::RepairedOnline;
@@ -158,9 +161,9 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
     failure.reason = "nothing another agent could make true would help";
     return false;
   }
+  // The steps not done, in plan order (others may be ahead: not always a suffix).
   std::vector<PlanStep> rest;
-  for (int i = plan.progress().done_count(); i < plan.steps(); ++i)
-    rest.push_back({i, plan.plan().operators[i]});
+  for (int i : plan.progress().remaining()) rest.push_back({i, plan.plan().operators[i]});
   // Where the help starts. A fluent a step needs now: from the world as it is. What the
   // agent's remaining steps were to give: once the others' remaining steps have run.
   const bool needed_now = d.kind == Discrepancy::Kind::Link &&
@@ -175,8 +178,7 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
   std::vector<char> present(team.agents.size(), 0);
   for (std::size_t a = 0; a < team.agents.size(); ++a)
     present[a] = party_.transport.present(team.agents[a]);
-  const HelpRequests asked =
-      choose_requests(task, team, party_.name(), present, start.state, needed);
+  HelpRequests asked = choose_requests(task, team, party_.name(), present, start.state, needed);
   if (!asked.nobody.empty()) {
     failure.reason = asked.nobody;
     return false;
@@ -184,16 +186,31 @@ bool ReactivePlanner::ask_for_help(Failure& failure, const Discrepancy& d) {
   const std::vector<std::string> start_atoms =
       needed_now ? party_.relevant_world()
                  : plan.atoms_of_state(start.state, party_.relevant_world());
+  // A part its helper cannot give is asked of the next agent that could, so that the split
+  // covers every fluent some helper can give.
   std::vector<HelpAnswerBody> answers;
-  for (const HelpRequests::Request& r : asked.requests)
-    answers.push_back(ask(r.helper, r.fluents, start_atoms));
+  for (HelpRequests::Request& r : asked.requests) {
+    HelpAnswerBody got = ask(r.helper, r.fluents, start_atoms);
+    for (const std::string& other : r.alternatives) {
+      if (asked.whole || got.answer == HelpVerdict::CanHelp) break;
+      HelpAnswerBody again = ask(other, r.fluents, start_atoms);
+      if (again.answer != HelpVerdict::CanHelp) continue;
+      r.helper = other;
+      got = std::move(again);
+    }
+    answers.push_back(std::move(got));
+  }
   const std::optional<HelpPaths> paths = combine_answers(asked, answers, failure.reason);
   if (!paths) return false;
   // The team's plan after the help: the steps that run first and the paths, or the paths put
   // into the steps still to run, or the paths and the asker's own way back from there.
   std::optional<TeamPlan> next;
   if (needed_now) {
-    next = plan_after_help(paths->actions, rest, now.state, disabled, failure);
+    // The help as its helpers run it (their paths, then their ways back onto their part of
+    // the plan) first; the paths alone where that does not fit.
+    if (paths->with_back != paths->actions)
+      next = plan_after_help(paths->with_back, rest, now.state, disabled, failure);
+    if (!next) next = plan_after_help(paths->actions, rest, now.state, disabled, failure);
     if (!next) return false;
   } else {
     next = TeamPlan{start.before_help, plan.steps(), start.dropped};
@@ -236,10 +253,10 @@ std::optional<ReactivePlanner::TeamPlan> ReactivePlanner::plan_after_help(
   TeamPlan out{paths, rejoin_step(back), {}};
   for (const std::string& a : PartyContext::actions_of(ctx.ts().task, back.recovery))
     out.actions.push_back(a);
-  for (int i = plan.progress().done_count(); i < out.resume_step; ++i)
+  for (int i : back.skipped_steps)
     out.skipped.push_back(
         {i, plan.step_action(i), "the help and its way back reach the kernel of a later step"});
-  for (const std::string& a : steps_from(plan, out.resume_step)) out.actions.push_back(a);
+  for (int i : back.rest_steps) out.actions.push_back(plan.step_action(i));
   return out;
 }
 
@@ -328,7 +345,13 @@ void ReactivePlanner::answer_help(const HelpRequestBody& request, const std::str
         &ctx,
         ctx.observations().read(atoms_as_observed(request.state), "the help request of " + from),
         party_.name()};
-    AssistRequest asked{from, request.fluents, "the help request of " + from};
+    AssistRequest asked;
+    asked.from = from;
+    asked.fluents = request.fluents;
+    asked.source = "the help request of " + from;
+    // Every party follows the same progress: the helper's way back rejoins at a kernel of
+    // the steps still to run.
+    if (!party_.plan->progress().done_first()) asked.done = party_.plan->progress().done_flags();
     AssistOptions assist_options;
     assist_options.policy = party_.options.policy;
     assist_options.time_limit_s = party_.options.reactive_time_limit_s;
