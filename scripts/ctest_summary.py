@@ -9,7 +9,8 @@ import re
 import sys
 
 # "12/340 Test  #7: core_limits .....   Passed    0.01 sec", "***Skipped", "***Failed", ...
-RESULT = re.compile(r"^\s*\d+/\d+ Test\s+#\d+: (.+?)\s*\.{2,}\s*\**(Not Run|\w+)")
+# The name runs to the last run of padding dots (a name may hold dots: "reads .sas", "s0..s3").
+RESULT = re.compile(r"^\s*\d+/\d+ Test\s+#\d+: (.*) \.+(?:\s+|\*\*\*)(Not Run|\w+)")
 
 
 def main():
