@@ -21,7 +21,7 @@ namespace mars::planner {
 //    "length": n, "cost": c, "unit_cost": bool,
 //    "search": {...free-form statistics and configuration...},
 //    "source": {"domain": path, "problem": path} (or {"sas": path}),
-//    "task": <sas::task_to_json>, "team": {...} (optional, reactive/team_json.h)}
+//    "task": <sas::task_to_json>, "team": {...} (optional, reactive/team/team_json.h)}
 // A temporal plan adds "temporal": true, "makespan": M, "epsilon": e and
 // "temporal_task" (sas/temporal_task_json.h), and its steps, sorted by start,
 // are {"step": k, "operator": its start (or instantaneous) operator, "action": "(move r a b)",
@@ -31,7 +31,7 @@ struct PlanFile {
   Plan plan;
   nlohmann::json search = nlohmann::json::object();  // statistics, configuration
   nlohmann::json source = nlohmann::json::object();
-  // Written by `mars plan --agents` (reactive/team_json.h): the agents, the schedule, the
+  // Written by `mars plan --agents` (reactive/team/team_json.h): the agents, the schedule, the
   // monitor parameters, and in an agent's own file which agent it is. Null when absent.
   nlohmann::json team;
   // A temporal plan: the durative actions of `task` (whose operators are their snaps), the

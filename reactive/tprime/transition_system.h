@@ -69,7 +69,7 @@ struct ExtendOptions {
   bool exogenous = true;
   Events events = Events::Preconditions;
   // Second situation on static atoms too: the static preconditions of the plan's actions
-  // become state variables of T' (reactive/static_events.h) and are seeded false. Relations
+  // become state variables of T' (reactive/tprime/static_events.h) and are seeded false. Relations
   // (static predicates of two or more arguments: roads, traverses, visibility) by default;
   // unary ones are mostly types in untyped domains ("(truck t1)"), seeded only under All or
   // when named in exogenous_predicates.
@@ -171,8 +171,8 @@ struct Transition {
 
 inline constexpr long long kNoPath = -1;
 
-// What owns the mapping of a binary T' (reactive/ts_binary.cpp), which every view of that T'
-// points into: kept by the T' and by what it hands out.
+// What owns the mapping of a binary T' (reactive/tprime/ts_binary.cpp), which every view of
+// that T' points into: kept by the T' and by what it hands out.
 class StoredParts {
  public:
   virtual ~StoredParts() = default;

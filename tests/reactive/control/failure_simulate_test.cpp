@@ -132,17 +132,17 @@ static std::pair<int, int> check_tprime_cost(const SimulateResult& result, std::
         Approx(preparation + rebuild + s.at("deliberation_cpu_total_s").get<double>()));
   REQUIRE(result.agents.size() == parties);
   int rebuilt = 0, reused = 0;
-  for (const auto& [name, report] : result.agents.items()) {
+  for (const auto& [name, report] : result.agents) {
     INFO(name);
-    const int builds = static_cast<int>(report.at("tprime_builds").get<double>());
-    const int groundings = static_cast<int>(report.at("model_groundings").get<double>());
+    const int builds = static_cast<int>(report.at("tprime_builds"));
+    const int groundings = static_cast<int>(report.at("model_groundings"));
     CHECK(builds >= 1);
-    CHECK(report.at("prepare_cpu_s").get<double>() > 0);
+    CHECK(report.at("prepare_cpu_s") > 0);
     CHECK(groundings >= 1);
     CHECK(groundings <= builds);
     if (builds > 1) {
       ++rebuilt;
-      CHECK(report.at("rebuild_cpu_s").get<double>() > 0);
+      CHECK(report.at("rebuild_cpu_s") > 0);
       reused += groundings < builds;
     }
   }
