@@ -104,12 +104,13 @@ if(MARS_HAVE_MQTT)
 endif()
 add_subdirectory(cli)
 
-# The Mars rover example (domain, problems, observed states) and the reference executor of
-# `mars run`, so that the README's commands run from the installed share/mars/ as they are.
+# The Mars rover example (domain, problems, observed states; classical and temporal) and the
+# reference executor of `mars run`, so that the README's commands run from the installed
+# share/mars/ as they are.
 include(GNUInstallDirs)
-install(DIRECTORY domains/mars DESTINATION ${CMAKE_INSTALL_DATADIR}/mars/domains)
-install(DIRECTORY problems/mars DESTINATION ${CMAKE_INSTALL_DATADIR}/mars/problems
-        PATTERN "*.py" EXCLUDE)
+install(DIRECTORY domains/mars domains/mars-temporal DESTINATION ${CMAKE_INSTALL_DATADIR}/mars/domains)
+install(DIRECTORY problems/mars problems/mars-temporal
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/mars/problems PATTERN "*.py" EXCLUDE)
 install(DIRECTORY examples/executor DESTINATION ${CMAKE_INSTALL_DATADIR}/mars/examples
         PATTERN "__pycache__" EXCLUDE)
 
