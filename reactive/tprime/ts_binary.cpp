@@ -653,6 +653,7 @@ class Loader {
     const long long vars = task->num_variables();
     const auto item_size = static_cast<long long>(items.size());
     auto [shared, tree] = with_mapping<MatchTree>(mapping_);
+    const auto built = tree;  // a lambda cannot capture a structured binding (clang < 16)
     // A node's children are read through the tree's own column (and its block checks).
     // Nodes are records of kNodeInts: checked by blocks of whole nodes.
     const auto [node_span, node_check] = r_.blocks<i32>(
@@ -667,9 +668,9 @@ class Loader {
             bool ok = in(n[0], -1, vars - 1) && n[1] >= 0 && n[1] <= n[2] && n[2] <= item_size;
             if (ok && n[0] >= 0) {
               const long long domain = task->domain_size(n[0]);
-              ok = fits(n[3], domain, tree->children_size()) && after(n[4]);
+              ok = fits(n[3], domain, built->children_size()) && after(n[4]);
               for (long long c = 0; ok && c < domain; ++c)
-                ok = after(tree->child(static_cast<std::size_t>(n[3] + c)));
+                ok = after(built->child(static_cast<std::size_t>(n[3] + c)));
             }
             if (!ok) bad_record(*path, nodes_name, node, "a node out of range");
           }
