@@ -265,11 +265,10 @@ nlohmann::json answer_line(const Helpers& h, const AssistCommand& cmd,
 }
 
 // Until end of input: each line answered on its own line, flushed; a bad line gets an error
-// answer and the stream goes on. Exit 0 once the input ends.
-ExitCode run_stream(const Helpers& h, const AssistCommand& cmd) {
-  reactive::AssistRequest defaults = read_request(cmd);
-  if (!cmd.done.empty())
-    defaults.done = done_flags(cmd.done, h.systems[0]->plan_length(), "--done");
+// answer and the stream goes on. `defaults`: the command line's request. Exit 0 once the
+// input ends.
+ExitCode run_stream(const Helpers& h, const AssistCommand& cmd,
+                    const reactive::AssistRequest& defaults) {
   return serve_json_lines("assist", "requests",
                           [&](const std::string& line, const std::string& where) {
                             return answer_line(h, cmd, defaults, line, where);
@@ -298,7 +297,7 @@ ExitCode run_assist(const AssistCommand& cmd) {
   if (cmd.stream) {
     progress("assist --stream: {} helpers loaded in {:.1f} ms; one request a line on stdin",
              h.systems.size(), load_s * 1e3);
-    return run_stream(h, cmd);
+    return run_stream(h, cmd, request);
   }
   timer.reset();
   const std::string state_file = cmd.state_json.empty() ? cmd.state_pddl : cmd.state_json;

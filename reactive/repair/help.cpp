@@ -98,12 +98,20 @@ std::vector<HelpNeeded> reachable_by_others(const TransitionSystem& ts,
 }  // namespace
 
 std::vector<HelpNeeded> broken_for_help(const TransitionSystem& ts, const PartialState& kernel,
-                                        const std::vector<char>& asker_reads,
+                                        const std::vector<char>& own,
                                         const std::vector<char>& others,
-                                        const std::vector<int>& state) {
+                                        const std::vector<int>& state,
+                                        const std::vector<int>& remaining) {
+  const TaskView& task = ts.view();
+  // What the asker's remaining steps read, and the goal.
+  std::vector<char> reads(task.num_variables(), 0);
+  for (const sas::Fact& g : task.goal()) reads[g.var] = 1;
+  for (int step : remaining)
+    if (own[ts.plan.operators[step]])
+      for (const sas::Fact& p : task.preconditions(ts.plan.operators[step])) reads[p.var] = 1;
   std::vector<sas::Fact> broken;
   for (const sas::Fact& f : kernel)
-    if (state[f.var] != f.value && asker_reads[f.var]) broken.push_back(f);
+    if (state[f.var] != f.value && reads[f.var]) broken.push_back(f);
   return reachable_by_others(ts, others, state, broken);
 }
 

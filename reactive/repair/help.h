@@ -25,14 +25,15 @@ std::vector<HelpNeeded> help_needed(const TransitionSystem& ts, const std::vecto
                                     const PartialState& kernel);
 
 // The paper's <v, d> (section 3.2): the facts of `kernel` (what the rest of the plan needs
-// where the agent stands) that do not hold in `state`, on a variable the asking agent's
-// steps read (`asker_reads`, per variable; another agent's own variable is that agent's to
-// mend), those that other agents' actions (`others`) reach, relaxed, each with the agents
-// whose own actions reach it.
+// where the agent stands) that do not hold in `state`, on a variable the goal or one of the
+// asking agent's remaining steps reads (`own`: its operators; `remaining`: plan step indices;
+// another agent's own variable is that agent's to mend), those that other agents' actions
+// (`others`) reach, relaxed, each with the agents whose own actions reach it.
 std::vector<HelpNeeded> broken_for_help(const TransitionSystem& ts, const PartialState& kernel,
-                                        const std::vector<char>& asker_reads,
+                                        const std::vector<char>& own,
                                         const std::vector<char>& others,
-                                        const std::vector<int>& state);
+                                        const std::vector<int>& state,
+                                        const std::vector<int>& remaining);
 
 // What the asking agent's remaining steps (`remaining`, plan step indices in the order they
 // run) were to give that does not hold in `state`: the goals they achieve last, and what

@@ -695,13 +695,8 @@ RepairAnswer repair(const RepairContext& ctx, const RepairQuery& query) {
     }
     if (answer.help.empty()) {
       const int standing = standing_position(ts, c, query, state, answer.state_id);
-      // What the asker's steps from there read, and the goal.
-      std::vector<char> reads(task.num_variables(), 0);
-      for (const sas::Fact& g : task.goal()) reads[g.var] = 1;
-      for (int step : c.rejoins.steps_from(standing))
-        if (own[ts.plan.operators[step]])
-          for (const sas::Fact& p : task.preconditions(ts.plan.operators[step])) reads[p.var] = 1;
-      answer.help = broken_for_help(ts, c.rejoins.kernel(standing), reads, others, state);
+      answer.help = broken_for_help(ts, c.rejoins.kernel(standing), own, others, state,
+                                    c.rejoins.steps_from(standing));
     }
     if (answer.help.empty()) {
       answer.help = obligations_for_help(ts, own, others, state, c.rejoins.steps_from(c.lo));
